@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(mindgraph VERSION 0.1.0 LANGUAGES CXX)
+
+# Why these defaults: Release is what researchers run; the same seed must give the same
+# bits on every machine of the CI kind, so no -march=native and no FMA contraction.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-ffp-contract=off -Wall -Wextra)
+
+option(MINDGRAPH_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(MINDGRAPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MINDGRAPH_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+set(MINDGRAPH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address,undefined' or 'thread'")
+
+if(MINDGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=${MINDGRAPH_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${MINDGRAPH_SANITIZE})
+endif()
+
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(framework)
+add_subdirectory(worlds)
+add_subdirectory(codelets)
+add_subdirectory(cli)
+
+if(MINDGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Package config so that find_package(mindgraph) works for out-of-tree projects.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mindgraphConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/mindgraphConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mindgraphConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mindgraphConfig.cmake
+  ${PROJECT_BINARY_DIR}/mindgraphConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
+install(EXPORT mindgraphTargets NAMESPACE mindgraph::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
+install(DIRECTORY architectures/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph/architectures)

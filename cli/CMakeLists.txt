@@ -1,0 +1,1 @@
+# CLI: added with the runtime

@@ -1,0 +1,1 @@
+# codelet library: added with the runtime

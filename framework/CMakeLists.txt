@@ -1,0 +1,23 @@
+# mindgraph::framework: the runtime (memories, containers, codelets, mind, schedulers,
+# observers), the codelet registry and the YAML architecture loader.
+# A shared library, so that the codelet registry is one instance for the program and
+# for every plugin it loads.
+file(GLOB MINDGRAPH_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(mindgraph_framework SHARED ${MINDGRAPH_FRAMEWORK_SOURCES})
+add_library(mindgraph::framework ALIAS mindgraph_framework)
+set_target_properties(mindgraph_framework PROPERTIES EXPORT_NAME framework OUTPUT_NAME mindgraph)
+target_include_directories(mindgraph_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mindgraph_framework
+  PUBLIC Eigen3::Eigen yaml-cpp Boost::boost fmt::fmt Threads::Threads
+  PRIVATE Boost::graph ${CMAKE_DL_LIBS})
+target_compile_definitions(mindgraph_framework PUBLIC MINDGRAPH_VERSION="${PROJECT_VERSION}")
+install(TARGETS mindgraph_framework EXPORT mindgraphTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(MINDGRAPH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,81 @@
+#pragma once
+// What a codelet's constructor receives: its ports already resolved to memories (and
+// type-checked against its manifest), its parameters checked and defaulted, and the
+// services of the Mind (a world, for example). A constructor takes what it needs once;
+// nothing is looked up by name afterwards.
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <typeindex>
+
+#include "mindgraph/manifest.hpp"
+#include "mindgraph/port.hpp"
+
+namespace mindgraph {
+
+class Mind;
+
+class CodeletConfig {
+ public:
+  struct Bound {
+    Memory* memory = nullptr;  // outputs to a container: the writer's own member
+    bool previous = false;
+  };
+
+  CodeletConfig(Mind& mind, std::string name, const Manifest& manifest)
+      : mind_(&mind), name_(std::move(name)), manifest_(&manifest) {}
+
+  const std::string& name() const { return name_; }
+  const Manifest& manifest() const { return *manifest_; }
+  Mind& mind() const { return *mind_; }
+
+  template <class T>
+  Input<T> input(std::string_view port) const {
+    return Input<T>(find_checked(port, PortDirection::Input, typeid(T)));
+  }
+  template <class T>
+  Output<T> output(std::string_view port) const {
+    return Output<T>(find_checked(port, PortDirection::Output, typeid(T)));
+  }
+  /// Ports of type "any": the raw memory (nullptr when an optional port is unbound).
+  Memory* memory(std::string_view port) const { return find_checked(port, {}, {}); }
+  bool bound(std::string_view port) const { return ports_.count(std::string(port)) != 0; }
+  bool previous(std::string_view port) const;
+
+  /// Typed parameter; ints are accepted where doubles are declared.
+  template <class T>
+  T param(std::string_view name) const;
+
+  template <class S>
+  S& service() const;
+
+  // Filled by the Mind.
+  std::map<std::string, Bound, std::less<>> ports_;
+  std::map<std::string, ParamValue, std::less<>> params_;
+
+ private:
+  Memory* find_checked(std::string_view port, std::optional<PortDirection> direction,
+                       std::optional<std::type_index> type) const;
+  [[noreturn]] void param_error(std::string_view name, const char* wanted) const;
+  Mind* mind_;
+  std::string name_;
+  const Manifest* manifest_;
+};
+
+template <class T>
+T CodeletConfig::param(std::string_view name) const {
+  auto it = params_.find(name);
+  if (it == params_.end()) param_error(name, "a value");
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+  }
+  if constexpr (std::is_same_v<T, int>) {
+    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<int>(*i);
+    param_error(name, "an int");
+  } else {
+    if (auto* v = std::get_if<T>(&it->second)) return *v;
+    param_error(name, "another type");
+  }
+}
+
+}  // namespace mindgraph

@@ -1,0 +1,67 @@
+#pragma once
+// Errors about user input (YAML, CLI flags, weight files). Each names where (file, line,
+// column, YAML path), what was found and what was expected, with a "did you mean" hint
+// for near-miss names. Loaders collect all problems of one pass before throwing, so a
+// user fixes a file in one round instead of one error at a time.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mindgraph {
+
+struct SourceLocation {
+  std::string file;       // path as the user gave it; empty when not from a file
+  int line = 0;           // 1-based; 0 = unknown
+  int column = 0;         // 1-based; 0 = unknown
+  std::string yaml_path;  // e.g. "codelets.reward.params.alpha"; empty when not YAML
+};
+
+struct Diagnostic {
+  SourceLocation where;
+  std::string message;   // what is wrong, e.g. "unknown codelet type 'reward.r3'"
+  std::string expected;  // optional: what would be valid
+  std::string hint;      // optional: e.g. "did you mean 'reward.r2'?"
+
+  /// "file:line:col: error: at path: message; expected ...; did you mean ...?"
+  std::string str() const;
+};
+
+/// Thrown for bad user input; the CLI maps it to exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  explicit InputError(Diagnostic diagnostic);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// Collects diagnostics of one pass.
+class Diagnostics {
+ public:
+  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void error(SourceLocation where, std::string message, std::string expected = {},
+             std::string hint = {});
+  bool empty() const { return items_.empty(); }
+  std::size_t size() const { return items_.size(); }
+  const std::vector<Diagnostic>& items() const { return items_; }
+  /// Throws InputError with every collected diagnostic, if there is any.
+  void throw_if_any() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+/// Levenshtein distance, for "did you mean" hints.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+/// The closest candidate to `name` if it is close enough to be a plausible typo
+/// (edit distance <= max(1, size/3)), else empty.
+std::string closest_name(std::string_view name, const std::vector<std::string>& candidates);
+
+/// "did you mean 'x'?" or empty.
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
+
+}  // namespace mindgraph

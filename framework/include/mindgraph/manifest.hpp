@@ -1,0 +1,105 @@
+#pragma once
+// What a codelet type publishes about itself: its ports and parameters. The loader checks
+// architecture files against manifests; `mindgraph codelets` prints them; the docs'
+// codelet catalogue is generated from them.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <typeindex>
+#include <variant>
+#include <vector>
+
+#include "mindgraph/value_type.hpp"
+
+namespace mindgraph {
+
+enum class PortDirection { Input, Output };
+
+struct PortSpec {
+  std::string name;
+  PortDirection direction;
+  std::type_index type;  // typeid(AnyType) accepts any memory type
+  bool required = true;
+  std::string doc;
+  /// Registered name of the type ("double", "vector", ..., or "any").
+  std::string type_name() const { return TypeRegistry::global().name_of(type); }
+};
+
+enum class ParamType { Bool, Int, Double, String, DoubleList, IntList, StringList };
+std::string_view param_type_name(ParamType t);
+
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
+                                std::vector<std::int64_t>, std::vector<std::string>>;
+
+/// "true", "3", "0.5", "\"text\"", "[1, 2]" — for messages and docs.
+std::string param_value_str(const ParamValue& v);
+
+struct ParamSpec {
+  std::string name;
+  ParamType type;
+  std::optional<ParamValue> default_value;  // none: the parameter is required
+  double min = -std::numeric_limits<double>::infinity();  // inclusive, numbers and lists
+  double max = std::numeric_limits<double>::infinity();
+  std::vector<std::string> choices;  // non-empty: a String must be one of these
+  std::string doc;
+
+  /// Converts (int -> double, int list -> double list) and checks type, NaN/inf, range and
+  /// choices. Returns an error text ("expected a number in [0, 1], found 3") or empty.
+  std::string check(ParamValue& value) const;
+  /// "number in [0, 1]", "one of signed|absolute", ... for messages and docs.
+  std::string expectation() const;
+};
+
+class Manifest {
+ public:
+  Manifest(std::string type_name, std::string doc, std::string role = {});
+
+  const std::string& type_name() const { return type_name_; }
+  const std::string& doc() const { return doc_; }
+  const std::string& role() const { return role_; }
+  const std::vector<PortSpec>& ports() const { return ports_; }
+  const std::vector<ParamSpec>& params() const { return params_; }
+  const PortSpec* port(std::string_view name) const;
+  const ParamSpec* param(std::string_view name) const;
+  std::vector<std::string> port_names(PortDirection d) const;
+  std::vector<std::string> param_names() const;
+
+  template <class T>
+  Manifest& input(std::string name, std::string doc, bool required = true) {
+    return add_port({std::move(name), PortDirection::Input, typeid(T), required, std::move(doc)});
+  }
+  template <class T>
+  Manifest& output(std::string name, std::string doc, bool required = true) {
+    return add_port({std::move(name), PortDirection::Output, typeid(T), required, std::move(doc)});
+  }
+  Manifest& param_bool(std::string name, std::optional<bool> def, std::string doc);
+  Manifest& param_int(std::string name, std::optional<std::int64_t> def, std::string doc,
+                      double min = -std::numeric_limits<double>::infinity(),
+                      double max = std::numeric_limits<double>::infinity());
+  Manifest& param_double(std::string name, std::optional<double> def, std::string doc,
+                         double min = -std::numeric_limits<double>::infinity(),
+                         double max = std::numeric_limits<double>::infinity());
+  Manifest& param_string(std::string name, std::optional<std::string> def, std::string doc);
+  Manifest& param_choice(std::string name, std::string def, std::vector<std::string> choices,
+                         std::string doc);
+  Manifest& param_doubles(std::string name, std::optional<std::vector<double>> def,
+                          std::string doc,
+                          double min = -std::numeric_limits<double>::infinity(),
+                          double max = std::numeric_limits<double>::infinity());
+  Manifest& param_ints(std::string name, std::optional<std::vector<std::int64_t>> def,
+                       std::string doc);
+  Manifest& param_strings(std::string name, std::optional<std::vector<std::string>> def,
+                          std::string doc);
+  Manifest& add_port(PortSpec spec);
+  Manifest& add_param(ParamSpec spec);
+
+ private:
+  std::string type_name_;
+  std::string doc_;
+  std::string role_;
+  std::vector<PortSpec> ports_;
+  std::vector<ParamSpec> params_;
+};
+
+}  // namespace mindgraph

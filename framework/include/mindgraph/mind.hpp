@@ -1,0 +1,190 @@
+#pragma once
+// The Mind: owns memories, codelets and their groups, and runs them.
+//
+// Three ways to run:
+//  - synchronous and deterministic (the default): step() runs every enabled codelet once,
+//    in the order of the data-dependency graph (schedule.hpp); run(n) runs n cycles.
+//    Same architecture + seed => same bits.
+//  - threaded and asynchronous, as in CST: start() gives each codelet its own thread and
+//    time step; stop() joins them. Memories are shared safely: a codelet runs while
+//    holding the locks of every memory it uses (taken in id order, so no deadlock).
+//  - publish-subscribe: a codelet with RunMode::OnChange runs only when one of its inputs
+//    changed since its last run (in both modes).
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <string>
+#include <thread>
+#include <typeindex>
+#include <vector>
+
+#include "mindgraph/codelet.hpp"
+#include "mindgraph/cycle_context.hpp"
+#include "mindgraph/memory.hpp"
+#include "mindgraph/observers.hpp"
+#include "mindgraph/random.hpp"
+#include "mindgraph/registry.hpp"
+#include "mindgraph/wiring.hpp"
+
+namespace mindgraph {
+
+class Schedule;
+
+/// One codelet of the mind, with its resolved connections (for the graph and checks).
+struct CodeletNode {
+  std::unique_ptr<Codelet> codelet;
+  const Manifest* manifest = nullptr;
+  Wiring wiring;
+  std::vector<Memory*> reads;           // current-cycle reads
+  std::vector<Memory*> previous_reads;  // previous-cycle (feedback) reads
+  std::vector<Memory*> writes;          // the memory (a container, not its member)
+  std::vector<Memory*> broadcast;
+};
+
+class Mind {
+ public:
+  explicit Mind(std::uint64_t seed = 42);
+  Mind(const Mind&) = delete;
+  Mind& operator=(const Mind&) = delete;
+  ~Mind();
+
+  // --- memories ---------------------------------------------------------------------
+  Memory& create_memory(const std::string& name, const TypeInfo& type);
+  template <class T>
+  MemoryOf<T>& create_memory(const std::string& name, T initial = T{}) {
+    auto& m = static_cast<MemoryOf<T>&>(create_memory(name, TypeRegistry::global().get<T>()));
+    m.value = std::move(initial);
+    return m;
+  }
+  MemoryContainer& create_container(const std::string& name, const TypeInfo& type,
+                                    ReadPolicy policy = ReadPolicy::Max);
+  Memory* find_memory(std::string_view name) const;
+  /// Throws std::out_of_range naming the memory, with "did you mean".
+  Memory& memory(std::string_view name) const;
+  const std::vector<std::unique_ptr<Memory>>& memories() const { return memories_; }
+
+  // --- codelets ---------------------------------------------------------------------
+  /// Creates a codelet of a registered type. Bad wiring (unknown port or memory, type
+  /// mismatch, missing required port, second writer of a plain memory, bad parameter)
+  /// throws InputError with every problem found.
+  Codelet& add_codelet(const std::string& name, const std::string& type, const Wiring& wiring);
+  Codelet& add_codelet(const std::string& name, const CodeletType& type, const Wiring& wiring);
+  /// Same, for a class used directly (registered or not).
+  template <class C>
+  C& add(const std::string& name, const Wiring& wiring);
+  Codelet* find_codelet(std::string_view name) const;
+  Codelet& codelet(std::string_view name) const;
+  const std::vector<CodeletNode>& nodes() const { return nodes_; }
+
+  // --- groups (CST's codelet groups and memory groups) --------------------------------
+  void add_to_group(const std::string& group, Codelet& codelet);
+  void add_to_group(const std::string& group, Memory& memory);
+  std::vector<Codelet*> codelet_group(std::string_view group) const;
+  std::vector<Memory*> memory_group(std::string_view group) const;
+
+  // --- services: objects codelets reach at construction (a world, a logger) ---------
+  template <class S>
+  void provide(std::shared_ptr<S> service) {
+    services_[std::type_index(typeid(S))] = std::move(service);
+  }
+  template <class S>
+  S* find_service() const {
+    auto it = services_.find(std::type_index(typeid(S)));
+    return it == services_.end() ? nullptr : static_cast<S*>(it->second.get());
+  }
+
+  // --- synchronous mode -------------------------------------------------------------
+  /// Computes the run order; step() calls it when needed. Throws InputError on a
+  /// dependency cycle without a previous-cycle read.
+  void prepare();
+  void step();
+  void run(std::uint64_t cycles);
+  /// Runs, in cycle order and without advancing time, every codelet downstream of
+  /// `changed` (its readers and theirs), with context().settling set: after an outside
+  /// change (a world reset) the memories that derive from it are brought up to date.
+  void settle(const Memory& changed);
+  const std::vector<Codelet*>& order();
+
+  void begin_episode();
+  void end_episode();
+
+  CycleContext& context() { return context_; }
+  const CycleContext& context() const { return context_; }
+  Rng& rng() { return rng_; }
+  Observers& observers() { return observers_; }
+  /// Stamp writes with wall time (one clock read per cycle). On by default.
+  void set_wall_clock(bool on) { wall_clock_ = on; }
+  /// Measure each codelet's proc() time (two clock reads per codelet). Off by default.
+  void set_profiling(bool on) { profiling_ = on; }
+
+  // --- threaded mode ----------------------------------------------------------------
+  void start();
+  /// Stops and joins every thread; rethrows (wrapped) the first exception a codelet threw.
+  void stop();
+  bool running() const { return running_; }
+
+ private:
+  Codelet& install(const std::string& name, const std::string& type_name,
+                   const Manifest& manifest,
+                   const std::function<std::unique_ptr<Codelet>(const CodeletConfig&)>& make,
+                   const Wiring& wiring);
+  void run_list(std::span<Codelet* const> list);
+  void run_one(Codelet& c);
+  bool inputs_changed(Codelet& c);
+  [[noreturn]] void rethrow_wrapped(const Codelet& c);
+  void thread_loop(std::size_t index);
+
+  std::vector<std::unique_ptr<Memory>> memories_;
+  std::map<std::string, Memory*, std::less<>> memory_by_name_;
+  std::vector<CodeletNode> nodes_;
+  std::map<std::string, Codelet*, std::less<>> codelet_by_name_;
+  std::vector<std::unique_ptr<Manifest>> own_manifests_;
+  std::map<std::string, std::vector<Codelet*>, std::less<>> codelet_groups_;
+  std::map<std::string, std::vector<Memory*>, std::less<>> memory_groups_;
+  std::map<std::type_index, std::shared_ptr<void>> services_;
+  std::map<const Memory*, std::vector<Codelet*>> settle_lists_;
+  std::vector<Codelet*> order_;
+  bool prepared_ = false;
+  bool wall_clock_ = true;
+  bool profiling_ = false;
+  Clock clock_;
+  CycleContext context_;
+  Rng rng_;
+  Observers observers_;
+  std::uint32_t next_id_ = 0;
+  // Per codelet (index in nodes_): the input versions seen at its last run (OnChange).
+  std::vector<std::vector<std::pair<const Memory*, std::uint64_t>>> watched_;
+
+  // threaded mode
+  struct Worker;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::atomic<bool> stop_requested_{false};
+  bool running_ = false;
+  std::mutex error_mutex_;
+  std::exception_ptr first_error_;
+  const Codelet* failed_codelet_ = nullptr;
+};
+
+template <class C>
+C& Mind::add(const std::string& name, const Wiring& wiring) {
+  own_manifests_.push_back(std::make_unique<Manifest>(C::manifest()));
+  const Manifest& manifest = *own_manifests_.back();
+  auto make = [](const CodeletConfig& config) -> std::unique_ptr<Codelet> {
+    auto codelet = std::make_unique<C>(config);
+    CodeletHooks<C>::apply(*codelet);
+    return codelet;
+  };
+  return static_cast<C&>(install(name, manifest.type_name(), manifest, make, wiring));
+}
+
+template <class S>
+S& CodeletConfig::service() const {
+  if (S* s = mind_->find_service<S>()) return *s;
+  throw std::logic_error("codelet '" + name_ + "' needs a service of C++ type " +
+                         std::string(typeid(S).name()) + " that the mind does not provide");
+}
+
+}  // namespace mindgraph

@@ -1,0 +1,65 @@
+#pragma once
+// The registry of codelet types. Registering a type is one line next to its class:
+//
+//   MINDGRAPH_REGISTER_CODELET(SurvivalDrive);
+//
+// where SurvivalDrive has `static Manifest manifest();` and a constructor taking
+// `const CodeletConfig&`. Plugins register their types the same way when loaded.
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "mindgraph/codelet.hpp"
+#include "mindgraph/codelet_config.hpp"
+#include "mindgraph/manifest.hpp"
+
+namespace mindgraph {
+
+struct CodeletType {
+  Manifest manifest;
+  std::function<std::unique_ptr<Codelet>(const CodeletConfig&)> make;
+  std::string origin;  // "builtin" or the plugin's path
+};
+
+class CodeletRegistry {
+ public:
+  static CodeletRegistry& global();
+
+  /// Throws std::logic_error on a duplicate type name (naming both origins).
+  void add(CodeletType type);
+  const CodeletType* find(std::string_view type_name) const;
+  std::vector<std::string> names() const;
+  std::vector<const CodeletType*> all() const;
+
+  /// Origin recorded for types added from now on (set while a plugin loads).
+  void set_origin(std::string origin);
+
+ private:
+  CodeletRegistry() = default;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<CodeletType>, std::less<>> types_;
+  std::string origin_ = "builtin";
+};
+
+template <class C>
+struct CodeletRegistrar {
+  CodeletRegistrar() {
+    CodeletRegistry::global().add(CodeletType{
+        C::manifest(),
+        [](const CodeletConfig& config) -> std::unique_ptr<Codelet> {
+          auto codelet = std::make_unique<C>(config);
+          CodeletHooks<C>::apply(*codelet);
+          return codelet;
+        },
+        {}});
+  }
+};
+
+}  // namespace mindgraph
+
+#define MINDGRAPH_REGISTER_CODELET(Class)                                        \
+  static const ::mindgraph::CodeletRegistrar<Class> MINDGRAPH_CONCAT(           \
+      mindgraph_codelet_registrar_, __LINE__) {}

@@ -1,0 +1,45 @@
+#include "mindgraph/codelet_config.hpp"
+
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph {
+
+bool CodeletConfig::previous(std::string_view port) const {
+  auto it = ports_.find(port);
+  return it != ports_.end() && it->second.previous;
+}
+
+Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDirection> direction,
+                                    std::optional<std::type_index> type) const {
+  const PortSpec* spec = manifest_->port(port);
+  if (spec == nullptr)
+    throw std::logic_error("codelet '" + name_ + "' (type " + manifest_->type_name() +
+                           ") asks for port '" + std::string(port) +
+                           "', which its manifest does not declare");
+  if (direction && spec->direction != *direction)
+    throw std::logic_error("codelet '" + name_ + "': port '" + spec->name +
+                           "' used with the wrong direction");
+  if (type && spec->type != *type && spec->type != std::type_index(typeid(AnyType)))
+    throw std::logic_error("codelet '" + name_ + "': port '" + spec->name + "' is declared " +
+                           spec->type_name() + " but read as " +
+                           TypeRegistry::global().name_of(*type));
+  auto it = ports_.find(port);
+  if (it == ports_.end()) {
+    if (spec->required)
+      throw std::logic_error("codelet '" + name_ + "': required port '" + spec->name +
+                             "' is not bound");
+    return nullptr;
+  }
+  if (type && it->second.memory->type().index != *type)
+    throw TypeMismatch("codelet '" + name_ + "': port '" + spec->name + "' reads as " +
+                       TypeRegistry::global().name_of(*type) + " but memory '" +
+                       it->second.memory->name() + "' holds " + it->second.memory->type().name);
+  return it->second.memory;
+}
+
+void CodeletConfig::param_error(std::string_view name, const char* wanted) const {
+  throw std::logic_error("codelet '" + name_ + "': parameter '" + std::string(name) +
+                         "' is missing or not " + wanted);
+}
+
+}  // namespace mindgraph

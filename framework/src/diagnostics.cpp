@@ -1,0 +1,87 @@
+#include "mindgraph/diagnostics.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mindgraph {
+
+std::string Diagnostic::str() const {
+  std::string out;
+  if (!where.file.empty()) {
+    out += where.file;
+    if (where.line > 0) {
+      out += ':' + std::to_string(where.line);
+      if (where.column > 0) out += ':' + std::to_string(where.column);
+    }
+    out += ": ";
+  }
+  out += "error: ";
+  if (!where.yaml_path.empty()) out += "at '" + where.yaml_path + "': ";
+  out += message;
+  if (!expected.empty()) out += "; expected " + expected;
+  if (!hint.empty()) out += "; " + hint;
+  return out;
+}
+
+namespace {
+std::string join_all(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const auto& d : ds) {
+    if (!out.empty()) out += '\n';
+    out += d.str();
+  }
+  return out;
+}
+}  // namespace
+
+InputError::InputError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(join_all(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+InputError::InputError(Diagnostic diagnostic)
+    : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
+
+void Diagnostics::error(SourceLocation where, std::string message, std::string expected,
+                        std::string hint) {
+  items_.push_back(
+      Diagnostic{std::move(where), std::move(message), std::move(expected), std::move(hint)});
+}
+
+void Diagnostics::throw_if_any() const {
+  if (!items_.empty()) throw InputError(items_);
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), std::size_t{0});
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(1, name.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string best = closest_name(name, candidates);
+  return best.empty() ? std::string{} : "did you mean '" + best + "'?";
+}
+
+}  // namespace mindgraph

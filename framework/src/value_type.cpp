@@ -1,0 +1,139 @@
+#include "mindgraph/value_type.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+#include "mindgraph/memory.hpp"
+
+namespace mindgraph {
+namespace {
+
+// YAML conversions for the built-in types: initial values in architecture files.
+template <class T>
+void add_scalar(TypeRegistry& registry, const char* name) {
+  TypeInfo info{name, std::type_index(typeid(T)), {}, {}, {}};
+  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
+    return std::unique_ptr<Memory>(new MemoryOf<T>(std::move(memory_name), id,
+                                                   TypeRegistry::global().get<T>(), clock));
+  };
+  info.from_yaml = [](Memory& m, const YAML::Node& node) {
+    m.mutable_ref<T>() = node.as<T>();
+    m.touch();
+  };
+  info.to_yaml = [](const Memory& m) { return YAML::Node(m.get<T>()); };
+  registry.add_info(std::move(info));
+}
+
+void add_vector(TypeRegistry& registry) {
+  TypeInfo info{"vector", std::type_index(typeid(Vector)), {}, {}, {}};
+  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
+    return std::unique_ptr<Memory>(new MemoryOf<Vector>(
+        std::move(memory_name), id, TypeRegistry::global().get<Vector>(), clock));
+  };
+  info.from_yaml = [](Memory& m, const YAML::Node& node) {
+    const auto values = node.as<std::vector<double>>();
+    m.mutable_ref<Vector>() = Eigen::Map<const Vector>(values.data(), values.size());
+    m.touch();
+  };
+  info.to_yaml = [](const Memory& m) {
+    const Vector& v = m.get<Vector>();
+    return YAML::Node(std::vector<double>(v.data(), v.data() + v.size()));
+  };
+  registry.add_info(std::move(info));
+}
+
+void add_matrix(TypeRegistry& registry) {
+  TypeInfo info{"matrix", std::type_index(typeid(Matrix)), {}, {}, {}};
+  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
+    return std::unique_ptr<Memory>(new MemoryOf<Matrix>(
+        std::move(memory_name), id, TypeRegistry::global().get<Matrix>(), clock));
+  };
+  info.from_yaml = [](Memory& m, const YAML::Node& node) {
+    const auto rows = node.as<std::vector<std::vector<double>>>();
+    Matrix& out = m.mutable_ref<Matrix>();
+    const auto cols = rows.empty() ? 0 : static_cast<Eigen::Index>(rows.front().size());
+    out.resize(static_cast<Eigen::Index>(rows.size()), cols);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (static_cast<Eigen::Index>(rows[r].size()) != cols)
+        throw std::invalid_argument("matrix rows differ in length");
+      for (Eigen::Index c = 0; c < cols; ++c) out(static_cast<Eigen::Index>(r), c) = rows[r][c];
+    }
+    m.touch();
+  };
+  info.to_yaml = [](const Memory& m) {
+    const Matrix& v = m.get<Matrix>();
+    YAML::Node rows;
+    for (Eigen::Index r = 0; r < v.rows(); ++r) {
+      std::vector<double> row(v.cols());
+      for (Eigen::Index c = 0; c < v.cols(); ++c) row[c] = v(r, c);
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  registry.add_info(std::move(info));
+}
+
+}  // namespace
+
+TypeRegistry& TypeRegistry::global() {
+  // Function-local static: built-ins exist before any other static initialiser asks.
+  static TypeRegistry* registry = [] {
+    auto* r = new TypeRegistry();
+    add_scalar<bool>(*r, "bool");
+    add_scalar<std::int64_t>(*r, "int");
+    add_scalar<double>(*r, "double");
+    add_scalar<std::string>(*r, "string");
+    add_vector(*r);
+    add_matrix(*r);
+    return r;
+  }();
+  return *registry;
+}
+
+const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
+  std::lock_guard lock(mutex_);
+  if (by_name_.count(info.name))
+    throw std::logic_error("memory type '" + info.name + "' is registered twice");
+  if (by_index_.count(info.index))
+    throw std::logic_error("C++ type " + std::string(info.index.name()) +
+                           " is registered twice (second name '" + info.name + "')");
+  auto owned = std::make_unique<TypeInfo>(std::move(info));
+  const TypeInfo* raw = owned.get();
+  by_index_.emplace(raw->index, raw);
+  by_name_.emplace(raw->name, std::move(owned));
+  return *raw;
+}
+
+const TypeInfo* TypeRegistry::find(std::string_view name) const {
+  std::lock_guard lock(mutex_);
+  auto it = by_name_.find(name);
+  return it == by_name_.end() ? nullptr : it->second.get();
+}
+
+const TypeInfo* TypeRegistry::find(std::type_index index) const {
+  std::lock_guard lock(mutex_);
+  auto it = by_index_.find(index);
+  return it == by_index_.end() ? nullptr : it->second;
+}
+
+const TypeInfo& TypeRegistry::get(std::type_index index) const {
+  if (const TypeInfo* info = find(index)) return *info;
+  throw std::logic_error("C++ type " + std::string(index.name()) +
+                         " is not a registered memory type (use MINDGRAPH_REGISTER_TYPE)");
+}
+
+std::string TypeRegistry::name_of(std::type_index index) const {
+  if (index == std::type_index(typeid(AnyType))) return "any";
+  if (const TypeInfo* info = find(index)) return info->name;
+  return index.name();
+}
+
+std::vector<std::string> TypeRegistry::names() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& [name, info] : by_name_) out.push_back(name);
+  return out;
+}
+
+}  // namespace mindgraph

@@ -41,6 +41,7 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib import patheffects
+    from matplotlib.colors import LogNorm
     from matplotlib.patches import Rectangle
     from cycler import cycler
 except ImportError as exc:  # pragma: no cover - depends on the interpreter
@@ -645,9 +646,12 @@ def save_fig(fig, out_dir, stem, formats):
 
 def exp_title(meta_or_group, seed=None):
     d = meta_or_group
-    t = f"{d['experiment']} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
+    name = d.get("key", d["experiment"])  # a group's key names evaluate groups apart
+    t = f"{name} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
     if seed is not None:
         t += f", seed {seed}"
+        if d.get("command", "run") != "run":
+            t += f" [{d['command']}]"
     return t
 
 
@@ -681,12 +685,20 @@ def draw_training(ax_r, ax_s, x, rm, rsd, sm, ssd, band_label, max_steps, legend
         ax_s.legend(loc="lower right")
 
 
-def draw_heatmap(fig, ax, grid, meta, cbar_label, label_fontsize=8):
+def draw_heatmap(fig, ax, grid, meta, cbar_label, label_fontsize=8, scale="linear"):
     H, W = grid.shape
     ax.grid(False)
-    mesh = ax.pcolormesh(np.arange(W + 1), np.arange(H + 1), grid, cmap="viridis",
-                         shading="flat", vmin=0, antialiased=False, linewidth=0,
-                         rasterized=False)
+    cmap = plt.get_cmap("viridis").copy()
+    if scale == "log" and np.any(grid > 0):
+        pos = grid[grid > 0]
+        norm = LogNorm(vmin=max(1.0, float(pos.min())), vmax=max(float(pos.max()), 1.0 + 1e-9))
+        data = np.ma.masked_less_equal(grid, 0)
+        cmap.set_bad(cmap(0.0))
+        cbar_label += ", log scale"
+    else:
+        norm, data = plt.Normalize(vmin=0, vmax=max(float(grid.max()), 1.0)), grid
+    mesh = ax.pcolormesh(np.arange(W + 1), np.arange(H + 1), data, cmap=cmap, norm=norm,
+                         shading="flat", antialiased=False, linewidth=0)
     ax.set_xlim(0, W)
     ax.set_ylim(0, H)
     ax.set_aspect("equal")
@@ -718,7 +730,9 @@ def draw_heatmap(fig, ax, grid, meta, cbar_label, label_fontsize=8):
                 fontweight="bold", path_effects=stroke, zorder=4)
     cb = fig.colorbar(mesh, ax=ax, fraction=0.046, pad=0.03)
     cb.set_label(cbar_label)
-    cb.formatter.set_powerlimits((-3, 4))
+    if not isinstance(mesh.norm, LogNorm):
+        cb.formatter.set_powerlimits((-3, 4))
+        cb.formatter.set_useMathText(True)
     cb.update_ticks()
     return mesh
 
@@ -775,13 +789,14 @@ def fig_training(r, window, title):
                   f"±1 std within windows of {window} episodes", r["meta"]["max_steps"])
     ax_r.set_title("reward per episode (R1 for M1, R2 for M2)", fontsize=9, loc="left")
     ax_s.set_title("steps (actions) per episode", fontsize=9, loc="left")
-    fig.suptitle(f"{title}: training, mean over windows of {window} episodes")
+    fig.suptitle(f"{title}\ntraining, mean over windows of {window} episodes")
     return fig
 
 
-def fig_heatmap(r, title):
+def fig_heatmap(r, title, scale="linear"):
     fig, ax = plt.subplots(figsize=(5.6, 4.8), layout="constrained")
-    draw_heatmap(fig, ax, r["visits"], r["meta"], "visits (training steps ending in the cell)")
+    draw_heatmap(fig, ax, r["visits"], r["meta"], "visits (training steps ending in the cell)",
+                 scale=scale)
     ax.set_title(f"{title}\nvisits per cell over all training steps")
     return fig
 
@@ -839,14 +854,14 @@ def fig_trace(r, title):
 
 
 def fig_station_share(r, title):
-    meta, names = r["meta"], r["names"]
+    names = r["names"]
     fig, ax = plt.subplots(figsize=(6, 3.8), layout="constrained")
     xs = np.arange(len(names))
     bw = 0.38
     series = []
-    if r.get("train_station_sums") is not None and r.get("train_steps") is not None:
-        total = r["train_total_steps"]
-        share = 100.0 * r["train_station_sums"] / total if total > 0 else np.zeros(len(names))
+    if (r.get("train_station_sums") is not None and r.get("train_steps") is not None
+            and r["train_total_steps"] > 0):
+        share = 100.0 * r["train_station_sums"] / r["train_total_steps"]
         series.append(("training", share, C_TRAIN))
     if r["test_index"] is not None and len(r["test_index"]):
         total = float(r["test_steps"].sum())
@@ -866,7 +881,7 @@ def fig_station_share(r, title):
     return fig
 
 
-def plot_run(r, out_root, window, formats):
+def plot_run(r, out_root, window, formats, heatmap_scale="linear"):
     """All figures of one run; returns {figure stem: reason} for those not produced."""
     meta = r["meta"]
     out_dir = os.path.join(out_root, r["run_id"])
@@ -881,7 +896,7 @@ def plot_run(r, out_root, window, formats):
     else:
         skipped["training"] = "no training episodes (train.csv missing or empty)"
     if r["visits"] is not None:
-        save_fig(fig_heatmap(r, title), out_dir, "heatmap", formats)
+        save_fig(fig_heatmap(r, title, heatmap_scale), out_dir, "heatmap", formats)
     else:
         skipped["heatmap"] = "train_visits.csv missing"
     if r["test_index"] is not None and len(r["test_index"]):
@@ -901,6 +916,9 @@ def plot_run(r, out_root, window, formats):
 
 
 # Summary grids --------------------------------------------------------------------------
+
+GRID_NOTE = "(columns: metabolism; rows: model-world)"
+
 
 def grid_layout(groups):
     cols = [m for m in METABOLISM_ORDER if any(g["metabolism_name"] == m for g in groups)]
@@ -963,11 +981,11 @@ def fig_summary_training(groups, window):
             ax_r.text(0.99, 0.03, label, transform=ax_r.transAxes, ha="right",
                       va="bottom", fontsize=7, color="0.3")
     fig.suptitle(f"Training: reward and steps per episode, mean over windows of {window} "
-                 "episodes (columns: metabolism; rows: model-world)")
+                 "episodes\n" + GRID_NOTE)
     return fig
 
 
-def fig_summary_heatmaps(groups):
+def fig_summary_heatmaps(groups, scale="linear"):
     cols, rows, grid = grid_layout(groups)
     nr, nc = len(rows), len(cols)
     fig, axes = plt.subplots(nr, nc, figsize=(4.4 * nc, 3.9 * nr + 0.5), squeeze=False,
@@ -986,19 +1004,24 @@ def fig_summary_heatmaps(groups):
             grid_v, meta, n = data
             draw_heatmap(fig, ax, grid_v, meta,
                          "visits" if n == 1 else f"visits (mean of {n} seeds)",
-                         label_fontsize=7)
+                         label_fontsize=7, scale=scale)
             ax.set_title(_group_title(g), fontsize=9)
-    fig.suptitle("Visits per cell over all training steps (columns: metabolism; "
-                 "rows: model-world)")
+    fig.suptitle("Visits per cell over all training steps\n" + GRID_NOTE)
     return fig
 
 
 def fig_summary_test_drive(groups):
     cols, rows, grid = grid_layout(groups)
     nr, nc = len(rows), len(cols)
-    fig, axes = plt.subplots(nr, nc, figsize=(4.4 * nc, 3.1 * nr + 0.8), squeeze=False,
-                             layout="constrained", sharey=False)
-    first = True
+    ncol_leg = min(5, 2 * nc)
+    leg_h = 0.3 * math.ceil(5 / ncol_leg) + 0.1
+    fig = plt.figure(figsize=(4.4 * nc, 3.1 * nr + leg_h + 0.5), layout="constrained")
+    gs = fig.add_gridspec(nr + 1, nc, height_ratios=[3.1] * nr + [leg_h])
+    axes = np.empty((nr, nc), dtype=object)
+    for ri in range(nr):
+        for ci in range(nc):
+            axes[ri, ci] = fig.add_subplot(gs[ri, ci])
+    any_sd = False
     for ri in range(nr):
         for ci in range(nc):
             ax = axes[ri, ci]
@@ -1012,27 +1035,36 @@ def fig_summary_test_drive(groups):
                 continue
             idx, mean, sd, died, n = data
             draw_test_drive(ax, idx, mean, sd, died, legend=False)
-            ax.legend(loc="best", fontsize=6.5, ncol=2 if first else 1, handlelength=1.2)
-            if not first:  # the full legend once; elsewhere only the panel's mean
-                leg = ax.get_legend()
-                hs, ls = ax.get_legend_handles_labels()
-                keep = [i for i, l in enumerate(ls) if l.startswith("mean ")]
-                leg.remove()
-                ax.legend([hs[i] for i in keep], [ls[i] for i in keep], loc="best",
-                          fontsize=6.5, handlelength=1.2)
-            first = False
+            any_sd = any_sd or sd is not None
+            hs, ls = ax.get_legend_handles_labels()
+            keep = [i for i, lab in enumerate(ls) if lab.startswith("mean ")]
+            ax.legend([hs[i] for i in keep], [ls[i] for i in keep], loc="best",
+                      fontsize=7, handlelength=1.5)
             ax.set_ylabel("mean drive D1")
             ax.set_title(_group_title(g), fontsize=9)
-    fig.suptitle("Test: average drive of each test episode (columns: metabolism; "
-                 "rows: model-world)")
+    lax = fig.add_subplot(gs[nr, :])
+    lax.axis("off")
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    proxies = [Patch(color=C_BAND, alpha=0.18, label="homeostasis (0 ≤ D1 < 1)"),
+               Line2D([], [], ls="none", marker="o", ms=5, color=C_DRIVE,
+                      label="survived test_max_steps" + (" (all seeds)" if any_sd else "")),
+               Line2D([], [], ls="none", marker="x", ms=6, mew=1.5, color=C_DIED,
+                      label="died" + (" (in ≥1 seed)" if any_sd else "")),
+               Line2D([], [], ls="--", color="0.25", label="mean over the test episodes")]
+    if any_sd:
+        proxies.append(Line2D([], [], ls="-", marker="_", ms=8, color="0.45",
+                              label="±1 std across seeds"))
+    lax.legend(handles=proxies, loc="center", ncol=min(ncol_leg, len(proxies)), fontsize=8)
+    fig.suptitle("Test: average drive of each test episode\n" + GRID_NOTE)
     return fig
 
 
-def plot_summary(kind, groups, out_root, window, formats):
+def plot_summary(kind, groups, out_root, window, formats, heatmap_scale="linear"):
     if kind == "summary_training":
         fig = fig_summary_training(groups, window)
     elif kind == "summary_heatmaps":
-        fig = fig_summary_heatmaps(groups)
+        fig = fig_summary_heatmaps(groups, heatmap_scale)
     else:
         fig = fig_summary_test_drive(groups)
     save_fig(fig, out_root, kind, formats)
@@ -1072,15 +1104,15 @@ def _fmt(v, kind):
     return str(v)
 
 
-def _pm(stat, kind):
+def _pm(stat, kind, of=None):
+    """'mean ± std' (plain number for one value); notes when only n of `of` runs had it."""
     mean, std, n = stat
     if mean is None:
         return "–"
-    if std is None:
-        return _fmt(mean, kind)
-    if kind == "rate":
-        return f"{_fmt(mean, kind)} ± {_fmt(std, kind)}"
-    return f"{_fmt(mean, kind)} ± {_fmt(std, kind)}"
+    text = _fmt(mean, kind) if std is None else f"{_fmt(mean, kind)} ± {_fmt(std, kind)}"
+    if of is not None and n < of:
+        text += f" <span class=muted>({n} of {of} seeds)</span>"
+    return text
 
 
 def survival_text(k, ns):
@@ -1239,6 +1271,7 @@ def build_html(groups, out_root, args, formats, skipped, warnings, elapsed):
     parts.append("<table><tr>" + "".join(f"<th>{e(h)}</th>" for h in head) + "</tr>")
     for g in groups:
         s = g["stats"]
+        nr = len(g["runs"])
         flag = (f'<span class="flag">incomplete: seed {", ".join(map(str, g["incomplete"]))}'
                 "</span>" if g["incomplete"] else "")
         k = s["survival_k"]
@@ -1248,6 +1281,8 @@ def build_html(groups, out_root, args, formats, skipped, warnings, elapsed):
             n = "/".join(map(str, s["survival_n"]))
             surv = (f"{_fmt(k[0], 'count')}/{n}" if k[1] is None
                     else f"{k[0]:.1f} ± {k[1]:.1f} / {n}")
+            if k[2] < nr:
+                surv += f" <span class=muted>({k[2]} of {nr} seeds)</span>"
         anchor = f"run-{g['runs'][0]['out_id']}"
         cls = ' class="incomplete"' if g["incomplete"] else ""
         parts.append(
@@ -1255,14 +1290,14 @@ def build_html(groups, out_root, args, formats, skipped, warnings, elapsed):
             f"<td>{e(g['model'])}</td><td>{e(g['metabolism_name'])}</td>"
             f"<td>{e(g['world_name'])}</td><td>{e(', '.join(map(str, g['seeds'])))}</td>"
             f"<td>{e(s['most_visited_test'] or '–')}</td>"
-            f'<td class="n">{_pm(s["mean_test_drive"], "drive")}</td>'
+            f'<td class="n">{_pm(s["mean_test_drive"], "drive", nr)}</td>'
             f'<td class="n">{surv}</td>'
-            f'<td class="n">{_pm(s["train_wall_time_s"], "time")}</td>'
-            f'<td class="n">{_pm(s["steps_per_second"], "rate")}</td></tr>')
+            f'<td class="n">{_pm(s["train_wall_time_s"], "time", nr)}</td>'
+            f'<td class="n">{_pm(s["steps_per_second"], "rate", nr)}</td></tr>')
     parts.append("</table>")
 
     # Per-run table.
-    parts.append("<h3>Runs</h3><table><tr>" + "".join(
+    parts.append("<h3>Per-run numbers</h3><table><tr>" + "".join(
         f"<th>{e(h)}</th>" for h in ["run", "seed", "completed", "most-visited station (test)",
                                      "mean test drive D1", "test survival",
                                      "training time (s)", "steps per second", "folder"])
@@ -1407,6 +1442,8 @@ def parse_args(argv):
                     help="test episode shown in test_drive_trace (default: 0)")
     ap.add_argument("--formats", default="png,svg",
                     help="comma-separated figure formats: png, svg, pdf (default: png,svg)")
+    ap.add_argument("--heatmap-scale", choices=("linear", "log"), default="linear",
+                    help="colour scale of the heat maps (default: linear, as the paper)")
     ap.add_argument("--jobs", type=int, default=min(4, os.cpu_count() or 1),
                     help="worker processes (default: min(4, CPUs))")
     a = ap.parse_args(argv)
@@ -1459,11 +1496,12 @@ def main(argv=None):
                 for r in g["runs"]:
                     rr = dict(r)
                     rr["run_id"] = r["out_id"]
-                    tasks.append((rr, out_root, args.window, args.formats))
+                    tasks.append((rr, out_root, args.window, args.formats,
+                                  args.heatmap_scale))
             skipped_list = _map(pool, plot_run, tasks)
             skipped = {t[0]["run_id"]: s for t, s in zip(tasks, skipped_list)}
-            _map(pool, plot_summary, [(k, groups, out_root, args.window, args.formats)
-                                      for k in SUMMARY_FIGURES])
+            _map(pool, plot_summary, [(k, groups, out_root, args.window, args.formats,
+                                       args.heatmap_scale) for k in SUMMARY_FIGURES])
         finally:
             if pool is not None:
                 pool.shutdown()

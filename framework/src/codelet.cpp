@@ -1,32 +1,38 @@
 #include "mindgraph/codelet.hpp"
 
-#include <cmath>
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 namespace mindgraph {
 namespace {
 void check_unit(double v, const std::string& codelet, const char* what) {
   if (!(v >= 0.0 && v <= 1.0))  // also false for NaN
-    throw std::out_of_range("codelet '" + codelet + "': " + what + " must be in [0, 1], got " +
-                            std::to_string(v));
+    throw std::out_of_range(
+        fmt::format("codelet '{}': {} must be in [0, 1], got {}", codelet, what, v));
 }
 }  // namespace
 
 void Codelet::set_activation(double a) {
   check_unit(a, name_, "activation");
-  activation_ = a;
+  activation_.store(a, std::memory_order_relaxed);
 }
 
 void Codelet::set_threshold(double t) {
   check_unit(t, name_, "threshold");
-  threshold_ = t;
+  threshold_.store(t, std::memory_order_relaxed);
 }
 
 CodeletError::CodeletError(std::string codelet, std::string type, std::uint64_t cycle,
-                           std::string what)
-    : std::runtime_error("codelet '" + codelet + "' (type " + type + ") failed in cycle " +
-                         std::to_string(cycle) + ": " + what),
+                           std::string what, bool threaded)
+    : std::runtime_error(
+          threaded ? fmt::format("codelet '{}' (type {}) failed in its run {} (threaded mode): {}",
+                                 codelet, type, cycle, what)
+                   : fmt::format("codelet '{}' (type {}) failed in cycle {}: {}", codelet, type,
+                                 cycle, what)),
       codelet_(std::move(codelet)),
-      cycle_(cycle) {}
+      type_(std::move(type)),
+      cycle_(cycle),
+      threaded_(threaded) {}
 
 }  // namespace mindgraph

@@ -1,6 +1,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "mind_worker.hpp"
 #include "mindgraph/memory.hpp"
 
 namespace mindgraph {
@@ -44,9 +45,18 @@ std::vector<std::string> policy_names() {
   return out;
 }
 
+bool is_random_policy(ReadPolicy p) {
+  return p == ReadPolicy::RandomFlat || p == ReadPolicy::RandomProportional ||
+         p == ReadPolicy::RandomFlatStable || p == ReadPolicy::RandomProportionalStable;
+}
+
 MemoryContainer::MemoryContainer(std::string name, std::uint32_t id, const TypeInfo& type,
                                  const Clock* clock, ReadPolicy policy, Rng* rng)
-    : Memory(std::move(name), id, type, clock, Kind::Container), policy_(policy), rng_(rng) {}
+    : Memory(std::move(name), id, type, clock, Kind::Container), policy_(policy), rng_(rng) {
+  if (rng_ == nullptr && is_random_policy(policy_))
+    throw std::invalid_argument("container '" + this->name() + "' has policy " +
+                                std::string(policy_name(policy_)) + " but no random stream");
+}
 
 MemoryContainer::~MemoryContainer() = default;
 
@@ -58,6 +68,30 @@ Memory& MemoryContainer::add_member(const std::string& member_name, std::uint32_
   members_.push_back(std::move(member));
   ++changes_;
   return *members_.back();
+}
+
+void MemoryContainer::remove_last_member() {
+  members_.pop_back();
+  ++changes_;
+  if (last_pick_ >= members_.size()) has_pick_ = false;
+}
+
+Rng& MemoryContainer::rng() const {
+  // In the threaded mode the reading codelet's thread has its own stream (one Rng must not
+  // be shared between threads); in the synchronous mode this is the Mind's stream.
+  return detail::worker_rng != nullptr ? *detail::worker_rng : *rng_;
+}
+
+const Memory& MemoryContainer::current() const {
+  switch (policy_) {
+    case ReadPolicy::RandomFlat:
+    case ReadPolicy::RandomProportional:
+    case ReadPolicy::Iterate:
+      if (has_pick_ && last_pick_ < members_.size()) return *members_[last_pick_];
+      break;
+    default: break;
+  }
+  return pick();
 }
 
 const Memory& MemoryContainer::pick() const { return *members_[pick_index()]; }
@@ -112,7 +146,7 @@ std::size_t MemoryContainer::pick_random(bool proportional) const {
     double total = 0;
     for (const auto& m : members_) total += std::max(0.0, m->evaluation());
     if (total > 0) {
-      const double r = rng_->uniform() * total;
+      const double r = rng().uniform() * total;
       double cumulative = 0;
       for (std::size_t i = 0; i < members_.size(); ++i) {
         cumulative += std::max(0.0, members_[i]->evaluation());
@@ -123,7 +157,7 @@ std::size_t MemoryContainer::pick_random(bool proportional) const {
         if (members_[i]->evaluation() > 0) return i;
     }
   }
-  return static_cast<std::size_t>(rng_->uniform_int(0, n - 1));
+  return static_cast<std::size_t>(rng().uniform_int(0, n - 1));
 }
 
 }  // namespace mindgraph

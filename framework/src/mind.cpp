@@ -1,21 +1,14 @@
+// The Mind as an owner: memories, codelets (created from their wiring), groups.
+// Running it: mind_sync.cpp (step, run, settle) and mind_threaded.cpp (start, stop).
 #include "mindgraph/mind.hpp"
 
-#include "mind_worker.hpp"
-
 #include <algorithm>
-#include <chrono>
-#include <set>
 
+#include "mind_worker.hpp"
 #include "mindgraph/schedule.hpp"
 
 namespace mindgraph {
 namespace {
-std::int64_t steady_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 template <class Map>
 std::vector<std::string> keys_of(const Map& map) {
   std::vector<std::string> out;
@@ -26,19 +19,27 @@ std::vector<std::string> keys_of(const Map& map) {
 
 Mind::Mind(std::uint64_t seed) : rng_(seed) { observers_.mind_ = this; }
 
+void Mind::check_not_running(const char* what) const {
+  if (running_)
+    throw std::logic_error(std::string(what) + " while the threaded mode runs (call stop() first)");
+}
+
 Memory& Mind::create_memory(const std::string& name, const TypeInfo& type) {
+  check_not_running("create_memory()");
   if (memory_by_name_.count(name))
     throw std::invalid_argument("memory '" + name + "' is declared twice");
   auto memory = type.make_memory(name, next_id_++, &clock_);
   Memory& ref = *memory;
   memories_.push_back(std::move(memory));
   memory_by_name_.emplace(name, &ref);
+  forward_changes(ref);
   prepared_ = false;
   return ref;
 }
 
 MemoryContainer& Mind::create_container(const std::string& name, const TypeInfo& type,
                                         ReadPolicy policy) {
+  check_not_running("create_container()");
   if (memory_by_name_.count(name))
     throw std::invalid_argument("memory '" + name + "' is declared twice");
   auto container =
@@ -46,6 +47,7 @@ MemoryContainer& Mind::create_container(const std::string& name, const TypeInfo&
   MemoryContainer& ref = *container;
   memories_.push_back(std::move(container));
   memory_by_name_.emplace(name, &ref);
+  forward_changes(ref);
   prepared_ = false;
   return ref;
 }
@@ -92,7 +94,7 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
                        const Manifest& manifest,
                        const std::function<std::unique_ptr<Codelet>(const CodeletConfig&)>& make,
                        const Wiring& wiring) {
-  if (running_) throw std::logic_error("cannot add codelet '" + name + "' while running");
+  check_not_running(("adding codelet '" + name + "'").c_str());
   Diagnostics problems;
   const std::string who = "codelet '" + name + "' (type " + type_name + "): ";
   if (codelet_by_name_.count(name)) problems.error(wiring.where, who + "declared twice");
@@ -100,6 +102,9 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   CodeletNode node;
   node.manifest = &manifest;
   node.wiring = wiring;
+  // Outputs to containers get their member only once every check passed, so that a
+  // rejected codelet leaves no member behind.
+  std::vector<std::pair<std::string, MemoryContainer*>> container_outputs;
 
   const auto bind = [&](const PortBinding& b, PortDirection direction) {
     const SourceLocation& where = b.where.file.empty() ? wiring.where : b.where;
@@ -134,26 +139,31 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
       problems.error(where, who + "port '" + b.port + "' is bound twice");
       return;
     }
-    Memory* target = memory;
     if (direction == PortDirection::Output) {
       if (memory->is_container()) {
-        target = &static_cast<MemoryContainer*>(memory)->add_member(name, next_id_++);
+        container_outputs.emplace_back(b.port, static_cast<MemoryContainer*>(memory));
       } else {
-        for (const auto& other : nodes_) {
-          if (std::find(other.writes.begin(), other.writes.end(), memory) != other.writes.end())
+        const auto writes = [&](const CodeletNode& n) {
+          return std::find(n.writes.begin(), n.writes.end(), memory) != n.writes.end();
+        };
+        for (const auto& other : nodes_)
+          if (writes(other))
             problems.error(where,
                            who + "writes memory '" + b.memory + "', already written by codelet '" +
                                other.codelet->name() + "'",
                            "one writer per plain memory; use a container for several writers");
-        }
+        if (writes(node))
+          problems.error(where, who + "writes memory '" + b.memory + "' from two ports",
+                         "one port per written memory");
       }
       node.writes.push_back(memory);
+      if (!memory->is_container()) node.targets.push_back(memory);
     } else if (b.previous) {
       node.previous_reads.push_back(memory);
     } else {
       node.reads.push_back(memory);
     }
-    config.ports_[b.port] = CodeletConfig::Bound{target, b.previous};
+    config.ports_[b.port] = CodeletConfig::Bound{memory, b.previous};
   };
   for (const auto& b : wiring.inputs) bind(b, PortDirection::Input);
   for (const auto& b : wiring.outputs) bind(b, PortDirection::Output);
@@ -196,25 +206,45 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   if (!(wiring.threshold >= 0.0 && wiring.threshold <= 1.0))
     problems.error(wiring.where, who + "threshold " + std::to_string(wiring.threshold) +
                                      " is outside [0, 1]",
-                   "a number in [0, 1]");
+                   "a number in [0, 1] (out-of-range thresholds are errors, not clamped)");
+  if (wiring.time_step.count() < 0)
+    problems.error(wiring.where, who + "negative time step", "a time step >= 0");
   problems.throw_if_any();
+
+  for (auto& [port, container] : container_outputs) {
+    // (Members are not forwarded to on_memory_changed: a member's write reaches the
+    // observers as a change of its container, the memory the architecture declares.)
+    Memory& member = container->add_member(name, next_id_++);
+    config.ports_[port].memory = &member;
+    node.targets.push_back(&member);
+  }
+  const auto undo_members = [&] {
+    for (auto it = container_outputs.rbegin(); it != container_outputs.rend(); ++it)
+      it->second->remove_last_member();
+  };
 
   std::unique_ptr<Codelet> codelet;
   try {
     codelet = make(config);
   } catch (const InputError&) {
+    undo_members();
     throw;
   } catch (const std::exception& e) {
+    undo_members();
     throw InputError(Diagnostic{wiring.where, who + e.what(), {}, {}});
+  } catch (...) {
+    undo_members();
+    throw;
   }
   codelet->name_ = name;
   codelet->type_name_ = type_name;
-  codelet->threshold_ = wiring.threshold;
-  codelet->enabled_ = wiring.enabled;
+  codelet->threshold_.store(wiring.threshold, std::memory_order_relaxed);
+  codelet->enabled_.store(wiring.enabled, std::memory_order_relaxed);
   codelet->run_mode_ = wiring.run_mode;
   codelet->time_step_ = wiring.time_step;
   codelet->context_ = &context_;
   codelet->rng_ = &rng_;
+  codelet->index_ = static_cast<std::uint32_t>(nodes_.size());
   codelet->broadcast_.assign(node.broadcast.begin(), node.broadcast.end());
   Codelet& ref = *codelet;
   node.codelet = std::move(codelet);
@@ -226,10 +256,12 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
 }
 
 void Mind::add_to_group(const std::string& group, Codelet& codelet) {
-  codelet_groups_[group].push_back(&codelet);
+  auto& list = codelet_groups_[group];
+  if (std::find(list.begin(), list.end(), &codelet) == list.end()) list.push_back(&codelet);
 }
 void Mind::add_to_group(const std::string& group, Memory& memory) {
-  memory_groups_[group].push_back(&memory);
+  auto& list = memory_groups_[group];
+  if (std::find(list.begin(), list.end(), &memory) == list.end()) list.push_back(&memory);
 }
 std::vector<Codelet*> Mind::codelet_group(std::string_view group) const {
   auto it = codelet_groups_.find(group);
@@ -241,14 +273,19 @@ std::vector<Memory*> Mind::memory_group(std::string_view group) const {
 }
 
 void Mind::prepare() {
+  check_not_running("prepare()");
   const std::vector<std::size_t> order = run_order(nodes_);
   order_.clear();
   for (std::size_t i : order) order_.push_back(nodes_[i].codelet.get());
-  watched_.assign(nodes_.size(), {});
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+  // Publish-subscribe bookkeeping: nodes only ever get added, and a codelet's run mode
+  // and inputs are fixed at creation, so existing entries (and the versions they saw)
+  // stay; new codelets start with "seen nothing" so that their first chance runs.
+  for (std::size_t i = watched_.size(); i < nodes_.size(); ++i) {
+    watched_.emplace_back();
     if (nodes_[i].codelet->run_mode_ != RunMode::OnChange) continue;
     for (const Memory* m : nodes_[i].reads) watched_[i].emplace_back(m, ~std::uint64_t{0});
-    for (const Memory* m : nodes_[i].previous_reads) watched_[i].emplace_back(m, ~std::uint64_t{0});
+    for (const Memory* m : nodes_[i].previous_reads)
+      watched_[i].emplace_back(m, ~std::uint64_t{0});
   }
   settle_lists_.clear();
   prepared_ = true;
@@ -257,141 +294,6 @@ void Mind::prepare() {
 const std::vector<Codelet*>& Mind::order() {
   if (!prepared_) prepare();
   return order_;
-}
-
-bool Mind::inputs_changed(Codelet& c) {
-  // Only OnChange codelets get here; find its slot (few such codelets: linear is fine).
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (nodes_[i].codelet.get() != &c) continue;
-    bool changed = false;
-    for (auto& [memory, seen] : watched_[i]) {
-      if (memory->version() != seen) {
-        changed = true;
-        seen = memory->version();
-      }
-    }
-    return changed;
-  }
-  return false;
-}
-
-void Mind::run_one(Codelet& c) {
-  if (!c.enabled_) return;
-  if (c.run_mode_ == RunMode::OnChange && !inputs_changed(c)) return;
-  if (c.overrides_access_) c.access_memory_objects();
-  if (c.overrides_activation_) c.calculate_activation();
-  ++c.runs_;
-  if (c.activation_ >= c.threshold_) {
-    if (profiling_) [[unlikely]] {
-      const std::int64_t t0 = steady_now_ns();
-      c.proc();
-      c.time_ns_ += steady_now_ns() - t0;
-    } else {
-      c.proc();
-    }
-    ++c.procs_;
-  }
-  if (observers_.codelets_) [[unlikely]]
-    observers_.codelet_ran_(c);
-}
-
-void Mind::rethrow_wrapped(const Codelet& c) {
-  try {
-    throw;
-  } catch (const CodeletError&) {
-    throw;  // already names a codelet (a nested mind)
-  } catch (const std::exception& e) {
-    std::throw_with_nested(CodeletError(c.name(), c.type_name(), context_.cycle, e.what()));
-  } catch (...) {
-    std::throw_with_nested(
-        CodeletError(c.name(), c.type_name(), context_.cycle, "unknown exception"));
-  }
-}
-
-void Mind::run_list(std::span<Codelet* const> list) {
-  std::size_t i = 0;
-  try {
-    for (; i < list.size(); ++i) run_one(*list[i]);
-  } catch (...) {
-    rethrow_wrapped(*list[i]);
-  }
-}
-
-void Mind::step() {
-  if (!prepared_) [[unlikely]]
-    prepare();
-  if (running_) throw std::logic_error("step() while the threaded mode runs");
-  clock_.cycle = context_.cycle;
-  if (wall_clock_) clock_.wall_ns = steady_now_ns();
-  if (observers_.cycles_) [[unlikely]]
-    observers_.cycle_begin_(*this, context_.cycle);
-  run_list(order_);
-  if (observers_.cycles_) [[unlikely]]
-    observers_.cycle_end_(*this, context_.cycle);
-  ++context_.cycle;
-  ++context_.episode_step;
-}
-
-void Mind::run(std::uint64_t cycles) {
-  for (std::uint64_t i = 0; i < cycles; ++i) step();
-}
-
-void Mind::settle(const Memory& changed) {
-  if (!prepared_) prepare();
-  auto it = settle_lists_.find(&changed);
-  if (it == settle_lists_.end()) {
-    // Downstream closure over current-cycle reads, excluding the memory's own writers.
-    std::set<const Memory*> dirty{&changed};
-    const Memory* container_of = changed.parent();
-    if (container_of) dirty.insert(container_of);
-    std::vector<Codelet*> list;
-    for (Codelet* c : order_) {
-      const CodeletNode* node = nullptr;
-      for (const auto& n : nodes_)
-        if (n.codelet.get() == c) node = &n;
-      const bool writes_changed =
-          std::find(node->writes.begin(), node->writes.end(), &changed) != node->writes.end();
-      const bool reads_dirty = std::any_of(node->reads.begin(), node->reads.end(),
-                                           [&](const Memory* m) { return dirty.count(m) != 0; });
-      if (writes_changed || !reads_dirty) continue;
-      list.push_back(c);
-      dirty.insert(node->writes.begin(), node->writes.end());
-    }
-    it = settle_lists_.emplace(&changed, std::move(list)).first;
-  }
-  clock_.cycle = context_.cycle;
-  if (wall_clock_) clock_.wall_ns = steady_now_ns();
-  context_.settling = true;
-  try {
-    run_list(it->second);
-  } catch (...) {
-    context_.settling = false;
-    throw;
-  }
-  context_.settling = false;
-}
-
-void Mind::begin_episode() {
-  ++context_.episode;
-  context_.episode_step = 0;
-  for (auto& n : nodes_) n.codelet->on_episode_begin();
-  observers_.episode_begin_(*this, context_.episode);
-}
-
-void Mind::end_episode() {
-  for (auto& n : nodes_) n.codelet->on_episode_end();
-  observers_.episode_end_(*this, context_.episode);
-}
-
-boost::signals2::connection Observers::on_memory_changed(const MemorySignal::slot_type& s) {
-  auto connection = memory_changed_.connect(s);
-  if (!forwarding_memories_) {
-    // One forwarder per memory, whatever the number of observers.
-    forwarding_memories_ = true;
-    for (const auto& m : mind_->memories())
-      m->on_change([this](const Memory& changed) { memory_changed_(changed); });
-  }
-  return connection;
 }
 
 }  // namespace mindgraph

@@ -1,13 +1,22 @@
-// The threaded, asynchronous mode (CST's way of running): one thread per codelet.
+// The threaded, asynchronous scheduler (CST's way of running): one thread per codelet,
+// each looping on its own time step (RunMode::Cycle) or waiting for a change of one of its
+// inputs (RunMode::OnChange). A run holds the mutexes of every memory the codelet uses,
+// locked in id order (a total order: no deadlock), so memories are shared safely.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "mind_worker.hpp"
 
 namespace mindgraph {
-
+namespace detail {
+thread_local Rng* worker_rng = nullptr;
+}  // namespace detail
 
 namespace {
+// The listener of the running worker: a worker's own writes do not wake it.
+thread_local const MemoryListener* current_worker = nullptr;
+
 void add_memory_locks(const Memory* m, std::vector<const Memory*>& out) {
   out.push_back(m);
   if (m->is_container()) {
@@ -17,30 +26,71 @@ void add_memory_locks(const Memory* m, std::vector<const Memory*>& out) {
   // A member's write also updates its container.
   if (m->parent() != nullptr) add_memory_locks(m->parent(), out);
 }
+
+/// Locks every mutex of a run, in the given (id) order; unlocks in reverse.
+class LockAll {
+ public:
+  explicit LockAll(const std::vector<std::mutex*>& locks) : locks_(locks) {
+    for (std::mutex* m : locks_) m->lock();
+  }
+  ~LockAll() {
+    for (auto it = locks_.rbegin(); it != locks_.rend(); ++it) (*it)->unlock();
+  }
+  LockAll(const LockAll&) = delete;
+  LockAll& operator=(const LockAll&) = delete;
+
+ private:
+  const std::vector<std::mutex*>& locks_;
+};
+
+template <class F>
+void for_each_memory(const std::vector<std::unique_ptr<Memory>>& memories, F f) {
+  for (const auto& m : memories) {
+    f(*m);
+    if (m->is_container()) {
+      auto& c = static_cast<MemoryContainer&>(*m);
+      for (std::size_t i = 0; i < c.size(); ++i) f(c.member(i));
+    }
+  }
+}
 }  // namespace
 
+void Mind::Worker::memory_changed(const Memory&) {
+  if (current_worker == this) return;  // its own writes do not wake it (as in step())
+  {
+    std::lock_guard lock(mutex);
+    dirty = true;
+  }
+  wake.notify_one();
+}
+
 Mind::~Mind() {
-  if (running_) {
-    stop_requested_ = true;
-    try {
-      stop();
-    } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; the
-                     // error was the caller's to collect with stop().
-    }
+  if (!running_) return;
+  try {
+    stop();
+  } catch (const std::exception& e) {
+    // A destructor must not throw; the error was the caller's to collect with stop().
+    // Say so rather than lose it.
+    std::fprintf(stderr, "mindgraph: error of the threaded mode, not collected by stop(): %s\n",
+                 e.what());
   }
 }
 
 void Mind::start() {
-  if (running_) throw std::logic_error("start(): the threaded mode already runs");
+  check_not_running("start()");
   if (!prepared_) prepare();
   stop_requested_ = false;
+  failed_ = false;
   first_error_ = nullptr;
-  failed_codelet_ = nullptr;
   workers_.clear();
+  clock_.cycle = context_.cycle;
+  clock_.wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::steady_clock::now().time_since_epoch())
+                       .count();
   for (const auto& node : nodes_) {
-    if (!node.codelet->enabled()) continue;
     auto worker = std::make_unique<Worker>();
     worker->codelet = node.codelet.get();
+    worker->rng.reseed(rng_());  // in declaration order: the seeds are reproducible
     std::vector<const Memory*> used;
     for (const auto* list : {&node.reads, &node.previous_reads, &node.writes, &node.broadcast})
       for (const Memory* m : *list) add_memory_locks(m, used);
@@ -49,88 +99,111 @@ void Mind::start() {
     used.erase(std::unique(used.begin(), used.end()), used.end());
     for (const Memory* m : used) worker->locks.push_back(&m->mutex());
     if (node.codelet->run_mode() == RunMode::OnChange) {
-      Worker* w = worker.get();
       for (const auto* list : {&node.reads, &node.previous_reads})
-        for (Memory* m : *list)
-          worker->connections.emplace_back(m->on_change([w](const Memory&) {
-            {
-              std::lock_guard lock(w->mutex);
-              w->dirty = true;
-            }
-            w->wake.notify_one();
-          }));
+        for (Memory* m : *list) worker->watched.push_back(m);  // a container: any member
     }
     workers_.push_back(std::move(worker));
   }
+  // From here until stop(), nothing but the workers (under memory locks) touches memories'
+  // listener lists or flags.
+  for (auto& w : workers_)
+    for (Memory* m : w->watched) {
+      m->listeners_.push_back(w.get());
+      m->update_slow();
+    }
+  for_each_memory(memories_, [](Memory& m) {
+    m.live_clock_ = true;
+    m.update_slow();
+  });
+  for (auto& w : workers_) w->codelet->rng_ = &w->rng;
   running_ = true;
-  for (std::size_t i = 0; i < workers_.size(); ++i)
-    workers_[i]->thread = std::thread([this, i] { thread_loop(i); });
+  try {
+    for (std::size_t i = 0; i < workers_.size(); ++i)
+      workers_[i]->thread = std::thread([this, i] { thread_loop(i); });
+  } catch (...) {  // could not create a thread: undo, report
+    stop();
+    throw;
+  }
 }
 
 void Mind::thread_loop(std::size_t index) {
   Worker& w = *workers_[index];
   Codelet& c = *w.codelet;
+  current_worker = &w;
+  detail::worker_rng = &w.rng;
   const bool on_change = c.run_mode() == RunMode::OnChange;
-  while (!stop_requested_) {
+  while (!stop_requested_.load(std::memory_order_acquire)) {
     if (on_change) {
       std::unique_lock lock(w.mutex);
-      w.wake.wait(lock, [&] { return w.dirty || stop_requested_; });
+      w.wake.wait(lock, [&] { return w.dirty || stop_requested_.load(); });
       if (stop_requested_) break;
       w.dirty = false;
     }
-    try {
-      for (std::mutex* m : w.locks) m->lock();
+    if (c.enabled()) {
+      const std::uint64_t run = c.run_count();
       try {
-        if (c.overrides_access_) c.access_memory_objects();
-        if (c.overrides_activation_) c.calculate_activation();
-        ++c.runs_;
-        if (c.activation_ >= c.threshold_) {
-          c.proc();
-          ++c.procs_;
+        LockAll locked(w.locks);
+        try {
+          run_steps(c);
+        } catch (...) {
+          rethrow_wrapped(c, run, true);
         }
+        if (observers_.codelets_) observers_.codelet_ran_(c);
       } catch (...) {
-        for (auto it = w.locks.rbegin(); it != w.locks.rend(); ++it) (*it)->unlock();
-        throw;
-      }
-      for (auto it = w.locks.rbegin(); it != w.locks.rend(); ++it) (*it)->unlock();
-    } catch (...) {
-      {
-        std::lock_guard lock(error_mutex_);
-        if (!first_error_) {
-          first_error_ = std::current_exception();
-          failed_codelet_ = &c;
+        {
+          std::lock_guard lock(error_mutex_);
+          if (!first_error_) first_error_ = std::current_exception();
         }
+        failed_.store(true, std::memory_order_release);
+        stop_requested_ = true;
+        for (auto& other : workers_) {
+          if (other.get() == &w) continue;
+          { std::lock_guard lock(other->mutex); }  // no lost wake-up
+          other->wake.notify_all();
+        }
+        break;
       }
-      stop_requested_ = true;
-      for (auto& other : workers_) other->wake.notify_all();
-      break;
     }
     if (!on_change) {
       std::unique_lock lock(w.mutex);
       w.wake.wait_for(lock, c.time_step(), [&] { return stop_requested_.load(); });
     }
   }
+  current_worker = nullptr;
+  detail::worker_rng = nullptr;
+}
+
+void Mind::release_workers() {
+  for (auto& w : workers_)
+    for (Memory* m : w->watched) {
+      auto& l = m->listeners_;
+      l.erase(std::remove(l.begin(), l.end(), static_cast<MemoryListener*>(w.get())), l.end());
+      m->update_slow();
+    }
+  for_each_memory(memories_, [](Memory& m) {
+    m.live_clock_ = false;
+    m.update_slow();
+  });
+  for (auto& w : workers_) w->codelet->rng_ = &rng_;
+  workers_.clear();
 }
 
 void Mind::stop() {
   if (!running_) return;
   stop_requested_ = true;
   for (auto& w : workers_) {
-    { std::lock_guard lock(w->mutex); }
+    { std::lock_guard lock(w->mutex); }  // a worker between its check and its wait sees it
     w->wake.notify_all();
   }
   for (auto& w : workers_)
     if (w->thread.joinable()) w->thread.join();
-  workers_.clear();
+  release_workers();
   running_ = false;
+  failed_ = false;
   if (first_error_) {
-    std::exception_ptr error = first_error_;
+    std::exception_ptr error = std::move(first_error_);
     first_error_ = nullptr;
-    try {
-      std::rethrow_exception(error);
-    } catch (...) {
-      rethrow_wrapped(*failed_codelet_);
-    }
+    std::rethrow_exception(error);
   }
 }
 

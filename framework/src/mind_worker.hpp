@@ -1,6 +1,7 @@
 #pragma once
-// Private: one thread of the threaded mode (defined here so that Mind's members are complete
-// wherever Mind is constructed or destroyed).
+// Private to the framework: one thread of the threaded mode (defined here so that Mind's
+// members are complete wherever Mind is constructed or destroyed), and the per-thread
+// random stream that container picks draw from on a worker's thread.
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -9,15 +10,24 @@
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph {
+namespace detail {
+/// The running worker's stream (null outside worker threads: the Mind's stream is used).
+extern thread_local Rng* worker_rng;
+}  // namespace detail
 
-struct Mind::Worker {
+struct Mind::Worker final : MemoryListener {
   Codelet* codelet = nullptr;
   std::vector<std::mutex*> locks;  // every memory it touches, in id order (no deadlock)
+  std::vector<Memory*> watched;    // OnChange: the inputs whose writes wake it
   std::mutex mutex;                // guards `dirty` and the sleep
   std::condition_variable wake;
-  bool dirty = true;
-  std::vector<boost::signals2::scoped_connection> connections;
+  bool dirty = true;               // OnChange: an input changed (true: run once first)
+  Rng rng;                         // this thread's stream, seeded from the Mind's
   std::thread thread;
+
+  // Called on the writer's thread, inside the write (the writer holds memory locks; this
+  // takes only `mutex`, which is never held while taking memory locks: no deadlock).
+  void memory_changed(const Memory&) override;
 };
 
 }  // namespace mindgraph

@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cxxabi.h>
+
+#include <cstdlib>
 #include <stdexcept>
 
 #include "mindgraph/memory.hpp"
@@ -74,6 +77,15 @@ void add_matrix(TypeRegistry& registry) {
   registry.add_info(std::move(info));
 }
 
+// "std::vector<int, ...>" rather than "St6vectorIiSaIiEE" in messages about unregistered types.
+std::string demangle(const char* mangled) {
+  int status = 0;
+  char* text = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+  std::string out = status == 0 && text != nullptr ? text : mangled;
+  std::free(text);
+  return out;
+}
+
 }  // namespace
 
 TypeRegistry& TypeRegistry::global() {
@@ -96,7 +108,7 @@ const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
   if (by_name_.count(info.name))
     throw std::logic_error("memory type '" + info.name + "' is registered twice");
   if (by_index_.count(info.index))
-    throw std::logic_error("C++ type " + std::string(info.index.name()) +
+    throw std::logic_error("C++ type " + demangle(info.index.name()) +
                            " is registered twice (second name '" + info.name + "')");
   auto owned = std::make_unique<TypeInfo>(std::move(info));
   const TypeInfo* raw = owned.get();
@@ -119,14 +131,14 @@ const TypeInfo* TypeRegistry::find(std::type_index index) const {
 
 const TypeInfo& TypeRegistry::get(std::type_index index) const {
   if (const TypeInfo* info = find(index)) return *info;
-  throw std::logic_error("C++ type " + std::string(index.name()) +
+  throw std::logic_error("C++ type " + demangle(index.name()) +
                          " is not a registered memory type (use MINDGRAPH_REGISTER_TYPE)");
 }
 
 std::string TypeRegistry::name_of(std::type_index index) const {
   if (index == std::type_index(typeid(AnyType))) return "any";
   if (const TypeInfo* info = find(index)) return info->name;
-  return index.name();
+  return demangle(index.name());
 }
 
 std::vector<std::string> TypeRegistry::names() const {

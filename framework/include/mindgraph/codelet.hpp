@@ -4,9 +4,17 @@
 // calculate_activation(), then proc() when activation >= threshold.
 //
 // Activation and threshold outside [0, 1] (or NaN) are errors, not clamped: a value out of
-// range is a bug in a codelet or a typo in a file, and clamping would hide it.
+// range is a bug in a codelet or a typo in a file, and clamping would hide it. An
+// activation set out of range inside a run fails that run like any exception
+// (CodeletError naming the codelet and the cycle, the std::out_of_range nested).
+//
+// State read by other threads in the threaded mode (activation, threshold, enabled, the
+// statistics) is held in relaxed atomics: plain loads and stores on x86-64 and ARM64, so
+// the synchronous hot path pays nothing for it.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,21 +53,28 @@ class Codelet {
   // --- identity and state -----------------------------------------------------------
   const std::string& name() const { return name_; }
   const std::string& type_name() const { return type_name_; }
-  double activation() const { return activation_; }
+  double activation() const { return activation_.load(std::memory_order_relaxed); }
   /// Throws std::out_of_range naming the codelet when a is outside [0, 1] or NaN.
   void set_activation(double a);
-  double threshold() const { return threshold_; }
+  double threshold() const { return threshold_.load(std::memory_order_relaxed); }
+  /// Throws std::out_of_range naming the codelet when t is outside [0, 1] or NaN.
   void set_threshold(double t);
-  bool enabled() const { return enabled_; }
-  void set_enabled(bool e) { enabled_ = e; }
+  /// A disabled codelet is skipped (not counted as run) in every mode; safe to toggle
+  /// from another thread while the threaded mode runs.
+  bool enabled() const { return enabled_.load(std::memory_order_relaxed); }
+  void set_enabled(bool e) { enabled_.store(e, std::memory_order_relaxed); }
   RunMode run_mode() const { return run_mode_; }
   /// Threaded mode: pause between two runs of this codelet.
   std::chrono::microseconds time_step() const { return time_step_; }
 
   // --- statistics -------------------------------------------------------------------
-  std::uint64_t run_count() const { return runs_; }    // times the three steps ran
-  std::uint64_t proc_count() const { return procs_; }  // times proc() ran
-  std::int64_t proc_time_ns() const { return time_ns_; }  // with profiling on only
+  /// Times the three steps ran (a disabled codelet, or a publish-subscribe one whose
+  /// inputs did not change, does not run).
+  std::uint64_t run_count() const { return runs_.load(std::memory_order_relaxed); }
+  /// Times proc() ran (activation >= threshold).
+  std::uint64_t proc_count() const { return procs_.load(std::memory_order_relaxed); }
+  /// Total wall time spent in proc(), ns; measured only with Mind::set_profiling(true).
+  std::int64_t proc_time_ns() const { return time_ns_.load(std::memory_order_relaxed); }
 
   const std::vector<const Memory*>& broadcast() const { return broadcast_; }
 
@@ -69,24 +84,31 @@ class Codelet {
 
  private:
   friend class Mind;
-  friend class CycleRunner;
   template <class C>
   friend struct CodeletHooks;
 
+  // One writer at a time (the codelet's run, or the owner between runs): increments are
+  // a relaxed load and store, not a locked read-modify-write.
+  template <class A, class V>
+  static void add_to(A& counter, V amount) {
+    counter.store(counter.load(std::memory_order_relaxed) + amount, std::memory_order_relaxed);
+  }
+
   std::string name_;
   std::string type_name_;
-  double activation_ = 0.0;
-  double threshold_ = 0.0;
-  bool enabled_ = true;
+  std::atomic<double> activation_{0.0};
+  std::atomic<double> threshold_{0.0};
+  std::atomic<bool> enabled_{true};
   // Set by the registry from the concrete class: skip virtual calls of steps it does not
   // override (most codelets only write proc()).
   bool overrides_access_ = true;
   bool overrides_activation_ = true;
   RunMode run_mode_ = RunMode::Cycle;
   std::chrono::microseconds time_step_{1000};
-  std::uint64_t runs_ = 0;
-  std::uint64_t procs_ = 0;
-  std::int64_t time_ns_ = 0;
+  std::uint32_t index_ = 0;  // position in Mind::nodes(): O(1) publish-subscribe bookkeeping
+  std::atomic<std::uint64_t> runs_{0};
+  std::atomic<std::uint64_t> procs_{0};
+  std::atomic<std::int64_t> time_ns_{0};
   const CycleContext* context_ = nullptr;
   Rng* rng_ = nullptr;
   std::vector<const Memory*> broadcast_;
@@ -104,16 +126,23 @@ struct CodeletHooks {
 };
 
 /// Thrown when a codelet throws: names the codelet, its type and the cycle; the original
-/// exception is nested (std::rethrow_if_nested).
+/// exception is nested (thrown with std::throw_with_nested: std::rethrow_if_nested(e)
+/// rethrows it). In the threaded mode there are no cycles: `cycle` is then the codelet's
+/// own run number (0-based) and threaded() is true.
 class CodeletError : public std::runtime_error {
  public:
-  CodeletError(std::string codelet, std::string type, std::uint64_t cycle, std::string what);
+  CodeletError(std::string codelet, std::string type, std::uint64_t cycle, std::string what,
+               bool threaded = false);
   const std::string& codelet() const { return codelet_; }
+  const std::string& type() const { return type_; }
   std::uint64_t cycle() const { return cycle_; }
+  bool threaded() const { return threaded_; }
 
  private:
   std::string codelet_;
+  std::string type_;
   std::uint64_t cycle_;
+  bool threaded_;
 };
 
 }  // namespace mindgraph

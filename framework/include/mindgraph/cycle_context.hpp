@@ -11,6 +11,8 @@ struct CycleContext {
   bool learning = true;            // learners update (off in a test phase)
   bool exploring = true;           // action selection may explore (off: greedy)
   bool settling = false;           // inside Mind::settle(): bring memories up to date only
+  std::int64_t episodes_planned = 0;  // episodes the current phase will run (0: unknown);
+                                      // schedules such as epsilon decay read it
 };
 
 }  // namespace mindgraph

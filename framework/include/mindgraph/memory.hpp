@@ -3,11 +3,19 @@
 // Reads and writes are typed and checked; codelets normally reach memories through
 // ports (port.hpp) that are resolved once when the architecture loads, so the per-cycle
 // path is a pointer dereference, never a lookup by name.
+//
+// A write (set(), Output::set(), touch()) stamps the memory with the Mind's clock: the
+// cycle being run (logical time) and the wall time of that cycle's start (steady clock,
+// one clock read per cycle, not per write; in the threaded mode, the time of the write).
+// It also increments version(). The change signal (on_change) is emitted only when
+// someone is connected: an unobserved plain memory pays three stores and one predictable
+// branch per write.
 #include <boost/signals2/signal.hpp>
 #include <cstdint>
-#include <mutex>
-#include <string>
 #include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <typeindex>
 #include <vector>
@@ -24,7 +32,19 @@ struct Clock {
   std::int64_t wall_ns = 0; // wall time (steady clock) at the start of that cycle
 };
 
+class Memory;
 class MemoryContainer;
+class Mind;
+
+/// Internal: what the threaded scheduler hangs on a memory to wake publish-subscribe
+/// codelets (cheaper than a Signals2 slot, and never left behind after stop()).
+class MemoryListener {
+ public:
+  virtual void memory_changed(const Memory& m) = 0;
+
+ protected:
+  ~MemoryListener() = default;
+};
 
 class Memory {
  public:
@@ -42,9 +62,14 @@ class Memory {
   const TypeInfo& type() const { return *type_; }
   bool is_container() const { return kind_ == Kind::Container; }
 
-  /// CST's evaluation: how relevant the content is (containers pick by it).
+  /// CST's evaluation: how relevant the content is (containers pick by it). For a
+  /// container: the evaluation of the member a read returns (MemoryContainer::current()).
   double evaluation() const;
+  /// Sets the evaluation and counts as a write. A container has no evaluation of its own
+  /// (set its members'): throws TypeMismatch.
   void set_evaluation(double e) {
+    if (kind_ == Kind::Container) [[unlikely]]
+      throw_container_write();
     evaluation_ = e;
     touch();
   }
@@ -52,13 +77,16 @@ class Memory {
   /// Logical time (cycle) and wall time (ns, steady clock) of the last write.
   std::uint64_t timestamp() const { return cycle_; }
   std::int64_t wall_timestamp_ns() const { return wall_ns_; }
-  /// Increments on every write; lets readers tell whether anything changed.
+  /// Increments on every write; lets readers tell whether anything changed. A container's
+  /// version increments on every write to any of its members.
   std::uint64_t version() const { return version_; }
 
   /// Typed read. A wrong type throws TypeMismatch naming this memory and both types.
+  /// For a container, the member its policy picks now (a read, so it may advance ITERATE
+  /// or draw a random number).
   template <class T>
   const T& get() const;
-  /// Typed write.
+  /// Typed write (a container throws: write to one of its members).
   template <class T>
   void set(const T& value);
   /// In-place typed write: call touch() when done so observers see the change.
@@ -70,13 +98,19 @@ class Memory {
     cycle_ = clock_->cycle;
     wall_ns_ = clock_->wall_ns;
     ++version_;
-    if (slow_touch_) notify();
+    if (slow_touch_) [[unlikely]]
+      notify();
   }
 
-  /// Observers of this memory (Signals2). Connecting makes writes emit the signal.
+  /// Observers of this memory (Signals2). Connecting makes writes emit the signal; once
+  /// every slot is disconnected, the next write notices and writes are cheap again.
+  /// Connect before Mind::start(): in the threaded mode the slot runs on the writer's
+  /// thread, while the writer holds this memory's mutex.
   boost::signals2::connection on_change(const ChangeSignal::slot_type& slot);
 
   /// For threaded mode: the scheduler holds this while a codelet that uses the memory runs.
+  /// Code outside codelets that reads or writes a memory while the threaded mode runs
+  /// must hold it too.
   std::mutex& mutex() const { return mutex_; }
 
   /// The container this object belongs to, if it is a container's member.
@@ -84,15 +118,23 @@ class Memory {
 
  protected:
   [[noreturn]] void throw_type_mismatch(std::type_index requested, const char* access) const;
+  [[noreturn]] void throw_container_write() const;
   void notify();
   void set_parent(MemoryContainer* parent);
   friend class MemoryContainer;
+  friend class Mind;
 
  private:
+  void update_slow() {
+    slow_touch_ = observed_ || live_clock_ || parent_ != nullptr || !listeners_.empty();
+  }
+
   std::string name_;
   std::uint32_t id_;
   Kind kind_;
-  bool slow_touch_ = false;  // observed, or a container member: take notify()
+  bool slow_touch_ = false;  // any of the three below, or a container member: notify()
+  bool observed_ = false;    // on_change() was called (cleared when all slots are gone)
+  bool live_clock_ = false;  // threaded mode: stamp each write with the time of the write
   const TypeInfo* type_;
   const Clock* clock_;
   double evaluation_ = 0.0;
@@ -100,6 +142,7 @@ class Memory {
   std::int64_t wall_ns_ = 0;
   std::uint64_t version_ = 0;
   MemoryContainer* parent_ = nullptr;
+  std::vector<MemoryListener*> listeners_;  // threaded mode's publish-subscribe wake-ups
   ChangeSignal changed_;
   mutable std::mutex mutex_;
 };
@@ -122,15 +165,17 @@ class TypeMismatch : public std::logic_error {
 // MemoryContainer in CST's sense: several memory objects of one type behind one name.
 // Each writer owns one member; a read picks one member by the container's policy.
 // Random policies draw from the run's seeded stream, so picks replay exactly.
-
-
+//
+// "Changed" (for the STABLE policies) means: a member was written (any write, even of
+// the same value) or added since the last read.
 
 enum class ReadPolicy {
   Max,                       // highest evaluation; ties: the first member
   Min,                       // lowest evaluation; ties: the first member
-  RandomFlat,                // uniform over members
+  RandomFlat,                // uniform over members, a new draw on every read
   RandomProportional,        // roulette by evaluation (negative counts as 0; all 0: flat)
   MaxStable,                 // as Max, but keeps the previous pick while it still ties
+                             // with the best (no flip-flop between equals)
   MinStable,                 // as Min, likewise
   RandomFlatStable,          // as RandomFlat, re-drawn only when the container changed
   RandomProportionalStable,  // as RandomProportional, likewise
@@ -141,9 +186,12 @@ enum class ReadPolicy {
 std::string_view policy_name(ReadPolicy p);
 bool parse_policy(std::string_view name, ReadPolicy& out);
 std::vector<std::string> policy_names();
+/// True for the four RANDOM_* policies (they need an Rng).
+bool is_random_policy(ReadPolicy p);
 
 class MemoryContainer final : public Memory {
  public:
+  /// `rng` may be null only for a non-random policy (std::invalid_argument otherwise).
   MemoryContainer(std::string name, std::uint32_t id, const TypeInfo& type, const Clock* clock,
                   ReadPolicy policy, Rng* rng);
   ~MemoryContainer() override;
@@ -159,6 +207,14 @@ class MemoryContainer final : public Memory {
   const Memory& pick() const;
   std::size_t pick_index() const;
 
+  /// The member returned by the last read, nullptr before the first. No side effect.
+  const Memory* last_picked() const { return has_pick_ ? members_[last_pick_].get() : nullptr; }
+  /// The member evaluation() reports: what a read would return now for MAX/MIN (both
+  /// kinds) and RANDOM_*_STABLE (a read if needed, so the next read agrees); for
+  /// RANDOM_FLAT, RANDOM_PROPORTIONAL and ITERATE, whose every read is a new pick, the
+  /// member of the last read (a read if there was none). Throws when empty.
+  const Memory& current() const;
+
   template <class T>
   const T& read() const {
     return pick().template get<T>();
@@ -166,9 +222,16 @@ class MemoryContainer final : public Memory {
 
  private:
   friend class Memory;
-  void member_changed() { ++changes_; Memory::touch(); }
+  friend class Mind;
+  void member_changed() {
+    ++changes_;
+    Memory::touch();
+  }
+  /// Undoes the last add_member() (a codelet whose construction failed).
+  void remove_last_member();
   std::size_t pick_extreme(bool max) const;
   std::size_t pick_random(bool proportional) const;
+  Rng& rng() const;
 
   ReadPolicy policy_;
   Rng* rng_;
@@ -179,8 +242,6 @@ class MemoryContainer final : public Memory {
   mutable std::uint64_t changes_ = 0;
   mutable std::uint64_t changes_at_pick_ = 0;
 };
-
-
 
 template <class T>
 const T& Memory::get() const {

@@ -4,12 +4,19 @@
 // Three ways to run:
 //  - synchronous and deterministic (the default): step() runs every enabled codelet once,
 //    in the order of the data-dependency graph (schedule.hpp); run(n) runs n cycles.
-//    Same architecture + seed => same bits.
+//    Same architecture + seed => same bits. No lock, no allocation, no clock call per
+//    codelet (one steady-clock read per cycle, none with set_wall_clock(false)).
 //  - threaded and asynchronous, as in CST: start() gives each codelet its own thread and
 //    time step; stop() joins them. Memories are shared safely: a codelet runs while
 //    holding the locks of every memory it uses (taken in id order, so no deadlock).
+//    Not deterministic, by nature: the interleaving is the operating system's.
 //  - publish-subscribe: a codelet with RunMode::OnChange runs only when one of its inputs
-//    changed since its last run (in both modes).
+//    (current or previous-cycle reads) changed since its last run, in both modes. Its own
+//    writes do not count; its first opportunity always runs (it has seen nothing yet).
+//
+// Errors: an exception thrown by a codelet leaves step()/settle() (or stop(), in the
+// threaded mode) as a CodeletError naming the codelet, its type and the cycle, with the
+// original exception nested. Nothing is swallowed.
 #include <atomic>
 #include <condition_variable>
 #include <map>
@@ -41,6 +48,7 @@ struct CodeletNode {
   std::vector<Memory*> reads;           // current-cycle reads
   std::vector<Memory*> previous_reads;  // previous-cycle (feedback) reads
   std::vector<Memory*> writes;          // the memory (a container, not its member)
+  std::vector<Memory*> targets;         // what its outputs write: for a container, its member
   std::vector<Memory*> broadcast;
 };
 
@@ -100,14 +108,21 @@ class Mind {
   /// Computes the run order; step() calls it when needed. Throws InputError on a
   /// dependency cycle without a previous-cycle read.
   void prepare();
+  /// One cycle: every enabled codelet once, in order(). The cycle number is
+  /// context().cycle (0 for the first step), incremented when the cycle completes.
   void step();
   void run(std::uint64_t cycles);
   /// Runs, in cycle order and without advancing time, every codelet downstream of
   /// `changed` (its readers and theirs), with context().settling set: after an outside
   /// change (a world reset) the memories that derive from it are brought up to date.
+  /// Codelets that write `changed` itself do not run (they would overwrite the outside
+  /// change); previous-cycle reads do not propagate. Writes are stamped with the cycle
+  /// about to run (context().cycle). No cycle observers fire; codelet_ran does.
   void settle(const Memory& changed);
   const std::vector<Codelet*>& order();
 
+  /// Episode bookkeeping (context().episode, episode_step), the codelets' hooks and the
+  /// episode observers. Not while the threaded mode runs.
   void begin_episode();
   void end_episode();
 
@@ -121,21 +136,39 @@ class Mind {
   void set_profiling(bool on) { profiling_ = on; }
 
   // --- threaded mode ----------------------------------------------------------------
+  /// One thread per codelet (disabled ones too: they idle until enabled). Each thread
+  /// has its own random stream, seeded from the Mind's stream at start() (codelets' rng()
+  /// and container picks on that thread draw from it). Observers (codelet_ran, memory
+  /// changes) run on the codelet's thread while it holds its memories' locks: connect
+  /// them before start(). The logical clock does not advance; writes are stamped with the
+  /// cycle at start() and the wall time of the write.
   void start();
-  /// Stops and joins every thread; rethrows (wrapped) the first exception a codelet threw.
+  /// Stops and joins every thread; rethrows the first exception a codelet threw (a
+  /// CodeletError, threaded() true, with the original nested). After a failure the other
+  /// threads stop by themselves; stop() still has to be called to collect the error.
   void stop();
   bool running() const { return running_; }
+  /// True once a codelet failed in the threaded mode (until stop() reports it).
+  bool failed() const { return failed_.load(std::memory_order_acquire); }
 
  private:
+  friend class Observers;
   Codelet& install(const std::string& name, const std::string& type_name,
                    const Manifest& manifest,
                    const std::function<std::unique_ptr<Codelet>(const CodeletConfig&)>& make,
                    const Wiring& wiring);
   void run_list(std::span<Codelet* const> list);
-  void run_one(Codelet& c);
-  bool inputs_changed(Codelet& c);
-  [[noreturn]] void rethrow_wrapped(const Codelet& c);
+  /// access_memory_objects(), calculate_activation(), proc() if activation >= threshold,
+  /// and the statistics: the part of a run that both modes share.
+  void run_steps(Codelet& c);
+  bool inputs_changed(const Codelet& c) const;
+  void snapshot_inputs(const Codelet& c);
+  void start_clock();
+  void check_not_running(const char* what) const;
+  void forward_changes(Memory& m);
+  [[noreturn]] void rethrow_wrapped(const Codelet& c, std::uint64_t when, bool threaded);
   void thread_loop(std::size_t index);
+  void release_workers();
 
   std::vector<std::unique_ptr<Memory>> memories_;
   std::map<std::string, Memory*, std::less<>> memory_by_name_;
@@ -155,17 +188,18 @@ class Mind {
   Rng rng_;
   Observers observers_;
   std::uint32_t next_id_ = 0;
-  // Per codelet (index in nodes_): the input versions seen at its last run (OnChange).
+  // Per codelet (Codelet::index_ = index in nodes_): the input versions seen after its
+  // last run (OnChange codelets only; empty for the others).
   std::vector<std::vector<std::pair<const Memory*, std::uint64_t>>> watched_;
 
   // threaded mode
   struct Worker;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> failed_{false};
   bool running_ = false;
   std::mutex error_mutex_;
-  std::exception_ptr first_error_;
-  const Codelet* failed_codelet_ = nullptr;
+  std::exception_ptr first_error_;  // already wrapped in a CodeletError
 };
 
 template <class C>

@@ -1,8 +1,13 @@
 #pragma once
 // Events of a Mind for loggers, recorders, progress bars and viewers (Boost.Signals2).
-// The Mind checks a plain flag before emitting, so with nobody connected the cycle pays
-// one predictable branch per event kind, not a signal call (measured in
-// framework/bench: docs/performance.md).
+// The Mind checks a plain flag before emitting (Signals2's empty() takes a lock), so with
+// nobody connected the cycle pays one predictable branch per event kind, not a signal
+// call (measured by framework/bench/bench_cycle.cpp; see docs/concepts.md).
+//
+// Connect before running: the flags are plain bools, read by the schedulers without
+// synchronisation. A flag stays set after its slots are disconnected (the signal is then
+// called with no slots: correct, a little slower). In the threaded mode, codelet_ran and
+// memory changes are emitted on the codelet's thread, while it holds its memories' locks.
 #include <boost/signals2/signal.hpp>
 #include <cstdint>
 
@@ -37,12 +42,13 @@ class Observers {
   boost::signals2::connection on_episode_end(const EpisodeSignal::slot_type& s) {
     return episode_end_.connect(s);
   }
-  /// Every memory of the mind (connect after the memories exist; the Mind forwards).
+  /// Every declared memory of the mind, present and future (a container member's write is
+  /// reported as a change of its container). Fires inside the write, on the writer's
+  /// thread.
   boost::signals2::connection on_memory_changed(const MemorySignal::slot_type& s);
 
  private:
   friend class Mind;
-  friend class CycleRunner;
   bool cycles_ = false;
   bool codelets_ = false;
   bool forwarding_memories_ = false;

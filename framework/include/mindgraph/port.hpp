@@ -1,16 +1,22 @@
 #pragma once
 // Typed ports: what a codelet holds to read and write its memories. They are bound once,
 // when the codelet is created, so a per-cycle access is a pointer dereference (plus a
-// predictable branch for containers) — no lookup by name, no type check, no lock.
+// predictable branch for containers) — no lookup by name, no type check, no lock. The
+// type is checked once, when the port is bound (TypeMismatch naming memory and types).
 #include "mindgraph/memory.hpp"
 
 namespace mindgraph {
+namespace detail {
+/// Binding-time check of a port against its memory (throws TypeMismatch).
+void check_port_type(const Memory& memory, std::type_index port_type, bool output);
+}  // namespace detail
 
 template <class T>
 class Input {
  public:
   Input() = default;
   explicit Input(const Memory* memory) : memory_(memory) {
+    if (memory_ != nullptr) detail::check_port_type(*memory_, typeid(T), false);
     if (memory_ != nullptr && !memory_->is_container())
       value_ = &static_cast<const MemoryOf<T>*>(memory_)->value;
   }
@@ -37,7 +43,9 @@ class Output {
   Output() = default;
   /// `memory` is a plain object (for a container, the member owned by this writer).
   explicit Output(Memory* memory) : memory_(memory) {
-    if (memory_ != nullptr) value_ = &static_cast<MemoryOf<T>*>(memory_)->value;
+    if (memory_ == nullptr) return;
+    detail::check_port_type(*memory_, typeid(T), true);
+    value_ = &static_cast<MemoryOf<T>*>(memory_)->value;
   }
 
   bool bound() const { return memory_ != nullptr; }

@@ -1,0 +1,6 @@
+# EXP02 of the paper's table: M1, regular metabolism, "same" world.
+# Paper's reading: Euclidean distance, signed drive, 50 features, weights U(0.001, 0.009).
+extends: ../m1.yaml
+name: EXP02
+description: EXP02 (M1, regular metabolism, same world), paper's reading
+world: {preset: same, metabolism: regular}

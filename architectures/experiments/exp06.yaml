@@ -1,0 +1,6 @@
+# EXP06 of the paper's table: M1, fast metabolism, "different" world.
+# Paper's reading: Euclidean distance, signed drive, 50 features, weights U(0.001, 0.009).
+extends: ../m1.yaml
+name: EXP06
+description: EXP06 (M1, fast metabolism, different world), paper's reading
+world: {preset: different, metabolism: fast}

@@ -1,0 +1,6 @@
+# EXP08 of the paper's table: M2, regular metabolism, "same" world.
+# Paper's reading: Euclidean distance, signed drive, 50 features, weights U(0.001, 0.009).
+extends: ../m2.yaml
+name: EXP08
+description: EXP08 (M2, regular metabolism, same world), paper's reading
+world: {preset: same, metabolism: regular}

@@ -1,0 +1,6 @@
+# EXP10 of the paper's table: M2, slow metabolism, "different" world.
+# Paper's reading: Euclidean distance, signed drive, 50 features, weights U(0.001, 0.009).
+extends: ../m2.yaml
+name: EXP10
+description: EXP10 (M2, slow metabolism, different world), paper's reading
+world: {preset: different, metabolism: slow}

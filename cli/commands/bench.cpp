@@ -1,0 +1,146 @@
+// mindgraph bench: cycles per second of the composed M1 (EXP04) and M2 (EXP10) graphs in
+// training mode against the same mathematics as one fused hand-written loop, with a
+// per-codelet breakdown. A benchmark program, not a test: it reports figures.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "mindgraph/architecture.hpp"
+#include "protocol/data_files.hpp"
+#include "protocol/fused_loop.hpp"
+#include "protocol/grid_protocol.hpp"
+
+namespace {
+using namespace mindgraph;
+using Clock = std::chrono::steady_clock;
+
+struct BenchOptions {
+  std::string m1 = "architectures/experiments/exp04.yaml";
+  std::string m2 = "architectures/experiments/exp10.yaml";
+  std::int64_t episodes = 2000;
+  std::int64_t max_steps = 5000;
+  int repetitions = 5;
+  std::uint64_t seed = 42;
+  bool json = false;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Composed {
+  double seconds = 0;
+  std::int64_t steps = 0;
+  Matrix weights;
+};
+
+Composed run_composed(const Architecture& arch, const BenchOptions& o, bool profile,
+                      nlohmann::ordered_json* breakdown) {
+  auto mind = build_mind(arch, o.seed);
+  const auto& world = *mind->find_service<grid::GridWorldConfig>();
+  protocol::GridProtocol run(*mind, world, protocol::resolve_bindings(*mind, arch));
+  mind->set_profiling(profile);
+  protocol::ProtocolSettings s;
+  s.episodes = o.episodes;
+  s.max_steps = o.max_steps;
+  s.seed = o.seed;
+  const auto rec = run.train(s);
+  Composed c{rec.wall_seconds, rec.total_steps,
+             protocol::resolve_bindings(*mind, arch).weights->value};
+  if (breakdown) {
+    for (const Codelet* codelet : mind->order())
+      (*breakdown)[codelet->name()] = {
+          {"type", codelet->type_name()},
+          {"ns_per_cycle", codelet->proc_count() ? static_cast<double>(codelet->proc_time_ns()) /
+                                                       static_cast<double>(codelet->proc_count())
+                                                 : 0.0}};
+  }
+  return c;
+}
+
+nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o) {
+  const Architecture arch = load_architecture(protocol::find_data_file(file));
+  std::vector<double> composed_rate, fused_rate;
+  Composed composed;
+  protocol::FusedResult fused;
+  const protocol::FusedConfig cfg = [&] {
+    auto mind = build_mind(arch, o.seed);
+    return protocol::fused_config_from(*mind);
+  }();
+  for (int r = 0; r < o.repetitions; ++r) {
+    composed = run_composed(arch, o, false, nullptr);
+    composed_rate.push_back(static_cast<double>(composed.steps) / composed.seconds);
+    const auto t0 = Clock::now();
+    fused = protocol::run_fused(cfg, o.seed, o.episodes, o.max_steps, o.episodes);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    fused_rate.push_back(static_cast<double>(fused.steps) / seconds);
+  }
+  nlohmann::ordered_json breakdown = nlohmann::ordered_json::object();
+  run_composed(arch, o, true, &breakdown);
+  const double c = median(composed_rate), f = median(fused_rate);
+  nlohmann::ordered_json j;
+  j["architecture"] = file;
+  j["cycles"] = composed.steps;
+  j["composed_cycles_per_s"] = c;
+  j["composed_min_max"] = {*std::min_element(composed_rate.begin(), composed_rate.end()),
+                           *std::max_element(composed_rate.begin(), composed_rate.end())};
+  j["fused_cycles_per_s"] = f;
+  j["fused_min_max"] = {*std::min_element(fused_rate.begin(), fused_rate.end()),
+                        *std::max_element(fused_rate.begin(), fused_rate.end())};
+  j["ratio"] = f / c;  // composed time per cycle / fused time per cycle
+  j["identical_results"] = composed.steps == fused.steps && composed.weights == fused.weights;
+  j["codelet_ns_per_cycle"] = breakdown;
+  return j;
+}
+
+void print_text(const std::string& label, const nlohmann::ordered_json& j) {
+  fmt::print("{} ({}): {} cycles per repetition\n", label, j["architecture"].get<std::string>(),
+             j["cycles"].get<std::int64_t>());
+  fmt::print("  composed  {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
+             j["composed_cycles_per_s"].get<double>() / 1e6,
+             j["composed_min_max"][0].get<double>() / 1e6,
+             j["composed_min_max"][1].get<double>() / 1e6);
+  fmt::print("  fused     {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
+             j["fused_cycles_per_s"].get<double>() / 1e6, j["fused_min_max"][0].get<double>() / 1e6,
+             j["fused_min_max"][1].get<double>() / 1e6);
+  fmt::print("  ratio     {:>8.3f} (composed / fused time per cycle); identical results: {}\n",
+             j["ratio"].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
+  fmt::print("  per codelet (profiled run, ns per cycle incl. clock reads):\n");
+  for (const auto& [name, c] : j["codelet_ns_per_cycle"].items())
+    fmt::print("    {:<18} {:<26} {:>7.1f}\n", name, c["type"].get<std::string>(),
+               c["ns_per_cycle"].get<double>());
+}
+
+const cli::CommandRegistration bench_command{70, [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "bench", "Cycles per second of the composed M1/M2 graphs vs a fused hand-written loop");
+  auto o = std::make_shared<BenchOptions>();
+  sub->add_option("--m1", o->m1, "M1 architecture (default: EXP04)");
+  sub->add_option("--m2", o->m2, "M2 architecture (default: EXP10)");
+  sub->add_option("--episodes", o->episodes, "training episodes per repetition")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->seed, "seed");
+  sub->add_flag("--json", o->json, "print one JSON object");
+  return cli::Action{sub, [o] {
+    nlohmann::ordered_json out;
+    out["m1"] = bench_one(o->m1, *o);
+    out["m2"] = bench_one(o->m2, *o);
+    if (o->json) {
+      std::cout << out.dump(2) << '\n';
+    } else {
+      print_text("M1", out["m1"]);
+      print_text("M2", out["m2"]);
+    }
+    return 0;
+  }};
+}};
+
+}  // namespace

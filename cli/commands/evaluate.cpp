@@ -1,0 +1,35 @@
+// mindgraph evaluate ARCH --weights FILE: the test phase only, with weights in the authors'
+// format (for example their published weights, with the architectures/published/ files).
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "protocol/run_job.hpp"
+
+namespace {
+using namespace mindgraph;
+
+const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "evaluate", "Test given weights (authors' format) with the spec's test phase");
+  auto request = std::make_shared<protocol::RunRequest>();
+  sub->add_option("ARCH", request->architecture, "architecture file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--weights", request->weights_file,
+                  "weight file: 5 lines (Stop, Up, Down, Left, Right), comma-separated")
+      ->required();
+  sub->add_option("--out", request->out_dir, "output folder (default: results/NAME/seedSEED)");
+  sub->add_option("--test-episodes", request->test_episodes, "test episodes (default 50)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--test-max-steps", request->test_max_steps, "steps per test (default 8000)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
+  return cli::Action{sub, [request] {
+    const auto summary = protocol::execute_run(*request);
+    std::cout << protocol::summary_line(summary) << '\n';
+    return 0;
+  }};
+}};
+
+}  // namespace

@@ -1,0 +1,79 @@
+// mindgraph report RUN_DIR... : the paper's figures for every run and a summary across runs
+// (an offline index.html). The plotting is matplotlib's (cli/report/mindgraph_report.py),
+// run with Debian's /usr/bin/python3, which has python3-matplotlib.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "protocol/data_files.hpp"
+
+namespace {
+using namespace mindgraph;
+
+constexpr const char* kPython = "/usr/bin/python3";
+
+std::string report_script() {
+  try {
+    return protocol::find_data_file("cli/report/mindgraph_report.py");
+  } catch (const InputError&) {
+    return protocol::find_data_file("mindgraph_report.py");  // installed data directory
+  }
+}
+
+int run_python(const std::vector<std::string>& args) {
+  if (access(kPython, X_OK) != 0)
+    throw InputError(Diagnostic{{}, std::string("the report needs ") + kPython +
+                                        " with python3-matplotlib",
+                                "apt-get install python3-matplotlib (./test.sh installs it)", {}});
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    execv(kPython, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 1;
+}
+
+const cli::CommandRegistration report_command{60, [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "report", "Figures (PNG + SVG) for each run and a summary page across runs (index.html)");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("report");
+  auto window = std::make_shared<int>(100);
+  auto trace_test = std::make_shared<int>(0);
+  auto formats = std::make_shared<std::string>("png,svg");
+  sub->add_option("RUN_DIR", *dirs, "run folders, or folders holding run folders (a sweep)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", *out, "output folder (default: report)");
+  sub->add_option("--window", *window, "episodes per window of the training curves (default 100)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--trace-test", *trace_test, "test episode whose drive trace is plotted")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--formats", *formats, "figure formats, comma-separated (default png,svg)");
+  return cli::Action{sub, [=] {
+    std::vector<std::string> args{kPython, report_script()};
+    args.insert(args.end(), dirs->begin(), dirs->end());
+    for (const std::string& a : {std::string("--out"), *out, std::string("--window"),
+                                 std::to_string(*window), std::string("--trace-test"),
+                                 std::to_string(*trace_test), std::string("--formats"), *formats})
+      args.push_back(a);
+    return run_python(args);
+  }};
+}};
+
+}  // namespace

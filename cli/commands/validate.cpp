@@ -1,0 +1,52 @@
+// `mindgraph validate FILE... [--set path=value]... [--plugin LIB]...`: loads and builds
+// each architecture file and reports every problem (file:line:col, YAML path, what was
+// found and expected). Prints "FILE: ok" per good file; exit 2 when any file is bad.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/plugin.hpp"
+
+namespace {
+
+const mindgraph::cli::CommandRegistration validate_command{20, [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "validate",
+      "Check architecture files: resolve extends and --set, check every key against the "
+      "schema and the codelet manifests, build the mind; report all problems");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto sets = std::make_shared<std::vector<std::string>>();
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  sub->add_option("FILE", *files, "Architecture files (YAML)")->required();
+  sub->add_option("--set", *sets,
+                  "Override a value before checking: path=value, value as YAML "
+                  "(world.recharge=[1,2,3,4], codelets.learner.params.alpha=0.001, "
+                  "world.stations[0].recharge=2); repeatable, applied to every FILE")
+      ->allow_extra_args(false);
+  sub->add_option("--plugin", *plugins,
+                  "Load this plugin library before checking (repeatable); plugins the "
+                  "files list under plugins: are loaded anyway")
+      ->allow_extra_args(false);
+  return mindgraph::cli::Action{sub, [files, sets, plugins] {
+    for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
+    int bad = 0;
+    for (const auto& file : *files) {
+      const auto problems = mindgraph::validate_architecture(file, *sets);
+      if (problems.empty()) {
+        std::cout << file << ": ok\n";
+        continue;
+      }
+      ++bad;
+      for (const auto& d : problems) std::cerr << d.str() << '\n';
+      std::cerr << file << ": " << problems.size()
+                << (problems.size() == 1 ? " problem\n" : " problems\n");
+    }
+    std::cout.flush();
+    return bad == 0 ? 0 : 2;
+  }};
+}};
+
+}  // namespace

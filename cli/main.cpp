@@ -1,0 +1,72 @@
+// mindgraph: the command-line program. Subcommands live in commands/, one file each.
+#include <algorithm>
+#include <exception>
+#include <iostream>
+
+#include "command.hpp"
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/diagnostics.hpp"
+
+namespace mindgraph::cli {
+
+std::vector<RegisteredCommand>& registered_commands() {
+  static std::vector<RegisteredCommand> commands;
+  return commands;
+}
+
+CommandRegistration::CommandRegistration(int order, CommandSetup setup) {
+  registered_commands().push_back({order, std::move(setup)});
+}
+
+namespace {
+void print_nested(const std::exception& e, int depth) {
+  std::cerr << std::string(static_cast<std::size_t>(depth) * 2, ' ') << e.what() << '\n';
+  try {
+    std::rethrow_if_nested(e);
+  } catch (const std::exception& inner) {
+    print_nested(inner, depth + 1);
+  } catch (...) {
+    std::cerr << "unknown nested exception\n";
+  }
+}
+}  // namespace
+
+}  // namespace mindgraph::cli
+
+int main(int argc, char** argv) {
+  using namespace mindgraph::cli;
+  // Loads the built-in codelet library (its types register when it loads).
+  (void)mindgraph::codelets::builtin_codelet_count();
+  CLI::App app{"mindgraph: cognitive architectures from YAML, run deterministically"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("mindgraph ") + MINDGRAPH_VERSION);
+  auto commands = registered_commands();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::vector<Action> actions;
+  for (const auto& c : commands) actions.push_back(c.setup(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    for (const auto& a : actions)
+      if (a.subcommand->parsed()) return a.run();
+    return 1;
+  } catch (const mindgraph::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mindgraph: internal error: ";
+    print_nested(e, 0);
+    return 1;
+  }
+}

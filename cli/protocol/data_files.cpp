@@ -1,0 +1,30 @@
+#include "protocol/data_files.hpp"
+
+#include <filesystem>
+#include <vector>
+
+#include "mindgraph/diagnostics.hpp"
+
+#ifndef MINDGRAPH_SOURCE_DIR
+#define MINDGRAPH_SOURCE_DIR "."
+#endif
+#ifndef MINDGRAPH_INSTALL_DATADIR
+#define MINDGRAPH_INSTALL_DATADIR "/usr/local/share/mindgraph"
+#endif
+
+namespace mindgraph::protocol {
+
+std::string find_data_file(const std::string& relative) {
+  const std::vector<std::filesystem::path> roots = {std::filesystem::current_path(),
+                                                    MINDGRAPH_SOURCE_DIR,
+                                                    MINDGRAPH_INSTALL_DATADIR};
+  std::string tried;
+  for (const auto& root : roots) {
+    const auto candidate = root / relative;
+    if (std::filesystem::exists(candidate)) return candidate.string();
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  throw InputError(Diagnostic{{}, "cannot find '" + relative + "'", "one of: " + tried, {}});
+}
+
+}  // namespace mindgraph::protocol

@@ -1,0 +1,134 @@
+#include "protocol/grid_protocol.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "mindgraph/grid/test_starts.hpp"
+#include "protocol/atomic_file.hpp"
+
+namespace mindgraph::protocol {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings)
+    : mind_(mind), world_(world), b_(bindings) {}
+
+TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
+                                const std::atomic<bool>* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrainRecord rec;
+  const std::size_t n_stations = world_.stations.size();
+  rec.episodes.reserve(static_cast<std::size_t>(s.episodes));
+  rec.station_visits.assign(static_cast<std::size_t>(s.episodes) * n_stations, 0);
+  rec.cell_visits.assign(static_cast<std::size_t>(world_.width) * world_.height, 0);
+  rec.best_weights = b_.weights->value;
+
+  CycleContext& ctx = mind_.context();
+  ctx.learning = true;
+  ctx.exploring = true;
+  ctx.episodes_planned = s.episodes;
+  mind_.set_wall_clock(false);  // nobody reads wall stamps in a run; saves a clock per cycle
+  grid::GridState& state = b_.world->value;
+  const double& reward = b_.reward->value;
+  const double* want = b_.reward_want ? &b_.reward_want->value : nullptr;
+  const double* like = b_.reward_like ? &b_.reward_like->value : nullptr;
+  const std::int64_t height = world_.height;
+
+  for (std::int64_t e = 0; e < s.episodes; ++e) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      rec.interrupted = true;
+      break;
+    }
+    mind_.begin_episode();
+    grid::reset(world_, state, mind_.rng());
+    b_.world->touch();
+    mind_.settle(*b_.world);
+    EpisodeRow row;
+    row.epsilon = b_.epsilon ? b_.epsilon->value : 0.0;
+    std::int64_t* station_row = rec.station_visits.data() + e * static_cast<std::int64_t>(n_stations);
+    double discount = 1.0;
+    std::int64_t t = 0;
+    while (t < s.max_steps) {
+      mind_.step();
+      ++t;
+      ++rec.cell_visits[static_cast<std::size_t>(state.x * height + state.y)];
+      if (state.station >= 0) ++station_row[state.station];
+      row.reward += reward;
+      row.discounted_reward += discount * reward;
+      discount *= b_.gamma;
+      if (want) row.reward_want += *want;
+      if (like) row.reward_like += *like;
+      if (state.dead) break;
+    }
+    row.steps = t;
+    row.died = state.dead;
+    if (!want) row.reward_want = row.reward;
+    rec.total_steps += t;
+    mind_.end_episode();
+    rec.episodes.push_back(row);
+    const double per_step = t > 0 ? row.reward / static_cast<double>(t) : row.reward;
+    if (per_step > rec.best_reward_per_step) {
+      rec.best_reward_per_step = per_step;
+      rec.best_weights = b_.weights->value;  // same shape: no allocation
+    }
+    if (progress && (e % 64 == 63 || e + 1 == s.episodes)) progress(e + 1, s.episodes, rec.total_steps);
+  }
+  rec.wall_seconds = seconds_since(t0);
+  return rec;
+}
+
+TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TestRecord rec;
+  CycleContext& ctx = mind_.context();
+  ctx.learning = false;
+  ctx.exploring = false;
+  ctx.episodes_planned = s.test_episodes;
+  grid::GridState& state = b_.world->value;
+  fmt::memory_buffer buffer;
+  if (trace) trace->write("test,step,x,y,action,energy,drive,reward\n");
+  for (std::int64_t i = 0; i < s.test_episodes; ++i) {
+    const auto [x, y] = grid::kTestStarts[static_cast<std::size_t>(i) % grid::kTestStarts.size()];
+    mind_.begin_episode();
+    grid::place_at_homeostasis(world_, state, x, y);
+    b_.world->touch();
+    mind_.settle(*b_.world);
+    TestRow row;
+    row.test = static_cast<int>(i);
+    row.start_x = x;
+    row.start_y = y;
+    row.station_visits.assign(world_.stations.size(), 0);
+    double drive_sum = 0;
+    std::int64_t t = 0;
+    while (t < s.test_max_steps) {
+      mind_.step();
+      ++t;
+      if (state.station >= 0) ++row.station_visits[static_cast<std::size_t>(state.station)];
+      drive_sum += b_.drive->value;
+      if (trace) {
+        fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{}\n", i, t, state.x,
+                       state.y, b_.action->value, state.energy(), b_.drive->value,
+                       b_.reward->value);
+        if (buffer.size() > (1 << 20)) {
+          trace->write(std::string_view(buffer.data(), buffer.size()));
+          buffer.clear();
+        }
+      }
+      if (state.dead) break;
+    }
+    row.steps = t;
+    row.mean_drive = t > 0 ? drive_sum / static_cast<double>(t) : 0.0;
+    row.final_energy = state.energy();
+    mind_.end_episode();
+    rec.tests.push_back(std::move(row));
+  }
+  if (trace) trace->write(std::string_view(buffer.data(), buffer.size()));
+  rec.wall_seconds = seconds_since(t0);
+  return rec;
+}
+
+}  // namespace mindgraph::protocol

@@ -1,0 +1,108 @@
+#pragma once
+// The spec's protocol (section 7) on a Mind built from an architecture: a training phase of
+// episodes from random starts, then a test phase from the 50 fixed starts, greedy, without
+// learning. The protocol only resets the world, steps the mind and reads memories; every
+// piece of the model is a codelet of the architecture.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mindgraph/grid/world.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph {
+struct Architecture;
+}
+
+namespace mindgraph::protocol {
+
+class AtomicFile;
+
+struct ProtocolSettings {
+  std::int64_t episodes = 25000;
+  std::int64_t max_steps = 5000;
+  std::int64_t test_episodes = 50;
+  std::int64_t test_max_steps = 8000;
+  std::uint64_t seed = 42;
+};
+
+/// The `run:` section of an architecture (defaults above). Throws InputError naming the
+/// file and line of a bad value.
+ProtocolSettings settings_from(const Architecture& arch);
+
+/// The memories the protocol reads and writes, named by the `run: bindings:` roles.
+struct Bindings {
+  MemoryOf<grid::GridState>* world = nullptr;
+  const MemoryOf<double>* reward = nullptr;
+  const MemoryOf<double>* reward_want = nullptr;  // optional
+  const MemoryOf<double>* reward_like = nullptr;  // optional
+  const MemoryOf<double>* drive = nullptr;
+  const MemoryOf<std::int64_t>* action = nullptr;
+  const MemoryOf<double>* epsilon = nullptr;  // optional
+  MemoryOf<Matrix>* weights = nullptr;
+  double gamma = 0.9;  // the learner's (the codelet writing `weights`), for discounted reward
+};
+
+/// Resolves the roles (defaults: the role's own name) against the mind; a missing memory or
+/// a wrong type is an InputError naming the architecture file and the binding.
+Bindings resolve_bindings(Mind& mind, const Architecture& arch);
+
+struct EpisodeRow {
+  std::int64_t steps = 0;
+  double reward = 0;
+  double discounted_reward = 0;
+  double reward_want = 0;
+  double reward_like = 0;
+  double epsilon = 0;
+  bool died = false;
+};
+
+struct TrainRecord {
+  std::vector<EpisodeRow> episodes;
+  std::vector<std::int64_t> station_visits;  // episodes x stations, row-major
+  std::vector<std::int64_t> cell_visits;     // x-major: index x * height + y
+  std::int64_t total_steps = 0;
+  double wall_seconds = 0;
+  Matrix best_weights;
+  double best_reward_per_step = -std::numeric_limits<double>::infinity();
+  bool interrupted = false;
+};
+
+struct TestRow {
+  int test = 0;
+  int start_x = 0;
+  int start_y = 0;
+  std::int64_t steps = 0;
+  double mean_drive = 0;
+  double final_energy = 0;
+  std::vector<std::int64_t> station_visits;
+};
+
+struct TestRecord {
+  std::vector<TestRow> tests;
+  double wall_seconds = 0;
+};
+
+/// Progress: (episodes done, episodes planned, steps so far).
+using ProgressFn = std::function<void(std::int64_t, std::int64_t, std::int64_t)>;
+
+class GridProtocol {
+ public:
+  GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings);
+
+  /// The training phase. Stops early at an episode boundary when *stop becomes true.
+  TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress = {},
+                    const std::atomic<bool>* stop = nullptr);
+  /// The test phase: the spec's fixed starts (cycled if more than 50), energy at
+  /// homeostasis, greedy, no learning. Streams test_trace.csv rows to `trace` if given.
+  TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr);
+
+ private:
+  Mind& mind_;
+  const grid::GridWorldConfig& world_;
+  Bindings b_;
+};
+
+}  // namespace mindgraph::protocol

@@ -1,0 +1,47 @@
+#pragma once
+// One run of an architecture, start to finish: load, build, train (unless evaluating),
+// test, and write the run folder of the output contract. `mindgraph run`, `evaluate` and
+// `sweep` (one job per worker) all go through here, so a sweep's run is byte-identical to
+// the same run done alone.
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mindgraph::protocol {
+
+struct RunRequest {
+  std::string architecture;
+  std::vector<std::string> overrides;  // --set path=value
+  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> episodes, max_steps, test_episodes, test_max_steps;
+  std::string out_dir;                 // empty: results/<name>/seed<seed>
+  std::string weights_file;            // evaluate: test these weights, no training
+  bool progress = false;               // progress bar on stderr
+};
+
+struct RunSummary {
+  std::string out_dir;
+  std::string name;
+  std::uint64_t seed = 0;
+  std::int64_t train_steps = 0;
+  double train_seconds = 0;
+  double wall_seconds = 0;
+  double steps_per_second = 0;
+  int tests = 0;
+  int tests_survived = 0;  // reached test_max_steps
+  double mean_test_drive = 0;
+  bool completed = false;
+};
+
+/// The folder a request writes to (resolves the default; loads the architecture's name).
+std::string default_out_dir(const std::string& name, std::uint64_t seed);
+
+RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop = nullptr);
+
+/// "EXP01 seed 42: 12,345,678 train steps in 3.2 s (3.9 M steps/s), 50/50 tests survived,
+/// mean test drive -0.12 -> results/EXP01/seed42"
+std::string summary_line(const RunSummary& s);
+
+}  // namespace mindgraph::protocol

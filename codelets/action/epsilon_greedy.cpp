@@ -1,0 +1,79 @@
+// action.epsilon_greedy: epsilon-greedy selection over Q(s, .) = W f(s), with the spec's
+// linear decay: epsilon starts at `start` and after each training episode drops by
+// 1 / episodes (floor `floor`). Greedy (no random draw) when the run is not exploring
+// (the test phase). Ties go to the lowest action index.
+//
+// It reads the features and the weights of the previous cycle (declare both inputs with
+// `previous: true`): it chooses the action of this cycle from the state reached by the last.
+#include <array>
+#include <stdexcept>
+
+#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class EpsilonGreedy final : public Codelet {
+ public:
+  static constexpr int kMaxActions = 64;
+  static Manifest manifest() {
+    return Manifest("action.epsilon_greedy",
+                    "Epsilon-greedy action selection with linear epsilon decay", "action")
+        .input<Vector>("features", "f(s) (previous-cycle read)")
+        .input<Matrix>("weights", "the learner's weights (previous-cycle read)")
+        .output<std::int64_t>("action", "the chosen action")
+        .output<double>("epsilon", "the exploration rate of the current episode", false)
+        .param_double("start", 1.0, "epsilon at the first episode", 0.0, 1.0)
+        .param_double("floor", 0.01, "lowest epsilon", 0.0, 1.0)
+        .param_int("decay_episodes", 0,
+                   "epsilon drops by 1/decay_episodes per episode; 0: the episodes the run "
+                   "plans (the spec's 1/total_episodes)",
+                   0);
+  }
+
+  explicit EpsilonGreedy(const CodeletConfig& c)
+      : features_(c.input<Vector>("features")),
+        weights_(c.input<Matrix>("weights")),
+        action_(c.output<std::int64_t>("action")),
+        epsilon_(c.output<double>("epsilon")),
+        epsilon_value_(c.param<double>("start")),
+        floor_(c.param<double>("floor")),
+        decay_episodes_(c.param<int>("decay_episodes")) {
+    if (epsilon_.bound()) epsilon_.set(epsilon_value_);
+  }
+
+  void proc() override {
+    const Matrix& w = *weights_;
+    const int n = static_cast<int>(w.rows());
+    if (n > kMaxActions || w.cols() != features_->size())
+      throw std::logic_error("weights are " + std::to_string(w.rows()) + " x " +
+                             std::to_string(w.cols()) + " but the features have " +
+                             std::to_string(features_->size()) + " entries");
+    grid::q_values(w, features_->data(), q_.data());
+    const int a = context().exploring ? grid::epsilon_greedy(q_.data(), n, epsilon_value_, rng())
+                                      : grid::greedy(q_.data(), n);
+    action_.set(a);
+  }
+
+  void on_episode_end() override {
+    if (!context().exploring) return;
+    const long total = decay_episodes_ > 0 ? decay_episodes_ : context().episodes_planned;
+    if (total <= 0) return;
+    grid::EpsilonSchedule schedule{1.0, floor_, total};
+    epsilon_value_ = schedule.next(epsilon_value_);
+    if (epsilon_.bound()) epsilon_.set(epsilon_value_);
+  }
+
+ private:
+  Input<Vector> features_;
+  Input<Matrix> weights_;
+  Output<std::int64_t> action_;
+  Output<double> epsilon_;
+  double epsilon_value_;
+  double floor_;
+  int decay_episodes_;
+  std::array<double, kMaxActions> q_{};
+};
+MINDGRAPH_REGISTER_CODELET(EpsilonGreedy);
+
+}  // namespace mindgraph::codelets

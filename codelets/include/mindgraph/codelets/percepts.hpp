@@ -1,0 +1,40 @@
+#pragma once
+// Memory types that the grid codelets exchange: where the agent is, how far each station
+// is, and what it perceives of them. Fixed-size plain data, so a cycle copies them without
+// allocating; kMaxStations bounds a world's stations for these codelets.
+#include <array>
+
+namespace mindgraph::codelets {
+
+constexpr int kMaxStations = 16;
+
+/// Localisation sensor output.
+struct GridPosition {
+  int x = 0;
+  int y = 0;
+  friend bool operator==(const GridPosition&, const GridPosition&) = default;
+};
+
+/// Station detector output: the distance to each station (grid::distance_to, so "at the
+/// station" counts as 0), in station order.
+struct StationDistances {
+  std::array<double, kMaxStations> distance{};
+  int count = 0;
+};
+
+/// Station percepts P_A..P_D (spec section 4): which station the agent is in, which it can
+/// see, the nearest one, its distance and direction.
+struct StationPercept {
+  int inside = -1;   // index of the station the agent is in, -1 outside
+  int nearest = -1;  // first station with the strictly smallest distance
+  double min_dist = 0;
+  bool up = false, down = false, left = false, right = false;  // toward the nearest
+  std::array<bool, kMaxStations> sees{};
+  int count = 0;
+};
+
+/// Number of codelet types this library registered (calling it also makes sure the
+/// shared library is loaded by programs that link it).
+int builtin_codelet_count();
+
+}  // namespace mindgraph::codelets

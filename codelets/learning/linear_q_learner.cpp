@@ -1,0 +1,104 @@
+// learning.linear_q: Q-learning with a linear function approximator (spec section 6).
+// Q(s, a) = w_a . f(s); after each step w_a += alpha (r + gamma max_a' Q(s', a') - Q(s, a)) f(s).
+// The weights live in the output memory itself (updated in place, no copy per cycle), so
+// the action selection reads them and the run protocol saves and loads them there.
+//
+// Cycle contract: in a cycle this codelet sees the action chosen and executed in the cycle,
+// the reward of its outcome and the features of the new state s'; it keeps f(s) from the
+// previous cycle itself. During Mind::settle() (episode start) it only records f(s0).
+#include <stdexcept>
+
+#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/grid/world.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class LinearQLearner final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("learning.linear_q",
+                    "Q-learning with a linear function approximator (Eigen), TD(0)", "learning")
+        .input<Vector>("features", "f(s') of the state reached this cycle")
+        .input<double>("reward", "the reward of this cycle's step")
+        .input<std::int64_t>("action", "the action executed this cycle")
+        .input<grid::GridState>("world", "for terminal handling: the step was terminal when "
+                                         "the agent died", false)
+        .output<Matrix>("weights", "the weights, actions x features (updated in place)")
+        .output<double>("td_error", "the TD error of the last update", false)
+        .param_double("alpha", 0.0001, "learning rate", 0.0, 1.0)
+        .param_double("gamma", 0.9, "discount factor", 0.0, 1.0)
+        .param_int("actions", grid::kActionCount, "number of actions (weight rows)", 1, 64)
+        .param_choice("init", "paper", {"paper", "code", "zero"},
+                      "weight initialisation: paper U(0.001, 0.009), code U(0, 0.01), zero")
+        .param_choice("terminal", "bootstrap", {"bootstrap", "proper"},
+                      "dying step: bootstrap from s' as the authors' code (default), or "
+                      "proper terminal (target = r)");
+  }
+
+  explicit LinearQLearner(const CodeletConfig& c)
+      : features_(c.input<Vector>("features")),
+        reward_(c.input<double>("reward")),
+        action_(c.input<std::int64_t>("action")),
+        world_(c.input<grid::GridState>("world")),
+        weights_(c.output<Matrix>("weights")),
+        td_error_(c.output<double>("td_error")),
+        alpha_(c.param<double>("alpha")),
+        gamma_(c.param<double>("gamma")),
+        terminal_(c.param<std::string>("terminal") == "proper" ? grid::Terminal::Proper
+                                                               : grid::Terminal::Bootstrap) {
+    const auto n_features = features_->size();
+    if (n_features == 0)
+      throw std::invalid_argument(
+          "the features memory '" + features_.memory().name() +
+          "' is empty: declare the codelet that writes it before this learner");
+    Matrix& w = weights_.ref();
+    w.resize(c.param<int>("actions"), n_features);
+    const std::string init = c.param<std::string>("init");
+    if (init == "zero") {
+      w.setZero();
+    } else {
+      grid::init_weights(w, init == "code" ? grid::WeightInit::Code : grid::WeightInit::Paper,
+                         c.mind().rng());
+    }
+    weights_.commit();
+    previous_ = Vector::Zero(n_features);
+  }
+
+  void on_episode_begin() override { primed_ = false; }
+
+  void proc() override {
+    const Vector& f = *features_;
+    if (primed_ && !context().settling && context().learning) {
+      Matrix& w = weights_.ref();
+      if (f.size() != w.cols() || previous_.size() != w.cols())
+        throw std::logic_error("feature vector has " + std::to_string(f.size()) +
+                               " entries, the weights " + std::to_string(w.cols()));
+      const int a = static_cast<int>(*action_);
+      const double q_sa = grid::q_value(w, a, previous_.data());
+      const bool terminal = world_.bound() && world_->dead;
+      const double delta = grid::td_update(w, previous_.data(), a, *reward_, f.data(), terminal,
+                                           terminal_, alpha_, gamma_, q_sa);
+      weights_.commit();
+      if (td_error_.bound()) td_error_.set(delta);
+    }
+    previous_ = f;  // same size: no allocation
+    primed_ = true;
+  }
+
+ private:
+  Input<Vector> features_;
+  Input<double> reward_;
+  Input<std::int64_t> action_;
+  Input<grid::GridState> world_;
+  Output<Matrix> weights_;
+  Output<double> td_error_;
+  double alpha_;
+  double gamma_;
+  grid::Terminal terminal_;
+  Vector previous_;
+  bool primed_ = false;
+};
+MINDGRAPH_REGISTER_CODELET(LinearQLearner);
+
+}  // namespace mindgraph::codelets

@@ -1,0 +1,38 @@
+// liking.station_pleasure: M2's liking, the fixed hedonic value L_j of the station the agent
+// is in (0 outside). Unrelated to need satisfaction: a closed station is still liked.
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class StationLiking final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("liking.station_pleasure",
+                    "Liking L_j: the pleasure of the station the agent is in (world's "
+                    "pleasure values), 0 outside",
+                    "liking")
+        .input<StationPercept>("percept", "the station percepts")
+        .output<double>("liking", "the hedonic value L_j")
+        .param_double("scale", 1.0, "multiplies every pleasure value", 0.0);
+  }
+  explicit StationLiking(const CodeletConfig& c)
+      : world_(&c.service<grid::GridWorldConfig>()),
+        percept_(c.input<StationPercept>("percept")),
+        liking_(c.output<double>("liking")),
+        scale_(c.param<double>("scale")) {}
+  void proc() override {
+    const double l = grid::liking(*world_, percept_->inside);
+    liking_.set(scale_ == 1.0 ? l : scale_ * l);
+  }
+
+ private:
+  const grid::GridWorldConfig* world_;
+  Input<StationPercept> percept_;
+  Output<double> liking_;
+  double scale_;
+};
+MINDGRAPH_REGISTER_CODELET(StationLiking);
+
+}  // namespace mindgraph::codelets

@@ -1,0 +1,60 @@
+// perception.stations: the station percepts P_A..P_D (spec section 4): the station the
+// agent is in, which stations it sees (distance <= field of view), the nearest one (first
+// strictly smaller distance), its distance (MinDist) and the direction bits toward it.
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/grid/perception.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class StationPercepts final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("perception.stations",
+                    "Station percepts: inside which station, which are visible, the nearest "
+                    "one, its distance and direction",
+                    "perception")
+        .input<GridPosition>("position", "the agent's cell")
+        .input<StationDistances>("distances", "distance to each station")
+        .output<StationPercept>("percept", "the station percepts");
+  }
+  explicit StationPercepts(const CodeletConfig& c)
+      : world_(&c.service<grid::GridWorldConfig>()),
+        position_(c.input<GridPosition>("position")),
+        distances_(c.input<StationDistances>("distances")),
+        percept_(c.output<StationPercept>("percept")) {}
+
+  void proc() override {
+    const GridPosition& p = *position_;
+    const StationDistances& d = *distances_;
+    StationPercept& out = percept_.ref();
+    out.count = d.count;
+    out.inside = grid::station_at(*world_, p.x, p.y);
+    out.nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < d.count; ++j) {
+      out.sees[j] = grid::sees(*world_, d.distance[j]);
+      if (d.distance[j] < best) {
+        best = d.distance[j];
+        out.nearest = j;
+      }
+    }
+    out.min_dist = out.nearest >= 0 ? best : 0.0;
+    grid::DirectionBits bits{};
+    if (out.nearest >= 0) bits = grid::direction_to(world_->stations[out.nearest], p.x, p.y);
+    out.up = bits.up;
+    out.down = bits.down;
+    out.left = bits.left;
+    out.right = bits.right;
+    percept_.commit();
+  }
+
+ private:
+  const grid::GridWorldConfig* world_;
+  Input<GridPosition> position_;
+  Input<StationDistances> distances_;
+  Output<StationPercept> percept_;
+};
+MINDGRAPH_REGISTER_CODELET(StationPercepts);
+
+}  // namespace mindgraph::codelets

@@ -1,0 +1,34 @@
+// reward.drive: M1's reward R1, from the drive alone (spec section 5): D when D < 0, 1 in
+// homeostasis (0 <= D < 1), -0.5 D above. The "want" output repeats it for recorders that
+// keep the parts of M2's reward apart.
+#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class DriveReward final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("reward.drive", "M1's reward R1(D): drive reduction only", "reward")
+        .input<double>("drive", "the drive D1")
+        .output<double>("reward", "R1")
+        .output<double>("want", "the wanting part (= R1 here)", false);
+  }
+  explicit DriveReward(const CodeletConfig& c)
+      : drive_(c.input<double>("drive")),
+        reward_(c.output<double>("reward")),
+        want_(c.output<double>("want")) {}
+  void proc() override {
+    const double r = grid::r1(*drive_);
+    reward_.set(r);
+    if (want_.bound()) want_.set(r);
+  }
+
+ private:
+  Input<double> drive_;
+  Output<double> reward_;
+  Output<double> want_;
+};
+MINDGRAPH_REGISTER_CODELET(DriveReward);
+
+}  // namespace mindgraph::codelets

@@ -1,0 +1,136 @@
+// Building a Mind from a checked plan, and the loader's public entry points.
+#include <set>
+
+#include "architecture_internal.hpp"
+#include "mindgraph/world_registry.hpp"
+
+namespace mindgraph {
+namespace detail {
+namespace {
+
+/// A world type reports at its section's marks, with the file it was given. When the
+/// section was merged from several files (or set with --set), the location table knows
+/// better: use it when the diagnostic names a YAML path the table has.
+void relocate(Diagnostic& d, const Architecture& arch) {
+  if (d.where.yaml_path.empty() || !arch.state) return;
+  const Located* l = arch.state->locations.find(d.where.yaml_path);
+  if (l == nullptr) return;
+  const bool same_file = d.where.file == l->primary.file;
+  const bool same_line = d.where.line > 0 &&
+                         (d.where.line == l->key.line || d.where.line == l->value.line);
+  if (same_file && same_line) return;
+  const std::string path = d.where.yaml_path;
+  d.where = l->primary;
+  d.where.yaml_path = path;
+}
+
+void add_all(Diagnostics& problems, const InputError& e, const Architecture* arch = nullptr) {
+  for (Diagnostic d : e.diagnostics()) {
+    if (arch) relocate(d, *arch);
+    problems.add(std::move(d));
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch,
+                                      std::uint64_t seed, Diagnostics& problems) {
+  auto mind = std::make_unique<Mind>(seed);
+
+  if (plan.has_world && plan.world_type != nullptr) {
+    const SourceLocation where = arch.locate("world");
+    const std::string file =
+        where.file.empty() || where.file == "--set" ? arch.file : where.file;
+    const std::string who = "world (type " + plan.world_type->name + "): ";
+    try {
+      plan.world_type->install(*mind, plan.world, file);
+    } catch (const InputError& e) {
+      add_all(problems, e, &arch);
+    } catch (const YAML::Exception& e) {
+      problems.error(where, who + e.what());
+    } catch (const std::exception& e) {
+      problems.error(where, who + e.what());
+    }
+  }
+
+  std::set<std::string> broken;
+  for (const MemoryPlan& m : plan.memories) {
+    if (!m.ok || m.type == nullptr) {
+      broken.insert(m.name);
+      continue;
+    }
+    try {
+      Memory& memory = m.container
+                           ? static_cast<Memory&>(mind->create_container(m.name, *m.type, m.policy))
+                           : mind->create_memory(m.name, *m.type);
+      if (m.initial.IsDefined() && m.type->from_yaml) m.type->from_yaml(memory, m.initial);
+      for (const auto& g : m.groups) mind->add_to_group(g, memory);
+    } catch (const InputError& e) {
+      add_all(problems, e);
+    } catch (const YAML::Exception& e) {
+      problems.error(arch.locate(m.path), "memory '" + m.name + "': " + e.what());
+    } catch (const std::exception& e) {
+      problems.error(arch.locate(m.path), "memory '" + m.name + "': " + e.what());
+    }
+  }
+
+  const auto uses_broken = [&](const CodeletPlan& c) {
+    for (const auto* list : {&c.wiring.inputs, &c.wiring.outputs, &c.wiring.broadcast})
+      for (const auto& b : *list)
+        if (broken.count(b.memory)) return true;
+    return false;
+  };
+  for (const CodeletPlan& c : plan.codelets) {
+    if (!c.buildable || c.type == nullptr || uses_broken(c)) continue;
+    try {
+      mind->add_codelet(c.name, *c.type, c.wiring);
+    } catch (const InputError& e) {
+      add_all(problems, e);
+    } catch (const std::exception& e) {
+      problems.error(c.wiring.where,
+                     "codelet '" + c.name + "' (type " + c.type_name + "): " + e.what());
+    }
+  }
+
+  try {
+    mind->prepare();
+  } catch (const InputError& e) {
+    add_all(problems, e);
+  }
+  return mind;
+}
+
+}  // namespace detail
+
+Architecture load_architecture(const std::string& file, const std::vector<std::string>& overrides) {
+  Diagnostics problems;
+  auto arch = detail::read_architecture(file, overrides, problems);
+  if (!arch) throw InputError(detail::ordered(problems.items(), {file}));
+  const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
+  detail::make_plan(*arch, problems, !plugins_ok);
+  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch->files));
+  return std::move(*arch);
+}
+
+std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
+  Diagnostics problems;
+  const bool plugins_ok = detail::load_listed_plugins(arch, problems);
+  const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
+  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
+  auto mind = detail::build_from_plan(plan, arch, seed, problems);
+  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
+  return mind;
+}
+
+std::vector<Diagnostic> validate_architecture(const std::string& file,
+                                              const std::vector<std::string>& overrides) {
+  Diagnostics problems;
+  auto arch = detail::read_architecture(file, overrides, problems);
+  if (!arch) return detail::ordered(problems.items(), {file});
+  const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
+  const detail::Plan plan = detail::make_plan(*arch, problems, !plugins_ok);
+  detail::build_from_plan(plan, *arch, 42, problems);
+  return detail::ordered(problems.items(), arch->files);
+}
+
+}  // namespace mindgraph

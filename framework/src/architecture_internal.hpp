@@ -1,0 +1,156 @@
+#pragma once
+// Private to the architecture loader (architecture_*.cpp). The loader runs in phases:
+//   1. read: each file parsed, its locations recorded; `extends` resolved and merged
+//      (architecture_yaml.cpp, architecture_extends.cpp)
+//   2. overrides: `--set path=value` applied (architecture_overrides.cpp)
+//   3. plugins loaded, then the schema checked into a Plan (architecture_schema.cpp)
+//   4. build: world, memories, codelets, prepare (architecture_build.cpp)
+// Every phase adds to one Diagnostics; only unreadable input stops the pass early.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/memory.hpp"
+#include "mindgraph/registry.hpp"
+#include "mindgraph/wiring.hpp"
+
+namespace mindgraph {
+struct WorldType;
+}
+
+namespace mindgraph::detail {
+
+// --- YAML paths ---------------------------------------------------------------------------
+inline std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+inline std::string item_path(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+/// "a mapping", "a list", "'text'", "nothing": for the "found ..." part of messages.
+std::string describe(const YAML::Node& node);
+/// The child of a mapping by key without creating anything (undefined Node when absent).
+YAML::Node find_key(const YAML::Node& map, const std::string& key);
+/// Keys of a mapping, in order (non-scalar keys skipped).
+std::vector<std::string> keys_of(const YAML::Node& map);
+std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
+
+// --- where each path was defined -----------------------------------------------------------
+struct Located {
+  SourceLocation key;      // the key of a mapping entry (line 0 for list items / the root)
+  SourceLocation value;    // the value itself
+  SourceLocation primary;  // what locate() gives: the value for scalars, the key otherwise
+};
+
+class LocationMap {
+ public:
+  void set(const std::string& path, Located where) { items_[path] = std::move(where); }
+  const Located* find(const std::string& path) const;
+  /// The path's primary location, or that of its nearest known ancestor.
+  SourceLocation locate(const std::string& path, const std::string& fallback_file) const;
+  SourceLocation key_of(const std::string& path, const std::string& fallback_file) const;
+  SourceLocation value_of(const std::string& path, const std::string& fallback_file) const;
+  /// Removes `path` and everything below it.
+  void erase_subtree(const std::string& path);
+  /// Copies `from`'s entries for `src` and below, renamed to `dst` and below.
+  void copy_subtree(const LocationMap& from, const std::string& src, const std::string& dst);
+
+ private:
+  std::map<std::string, Located> items_;
+};
+
+struct ArchitectureState {
+  LocationMap locations;
+};
+
+/// Records the location of `node` and everything below it (file "--set" and line 0 when
+/// `use_marks` is false). Reports duplicate keys, non-scalar keys, nesting that is too deep
+/// (recursive aliases) and alias expansions that are too large; false when the tree cannot
+/// be used.
+bool record_locations(const YAML::Node& node, const std::string& path,
+                      const SourceLocation* key_location, const std::string& file,
+                      bool use_marks, LocationMap& out, Diagnostics& problems);
+
+struct FileDoc {
+  YAML::Node doc;
+  LocationMap locations;
+  bool ok = false;
+};
+
+/// Reads and parses one file: exists, not empty, one YAML document, a mapping.
+/// `included_from` (file empty for the top-level file) is where a missing file is reported.
+FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_from,
+                       Diagnostics& problems);
+
+/// Reads `path` and resolves its `extends` recursively (architecture_extends.cpp).
+FileDoc resolve_file(const std::string& path, const SourceLocation& included_from,
+                     std::vector<std::string>& chain, std::vector<std::string>& files_read,
+                     Diagnostics& problems);
+
+/// Applies `--set path=value` overrides in order (architecture_overrides.cpp).
+void apply_overrides(YAML::Node& doc, LocationMap& locations,
+                     const std::vector<std::string>& overrides, Diagnostics& problems);
+
+/// Phase 1 + 2: an Architecture whose document could be read (possibly with problems in
+/// `problems`), or nothing when no document came out.
+std::optional<Architecture> read_architecture(const std::string& file,
+                                              const std::vector<std::string>& overrides,
+                                              Diagnostics& problems);
+
+// --- the schema ----------------------------------------------------------------------------
+/// Fixed child keys of a concrete path ("codelets.learner" -> type, params, ...), from
+/// architecture_schema(); placeholders match any segment.
+std::vector<std::string> schema_children(const std::string& concrete_path);
+/// Whether a concrete path has a schema entry (with placeholders matching).
+bool schema_has(const std::string& concrete_path);
+
+// --- the plan: what phase 4 builds ---------------------------------------------------------
+struct MemoryPlan {
+  std::string name;
+  std::string path;  // "memories.<name>"
+  const TypeInfo* type = nullptr;
+  bool container = false;
+  ReadPolicy policy = ReadPolicy::Max;
+  YAML::Node initial;  // undefined when none (or when it did not convert: reported)
+  bool declares_initial = false;  // `initial:` given (even if it did not convert)
+  bool external = false;
+  std::vector<std::string> groups;
+  bool ok = true;  // false: not created (its problems are reported)
+};
+
+struct CodeletPlan {
+  std::string name;
+  std::string path;  // "codelets.<name>"
+  std::string type_name;
+  const CodeletType* type = nullptr;
+  Wiring wiring;
+  bool buildable = true;  // false: not added (unknown type, malformed wiring)
+};
+
+struct Plan {
+  bool has_world = false;
+  YAML::Node world;
+  const WorldType* world_type = nullptr;
+  std::vector<MemoryPlan> memories;
+  std::vector<CodeletPlan> codelets;
+};
+
+/// Loads the plugins `plugins:` lists (relative to the file that lists each one); false
+/// when one did not load (reported).
+bool load_listed_plugins(const Architecture& arch, Diagnostics& problems);
+/// Phase 3: checks the document against the schema and the manifests.
+Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_failed = false);
+/// Phase 4: builds what the plan holds; skips what failed before.
+std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch,
+                                      std::uint64_t seed, Diagnostics& problems);
+/// Every diagnostic, ordered: command line first, then by file (in reading order), line,
+/// column; exact duplicates dropped.
+std::vector<Diagnostic> ordered(const std::vector<Diagnostic>& items,
+                                const std::vector<std::string>& files);
+
+}  // namespace mindgraph::detail

@@ -1,0 +1,864 @@
+// The schema of architecture files (one table, which docs/yaml-reference.md documents and
+// a test compares against it) and the checks that turn a resolved document into a Plan:
+// keys, value types, memory types and container policies, codelet types and parameters
+// (against the manifests), reads that nobody writes, and run bindings. Checks the Mind
+// makes when a codelet is added (ports, memory types, writers, required parameters) are
+// left to it; parameters and thresholds are checked here because only here is each value's
+// own line known (the Mind would report them at the codelet's line).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "architecture_internal.hpp"
+#include "mindgraph/plugin.hpp"
+#include "mindgraph/world_registry.hpp"
+
+namespace mindgraph {
+
+const std::vector<SchemaKey>& architecture_schema() {
+  static const std::vector<SchemaKey> schema = {
+      {"name", "string", "the file's stem",
+       "Experiment name (run.json's \"experiment\"). Not inherited through extends."},
+      {"model", "string", "\"\"", "Free text naming the model, e.g. M2. Inherited."},
+      {"description", "string", "\"\"", "Free text. Not inherited through extends."},
+      {"extends", "string or list of strings", "none",
+       "Parent file(s), relative to this file; merged in order, then this file on top."},
+      {"plugins", "list of strings", "[]",
+       "Shared libraries registering codelet types, relative to the file that lists them. "
+       "Concatenated through extends."},
+      {"world", "mapping", "none (no world)",
+       "The environment; passed whole to the world type, which checks its other keys."},
+      {"world.type", "string", "grid", "Registered world type."},
+      {"memories", "mapping", "{}", "Memory declarations, in declaration order."},
+      {"memories.<name>", "type name or mapping", "",
+       "A memory; `name: double` is short for `name: {type: double}`. `~` removes a "
+       "parent's memory."},
+      {"memories.<name>.type", "string", "required",
+       "Registered memory type: bool, int, double, string, vector, matrix or a user type."},
+      {"memories.<name>.initial", "value of the memory's type", "the type's default value",
+       "Initial value. Not for containers."},
+      {"memories.<name>.container", "string", "none (a plain memory)",
+       "Makes the memory a container with this read policy: max, min, random_flat, "
+       "random_proportional, max_stable, min_stable, random_flat_stable, "
+       "random_proportional_stable, iterate."},
+      {"memories.<name>.external", "bool", "false",
+       "Written from outside codelets (e.g. by the run protocol): a read with no writer "
+       "codelet is then not an error."},
+      {"memories.<name>.group", "string", "none", "Memory group (Mind::memory_group)."},
+      {"memories.<name>.groups", "list of strings", "[]", "Several memory groups."},
+      {"codelets", "mapping", "{}", "Codelet declarations, in declaration order."},
+      {"codelets.<name>", "mapping", "", "A codelet. `~` removes a parent's codelet."},
+      {"codelets.<name>.type", "string", "required",
+       "Registered codelet type (`mindgraph codelets` lists them)."},
+      {"codelets.<name>.params", "mapping", "{}", "Parameters, checked against the manifest."},
+      {"codelets.<name>.params.<param>", "as the manifest declares", "the manifest's default",
+       "One parameter: type, range and choices from the manifest; NaN and infinities are "
+       "errors."},
+      {"codelets.<name>.inputs", "mapping", "{}", "Input ports: port -> memory."},
+      {"codelets.<name>.inputs.<port>", "memory name or mapping", "",
+       "The memory the port reads (current cycle)."},
+      {"codelets.<name>.inputs.<port>.memory", "string", "required",
+       "The memory the port reads."},
+      {"codelets.<name>.inputs.<port>.previous", "bool", "false",
+       "Read the previous cycle's value: the codelet runs before the memory's writer (the "
+       "way to close a feedback loop)."},
+      {"codelets.<name>.outputs", "mapping", "{}", "Output ports: port -> memory."},
+      {"codelets.<name>.outputs.<port>", "memory name", "",
+       "The memory the port writes (a container: this codelet's own member)."},
+      {"codelets.<name>.broadcast", "list of memory names", "[]",
+       "Memories the codelet may read without ordering (CST's broadcast list)."},
+      {"codelets.<name>.group", "string", "none", "Codelet group (Mind::codelet_group)."},
+      {"codelets.<name>.groups", "list of strings", "[]", "Several codelet groups."},
+      {"codelets.<name>.threshold", "number in [0, 1]", "0",
+       "proc() runs when the activation is >= this."},
+      {"codelets.<name>.enabled", "bool", "true", "A disabled codelet never runs."},
+      {"codelets.<name>.run_mode", "cycle or on_change", "cycle",
+       "on_change: publish-subscribe, runs only when an input changed."},
+      {"codelets.<name>.time_step_ms", "number > 0", "1",
+       "Threaded mode: pause between two runs."},
+      {"run", "mapping", "{}", "How `mindgraph run` runs the architecture."},
+      {"run.protocol", "string", "grid_episodic", "The run protocol."},
+      {"run.episodes", "int >= 0", "the protocol's", "Training episodes."},
+      {"run.max_steps", "int >= 0", "the protocol's", "Steps per training episode, at most."},
+      {"run.test_episodes", "int >= 0", "the protocol's", "Test episodes."},
+      {"run.test_max_steps", "int >= 0", "the protocol's", "Steps per test episode, at most."},
+      {"run.seed", "int >= 0", "42", "Seed of the run's random stream."},
+      {"run.checkpoint_every", "int >= 0", "0 (never)", "Episodes between two checkpoints."},
+      {"run.bindings", "mapping", "{}",
+       "Role -> memory name: which memories the protocol uses for its roles (the protocol "
+       "checks the roles, the loader that each memory exists)."},
+      {"run.bindings.<role>", "memory name", "", "The memory bound to a role."},
+  };
+  return schema;
+}
+
+namespace detail {
+namespace {
+
+std::vector<std::string> split_dots(const std::string& path) {
+  std::vector<std::string> out;
+  if (path.empty()) return out;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = path.find('.', start);
+    out.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return out;
+}
+
+bool is_placeholder(const std::string& segment) {
+  return !segment.empty() && segment.front() == '<' && segment.back() == '>';
+}
+
+bool prefix_matches(const std::vector<std::string>& pattern,
+                    const std::vector<std::string>& concrete) {
+  if (pattern.size() < concrete.size()) return false;
+  for (std::size_t i = 0; i < concrete.size(); ++i)
+    if (!is_placeholder(pattern[i]) && pattern[i] != concrete[i]) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> schema_children(const std::string& concrete_path) {
+  const auto concrete = split_dots(concrete_path);
+  std::vector<std::string> out;
+  for (const auto& key : architecture_schema()) {
+    const auto pattern = split_dots(key.path);
+    if (pattern.size() != concrete.size() + 1 || !prefix_matches(pattern, concrete)) continue;
+    if (!is_placeholder(pattern.back())) out.push_back(pattern.back());
+  }
+  return out;
+}
+
+bool schema_has(const std::string& concrete_path) {
+  const auto concrete = split_dots(concrete_path);
+  for (const auto& key : architecture_schema()) {
+    const auto pattern = split_dots(key.path);
+    if (pattern.size() == concrete.size() && prefix_matches(pattern, concrete)) return true;
+  }
+  return false;
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '_' || c == '-';
+  });
+}
+
+std::string value_example(const std::string& type) {
+  if (type == "bool") return "true or false";
+  if (type == "int") return "an integer";
+  if (type == "double") return "a number";
+  if (type == "string") return "a string";
+  if (type == "vector") return "a list of numbers, e.g. [0, 1.5]";
+  if (type == "matrix") return "a list of rows of equal length, e.g. [[1, 0], [0, 1]]";
+  return "a value of type " + type;
+}
+
+// --- YAML -> parameter values, by the type the manifest declares ---------------------------
+struct Converted {
+  std::optional<ParamValue> value;
+  std::string why;       // when !value
+  std::string sub_path;  // element that failed, relative (e.g. "[2]")
+};
+
+std::optional<double> to_double(const YAML::Node& n) {
+  if (!n.IsScalar()) return std::nullopt;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  try {
+    return static_cast<double>(n.as<std::int64_t>());  // 0x10
+  } catch (const YAML::Exception&) {
+  }
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> to_int(const YAML::Node& n) {
+  if (!n.IsScalar()) return std::nullopt;
+  try {
+    return n.as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+  }
+  return std::nullopt;
+}
+
+std::optional<bool> to_bool(const YAML::Node& n) {
+  if (!n.IsScalar()) return std::nullopt;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+  }
+  return std::nullopt;
+}
+
+Converted convert_param(const YAML::Node& n, const ParamSpec& spec) {
+  Converted r;
+  const auto shape_error = [&](const std::string& wanted) {
+    r.why = "expected " + wanted + ", found " + describe(n);
+    return r;
+  };
+  if (!n.IsDefined() || n.IsNull()) return shape_error("a " + spec.expectation());
+  switch (spec.type) {
+    case ParamType::Bool:
+      if (!n.IsScalar()) return shape_error("a bool");
+      if (auto b = to_bool(n)) r.value = *b;
+      else r.value = n.Scalar();  // check() names what was found
+      return r;
+    case ParamType::Int:
+      if (!n.IsScalar()) return shape_error("an " + spec.expectation());
+      if (auto i = to_int(n)) r.value = *i;
+      else if (auto d = to_double(n)) r.value = *d;
+      else r.value = n.Scalar();
+      return r;
+    case ParamType::Double:
+      if (!n.IsScalar()) return shape_error("a " + spec.expectation());
+      if (auto d = to_double(n)) r.value = *d;
+      else r.value = n.Scalar();
+      return r;
+    case ParamType::String:
+      if (!n.IsScalar()) return shape_error("a " + spec.expectation());
+      r.value = n.Scalar();
+      return r;
+    case ParamType::DoubleList: {
+      if (!n.IsSequence()) return shape_error("a " + spec.expectation());
+      std::vector<double> out;
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        auto d = to_double(n[i]);
+        if (!d) {
+          r.sub_path = "[" + std::to_string(i) + "]";
+          r.why = "item " + std::to_string(i) + ": expected a number, found " + describe(n[i]);
+          return r;
+        }
+        out.push_back(*d);
+      }
+      r.value = out;
+      return r;
+    }
+    case ParamType::IntList: {
+      if (!n.IsSequence()) return shape_error("a " + spec.expectation());
+      std::vector<std::int64_t> out;
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        auto v = to_int(n[i]);
+        if (!v) {
+          r.sub_path = "[" + std::to_string(i) + "]";
+          r.why = "item " + std::to_string(i) + ": expected an int, found " + describe(n[i]);
+          return r;
+        }
+        out.push_back(*v);
+      }
+      r.value = out;
+      return r;
+    }
+    case ParamType::StringList: {
+      if (!n.IsSequence()) return shape_error("a " + spec.expectation());
+      std::vector<std::string> out;
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        if (!n[i].IsScalar()) {
+          r.sub_path = "[" + std::to_string(i) + "]";
+          r.why = "item " + std::to_string(i) + ": expected a string, found " + describe(n[i]);
+          return r;
+        }
+        out.push_back(n[i].Scalar());
+      }
+      r.value = out;
+      return r;
+    }
+  }
+  return r;
+}
+
+/// A value the manifest accepts, passed instead of a bad required parameter so that the
+/// Mind still checks the codelet's ports (the bad value is reported by the loader).
+ParamValue placeholder(const ParamSpec& spec) {
+  const auto in_range = [&](double v) {
+    if (std::isfinite(spec.min) && v < spec.min) v = spec.min;
+    if (std::isfinite(spec.max) && v > spec.max) v = spec.max;
+    return v;
+  };
+  switch (spec.type) {
+    case ParamType::Bool: return false;
+    case ParamType::Int: return static_cast<std::int64_t>(std::ceil(in_range(0.0)));
+    case ParamType::Double: return in_range(0.0);
+    case ParamType::String:
+      return spec.choices.empty() ? std::string{} : spec.choices.front();
+    case ParamType::DoubleList: return std::vector<double>{};
+    case ParamType::IntList: return std::vector<std::int64_t>{};
+    case ParamType::StringList: return std::vector<std::string>{};
+  }
+  return false;
+}
+
+class Checker {
+ public:
+  Checker(const Architecture& arch, Diagnostics& problems, bool plugins_failed)
+      : arch_(arch), doc_(arch.document), problems_(problems), plugins_failed_(plugins_failed) {
+    if (arch.state) locations_ = &arch.state->locations;
+  }
+
+  Plan run() {
+    if (!doc_.IsDefined() || !doc_.IsMap()) {
+      error(at(""), "the document is " + describe(doc_), "a mapping of top-level keys");
+      return std::move(plan_);
+    }
+    check_keys(doc_, "", "at the top level");
+    for (const char* key : {"name", "model", "description"}) {
+      const YAML::Node n = find_key(doc_, key);
+      if (n.IsDefined() && !n.IsScalar())
+        error(at(key), std::string(key) + " is " + describe(n), "a string");
+    }
+    check_world();
+    check_memories();
+    check_codelets();
+    check_run();
+    check_unwritten_reads();
+    return std::move(plan_);
+  }
+
+ private:
+  // --- locations and reports --------------------------------------------------------------
+  SourceLocation at(const std::string& path) const {
+    return locations_ ? locations_->locate(path, arch_.file)
+                      : SourceLocation{arch_.file, 0, 0, path};
+  }
+  SourceLocation key_at(const std::string& path) const {
+    return locations_ ? locations_->key_of(path, arch_.file) : at(path);
+  }
+  SourceLocation value_at(const std::string& path) const {
+    return locations_ ? locations_->value_of(path, arch_.file) : at(path);
+  }
+  void error(SourceLocation where, std::string message, std::string expected = {},
+             std::string hint = {}) {
+    problems_.error(std::move(where), std::move(message), std::move(expected), std::move(hint));
+  }
+
+  void check_keys(const YAML::Node& map, const std::string& path, const std::string& what) {
+    const std::vector<std::string> allowed = schema_children(path);
+    for (const auto& key : keys_of(map)) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      error(key_at(child_path(path, key)), "unknown key '" + key + "' " + what,
+            "one of " + join(allowed), did_you_mean(key, allowed));
+    }
+  }
+
+  // --- typed reads: report and return nothing on a bad value --------------------------------
+  std::optional<std::string> string_at(const YAML::Node& n, const std::string& path,
+                                       const std::string& what) {
+    if (n.IsDefined() && n.IsScalar()) return n.Scalar();
+    error(value_at(path), what + " is " + describe(n), "a string");
+    return std::nullopt;
+  }
+  std::optional<bool> bool_at(const YAML::Node& n, const std::string& path,
+                              const std::string& what) {
+    if (auto b = to_bool(n)) return b;
+    error(value_at(path), what + " is " + describe(n), "true or false");
+    return std::nullopt;
+  }
+  std::optional<std::int64_t> int_at(const YAML::Node& n, const std::string& path,
+                                     const std::string& what, std::int64_t min) {
+    auto v = to_int(n);
+    if (!v) {
+      // A whole number written as 1e4 or 100.0 is fine.
+      if (auto d = to_double(n); d && std::isfinite(*d) && std::floor(*d) == *d &&
+                                 std::fabs(*d) < 9e15)
+        v = static_cast<std::int64_t>(*d);
+    }
+    if (!v || *v < min) {
+      error(value_at(path), what + " is " + describe(n),
+            "an integer >= " + std::to_string(min));
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<double> number_at(const YAML::Node& n, const std::string& path,
+                                  const std::string& what, double lo, double hi,
+                                  bool lo_exclusive, const std::string& expected) {
+    auto d = to_double(n);
+    if (!d || !std::isfinite(*d) || (lo_exclusive ? *d <= lo : *d < lo) || *d > hi) {
+      error(value_at(path), what + " is " + describe(n), expected);
+      return std::nullopt;
+    }
+    return d;
+  }
+  /// `group: name` and/or `groups: [names]`.
+  void read_groups(const YAML::Node& decl, const std::string& path, const std::string& who,
+                   std::vector<std::string>& out) {
+    const YAML::Node g = find_key(decl, "group");
+    if (g.IsDefined()) {
+      if (auto s = string_at(g, path + ".group", who + ": group")) out.push_back(*s);
+    }
+    const YAML::Node gs = find_key(decl, "groups");
+    if (!gs.IsDefined()) return;
+    if (!gs.IsSequence()) {
+      error(value_at(path + ".groups"), who + ": groups is " + describe(gs),
+            "a list of group names");
+      return;
+    }
+    for (std::size_t i = 0; i < gs.size(); ++i)
+      if (auto s = string_at(gs[i], item_path(path + ".groups", i), who + ": group"))
+        if (std::find(out.begin(), out.end(), *s) == out.end()) out.push_back(*s);
+  }
+
+  // --- sections -----------------------------------------------------------------------------
+  void check_world() {
+    const YAML::Node w = find_key(doc_, "world");
+    if (!w.IsDefined() || w.IsNull()) return;
+    if (!w.IsMap()) {
+      error(at("world"), "world is " + describe(w), "a mapping (world: {type: grid, ...})");
+      return;
+    }
+    std::string type = "grid";
+    const YAML::Node t = find_key(w, "type");
+    if (t.IsDefined()) {
+      auto s = string_at(t, "world.type", "world type");
+      if (!s) return;
+      type = *s;
+    }
+    const WorldType* wt = WorldRegistry::global().find(type);
+    if (wt == nullptr) {
+      const auto names = WorldRegistry::global().names();
+      error(t.IsDefined() ? value_at("world.type") : key_at("world"),
+            "unknown world type '" + type + "'" + (t.IsDefined() ? "" : " (the default)"),
+            names.empty() ? std::string("a registered world type (none is registered)")
+                          : "one of " + join(names),
+            did_you_mean(type, names));
+      return;
+    }
+    plan_.has_world = true;
+    plan_.world = w;
+    plan_.world_type = wt;
+  }
+
+  void check_memories() {
+    const YAML::Node ms = find_key(doc_, "memories");
+    if (!ms.IsDefined() || ms.IsNull()) return;
+    if (!ms.IsMap()) {
+      error(at("memories"), "memories is " + describe(ms), "a mapping: name -> declaration");
+      return;
+    }
+    for (auto it = ms.begin(); it != ms.end(); ++it) {
+      if (!it->first.IsScalar()) continue;  // reported when the file was read
+      MemoryPlan m;
+      m.name = it->first.Scalar();
+      m.path = child_path("memories", m.name);
+      check_memory(it->second, m);
+      memory_index_[m.name] = plan_.memories.size();
+      plan_.memories.push_back(std::move(m));
+    }
+  }
+
+  void check_memory(const YAML::Node& decl, MemoryPlan& m) {
+    const std::string who = "memory '" + m.name + "'";
+    if (!valid_name(m.name)) {
+      error(key_at(m.path), "memory name '" + m.name + "' is not a plain name",
+            "letters, digits, '_' and '-'");
+      m.ok = false;
+    }
+    YAML::Node type_node;
+    std::string type_path = m.path;
+    if (decl.IsScalar()) {
+      type_node = decl;
+    } else if (decl.IsMap()) {
+      check_keys(decl, m.path, "in " + who);
+      type_node = find_key(decl, "type");
+      type_path = m.path + ".type";
+      if (!type_node.IsDefined()) {
+        error(key_at(m.path), who + " has no type", "type: one of " + join(TypeRegistry::global().names()));
+        m.ok = false;
+      }
+    } else {
+      error(at(m.path), who + " is declared as " + describe(decl),
+            "a type name (" + m.name + ": double) or a mapping ({type: double, initial: 0})");
+      m.ok = false;
+      return;
+    }
+    if (type_node.IsDefined()) {
+      if (auto name = string_at(type_node, type_path, who + ": type")) {
+        m.type = TypeRegistry::global().find(*name);
+        if (m.type == nullptr) {
+          const auto names = TypeRegistry::global().names();
+          error(value_at(type_path), who + ": unknown memory type '" + *name + "'",
+                "one of " + join(names), did_you_mean(*name, names));
+          m.ok = false;
+        }
+      } else {
+        m.ok = false;
+      }
+    }
+    if (!decl.IsMap()) return;
+
+    const YAML::Node container = find_key(decl, "container");
+    if (container.IsDefined()) {
+      if (auto policy = string_at(container, m.path + ".container", who + ": container policy")) {
+        if (parse_policy(*policy, m.policy)) {
+          m.container = true;
+        } else {
+          error(value_at(m.path + ".container"),
+                who + ": unknown container policy '" + *policy + "'",
+                "one of " + join(policy_names()), did_you_mean(*policy, policy_names()));
+          m.ok = false;
+        }
+      } else {
+        m.ok = false;
+      }
+    }
+    const YAML::Node external = find_key(decl, "external");
+    if (external.IsDefined())
+      if (auto b = bool_at(external, m.path + ".external", who + ": external")) m.external = *b;
+    read_groups(decl, m.path, who, m.groups);
+
+    const YAML::Node initial = find_key(decl, "initial");
+    if (!initial.IsDefined()) return;
+    m.declares_initial = true;
+    const std::string ip = m.path + ".initial";
+    if (initial.IsNull()) {
+      error(value_at(ip), who + ": initial is empty", "a value, or no initial key");
+      return;
+    }
+    if (m.container || (container.IsDefined() && !m.ok)) {
+      error(key_at(ip), who + " is a container and cannot have an initial value",
+            "no initial (a container's members come from its writers)");
+      return;
+    }
+    if (m.type == nullptr) return;
+    if (!m.type->from_yaml) {
+      error(key_at(ip),
+            who + ": memory type '" + m.type->name + "' has no YAML conversion, so no initial value",
+            "no initial (or a type registered with a from_yaml conversion)");
+      return;
+    }
+    // Convert into a scratch memory now, so that a bad value is a load-time error.
+    Clock clock;
+    std::unique_ptr<Memory> scratch = m.type->make_memory(m.name, 0, &clock);
+    try {
+      m.type->from_yaml(*scratch, initial);
+      m.initial = initial;
+    } catch (const InputError& e) {
+      for (Diagnostic d : e.diagnostics()) {
+        if (d.where.file.empty()) d.where = value_at(ip);
+        problems_.add(std::move(d));
+      }
+    } catch (const YAML::Exception&) {
+      error(value_at(ip),
+            who + ": initial value " + describe(initial) + " is not a " + m.type->name,
+            value_example(m.type->name));
+    } catch (const std::exception& e) {
+      error(value_at(ip), who + ": initial value: " + e.what(), value_example(m.type->name));
+    }
+  }
+
+  void check_codelets() {
+    const YAML::Node cs = find_key(doc_, "codelets");
+    if (!cs.IsDefined() || cs.IsNull()) return;
+    if (!cs.IsMap()) {
+      error(at("codelets"), "codelets is " + describe(cs), "a mapping: name -> declaration");
+      return;
+    }
+    for (auto it = cs.begin(); it != cs.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      CodeletPlan c;
+      c.name = it->first.Scalar();
+      c.path = child_path("codelets", c.name);
+      c.wiring.where = key_at(c.path);
+      check_codelet(it->second, c);
+      plan_.codelets.push_back(std::move(c));
+    }
+  }
+
+  void check_codelet(const YAML::Node& decl, CodeletPlan& c) {
+    std::string who = "codelet '" + c.name + "'";
+    if (!valid_name(c.name)) {
+      error(key_at(c.path), "codelet name '" + c.name + "' is not a plain name",
+            "letters, digits, '_' and '-'");
+      c.buildable = false;
+    }
+    if (!decl.IsMap()) {
+      std::string hint;
+      if (decl.IsScalar() && CodeletRegistry::global().find(decl.Scalar()))
+        hint = "write it as " + c.name + ": {type: " + decl.Scalar() + ", ...}";
+      error(at(c.path), who + " is declared as " + describe(decl),
+            "a mapping with at least a type", hint);
+      c.buildable = false;
+      return;
+    }
+    check_keys(decl, c.path, "in " + who);
+
+    const YAML::Node type = find_key(decl, "type");
+    if (!type.IsDefined()) {
+      error(key_at(c.path), who + " has no type", "type: a registered codelet type");
+      c.buildable = false;
+    } else if (auto name = string_at(type, c.path + ".type", who + ": type")) {
+      c.type_name = *name;
+      c.type = CodeletRegistry::global().find(*name);
+      if (c.type == nullptr) {
+        error(value_at(c.path + ".type"),
+              who + ": unknown codelet type '" + *name + "'" +
+                  (plugins_failed_ ? " (a plugin listed under plugins: did not load)" : ""),
+              "a registered codelet type (`mindgraph codelets` lists them)",
+              did_you_mean(*name, CodeletRegistry::global().names()));
+        c.buildable = false;
+      } else {
+        who += " (type " + *name + ")";
+      }
+    } else {
+      c.buildable = false;
+    }
+
+    check_params(decl, c, who);
+    check_bindings(decl, c, who, "inputs", c.wiring.inputs);
+    check_bindings(decl, c, who, "outputs", c.wiring.outputs);
+    const YAML::Node broadcast = find_key(decl, "broadcast");
+    if (broadcast.IsDefined() && !broadcast.IsNull()) {
+      const std::string bp = c.path + ".broadcast";
+      if (!broadcast.IsSequence()) {
+        error(value_at(bp), who + ": broadcast is " + describe(broadcast),
+              "a list of memory names");
+        c.buildable = false;
+      } else {
+        for (std::size_t i = 0; i < broadcast.size(); ++i) {
+          if (auto m = string_at(broadcast[i], item_path(bp, i), who + ": broadcast memory"))
+            c.wiring.broadcast.push_back({*m, *m, false, value_at(item_path(bp, i))});
+          else
+            c.buildable = false;
+        }
+      }
+    }
+    read_groups(decl, c.path, who, c.wiring.groups);
+
+    const YAML::Node threshold = find_key(decl, "threshold");
+    if (threshold.IsDefined())
+      if (auto t = number_at(threshold, c.path + ".threshold", who + ": threshold", 0.0, 1.0,
+                             false, "a number in [0, 1]"))
+        c.wiring.threshold = *t;
+    const YAML::Node enabled = find_key(decl, "enabled");
+    if (enabled.IsDefined())
+      if (auto b = bool_at(enabled, c.path + ".enabled", who + ": enabled")) c.wiring.enabled = *b;
+    const YAML::Node mode = find_key(decl, "run_mode");
+    if (mode.IsDefined()) {
+      if (auto s = string_at(mode, c.path + ".run_mode", who + ": run_mode")) {
+        if (*s == "cycle") c.wiring.run_mode = RunMode::Cycle;
+        else if (*s == "on_change") c.wiring.run_mode = RunMode::OnChange;
+        else
+          error(value_at(c.path + ".run_mode"), who + ": unknown run_mode '" + *s + "'",
+                "cycle or on_change", did_you_mean(*s, {"cycle", "on_change"}));
+      }
+    }
+    const YAML::Node step = find_key(decl, "time_step_ms");
+    if (step.IsDefined()) {
+      if (auto ms = number_at(step, c.path + ".time_step_ms", who + ": time_step_ms", 0.0, 3.6e6,
+                              true, "a number of milliseconds > 0 (at most one hour)")) {
+        const auto us = static_cast<std::int64_t>(std::llround(*ms * 1000.0));
+        if (us < 1)
+          error(value_at(c.path + ".time_step_ms"),
+                who + ": time_step_ms " + describe(step) + " is below one microsecond",
+                "a number >= 0.001");
+        else
+          c.wiring.time_step = std::chrono::microseconds(us);
+      }
+    }
+  }
+
+  void check_params(const YAML::Node& decl, CodeletPlan& c, const std::string& who) {
+    const YAML::Node params = find_key(decl, "params");
+    if (!params.IsDefined() || params.IsNull()) return;
+    const std::string pp = c.path + ".params";
+    if (!params.IsMap()) {
+      error(at(pp), who + ": params is " + describe(params), "a mapping: parameter -> value");
+      return;
+    }
+    if (c.type == nullptr) return;  // no manifest to check against (reported)
+    const Manifest& manifest = c.type->manifest;
+    for (auto it = params.begin(); it != params.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string name = it->first.Scalar();
+      const std::string path = child_path(pp, name);
+      const ParamSpec* spec = manifest.param(name);
+      if (spec == nullptr) {
+        const auto names = manifest.param_names();
+        error(key_at(path), who + " has no parameter '" + name + "'",
+              names.empty() ? std::string("no parameters") : "one of " + join(names),
+              did_you_mean(name, names));
+        continue;
+      }
+      Converted v = convert_param(it->second, *spec);
+      std::string why = v.why;
+      if (v.value) why = spec->check(*v.value);
+      if (why.empty()) {
+        c.wiring.params[name] = std::move(*v.value);
+        continue;
+      }
+      error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why);
+      if (!spec->default_value) c.wiring.params[name] = placeholder(*spec);
+    }
+  }
+
+  void check_bindings(const YAML::Node& decl, CodeletPlan& c, const std::string& who,
+                      const std::string& section, std::vector<PortBinding>& out) {
+    const YAML::Node ports = find_key(decl, section);
+    if (!ports.IsDefined() || ports.IsNull()) return;
+    const std::string sp = c.path + "." + section;
+    const bool inputs = section == "inputs";
+    if (!ports.IsMap()) {
+      error(at(sp), who + ": " + section + " is " + describe(ports),
+            "a mapping: port -> memory name");
+      c.buildable = false;
+      return;
+    }
+    for (auto it = ports.begin(); it != ports.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string port = it->first.Scalar();
+      const std::string path = child_path(sp, port);
+      const YAML::Node v = it->second;
+      if (v.IsScalar()) {
+        out.push_back({port, v.Scalar(), false, value_at(path)});
+        continue;
+      }
+      if (inputs && v.IsMap()) {
+        check_keys(v, path, "in input '" + port + "' of " + who);
+        const YAML::Node memory = find_key(v, "memory");
+        bool previous = false;
+        const YAML::Node prev = find_key(v, "previous");
+        if (prev.IsDefined()) {
+          if (auto b = bool_at(prev, path + ".previous", who + ": input '" + port + "': previous"))
+            previous = *b;
+          else
+            c.buildable = false;
+        }
+        if (!memory.IsDefined()) {
+          error(key_at(path), who + ": input '" + port + "' names no memory",
+                "memory: NAME (and optionally previous: true)");
+          c.buildable = false;
+          continue;
+        }
+        if (auto m = string_at(memory, path + ".memory", who + ": input '" + port + "': memory"))
+          out.push_back({port, *m, previous, value_at(path + ".memory")});
+        else
+          c.buildable = false;
+        continue;
+      }
+      error(value_at(path), who + ": " + (inputs ? "input '" : "output '") + port + "' is " +
+                                describe(v),
+            inputs ? "a memory name or {memory: NAME, previous: true}" : "a memory name");
+      c.buildable = false;
+    }
+  }
+
+  void check_run() {
+    const YAML::Node run = find_key(doc_, "run");
+    if (!run.IsDefined() || run.IsNull()) return;
+    if (!run.IsMap()) {
+      error(at("run"), "run is " + describe(run), "a mapping (run: {episodes: 100, ...})");
+      return;
+    }
+    check_keys(run, "run", "in run");
+    const YAML::Node protocol = find_key(run, "protocol");
+    if (protocol.IsDefined()) string_at(protocol, "run.protocol", "run.protocol");
+    for (const char* key :
+         {"episodes", "max_steps", "test_episodes", "test_max_steps", "seed", "checkpoint_every"}) {
+      const YAML::Node n = find_key(run, key);
+      if (n.IsDefined()) int_at(n, std::string("run.") + key, std::string("run.") + key, 0);
+    }
+    const YAML::Node bindings = find_key(run, "bindings");
+    if (!bindings.IsDefined() || bindings.IsNull()) return;
+    if (!bindings.IsMap()) {
+      error(at("run.bindings"), "run.bindings is " + describe(bindings),
+            "a mapping: role -> memory name");
+      return;
+    }
+    std::vector<std::string> names;
+    for (const auto& m : plan_.memories) names.push_back(m.name);
+    for (auto it = bindings.begin(); it != bindings.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string role = it->first.Scalar();
+      const std::string path = "run.bindings." + role;
+      auto memory = string_at(it->second, path, "run binding '" + role + "'");
+      if (!memory) continue;
+      if (!memory_index_.count(*memory))
+        error(value_at(path), "run binding '" + role + "' names unknown memory '" + *memory + "'",
+              "a memory declared under memories", did_you_mean(*memory, names));
+    }
+  }
+
+  /// A read nobody writes: no writer codelet, no initial value, not external.
+  void check_unwritten_reads() {
+    std::set<std::string> written;
+    for (const auto& c : plan_.codelets)
+      for (const auto& b : c.wiring.outputs) written.insert(b.memory);
+    std::set<std::string> reported;
+    for (const auto& c : plan_.codelets) {
+      for (const auto& b : c.wiring.inputs) {
+        auto it = memory_index_.find(b.memory);
+        if (it == memory_index_.end()) continue;  // unknown memory: the Mind reports it
+        const MemoryPlan& m = plan_.memories[it->second];
+        if (!m.ok || written.count(m.name) || m.external) continue;
+        if (m.declares_initial && !m.container) continue;
+        if (!reported.insert(c.name + "\n" + m.name).second) continue;
+        error(b.where,
+              "codelet '" + c.name + "' reads memory '" + m.name +
+                  "', which nothing writes: no codelet outputs to it" +
+                  (m.container ? std::string{} : ", it has no initial value,") +
+                  " and it is not external",
+              "a codelet with an output to '" + m.name + "'" +
+                  (m.container ? std::string{} : ", initial: in its declaration,") +
+                  " or external: true when the run protocol writes it");
+      }
+    }
+  }
+
+  const Architecture& arch_;
+  const YAML::Node& doc_;
+  Diagnostics& problems_;
+  bool plugins_failed_;
+  const LocationMap* locations_ = nullptr;
+  Plan plan_;
+  std::map<std::string, std::size_t> memory_index_;
+};
+
+}  // namespace
+
+bool load_listed_plugins(const Architecture& arch, Diagnostics& problems) {
+  const std::size_t before = problems.size();
+  const YAML::Node plugins = find_key(arch.document, "plugins");
+  if (!plugins.IsDefined() || plugins.IsNull()) return true;
+  const auto locate = [&](const std::string& path) { return arch.locate(path); };
+  if (!plugins.IsSequence()) {
+    problems.error(locate("plugins"), "plugins is " + describe(plugins),
+                   "a list of shared library paths");
+    return false;
+  }
+  for (std::size_t i = 0; i < plugins.size(); ++i) {
+    const std::string path = item_path("plugins", i);
+    const SourceLocation where = locate(path);
+    if (!plugins[i].IsScalar() || plugins[i].Scalar().empty()) {
+      problems.error(where, "plugin entry is " + describe(plugins[i]),
+                     "the path of a shared library");
+      continue;
+    }
+    fs::path p(plugins[i].Scalar());
+    if (p.is_relative() && !where.file.empty() && where.file != "--set")
+      p = (fs::path(where.file).parent_path() / p).lexically_normal();
+    try {
+      load_plugin(p.string(), where);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) problems.add(d);
+    }
+  }
+  return problems.size() == before;
+}
+
+Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_failed) {
+  Checker checker(arch, problems, plugins_failed);
+  return checker.run();
+}
+
+}  // namespace detail
+}  // namespace mindgraph

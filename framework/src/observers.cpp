@@ -1,0 +1,26 @@
+// Observers of a Mind. The cycle and codelet signals are emitted by the schedulers behind
+// plain flags; memory changes are forwarded from each declared memory (containers
+// included: a member's write reaches the observers as a change of its container).
+#include "mindgraph/observers.hpp"
+
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph {
+
+boost::signals2::connection Observers::on_memory_changed(const MemorySignal::slot_type& s) {
+  auto connection = memory_changed_.connect(s);
+  if (!forwarding_memories_) {
+    // One forwarder per memory, whatever the number of observers; memories created
+    // later get theirs when they are created (Mind::forward_changes).
+    forwarding_memories_ = true;
+    for (const auto& m : mind_->memories()) mind_->forward_changes(*m);
+  }
+  return connection;
+}
+
+void Mind::forward_changes(Memory& m) {
+  if (!observers_.forwarding_memories_) return;
+  m.on_change([this](const Memory& changed) { observers_.memory_changed_(changed); });
+}
+
+}  // namespace mindgraph

@@ -1,0 +1,51 @@
+// The composed codelet graph (architectures from YAML) and the hand-fused loop compute the
+// same mathematics in the same order with the same random draws: after the same training
+// episodes their weights and step counts must agree bit for bit. This keeps `mindgraph
+// bench` honest and checks that the graph implements the spec's cycle exactly.
+#include <catch2/catch.hpp>
+
+#include "agent_helpers.hpp"
+#include "mindgraph/architecture.hpp"
+#include "protocol/fused_loop.hpp"
+#include "protocol/grid_protocol.hpp"
+
+using namespace mindgraph;
+
+namespace {
+void check_same(const std::string& file, std::vector<std::string> overrides = {}) {
+  const Architecture arch = load_architecture(testing::source_path(file), overrides);
+  auto mind = build_mind(arch, 7);
+  const protocol::FusedConfig cfg = protocol::fused_config_from(*mind);
+  protocol::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
+                             protocol::resolve_bindings(*mind, arch));
+  protocol::ProtocolSettings s;
+  s.episodes = 150;
+  s.max_steps = 400;
+  const auto rec = run.train(s);
+  const auto fused = protocol::run_fused(cfg, 7, s.episodes, s.max_steps, s.episodes);
+  CHECK(rec.total_steps == fused.steps);
+  const Matrix& composed = protocol::resolve_bindings(*mind, arch).weights->value;
+  REQUIRE(composed.rows() == fused.weights.rows());
+  REQUIRE(composed.cols() == fused.weights.cols());
+  CHECK(composed == fused.weights);
+  double reward = 0;
+  for (const auto& e : rec.episodes) reward += e.reward;
+  CHECK(reward == fused.reward);
+}
+}  // namespace
+
+TEST_CASE("composed M1 equals the fused loop bit for bit", "[agent]") {
+  check_same("architectures/experiments/exp04.yaml");
+  check_same("architectures/experiments/exp02.yaml");
+}
+
+TEST_CASE("composed M2 equals the fused loop bit for bit", "[agent]") {
+  check_same("architectures/experiments/exp10.yaml");
+}
+
+TEST_CASE("the equality holds for the other readings too", "[agent]") {
+  check_same("architectures/published/exp01.yaml");  // 46 features, code init
+  check_same("architectures/experiments/exp09.yaml",
+             {"world.distance=manhattan", "codelets.learner.params.terminal=proper",
+              "codelets.features.params.drive_mode=absolute"});
+}

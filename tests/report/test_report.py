@@ -1,0 +1,412 @@
+#!/usr/bin/python3
+"""Tests of the report generator cli/report/mindgraph_report.py.
+
+Run with Debian's interpreter (it has numpy and matplotlib):
+    /usr/bin/python3 tests/report/test_report.py [--report PATH/mindgraph_report.py] [-v]
+CTest registers it as `report.python` (tests/report/CMakeLists.txt). The script under
+test is found from, in order: --report PATH, $MINDGRAPH_REPORT_SCRIPT, the source tree
+(../../cli/report/mindgraph_report.py). make_fake_run.py is looked up next to it unless
+$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise. Exit status 77 (CTest: skipped) when numpy
+or matplotlib is missing.
+
+The expected numbers are recomputed here with the csv and statistics modules only, not
+with the report's own code.
+"""
+import csv
+import html.parser
+import importlib.util
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import unittest
+import xml.etree.ElementTree as ET
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def _pop_arg(name):
+    if name in sys.argv:
+        i = sys.argv.index(name)
+        if i + 1 < len(sys.argv):
+            value = sys.argv[i + 1]
+            del sys.argv[i:i + 2]
+            return value
+    return None
+
+
+REPORT = (_pop_arg("--report") or os.environ.get("MINDGRAPH_REPORT_SCRIPT")
+          or os.path.join(HERE, "..", "..", "cli", "report", "mindgraph_report.py"))
+REPORT = os.path.abspath(REPORT)
+FAKE = os.path.abspath(os.environ.get("MINDGRAPH_FAKE_RUN_SCRIPT")
+                       or os.path.join(os.path.dirname(REPORT), "make_fake_run.py"))
+PYTHON = sys.executable or "/usr/bin/python3"
+
+try:
+    import numpy  # noqa: F401
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image as mpimg
+except ImportError as exc:  # pragma: no cover
+    print(f"skipping the report tests: {exc} (run with /usr/bin/python3)")
+    sys.exit(77)
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+PER_RUN = ["training", "heatmap", "test_drive", "test_drive_trace", "station_share"]
+SUMMARY = ["summary_training", "summary_heatmaps", "summary_test_drive"]
+
+# (folder under the temp root, experiment, model, metabolism, world, seed)
+RUNS = [
+    ("sweep/exp01/seed42", "EXP01", "M1", "slow", "same", 42),
+    ("sweep/exp01/seed11", "EXP01", "M1", "slow", "same", 11),
+    ("sweep/exp10/seed42", "EXP10", "M2", "slow", "different", 42),
+    ("sweep/exp10/seed11", "EXP10", "M2", "slow", "different", 11),
+    ("single/exp06", "EXP06", "M1", "fast", "different", 7),  # some tests die
+]
+EPISODES, TESTS, MAX_STEPS, TEST_MAX_STEPS = 400, 12, 300, 250
+
+
+def make_run(folder, exp, model, metab, world, seed, *extra):
+    subprocess.run([PYTHON, FAKE, folder, exp, model, metab, world, str(seed),
+                    str(EPISODES), str(TESTS), "--max-steps", str(MAX_STEPS),
+                    "--test-max-steps", str(TEST_MAX_STEPS), *extra],
+                   check=True, capture_output=True, text=True)
+
+
+def run_report(*args):
+    return subprocess.run([PYTHON, REPORT, *args], capture_output=True, text=True)
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def expected_run(folder):
+    """Numbers of one run, from its files, computed independently of the report."""
+    with open(os.path.join(folder, "run.json")) as f:
+        meta = json.load(f)
+    rows = read_rows(os.path.join(folder, "test.csv"))
+    names = [s["name"] for s in meta["world"]["stations"]]
+    drives = [float(r["mean_drive"]) for r in rows]
+    survived = sum(1 for r in rows
+                   if int(r["steps"]) == meta["protocol"]["test_max_steps"])
+    sums = {n: sum(int(r["visits_" + n]) for r in rows) for n in names}
+    return {"meta": meta, "names": names, "mean_drive": statistics.fmean(drives),
+            "survived": survived, "n": len(rows), "sums": sums}
+
+
+def top_stations(names, sums):
+    best = max(sums.values())
+    if best == 0:
+        return "none"
+    return "/".join(n for n in names if sums[n] == best)
+
+
+class LinkParser(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.imgs, self.hrefs, self.scripts = [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "img":
+            self.imgs.append(a.get("src", ""))
+        elif tag == "a" and "href" in a:
+            self.hrefs.append(a["href"])
+        elif tag in ("script", "link"):
+            self.scripts.append(a)
+
+
+def assert_png_ok(tc, path):
+    with open(path, "rb") as f:
+        tc.assertEqual(f.read(8), PNG_SIGNATURE, f"{path}: not a PNG")
+    img = mpimg.imread(path)
+    tc.assertGreaterEqual(img.ndim, 2, path)
+    tc.assertGreater(img.shape[0], 200, f"{path}: too small")
+    tc.assertGreater(img.shape[1], 200, f"{path}: too small")
+    rgb = img[..., :3] if img.ndim == 3 else img
+    tc.assertGreater(float(rgb.std()), 0.02, f"{path}: blank")
+    flat = rgb.reshape(-1, rgb.shape[-1]) if rgb.ndim == 3 else rgb.reshape(-1, 1)
+    tc.assertGreater(len(numpy.unique(flat[::7], axis=0)), 8, f"{path}: nearly one colour")
+
+
+class ReportTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="mindgraph_report_test_")
+        for sub, exp, model, metab, world, seed in RUNS:
+            make_run(os.path.join(cls.tmp, sub), exp, model, metab, world, seed)
+        cls.out = os.path.join(cls.tmp, "out")
+        cls.proc = run_report(os.path.join(cls.tmp, "sweep", "exp01"),
+                              os.path.join(cls.tmp, "sweep", "exp10"),
+                              os.path.join(cls.tmp, "single", "exp06"),
+                              "--out", cls.out, "--window", "50", "--trace-test", "3")
+
+    @classmethod
+    def tearDownClass(cls):
+        if os.environ.get("MINDGRAPH_KEEP_TEST_OUTPUT"):
+            print(f"\ntest output kept in {cls.tmp}")
+        else:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def copy_run(self, sub, name):
+        dst = os.path.join(self.tmp, "cases", name)
+        shutil.rmtree(dst, ignore_errors=True)
+        shutil.copytree(os.path.join(self.tmp, sub), dst)
+        return dst
+
+    # --- the successful report -----------------------------------------------------------
+    def test_exit_status_and_index_path(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        printed = self.proc.stdout.strip().splitlines()[-1]
+        self.assertTrue(os.path.samefile(printed, os.path.join(self.out, "index.html")))
+
+    def test_expected_files_exist(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        expected = ["index.html", "summary.csv", "summary_runs.csv"]
+        expected += [f"{s}.{ext}" for s in SUMMARY for ext in ("png", "svg")]
+        for _, exp, _, _, _, seed in RUNS:
+            expected += [f"{exp}_seed{seed}/{f}.{ext}" for f in PER_RUN for ext in ("png", "svg")]
+        for rel in expected:
+            self.assertTrue(os.path.isfile(os.path.join(self.out, rel)), rel)
+        leftovers = [f for _, _, files in os.walk(self.out) for f in files if ".tmp" in f]
+        self.assertEqual(leftovers, [], "temporary files left behind")
+
+    def test_pngs_valid_and_not_blank(self):
+        pngs = [os.path.join(d, f) for d, _, files in os.walk(self.out)
+                for f in files if f.endswith(".png")]
+        self.assertEqual(len(pngs), len(SUMMARY) + len(RUNS) * len(PER_RUN))
+        for p in pngs:
+            with self.subTest(png=os.path.relpath(p, self.out)):
+                assert_png_ok(self, p)
+
+    def test_svgs_parse(self):
+        for d, _, files in os.walk(self.out):
+            for f in files:
+                if f.endswith(".svg"):
+                    root = ET.parse(os.path.join(d, f)).getroot()
+                    self.assertTrue(root.tag.endswith("svg"), f)
+
+    def test_summary_numbers(self):
+        rows = {r["experiment"]: r for r in read_rows(os.path.join(self.out, "summary.csv"))}
+        self.assertEqual(sorted(rows), ["EXP01", "EXP06", "EXP10"])
+        groups = {}
+        for sub, exp, *_ in RUNS:
+            groups.setdefault(exp, []).append(expected_run(os.path.join(self.tmp, sub)))
+        for exp, runs in groups.items():
+            with self.subTest(experiment=exp):
+                row = rows[exp]
+                drives = [r["mean_drive"] for r in runs]
+                self.assertAlmostEqual(float(row["mean_test_drive"]), statistics.fmean(drives),
+                                       places=9)
+                k_text, n_text = row["test_survival"].split("/")
+                ks = [r["survived"] for r in runs]
+                self.assertAlmostEqual(float(k_text), statistics.fmean(ks), places=9)
+                self.assertEqual(int(n_text), TESTS)
+                names = runs[0]["names"]
+                pooled = {n: sum(r["sums"][n] for r in runs) for n in names}
+                self.assertEqual(row["most_visited_test"], top_stations(names, pooled))
+                seeds = sorted(r["meta"]["seed"] for r in runs)
+                self.assertEqual(row["seeds"], " ".join(map(str, seeds)))
+                times = [r["meta"]["train_wall_time_s"] for r in runs]
+                self.assertAlmostEqual(float(row["train_wall_time_s"]),
+                                       statistics.fmean(times), places=9)
+                sps = [r["meta"]["steps_per_second"] for r in runs]
+                self.assertAlmostEqual(float(row["steps_per_second"]) / statistics.fmean(sps),
+                                       1.0, places=9)
+                if len(runs) > 1:
+                    self.assertAlmostEqual(float(row["mean_test_drive_std"]),
+                                           statistics.stdev(drives), places=9)
+                    self.assertAlmostEqual(float(row["test_survival_std"] or 0),
+                                           statistics.stdev(ks), places=9)
+                else:
+                    self.assertEqual(row["mean_test_drive_std"], "")
+                    self.assertEqual(row["test_survival"], f"{ks[0]}/{TESTS}")
+                self.assertEqual(row["model"], runs[0]["meta"]["model"])
+                self.assertEqual(row["metabolism"], runs[0]["meta"]["world"]["metabolism_name"])
+                self.assertEqual(row["world"], runs[0]["meta"]["world"]["world_name"])
+
+    def test_summary_runs_numbers(self):
+        rows = {r["run_id"]: r for r in read_rows(os.path.join(self.out, "summary_runs.csv"))}
+        self.assertEqual(len(rows), len(RUNS))
+        for sub, exp, _, _, _, seed in RUNS:
+            e = expected_run(os.path.join(self.tmp, sub))
+            row = rows[f"{exp}_seed{seed}"]
+            self.assertAlmostEqual(float(row["mean_test_drive"]), e["mean_drive"], places=12)
+            self.assertEqual(row["test_survival"], f"{e['survived']}/{e['n']}")
+            self.assertEqual(row["most_visited_test"], top_stations(e["names"], e["sums"]))
+            self.assertEqual(row["completed"], "1")
+            self.assertEqual(int(row["train_episodes"]), EPISODES)
+
+    def test_index_html_links(self):
+        path = os.path.join(self.out, "index.html")
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        p = LinkParser()
+        p.feed(text)
+        local = [u for u in p.imgs + p.hrefs if not u.startswith("#")]
+        for u in local:
+            self.assertNotRegex(u, r"^[a-z]+:", f"non-relative link {u}")
+            from urllib.parse import unquote
+            self.assertTrue(os.path.exists(os.path.join(self.out, unquote(u))), u)
+        self.assertEqual(p.scripts, [], "index.html must not load scripts or stylesheets")
+        self.assertNotIn("http://", text)
+        self.assertNotIn("https://", text)
+        referenced = {os.path.normpath(u) for u in p.imgs}
+        pngs = {os.path.relpath(os.path.join(d, f), self.out)
+                for d, _, files in os.walk(self.out) for f in files if f.endswith(".png")}
+        self.assertEqual(pngs - referenced, set(), "PNGs not shown in index.html")
+        for _, exp, _, _, _, seed in RUNS:
+            self.assertIn(f"{exp} (", text)
+            self.assertIn(f"seed {seed}", text)
+
+    def test_trace_test_option(self):
+        with open(os.path.join(self.out, "index.html"), encoding="utf-8") as f:
+            self.assertIn("(test 3)", f.read())
+
+    def test_survival_counts_include_deaths(self):
+        e = expected_run(os.path.join(self.tmp, "single", "exp06"))
+        self.assertLess(e["survived"], e["n"], "the fake fast run should lose some tests")
+        rows = {r["experiment"]: r for r in read_rows(os.path.join(self.out, "summary.csv"))}
+        self.assertEqual(rows["EXP06"]["test_survival"], f"{e['survived']}/{e['n']}")
+
+    def test_tied_stations_joined_with_slash(self):
+        d = self.copy_run("sweep/exp10/seed42", "tie")
+        p = os.path.join(d, "test.csv")
+        rows = read_rows(p)
+        for r in rows:
+            r["visits_A"], r["visits_B"], r["visits_C"], r["visits_D"] = "5", "0", "5", "1"
+        with open(p, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]), lineterminator="\n")
+            w.writeheader()
+            w.writerows(rows)
+        out = os.path.join(self.tmp, "out_tie")
+        proc = run_report(d, "--out", out, "--formats", "png")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        row = read_rows(os.path.join(out, "summary_runs.csv"))[0]
+        self.assertEqual(row["most_visited_test"], "A/C")
+
+    # --- module-level unit checks ------------------------------------------------------
+    def test_window_stats(self):
+        spec = importlib.util.spec_from_file_location("mindgraph_report", REPORT)
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        v = numpy.arange(10, dtype=float)
+        x, m, s = mod.window_stats(v, 4)
+        self.assertEqual(list(m), [1.5, 5.5, 8.5])
+        self.assertAlmostEqual(s[0], statistics.pstdev([0, 1, 2, 3]))
+        self.assertEqual(list(x), [1.5, 5.5, 8.5])
+
+    # --- incomplete runs and options ---------------------------------------------------
+    def test_incomplete_run_is_flagged(self):
+        inc = os.path.join(self.tmp, "cases", "incomplete")
+        shutil.rmtree(inc, ignore_errors=True)
+        make_run(inc, "EXP03", "M1", "fast", "same", 5, "--incomplete")
+        out = os.path.join(self.tmp, "out_incomplete")
+        proc = run_report(inc, os.path.join(self.tmp, "single", "exp06"), "--out", out,
+                          "--formats", "png")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        rows = {r["experiment"]: r for r in read_rows(os.path.join(out, "summary.csv"))}
+        self.assertEqual(rows["EXP03"]["completed"], "0/1")
+        self.assertEqual(rows["EXP06"]["completed"], "1/1")
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("incomplete", text)
+        self.assertTrue(os.path.isfile(os.path.join(out, "EXP03_seed5", "training.png")))
+        self.assertFalse(os.path.exists(os.path.join(out, "EXP03_seed5", "test_drive.png")))
+        self.assertFalse(os.path.exists(os.path.join(out, "EXP06_seed7", "training.svg")))
+
+    # --- errors ------------------------------------------------------------------------
+    def assert_fails(self, proc, *needles):
+        self.assertEqual(proc.returncode, 2, proc.stdout + proc.stderr)
+        for n in needles:
+            self.assertIn(n, proc.stderr)
+
+    def test_bad_header_names_file_and_line(self):
+        d = self.copy_run("single/exp06", "bad_header")
+        p = os.path.join(d, "train.csv")
+        with open(p) as f:
+            lines = f.readlines()
+        lines[0] = lines[0].replace("reward,", "rewards,", 1)
+        with open(p, "w") as f:
+            f.writelines(lines)
+        out = os.path.join(self.tmp, "out_bad_header")
+        proc = run_report(d, "--out", out)
+        self.assert_fails(proc, p, "line 1")
+        self.assertFalse(os.path.exists(out), "output written despite the error")
+
+    def test_bad_row_names_file_and_line(self):
+        d = self.copy_run("single/exp06", "bad_row")
+        p = os.path.join(d, "train.csv")
+        with open(p) as f:
+            lines = f.readlines()
+        lines[4] = lines[4].rsplit(",", 1)[0] + "\n"  # line 5: one column short
+        with open(p, "w") as f:
+            f.writelines(lines)
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_bad_row"))
+        self.assert_fails(proc, p, "line 5", "columns")
+
+    def test_non_numeric_value_names_line(self):
+        d = self.copy_run("single/exp06", "bad_value")
+        p = os.path.join(d, "test.csv")
+        with open(p) as f:
+            lines = f.readlines()
+        fields = lines[6].split(",")
+        fields[4] = "abc"
+        lines[6] = ",".join(fields)
+        with open(p, "w") as f:
+            f.writelines(lines)
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_bad_value"))
+        self.assert_fails(proc, p, "line 7", "mean_drive")
+
+    def test_missing_run_json_names_path(self):
+        d = self.copy_run("single/exp06", "no_run_json")
+        os.remove(os.path.join(d, "run.json"))
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_no_json"))
+        self.assert_fails(proc, os.path.join(d, "run.json"))
+
+    def test_missing_run_json_inside_sweep(self):
+        sweep = os.path.join(self.tmp, "cases", "sweep_missing")
+        shutil.rmtree(sweep, ignore_errors=True)
+        shutil.copytree(os.path.join(self.tmp, "sweep", "exp01"), sweep)
+        os.remove(os.path.join(sweep, "seed11", "run.json"))
+        proc = run_report(sweep, "--out", os.path.join(self.tmp, "out_sweep_missing"))
+        self.assert_fails(proc, os.path.join(sweep, "seed11", "run.json"))
+
+    def test_malformed_run_json(self):
+        d = self.copy_run("single/exp06", "bad_json")
+        p = os.path.join(d, "run.json")
+        with open(p, "a") as f:
+            f.write("}\n")
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_bad_json"))
+        self.assert_fails(proc, p, "line")
+
+    def test_run_json_missing_key(self):
+        d = self.copy_run("single/exp06", "json_key")
+        p = os.path.join(d, "run.json")
+        with open(p) as f:
+            meta = json.load(f)
+        del meta["protocol"]["test_max_steps"]
+        with open(p, "w") as f:
+            json.dump(meta, f)
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_json_key"))
+        self.assert_fails(proc, p, "protocol.test_max_steps")
+
+    def test_missing_csv_of_completed_run(self):
+        d = self.copy_run("single/exp06", "no_test_csv")
+        os.remove(os.path.join(d, "test.csv"))
+        proc = run_report(d, "--out", os.path.join(self.tmp, "out_no_test"))
+        self.assert_fails(proc, os.path.join(d, "test.csv"), "missing")
+
+    def test_nonexistent_argument(self):
+        p = os.path.join(self.tmp, "does", "not", "exist")
+        proc = run_report(p, "--out", os.path.join(self.tmp, "out_none"))
+        self.assert_fails(proc, p)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

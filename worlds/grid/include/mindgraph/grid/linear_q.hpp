@@ -1,0 +1,89 @@
+#pragma once
+// The learner's mathematics (spec section 6): Q(s, a) = w_a . f(s) with one weight row per
+// action, the TD(0) Q-learning update, epsilon-greedy selection and the linear epsilon
+// schedule. Allocation-free per step.
+//
+// Bits: q_value is THE definition of Q. It sums w[a][i] * f[i] sequentially in feature
+// order, starting from +0.0, with no FMA (the project compiles with -ffp-contract=off). It
+// skips features that are exactly 0: for finite weights, adding w * 0.0 (= +-0.0) to the sum
+// never changes it, so the result is bit-identical to the plain dense loop; only a weight
+// that is already inf or NaN (a diverged run) would differ. Feature vectors here are sparse
+// (about 10 of 50 non-zero), which makes this several times faster than the dense loop.
+#include <Eigen/Core>
+
+#include "mindgraph/random.hpp"
+
+namespace mindgraph::grid {
+
+/// actions x features, row-major: row a is contiguous, as in the weight files.
+using Weights = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+enum class WeightInit {
+  Paper,  // U(0.001, 0.009)
+  Code,   // U(0, 0.01), the authors' code
+};
+
+/// Fills w (already sized actions x features) row by row, feature by feature within a row,
+/// each weight one rng.uniform(lo, hi) draw: lo + (hi - lo) * uniform().
+void init_weights(Weights& w, WeightInit init, Rng& rng);
+
+/// Q(s, a) = sum over i, in order, of w(a, i) * f[i]; f has w.cols() entries.
+inline double q_value(const Weights& w, int action, const double* f) {
+  const double* row = w.data() + static_cast<Eigen::Index>(action) * w.cols();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < w.cols(); ++i) {
+    if (f[i] != 0.0) sum += row[i] * f[i];
+  }
+  return sum;
+}
+
+/// out[a] = q_value(w, a, f) for every action (same bits; the actions are interleaved).
+void q_values(const Weights& w, const double* f, double* out);
+
+/// max over a of q_value(w, a, f).
+double max_q(const Weights& w, const double* f);
+
+/// The action with the largest value; the lowest index among equal ones.
+inline int greedy(const double* q, int n) {
+  int best = 0;
+  for (int a = 1; a < n; ++a) {
+    if (q[a] > q[best]) best = a;
+  }
+  return best;
+}
+
+enum class Terminal {
+  Bootstrap,  // the authors: the target is r + gamma * max Q(s', .) even on the dying step
+  Proper,     // the target is r alone on a terminal (dying) step
+};
+
+/// One Q-learning step on the weight row of `action`:
+///   target = reward + gamma * max_a' Q(s', a')   (Proper and terminal: target = reward,
+///                                                 and f_next is not read, may be null)
+///   delta  = target - q_sa
+///   w(action, i) += (alpha * delta) * f[i]       for every i (exact zeros skipped: no-ops)
+/// max Q(s', .) uses the weights before the update, as the authors' code does. q_sa is
+/// Q(s, action) computed when the action was chosen. Returns delta. An episode cut by the
+/// step limit is not terminal: pass terminal = true only for death.
+double td_update(Weights& w, const double* f, int action, double reward, const double* f_next,
+                 bool terminal, Terminal mode, double alpha, double gamma, double q_sa);
+
+/// Linear decay: after each episode epsilon = max(floor, epsilon - 1 / total_episodes),
+/// computed by repeated subtraction as the authors' code does (so the bits of epsilon after
+/// n episodes are those of n subtractions, not of start - n / total).
+struct EpsilonSchedule {
+  double start = 1.0;
+  double floor = 0.01;
+  long total_episodes = 25000;
+  /// The epsilon after one more episode.
+  double next(double eps) const;
+  /// The epsilon used in episode `episodes_done` (0-based): start after 0 episodes.
+  double after(long episodes_done) const;
+};
+
+/// Draws one rng.uniform(); if it is < eps, returns rng.uniform_int(0, n - 1) (a second
+/// draw); else greedy(q, n). The first draw happens even when eps is 0, so the stream does not
+/// depend on eps; the test phase calls greedy() and draws nothing.
+int epsilon_greedy(const double* q, int n, double eps, Rng& rng);
+
+}  // namespace mindgraph::grid

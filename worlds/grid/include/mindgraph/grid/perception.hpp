@@ -1,0 +1,82 @@
+#pragma once
+// What the agent perceives of the grid world (spec section 4, as in the authors' code):
+// the station it is in, the distances to the stations, the nearest one and its direction,
+// and which stations it can see. Inline and allocation-free: called every cycle.
+#include <cmath>
+#include <limits>
+
+#include "mindgraph/grid/world.hpp"
+
+namespace mindgraph::grid {
+
+/// True when (x, y) is one of the station's cells.
+inline bool inside(const Station& s, int x, int y) {
+  return x >= s.x0 && x < s.x0 + s.width && y >= s.y0 && y < s.y0 + s.height;
+}
+
+/// The index of the first station whose block holds (x, y); -1 outside every station.
+inline int station_at(const GridWorldConfig& cfg, int x, int y) {
+  const int n = static_cast<int>(cfg.stations.size());
+  for (int j = 0; j < n; ++j) {
+    if (inside(cfg.stations[j], x, y)) return j;
+  }
+  return -1;
+}
+
+/// The distance from cell (x, y) to the station's centre (x0 + (width-1)/2, y0 +
+/// (height-1)/2), which is the spec's (x0 + 0.5, y0 + 0.5) for 2 x 2 blocks. It counts as 0
+/// (the agent is at the station) when it is below 1 (Euclidean) or at most 1 (Manhattan), the
+/// spec's rule, and on every cell of the block. For the spec's 2 x 2 blocks both say the same
+/// (exactly the block's four cells); the second only matters for blocks of 3 or more cells a
+/// side, whose corners are farther than 1 from the centre. All values are exact in doubles.
+inline double distance_to(const GridWorldConfig& cfg, const Station& s, int x, int y) {
+  if (inside(s, x, y)) return 0.0;
+  const double dx = x - (s.x0 + (s.width - 1) / 2.0);
+  const double dy = y - (s.y0 + (s.height - 1) / 2.0);
+  if (cfg.distance == GridWorldConfig::Distance::Manhattan) {
+    const double d = std::fabs(dx) + std::fabs(dy);
+    return d <= 1.0 ? 0.0 : d;
+  }
+  const double d = std::sqrt(dx * dx + dy * dy);
+  return d < 1.0 ? 0.0 : d;
+}
+
+struct NearestStation {
+  int index;        // -1 when the world has no station
+  double distance;  // +infinity when the world has no station
+};
+
+/// The nearest station: the first one, in station order, with a strictly smaller distance
+/// (ties go to the earlier station).
+inline NearestStation nearest_station(const GridWorldConfig& cfg, int x, int y) {
+  NearestStation best{-1, std::numeric_limits<double>::infinity()};
+  const int n = static_cast<int>(cfg.stations.size());
+  for (int j = 0; j < n; ++j) {
+    const double d = distance_to(cfg, cfg.stations[j], x, y);
+    if (d < best.distance) best = {j, d};
+  }
+  return best;
+}
+
+/// Which way to move toward a station. Named after the move, so `right` means the station
+/// lies at larger x. Inside the station's columns (rows) the left/right (up/down) bits are 0.
+struct DirectionBits {
+  bool up = false;
+  bool down = false;
+  bool left = false;
+  bool right = false;
+  friend bool operator==(const DirectionBits&, const DirectionBits&) = default;
+};
+
+/// The spec's bits for a block (y0, x0): right = x < x0; left = x > x0 + width - 1;
+/// up = y < y0; down = y > y0 + height - 1.
+inline DirectionBits direction_to(const Station& s, int x, int y) {
+  return DirectionBits{y < s.y0, y > s.y0 + s.height - 1, x > s.x0 + s.width - 1, x < s.x0};
+}
+
+/// A station is seen when its distance (as distance_to gives it) is <= the field of view.
+inline bool sees(const GridWorldConfig& cfg, double distance) {
+  return distance <= cfg.field_of_view;
+}
+
+}  // namespace mindgraph::grid

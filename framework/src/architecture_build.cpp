@@ -63,7 +63,8 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
       Memory& memory = m.container
                            ? static_cast<Memory&>(mind->create_container(m.name, *m.type, m.policy))
                            : mind->create_memory(m.name, *m.type);
-      if (m.initial.IsDefined() && m.type->from_yaml) m.type->from_yaml(memory, m.initial);
+      if (m.declares_initial && m.initial.IsDefined() && !m.initial.IsNull() && m.type->from_yaml)
+        m.type->from_yaml(memory, m.initial);
       for (const auto& g : m.groups) mind->add_to_group(g, memory);
     } catch (const InputError& e) {
       add_all(problems, e);

@@ -154,8 +154,8 @@ void Mind::thread_loop(std::size_t index) {
           std::lock_guard lock(error_mutex_);
           if (!first_error_) first_error_ = std::current_exception();
         }
-        failed_.store(true, std::memory_order_release);
         stop_requested_ = true;
+        failed_.store(true, std::memory_order_release);
         for (auto& other : workers_) {
           if (other.get() == &w) continue;
           { std::lock_guard lock(other->mutex); }  // no lost wake-up

@@ -1,9 +1,8 @@
 // The feature vector (spec section 6): sizes, names, values of known states in the 50- and
 // 46-feature layouts, and the `features:` YAML reader.
-#include <catch2/catch.hpp>
-
 #include <yaml-cpp/yaml.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "mindgraph/diagnostics.hpp"
@@ -54,8 +53,8 @@ TEST_CASE("grid: feature sizes and names", "[grid]") {
   REQUIRE(m1.size(cfg) == 46);
   const auto names = full.names(cfg);
   REQUIRE(names.size() == 50);
-  const std::vector<std::string> head = {"D1",   "MinDist", "Up",   "Down", "Left",
-                                         "Right", "SeeA",   "SeeB", "SeeC", "SeeD"};
+  const std::vector<std::string> head = {"D1",    "MinDist", "Up",   "Down", "Left",
+                                         "Right", "SeeA",    "SeeB", "SeeC", "SeeD"};
   REQUIRE(std::vector<std::string>(names.begin(), names.begin() + 10) == head);
   REQUIRE(names[10] == "Y0");
   REQUIRE(names[29] == "Y19");
@@ -73,9 +72,10 @@ TEST_CASE("grid: feature sizes and names", "[grid]") {
   REQUIRE(full.size(small) == 2 + 1 + 4 + 1 + 3 + 7);
   REQUIRE(full.names(small)[1] == "D2");
   REQUIRE(describe(full, small) == "D1, D2, MinDist, Up, Down, Left, Right, SeeA, Y0..Y2, X0..X6");
-  REQUIRE(FeatureLayout{.drive = false, .min_dist = false, .direction = false, .see = false,
-                        .onehot_y = false}
-              .size(cfg) == 20);
+  REQUIRE(
+      FeatureLayout{
+          .drive = false, .min_dist = false, .direction = false, .see = false, .onehot_y = false}
+          .size(cfg) == 20);
 }
 
 TEST_CASE("grid: the feature vector of a known state, 50 and 46 features", "[grid]") {
@@ -124,9 +124,11 @@ TEST_CASE("grid: features: reads a mapping or an ordered list of groups", "[grid
   REQUIRE(parse("features: {drive_mode: absolute}") == FeatureLayout{.absolute_drive = true});
   REQUIRE(parse("features: [drive, min_dist, direction, onehot_y, onehot_x]") ==
           FeatureLayout{.see = false});
-  REQUIRE(parse("features: [absolute_drive, see]") ==
-          FeatureLayout{.absolute_drive = true, .min_dist = false, .direction = false,
-                        .onehot_y = false, .onehot_x = false});
+  REQUIRE(parse("features: [absolute_drive, see]") == FeatureLayout{.absolute_drive = true,
+                                                                    .min_dist = false,
+                                                                    .direction = false,
+                                                                    .onehot_y = false,
+                                                                    .onehot_x = false});
   const FeatureLayout l{.absolute_drive = true, .see = false};
   REQUIRE(parse_feature_layout(to_yaml(l), "run.json") == l);
   REQUIRE(parse_feature_layout(to_yaml(FeatureLayout{.drive = false}), "x") ==
@@ -139,9 +141,9 @@ TEST_CASE("grid: features: errors name the line, the path and the valid values",
                    Contains("did you mean 'absolute'?"));
   REQUIRE_THAT(layout_error("features:\n  see: maybe\n"),
                Contains("arch.yaml:2:8") && Contains("true or false"));
-  REQUIRE_THAT(layout_error("features:\n  sea: false\n"),
-               Contains("arch.yaml:2:3") && Contains("unknown key 'sea'") &&
-                   Contains("did you mean 'see'?"));
+  REQUIRE_THAT(layout_error("features:\n  sea: false\n"), Contains("arch.yaml:2:3") &&
+                                                              Contains("unknown key 'sea'") &&
+                                                              Contains("did you mean 'see'?"));
   REQUIRE_THAT(layout_error("features: [min_dist, drive]\n"),
                Contains("features[1]") && Contains("out of order"));
   REQUIRE_THAT(layout_error("features: [drive, drive]\n"), Contains("repeated"));

@@ -1,7 +1,6 @@
 // The linear Q-learner: Q values (bit-exact against the dense loop), greedy ties, the TD
 // update in both terminal modes, weight initialisation and the epsilon schedule.
 #include <catch2/catch.hpp>
-
 #include <vector>
 
 #include "mindgraph/grid/features.hpp"

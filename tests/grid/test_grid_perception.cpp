@@ -1,7 +1,6 @@
 // Perception: distances (both measures, the "counts as 0" rule), the nearest station and its
 // tie rule, direction bits and See bits (spec section 4).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "mindgraph/grid/perception.hpp"

@@ -1,9 +1,8 @@
 // The authors' weight-file format: round trip to the bit, and each malformed file rejected
 // with a message naming the file, the line and what was expected.
-#include <catch2/catch.hpp>
-
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -46,7 +45,8 @@ std::string rows(int lines, int n) {
 
 std::vector<Diagnostic> errors_of(const std::string& path, int features = 50) {
   try {
-    read_weights(path, 5, features, "D1, MinDist, Up, Down, Left, Right, SeeA, SeeB, SeeC, SeeD, Y0..Y19, X0..X19");
+    read_weights(path, 5, features,
+                 "D1, MinDist, Up, Down, Left, Right, SeeA, SeeB, SeeC, SeeD, Y0..Y19, X0..X19");
   } catch (const InputError& e) {
     return e.diagnostics();
   }
@@ -127,8 +127,7 @@ TEST_CASE("grid: weights: the wrong number of lines", "[grid]") {
   REQUIRE_THAT(message_of(dir.file("six.csv", rows(6, 50))), Contains("has 6 lines"));
 }
 
-TEST_CASE("grid: weights: a line with the wrong number of weights names both counts",
-          "[grid]") {
+TEST_CASE("grid: weights: a line with the wrong number of weights names both counts", "[grid]") {
   TempDir dir;
   // The published M1 weights (46) read into the full 50-feature layout.
   const std::string path =
@@ -138,9 +137,10 @@ TEST_CASE("grid: weights: a line with the wrong number of weights names both cou
   REQUIRE(ds[0].where.file == path);
   REQUIRE(ds[0].where.line == 3);
   const std::string msg = ds[0].str();
-  REQUIRE_THAT(msg, Contains(path + ":3") &&
-                        Contains("line 3 has 46 weights, the architecture's feature layout has 50") &&
-                        Contains("(D1, MinDist, Up, Down, Left, Right, SeeA"));
+  REQUIRE_THAT(msg,
+               Contains(path + ":3") &&
+                   Contains("line 3 has 46 weights, the architecture's feature layout has 50") &&
+                   Contains("(D1, MinDist, Up, Down, Left, Right, SeeA"));
   // Every such line is reported; when all lines have the same count, once.
   REQUIRE(errors_of(dir.file("two.csv", rows(3, 50) + rows(2, 49))).size() == 2);
   const auto all = errors_of(dir.file("all46.csv", rows(5, 46)));
@@ -151,8 +151,7 @@ TEST_CASE("grid: weights: a line with the wrong number of weights names both cou
                Contains("line 2 has 0 weights"));
 }
 
-TEST_CASE("grid: weights: a field that is not a number names line, weight and column",
-          "[grid]") {
+TEST_CASE("grid: weights: a field that is not a number names line, weight and column", "[grid]") {
   TempDir dir;
   const std::string path = dir.file("bad.csv", rows(1, 3) + "1,2,abc\n" + rows(3, 3));
   try {
@@ -186,7 +185,10 @@ TEST_CASE("grid: weights: NaN and infinities are rejected", "[grid]") {
 TEST_CASE("grid: weights: binary content is named as such", "[grid]") {
   TempDir dir;
   std::string garbage = "0.5,0.2\n";
-  garbage += std::string("\x7f" "ELF\x02\x01\x01\x00\x00\x00", 10);
+  garbage += std::string(
+      "\x7f"
+      "ELF\x02\x01\x01\x00\x00\x00",
+      10);
   const std::string path = dir.file("weights.bin", garbage);
   const std::string msg = message_of(path);
   REQUIRE_THAT(msg, Contains(path + ":2:5") && Contains("binary content (byte 0x02)"));

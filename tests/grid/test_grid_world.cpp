@@ -1,7 +1,6 @@
 // The grid world's dynamics: membership, moves, the energy update order, death, resets,
 // slips and closed stations (spec section 3).
 #include <catch2/catch.hpp>
-
 #include <set>
 
 #include "mindgraph/grid/perception.hpp"
@@ -53,8 +52,7 @@ TEST_CASE("grid: the reference worlds hold the spec's stations and values", "[gr
   }
 }
 
-TEST_CASE("grid: station membership at each block's corners and just outside each edge",
-          "[grid]") {
+TEST_CASE("grid: station membership at each block's corners and just outside each edge", "[grid]") {
   const GridWorldConfig cfg = reference_world(Metabolism::Regular, WorldKind::Same);
   for (int j = 0; j < 4; ++j) {
     const Station& s = cfg.stations[j];
@@ -142,8 +140,7 @@ TEST_CASE("grid: death is decided after the recharge, at energy <= 0", "[grid]")
   REQUIRE(in_a.dead);
 }
 
-TEST_CASE("grid: a slow agent that never recharges dies at step 300, energy -1.574e-13",
-          "[grid]") {
+TEST_CASE("grid: a slow agent that never recharges dies at step 300, energy -1.574e-13", "[grid]") {
   const GridWorldConfig cfg = reference_world(Metabolism::Slow, WorldKind::Same);
   GridState s = at(cfg, 10, 10, 30);
   for (int t = 1; t < 300; ++t) {
@@ -203,8 +200,7 @@ TEST_CASE("grid: reset covers the whole grid and the whole initial range", "[gri
   REQUIRE(ys.size() == 20);
 }
 
-TEST_CASE("grid: place and place_at_homeostasis start an episode without randomness",
-          "[grid]") {
+TEST_CASE("grid: place and place_at_homeostasis start an episode without randomness", "[grid]") {
   const GridWorldConfig cfg = reference_world(Metabolism::Regular, WorldKind::Same);
   GridState s;
   place_at_homeostasis(cfg, s, 4, 3);

@@ -1,8 +1,8 @@
 // The `world:` mapping: the shorthands of the experiment files, custom stations, and every
 // invalid world rejected with a message naming the line, column and YAML path.
-#include <catch2/catch.hpp>
-
 #include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/world_yaml.hpp"
@@ -48,8 +48,7 @@ TEST_CASE("grid: world: no world is the reference world", "[grid]") {
 TEST_CASE("grid: world: the experiment files' shorthands give the reference worlds", "[grid]") {
   REQUIRE(parse("world: {metabolism: slow, recharge: [1, 4, 3, 2], pleasure: [3, 2, 4, 1]}") ==
           reference_world(Metabolism::Slow, WorldKind::Different));
-  REQUIRE(parse("world: {metabolism: fast}") ==
-          reference_world(Metabolism::Fast, WorldKind::Same));
+  REQUIRE(parse("world: {metabolism: fast}") == reference_world(Metabolism::Fast, WorldKind::Same));
   REQUIRE(parse("world: {preset: different, metabolism: regular}") ==
           reference_world(Metabolism::Regular, WorldKind::Different));
   const GridWorldConfig custom = parse("world: {recharge: [1, 1, 1, 1]}");
@@ -109,7 +108,9 @@ world:
   REQUIRE(cfg.stations[1] ==
           Station{"Well", 9, 5, 3, 1, 2, 0, 1, {ClosedWindow{10, 20, 100}, ClosedWindow{5, 6, 0}}});
   REQUIRE(parse("world: {width: 30, height: 25, preset: same}").width == 30);
-  REQUIRE(parse("world: {stations: [{corner: [0, 0]}, {corner: [5, 5], need: 0}]}").stations[1].name == "B");
+  REQUIRE(
+      parse("world: {stations: [{corner: [0, 0]}, {corner: [5, 5], need: 0}]}").stations[1].name ==
+      "B");
 }
 
 TEST_CASE("grid: world: reading leaves the YAML tree as it was", "[grid]") {
@@ -138,8 +139,8 @@ TEST_CASE("grid: world: the resolved form reads back to the same world", "[grid]
     REQUIRE(parse_grid_world(resolved, "run.json") == cfg);
   }
   const std::string text = YAML::Dump(to_yaml(reference_world(Metabolism::Slow, WorldKind::Same)));
-  REQUIRE_THAT(text, Contains("decay: slow") && Contains("corner: [4, 2]") &&
-                         Contains("field_of_view: 6"));
+  REQUIRE_THAT(
+      text, Contains("decay: slow") && Contains("corner: [4, 2]") && Contains("field_of_view: 6"));
 }
 
 TEST_CASE("grid: world: a station outside the grid", "[grid]") {
@@ -148,10 +149,11 @@ TEST_CASE("grid: world: a station outside the grid", "[grid]") {
     - {name: A, corner: [0, 0]}
     - {name: B, corner: [5, 5]}
     - {name: C, corner: [19, 2]}
-)", 5, "world.stations[2].corner");
+)",
+                                5, "world.stations[2].corner");
   REQUIRE_THAT(msg, Contains("exp.yaml:5:") && Contains("station 'C' at corner [19, 2]") &&
-                        Contains("covers x 19..20, y 2..3") && Contains("outside the 20 x 20 grid") &&
-                        Contains("x 0..19, y 0..19"));
+                        Contains("covers x 19..20, y 2..3") &&
+                        Contains("outside the 20 x 20 grid") && Contains("x 0..19, y 0..19"));
   error("world: {stations: [{corner: [-1, 3]}]}", 1, "world.stations[0].corner");
   // The reference stations in a grid too small for them.
   const auto small = errors("world:\n  size: [10, 10]\n  preset: same\n");
@@ -168,13 +170,15 @@ TEST_CASE("grid: world: overlapping stations and duplicate names", "[grid]") {
   stations:
     - {name: A, corner: [4, 2]}
     - {name: B, corner: [5, 3]}
-)", 4, "world.stations[1].corner");
+)",
+                                4, "world.stations[1].corner");
   REQUIRE_THAT(msg, Contains("station 'B' (x 5..6, y 3..4) overlaps station 'A' (x 4..5, y 2..3"));
   const std::string dup = error(R"(world:
   stations:
     - {name: A, corner: [4, 2]}
     - {name: A, corner: [10, 10]}
-)", 4, "world.stations[1].name");
+)",
+                                4, "world.stations[1].name");
   REQUIRE_THAT(dup, Contains("duplicate station name 'A'"));
 }
 
@@ -207,9 +211,9 @@ TEST_CASE("grid: world: NaN, infinities and wrong types", "[grid]") {
                Contains("'.inf'"));
   REQUIRE_THAT(error("world:\n  field_of_view: far\n", 2, "world.field_of_view"),
                Contains("found 'far'"));
-  REQUIRE_THAT(error("world:\n  stations:\n    - {corner: [1.5, 2]}\n", 3,
-                     "world.stations[0].corner[0]"),
-               Contains("found '1.5'") && Contains("an integer"));
+  REQUIRE_THAT(
+      error("world:\n  stations:\n    - {corner: [1.5, 2]}\n", 3, "world.stations[0].corner[0]"),
+      Contains("found '1.5'") && Contains("an integer"));
   REQUIRE_THAT(error("world:\n  stations: {corner: [1, 2]}\n", 2, "world.stations"),
                Contains("a mapping") && Contains("a list of stations"));
   REQUIRE_THAT(error("world:\n  name: [a, b]\n", 2, "world.name"), Contains("a string"));
@@ -265,9 +269,10 @@ TEST_CASE("grid: world: needs and the stations that serve them", "[grid]") {
 }
 
 TEST_CASE("grid: world: closed windows", "[grid]") {
-  REQUIRE_THAT(error("world:\n  stations:\n    - corner: [1, 1]\n      closed: [{from: 5, to: 5}]\n",
-                     4, "world.stations[0].closed[0]"),
-               Contains("from 5, to 5") && Contains("0 <= from < to"));
+  REQUIRE_THAT(
+      error("world:\n  stations:\n    - corner: [1, 1]\n      closed: [{from: 5, to: 5}]\n", 4,
+            "world.stations[0].closed[0]"),
+      Contains("from 5, to 5") && Contains("0 <= from < to"));
   error("world:\n  stations:\n    - corner: [1, 1]\n      closed: [{from: 0, to: 10, period: 5}]\n",
         4, "world.stations[0].closed[0]");
   error("world:\n  stations:\n    - corner: [1, 1]\n      closed: [{from: 0}]\n", 4,

@@ -229,7 +229,8 @@ TEST_CASE("in a Mind, writers get members and picks come from the Mind's seed", 
                                       ReadPolicy::RandomProportional);
     mind.create_memory<double>("out");
     mind.add<rt::Counter>("low", Wiring{}.out("out", "box").param("eval", 0.25));
-    mind.add<rt::AddDelta>("high", Wiring{}.in("in", "out", true).out("out", "box"));
+    // Writes in + uniform() with evaluation uniform(), both from the Mind's stream.
+    mind.add<rt::RandomSource>("high", Wiring{}.in("in", "out", true).out("out", "box"));
     mind.add<rt::AddDelta>("reader", Wiring{}.in("in", "box").out("out", "out"));
     CHECK(box.size() == 2);
     CHECK(box.member(0).name() == "box.low");

@@ -128,7 +128,9 @@ class Mind {
 
   CycleContext& context() { return context_; }
   const CycleContext& context() const { return context_; }
+  /// The run's seeded stream (container picks and codelets' rng() in step()).
   Rng& rng() { return rng_; }
+  const Rng& rng() const { return rng_; }
   Observers& observers() { return observers_; }
   /// Stamp writes with wall time (one clock read per cycle). On by default.
   void set_wall_clock(bool on) { wall_clock_ = on; }

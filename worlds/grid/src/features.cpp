@@ -117,8 +117,8 @@ std::string describe(const FeatureLayout& layout, const GridWorldConfig& cfg) {
 namespace {
 
 // drive_mode is the name the architectures' feature codelet uses for `drive`.
-const std::vector<std::string> kGroupKeys = {"drive",    "drive_mode", "min_dist", "direction",
-                                             "see",      "onehot_y",   "onehot_x"};
+const std::vector<std::string> kGroupKeys = {"drive", "drive_mode", "min_dist", "direction",
+                                             "see",   "onehot_y",   "onehot_x"};
 const std::vector<std::string> kListNames = {"drive", "absolute_drive", "min_dist", "direction",
                                              "see",   "onehot_y",       "onehot_x"};
 

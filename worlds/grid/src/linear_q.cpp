@@ -75,7 +75,8 @@ double max_q(const Weights& w, const double* f) {
     return *std::max_element(q, q + w.rows());
   }
   double best = q_value(w, 0, f);
-  for (Eigen::Index a = 1; a < w.rows(); ++a) best = std::max(best, q_value(w, static_cast<int>(a), f));
+  for (Eigen::Index a = 1; a < w.rows(); ++a)
+    best = std::max(best, q_value(w, static_cast<int>(a), f));
   return best;
 }
 

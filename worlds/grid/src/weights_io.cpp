@@ -27,7 +27,8 @@ std::string read_all(const std::string& path) {
   if (!in) {
     throw InputError(Diagnostic{{path, 0, 0, {}},
                                 std::string("cannot open the weight file: ") + std::strerror(errno),
-                                "a readable file", {}});
+                                "a readable file",
+                                {}});
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -40,11 +41,16 @@ void check_text(const std::string& path, const std::string& text) {
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 && c != '\n' && c != '\r' && c != '\t') {
-      throw InputError(Diagnostic{{path, line, column, {}},
-                                  fmt::format("binary content (byte 0x{:02x}); this is not a weight file", u),
-                                  "text: comma-separated numbers, one line per action", {}});
+      throw InputError(
+          Diagnostic{{path, line, column, {}},
+                     fmt::format("binary content (byte 0x{:02x}); this is not a weight file", u),
+                     "text: comma-separated numbers, one line per action",
+                     {}});
     }
-    if (c == '\n') ++line, column = 1; else ++column;
+    if (c == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
 }
 
@@ -112,8 +118,8 @@ std::string count_message(const std::string& which, int count, int expected,
   return msg;
 }
 
-void read_fields(const std::string& path, int line_no, const std::vector<Field>& fields,
-                 Weights& w, Diagnostics& d) {
+void read_fields(const std::string& path, int line_no, const std::vector<Field>& fields, Weights& w,
+                 Diagnostics& d) {
   for (std::size_t i = 0; i < fields.size(); ++i) {
     double v = 0;
     const std::string why = parse_number(fields[i].text, v);
@@ -137,7 +143,8 @@ Weights read_weights(const std::string& path, int expected_actions, int expected
   check_text(path, text);
   const std::vector<std::string> lines = split_lines(text);
   if (lines.empty()) {
-    throw InputError(Diagnostic{{path, 0, 0, {}}, "the weight file is empty",
+    throw InputError(Diagnostic{{path, 0, 0, {}},
+                                "the weight file is empty",
                                 fmt::format("{} lines (one per action: Stop, Up, Down, Left, "
                                             "Right) of {} weights",
                                             expected_actions, expected_features),
@@ -146,8 +153,9 @@ Weights read_weights(const std::string& path, int expected_actions, int expected
   Diagnostics d;
   const int n_lines = static_cast<int>(lines.size());
   if (n_lines != expected_actions) {
-    d.error({path, n_lines, 0, {}}, fmt::format("the weight file has {} lines", n_lines),
-            fmt::format("{} lines, one per action (Stop, Up, Down, Left, Right)", expected_actions));
+    d.error(
+        {path, n_lines, 0, {}}, fmt::format("the weight file has {} lines", n_lines),
+        fmt::format("{} lines, one per action (Stop, Up, Down, Left, Right)", expected_actions));
   }
   std::vector<std::vector<Field>> fields;
   bool same_wrong_count = true;  // every line has the same wrong count: one message says it
@@ -156,7 +164,8 @@ Weights read_weights(const std::string& path, int expected_actions, int expected
     same_wrong_count = same_wrong_count && field_count(fields.back()) != expected_features &&
                        field_count(fields.back()) == field_count(fields.front());
   }
-  const std::string per_line = fmt::format("{} comma-separated numbers per line", expected_features);
+  const std::string per_line =
+      fmt::format("{} comma-separated numbers per line", expected_features);
   if (same_wrong_count && n_lines > 1) {
     d.error({path, 1, 0, {}},
             count_message(fmt::format("each of the {} lines has", n_lines),

@@ -136,8 +136,8 @@ void reset(const GridWorldConfig& cfg, GridState& s, Rng& rng) {
   check_need_count(cfg);
   s.level.fill(0.0);
   for (std::size_t i = 0; i < cfg.needs.size(); ++i) {
-    s.level[i] = static_cast<double>(rng.uniform_int(cfg.needs[i].initial_min,
-                                                     cfg.needs[i].initial_max));
+    s.level[i] =
+        static_cast<double>(rng.uniform_int(cfg.needs[i].initial_min, cfg.needs[i].initial_max));
   }
   const int x = static_cast<int>(rng.uniform_int(0, cfg.width - 1));
   const int y = static_cast<int>(rng.uniform_int(0, cfg.height - 1));

@@ -16,10 +16,11 @@ using detail::child;
 using detail::item;
 
 const std::vector<std::string> kWorldKeys = {
-    "type",     "name",     "size",          "width",    "height",          "metabolism",
-    "energy",   "needs",    "preset",        "stations", "recharge",        "pleasure",
-    "field_of_view",        "distance",      "slip_probability"};
-const std::vector<std::string> kNeedKeys = {"name", "max", "min", "homeostasis", "decay", "initial"};
+    "type",       "name",     "size",          "width",    "height",
+    "metabolism", "energy",   "needs",         "preset",   "stations",
+    "recharge",   "pleasure", "field_of_view", "distance", "slip_probability"};
+const std::vector<std::string> kNeedKeys = {"name",        "max",   "min",
+                                            "homeostasis", "decay", "initial"};
 const std::vector<std::string> kEnergyKeys = {"max", "min", "homeostasis", "initial"};
 const std::vector<std::string> kStationKeys = {"name",     "corner", "size",  "recharge",
                                                "pleasure", "need",   "closed"};
@@ -185,10 +186,10 @@ class WorldParser {
     for (std::size_t i = 0; i < cfg_.needs.size(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (cfg_.needs[i].name == cfg_.needs[j].name) {
-          r_.error(list[i], item("world.needs", i),
-                   fmt::format("duplicate need name '{}' (also world.needs[{}])",
-                               cfg_.needs[i].name, j),
-                   "a name per need");
+          r_.error(
+              list[i], item("world.needs", i),
+              fmt::format("duplicate need name '{}' (also world.needs[{}])", cfg_.needs[i].name, j),
+              "a name per need");
         }
       }
     }
@@ -268,7 +269,8 @@ class WorldParser {
   void read_station(const YAML::Node& n, const std::string& path) {
     const std::size_t index = cfg_.stations.size();
     Station s;
-    s.name = index < 26 ? std::string(1, static_cast<char>('A' + index)) : fmt::format("S{}", index);
+    s.name =
+        index < 26 ? std::string(1, static_cast<char>('A' + index)) : fmt::format("S{}", index);
     cfg_.stations.push_back(s);
     origins_.push_back(Origin{r_.at(n, path), r_.at(n, path), false});
     if (!r_.expect_map(n, path)) return;
@@ -280,7 +282,8 @@ class WorldParser {
     }
     read_corner(n, path, st);
     read_block_size(n, path, st);
-    if (n["recharge"].IsDefined()) read_recharge(n["recharge"], child(path, "recharge"), st.recharge);
+    if (n["recharge"].IsDefined())
+      read_recharge(n["recharge"], child(path, "recharge"), st.recharge);
     read_number(n, path, "pleasure", st.pleasure);
     if (n["need"].IsDefined()) read_station_need(n["need"], child(path, "need"), st);
     if (n["closed"].IsDefined()) read_closed(n["closed"], child(path, "closed"), st);
@@ -360,12 +363,14 @@ class WorldParser {
   bool read_window(const YAML::Node& n, const std::string& p, ClosedWindow& win) {
     std::optional<int> from, to, period = 0;
     if (!n["from"].IsDefined() || !n["to"].IsDefined()) {
-      r_.error(n, p, "a closed window needs from and to", "{from: <step>, to: <step>, period: <steps>}");
+      r_.error(n, p, "a closed window needs from and to",
+               "{from: <step>, to: <step>, period: <steps>}");
       return false;
     }
     from = r_.integer(n["from"], child(p, "from"), "an integer step >= 0");
     to = r_.integer(n["to"], child(p, "to"), "an integer step > from");
-    if (n["period"].IsDefined()) period = r_.integer(n["period"], child(p, "period"), "an integer >= 0");
+    if (n["period"].IsDefined())
+      period = r_.integer(n["period"], child(p, "period"), "an integer >= 0");
     if (!from || !to || !period) return false;
     if (*from < 0 || *to <= *from || *period < 0 || (*period > 0 && *period < *to - *from)) {
       r_.error(n, p, fmt::format("found from {}, to {}, period {}", *from, *to, *period),
@@ -382,8 +387,8 @@ class WorldParser {
     const YAML::Node list = w[key];
     if (!list.IsDefined()) return;
     const std::string path = child("world", key);
-    const std::string expected = fmt::format("{} numbers, one per station ({})",
-                                             cfg_.stations.size(), station_names());
+    const std::string expected =
+        fmt::format("{} numbers, one per station ({})", cfg_.stations.size(), station_names());
     if (!r_.expect_list(list, path, expected)) return;
     if (list.size() != cfg_.stations.size()) {
       r_.error(list, path, fmt::format("found {} values", list.size()), expected);
@@ -411,7 +416,9 @@ class WorldParser {
     if (w["field_of_view"].IsDefined()) {
       const auto v = r_.number(w["field_of_view"], "world.field_of_view", "a finite number >= 0");
       if (v && *v >= 0) cfg_.field_of_view = *v;
-      if (v && *v < 0) r_.error(w["field_of_view"], "world.field_of_view", "found " + num(*v), "a finite number >= 0");
+      if (v && *v < 0)
+        r_.error(w["field_of_view"], "world.field_of_view", "found " + num(*v),
+                 "a finite number >= 0");
     }
     if (w["distance"].IsDefined()) read_distance(w["distance"]);
     if (w["slip_probability"].IsDefined()) {
@@ -475,29 +482,30 @@ class WorldParser {
     if (s.x0 >= 0 && s.y0 >= 0 && s.x0 + s.width <= cfg_.width && s.y0 + s.height <= cfg_.height) {
       return;
     }
-    diagnostics_.error(origins_[i].where,
-             fmt::format("station '{}' at corner [{}, {}] with size [{}, {}] covers {}, outside "
-                         "the {} x {} grid",
-                         s.name, s.x0, s.y0, s.width, s.height, cells(s), cfg_.width, cfg_.height),
-             fmt::format("cells within x 0..{}, y 0..{}", cfg_.width - 1, cfg_.height - 1));
+    diagnostics_.error(
+        origins_[i].where,
+        fmt::format("station '{}' at corner [{}, {}] with size [{}, {}] covers {}, outside "
+                    "the {} x {} grid",
+                    s.name, s.x0, s.y0, s.width, s.height, cells(s), cfg_.width, cfg_.height),
+        fmt::format("cells within x 0..{}, y 0..{}", cfg_.width - 1, cfg_.height - 1));
   }
 
   void check_pair(std::size_t j, std::size_t i) {
     const Station& a = cfg_.stations[j];
     const Station& b = cfg_.stations[i];
     if (a.name == b.name) {
-      diagnostics_.error(origins_[i].name,
-               fmt::format("duplicate station name '{}' (also {})", b.name,
-                           origins_[j].name.yaml_path),
-               "a name per station");
+      diagnostics_.error(
+          origins_[i].name,
+          fmt::format("duplicate station name '{}' (also {})", b.name, origins_[j].name.yaml_path),
+          "a name per station");
     }
-    const bool overlap = a.x0 < b.x0 + b.width && b.x0 < a.x0 + a.width &&
-                         a.y0 < b.y0 + b.height && b.y0 < a.y0 + a.height;
+    const bool overlap = a.x0 < b.x0 + b.width && b.x0 < a.x0 + a.width && a.y0 < b.y0 + b.height &&
+                         b.y0 < a.y0 + a.height;
     if (overlap) {
       diagnostics_.error(origins_[i].where,
-               fmt::format("station '{}' ({}) overlaps station '{}' ({}, {})", b.name, cells(b),
-                           a.name, cells(a), origins_[j].where.yaml_path),
-               "stations on disjoint cells");
+                         fmt::format("station '{}' ({}) overlaps station '{}' ({}, {})", b.name,
+                                     cells(b), a.name, cells(a), origins_[j].where.yaml_path),
+                         "stations on disjoint cells");
     }
   }
 
@@ -564,8 +572,7 @@ YAML::Node to_yaml(const GridWorldConfig& cfg) {
   for (const Need& need : cfg.needs) n["needs"].push_back(need_yaml(need));
   for (const Station& s : cfg.stations) n["stations"].push_back(station_yaml(s, cfg));
   n["field_of_view"] = dbl(cfg.field_of_view);
-  n["distance"] =
-      cfg.distance == GridWorldConfig::Distance::Manhattan ? "manhattan" : "euclidean";
+  n["distance"] = cfg.distance == GridWorldConfig::Distance::Manhattan ? "manhattan" : "euclidean";
   n["slip_probability"] = dbl(cfg.slip_probability);
   return n;
 }

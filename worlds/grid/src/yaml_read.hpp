@@ -133,7 +133,9 @@ class YamlReader {
   std::optional<std::pair<int, int>> int_pair(const YAML::Node& n, const std::string& path,
                                               const std::string& expected) {
     if (!n.IsSequence() || n.size() != 2) {
-      error(n, path, "found " + describe(n) + (n.IsSequence() ? " of " + std::to_string(n.size()) + " items" : ""),
+      error(n, path,
+            "found " + describe(n) +
+                (n.IsSequence() ? " of " + std::to_string(n.size()) + " items" : ""),
             expected);
       return std::nullopt;
     }

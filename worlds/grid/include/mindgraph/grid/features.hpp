@@ -36,8 +36,7 @@ struct FeatureLayout {
 };
 
 /// Writes the size(cfg) features of state `s` to out[0..size). Allocation-free.
-void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
-          double* out);
+void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s, double* out);
 
 /// The names, runs of numbered names shortened: "D1, MinDist, Up, Down, Left, Right, SeeA,
 /// SeeB, SeeC, SeeD, Y0..Y19, X0..X19". For messages.

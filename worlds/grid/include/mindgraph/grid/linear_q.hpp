@@ -7,8 +7,9 @@
 // order, starting from +0.0, with no FMA (the project compiles with -ffp-contract=off). It
 // skips features that are exactly 0: for finite weights, adding w * 0.0 (= +-0.0) to the sum
 // never changes it, so the result is bit-identical to the plain dense loop; only a weight
-// that is already inf or NaN (a diverged run) would differ. Feature vectors here are sparse
-// (about 10 of 50 non-zero), which makes this several times faster than the dense loop.
+// that is already inf or NaN (a diverged run) would differ. q_values gives the same bits for
+// all actions at once from a list of the non-zero features (about 10 of the spec's 50),
+// roughly twice as fast as five dense loops. td_update skips zeros the same way.
 #include <Eigen/Core>
 
 #include "mindgraph/random.hpp"

@@ -71,7 +71,7 @@ struct DirectionBits {
 /// The spec's bits for a block (y0, x0): right = x < x0; left = x > x0 + width - 1;
 /// up = y < y0; down = y > y0 + height - 1.
 inline DirectionBits direction_to(const Station& s, int x, int y) {
-  return DirectionBits{y < s.y0, y > s.y0 + s.height - 1, x > s.x0 + s.width - 1, x < s.x0};
+  return DirectionBits{y<s.y0, y> s.y0 + s.height - 1, x > s.x0 + s.width - 1, x < s.x0};
 }
 
 /// A station is seen when its distance (as distance_to gives it) is <= the field of view.

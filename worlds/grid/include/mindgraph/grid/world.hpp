@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "mindgraph/random.hpp"
@@ -17,8 +18,8 @@ namespace mindgraph::grid {
 /// (x-1), 4 Right (x+1).
 enum Action : int { kStop = 0, kUp = 1, kDown = 2, kLeft = 3, kRight = 4 };
 constexpr int kActionCount = 5;
-constexpr std::array<std::string_view, kActionCount> kActionNames = {"Stop", "Up", "Down",
-                                                                     "Left", "Right"};
+constexpr std::array<std::string_view, kActionCount> kActionNames = {"Stop", "Up", "Down", "Left",
+                                                                     "Right"};
 
 /// A window of episode steps in which a station gives no recharge: steps with 0-based index
 /// k (the k-th call of apply_action since reset) in [from, to), and, when period > 0, also
@@ -51,7 +52,7 @@ struct Need {
   double max = 50;
   double min = 0;
   double homeostasis = 30;
-  double decay = 1;                   // the metabolism: slow 0.1, regular 1, fast 3
+  double decay = 1;                    // the metabolism: slow 0.1, regular 1, fast 3
   std::string decay_name = "regular";  // "slow" | "regular" | "fast" | "custom"
   int initial_min = 0;                 // reset draws an integer level uniformly in
   int initial_max = 50;                // [initial_min, initial_max]
@@ -103,6 +104,7 @@ struct GridState {
   double energy() const { return level[0]; }
   friend bool operator==(const GridState&, const GridState&) = default;
 };
+static_assert(std::is_trivially_copyable_v<GridState>, "GridState is copied every cycle");
 
 /// True when the station recharges on the step with 0-based index `step`.
 inline bool is_open(const Station& s, std::int64_t step) {

@@ -1,0 +1,2 @@
+memories:
+  my.memory: double

@@ -1,0 +1,4 @@
+memories: {a: double}
+codelets:
+  src:
+    outputs: {out: a}

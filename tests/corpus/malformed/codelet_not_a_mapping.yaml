@@ -1,0 +1,3 @@
+memories: {a: double}
+codelets:
+  src: test.source

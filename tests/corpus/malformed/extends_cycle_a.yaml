@@ -1,0 +1,2 @@
+name: a
+extends: extends_cycle_b.yaml

@@ -1,0 +1,3 @@
+name: b
+extends:
+  - extends_cycle_a.yaml

@@ -1,0 +1,2 @@
+name: orphan
+extends: parents/bsae.yaml

@@ -1,0 +1,1 @@
+extends: {file: parents/base.yaml}

@@ -1,0 +1,2 @@
+name: loop
+extends: extends_self.yaml

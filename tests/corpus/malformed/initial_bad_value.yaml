@@ -1,0 +1,2 @@
+memories:
+  v: {type: vector, initial: [1, two, 3]}

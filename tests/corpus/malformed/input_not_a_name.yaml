@@ -1,0 +1,7 @@
+memories: {a: double}
+codelets:
+  src: {type: test.source, outputs: {out: a}}
+  sink:
+    type: test.sink
+    inputs:
+      in: [a]

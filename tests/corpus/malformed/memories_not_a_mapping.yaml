@@ -1,0 +1,3 @@
+memories:
+  - a
+  - b

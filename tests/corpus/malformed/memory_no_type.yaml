@@ -1,0 +1,2 @@
+memories:
+  a: {initial: 3}

@@ -1,0 +1,8 @@
+memories: {k: double, x: double}
+codelets:
+  src: {type: test.source, outputs: {out: k}}
+  add:
+    type: test.add
+    params: {count: 2.5}
+    inputs: {a: k, b: k}
+    outputs: {sum: x}

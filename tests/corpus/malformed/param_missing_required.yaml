@@ -1,0 +1,5 @@
+memories: {r: double}
+codelets:
+  rate:
+    type: test.needs_rate
+    outputs: {out: r}

@@ -1,0 +1,2 @@
+name: plugin
+plugins: [not_a_library.so]

@@ -1,0 +1,2 @@
+name: alias
+description: &loop [*loop]

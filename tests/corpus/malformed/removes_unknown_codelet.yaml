@@ -1,0 +1,3 @@
+extends: parents/base.yaml
+codelets:
+  addr: ~

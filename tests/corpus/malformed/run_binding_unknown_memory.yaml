@@ -1,0 +1,4 @@
+memories: {reward: {type: double, external: true}}
+run:
+  bindings:
+    reward: rewrd

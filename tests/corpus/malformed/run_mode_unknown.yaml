@@ -1,0 +1,3 @@
+memories: {k: double}
+codelets:
+  src: {type: test.source, outputs: {out: k}, run_mode: onchange}

@@ -1,0 +1,2 @@
+memories: {a: double}
+run: {episodes: -5}

@@ -1,0 +1,4 @@
+name: broken
+memories:
+  a: double
+   b: double

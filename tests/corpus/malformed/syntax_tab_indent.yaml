@@ -1,0 +1,3 @@
+name: broken
+codelets:
+	c: {type: test.source}

@@ -1,0 +1,4 @@
+name: broken
+memories:
+  a: {type: double, initial: [1, 2}
+codelets: {}

@@ -1,0 +1,4 @@
+name: first
+memories: {a: double}
+---
+name: second

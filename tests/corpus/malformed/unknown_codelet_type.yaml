@@ -1,0 +1,5 @@
+memories: {a: double}
+codelets:
+  src:
+    type: test.sourse
+    outputs: {out: a}

@@ -1,0 +1,2 @@
+memories:
+  a: {type: double, intial: 0}

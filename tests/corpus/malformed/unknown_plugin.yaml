@@ -1,0 +1,3 @@
+name: plugin
+plugins:
+  - libno_such_plugin.so

@@ -1,0 +1,6 @@
+memories: {a: double}
+codelets:
+  src:
+    type: test.source
+    outputs:
+      outt: a

@@ -1,0 +1,4 @@
+memories: {a: double}
+run:
+  episodes: 10
+  max_step: 100

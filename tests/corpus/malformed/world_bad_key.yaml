@@ -1,0 +1,3 @@
+world:
+  type: test_world
+  sise: 4

@@ -1,0 +1,2 @@
+world:
+  type: test_wrld

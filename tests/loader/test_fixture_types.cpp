@@ -1,0 +1,13 @@
+// The loader tests' codelet types (test.*) and world type (test_world), registered in the
+// test program. The same source is built into the plugin tests/plugins/mindgraph_test_types
+// for the CLI tests.
+#include <catch2/catch.hpp>
+
+#include "../plugins/test_types.inc"
+
+TEST_CASE("loader fixtures: the test types are registered", "[loader]") {
+  for (const char* name : {"test.source", "test.sink", "test.add", "test.needs_rate",
+                           "test.vector_sink", "test.logger", "test.world_probe"})
+    CHECK(mindgraph::CodeletRegistry::global().find(name) != nullptr);
+  CHECK(mindgraph::WorldRegistry::global().find("test_world") != nullptr);
+}

@@ -1,0 +1,27 @@
+# Plugins for the loader tests (tests/loader/test_plugins.cpp, test_malformed_corpus.cpp).
+# Built next to this file's binary dir, never installed. The test program gets their
+# paths as compile definitions.
+function(mindgraph_add_test_plugin target)
+  add_library(${target} MODULE ${ARGN})
+  target_link_libraries(${target} PRIVATE mindgraph::framework)
+  set_target_properties(${target} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PREFIX "lib")
+  add_dependencies(mindgraph_tests ${target})
+endfunction()
+
+mindgraph_add_test_plugin(mindgraph_test_plugin good_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_plugin_noentry noentry_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_plugin_duplicate duplicate_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_types types_plugin.cpp)
+
+target_compile_definitions(mindgraph_tests PRIVATE
+  MINDGRAPH_TEST_PLUGIN_GOOD="$<TARGET_FILE:mindgraph_test_plugin>"
+  MINDGRAPH_TEST_PLUGIN_NOENTRY="$<TARGET_FILE:mindgraph_test_plugin_noentry>"
+  MINDGRAPH_TEST_PLUGIN_DUPLICATE="$<TARGET_FILE:mindgraph_test_plugin_duplicate>"
+  MINDGRAPH_TEST_PLUGIN_TYPES="$<TARGET_FILE:mindgraph_test_types>")
+# The CLI tests run the built program.
+if(TARGET mindgraph)
+  target_compile_definitions(mindgraph_tests PRIVATE MINDGRAPH_CLI="$<TARGET_FILE:mindgraph>")
+  add_dependencies(mindgraph_tests mindgraph)
+endif()

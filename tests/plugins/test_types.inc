@@ -1,0 +1,201 @@
+// Codelet types and a world type for the loader tests, all named "test.*" / "test_world".
+// Compiled twice: into mindgraph_tests (tests/loader/test_fixture_types.cpp) and into the
+// plugin mindgraph_test_types (types_plugin.cpp), which the tests pass to the built
+// `mindgraph validate --plugin ...` so that the CLI sees the same types as the tests.
+// Everything has internal linkage: when the test program loads that plugin (to check the
+// duplicate-type error), no symbol of one copy can interpose the other's.
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+
+#include "mindgraph/codelet_config.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/mind.hpp"
+#include "mindgraph/registry.hpp"
+#include "mindgraph/world_registry.hpp"
+
+namespace mindgraph::test_types {
+namespace {
+
+/// The service "test_world" provides.
+struct TestWorld {
+  std::int64_t size = 10;
+  std::string label;
+};
+
+SourceLocation at(const std::string& file, const YAML::Node& n, const std::string& path) {
+  const YAML::Mark m = n.Mark();
+  return {file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, path};
+}
+
+void install_test_world(Mind& mind, const YAML::Node& section, const std::string& file) {
+  Diagnostics problems;
+  auto world = std::make_shared<TestWorld>();
+  for (auto it = section.begin(); it != section.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const std::string path = "world." + key;
+    if (key == "type") continue;
+    if (key == "size") {
+      try {
+        world->size = it->second.as<std::int64_t>();
+        if (world->size < 1) throw YAML::Exception(it->second.Mark(), "negative");
+      } catch (const YAML::Exception&) {
+        problems.error(at(file, it->second, path), "world size is not a positive integer",
+                       "an integer >= 1");
+      }
+    } else if (key == "label") {
+      if (it->second.IsScalar()) world->label = it->second.Scalar();
+      else problems.error(at(file, it->second, path), "label is not a string", "a string");
+    } else {
+      problems.error(at(file, it->first, path), "unknown key '" + key + "' in world",
+                     "one of type, size, label", did_you_mean(key, {"type", "size", "label"}));
+    }
+  }
+  problems.throw_if_any();
+  mind.provide(world);
+}
+
+const bool test_world_registered = [] {
+  WorldRegistry::global().add(WorldType{
+      "test_world", "A world for the loader tests", install_test_world,
+      [](const Mind& mind) {
+        YAML::Node n;
+        if (const TestWorld* w = mind.find_service<TestWorld>()) {
+          n["size"] = w->size;
+          n["label"] = w->label;
+        }
+        return n;
+      }});
+  return true;
+}();
+
+class Source : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.source", "Writes a constant every cycle", "test");
+    m.output<double>("out", "the constant");
+    m.param_double("value", 1.0, "the constant");
+    return m;
+  }
+  explicit Source(const CodeletConfig& c)
+      : out_(c.output<double>("out")), value_(c.param<double>("value")) {}
+  void proc() override { out_.set(value_); }
+
+ private:
+  Output<double> out_;
+  double value_;
+};
+MINDGRAPH_REGISTER_CODELET(Source);
+
+class Sink : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.sink", "Reads a double and remembers the last value", "test");
+    m.input<double>("in", "the value");
+    return m;
+  }
+  explicit Sink(const CodeletConfig& c) : in_(c.input<double>("in")) {}
+  void proc() override { last = in_.get(); }
+  double last = 0.0;
+
+ private:
+  Input<double> in_;
+};
+MINDGRAPH_REGISTER_CODELET(Sink);
+
+class Add : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.add", "sum = alpha * a + b (+ count * weights[0] when given)", "test");
+    m.input<double>("a", "first term");
+    m.input<double>("b", "second term");
+    m.output<double>("sum", "the result");
+    m.param_double("alpha", 0.5, "weight of a", 0.0, 1.0);
+    m.param_int("count", 1, "a count", 0, 100);
+    m.param_choice("mode", "signed", {"signed", "absolute"}, "sign handling");
+    m.param_doubles("weights", std::vector<double>{}, "extra weights", -10.0, 10.0);
+    m.param_bool("flag", false, "a flag");
+    m.param_strings("names", std::vector<std::string>{}, "some names");
+    m.param_ints("sizes", std::vector<std::int64_t>{}, "some sizes");
+    m.param_string("label", std::string("x"), "free text");
+    return m;
+  }
+  explicit Add(const CodeletConfig& c)
+      : a_(c.input<double>("a")), b_(c.input<double>("b")), sum_(c.output<double>("sum")),
+        alpha_(c.param<double>("alpha")) {}
+  void proc() override { sum_.set(alpha_ * a_.get() + b_.get()); }
+
+ private:
+  Input<double> a_, b_;
+  Output<double> sum_;
+  double alpha_;
+};
+MINDGRAPH_REGISTER_CODELET(Add);
+
+class NeedsRate : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.needs_rate", "Has a required parameter", "test");
+    m.output<double>("out", "rate, every cycle");
+    m.param_double("rate", std::nullopt, "required rate", 0.0, 10.0);
+    return m;
+  }
+  explicit NeedsRate(const CodeletConfig& c)
+      : out_(c.output<double>("out")), rate_(c.param<double>("rate")) {}
+  void proc() override { out_.set(rate_); }
+
+ private:
+  Output<double> out_;
+  double rate_;
+};
+MINDGRAPH_REGISTER_CODELET(NeedsRate);
+
+class VectorSink : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.vector_sink", "Reads a vector", "test");
+    m.input<Vector>("in", "the vector");
+    return m;
+  }
+  explicit VectorSink(const CodeletConfig& c) : in_(c.input<Vector>("in")) {}
+  void proc() override { size = in_.get().size(); }
+  Eigen::Index size = 0;
+
+ private:
+  Input<Vector> in_;
+};
+MINDGRAPH_REGISTER_CODELET(VectorSink);
+
+class Logger : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.logger", "Reads anything (optional ports)", "test");
+    m.input<AnyType>("any", "any memory", false);
+    m.input<AnyType>("extra", "another memory", false);
+    return m;
+  }
+  explicit Logger(const CodeletConfig&) {}
+  void proc() override {}
+};
+MINDGRAPH_REGISTER_CODELET(Logger);
+
+class WorldProbe : public Codelet {
+ public:
+  static Manifest manifest() {
+    Manifest m("test.world_probe", "Writes the test world's size (needs test_world)", "test");
+    m.output<std::int64_t>("size", "the world's size");
+    return m;
+  }
+  explicit WorldProbe(const CodeletConfig& c)
+      : size_(c.output<std::int64_t>("size")), world_(&c.service<TestWorld>()) {}
+  void proc() override { size_.set(world_->size); }
+
+ private:
+  Output<std::int64_t> size_;
+  const TestWorld* world_;
+};
+MINDGRAPH_REGISTER_CODELET(WorldProbe);
+
+}  // namespace
+}  // namespace mindgraph::test_types

@@ -1,0 +1,7 @@
+// The loader tests' fixture types as a plugin, for the built `mindgraph` program
+// (`mindgraph validate --plugin libmindgraph_test_types.so ...`).
+#include "mindgraph/plugin.hpp"
+
+#include "test_types.inc"
+
+MINDGRAPH_PLUGIN("test_types")

@@ -1,0 +1,146 @@
+// The synchronous cycle allocates nothing: step() on a prepared mind (chains, containers of
+// every policy, publish-subscribe codelets, feedback reads, profiling) and a cached
+// settle() make no heap allocation.
+//
+// This file replaces the global operator new/delete for the whole test executable. The
+// replacement counts only on a thread that switched counting on (a thread_local flag),
+// and only while it is on, so it is correct and cheap for every other test.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <new>
+
+#include "mindgraph/mind.hpp"
+#include "runtime_helpers.hpp"
+
+namespace {
+thread_local bool t_counting = false;
+thread_local std::size_t t_allocations = 0;
+
+void* allocate(std::size_t n) {
+  if (t_counting) ++t_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* allocate_aligned(std::size_t n, std::align_val_t a) {
+  if (t_counting) ++t_allocations;
+  void* p = nullptr;
+  const auto alignment = std::max(static_cast<std::size_t>(a), sizeof(void*));
+  if (posix_memalign(&p, alignment, n == 0 ? 1 : n) != 0) throw std::bad_alloc();
+  return p;
+}
+
+/// Counts the allocations made by this thread while alive.
+class CountAllocations {
+ public:
+  CountAllocations() {
+    t_allocations = 0;
+    t_counting = true;
+  }
+  ~CountAllocations() { t_counting = false; }
+  std::size_t count() const { return t_allocations; }
+};
+}  // namespace
+
+void* operator new(std::size_t n) { return allocate(n); }
+void* operator new[](std::size_t n) { return allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace mindgraph;
+
+namespace {
+void build(Mind& mind) {
+  const TypeInfo& dbl = TypeRegistry::global().get<double>();
+  mind.create_memory<double>("m0", 1.0);
+  for (int i = 0; i < 16; ++i) {
+    mind.create_memory<double>("m" + std::to_string(i + 1));
+    mind.add<rt::AddDelta>("add" + std::to_string(i),
+                           Wiring{}.in("in", "m" + std::to_string(i)).out("out", "m" + std::to_string(i + 1)));
+  }
+  int k = 0;
+  for (const auto& name : policy_names()) {
+    ReadPolicy p{};
+    parse_policy(name, p);
+    const std::string box = "box_" + name;
+    mind.create_container(box, dbl, p);
+    mind.create_memory<double>("read_" + name);
+    for (int w = 0; w < 3; ++w)
+      mind.add<rt::RandomSource>(box + std::to_string(w), Wiring{}.in("in", "m16", true).out("out", box));
+    Wiring read = Wiring{}.in("in", box).out("out", "read_" + name);
+    if (k++ % 2 == 1) read.run_mode = RunMode::OnChange;
+    mind.add<rt::AddDelta>("reader_" + name, read);
+  }
+}
+}  // namespace
+
+TEST_CASE("the allocation counter sees allocations (self-test)", "[alloc]") {
+  CountAllocations counter;
+  auto* p = new int(3);
+  delete p;
+  std::vector<int> v(10);
+  CHECK(counter.count() == 2);
+}
+
+TEST_CASE("step() makes no heap allocation", "[alloc]") {
+  Mind mind(3);
+  build(mind);
+  mind.step();  // prepares: the run order, publish-subscribe bookkeeping
+  SECTION("default settings (wall clock on)") {
+    CountAllocations counter;
+    for (int i = 0; i < 200; ++i) mind.step();
+    CHECK(counter.count() == 0);
+  }
+  SECTION("profiling on, wall clock off") {
+    mind.set_profiling(true);
+    mind.set_wall_clock(false);
+    CountAllocations counter;
+    mind.run(200);
+    CHECK(counter.count() == 0);
+  }
+  SECTION("a cached settle()") {
+    Memory& m0 = mind.memory("m0");
+    mind.settle(m0);
+    CountAllocations counter;
+    for (int i = 0; i < 50; ++i) mind.settle(m0);
+    CHECK(counter.count() == 0);
+  }
+}
+
+TEST_CASE("observers that are connected do not make step() allocate either", "[alloc]") {
+  Mind mind(3);
+  build(mind);
+  std::uint64_t events = 0;
+  mind.observers().on_cycle_begin([&](const Mind&, std::uint64_t) { ++events; });
+  mind.observers().on_cycle_end([&](const Mind&, std::uint64_t) { ++events; });
+  mind.observers().on_codelet_ran([&](const Codelet&) { ++events; });
+  mind.observers().on_memory_changed([&](const Memory&) { ++events; });
+  mind.step();
+  CountAllocations counter;
+  mind.run(100);
+  CHECK(events > 100 * 40);
+  CHECK(counter.count() == 0);
+}

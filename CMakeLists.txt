@@ -46,16 +46,19 @@ if(MINDGRAPH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Package config so that find_package(mindgraph) works for out-of-tree projects.
+# Package config so that find_package(mindgraph) works for out-of-tree projects
+# (examples/find_package_consumer, checked by tests/install). Every installed library
+# joins the export set mindgraphTargets (install(TARGETS ... EXPORT mindgraphTargets)).
 include(CMakePackageConfigHelpers)
+set(MINDGRAPH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
 configure_package_config_file(cmake/mindgraphConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mindgraphConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
+  INSTALL_DESTINATION ${MINDGRAPH_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mindgraphConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mindgraphConfig.cmake
   ${PROJECT_BINARY_DIR}/mindgraphConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
-install(EXPORT mindgraphTargets NAMESPACE mindgraph::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mindgraph)
+  DESTINATION ${MINDGRAPH_CMAKE_DIR})
+install(EXPORT mindgraphTargets NAMESPACE mindgraph:: FILE mindgraphTargets.cmake
+  DESTINATION ${MINDGRAPH_CMAKE_DIR})
 install(DIRECTORY architectures/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph/architectures)

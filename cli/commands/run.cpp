@@ -1,9 +1,12 @@
 // mindgraph run ARCH: the spec's protocol (training, then test) and the run folder.
-#include <csignal>
+// Checkpoints every --checkpoint-every episodes; --resume DIR continues an interrupted run;
+// SIGINT/SIGTERM stop it cleanly (exit 130/143). docs/robustness.md.
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "protocol/interrupt.hpp"
 #include "protocol/run_job.hpp"
 #include "protocol/run_options.hpp"
 
@@ -16,17 +19,27 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
              "(docs/outputs.md)");
   auto request = std::make_shared<protocol::RunRequest>();
   auto quiet = std::make_shared<bool>(false);
-  sub->add_option("ARCH", request->architecture, "architecture file (YAML)")
-      ->required()
+  sub->add_option("ARCH", request->architecture,
+                  "architecture file (YAML); optional with --resume (the checkpoint's)")
       ->check(CLI::ExistingFile);
   protocol::add_run_options(*sub, *request);
   sub->add_option("--out", request->out_dir, "output folder (default: results/NAME/seedSEED)");
+  sub->add_option("--resume", request->resume_dir,
+                  "continue the interrupted run in this folder from its checkpoint; options "
+                  "not given are the checkpoint's (docs/robustness.md)");
   sub->add_flag("--quiet", *quiet, "no progress bar");
   return cli::Action{sub, [request, quiet] {
+    if (request->architecture.empty() && request->resume_dir.empty())
+      throw InputError(Diagnostic{{"ARCH", 0, 0, {}}, "no architecture file given",
+                                  "mindgraph run ARCH [options], or mindgraph run --resume DIR",
+                                  {}});
     request->progress = !*quiet;
-    const auto summary = protocol::execute_run(*request);
+    // SIGINT/SIGTERM: stop at the next episode boundary, checkpoint, write what is done.
+    const std::atomic<bool>& stop = protocol::install_interrupt_handlers();
+    const auto summary = protocol::execute_run(*request, &stop);
     std::cout << protocol::summary_line(summary) << '\n';
-    return summary.completed ? 0 : 3;
+    if (summary.completed) return 0;
+    return protocol::interrupted_exit_code();
   }};
 }};
 

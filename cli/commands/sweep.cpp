@@ -1,12 +1,15 @@
 // mindgraph sweep ARCH... : every architecture x seed as an independent run on a pool of
 // workers. Each run is exactly what `mindgraph run` would do alone (same code path, its own
 // Mind and random stream), so its files do not depend on --jobs. Runs already complete in
-// the output folder are skipped, so an interrupted sweep resumes where it stopped.
+// the output folder are skipped and interrupted ones continue from their checkpoint, so an
+// interrupted sweep resumes where it stopped, and its files are those of an uninterrupted
+// one. SIGINT/SIGTERM stop every running job at an episode boundary (docs/robustness.md).
 #include <fmt/format.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -15,6 +18,9 @@
 
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
+#include "protocol/checkpoint.hpp"
+#include "protocol/estimate.hpp"
+#include "protocol/interrupt.hpp"
 #include "protocol/run_job.hpp"
 #include "protocol/run_options.hpp"
 
@@ -52,12 +58,6 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   return seeds;
 }
 
-bool completed(const fs::path& dir) {
-  std::ifstream in(dir / "run.json");
-  if (!in) return false;
-  const auto json = nlohmann::json::parse(in, nullptr, false);
-  return !json.is_discarded() && json.value("completed", false);
-}
 
 int run_sweep(const SweepOptions& o) {
   const auto seeds = parse_seeds(o.seeds);
@@ -71,33 +71,84 @@ int run_sweep(const SweepOptions& o) {
   };
   std::vector<Job> jobs;
   int skipped = 0;
+  int resumed = 0;
   for (const auto& [file, name] : files) {
     for (auto seed : seeds) {
       protocol::RunRequest r = o.base;
       r.architecture = file;
       r.seed = seed;
       r.out_dir = (fs::path(o.out) / name / fmt::format("seed{}", seed)).string();
-      if (completed(r.out_dir)) {
+      if (protocol::run_completed(r.out_dir)) {
         std::cout << fmt::format("{} seed {}: complete in {}, skipped\n", name, seed, r.out_dir);
         ++skipped;
         continue;
       }
+      // An interrupted run continues from its checkpoint (the same run: a checkpoint of
+      // other settings is an error for that run, reported below).
+      std::error_code ec;
+      if (fs::exists(protocol::checkpoint_path(r.out_dir), ec)) {
+        r.resume_dir = r.out_dir;
+        ++resumed;
+      }
       jobs.push_back({std::move(r)});
+    }
+  }
+  // Limits: every run's estimate before any run starts (a typo in --episodes must not
+  // start 60 runs that cannot finish); the sum against the output folder's free space.
+  if (!jobs.empty()) {
+    protocol::RunEstimate total;
+    std::map<std::string, protocol::RunEstimate> per_file;
+    for (const auto& job : jobs) {
+      const auto& r = job.request;
+      auto it = per_file.find(r.architecture);
+      if (it == per_file.end()) {
+        it = per_file.emplace(r.architecture, protocol::estimate_request(r)).first;
+        protocol::check_limits(it->second, r.architecture, r.out_dir, r.force);
+      }
+      total.steps += it->second.steps;
+      total.seconds += it->second.seconds;
+      total.disk_bytes += it->second.disk_bytes;
+      total.memory_bytes = std::max(total.memory_bytes, it->second.memory_bytes);
+    }
+    std::cerr << fmt::format("sweep: {} runs, {} (all runs, one worker)\n", jobs.size(),
+                             protocol::describe(total));
+    if (!o.base.force) {
+      std::error_code ec;
+      fs::create_directories(o.out, ec);
+      const auto space = fs::space(o.out, ec);
+      if (!ec && static_cast<double>(space.available) < total.disk_bytes)
+        throw InputError(Diagnostic{
+            {o.out, 0, 0, {}},
+            fmt::format("the sweep writes ~{:.1f} GiB but '{}' has {:.1f} GiB free",
+                        total.disk_bytes / (1u << 30), o.out,
+                        static_cast<double>(space.available) / (1u << 30)),
+            "fewer runs, episodes or steps, another --out, or --force", {}});
     }
   }
   const unsigned workers = std::max(1u, std::min<unsigned>(
       o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency()),
       static_cast<unsigned>(std::max<std::size_t>(1, jobs.size()))));
+  if (resumed > 0)
+    std::cout << fmt::format("sweep: {} interrupted runs continue from their checkpoints\n",
+                             resumed);
+  // SIGINT/SIGTERM: every worker stops its run at the next episode boundary (checkpoint,
+  // outputs so far); runs not started yet are not started. Exit 130/143.
+  const std::atomic<bool>& stop = protocol::install_interrupt_handlers();
   std::atomic<std::size_t> next{0};
   std::mutex print_mutex;
   std::exception_ptr first_error;
   int failed = 0;
+  std::atomic<int> interrupted{0};
+  std::atomic<int> done{0};
   std::vector<std::thread> pool;
   for (unsigned w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
       for (std::size_t i = next++; i < jobs.size(); i = next++) {
+        if (stop.load()) break;
         try {
-          const auto summary = protocol::execute_run(jobs[i].request);
+          const auto summary = protocol::execute_run(jobs[i].request, &stop);
+          if (summary.interrupted) ++interrupted;
+          else ++done;
           std::lock_guard lock(print_mutex);
           std::cout << protocol::summary_line(summary) << std::endl;
         } catch (...) {
@@ -114,8 +165,18 @@ int run_sweep(const SweepOptions& o) {
     });
   }
   for (auto& t : pool) t.join();
+  const std::size_t not_started =
+      jobs.size() - static_cast<std::size_t>(done.load() + interrupted.load() + failed);
   std::cout << fmt::format("sweep: {} runs done, {} skipped (complete), {} failed; {} workers\n",
-                           jobs.size() - static_cast<std::size_t>(failed), skipped, failed, workers);
+                           done.load(), skipped, failed, workers);
+  if (stop.load()) {
+    std::cout << fmt::format(
+        "sweep: interrupted ({} runs stopped at a checkpoint, {} not started); run the same "
+        "sweep command again to continue\n",
+        interrupted.load(), not_started);
+    if (first_error) std::rethrow_exception(first_error);
+    return protocol::interrupted_exit_code();
+  }
   if (first_error) std::rethrow_exception(first_error);
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "protocol/atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -30,7 +32,8 @@ void AtomicFile::write(std::string_view text) {
 void AtomicFile::commit() {
   std::FILE* f = file_;
   file_ = nullptr;
-  if (std::fflush(f) != 0) {
+  // On disk before the rename, so that even a power cut leaves the old file or the new one.
+  if (std::fflush(f) != 0 || ::fsync(::fileno(f)) != 0) {
     std::fclose(f);
     std::remove(temp_path_.c_str());
     fail("write", temp_path_);

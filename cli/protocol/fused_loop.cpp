@@ -85,6 +85,7 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
   for (std::int64_t e = 0; e < episodes; ++e) {
     grid::reset(world, s, rng);
     grid::fill(cfg.layout, world, s, f.data());
+    double episode_reward = 0;  // summed per episode, as the run protocol records it
     for (std::int64_t t = 0; t < max_steps; ++t) {
       grid::q_values(w, f.data(), q);
       const int a = grid::epsilon_greedy(q, grid::kActionCount, epsilon, rng);
@@ -92,7 +93,7 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       ++visits[static_cast<std::size_t>(s.x * world.height + s.y)];
       double r = grid::r1(grid::drive(s.level[0], cfg.homeostasis));
       if (cfg.liking) r += grid::liking(world, grid::station_at(world, s.x, s.y));
-      result.reward += r;
+      episode_reward += r;
       grid::fill(cfg.layout, world, s, f_next.data());
       const double q_sa = grid::q_value(w, a, f.data());
       grid::td_update(w, f.data(), a, r, f_next.data(), s.dead, cfg.terminal, cfg.alpha,
@@ -101,6 +102,7 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       ++result.steps;
       if (s.dead) break;
     }
+    result.reward += episode_reward;
     if (planned_episodes > 0) epsilon = schedule.next(epsilon);
   }
   return result;

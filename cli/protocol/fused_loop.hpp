@@ -33,7 +33,7 @@ FusedConfig fused_config_from(const Mind& mind);
 
 struct FusedResult {
   std::int64_t steps = 0;
-  double reward = 0;
+  double reward = 0;  // sum over episodes of each episode's reward sum
   grid::Weights weights;
 };
 

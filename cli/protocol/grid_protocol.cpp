@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <stdexcept>
 
 #include "mindgraph/grid/test_starts.hpp"
 #include "protocol/atomic_file.hpp"
@@ -19,13 +20,45 @@ GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindi
 
 TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
                                 const std::atomic<bool>* stop) {
+  TrainHooks hooks;
+  hooks.stop = stop;
+  return train(s, progress, hooks);
+}
+
+TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
+                                const TrainHooks& hooks) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::atomic<bool>* stop = hooks.stop;
   TrainRecord rec;
   const std::size_t n_stations = world_.stations.size();
+  const std::size_t cells = static_cast<std::size_t>(world_.width) * world_.height;
+  std::int64_t first = 0;
+  double wall_before = 0;
+  if (hooks.resume_from != nullptr) {
+    rec = std::move(*hooks.resume_from);
+    first = static_cast<std::int64_t>(rec.episodes.size());
+    wall_before = rec.wall_seconds;
+    if (first > s.episodes || rec.stations != n_stations || rec.cell_visits.size() != cells ||
+        rec.station_visits.size() != static_cast<std::size_t>(first) * n_stations ||
+        rec.best_weights.rows() != b_.weights->value.rows() ||
+        rec.best_weights.cols() != b_.weights->value.cols())
+      throw std::invalid_argument(fmt::format(
+          "the training record to continue ({} episodes, {} stations, {} cells) does not fit "
+          "this run ({} episodes, {} stations, {} cells)",
+          first, rec.stations, rec.cell_visits.size(), s.episodes, n_stations, cells));
+    rec.interrupted = false;
+  } else {
+    rec.stations = n_stations;
+    rec.cell_visits.assign(cells, 0);
+    rec.best_weights = b_.weights->value;
+  }
   rec.episodes.reserve(static_cast<std::size_t>(s.episodes));
-  rec.station_visits.assign(static_cast<std::size_t>(s.episodes) * n_stations, 0);
-  rec.cell_visits.assign(static_cast<std::size_t>(world_.width) * world_.height, 0);
-  rec.best_weights = b_.weights->value;
+  rec.station_visits.resize(static_cast<std::size_t>(s.episodes) * n_stations, 0);
+  const auto checkpoint = [&] {
+    if (!hooks.checkpoint) return;
+    rec.wall_seconds = wall_before + seconds_since(t0);
+    hooks.checkpoint(rec);
+  };
 
   CycleContext& ctx = mind_.context();
   ctx.learning = true;
@@ -38,11 +71,17 @@ TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& pro
   const double* like = b_.reward_like ? &b_.reward_like->value : nullptr;
   const std::int64_t height = world_.height;
 
-  for (std::int64_t e = 0; e < s.episodes; ++e) {
+  const std::int64_t every = hooks.checkpoint_every;
+  // A fresh run checkpoints before its first episode too: the run's identity is on disk
+  // from the start, so `--resume DIR` alone works however early the run was killed.
+  if (every > 0 && hooks.resume_from == nullptr) checkpoint();
+  for (std::int64_t e = first; e < s.episodes; ++e) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
       rec.interrupted = true;
+      checkpoint();
       break;
     }
+    if (every > 0 && e > first && e % every == 0) checkpoint();
     mind_.begin_episode();
     grid::reset(world_, state, mind_.rng());
     b_.world->touch();
@@ -77,11 +116,13 @@ TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& pro
     }
     if (progress && (e % 64 == 63 || e + 1 == s.episodes)) progress(e + 1, s.episodes, rec.total_steps);
   }
-  rec.wall_seconds = seconds_since(t0);
+  if (!rec.interrupted && first < s.episodes && every > 0) checkpoint();  // training complete
+  rec.wall_seconds = wall_before + seconds_since(t0);
   return rec;
 }
 
-TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace) {
+TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace,
+                              const std::atomic<bool>* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   TestRecord rec;
   CycleContext& ctx = mind_.context();
@@ -92,6 +133,10 @@ TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace) {
   fmt::memory_buffer buffer;
   if (trace) trace->write("test,step,x,y,action,energy,drive,reward\n");
   for (std::int64_t i = 0; i < s.test_episodes; ++i) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      rec.interrupted = true;
+      break;
+    }
     const auto [x, y] = grid::kTestStarts[static_cast<std::size_t>(i) % grid::kTestStarts.size()];
     mind_.begin_episode();
     grid::place_at_homeostasis(world_, state, x, y);

@@ -61,6 +61,7 @@ struct EpisodeRow {
 
 struct TrainRecord {
   std::vector<EpisodeRow> episodes;
+  std::size_t stations = 0;                  // the world's stations (columns below)
   std::vector<std::int64_t> station_visits;  // episodes x stations, row-major
   std::vector<std::int64_t> cell_visits;     // x-major: index x * height + y
   std::int64_t total_steps = 0;
@@ -83,10 +84,26 @@ struct TestRow {
 struct TestRecord {
   std::vector<TestRow> tests;
   double wall_seconds = 0;
+  bool interrupted = false;  // stopped between two test episodes (*stop became true)
 };
 
 /// Progress: (episodes done, episodes planned, steps so far).
 using ProgressFn = std::function<void(std::int64_t, std::int64_t, std::int64_t)>;
+
+/// What a checkpointed, interruptible training phase needs (docs/robustness.md). Every
+/// hook runs at an episode boundary only: the per-step loop is untouched.
+struct TrainHooks {
+  /// Stops at the next episode boundary when *stop becomes true (record.interrupted).
+  const std::atomic<bool>* stop = nullptr;
+  /// Called with the record so far, the mind at an episode boundary: every
+  /// `checkpoint_every` episodes (0: never), when stopped, and once training is complete
+  /// (if this session ran at least one episode).
+  std::int64_t checkpoint_every = 0;
+  std::function<void(const TrainRecord&)> checkpoint;
+  /// Continue this record (from a checkpoint, the mind restored to the same boundary)
+  /// instead of starting a new one; its episodes are not run again. Moved from.
+  TrainRecord* resume_from = nullptr;
+};
 
 class GridProtocol {
  public:
@@ -95,9 +112,14 @@ class GridProtocol {
   /// The training phase. Stops early at an episode boundary when *stop becomes true.
   TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress = {},
                     const std::atomic<bool>* stop = nullptr);
+  /// The same, with checkpoints and resume.
+  TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress,
+                    const TrainHooks& hooks);
   /// The test phase: the spec's fixed starts (cycled if more than 50), energy at
   /// homeostasis, greedy, no learning. Streams test_trace.csv rows to `trace` if given.
-  TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr);
+  /// Stops between two test episodes when *stop becomes true (record.interrupted).
+  TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr,
+                  const std::atomic<bool>* stop = nullptr);
 
  private:
   Mind& mind_;

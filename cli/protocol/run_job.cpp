@@ -5,12 +5,16 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/grid/features.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/world_registry.hpp"
 #include "protocol/atomic_file.hpp"
+#include "protocol/checkpoint.hpp"
+#include "protocol/estimate.hpp"
 #include "protocol/grid_protocol.hpp"
 #include "protocol/progress.hpp"
 #include "protocol/run_outputs.hpp"
@@ -72,14 +76,23 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
   j["architecture"] = yaml_to_json(arch.document);
   return j;
 }
+/// "<file>.tmp" of an output file or the checkpoint, left by a run killed while writing it.
+void remove_stale_temporaries(const fs::path& out) {
+  static const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
+                                         "train_station_visits.csv", "test.csv", "test_trace.csv",
+                                         "weights_last.csv", "weights_best.csv", kCheckpointFile};
+  for (const char* name : kOutputs) {
+    std::error_code ec;
+    fs::remove(out / (std::string(name) + ".tmp"), ec);
+  }
+}
 }  // namespace
 
 std::string default_out_dir(const std::string& name, std::uint64_t seed) {
   return fmt::format("results/{}/seed{}", name, seed);
 }
 
-RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
-  const auto t0 = std::chrono::steady_clock::now();
+RunEstimate estimate_request(const RunRequest& req) {
   const Architecture arch = load_architecture(req.architecture, req.overrides);
   ProtocolSettings s = settings_from(arch);
   if (req.seed) s.seed = *req.seed;
@@ -87,7 +100,103 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
   if (req.max_steps) s.max_steps = *req.max_steps;
   if (req.test_episodes) s.test_episodes = *req.test_episodes;
   if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
+  std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
+  const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
+  const Bindings b = resolve_bindings(*mind, arch);
+  return estimate_run(s, world, static_cast<double>(b.weights->value.size()),
+                      req.weights_file.empty(),
+                      req.checkpoint_every.value_or(kDefaultCheckpointEvery));
+}
+
+bool run_completed(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "run.json");
+  if (!in) return false;
+  const auto json = nlohmann::json::parse(in, nullptr, false);
+  return !json.is_discarded() && json.is_object() && json.value("completed", false);
+}
+
+RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  RunRequest req = request;
   const bool evaluating = !req.weights_file.empty();
+
+  // --- resume: the checkpoint says what the run is; the request may only agree with it.
+  std::optional<Checkpoint> checkpoint;
+  std::string checkpoint_file;
+  if (!req.resume_dir.empty()) {
+    if (evaluating)
+      throw InputError(Diagnostic{{"--resume", 0, 0, {}}, "evaluate has nothing to resume",
+                                  "mindgraph run ... --resume DIR", {}});
+    if (!req.out_dir.empty() &&
+        fs::path(req.out_dir).lexically_normal() != fs::path(req.resume_dir).lexically_normal())
+      throw InputError(Diagnostic{{"--out", 0, 0, {}},
+                                  "--out '" + req.out_dir + "' and --resume '" + req.resume_dir +
+                                      "' name two folders",
+                                  "--resume DIR alone (the run continues in DIR)", {}});
+    req.out_dir = req.resume_dir;
+    checkpoint_file = checkpoint_path(req.out_dir);
+    if (run_completed(req.out_dir)) {
+      std::error_code ec;
+      fs::remove(checkpoint_file, ec);  // left by a kill between run.json and its removal
+      std::ifstream in(fs::path(req.out_dir) / "run.json");
+      const auto info = nlohmann::json::parse(in, nullptr, false);
+      RunSummary done;
+      done.out_dir = req.out_dir;
+      done.name = info.value("experiment", std::string{});
+      done.seed = info.value("seed", std::uint64_t{0});
+      done.train_steps = info.value("train_steps", std::int64_t{0});
+      done.completed = true;
+      done.already_complete = true;
+      return done;
+    }
+    checkpoint = read_checkpoint(checkpoint_file);
+    if (checkpoint) {
+      const CheckpointHeader& h = checkpoint->header;
+      if (req.architecture.empty()) {
+        std::error_code ec;
+        req.architecture = fs::exists(h.architecture_file, ec) ? h.architecture_file
+                                                               : h.architecture_path;
+      }
+      if (req.overrides.empty()) req.overrides = h.overrides;
+      if (!req.seed) req.seed = h.settings.seed;
+      if (!req.episodes) req.episodes = h.settings.episodes;
+      if (!req.max_steps) req.max_steps = h.settings.max_steps;
+      if (!req.test_episodes) req.test_episodes = h.settings.test_episodes;
+      if (!req.test_max_steps) req.test_max_steps = h.settings.test_max_steps;
+      if (!req.checkpoint_every) req.checkpoint_every = h.checkpoint_every;
+    } else if (req.architecture.empty()) {
+      throw InputError(Diagnostic{
+          {checkpoint_file, 0, 0, {}},
+          "nothing to resume: no checkpoint in '" + req.out_dir +
+              "' (the run stopped before its first checkpoint, or ran with --checkpoint-every 0)",
+          "mindgraph run ARCH [options] --resume " + req.out_dir + " to start it again there",
+          {}});
+    } else if (req.progress) {
+      fmt::print(stderr, "no checkpoint in {}: the run starts from the beginning\n", req.out_dir);
+    }
+  }
+  if (req.architecture.empty())
+    throw InputError(Diagnostic{{}, "no architecture file given", "mindgraph run ARCH", {}});
+  const std::int64_t checkpoint_every = req.checkpoint_every.value_or(kDefaultCheckpointEvery);
+  if (checkpoint_every < 0)
+    throw InputError(Diagnostic{{"--checkpoint-every", 0, 0, {}},
+                                "--checkpoint-every is " + std::to_string(checkpoint_every),
+                                "a number of episodes >= 0 (0: no checkpoints)", {}});
+
+  const Architecture arch = load_architecture(req.architecture, req.overrides);
+  ProtocolSettings s = settings_from(arch);
+  if (req.seed) s.seed = *req.seed;
+  if (req.episodes) s.episodes = *req.episodes;
+  if (req.max_steps) s.max_steps = *req.max_steps;
+  if (req.test_episodes) s.test_episodes = *req.test_episodes;
+  if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
+  const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
+  const std::string architecture_text = architecture_json.dump();
+  if (checkpoint)
+    check_same_run(checkpoint->header, checkpoint_file, req.architecture, architecture_text, s);
 
   std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
   const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
@@ -104,7 +213,43 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
   summary.seed = s.seed;
   summary.out_dir = req.out_dir.empty() ? default_out_dir(arch.name, s.seed) : req.out_dir;
   const fs::path out(summary.out_dir);
+  if (checkpoint_file.empty()) checkpoint_file = checkpoint_path(summary.out_dir);
+
+  // --- limits: refuse absurd runs before anything is written.
+  const RunEstimate estimate =
+      estimate_run(s, world, static_cast<double>(b.weights->value.size()), !evaluating,
+                   checkpoint_every);
+  check_limits(estimate, req.architecture, summary.out_dir, req.force);
+  if (req.progress) fmt::print(stderr, "{} seed {}: {}\n", arch.name, s.seed, describe(estimate));
+
   fs::create_directories(out);
+  remove_stale_temporaries(out);
+  if (!checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {
+    std::error_code ec;
+    if (fs::exists(checkpoint_file, ec))
+      fmt::print(stderr,
+                 "note: {} holds the checkpoint of an interrupted run; this run starts over "
+                 "(mindgraph run --resume {} would have continued it)\n",
+                 summary.out_dir, summary.out_dir);
+  }
+
+  CheckpointHeader header;
+  header.mindgraph_version = MINDGRAPH_VERSION;
+  header.architecture_file = req.architecture;
+  {
+    std::error_code ec;
+    header.architecture_path = fs::absolute(req.architecture, ec).lexically_normal().string();
+  }
+  header.overrides = req.overrides;
+  header.architecture_json = architecture_text;
+  header.settings = s;
+  header.checkpoint_every = checkpoint_every;
+  const double wall_before = checkpoint ? checkpoint->header.wall_seconds : 0.0;
+  if (checkpoint) {
+    restore_mind(*checkpoint, checkpoint_file, *mind);
+    summary.resumed = true;
+  }
+
   const std::string command = evaluating ? "evaluate" : "run";
   auto info = run_json(command, arch, s, world, false);
   write_json((out / "run.json").string(), info);
@@ -113,9 +258,29 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
   TrainRecord train;
   if (!evaluating) {
     Progress bar("train", req.progress);
-    train = protocol.train(
-        s, [&](std::int64_t done, std::int64_t total, std::int64_t steps) { bar.update(done, total, steps); },
-        stop);
+    TrainHooks hooks;
+    hooks.stop = stop;
+    hooks.checkpoint_every = checkpoint_every;
+    if (checkpoint_every > 0) {
+      hooks.checkpoint = [&](const TrainRecord& record) {
+        header.wall_seconds = wall_before + elapsed();
+        write_checkpoint(checkpoint_file, capture_checkpoint(header, *mind, record));
+      };
+    }
+    if (checkpoint) hooks.resume_from = &checkpoint->train;
+    try {
+      train = protocol.train(
+          s,
+          [&](std::int64_t done, std::int64_t total, std::int64_t steps) {
+            bar.update(done, total, steps);
+          },
+          hooks);
+    } catch (const std::invalid_argument& e) {
+      if (!checkpoint) throw;
+      throw InputError(Diagnostic{{checkpoint_file, 0, 0, {}},
+                                  std::string("the checkpoint does not fit this run: ") + e.what(),
+                                  "a checkpoint of this run (delete it to start again)", {}});
+    }
     bar.finish();
     write_train_csv((out / "train.csv").string(), train);
     write_train_visits_csv((out / "train_visits.csv").string(), train, world);
@@ -126,9 +291,11 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
   TestRecord test;
   if (!train.interrupted) {
     AtomicFile trace((out / "test_trace.csv").string());
-    test = protocol.test(s, &trace);
-    trace.commit();
-    write_test_csv((out / "test.csv").string(), test, world);
+    test = protocol.test(s, &trace, stop);
+    if (!test.interrupted) {
+      trace.commit();
+      write_test_csv((out / "test.csv").string(), test, world);
+    }  // else the trace's temporary is removed: no test file of a partial test phase
   }
 
   summary.train_steps = train.total_steps;
@@ -142,9 +309,10 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
     drive_sum += t.mean_drive;
   }
   summary.mean_test_drive = test.tests.empty() ? 0.0 : drive_sum / static_cast<double>(test.tests.size());
-  summary.completed = !train.interrupted;
-  summary.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summary.interrupted = train.interrupted || test.interrupted;
+  summary.completed = !summary.interrupted;
+  summary.episodes_done = static_cast<std::int64_t>(train.episodes.size());
+  summary.wall_seconds = wall_before + elapsed();
 
   info["completed"] = summary.completed;
   info["wall_time_s"] = summary.wall_seconds;
@@ -154,10 +322,23 @@ RunSummary execute_run(const RunRequest& req, const std::atomic<bool>* stop) {
   info["steps_per_second"] = summary.steps_per_second;
   if (evaluating) info["weights_file"] = req.weights_file;
   write_json((out / "run.json").string(), info);
+  if (summary.completed && !evaluating) {
+    // The run's files hold everything now: the checkpoint would only be a stale copy.
+    std::error_code ec;
+    fs::remove(checkpoint_file, ec);
+  }
   return summary;
 }
 
 std::string summary_line(const RunSummary& s) {
+  if (s.already_complete)
+    return fmt::format("{} seed {}: already complete in {}, nothing to resume", s.name, s.seed,
+                       s.out_dir);
+  if (s.interrupted)
+    return fmt::format(
+        "{} seed {}: interrupted after {} training episodes ({} steps); checkpoint and outputs "
+        "so far in {} (INCOMPLETE; continue with: mindgraph run --resume {})",
+        s.name, s.seed, s.episodes_done, s.train_steps, s.out_dir, s.out_dir);
   return fmt::format(
       "{} seed {}: {} train steps in {:.1f} s ({:.2f} M steps/s), {}/{} tests survived, mean "
       "test drive {:.3f}{} -> {}",

@@ -18,7 +18,14 @@ struct RunRequest {
   std::optional<std::int64_t> episodes, max_steps, test_episodes, test_max_steps;
   std::string out_dir;                 // empty: results/<name>/seed<seed>
   std::string weights_file;            // evaluate: test these weights, no training
-  bool progress = false;               // progress bar on stderr
+  bool progress = false;               // progress bar and the run's estimate on stderr
+  // Checkpoints and resume (docs/robustness.md).
+  std::optional<std::int64_t> checkpoint_every;  // episodes; 0: none; default 1000 (or the
+                                                 // checkpoint's, when resuming)
+  std::string resume_dir;  // continue the interrupted run in this folder (from its
+                           // checkpoint); options not given are the checkpoint's, options
+                           // given must agree with it. ARCH may be empty then.
+  bool force = false;      // run even when the estimate is beyond the limits
 };
 
 struct RunSummary {
@@ -33,12 +40,27 @@ struct RunSummary {
   int tests_survived = 0;  // reached test_max_steps
   double mean_test_drive = 0;
   bool completed = false;
+  bool interrupted = false;       // stopped by *stop (a signal): checkpoint and outputs so far
+  bool resumed = false;           // continued from a checkpoint
+  bool already_complete = false;  // --resume of a folder whose run had completed: nothing done
+  std::int64_t episodes_done = 0; // training episodes in the outputs
 };
 
 /// The folder a request writes to (resolves the default; loads the architecture's name).
 std::string default_out_dir(const std::string& name, std::uint64_t seed);
 
+/// Runs (or continues, with resume_dir) one job. With `stop`: when *stop becomes true the
+/// run ends at the next episode boundary, writes a checkpoint and the outputs so far, and
+/// returns with completed false and interrupted true.
 RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop = nullptr);
+
+struct RunEstimate;
+/// The estimate of a request's whole run (protocol/estimate.hpp), without running it: loads
+/// the architecture and builds its mind (milliseconds). For `sweep`, before any run starts.
+RunEstimate estimate_request(const RunRequest& request);
+
+/// True when `dir`/run.json exists, is JSON and says "completed": true.
+bool run_completed(const std::string& dir);
 
 /// "EXP01 seed 42: 12,345,678 train steps in 3.2 s (3.9 M steps/s), 50/50 tests survived,
 /// mean test drive -0.12 -> results/EXP01/seed42"

@@ -18,6 +18,12 @@ inline void add_run_options(CLI::App& sub, RunRequest& r) {
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--set", r.overrides, "override a value of the architecture: path=value "
                                        "(repeatable; docs/yaml-reference.md)");
+  sub.add_option("--checkpoint-every", r.checkpoint_every,
+                 "write a checkpoint every K training episodes (default 1000; 0: none; "
+                 "docs/robustness.md)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_flag("--force", r.force,
+               "run even when the estimate of time, disk or memory is beyond the limits");
 }
 
 }  // namespace mindgraph::protocol

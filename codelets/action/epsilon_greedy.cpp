@@ -10,6 +10,7 @@
 
 #include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
 
@@ -61,6 +62,13 @@ class EpsilonGreedy final : public Codelet {
     if (total <= 0) return;
     grid::EpsilonSchedule schedule{1.0, floor_, total};
     epsilon_value_ = schedule.next(epsilon_value_);
+    if (epsilon_.bound()) epsilon_.set(epsilon_value_);
+  }
+
+  // The schedule's current epsilon is the one value kept across episodes (checkpoints).
+  void save_state(std::ostream& out) const override { state_io::put(out, epsilon_value_); }
+  void load_state(std::istream& in) override {
+    state_io::get(in, epsilon_value_);
     if (epsilon_.bound()) epsilon_.set(epsilon_value_);
   }
 

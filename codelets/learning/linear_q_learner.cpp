@@ -11,6 +11,7 @@
 #include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
 
@@ -66,6 +67,18 @@ class LinearQLearner final : public Codelet {
   }
 
   void on_episode_begin() override { primed_ = false; }
+
+  // The weights are in the output memory (saved with the memories). f(s) of the last cycle
+  // and the primed flag are reset at every episode start; they are saved anyway, so that a
+  // checkpoint restores this codelet exactly wherever it is taken.
+  void save_state(std::ostream& out) const override {
+    state_io::put(out, primed_);
+    state_io::put_dense(out, previous_);
+  }
+  void load_state(std::istream& in) override {
+    state_io::get(in, primed_);
+    state_io::get_dense(in, previous_);
+  }
 
   void proc() override {
     const Vector& f = *features_;

@@ -17,6 +17,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Limits (robustness): a chain of parents this long is a generated or runaway file, and a
+// diamond of files that each list the same parents twice doubles the reads per level.
+constexpr std::size_t kMaxExtendsDepth = 32;   // files in one chain of parents
+constexpr std::size_t kMaxFileReads = 256;     // file reads for one architecture
+thread_local std::size_t file_reads = 0;       // reset by read_architecture()
+constexpr int kMaxMergeDepth = 64;             // as reading's nesting limit
+
 /// A shallow copy of a mapping without some top-level keys.
 YAML::Node without_keys(const YAML::Node& map, const std::vector<std::string>& drop) {
   YAML::Node out(YAML::NodeType::Map);
@@ -36,7 +43,12 @@ class Merger {
       : parent_(parent_locs), child_(child_locs), out_(out), problems_(problems),
         child_file_(child_file) {}
 
-  YAML::Node merge(const YAML::Node& p, const YAML::Node& c, const std::string& path) {
+  YAML::Node merge(const YAML::Node& p, const YAML::Node& c, const std::string& path,
+                   int depth = 0) {
+    // Limit (robustness): an alias that contains itself, in a parent and in its child (or
+    // in a parent listed twice), would make this recursion endless (a stack overflow).
+    // Reading the file already reported the nesting; stop at the same depth.
+    if (depth > kMaxMergeDepth) return c;
     YAML::Node out(YAML::NodeType::Map);
     const std::vector<std::string> parent_keys = keys_of(p);
     for (auto it = p.begin(); it != p.end(); ++it) {
@@ -82,7 +94,7 @@ class Merger {
         pv = expanded;
       }
       if (pv.IsMap() && cv.IsMap() && !type_changes(path, pv, cv)) {
-        out[key] = merge(pv, cv, cp);
+        out[key] = merge(pv, cv, cp, depth + 1);
         if (const Located* l = child_.find(cp)) out_.set(cp, *l);
         continue;
       }
@@ -156,6 +168,22 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
     cycle += fs::path(id).filename().string();
     problems.error(included_from, "extends cycle: " + cycle,
                    "a chain of parents that ends (no file may extend itself, even indirectly)");
+    return {};
+  }
+  if (chain.size() >= kMaxExtendsDepth) {
+    problems.error(included_from,
+                   "extends chain longer than " + std::to_string(kMaxExtendsDepth) +
+                       " files (from " + fs::path(chain.front()).filename().string() + ")",
+                   "at most " + std::to_string(kMaxExtendsDepth) + " files in a chain of parents");
+    return {};
+  }
+  if (++file_reads > kMaxFileReads) {
+    if (file_reads == kMaxFileReads + 1)
+      problems.error(included_from,
+                     "extends reads more than " + std::to_string(kMaxFileReads) +
+                         " files for " + fs::path(chain.empty() ? path : chain.front()).filename().string() +
+                         " (a parent listed by many files is read once per listing)",
+                     "fewer parents");
     return {};
   }
   FileDoc self = read_yaml_file(path, included_from, problems);
@@ -236,6 +264,7 @@ std::optional<Architecture> read_architecture(const std::string& file,
                                               Diagnostics& problems) {
   std::vector<std::string> chain;
   std::vector<std::string> files_read;
+  file_reads = 0;
   FileDoc resolved = resolve_file(file, {}, chain, files_read, problems);
   if (!resolved.ok || !resolved.doc.IsDefined() || !resolved.doc.IsMap()) return std::nullopt;
   apply_overrides(resolved.doc, resolved.locations, overrides, problems);

@@ -116,7 +116,9 @@ struct MemoryPlan {
   const TypeInfo* type = nullptr;
   bool container = false;
   ReadPolicy policy = ReadPolicy::Max;
-  YAML::Node initial;  // undefined when none (or when it did not convert: reported)
+  // Undefined when none (or when it did not convert: reported). Note: a default-constructed
+  // YAML::Node is a *defined* null, hence the explicit Undefined.
+  YAML::Node initial{YAML::NodeType::Undefined};
   bool declares_initial = false;  // `initial:` given (even if it did not convert)
   bool external = false;
   std::vector<std::string> groups;
@@ -134,7 +136,7 @@ struct CodeletPlan {
 
 struct Plan {
   bool has_world = false;
-  YAML::Node world;
+  YAML::Node world{YAML::NodeType::Undefined};
   const WorldType* world_type = nullptr;
   std::vector<MemoryPlan> memories;
   std::vector<CodeletPlan> codelets;

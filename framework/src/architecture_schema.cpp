@@ -153,6 +153,17 @@ bool valid_name(const std::string& name) {
   });
 }
 
+/// A node as short flow YAML, for messages: [1, two, 3].
+std::string short_text(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return describe(n);
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  std::string s = out.good() ? std::string(out.c_str()) : describe(n);
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
 std::string value_example(const std::string& type) {
   if (type == "bool") return "true or false";
   if (type == "int") return "an integer";
@@ -447,6 +458,7 @@ class Checker {
     }
     for (auto it = ms.begin(); it != ms.end(); ++it) {
       if (!it->first.IsScalar()) continue;  // reported when the file was read
+      if (memory_index_.count(it->first.Scalar())) continue;  // a duplicate key: reported
       MemoryPlan m;
       m.name = it->first.Scalar();
       m.path = child_path("memories", m.name);
@@ -463,7 +475,7 @@ class Checker {
             "letters, digits, '_' and '-'");
       m.ok = false;
     }
-    YAML::Node type_node;
+    YAML::Node type_node{YAML::NodeType::Undefined};
     std::string type_path = m.path;
     if (decl.IsScalar()) {
       type_node = decl;
@@ -549,7 +561,7 @@ class Checker {
       }
     } catch (const YAML::Exception&) {
       error(value_at(ip),
-            who + ": initial value " + describe(initial) + " is not a " + m.type->name,
+            who + ": initial value " + short_text(initial) + " is not a " + m.type->name,
             value_example(m.type->name));
     } catch (const std::exception& e) {
       error(value_at(ip), who + ": initial value: " + e.what(), value_example(m.type->name));
@@ -563,8 +575,10 @@ class Checker {
       error(at("codelets"), "codelets is " + describe(cs), "a mapping: name -> declaration");
       return;
     }
+    std::set<std::string> seen;
     for (auto it = cs.begin(); it != cs.end(); ++it) {
       if (!it->first.IsScalar()) continue;
+      if (!seen.insert(it->first.Scalar()).second) continue;  // a duplicate key: reported
       CodeletPlan c;
       c.name = it->first.Scalar();
       c.path = child_path("codelets", c.name);

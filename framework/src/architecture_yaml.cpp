@@ -1,10 +1,15 @@
 // Reading architecture files: parsing, the location table (which file, line and column
 // defined each YAML path), and the helpers the other loader phases share.
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 
 #include "architecture_internal.hpp"
 
@@ -51,6 +56,39 @@ std::vector<std::string> yaml_files_near(const fs::path& missing) {
   return out;
 }
 
+/// Counts documents (their start marks) without building them.
+struct DocumentCounter : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  bool stuck = false;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Only comments, blank lines and document markers.
+bool only_comments(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos || line[b] == '#') continue;
+    if (line.compare(b, 3, "---") == 0 || line.compare(b, 3, "...") == 0) {
+      const auto rest = line.find_first_not_of(" \t\r", b + 3);
+      if (rest == std::string::npos || line[rest] == '#') continue;
+    }
+    return false;
+  }
+  return true;
+}
+
 class Walk {
  public:
   Walk(const std::string& file, bool use_marks, LocationMap& out, Diagnostics& problems)
@@ -68,7 +106,9 @@ class Walk {
       return false;
     }
     if (depth > kMaxDepth) {
-      problems_.error(key ? *key : at(n, path),
+      SourceLocation where = key ? *key : at(n, path);
+      if (where.yaml_path.size() > 80) where.yaml_path = where.yaml_path.substr(0, 77) + "...";
+      problems_.error(where,
                       "nesting deeper than " + std::to_string(kMaxDepth) +
                           " levels (or an alias that contains itself)",
                       "a shallower document");
@@ -248,6 +288,13 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
                    "an architecture file");
     return r;
   }
+  // Limit (robustness): only regular files, read up to the size cap. A device or a FIFO
+  // (extends: /dev/zero, /dev/stdin) would otherwise be read forever.
+  if (!fs::is_regular_file(p, ec)) {
+    problems.error(included ? included_from : whole, "'" + path + "' is not a regular file",
+                   "an architecture file");
+    return r;
+  }
   const auto size = fs::file_size(p, ec);
   if (!ec && size > kMaxFileBytes) {
     problems.error(whole, "file is too large (" + std::to_string(size) + " bytes)",
@@ -260,7 +307,15 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
                    "a readable file");
     return r;
   }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes) {  // grew since file_size()
+    problems.error(whole, "file is too large (more than 16 MiB)",
+                   "an architecture file under 16 MiB");
+    return r;
+  }
   if (text.find('\0') != std::string::npos) {
     // yaml-cpp stops reading at a NUL and would report a confusing position; name it.
     const auto at = text.find('\0');
@@ -269,32 +324,60 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
                    "a YAML text file");
     return r;
   }
-  std::vector<YAML::Node> docs;
+  // YAML::Load reads the first document. (Not LoadAll: in yaml-cpp 0.7 it loops forever,
+  // allocating, on some malformed input such as "&a,"; see yaml-cpp PR #1319.)
+  YAML::Node first;
   try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
+    first = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
     problems.error({path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                     e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
                    "YAML syntax error: " + e.msg, "valid YAML");
     return r;
+  }
+  // Count the documents with a bounded event pass (a second document is an error, and so
+  // is a syntax error in it).
+  DocumentCounter counter;
+  try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (counter.starts.size() < 3 && parser.HandleNextDocument(counter)) {
+      const auto n = counter.starts.size();
+      if (n >= 2 && counter.starts[n - 1].pos <= counter.starts[n - 2].pos) {
+        counter.stuck = true;  // no progress: the parser cannot read this input
+        break;
+      }
+    }
   } catch (const YAML::Exception& e) {
     problems.error({path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                     e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
-                   "YAML error: " + e.msg, "valid YAML");
+                   "YAML syntax error: " + e.msg, "valid YAML");
     return r;
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
-    problems.error(whole, "the file is empty",
+  const bool has_content = std::any_of(text.begin(), text.end(), [](unsigned char c) {
+    return !std::isspace(c);
+  }) && !only_comments(text);
+  if (counter.stuck || (first.IsNull() && has_content && counter.starts.size() != 1)) {
+    const YAML::Mark m = counter.starts.empty() ? YAML::Mark::null_mark() : counter.starts.back();
+    problems.error({path, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 0, ""},
+                   "YAML syntax error: the parser cannot read this document", "valid YAML");
+    return r;
+  }
+  if (!first.IsDefined() || first.IsNull()) {
+    problems.error(whole,
+                   has_content ? std::string("the document has no value (only a null)")
+                               : std::string("the file is empty"),
                    "a mapping of top-level keys (name, memories, codelets, ...)");
     return r;
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
+  if (counter.starts.size() > 1) {
+    const YAML::Mark m = counter.starts[1];
     problems.error({path, m.line >= 0 ? m.line + 1 : 0, 0, ""},
-                   "the file holds " + std::to_string(docs.size()) + " YAML documents",
+                   "the file holds " + std::to_string(counter.starts.size()) +
+                       (counter.starts.size() >= 3 ? " or more" : "") + " YAML documents",
                    "one document (no second '---')");
   }
-  const YAML::Node& doc = docs[0];
+  const YAML::Node& doc = first;
   if (!doc.IsMap()) {
     const YAML::Mark m = doc.Mark();
     problems.error({path, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 0, ""},

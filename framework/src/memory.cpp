@@ -41,6 +41,7 @@ void Memory::notify() {
       changed_(*this);
     }
   }
+  if (forward_ != nullptr) (*forward_)(*this);
   for (MemoryListener* l : listeners_) l->memory_changed(*this);
 }
 

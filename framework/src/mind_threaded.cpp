@@ -65,15 +65,19 @@ void Mind::Worker::memory_changed(const Memory&) {
 }
 
 Mind::~Mind() {
-  if (!running_) return;
-  try {
-    stop();
-  } catch (const std::exception& e) {
-    // A destructor must not throw; the error was the caller's to collect with stop().
-    // Say so rather than lose it.
-    std::fprintf(stderr, "mindgraph: error of the threaded mode, not collected by stop(): %s\n",
-                 e.what());
+  if (running_) {
+    try {
+      stop();
+    } catch (const std::exception& e) {
+      // A destructor must not throw; the error was the caller's to collect with stop().
+      // Say so rather than lose it.
+      std::fprintf(stderr,
+                   "mindgraph: error of the threaded mode, not collected by stop(): %s\n",
+                   e.what());
+    }
   }
+  // Codelets go first, while the memories, clock and observers they may use still exist.
+  nodes_.clear();
 }
 
 void Mind::start() {

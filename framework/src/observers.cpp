@@ -10,7 +10,7 @@ namespace mindgraph {
 boost::signals2::connection Observers::on_memory_changed(const MemorySignal::slot_type& s) {
   auto connection = memory_changed_.connect(s);
   if (!forwarding_memories_) {
-    // One forwarder per memory, whatever the number of observers; memories created
+    // Every memory forwards to the one signal, whatever the number of observers; memories created
     // later get theirs when they are created (Mind::forward_changes).
     forwarding_memories_ = true;
     for (const auto& m : mind_->memories()) mind_->forward_changes(*m);
@@ -20,7 +20,10 @@ boost::signals2::connection Observers::on_memory_changed(const MemorySignal::slo
 
 void Mind::forward_changes(Memory& m) {
   if (!observers_.forwarding_memories_) return;
-  m.on_change([this](const Memory& changed) { observers_.memory_changed_(changed); });
+  // A pointer to the Mind's signal, not a slot on the memory's own: one signal call per
+  // write instead of two.
+  m.forward_ = &observers_.memory_changed_;
+  m.update_slow();
 }
 
 }  // namespace mindgraph

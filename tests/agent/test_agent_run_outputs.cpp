@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent_helpers.hpp"
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/linear_q.hpp"
 #include "protocol/run_job.hpp"
 

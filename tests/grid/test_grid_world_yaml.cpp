@@ -266,6 +266,11 @@ TEST_CASE("grid: world: needs and the stations that serve them", "[grid]") {
                Contains("unknown key 'decay'"));
   // Changing the range moves the default initial range with it.
   REQUIRE(parse("world: {energy: {max: 80}}").needs[0].initial_max == 80);
+  const GridWorldConfig both =
+      parse("world: {needs: [{initial: [10, 20]}], energy: {homeostasis: 25}}");
+  REQUIRE(both.needs[0].initial_min == 10);
+  REQUIRE(both.needs[0].initial_max == 20);
+  REQUIRE(both.needs[0].homeostasis == 25);
 }
 
 TEST_CASE("grid: world: closed windows", "[grid]") {

@@ -101,7 +101,7 @@ TEST_CASE("loader: a good architecture loads with every key", "[loader]") {
   CHECK(mind->memory("b").get<double>() == 3.0);
   CHECK(mind->memory("sum").get<double>() == 0.25 * 2.0 + 3.0);
   CHECK(mind->memory("size").get<std::int64_t>() == 7);  // from the world section
-  CHECK(mind->memory("pool").get<double>() == 5.0);       // max policy
+  CHECK(mind->memory("pool").get<double>() == 1.0);  // max policy; equal evaluations: the first member
 
   // A second build (e.g. another seed) works on the same Architecture.
   auto again = mindgraph::build_mind(arch, 4);

@@ -27,7 +27,7 @@ run: {episodes: 100}
 std::string base_file(const std::string& dir) { return write_file(dir, "base.yaml", kBase); }
 }  // namespace
 
-TEST_CASE("--set: scalars, new keys and lists", "[loader][set]") {
+TEST_CASE("overrides: scalars, new keys and lists", "[loader][set]") {
   const std::string dir = scratch_dir("set_scalars");
   const std::string file = base_file(dir);
   const auto arch = mindgraph::load_architecture(
@@ -50,7 +50,7 @@ TEST_CASE("--set: scalars, new keys and lists", "[loader][set]") {
   CHECK(mind->memory("x").get<double>() == 0.001 * 2.0 + 2.0);
 }
 
-TEST_CASE("--set: list items, appending, and removal with ~", "[loader][set]") {
+TEST_CASE("overrides: list items, appending, and removal with ~", "[loader][set]") {
   const std::string dir = scratch_dir("set_lists");
   const std::string file = write_file(dir, "lists.yaml", R"(world:
   type: test_world
@@ -80,7 +80,7 @@ codelets:
   CHECK(mind->codelet_group("first").size() == 1);
 }
 
-TEST_CASE("--set: nested world paths are created; values are YAML", "[loader][set]") {
+TEST_CASE("overrides: nested world paths are created; values are YAML", "[loader][set]") {
   const std::string dir = scratch_dir("set_world");
   const std::string file = write_file(dir, "w.yaml", "world: {type: test_world}\n");
   const auto arch = mindgraph::load_architecture(file, {"world.label=a b", "world.size=0x10"});
@@ -95,7 +95,7 @@ TEST_CASE("--set: nested world paths are created; values are YAML", "[loader][se
   CHECK(d->where.yaml_path == "world.sise");
 }
 
-TEST_CASE("--set: bad paths and values are errors with did-you-mean", "[loader][set]") {
+TEST_CASE("overrides: bad paths and values are errors with did-you-mean", "[loader][set]") {
   const std::string dir = scratch_dir("set_errors");
   const std::string file = base_file(dir);
   const auto problems = [&](const std::string& o) {

@@ -11,6 +11,10 @@
 namespace rt {
 using namespace mindgraph;
 
+/// "prefix<i>" (append, not operator+: GCC 12 warns falsely on "x" + std::string, PR105651).
+inline std::string numbered(std::string prefix, int i) { return prefix.append(std::to_string(i)); }
+inline std::string joined(std::string a, const std::string& b) { return a.append(b); }
+
 /// A service the codelets append their name to when they run (order tests).
 struct RunLog {
   std::vector<std::string> names;

@@ -21,7 +21,7 @@ struct Box {
   Box(ReadPolicy policy, const std::vector<double>& evaluations, std::uint64_t seed = 7)
       : rng(seed), c("box", 0, TypeRegistry::global().get<double>(), &clock, policy, &rng) {
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
-      Memory& m = c.add_member("w" + std::to_string(i), static_cast<std::uint32_t>(i + 1));
+      Memory& m = c.add_member(rt::numbered("w", static_cast<int>(i)), static_cast<std::uint32_t>(i + 1));
       m.set(static_cast<double>(i));
       m.set_evaluation(evaluations[i]);
     }
@@ -203,7 +203,8 @@ TEST_CASE("member writes notify the container", "[container]") {
   CHECK(box.c.timestamp() == 12);
   box.c.member(1).set_evaluation(0.05);
   CHECK(calls == 2);
-  CHECK(box.read() == 0);
+  CHECK(box.c.pick_index() == 0);
+  CHECK(box.c.read<double>() == 5.0);
   CHECK(box.c.member(0).parent() == &box.c);
   CHECK(box.c.member(1).name() == "box.w1");
 }

@@ -22,14 +22,14 @@ void build(Mind& mind) {
                                  ReadPolicy::Iterate};
   int k = 0;
   for (ReadPolicy p : policies) {
-    const std::string box = "box" + std::to_string(k);
-    const std::string out = "out" + std::to_string(k);
+    const std::string box = rt::numbered("box", k);
+    const std::string out = rt::numbered("out", k);
     mind.create_container(box, dbl, p);
     mind.create_memory<double>(out);
     for (int w = 0; w < 3; ++w)
-      mind.add<rt::RandomSource>(box + "_w" + std::to_string(w),
+      mind.add<rt::RandomSource>(rt::numbered(box + "_w", w),
                                  Wiring{}.in("in", "loop", true).out("out", box));
-    mind.add<rt::Sum>(box + "_read", Wiring{}.in("a", box).in("b", "noise").out("out", out));
+    mind.add<rt::Sum>(rt::joined(box, "_read"), Wiring{}.in("a", box).in("b", "noise").out("out", out));
     ++k;
   }
   mind.add<rt::RandomSource>("noise_source", Wiring{}.out("out", "noise"));

@@ -77,22 +77,22 @@ void build(Mind& mind) {
   const TypeInfo& dbl = TypeRegistry::global().get<double>();
   mind.create_memory<double>("m0", 1.0);
   for (int i = 0; i < 16; ++i) {
-    mind.create_memory<double>("m" + std::to_string(i + 1));
-    mind.add<rt::AddDelta>("add" + std::to_string(i),
-                           Wiring{}.in("in", "m" + std::to_string(i)).out("out", "m" + std::to_string(i + 1)));
+    mind.create_memory<double>(rt::numbered("m", i + 1));
+    mind.add<rt::AddDelta>(rt::numbered("add", i),
+                           Wiring{}.in("in", rt::numbered("m", i)).out("out", rt::numbered("m", i + 1)));
   }
   int k = 0;
   for (const auto& name : policy_names()) {
     ReadPolicy p{};
     parse_policy(name, p);
-    const std::string box = "box_" + name;
+    const std::string box = rt::joined("box_", name);
     mind.create_container(box, dbl, p);
-    mind.create_memory<double>("read_" + name);
+    mind.create_memory<double>(rt::joined("read_", name));
     for (int w = 0; w < 3; ++w)
-      mind.add<rt::RandomSource>(box + std::to_string(w), Wiring{}.in("in", "m16", true).out("out", box));
-    Wiring read = Wiring{}.in("in", box).out("out", "read_" + name);
+      mind.add<rt::RandomSource>(rt::numbered(box, w), Wiring{}.in("in", "m16", true).out("out", box));
+    Wiring read = Wiring{}.in("in", box).out("out", rt::joined("read_", name));
     if (k++ % 2 == 1) read.run_mode = RunMode::OnChange;
-    mind.add<rt::AddDelta>("reader_" + name, read);
+    mind.add<rt::AddDelta>(rt::joined("reader_", name), read);
   }
 }
 }  // namespace

@@ -136,7 +136,7 @@ TEST_CASE("containers with writers on several threads", "[threaded]") {
   mind.create_container("box", TypeRegistry::global().get<double>(), ReadPolicy::RandomFlat);
   mind.create_memory<double>("out");
   for (int w = 0; w < 3; ++w)
-    mind.add<rt::RandomSource>("w" + std::to_string(w), every(50us, Wiring{}.out("out", "box")));
+    mind.add<rt::RandomSource>(rt::numbered("w", w), every(50us, Wiring{}.out("out", "box")));
   auto& reader = mind.add<rt::AddDelta>("reader", every(50us, Wiring{}.in("in", "box").out("out", "out")));
   mind.start();
   CHECK(eventually([&] { return reader.run_count() > 200; }));

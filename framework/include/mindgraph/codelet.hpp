@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,6 +50,16 @@ class Codelet {
   // --- lifecycle hooks (never per cycle) --------------------------------------------
   virtual void on_episode_begin() {}
   virtual void on_episode_end() {}
+
+  // --- checkpoints (optional; never per cycle) --------------------------------------
+  /// State the codelet keeps across episodes outside its memories (a schedule's current
+  /// value, a counter), for checkpoints taken between episodes (`mindgraph run` saves
+  /// every codelet's state with the memories and the random stream, docs/robustness.md).
+  /// Write it in a fixed binary layout (mindgraph/state_io.hpp); load_state() reads exactly
+  /// what save_state() wrote, in the same order, and throws std::runtime_error when the
+  /// data does not fit. Stateless codelets (most) keep the defaults, which save nothing.
+  virtual void save_state(std::ostream& /*out*/) const {}
+  virtual void load_state(std::istream& /*in*/) {}
 
   // --- identity and state -----------------------------------------------------------
   const std::string& name() const { return name_; }

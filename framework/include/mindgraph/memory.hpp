@@ -126,7 +126,8 @@ class Memory {
 
  private:
   void update_slow() {
-    slow_touch_ = observed_ || live_clock_ || parent_ != nullptr || !listeners_.empty();
+    slow_touch_ = observed_ || live_clock_ || parent_ != nullptr || forward_ != nullptr ||
+                  !listeners_.empty();
   }
 
   std::string name_;
@@ -143,6 +144,7 @@ class Memory {
   std::uint64_t version_ = 0;
   MemoryContainer* parent_ = nullptr;
   std::vector<MemoryListener*> listeners_;  // threaded mode's publish-subscribe wake-ups
+  ChangeSignal* forward_ = nullptr;         // the Mind's on_memory_changed signal, if observed
   ChangeSignal changed_;
   mutable std::mutex mutex_;
 };

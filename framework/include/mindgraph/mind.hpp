@@ -137,6 +137,17 @@ class Mind {
   /// Measure each codelet's proc() time (two clock reads per codelet). Off by default.
   void set_profiling(bool on) { profiling_ = on; }
 
+  // --- checkpoints --------------------------------------------------------------------
+  /// The scheduler's own state between two cycles, for checkpoints (docs/robustness.md):
+  /// every memory's evaluation, stamps and version, the containers' pick state, each
+  /// codelet's activation, threshold, enabled flag and run counts, the publish-subscribe
+  /// bookkeeping and the clock. Memory values, codelet states (Codelet::save_state), the
+  /// random stream and the context are the caller's to save. load_runtime_state() expects
+  /// a mind built from the same architecture (std::runtime_error when the saved state does
+  /// not fit). Binary, this machine's layout. Not while the threaded mode runs.
+  void save_runtime_state(std::ostream& out) const;
+  void load_runtime_state(std::istream& in);
+
   // --- threaded mode ----------------------------------------------------------------
   /// One thread per codelet (disabled ones too: they idle until enabled). Each thread
   /// has its own random stream, seeded from the Mind's stream at start() (codelets' rng()

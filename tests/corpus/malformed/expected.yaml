@@ -13,7 +13,7 @@ not_a_mapping_list.yaml: {line: 1, words: [the document is a list, expected a ma
 not_a_mapping_scalar.yaml: {line: 1, words: [single value, expected a mapping]}
 binary_nul.yaml: {line: 4, words: [NUL byte]}
 binary_noise.yaml: {line: 1, words: [the document is]}
-two_documents.yaml: {line: 4, words: [2 YAML documents]}
+two_documents.yaml: {line: 3, words: [2 YAML documents]}
 unknown_top_key.yaml: {line: 4, words: ["unknown key 'codelet'", "did you mean 'codelets'?"]}
 unknown_memory_key.yaml: {line: 2, words: ["unknown key 'intial'", "did you mean 'initial'?"]}
 unknown_codelet_key.yaml: {line: 6, words: ["unknown key 'inptus'", "did you mean 'inputs'?"]}
@@ -34,7 +34,7 @@ param_nan.yaml: {line: 6, words: ["parameter 'alpha'", finite, nan]}
 param_inf.yaml: {line: 6, words: ["parameter 'value'", finite, inf]}
 param_out_of_range.yaml: {line: 8, words: ["parameter 'alpha'", "[0, 1]", "found 1.5"]}
 param_int_not_whole.yaml: {line: 6, words: ["parameter 'count'", "2.5"]}
-param_unknown.yaml: {line: 7, words: ["no parameter 'alhpa'", "did you mean 'alpha'?"]}
+param_unknown.yaml: {line: 7, words: ["no parameter 'alpa'", "did you mean 'alpha'?"]}
 param_missing_required.yaml: {line: 3, words: ["required parameter 'rate' is missing"]}
 param_bad_choice.yaml: {line: 6, words: ["parameter 'mode'", "signed|absolute", "signd"]}
 param_list_item.yaml: {line: 9, words: ["parameter 'weights'", "item 1", "'two'"]}

@@ -4,6 +4,6 @@ codelets:
   add:
     type: test.add
     params:
-      alhpa: 0.1
+      alpa: 0.1
     inputs: {a: k, b: k}
     outputs: {sum: x}

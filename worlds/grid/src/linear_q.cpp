@@ -87,7 +87,15 @@ double td_update(Weights& w, const double* f, int action, double reward, const d
   const double delta = target - q_sa;
   const double step = alpha * delta;
   double* row = w.data() + static_cast<Eigen::Index>(action) * w.cols();
-  for (Eigen::Index i = 0; i < w.cols(); ++i) {
+  const Eigen::Index n = w.cols();
+  if (n <= kMaxSparse) {
+    // The same updates as the loop below, found without a branch per feature.
+    int idx[kMaxSparse];
+    const int k = nonzero_indices(f, n, idx);
+    for (int j = 0; j < k; ++j) row[idx[j]] += step * f[idx[j]];
+    return delta;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
     if (f[i] != 0.0) row[i] += step * f[i];
   }
   return delta;

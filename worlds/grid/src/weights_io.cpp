@@ -22,7 +22,16 @@ namespace {
 // Past this many problems the file is not a weight file at all; more lines would not help.
 constexpr std::size_t kMaxDiagnostics = 20;
 
+// Limit (robustness): a weight file of the largest layouts is well under a MiB.
+constexpr std::size_t kMaxWeightFileBytes = 64u << 20;
+
 std::string read_all(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    // A directory, a device or a FIFO (/dev/zero would be read forever).
+    throw InputError(Diagnostic{{path, 0, 0, {}}, "the weight file is not a regular file",
+                                "a text file of comma-separated numbers", {}});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(Diagnostic{{path, 0, 0, {}},
@@ -30,9 +39,15 @@ std::string read_all(const std::string& path) {
                                 "a readable file",
                                 {}});
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxWeightFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxWeightFileBytes) {
+    throw InputError(Diagnostic{{path, 0, 0, {}}, "the weight file is larger than 64 MiB",
+                                "one line per action of comma-separated numbers", {}});
+  }
+  return text;
 }
 
 // Binary content: a NUL or another control byte that no text file of numbers holds.

@@ -14,20 +14,12 @@ namespace {
 
 MINDGRAPH_REGISTER_TYPE(GridState, "grid_state");
 
-YAML::Node without_type(const YAML::Node& section) {
-  if (!section.IsMap() || !section["type"]) return section;
-  YAML::Node copy(YAML::NodeType::Map);
-  for (const auto& kv : section)
-    if (kv.first.as<std::string>() != "type") copy[kv.first] = kv.second;
-  return copy;
-}
-
 const bool registered = [] {
   WorldRegistry::global().add(WorldType{
       "grid",
       "The motivational model's grid world: stations, needs, metabolism (docs/worlds.md)",
       [](Mind& mind, const YAML::Node& section, const std::string& file) {
-        mind.provide(std::make_shared<GridWorldConfig>(parse_grid_world(without_type(section), file)));
+        mind.provide(std::make_shared<GridWorldConfig>(parse_grid_world(section, file)));
       },
       [](const Mind& mind) {
         const auto* cfg = mind.find_service<GridWorldConfig>();

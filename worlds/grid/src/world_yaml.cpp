@@ -107,6 +107,15 @@ class WorldParser {
       size_ok_ = false;
       return;
     }
+    // Limit (robustness): cells are counted per run and one-hot features grow with the
+    // sides; past this a file is a typo, not a world (and width * height would overflow).
+    constexpr int kMaxSide = 4096;
+    if (width > kMaxSide || height > kMaxSide) {
+      r_.error(n, path, fmt::format("found a {} x {} grid", width, height),
+               fmt::format("at most {} cells a side", kMaxSide));
+      size_ok_ = false;
+      return;
+    }
     cfg_.width = width;
     cfg_.height = height;
   }
@@ -154,7 +163,9 @@ class WorldParser {
   void read_initial(const YAML::Node& n, const std::string& path, Need& need) {
     const YAML::Node init = n["initial"];
     if (!init.IsDefined()) {
-      // The spec draws 0..50 for a need of range [0, 50]: the default is the need's range.
+      // The spec draws 0..50 for a need of range [0, 50]: the default is the need's range,
+      // which follows a range given here (else an earlier `needs:` entry's initial stays).
+      if (!n["min"].IsDefined() && !n["max"].IsDefined()) return;
       need.initial_min = static_cast<int>(std::ceil(need.min));
       need.initial_max = static_cast<int>(std::floor(need.max));
       return;

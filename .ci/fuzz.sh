@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a while
+# (docs/robustness.md, "Fuzzing"). Usage: .ci/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
+# Env: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_JOBS (parallel build jobs, default 2).
+# Exit 0 when no target found a crash, a hang (> 10 s on one input), a leak, an out-of-memory
+# (> 2 GiB) or a sanitizer report; else 1, with the reproducer under $FUZZ_BUILD_DIR/artifacts/
+# (add it to tests/fuzz/regression/ once fixed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+build="${FUZZ_BUILD_DIR:-build-fuzz}"
+jobs="${FUZZ_JOBS:-2}"
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMINDGRAPH_BUILD_FUZZERS=ON -DMINDGRAPH_SANITIZE=address,undefined \
+  -DMINDGRAPH_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j "$jobs" --target fuzz_architecture fuzz_weights fuzz_corpus
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+mkdir -p "$build/artifacts" "$build/work/architecture" "$build/work/weights"
+status=0
+for target in architecture weights; do
+  dict=()
+  [ -f "tests/fuzz/$target.dict" ] && dict=(-dict="tests/fuzz/$target.dict")
+  echo "fuzz_$target: ${seconds} s"
+  if ! "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "${dict[@]}" \
+      -artifact_prefix="$build/artifacts/${target}-" \
+      "$build/work/$target" "$build/tests/fuzz/seeds/$target" \
+      tests/fuzz/regression/architecture tests/fuzz/regression/weights \
+      >"$build/fuzz_$target.log" 2>&1; then
+    status=1
+    echo "fuzz_$target FAILED; see $build/fuzz_$target.log and $build/artifacts/"
+    tail -n 60 "$build/fuzz_$target.log"
+  else
+    grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$build/fuzz_$target.log" | tail -2
+  fi
+done
+exit $status

@@ -1,0 +1,478 @@
+#include "protocol/checkpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <typeindex>
+
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/grid/world.hpp"
+#include "mindgraph/state_io.hpp"
+#include "protocol/atomic_file.hpp"
+
+namespace mindgraph::protocol {
+namespace {
+namespace fs = std::filesystem;
+using state_io::get;
+using state_io::put;
+
+constexpr std::string_view kMagic = "mindgraph checkpoint 1\n";
+// Anything longer is not a checkpoint this program wrote (and would not fit in memory).
+constexpr std::uint64_t kMaxSection = std::uint64_t{1} << 40;
+
+std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ULL;
+
+[[noreturn]] void bad_file(const std::string& path, const std::string& what) {
+  throw InputError(Diagnostic{{path, 0, 0, {}}, what,
+                              "a checkpoint written by this version of mindgraph for this run "
+                              "(delete it to start the run again)",
+                              {}});
+}
+
+void put_string(std::ostream& out, std::string_view s) {
+  put<std::uint64_t>(out, s.size());
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+
+std::string get_string(std::istream& in) {
+  const auto n = get<std::uint64_t>(in);
+  if (n > kMaxSection) throw std::runtime_error("a string of " + std::to_string(n) + " bytes");
+  std::string s(static_cast<std::size_t>(n), '\0');
+  if (n > 0 && !in.read(s.data(), static_cast<std::streamsize>(n)))
+    throw std::runtime_error("the file ends inside a string");
+  return s;
+}
+
+template <class T>
+void put_vector(std::ostream& out, const std::vector<T>& v, std::size_t count) {
+  put<std::uint64_t>(out, count);
+  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(count * sizeof(T)));
+}
+
+template <class T>
+std::vector<T> get_vector(std::istream& in) {
+  const auto n = get<std::uint64_t>(in);
+  if (n > kMaxSection / sizeof(T)) throw std::runtime_error("an array of " + std::to_string(n));
+  std::vector<T> v(static_cast<std::size_t>(n));
+  if (n > 0 && !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+    throw std::runtime_error("the file ends inside an array");
+  return v;
+}
+
+template <class Derived>
+void get_resized(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
+  const auto rows = get<std::int64_t>(in);
+  const auto cols = get<std::int64_t>(in);
+  if (rows < 0 || cols < 0 || (rows > 0 && static_cast<std::uint64_t>(cols) > kMaxSection / 8 /
+                                                static_cast<std::uint64_t>(rows)))
+    throw std::runtime_error(fmt::format("an array of {} x {}", rows, cols));
+  if (Derived::ColsAtCompileTime == 1 && cols != 1)
+    throw std::runtime_error("a matrix where a vector was expected");
+  m.resize(rows, cols);
+  if (m.size() > 0 &&
+      !in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(8 * m.size())))
+    throw std::runtime_error("the file ends inside an array");
+}
+
+// --- memory values, by C++ type -------------------------------------------------------
+struct ValueCodec {
+  std::function<void(std::ostream&, const Memory&)> save;
+  std::function<void(std::istream&, Memory&)> load;
+};
+
+template <class T>
+ValueCodec plain_codec() {
+  static_assert(std::is_trivially_copyable_v<T>);
+  return {[](std::ostream& out, const Memory& m) { put(out, static_cast<const MemoryOf<T>&>(m).value); },
+          [](std::istream& in, Memory& m) { get(in, static_cast<MemoryOf<T>&>(m).value); }};
+}
+
+const std::map<std::type_index, ValueCodec>& codecs() {
+  static const std::map<std::type_index, ValueCodec> table = [] {
+    std::map<std::type_index, ValueCodec> t;
+    t.emplace(typeid(bool), plain_codec<bool>());
+    t.emplace(typeid(std::int64_t), plain_codec<std::int64_t>());
+    t.emplace(typeid(double), plain_codec<double>());
+    t.emplace(typeid(grid::GridState), plain_codec<grid::GridState>());
+    t.emplace(typeid(codelets::GridPosition), plain_codec<codelets::GridPosition>());
+    t.emplace(typeid(codelets::StationDistances), plain_codec<codelets::StationDistances>());
+    t.emplace(typeid(codelets::StationPercept), plain_codec<codelets::StationPercept>());
+    t.emplace(typeid(std::string),
+              ValueCodec{[](std::ostream& out, const Memory& m) {
+                           put_string(out, static_cast<const MemoryOf<std::string>&>(m).value);
+                         },
+                         [](std::istream& in, Memory& m) {
+                           static_cast<MemoryOf<std::string>&>(m).value = get_string(in);
+                         }});
+    t.emplace(typeid(Vector),
+              ValueCodec{[](std::ostream& out, const Memory& m) {
+                           state_io::put_dense(out, static_cast<const MemoryOf<Vector>&>(m).value);
+                         },
+                         [](std::istream& in, Memory& m) {
+                           get_resized(in, static_cast<MemoryOf<Vector>&>(m).value);
+                         }});
+    t.emplace(typeid(Matrix),
+              ValueCodec{[](std::ostream& out, const Memory& m) {
+                           state_io::put_dense(out, static_cast<const MemoryOf<Matrix>&>(m).value);
+                         },
+                         [](std::istream& in, Memory& m) {
+                           get_resized(in, static_cast<MemoryOf<Matrix>&>(m).value);
+                         }});
+    return t;
+  }();
+  return table;
+}
+
+/// Every plain memory and container member, in creation order.
+std::vector<Memory*> all_objects(const Mind& mind) {
+  std::vector<Memory*> out;
+  for (const auto& m : mind.memories()) {
+    if (m->is_container()) {
+      auto& c = static_cast<MemoryContainer&>(*m);
+      for (std::size_t i = 0; i < c.size(); ++i) out.push_back(&c.member(i));
+    } else {
+      out.push_back(m.get());
+    }
+  }
+  return out;
+}
+
+// --- the record --------------------------------------------------------------------------
+void put_record(std::ostream& out, const TrainRecord& r) {
+  put<std::uint64_t>(out, r.episodes.size());
+  for (const EpisodeRow& e : r.episodes) {
+    put(out, e.steps);
+    put(out, e.reward);
+    put(out, e.discounted_reward);
+    put(out, e.reward_want);
+    put(out, e.reward_like);
+    put(out, e.epsilon);
+    put<std::uint8_t>(out, e.died ? 1 : 0);
+  }
+  put<std::uint64_t>(out, r.stations);
+  put_vector(out, r.station_visits, r.episodes.size() * r.stations);
+  put_vector(out, r.cell_visits, r.cell_visits.size());
+  put(out, r.total_steps);
+  put(out, r.wall_seconds);
+  put(out, r.best_reward_per_step);
+  state_io::put_dense(out, r.best_weights);
+}
+
+TrainRecord get_record(std::istream& in) {
+  TrainRecord r;
+  const auto n = get<std::uint64_t>(in);
+  if (n > kMaxSection / 49) throw std::runtime_error("too many episodes");
+  r.episodes.resize(static_cast<std::size_t>(n));
+  for (EpisodeRow& e : r.episodes) {
+    get(in, e.steps);
+    get(in, e.reward);
+    get(in, e.discounted_reward);
+    get(in, e.reward_want);
+    get(in, e.reward_like);
+    get(in, e.epsilon);
+    e.died = get<std::uint8_t>(in) != 0;
+  }
+  const auto n_stations = get<std::uint64_t>(in);
+  if (n_stations > 1u << 20) throw std::runtime_error("too many stations");
+  r.stations = static_cast<std::size_t>(n_stations);
+  r.station_visits = get_vector<std::int64_t>(in);
+  if (r.station_visits.size() != n * n_stations)
+    throw std::runtime_error("the station visits do not match the episodes");
+  r.cell_visits = get_vector<std::int64_t>(in);
+  get(in, r.total_steps);
+  get(in, r.wall_seconds);
+  get(in, r.best_reward_per_step);
+  get_resized(in, r.best_weights);
+  return r;
+}
+
+nlohmann::ordered_json header_json(const CheckpointHeader& h) {
+  nlohmann::ordered_json j;
+  j["mindgraph_version"] = h.mindgraph_version;
+  j["architecture_file"] = h.architecture_file;
+  j["architecture_path"] = h.architecture_path;
+  j["overrides"] = h.overrides;
+  j["seed"] = h.settings.seed;
+  j["episodes"] = h.settings.episodes;
+  j["max_steps"] = h.settings.max_steps;
+  j["test_episodes"] = h.settings.test_episodes;
+  j["test_max_steps"] = h.settings.test_max_steps;
+  j["checkpoint_every"] = h.checkpoint_every;
+  j["episodes_done"] = h.episodes_done;
+  j["wall_time_s"] = h.wall_seconds;
+  j["architecture"] = h.architecture_json;
+  return j;
+}
+
+CheckpointHeader header_from(const nlohmann::json& j) {
+  CheckpointHeader h;
+  h.mindgraph_version = j.at("mindgraph_version").get<std::string>();
+  h.architecture_file = j.at("architecture_file").get<std::string>();
+  h.architecture_path = j.at("architecture_path").get<std::string>();
+  h.overrides = j.at("overrides").get<std::vector<std::string>>();
+  h.settings.seed = j.at("seed").get<std::uint64_t>();
+  h.settings.episodes = j.at("episodes").get<std::int64_t>();
+  h.settings.max_steps = j.at("max_steps").get<std::int64_t>();
+  h.settings.test_episodes = j.at("test_episodes").get<std::int64_t>();
+  h.settings.test_max_steps = j.at("test_max_steps").get<std::int64_t>();
+  h.checkpoint_every = j.at("checkpoint_every").get<std::int64_t>();
+  h.episodes_done = j.at("episodes_done").get<std::int64_t>();
+  h.wall_seconds = j.at("wall_time_s").get<double>();
+  h.architecture_json = j.at("architecture").get<std::string>();
+  return h;
+}
+
+std::string payload_of(const Checkpoint& c) {
+  std::ostringstream out(std::ios::binary);
+  for (auto w : c.rng) put(out, w);
+  put(out, c.context.cycle);
+  put(out, c.context.episode);
+  put(out, c.context.episode_step);
+  put<std::uint8_t>(out, c.context.learning ? 1 : 0);
+  put<std::uint8_t>(out, c.context.exploring ? 1 : 0);
+  put(out, c.context.episodes_planned);
+  put<std::uint64_t>(out, c.memories.size());
+  for (const auto& m : c.memories) {
+    put_string(out, m.name);
+    put_string(out, m.type);
+    put_string(out, m.bytes);
+  }
+  put<std::uint64_t>(out, c.codelets.size());
+  for (const auto& s : c.codelets) {
+    put_string(out, s.name);
+    put_string(out, s.type);
+    put_string(out, s.bytes);
+  }
+  put_string(out, c.runtime);
+  put_record(out, c.train);
+  return std::move(out).str();
+}
+
+}  // namespace
+
+std::string checkpoint_path(const std::string& out_dir) {
+  return (fs::path(out_dir) / kCheckpointFile).string();
+}
+
+Checkpoint capture_checkpoint(const CheckpointHeader& header, const Mind& mind,
+                              const TrainRecord& record) {
+  Checkpoint c;
+  c.header = header;
+  c.header.episodes_done = static_cast<std::int64_t>(record.episodes.size());
+  c.rng = mind.rng().state();
+  c.context = mind.context();
+  for (const Memory* m : all_objects(mind)) {
+    auto it = codecs().find(m->type().index);
+    if (it == codecs().end()) continue;  // not serialisable: rebuilt by the architecture
+    std::ostringstream out(std::ios::binary);
+    it->second.save(out, *m);
+    c.memories.push_back({m->name(), m->type().name, std::move(out).str()});
+  }
+  for (const auto& node : mind.nodes()) {
+    std::ostringstream out(std::ios::binary);
+    node.codelet->save_state(out);
+    c.codelets.push_back({node.codelet->name(), node.codelet->type_name(), std::move(out).str()});
+  }
+  {
+    std::ostringstream out(std::ios::binary);
+    mind.save_runtime_state(out);
+    c.runtime = std::move(out).str();
+  }
+  // Only the episodes done: the record's station visits are allocated for the whole run.
+  c.train.stations = record.stations;
+  c.train.episodes = record.episodes;
+  c.train.cell_visits = record.cell_visits;
+  c.train.total_steps = record.total_steps;
+  c.train.wall_seconds = record.wall_seconds;
+  c.train.best_weights = record.best_weights;
+  c.train.best_reward_per_step = record.best_reward_per_step;
+  const std::size_t used = record.episodes.size() * record.stations;
+  if (record.station_visits.size() < used)
+    throw std::logic_error("the training record's station visits are shorter than its episodes");
+  c.train.station_visits.assign(record.station_visits.begin(),
+                                record.station_visits.begin() + static_cast<std::ptrdiff_t>(used));
+  return c;
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  const std::string header = header_json(c.header).dump();
+  const std::string payload = payload_of(c);
+  std::ostringstream out(std::ios::binary);
+  out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
+  put_string(out, header);
+  put_string(out, payload);
+  put(out, fnv1a(fnv1a(kFnvBasis, header), payload));
+  write_file_atomically(path, std::move(out).str());
+}
+
+std::optional<Checkpoint> read_checkpoint(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  if (!fs::is_regular_file(path, ec)) bad_file(path, "the checkpoint is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_file(path, "cannot read the checkpoint");
+  std::string magic(kMagic.size(), '\0');
+  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic)
+    bad_file(path, "not a mindgraph checkpoint (or one of another format version)");
+  Checkpoint c;
+  try {
+    const std::string header = get_string(in);
+    const std::string payload = get_string(in);
+    const auto sum = get<std::uint64_t>(in);
+    if (sum != fnv1a(fnv1a(kFnvBasis, header), payload))
+      bad_file(path, "the checkpoint is damaged (its checksum does not match)");
+    const auto j = nlohmann::json::parse(header, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) bad_file(path, "the checkpoint's header is not JSON");
+    c.header = header_from(j);
+    std::istringstream p(payload, std::ios::binary);
+    for (auto& w : c.rng) get(p, w);
+    get(p, c.context.cycle);
+    get(p, c.context.episode);
+    get(p, c.context.episode_step);
+    c.context.learning = get<std::uint8_t>(p) != 0;
+    c.context.exploring = get<std::uint8_t>(p) != 0;
+    get(p, c.context.episodes_planned);
+    const auto n_memories = get<std::uint64_t>(p);
+    for (std::uint64_t i = 0; i < n_memories && p; ++i) {
+      MemoryState m;
+      m.name = get_string(p);
+      m.type = get_string(p);
+      m.bytes = get_string(p);
+      c.memories.push_back(std::move(m));
+    }
+    const auto n_codelets = get<std::uint64_t>(p);
+    for (std::uint64_t i = 0; i < n_codelets && p; ++i) {
+      CodeletState s;
+      s.name = get_string(p);
+      s.type = get_string(p);
+      s.bytes = get_string(p);
+      c.codelets.push_back(std::move(s));
+    }
+    c.runtime = get_string(p);
+    c.train = get_record(p);
+    if (p.peek() != std::char_traits<char>::eof())
+      throw std::runtime_error("bytes left over after the record");
+    if (static_cast<std::int64_t>(c.train.episodes.size()) != c.header.episodes_done)
+      throw std::runtime_error("the record does not hold episodes_done episodes");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    bad_file(path, std::string("the checkpoint is damaged or truncated (") + e.what() + ")");
+  }
+  return c;
+}
+
+void restore_mind(const Checkpoint& c, const std::string& path, Mind& mind) {
+  std::map<std::string, const MemoryState*> saved;
+  for (const auto& m : c.memories) saved[m.name] = &m;
+  std::size_t restored = 0;
+  try {
+    for (Memory* m : all_objects(mind)) {
+      auto codec = codecs().find(m->type().index);
+      if (codec == codecs().end()) continue;
+      auto it = saved.find(m->name());
+      if (it == saved.end() || it->second->type != m->type().name)
+        bad_file(path, "the checkpoint has no value of type " + m->type().name + " for memory '" +
+                           m->name() + "' (another architecture?)");
+      std::istringstream in(it->second->bytes, std::ios::binary);
+      codec->second.load(in, *m);
+      if (in.peek() != std::char_traits<char>::eof())
+        bad_file(path, "the value of memory '" + m->name() + "' does not match its type");
+      ++restored;
+    }
+    if (restored != c.memories.size())
+      bad_file(path, "the checkpoint holds memories this architecture does not have");
+    const auto& nodes = mind.nodes();
+    if (nodes.size() != c.codelets.size())
+      bad_file(path, fmt::format("the checkpoint holds {} codelets, the architecture {}",
+                                 c.codelets.size(), nodes.size()));
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const Codelet& codelet = *nodes[i].codelet;
+      const CodeletState& s = c.codelets[i];
+      if (s.name != codelet.name() || s.type != codelet.type_name())
+        bad_file(path, "codelet " + std::to_string(i) + " is '" + codelet.name() + "' (" +
+                           codelet.type_name() + ") but the checkpoint has '" + s.name + "' (" +
+                           s.type + ")");
+      std::istringstream in(s.bytes, std::ios::binary);
+      try {
+        nodes[i].codelet->load_state(in);
+      } catch (const std::exception& e) {
+        bad_file(path, "the state of codelet '" + s.name + "' does not load: " + e.what());
+      }
+      if (in.peek() != std::char_traits<char>::eof())
+        bad_file(path, "the state of codelet '" + s.name + "' is longer than the codelet reads");
+    }
+    // Last: loading values and codelet states counted as writes; this restores versions.
+    std::istringstream in(c.runtime, std::ios::binary);
+    mind.load_runtime_state(in);
+    if (in.peek() != std::char_traits<char>::eof())
+      bad_file(path, "the scheduler state is longer than this architecture's");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    bad_file(path, std::string("the checkpoint does not fit this architecture: ") + e.what());
+  }
+  mind.rng().set_state(c.rng);
+  CycleContext& ctx = mind.context();
+  ctx.cycle = c.context.cycle;
+  ctx.episode = c.context.episode;
+  ctx.episode_step = c.context.episode_step;
+  ctx.learning = c.context.learning;
+  ctx.exploring = c.context.exploring;
+  ctx.episodes_planned = c.context.episodes_planned;
+  ctx.settling = false;
+}
+
+void check_same_run(const CheckpointHeader& saved, const std::string& path,
+                    const std::string& architecture_file, const std::string& architecture_json,
+                    const ProtocolSettings& s) {
+  const auto mismatch = [&](const std::string& what, const std::string& expected) {
+    throw InputError(Diagnostic{{path, 0, 0, {}}, what, expected, {}});
+  };
+  const auto setting = [&](const char* flag, std::int64_t now, std::int64_t then) {
+    if (now != then)
+      mismatch(fmt::format("{} {} differs from the checkpoint's run ({} {})", flag, now, flag, then),
+               fmt::format("the settings of the interrupted run: omit {} to take the "
+                           "checkpoint's, or start a new run in another folder",
+                           flag));
+  };
+  if (s.seed != saved.settings.seed)
+    mismatch(fmt::format("--seed {} differs from the checkpoint's run (seed {})", s.seed,
+                         saved.settings.seed),
+             "the seed of the interrupted run (omit --seed to take the checkpoint's)");
+  setting("--episodes", s.episodes, saved.settings.episodes);
+  setting("--max-steps", s.max_steps, saved.settings.max_steps);
+  setting("--test-episodes", s.test_episodes, saved.settings.test_episodes);
+  setting("--test-max-steps", s.test_max_steps, saved.settings.test_max_steps);
+  if (architecture_json != saved.architecture_json) {
+    std::string where;
+    const auto a = nlohmann::json::parse(saved.architecture_json, nullptr, false);
+    const auto b = nlohmann::json::parse(architecture_json, nullptr, false);
+    if (!a.is_discarded() && !b.is_discarded()) {
+      const auto patch = nlohmann::json::diff(a, b);
+      if (!patch.empty() && patch[0].contains("path"))
+        where = " (first difference at " + patch[0]["path"].get<std::string>() + ")";
+    }
+    mismatch("the architecture '" + architecture_file +
+                 "' (with its --set values) is not the one the checkpoint was made with ('" +
+                 saved.architecture_file + "')" + where,
+             "the same architecture file and --set values as the interrupted run, or a new "
+             "output folder");
+  }
+}
+
+}  // namespace mindgraph::protocol

@@ -1,0 +1,97 @@
+#include "protocol/estimate.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "mindgraph/diagnostics.hpp"
+
+namespace mindgraph::protocol {
+namespace {
+std::string bytes_text(double b) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (b >= 1024 && u < 6) b /= 1024, ++u;
+  return fmt::format("{:.0f} {}", b, units[u]);
+}
+
+std::string time_text(double s) {
+  if (s < 120) return fmt::format("{:.0f} s", s);
+  if (s < 7200) return fmt::format("{:.0f} min", s / 60);
+  if (s < 3 * 86400) return fmt::format("{:.1f} h", s / 3600);
+  if (s < 3 * 365 * 86400.0) return fmt::format("{:.1f} days", s / 86400);
+  return fmt::format("{:.3g} years", s / (365 * 86400.0));
+}
+}  // namespace
+
+RunEstimate estimate_run(const ProtocolSettings& s, const grid::GridWorldConfig& world,
+                         double weights, bool training, std::int64_t checkpoint_every) {
+  RunEstimate e;
+  const double episodes = training ? static_cast<double>(s.episodes) : 0.0;
+  const double stations = static_cast<double>(world.stations.size());
+  const double cells = static_cast<double>(world.width) * static_cast<double>(world.height);
+  const double test_steps =
+      static_cast<double>(s.test_episodes) * static_cast<double>(s.test_max_steps);
+  e.steps = episodes * static_cast<double>(s.max_steps) + test_steps;
+  e.seconds = e.steps / kEstimatedStepsPerSecond;
+  // Bytes per row, generous: doubles take up to 24 characters in their shortest form.
+  const double train_csv = episodes * (24 + 5 * 24 + 4);
+  const double station_csv = episodes * (12 + 8 * stations);
+  const double visits_csv = cells * 20;
+  const double test_csv = static_cast<double>(s.test_episodes) * (40 + 48 + 8 * stations);
+  const double trace_csv = test_steps * 80;
+  const double weights_csv = 2 * weights * 25;
+  // A checkpoint: per episode a row (49 bytes) and its station visits, the cells, the
+  // weights (memory, best, learner), plus the next one being written next to it.
+  const double checkpoint_one = episodes * (49 + 8 * stations) + cells * 8 + 3 * weights * 8 + 65536;
+  const double checkpoint = training && checkpoint_every > 0 ? 2 * checkpoint_one : 0.0;
+  e.disk_bytes = train_csv + station_csv + visits_csv + test_csv + trace_csv + weights_csv +
+                 checkpoint + 65536;
+  // The record (sizeof(EpisodeRow) 56 + the station visits), the test rows, and a
+  // checkpoint's or a CSV's text buffer of the same order.
+  const double record = episodes * (56 + 8 * stations) + cells * 8;
+  e.memory_bytes = record + std::max(checkpoint_one, train_csv + station_csv) +
+                   static_cast<double>(s.test_episodes) * (64 + 8 * stations) + (1 << 20);
+  return e;
+}
+
+std::string describe(const RunEstimate& e) {
+  return fmt::format("at most {:.3g} steps (~{} at {:.0f} M steps/s), ~{} on disk, ~{} of memory",
+                     e.steps, time_text(e.seconds), kEstimatedStepsPerSecond / 1e6,
+                     bytes_text(e.disk_bytes), bytes_text(e.memory_bytes));
+}
+
+void check_limits(const RunEstimate& e, const std::string& architecture_file,
+                  const std::string& out_dir, bool force) {
+  std::string why;
+  if (e.seconds > kMaxEstimatedSeconds)
+    why = fmt::format("it could take {} (limit {})", time_text(e.seconds),
+                      time_text(kMaxEstimatedSeconds));
+  else if (e.memory_bytes > kMaxEstimatedMemoryBytes)
+    why = fmt::format("it needs ~{} of memory (limit {})", bytes_text(e.memory_bytes),
+                      bytes_text(kMaxEstimatedMemoryBytes));
+  else if (e.disk_bytes > kMaxEstimatedDiskBytes)
+    why = fmt::format("it writes ~{} (limit {})", bytes_text(e.disk_bytes),
+                      bytes_text(kMaxEstimatedDiskBytes));
+  if (why.empty()) {
+    // Free space where the run folder will be (its nearest existing ancestor).
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(out_dir.empty() ? "." : out_dir, ec);
+    while (!p.empty() && !std::filesystem::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+    const auto space = std::filesystem::space(p, ec);
+    if (!ec && static_cast<double>(space.available) < e.disk_bytes)
+      why = fmt::format("it writes ~{} but {} has {} free", bytes_text(e.disk_bytes), p.string(),
+                        bytes_text(static_cast<double>(space.available)));
+  }
+  if (why.empty() || force) return;
+  Diagnostic d;
+  d.where.file = architecture_file;
+  d.where.yaml_path = "run";
+  d.message = "this run is too large: " + why + "; estimate: " + describe(e);
+  d.expected =
+      "fewer episodes or steps (run.episodes, run.max_steps, --episodes, --max-steps, "
+      "--test-episodes, --test-max-steps), or --force to run it anyway";
+  throw InputError(std::move(d));
+}
+
+}  // namespace mindgraph::protocol

@@ -1,0 +1,65 @@
+// reward.emotion_modulated: M2's reward with an emotional state that changes the reward of
+// drive reduction (and, optionally, of liking):
+//   want   = max(0, 1 + want_gain * E) * R1(D)
+//   like   = max(0, 1 + like_gain * E) * L          (0 without a liking input)
+//   reward = want + like
+// E is any emotion signal: emotion.distress (in [0, 1]) or emotion.mood (in [-1, 1]). With
+// E = 0 (or both gains 0) this is exactly reward.drive_plus_liking (M2), or reward.drive (M1)
+// without a liking input. The defaults are meant for distress: want_gain 2 (full distress
+// triples the weight of the drive reward), like_gain -1 (full distress silences pleasure).
+#include <algorithm>
+
+#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::codelets {
+
+class EmotionModulatedReward final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("reward.emotion_modulated",
+                    "Reward R = max(0, 1 + want_gain E) R1(D) + max(0, 1 + like_gain E) L: an "
+                    "emotion E modulates the reward of drive reduction (and of liking)",
+                    "reward")
+        .input<double>("drive", "the drive D1")
+        .input<double>("emotion", "the emotional state E (distress in [0, 1], mood in [-1, 1])")
+        .input<double>("liking", "the hedonic value L_j (M2); optional", false)
+        .output<double>("reward", "R = want + like")
+        .output<double>("want", "the modulated wanting part", false)
+        .output<double>("like", "the modulated liking part", false)
+        .param_double("want_gain", 2.0, "change of the weight of R1 per unit of emotion")
+        .param_double("like_gain", -1.0, "change of the weight of L per unit of emotion");
+  }
+
+  explicit EmotionModulatedReward(const CodeletConfig& c)
+      : drive_(c.input<double>("drive")),
+        emotion_(c.input<double>("emotion")),
+        liking_(c.input<double>("liking")),
+        reward_(c.output<double>("reward")),
+        want_(c.output<double>("want")),
+        like_(c.output<double>("like")),
+        want_gain_(c.param<double>("want_gain")),
+        like_gain_(c.param<double>("like_gain")) {}
+
+  void proc() override {
+    const double e = *emotion_;
+    const double want = std::max(0.0, 1.0 + want_gain_ * e) * grid::r1(*drive_);
+    const double like = liking_.bound() ? std::max(0.0, 1.0 + like_gain_ * e) * *liking_ : 0.0;
+    reward_.set(want + like);
+    if (want_.bound()) want_.set(want);
+    if (like_.bound()) like_.set(like);
+  }
+
+ private:
+  Input<double> drive_;
+  Input<double> emotion_;
+  Input<double> liking_;
+  Output<double> reward_;
+  Output<double> want_;
+  Output<double> like_;
+  double want_gain_;
+  double like_gain_;
+};
+MINDGRAPH_REGISTER_CODELET(EmotionModulatedReward);
+
+}  // namespace mindgraph::codelets

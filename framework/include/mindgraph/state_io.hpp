@@ -1,0 +1,61 @@
+#pragma once
+// Binary state for checkpoints (Codelet::save_state / load_state): plain values written
+// byte for byte (the machine's own layout: a checkpoint is resumed on the machine kind
+// that wrote it), so a double reads back with the same bits. Reads that run out of data
+// throw std::runtime_error, so a truncated or foreign state is an error, not garbage.
+#include <Eigen/Core>
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace mindgraph::state_io {
+
+template <class T>
+void put(std::ostream& out, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+template <class T>
+void get(std::istream& in, T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (!in.read(reinterpret_cast<char*>(&value), sizeof(T)))
+    throw std::runtime_error("codelet state ends early (" + std::to_string(sizeof(T)) +
+                             " more bytes expected)");
+}
+
+template <class T>
+T get(std::istream& in) {
+  T value{};
+  get(in, value);
+  return value;
+}
+
+/// An Eigen vector or matrix of doubles: rows, cols, then the coefficients in storage order.
+template <class Derived>
+void put_dense(std::ostream& out, const Eigen::PlainObjectBase<Derived>& m) {
+  put<std::int64_t>(out, m.rows());
+  put<std::int64_t>(out, m.cols());
+  out.write(reinterpret_cast<const char*>(m.data()),
+            static_cast<std::streamsize>(sizeof(typename Derived::Scalar) * m.size()));
+}
+
+/// Reads what put_dense wrote; the shape must be `m`'s current one (a checkpoint does not
+/// reshape an architecture).
+template <class Derived>
+void get_dense(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
+  const auto rows = get<std::int64_t>(in);
+  const auto cols = get<std::int64_t>(in);
+  if (rows != m.rows() || cols != m.cols())
+    throw std::runtime_error("state holds a " + std::to_string(rows) + " x " +
+                             std::to_string(cols) + " array where " + std::to_string(m.rows()) +
+                             " x " + std::to_string(m.cols()) + " was expected");
+  const auto bytes = static_cast<std::streamsize>(sizeof(typename Derived::Scalar) * m.size());
+  if (!in.read(reinterpret_cast<char*>(m.data()), bytes))
+    throw std::runtime_error("codelet state ends early (an array is cut short)");
+}
+
+}  // namespace mindgraph::state_io

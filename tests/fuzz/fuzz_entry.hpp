@@ -1,0 +1,154 @@
+#pragma once
+// The two fuzzed entry points, shared by the libFuzzer targets (fuzz_*.cpp) and the Catch2
+// test that replays the regression corpus (tests/robustness/test_fuzz_regressions.cpp).
+// Each takes one input as bytes and throws FuzzViolation when mindgraph misbehaves on it;
+// crashes, hangs and sanitizer reports are caught by the sanitizers and libFuzzer.
+//
+// The contract checked:
+//  - architecture text: validate_architecture() never throws; load_architecture() +
+//    build_mind() throw nothing but InputError, and throw exactly when validate reported a
+//    problem; a file that loads is then run for a few short episodes through the run
+//    protocol (bindings, training, test), where only InputError and CodeletError (a clear
+//    message naming the codelet) may come out.
+//  - weight file bytes: grid::read_weights() returns weights of the asked shape or throws
+//    InputError, for several expected shapes.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/grid/world.hpp"
+#include "protocol/grid_protocol.hpp"
+
+namespace mindgraph::fuzz {
+
+struct FuzzViolation : std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+/// A scratch folder holding a copy of the project's architectures/ (so that fuzzed files
+/// can `extends: ../m2.yaml` and the like) and, in its experiments/ where the fuzzed file
+/// goes, of the regression inputs; created once per process.
+inline std::filesystem::path scratch_architectures(const std::filesystem::path& source_dir,
+                                                   const std::filesystem::path& scratch) {
+  namespace fs = std::filesystem;
+  const fs::path dir = scratch / "architectures";
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  fs::create_directories(dir / "experiments");
+  fs::copy(source_dir / "architectures", dir,
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  // The regression inputs too, next to the fuzzed file: some of them are parents of
+  // others (`extends: recursive_alias_parent.yaml`).
+  const fs::path regression = source_dir / "tests" / "fuzz" / "regression" / "architecture";
+  if (fs::exists(regression))
+    fs::copy(regression, dir / "experiments", fs::copy_options::overwrite_existing);
+  return dir;
+}
+
+inline void write_bytes(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Leading lines "#set path=value" of a fuzzed architecture are --set overrides.
+inline std::vector<std::string> leading_overrides(std::string_view text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (text.substr(at, 5) == "#set " && out.size() < 8) {
+    const std::size_t end = text.find('\n', at);
+    out.emplace_back(text.substr(at + 5, end == std::string_view::npos ? end : end - at - 5));
+    if (end == std::string_view::npos) break;
+    at = end + 1;
+  }
+  return out;
+}
+
+inline void run_briefly(const Architecture& arch, Mind& mind) {
+  const auto* world = mind.find_service<grid::GridWorldConfig>();
+  if (world == nullptr) return;
+  protocol::Bindings b;
+  try {
+    b = protocol::resolve_bindings(mind, arch);
+  } catch (const InputError&) {
+    return;
+  }
+  protocol::ProtocolSettings s;
+  s.episodes = 2;
+  s.max_steps = 30;
+  s.test_episodes = 2;
+  s.test_max_steps = 30;
+  try {
+    protocol::GridProtocol run(mind, *world, b);
+    (void)run.train(s);
+    (void)run.test(s);
+  } catch (const CodeletError&) {
+    // A codelet that cannot work with what the file gave it says so, naming itself.
+  }
+}
+
+/// `dir`: from scratch_architectures(). Throws FuzzViolation on a broken contract.
+inline void architecture_one(std::string_view text, const std::filesystem::path& dir) {
+  // Plugins are shared libraries: loading one runs its code, which is not the loader's.
+  if (text.find("plugin") != std::string_view::npos) return;
+  const auto file = (dir / "experiments" / "fuzz_input.yaml").string();
+  write_bytes(file, text);
+  const std::vector<std::string> overrides = leading_overrides(text);
+  std::vector<Diagnostic> problems;
+  try {
+    problems = validate_architecture(file, overrides);
+  } catch (const std::exception& e) {
+    throw FuzzViolation(std::string("validate_architecture threw: ") + e.what());
+  }
+  for (const auto& d : problems)
+    if (d.where.file.empty() && d.where.yaml_path.empty())
+      throw FuzzViolation("a diagnostic names no file: " + d.str());
+  bool threw = false;
+  try {
+    const Architecture arch = load_architecture(file, overrides);
+    const auto mind = build_mind(arch, 1);
+    run_briefly(arch, *mind);
+  } catch (const InputError&) {
+    threw = true;
+  } catch (const FuzzViolation&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw FuzzViolation(std::string("load/build/run threw a non-InputError: ") + e.what());
+  }
+  if (threw && problems.empty())
+    throw FuzzViolation("load_architecture/build_mind threw but validate found nothing");
+  if (!threw && !problems.empty())
+    throw FuzzViolation("validate found problems but the file loaded: " + problems.front().str());
+}
+
+/// `file`: a scratch path the input is written to.
+inline void weights_one(std::string_view bytes, const std::filesystem::path& file) {
+  write_bytes(file, bytes);
+  const int shapes[][2] = {{5, 50}, {5, 46}, {1, 1}, {3, 2}};
+  for (const auto& shape : shapes) {
+    try {
+      const grid::Weights w = grid::read_weights(file.string(), shape[0], shape[1], "fuzz layout");
+      if (w.rows() != shape[0] || w.cols() != shape[1])
+        throw FuzzViolation("read_weights returned the wrong shape");
+      for (Eigen::Index i = 0; i < w.size(); ++i)
+        if (!std::isfinite(w.data()[i])) throw FuzzViolation("read_weights returned NaN or inf");
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics())
+        if (d.where.file != file.string())
+          throw FuzzViolation("a weight-file diagnostic does not name the file: " + d.str());
+    } catch (const FuzzViolation&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw FuzzViolation(std::string("read_weights threw a non-InputError: ") + e.what());
+    }
+  }
+}
+
+}  // namespace mindgraph::fuzz

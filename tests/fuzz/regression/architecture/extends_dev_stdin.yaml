@@ -1,0 +1,2 @@
+extends: /dev/stdin
+name: X

@@ -1,0 +1,2 @@
+extends: recursive_alias_parent.yaml
+codelets: &b {x: *b}

@@ -1,0 +1,2 @@
+name: P
+codelets: &a {x: *a}

@@ -1,0 +1,1 @@
+extends: [recursive_alias_parent.yaml, recursive_alias_parent.yaml]

@@ -1,0 +1,33 @@
+#!/bin/sh
+# Installs a mindgraph build into a temporary prefix, builds the out-of-tree consumer
+# (examples/find_package_consumer) against it with find_package(mindgraph), and runs it.
+#
+# usage: check_find_package.sh BUILD_DIR SOURCE_DIR [extra cmake arguments for the consumer]
+set -eu
+build=$1
+source=$2
+shift 2
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/mindgraph-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT INT TERM
+
+echo "== install $build into $tmp/prefix"
+cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" || {
+  cat "$tmp/install.log"
+  exit 1
+}
+test -f "$tmp/prefix/lib/cmake/mindgraph/mindgraphConfig.cmake" ||
+  test -f "$tmp/prefix/lib64/cmake/mindgraph/mindgraphConfig.cmake" || {
+  echo "no mindgraphConfig.cmake installed" >&2
+  exit 1
+}
+
+echo "== configure the consumer against it"
+cmake -S "$source/examples/find_package_consumer" -B "$tmp/consumer" \
+  -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release "$@"
+echo "== build"
+cmake --build "$tmp/consumer" --parallel 2
+echo "== run"
+"$tmp/consumer/consumer" | tee "$tmp/out.txt"
+grep -q "consumer: after 20 cycles" "$tmp/out.txt"
+echo "== find_package(mindgraph) works"

@@ -37,7 +37,9 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
                                       std::uint64_t seed, Diagnostics& problems) {
   auto mind = std::make_unique<Mind>(seed);
 
+  bool world_failed = false;
   if (plan.has_world && plan.world_type != nullptr) {
+    const std::size_t before = problems.size();
     const SourceLocation where = arch.locate("world");
     const std::string file =
         where.file.empty() || where.file == "--set" ? arch.file : where.file;
@@ -51,6 +53,7 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
     } catch (const std::exception& e) {
       problems.error(where, who + e.what());
     }
+    world_failed = problems.size() != before;
   }
 
   std::set<std::string> broken;
@@ -81,6 +84,9 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
         if (broken.count(b.memory)) return true;
     return false;
   };
+  // Without its world, every codelet that uses it would fail too: report the world's
+  // problems alone (the codelets' wiring is checked once the world is fixed).
+  if (world_failed) return mind;
   for (const CodeletPlan& c : plan.codelets) {
     if (!c.buildable || c.type == nullptr || uses_broken(c)) continue;
     try {

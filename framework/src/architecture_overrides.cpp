@@ -168,6 +168,14 @@ class Setter {
       }
     } else {
       YAML::Node next = current;
+      if ((!current.IsDefined() || current.IsNull()) && segs_[i + 1].is_index) {
+        fail(full + "[" + std::to_string(segs_[i + 1].index) + "]",
+             "'" + full + "' does not exist, so it has no item " +
+                 std::to_string(segs_[i + 1].index),
+             "an existing list, or the whole list: " + full + "=[...]",
+             did_you_mean(seg.key, keys_of(map)));
+        return std::nullopt;
+      }
       if (!current.IsDefined() || current.IsNull()) {
         const std::vector<std::string> known = schema_children(here);
         const bool creatable = full.rfind("world.", 0) == 0 ||

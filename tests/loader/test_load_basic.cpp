@@ -215,3 +215,23 @@ TEST_CASE("loader: DOT export of a loaded architecture", "[loader]") {
   CHECK(dot.find("\"c:adder\"") != std::string::npos);
   CHECK(dot.find("\"m:pool\"") != std::string::npos);
 }
+
+TEST_CASE("loader: a world that fails to install reports its own problems only", "[loader]") {
+  const std::string dir = scratch_dir("world_fails");
+  const std::string text = R"(world: {type: test_world, sise: 3}
+memories: {size: int}
+codelets:
+  probe: {type: test.world_probe, outputs: {size: size}}
+)";
+  const std::string file = write_file(dir, "w.yaml", text);
+  const auto ds = mindgraph::validate_architecture(file);
+  INFO(all_text(ds));
+  REQUIRE(ds.size() == 1);  // not also "probe needs a service the mind does not provide"
+  CHECK(find_problem(ds, file, 1, {"unknown key 'sise'", "did you mean 'size'"}));
+  // Fixed, the world provides its service to the codelet.
+  const auto ok = write_file(dir, "ok.yaml", text.substr(0, text.find("sise")) + "size: 3}\n" +
+                                                 text.substr(text.find('\n') + 1));
+  auto mind = mindgraph::build_mind(mindgraph::load_architecture(ok), 1);
+  mind->step();
+  CHECK(mind->memory("size").get<std::int64_t>() == 3);
+}

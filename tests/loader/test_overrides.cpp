@@ -110,6 +110,8 @@ TEST_CASE("overrides: bad paths and values are errors with did-you-mean", "[load
   CHECK(find_problem(ds, "--set", 0, {"index 7 is out of range", "3 items"}));
   ds = problems("name[0]=1");
   CHECK(find_problem(ds, "--set", 0, {"not a list"}));
+  ds = problems("world.stations[0].recharge=2");  // no stations list in this file
+  CHECK(find_problem(ds, "--set", 0, {"'world.stations' does not exist", "no item 0"}));
   ds = problems("world.size.deep=1");
   CHECK(find_problem(ds, "--set", 0, {"not a mapping"}));
   ds = problems("noequals");

@@ -22,7 +22,7 @@ for target in architecture weights; do
   dict=()
   [ -f "tests/fuzz/$target.dict" ] && dict=(-dict="tests/fuzz/$target.dict")
   echo "fuzz_$target: ${seconds} s"
-  if ! "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+  if ! "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$build/artifacts/${target}-" \
       "$build/work/$target" "$build/tests/fuzz/seeds/$target" \

@@ -1,19 +1,23 @@
-#!/usr/bin/env bash
+#!/bin/sh
 # Builds the example plugin against an installed mindgraph and runs its tests.
-#   examples/plugin_codelet/build_and_test.sh INSTALL_PREFIX
-# INSTALL_PREFIX is where mindgraph was installed, e.g.
+#
+# usage: build_and_test.sh INSTALL_PREFIX [extra cmake arguments]
+#
+# INSTALL_PREFIX is where mindgraph was installed, e.g. after
 #   cmake --install build --prefix /tmp/mindgraph-install
-# The plugin lands in build/ next to this script (curiosity.yaml lists build/libcuriosity_codelet.so).
-set -euo pipefail
-if [ $# -ne 1 ]; then
-  echo "usage: $0 INSTALL_PREFIX" >&2
+# The plugin lands in build/ next to this script: curiosity.yaml lists
+# build/libcuriosity_codelet.so, relative to itself.
+set -eu
+if [ $# -lt 1 ]; then
+  echo "usage: $0 INSTALL_PREFIX [extra cmake arguments]" >&2
   exit 2
 fi
 prefix=$(cd "$1" && pwd)
+shift
 here=$(cd "$(dirname "$0")" && pwd)
-generator=()
-if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
-cmake -S "$here" -B "$here/build" "${generator[@]}" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_BUILD_TYPE=Release
-cmake --build "$here/build" -j "${MINDGRAPH_JOBS:-2}"
+echo "== configure $here against $prefix"
+cmake -S "$here" -B "$here/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release "$@"
+echo "== build"
+cmake --build "$here/build" --parallel 2
+echo "== test"
 ctest --test-dir "$here/build" --output-on-failure

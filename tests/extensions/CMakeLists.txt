@@ -12,11 +12,23 @@ if(NOT MINDGRAPH_BASH)
   return()
 endif()
 
+# Same arguments as tests/install (install_find_package): the installed libraries carry a
+# sanitizer's references in a sanitizer build, so the example is built with it too.
+set(MINDGRAPH_PLUGIN_EXAMPLE_ARGS
+  -G "${CMAKE_GENERATOR}"
+  -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(MINDGRAPH_SANITIZE)
+  list(APPEND MINDGRAPH_PLUGIN_EXAMPLE_ARGS
+    "-DCMAKE_CXX_FLAGS=-fsanitize=${MINDGRAPH_SANITIZE}"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=${MINDGRAPH_SANITIZE}"
+    "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=${MINDGRAPH_SANITIZE}"
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${MINDGRAPH_SANITIZE}")
+endif()
 add_test(NAME extensions.plugin_example
-  COMMAND ${MINDGRAPH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh
-          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plugin_example)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${MINDGRAPH_PLUGIN_EXAMPLE_ARGS})
 set_tests_properties(extensions.plugin_example PROPERTIES
-  TIMEOUT 1800 LABELS "extensions;install;slow")
+  TIMEOUT 900 LABELS "extensions;install")
 
 file(GLOB MINDGRAPH_TUTORIALS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/tutorials/*.md)
 foreach(tutorial ${MINDGRAPH_TUTORIALS})

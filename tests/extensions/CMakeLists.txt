@@ -32,6 +32,11 @@ set_tests_properties(extensions.plugin_example PROPERTIES
 
 file(GLOB MINDGRAPH_TUTORIALS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/tutorials/*.md)
 foreach(tutorial ${MINDGRAPH_TUTORIALS})
+  # Only pages with commands to run (```sh tutorial blocks) get a test.
+  file(STRINGS ${tutorial} blocks REGEX "^```sh tutorial")
+  if(NOT blocks)
+    continue()
+  endif()
   get_filename_component(name ${tutorial} NAME_WE)
   string(REPLACE "-" "_" test_name ${name})
   add_test(NAME extensions.tutorial.${test_name}

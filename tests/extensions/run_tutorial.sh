@@ -16,9 +16,13 @@ mkdir -p "$work/src"
 tar -C "$source_dir" --exclude='./build*' --exclude=./.git --exclude=./results \
   --exclude='./examples/*/build' -cf - . | tar -C "$work/src" -xf -
 if grep -q '<!-- tutorial-test: own-build -->' "$tutorial"; then
-  # Faster rebuilds across runs when ccache is there (paths below the copy are rewritten).
-  if command -v ccache >/dev/null 2>&1; then
-    export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$work/src"
+  # Faster rebuilds across runs when a working ccache is there (CCACHE_BASEDIR rewrites the
+  # paths below the copy, so that the next copy hits the cache).
+  if command -v ccache >/dev/null 2>&1 && command -v c++ >/dev/null 2>&1; then
+    printf 'int main() { return 0; }\n' >"$work/probe.cpp"
+    if ccache c++ -c "$work/probe.cpp" -o "$work/probe.o" >/dev/null 2>&1; then
+      export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$work/src"
+    fi
   fi
   export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2}
 else

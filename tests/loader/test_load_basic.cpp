@@ -216,7 +216,7 @@ TEST_CASE("loader: DOT export of a loaded architecture", "[loader]") {
   CHECK(dot.find("\"m:pool\"") != std::string::npos);
 }
 
-TEST_CASE("loader: a world that fails to install reports its own problems only", "[loader][!mayfail]") {
+TEST_CASE("loader: a world that fails to install reports its own problems only", "[loader]") {
   const std::string dir = scratch_dir("world_fails");
   const std::string text = R"(world: {type: test_world, sise: 3}
 memories: {size: int}

@@ -95,7 +95,7 @@ TEST_CASE("overrides: nested world paths are created; values are YAML", "[loader
   CHECK(d->where.yaml_path == "world.sise");
 }
 
-TEST_CASE("overrides: bad paths and values are errors with did-you-mean", "[loader][set][!mayfail]") {
+TEST_CASE("overrides: bad paths and values are errors with did-you-mean", "[loader][set]") {
   const std::string dir = scratch_dir("set_errors");
   const std::string file = base_file(dir);
   const auto problems = [&](const std::string& o) {

@@ -33,7 +33,7 @@ std::string m1_with(const std::string& extra) {
 }  // namespace
 
 TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
-          "[robustness][limits][process][!mayfail]") {
+          "[robustness][limits][process]") {
   REQUIRE(fs::exists(mindgraph_binary()));
   const auto root = scratch_dir("absurd_arch");
   const auto file = [&](const std::string& name, const std::string& text) {
@@ -63,9 +63,9 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
                          "description: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
   cases.push_back({"flow nesting 100000 deep", run(flow), flow, "error"});
   std::string block = "description:\n";
-  for (int i = 0; i < 3000; ++i) block += std::string(static_cast<std::size_t>(i + 1), ' ') + "k:\n";
+  for (int i = 0; i < 300; ++i) block += std::string(static_cast<std::size_t>(i + 1), ' ') + "k:\n";
   const auto deep_block = file("deep_block.yaml", block);
-  cases.push_back({"block nesting 3000 deep", run(deep_block), deep_block, "error"});
+  cases.push_back({"block nesting 300 deep", run(deep_block), deep_block, "nesting deeper than"});
   // A chain of 100 parents.
   for (int i = 0; i < 100; ++i)
     file("chain" + std::to_string(i) + ".yaml",

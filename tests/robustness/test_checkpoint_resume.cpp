@@ -121,7 +121,7 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
 }  // namespace
 
 TEST_CASE("a run continued from any checkpoint ends bit for bit as the uninterrupted run",
-          "[robustness][checkpoint][!mayfail]") {
+          "[robustness][checkpoint]") {
   check_resume_is_exact("architectures/experiments/exp10.yaml", {0, 2, 4, 5});
   check_resume_is_exact("architectures/experiments/exp01.yaml", {3});
   // Codelets with state across episodes (mood, habituation, distress), a world that draws

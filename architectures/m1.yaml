@@ -25,6 +25,7 @@ memories:
   reward: double
   reward_want: double
   features: vector
+  support: feature_support   # the non-zero features: the selection and learner skip the rest
   weights: matrix
   action: int
   epsilon: double
@@ -36,6 +37,7 @@ codelets:
     inputs:
       features: {memory: features, previous: true}
       weights: {memory: weights, previous: true}
+      support: {memory: support, previous: true}
     outputs: {action: action, epsilon: epsilon}
   motor:
     type: motor.grid
@@ -79,12 +81,12 @@ codelets:
     params: {drive_mode: signed, min_dist: true, direction: true, see: true,
              onehot_y: true, onehot_x: true}
     inputs: {drive: drive, percept: percept, position: position}
-    outputs: {features: features}
+    outputs: {features: features, support: support}
   learner:
     type: learning.linear_q
     group: learning
     params: {alpha: 0.0001, gamma: 0.9, init: paper, terminal: bootstrap}
-    inputs: {features: features, reward: reward, action: action, world: world}
+    inputs: {features: features, support: support, reward: reward, action: action, world: world}
     outputs: {weights: weights}
 
 run:

@@ -111,6 +111,7 @@ const std::map<std::type_index, ValueCodec>& codecs() {
     t.emplace(typeid(codelets::GridPosition), plain_codec<codelets::GridPosition>());
     t.emplace(typeid(codelets::StationDistances), plain_codec<codelets::StationDistances>());
     t.emplace(typeid(codelets::StationPercept), plain_codec<codelets::StationPercept>());
+    t.emplace(typeid(codelets::FeatureSupport), plain_codec<codelets::FeatureSupport>());
     t.emplace(typeid(std::string),
               ValueCodec{[](std::ostream& out, const Memory& m) {
                            put_string(out, static_cast<const MemoryOf<std::string>&>(m).value);

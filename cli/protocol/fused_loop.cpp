@@ -75,6 +75,9 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
   grid::init_weights(w, cfg.init, rng);
   std::vector<double> f(static_cast<std::size_t>(n_features));
   std::vector<double> f_next(static_cast<std::size_t>(n_features));
+  const grid::DistanceTable table(world);
+  grid::Support support(n_features);
+  grid::Support support_next(n_features);
   std::vector<std::int64_t> visits(static_cast<std::size_t>(world.width * world.height));
   double q[grid::kActionCount];
   const grid::EpsilonSchedule schedule{1.0, cfg.epsilon_floor, planned_episodes};
@@ -84,21 +87,24 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
 
   for (std::int64_t e = 0; e < episodes; ++e) {
     grid::reset(world, s, rng);
-    grid::fill(cfg.layout, world, s, f.data());
+    grid::fill(cfg.layout, world, s, table, f.data());
+    support.scan(f.data(), n_features);
     double episode_reward = 0;  // summed per episode, as the run protocol records it
     for (std::int64_t t = 0; t < max_steps; ++t) {
-      grid::q_values(w, f.data(), q);
+      grid::q_values(w, f.data(), support, q);
       const int a = grid::epsilon_greedy(q, grid::kActionCount, epsilon, rng);
       grid::apply_action(world, s, a, slips ? &rng : nullptr);
       ++visits[static_cast<std::size_t>(s.x * world.height + s.y)];
       double r = grid::r1(grid::drive(s.level[0], cfg.homeostasis));
       if (cfg.liking) r += grid::liking(world, grid::station_at(world, s.x, s.y));
       episode_reward += r;
-      grid::fill(cfg.layout, world, s, f_next.data());
-      const double q_sa = grid::q_value(w, a, f.data());
-      grid::td_update(w, f.data(), a, r, f_next.data(), s.dead, cfg.terminal, cfg.alpha,
-                      cfg.gamma, q_sa);
+      grid::fill(cfg.layout, world, s, table, f_next.data());
+      support_next.scan(f_next.data(), n_features);
+      const double q_sa = q[a];  // the weights have not changed since the selection
+      grid::td_update(w, f.data(), support, a, r, f_next.data(), support_next, s.dead,
+                      cfg.terminal, cfg.alpha, cfg.gamma, q_sa);
       f.swap(f_next);
+      swap(support, support_next);
       ++result.steps;
       if (s.dead) break;
     }

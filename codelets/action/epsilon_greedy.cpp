@@ -8,6 +8,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
@@ -22,6 +23,10 @@ class EpsilonGreedy final : public Codelet {
                     "Epsilon-greedy action selection with linear epsilon decay", "action")
         .input<Vector>("features", "f(s) (previous-cycle read)")
         .input<Matrix>("weights", "the learner's weights (previous-cycle read)")
+        .input<FeatureSupport>("support",
+                               "the non-zero entries of `features` (previous-cycle read, as "
+                               "`features`); unbound: the selection finds them",
+                               false)
         .output<std::int64_t>("action", "the chosen action")
         .output<double>("epsilon", "the exploration rate of the current episode", false)
         .param_double("start", 1.0, "epsilon at the first episode", 0.0, 1.0)
@@ -35,6 +40,7 @@ class EpsilonGreedy final : public Codelet {
   explicit EpsilonGreedy(const CodeletConfig& c)
       : features_(c.input<Vector>("features")),
         weights_(c.input<Matrix>("weights")),
+        support_(c.input<FeatureSupport>("support")),
         action_(c.output<std::int64_t>("action")),
         epsilon_(c.output<double>("epsilon")),
         epsilon_value_(c.param<double>("start")),
@@ -50,7 +56,11 @@ class EpsilonGreedy final : public Codelet {
       throw std::logic_error("weights are " + std::to_string(w.rows()) + " x " +
                              std::to_string(w.cols()) + " but the features have " +
                              std::to_string(features_->size()) + " entries");
-    grid::q_values(w, features_->data(), q_.data());
+    if (support_.bound()) {
+      grid::q_values(w, features_->data(), checked_support(*support_, w.cols()), q_.data());
+    } else {
+      grid::q_values(w, features_->data(), q_.data());
+    }
     const int a = context().exploring ? grid::epsilon_greedy(q_.data(), n, epsilon_value_, rng())
                                       : grid::greedy(q_.data(), n);
     action_.set(a);
@@ -75,6 +85,7 @@ class EpsilonGreedy final : public Codelet {
  private:
   Input<Vector> features_;
   Input<Matrix> weights_;
+  Input<FeatureSupport> support_;
   Output<std::int64_t> action_;
   Output<double> epsilon_;
   double epsilon_value_;

@@ -4,6 +4,7 @@
 // The values equal grid::fill() for the same state, bit for bit (a test checks it).
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
@@ -26,6 +27,10 @@ class GridFeatures final : public Codelet {
         .input<StationPercept>("percept", "the station percepts")
         .input<GridPosition>("position", "the agent's cell")
         .output<Vector>("features", "the feature vector f(s)")
+        .output<FeatureSupport>("support",
+                                "the indices of the non-zero features (for the selection and "
+                                "the learner, which then need not scan the vector)",
+                                false)
         .param_choice("drive_mode", "signed", {"signed", "absolute", "off"},
                       "drive features: signed D (authors' code, default), |D| (paper's text), "
                       "or none")
@@ -41,6 +46,7 @@ class GridFeatures final : public Codelet {
         percept_(c.input<StationPercept>("percept")),
         position_(c.input<GridPosition>("position")),
         features_(c.output<Vector>("features")),
+        support_(c.output<FeatureSupport>("support")),
         min_dist_(c.param<bool>("min_dist")),
         direction_(c.param<bool>("direction")),
         see_(c.param<bool>("see")),
@@ -56,38 +62,69 @@ class GridFeatures final : public Codelet {
     size_ = drive_count_ + (min_dist_ ? 1 : 0) + (direction_ ? 4 : 0) +
             (see_ ? static_cast<int>(world_->stations.size()) : 0) +
             (onehot_y_ ? world_->height : 0) + (onehot_x_ ? world_->width : 0);
+    if (support_.bound() && size_ > FeatureSupport::kCapacity)
+      throw std::invalid_argument("the 'support' output holds at most " +
+                                  std::to_string(FeatureSupport::kCapacity) + " features, this "
+                                  "layout has " + std::to_string(size_) +
+                                  ": leave 'support' unbound (the readers then scan)");
     features_.ref() = Vector::Zero(size_);
     features_.commit();
+    if (support_.bound()) {
+      support_.ref() = FeatureSupport{};
+      support_.commit();
+      support_index_ = support_.ref().index.data();
+    } else {
+      scratch_.resize(static_cast<std::size_t>(size_));
+      support_index_ = scratch_.data();
+    }
   }
+
+  // The one-hot blocks are cleared at the last hot cell only, so the codelet must know
+  // where that was. A restored checkpoint brings back the memory but not this knowledge:
+  // clear the whole blocks once (nothing to save).
+  void load_state(std::istream& /*in*/) override { last_y_ = last_x_ = -1; }
 
   void proc() override {
     double* f = features_.ref().data();
+    // The support is built with the values: each index is written, and the count moves on
+    // past a non-zero value (no branch on the values).
+    int* nz = support_index_;
+    int k = 0;
+    const auto put = [&](int i, double v) {
+      f[i] = v;
+      nz[k] = i;
+      k += v != 0.0 ? 1 : 0;
+    };
     int i = 0;
-    for (int d = 0; d < drive_count_; ++d) {
+    for (int d = 0; d < drive_count_; ++d, ++i) {
       const double v = *drives_[d];
-      f[i++] = absolute_ ? std::fabs(v) : v;
+      put(i, absolute_ ? std::fabs(v) : v);
     }
     const StationPercept& p = *percept_;
-    if (min_dist_) f[i++] = p.min_dist;
+    if (min_dist_) put(i++, p.min_dist);
     if (direction_) {
-      f[i++] = p.up ? 1.0 : 0.0;
-      f[i++] = p.down ? 1.0 : 0.0;
-      f[i++] = p.left ? 1.0 : 0.0;
-      f[i++] = p.right ? 1.0 : 0.0;
+      put(i++, p.up ? 1.0 : 0.0);
+      put(i++, p.down ? 1.0 : 0.0);
+      put(i++, p.left ? 1.0 : 0.0);
+      put(i++, p.right ? 1.0 : 0.0);
     }
     if (see_)
-      for (int j = 0; j < p.count; ++j) f[i++] = p.sees[j] ? 1.0 : 0.0;
+      for (int j = 0; j < p.count; ++j) put(i++, p.sees[j] ? 1.0 : 0.0);
     const GridPosition& pos = *position_;
     if (onehot_y_) {
-      for (int y = 0; y < world_->height; ++y) f[i + y] = 0.0;
-      f[i + pos.y] = 1.0;
+      move_hot(f + i, world_->height, last_y_, pos.y);
+      nz[k++] = i + pos.y;
       i += world_->height;
     }
     if (onehot_x_) {
-      for (int x = 0; x < world_->width; ++x) f[i + x] = 0.0;
-      f[i + pos.x] = 1.0;
+      move_hot(f + i, world_->width, last_x_, pos.x);
+      nz[k++] = i + pos.x;
     }
     features_.commit();
+    if (support_.bound()) {
+      support_.ref().count = k;
+      support_.commit();
+    }
   }
 
  private:
@@ -97,9 +134,27 @@ class GridFeatures final : public Codelet {
   Input<StationPercept> percept_;
   Input<GridPosition> position_;
   Output<Vector> features_;
+  Output<FeatureSupport> support_;
   bool absolute_ = false;
   bool min_dist_, direction_, see_, onehot_y_, onehot_x_;
   int size_ = 0;
+  // Where the indices go: the support memory when bound, else a scratch array (the unbound
+  // case never reads them; the same code keeps one path).
+  std::vector<int> scratch_;
+  int* support_index_ = nullptr;
+  int last_y_ = -1, last_x_ = -1;  // the hot cells of the last write; -1: unknown
+
+  /// Moves the 1 of a one-hot block from `last` to `hot`; clears the block when `last` is
+  /// unknown.
+  static void move_hot(double* block, int n, int& last, int hot) {
+    if (last < 0) {
+      for (int j = 0; j < n; ++j) block[j] = 0.0;
+    } else {
+      block[last] = 0.0;
+    }
+    block[hot] = 1.0;
+    last = hot;
+  }
 };
 MINDGRAPH_REGISTER_CODELET(GridFeatures);
 

@@ -8,6 +8,7 @@
 // previous cycle itself. During Mind::settle() (episode start) it only records f(s0).
 #include <stdexcept>
 
+#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
@@ -21,6 +22,10 @@ class LinearQLearner final : public Codelet {
     return Manifest("learning.linear_q",
                     "Q-learning with a linear function approximator (Eigen), TD(0)", "learning")
         .input<Vector>("features", "f(s') of the state reached this cycle")
+        .input<FeatureSupport>("support",
+                               "the non-zero entries of `features` (learning.grid_features' "
+                               "`support`); unbound: the learner finds them",
+                               false)
         .input<double>("reward", "the reward of this cycle's step")
         .input<std::int64_t>("action", "the action executed this cycle")
         .input<grid::GridState>("world", "for terminal handling: the step was terminal when "
@@ -39,6 +44,7 @@ class LinearQLearner final : public Codelet {
 
   explicit LinearQLearner(const CodeletConfig& c)
       : features_(c.input<Vector>("features")),
+        support_in_(c.input<FeatureSupport>("support")),
         reward_(c.input<double>("reward")),
         action_(c.input<std::int64_t>("action")),
         world_(c.input<grid::GridState>("world")),
@@ -64,6 +70,8 @@ class LinearQLearner final : public Codelet {
     }
     weights_.commit();
     previous_ = Vector::Zero(n_features);
+    support_ = grid::Support(n_features);
+    support_next_ = grid::Support(n_features);
   }
 
   void on_episode_begin() override { primed_ = false; }
@@ -78,29 +86,40 @@ class LinearQLearner final : public Codelet {
   void load_state(std::istream& in) override {
     state_io::get(in, primed_);
     state_io::get_dense(in, previous_);
+    support_.scan(previous_.data(), previous_.size());
   }
 
   void proc() override {
     const Vector& f = *features_;
+    if (f.size() != previous_.size())
+      throw std::logic_error("feature vector has " + std::to_string(f.size()) +
+                             " entries, the weights " + std::to_string(previous_.size()));
+    // Each feature vector is scanned for its non-zero entries once: as f(s') now, and as
+    // f(s) (the kept support) in the next cycle.
+    if (support_in_.bound()) {
+      support_next_.assign(checked_support(*support_in_, f.size()));
+    } else {
+      support_next_.scan(f.data(), f.size());
+    }
     if (primed_ && !context().settling && context().learning) {
       Matrix& w = weights_.ref();
-      if (f.size() != w.cols() || previous_.size() != w.cols())
-        throw std::logic_error("feature vector has " + std::to_string(f.size()) +
-                               " entries, the weights " + std::to_string(w.cols()));
       const int a = static_cast<int>(*action_);
-      const double q_sa = grid::q_value(w, a, previous_.data());
+      const double q_sa = grid::q_value(w, a, previous_.data(), support_);
       const bool terminal = world_.bound() && world_->dead;
-      const double delta = grid::td_update(w, previous_.data(), a, *reward_, f.data(), terminal,
-                                           terminal_, alpha_, gamma_, q_sa);
+      const double delta =
+          grid::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
+                          terminal, terminal_, alpha_, gamma_, q_sa);
       weights_.commit();
       if (td_error_.bound()) td_error_.set(delta);
     }
     previous_ = f;  // same size: no allocation
+    swap(support_, support_next_);
     primed_ = true;
   }
 
  private:
   Input<Vector> features_;
+  Input<FeatureSupport> support_in_;
   Input<double> reward_;
   Input<std::int64_t> action_;
   Input<grid::GridState> world_;
@@ -110,6 +129,8 @@ class LinearQLearner final : public Codelet {
   double gamma_;
   grid::Terminal terminal_;
   Vector previous_;
+  grid::Support support_;       // the non-zero entries of previous_
+  grid::Support support_next_;  // those of this cycle's f(s')
   bool primed_ = false;
 };
 MINDGRAPH_REGISTER_CODELET(LinearQLearner);

@@ -20,7 +20,8 @@ class StationDetector final : public Codelet {
   explicit StationDetector(const CodeletConfig& c)
       : world_(&c.service<grid::GridWorldConfig>()),
         position_(c.input<GridPosition>("position")),
-        distances_(c.output<StationDistances>("distances")) {
+        distances_(c.output<StationDistances>("distances")),
+        table_(*world_) {
     if (world_->stations.size() > static_cast<std::size_t>(kMaxStations))
       throw std::invalid_argument("the world has " + std::to_string(world_->stations.size()) +
                                   " stations; this codelet handles at most " +
@@ -29,9 +30,8 @@ class StationDetector final : public Codelet {
   void proc() override {
     StationDistances& out = distances_.ref();
     const GridPosition& p = *position_;
-    out.count = static_cast<int>(world_->stations.size());
-    for (int j = 0; j < out.count; ++j)
-      out.distance[j] = grid::distance_to(*world_, world_->stations[j], p.x, p.y);
+    out.count = table_.stations();
+    table_.at(p.x, p.y, out.distance.data());
     distances_.commit();
   }
 
@@ -39,6 +39,7 @@ class StationDetector final : public Codelet {
   const grid::GridWorldConfig* world_;
   Input<GridPosition> position_;
   Output<StationDistances> distances_;
+  grid::DistanceTable table_;  // the distances of every cell, computed once
 };
 MINDGRAPH_REGISTER_CODELET(StationDetector);
 

@@ -1,6 +1,8 @@
 // The linear Q-learner: Q values (bit-exact against the dense loop), greedy ties, the TD
 // update in both terminal modes, weight initialisation and the epsilon schedule.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "mindgraph/grid/features.hpp"
@@ -47,6 +49,61 @@ TEST_CASE("grid: Q values skip zero features with the dense loop's exact bits", 
     }
     REQUIRE(max_q(w, f.data()) == *std::max_element(q, q + kActionCount));
   }
+}
+
+TEST_CASE("grid: the kernels given a feature support give the dense bits", "[grid]") {
+  Rng rng(5);
+  // Odd and even sizes (the scan compares two entries at a time), a dense vector, -0.0
+  // (a zero) and NaN (not a zero, as for f[i] != 0.0).
+  for (const Eigen::Index n : {Eigen::Index{1}, Eigen::Index{3}, Eigen::Index{8},
+                               Eigen::Index{50}, Eigen::Index{51}}) {
+    INFO("features: " << n);
+    Weights w(kActionCount, n);
+    for (Eigen::Index a = 0; a < w.rows(); ++a)
+      for (Eigen::Index i = 0; i < n; ++i) w(a, i) = rng.uniform(-3, 3);
+    std::vector<double> f(static_cast<std::size_t>(n)), g(f.size());
+    Support sf(n), sg(n);
+    for (int trial = 0; trial < 200; ++trial) {
+      int expected = 0;
+      for (auto& v : f) {
+        const double u = rng.uniform();
+        v = u < 0.6 ? (u < 0.1 ? -0.0 : 0.0) : rng.uniform(-2, 2);
+        expected += v != 0.0 ? 1 : 0;
+      }
+      for (auto& v : g) v = rng.uniform() < 0.5 ? 0.0 : rng.uniform(-2, 2);
+      sf.scan(f.data(), n);
+      sg.scan(g.data(), n);
+      REQUIRE(sf.count() == expected);
+      for (const int i : sf) REQUIRE(f[static_cast<std::size_t>(i)] != 0.0);
+      REQUIRE(std::is_sorted(sf.begin(), sf.end()));
+      double q[kActionCount];
+      q_values(w, f.data(), sf, q);
+      for (int a = 0; a < kActionCount; ++a) {
+        REQUIRE(q[a] == dense_q(w, a, f.data()));
+        REQUIRE(q_value(w, a, f.data(), sf) == dense_q(w, a, f.data()));
+      }
+      const int a = static_cast<int>(rng.uniform_int(0, kActionCount - 1));
+      const double q_sa = q[a];
+      for (const Terminal mode : {Terminal::Bootstrap, Terminal::Proper}) {
+        for (const bool terminal : {false, true}) {
+          Weights dense = w, sparse = w;
+          const double d1 = td_update(dense, f.data(), a, 0.5, g.data(), terminal, mode, 0.1,
+                                      0.9, q_sa);
+          const double d2 = td_update(sparse, f.data(), sf, a, 0.5, g.data(), sg, terminal,
+                                      mode, 0.1, 0.9, q_sa);
+          REQUIRE(d1 == d2);
+          REQUIRE(dense == sparse);
+        }
+      }
+    }
+    f.assign(f.size(), 1.0);
+    f.back() = std::numeric_limits<double>::quiet_NaN();
+    sf.scan(f.data(), n);
+    REQUIRE(sf.count() == n);
+  }
+  Support small(4);
+  const double too_long[6] = {};
+  REQUIRE_THROWS_WITH(small.scan(too_long, 6), Catch::Contains("6 features, room for 4"));
 }
 
 TEST_CASE("grid: greedy takes the lowest index among equal values", "[grid]") {

@@ -3,6 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include <cstring>
+#include <vector>
+
+#include "mindgraph/grid/features.hpp"
 #include "mindgraph/grid/perception.hpp"
 
 using namespace mindgraph::grid;
@@ -121,4 +125,48 @@ TEST_CASE("grid: See bits at the field-of-view boundary", "[grid]") {
   REQUIRE_FALSE(sees(cfg, distance_to(cfg, cfg.stations[0], 11, 2)));
   cfg.field_of_view = 7;
   REQUIRE(sees(cfg, distance_to(cfg, cfg.stations[0], 11, 2)));
+}
+
+TEST_CASE("grid: the distance table and the features filled from it give distance_to's bits",
+          "[grid]") {
+  for (const WorldKind kind : {WorldKind::Same, WorldKind::Different}) {
+    for (const Distance d : {Distance::Euclidean, Distance::Manhattan}) {
+      GridWorldConfig cfg = reference_world(Metabolism::Regular, kind);
+      cfg.distance = d;
+      const DistanceTable table(cfg);
+      REQUIRE(table.tabled());
+      REQUIRE(table.stations() == static_cast<int>(cfg.stations.size()));
+      const FeatureLayout layout;
+      std::vector<double> plain(static_cast<std::size_t>(layout.size(cfg)));
+      std::vector<double> looked_up(plain.size());
+      for (int x = 0; x < cfg.width; ++x) {
+        for (int y = 0; y < cfg.height; ++y) {
+          double at[16];
+          table.at(x, y, at);
+          for (int j = 0; j < table.stations(); ++j)
+            REQUIRE(at[j] == distance_to(cfg, cfg.stations[j], x, y));
+          const NearestStation a = nearest_station(cfg, x, y);
+          const NearestStation b = nearest_of(at, table.stations());
+          REQUIRE(a.index == b.index);
+          REQUIRE(a.distance == b.distance);
+          GridState s;
+          place(cfg, s, x, y, {17.25});
+          fill(layout, cfg, s, plain.data());
+          fill(layout, cfg, s, table, looked_up.data());
+          REQUIRE(std::memcmp(plain.data(), looked_up.data(), plain.size() * sizeof(double)) ==
+                  0);
+        }
+      }
+    }
+  }
+  // A world too big to table computes each distance instead, with the same values.
+  GridWorldConfig big = reference_world(Metabolism::Regular, WorldKind::Same);
+  big.width = 1000;
+  big.height = 400;
+  const DistanceTable computed(big);
+  REQUIRE_FALSE(computed.tabled());
+  double at[16];
+  computed.at(999, 399, at);
+  for (int j = 0; j < computed.stations(); ++j)
+    REQUIRE(at[j] == distance_to(big, big.stations[j], 999, 399));
 }

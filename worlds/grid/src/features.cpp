@@ -83,6 +83,42 @@ void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridSta
   if (layout.onehot_x) p = one_hot(p, cfg.width, s.x);
 }
 
+void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+          const DistanceTable& table, double* out) {
+  constexpr int kStack = 64;
+  const int n = table.stations();
+  if (n > kStack) {
+    fill(layout, cfg, s, out);
+    return;
+  }
+  double distance[kStack];
+  table.at(s.x, s.y, distance);
+  double* p = out;
+  if (layout.drive) {
+    for (std::size_t i = 0; i < cfg.needs.size(); ++i) {
+      const double d = drive(s.level[i], cfg.needs[i].homeostasis);
+      *p++ = layout.absolute_drive ? std::fabs(d) : d;
+    }
+  }
+  if (layout.min_dist || layout.direction) {
+    const NearestStation near = nearest_of(distance, n);
+    if (layout.min_dist) *p++ = near.distance;
+    if (layout.direction) {
+      const DirectionBits b =
+          near.index >= 0 ? direction_to(cfg.stations[near.index], s.x, s.y) : DirectionBits{};
+      *p++ = b.up ? 1.0 : 0.0;
+      *p++ = b.down ? 1.0 : 0.0;
+      *p++ = b.left ? 1.0 : 0.0;
+      *p++ = b.right ? 1.0 : 0.0;
+    }
+  }
+  if (layout.see) {
+    for (int j = 0; j < n; ++j) *p++ = sees(cfg, distance[j]) ? 1.0 : 0.0;
+  }
+  if (layout.onehot_y) p = one_hot(p, cfg.height, s.y);
+  if (layout.onehot_x) p = one_hot(p, cfg.width, s.x);
+}
+
 namespace {
 
 // Splits "Y12" into ("Y", 12); names without a trailing number give -1.

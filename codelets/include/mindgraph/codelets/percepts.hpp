@@ -3,6 +3,10 @@
 // is, and what it perceives of them. Fixed-size plain data, so a cycle copies them without
 // allocating; kMaxStations bounds a world's stations for these codelets.
 #include <array>
+#include <stdexcept>
+#include <string>
+
+#include "mindgraph/grid/linear_q.hpp"
 
 namespace mindgraph::codelets {
 
@@ -32,6 +36,26 @@ struct StationPercept {
   std::array<bool, kMaxStations> sees{};
   int count = 0;
 };
+
+/// The non-zero entries of a feature vector, ascending: learning.grid_features' optional
+/// `support` output, which the action selection and the learner read with the features so
+/// that neither scans the vector each cycle. Plain data of fixed size (no allocation).
+struct FeatureSupport {
+  static constexpr int kCapacity = 256;  // features; longer vectors leave `support` unbound
+  std::array<int, kCapacity> index{};
+  int count = 0;
+};
+
+/// The support as the kernels take it, after the checks that keep them inside a vector of
+/// n features (a support made for another vector, or a damaged one, is an error).
+inline grid::SupportView checked_support(const FeatureSupport& s, long n) {
+  if (s.count < 0 || s.count > n || s.count > FeatureSupport::kCapacity ||
+      (s.count > 0 && (s.index[0] < 0 || s.index[static_cast<std::size_t>(s.count - 1)] >= n)))
+    throw std::logic_error("the feature support (" + std::to_string(s.count) +
+                           " entries) does not fit a vector of " + std::to_string(n) +
+                           " features: wire `support` from the codelet that writes `features`");
+  return {s.index.data(), s.count};
+}
 
 /// Number of codelet types this library registered (calling it also makes sure the
 /// shared library is loaded by programs that link it).

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/world.hpp"
 
 namespace mindgraph::grid {
@@ -37,6 +38,9 @@ struct FeatureLayout {
 
 /// Writes the size(cfg) features of state `s` to out[0..size). Allocation-free.
 void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s, double* out);
+/// The same values, the distances looked up in `table` (made from `cfg`).
+void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+          const DistanceTable& table, double* out);
 
 /// The names, runs of numbered names shortened: "D1, MinDist, Up, Down, Left, Right, SeeA,
 /// SeeB, SeeC, SeeD, Y0..Y19, X0..X19". For messages.

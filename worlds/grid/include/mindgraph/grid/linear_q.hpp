@@ -12,6 +12,8 @@
 // roughly twice as fast as five dense loops. td_update skips zeros the same way.
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "mindgraph/random.hpp"
 
 namespace mindgraph::grid {
@@ -38,8 +40,50 @@ inline double q_value(const Weights& w, int action, const double* f) {
   return sum;
 }
 
+/// The non-zero entries of a feature vector, in feature order: `count` indices, ascending.
+/// The kernels below that take one visit only these: the spec's 50 features have about 10
+/// non-zero ones. A view: the indices live in a Support or in a feature_support memory.
+struct SupportView {
+  const int* index = nullptr;
+  int count = 0;
+  const int* begin() const { return index; }
+  const int* end() const { return index + count; }
+};
+
+/// Owns the indices of a SupportView, for vectors of up to a fixed number of features (the
+/// learner keeps f(s')'s support for the next cycle's f(s): each vector is scanned once).
+class Support {
+ public:
+  Support() = default;
+  /// Room for vectors of n features (allocates; do it once, outside the cycle).
+  explicit Support(Eigen::Index n) : index_(static_cast<std::size_t>(n)) {}
+  /// Finds the non-zero entries of f[0..n), n at most the size given at construction.
+  /// Allocation-free and branch-free (the pattern of zeros changes every step).
+  void scan(const double* f, Eigen::Index n);
+  /// Copies another support (allocation-free when it fits, which the caller ensures).
+  void assign(SupportView other);
+  const int* begin() const { return index_.data(); }
+  const int* end() const { return index_.data() + count_; }
+  int count() const { return count_; }
+  Eigen::Index capacity() const { return static_cast<Eigen::Index>(index_.size()); }
+  operator SupportView() const { return {index_.data(), count_}; }  // NOLINT: a view of it
+  friend void swap(Support& a, Support& b) noexcept {
+    a.index_.swap(b.index_);
+    std::swap(a.count_, b.count_);
+  }
+
+ private:
+  std::vector<int> index_;
+  int count_ = 0;
+};
+
+/// q_value(w, action, f), visiting only the support of f (the same bits).
+double q_value(const Weights& w, int action, const double* f, SupportView support);
+
 /// out[a] = q_value(w, a, f) for every action (same bits; the actions are interleaved).
 void q_values(const Weights& w, const double* f, double* out);
+/// The same, from the support of f found before.
+void q_values(const Weights& w, const double* f, SupportView support, double* out);
 
 /// max over a of q_value(w, a, f).
 double max_q(const Weights& w, const double* f);
@@ -68,6 +112,11 @@ enum class Terminal {
 /// step limit is not terminal: pass terminal = true only for death.
 double td_update(Weights& w, const double* f, int action, double reward, const double* f_next,
                  bool terminal, Terminal mode, double alpha, double gamma, double q_sa);
+
+/// The same update with the supports of f and f_next found before (same bits).
+double td_update(Weights& w, const double* f, SupportView support, int action, double reward,
+                 const double* f_next, SupportView support_next, bool terminal, Terminal mode,
+                 double alpha, double gamma, double q_sa);
 
 /// Linear decay: after each episode epsilon = max(floor, epsilon - 1 / total_episodes),
 /// computed by repeated subtraction as the authors' code does (so the bits of epsilon after

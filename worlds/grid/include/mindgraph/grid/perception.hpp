@@ -4,6 +4,7 @@
 // and which stations it can see. Inline and allocation-free: called every cycle.
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "mindgraph/grid/world.hpp"
 
@@ -41,6 +42,52 @@ inline double distance_to(const GridWorldConfig& cfg, const Station& s, int x, i
   return d < 1.0 ? 0.0 : d;
 }
 
+/// distance_to() of every cell to every station, computed once when the world is known:
+/// the distances do not change during a run (a closed station is still seen), so
+/// perception per cycle is one lookup. The values are distance_to()'s own bits. Worlds
+/// with more than kMaxEntries cell-station pairs are not tabled: at() then computes.
+class DistanceTable {
+ public:
+  static constexpr std::size_t kMaxEntries = std::size_t{1} << 20;  // 8 MiB of doubles
+
+  explicit DistanceTable(const GridWorldConfig& cfg)
+      : cfg_(&cfg), stations_(static_cast<int>(cfg.stations.size())) {
+    const std::size_t entries = static_cast<std::size_t>(cfg.width) *
+                                static_cast<std::size_t>(cfg.height) *
+                                static_cast<std::size_t>(stations_);
+    if (entries > kMaxEntries) return;
+    table_.resize(entries);
+    for (int x = 0; x < cfg.width; ++x)
+      for (int y = 0; y < cfg.height; ++y)
+        for (int j = 0; j < stations_; ++j)
+          table_[offset(x, y) + static_cast<std::size_t>(j)] =
+              distance_to(cfg, cfg.stations[j], x, y);
+  }
+
+  int stations() const { return stations_; }
+  bool tabled() const { return !table_.empty() || stations_ == 0; }
+
+  /// Writes the distance from (x, y), a cell of the world, to each station to out[j].
+  void at(int x, int y, double* out) const {
+    if (!table_.empty()) {
+      const double* row = table_.data() + offset(x, y);
+      for (int j = 0; j < stations_; ++j) out[j] = row[j];
+      return;
+    }
+    for (int j = 0; j < stations_; ++j) out[j] = distance_to(*cfg_, cfg_->stations[j], x, y);
+  }
+
+ private:
+  std::size_t offset(int x, int y) const {
+    return (static_cast<std::size_t>(x) * static_cast<std::size_t>(cfg_->height) +
+            static_cast<std::size_t>(y)) *
+           static_cast<std::size_t>(stations_);
+  }
+  const GridWorldConfig* cfg_;
+  int stations_;
+  std::vector<double> table_;
+};
+
 struct NearestStation {
   int index;        // -1 when the world has no station
   double distance;  // +infinity when the world has no station
@@ -54,6 +101,15 @@ inline NearestStation nearest_station(const GridWorldConfig& cfg, int x, int y) 
   for (int j = 0; j < n; ++j) {
     const double d = distance_to(cfg, cfg.stations[j], x, y);
     if (d < best.distance) best = {j, d};
+  }
+  return best;
+}
+
+/// nearest_station() from the distances to each station, in station order (the same rule).
+inline NearestStation nearest_of(const double* distance, int n) {
+  NearestStation best{-1, std::numeric_limits<double>::infinity()};
+  for (int j = 0; j < n; ++j) {
+    if (distance[j] < best.distance) best = {j, distance[j]};
   }
   return best;
 }

@@ -37,8 +37,9 @@ FusedConfig fused_config_from(const Mind& mind) {
   const CodeletNode* select = find_type(mind, "action.epsilon_greedy");
   const CodeletNode* drive = find_type(mind, "drive.homeostatic");
   if (!world || !features || !learner || !select || !drive)
-    throw std::invalid_argument("the fused loop needs an M1/M2 architecture (grid world, "
-                                "features, learner, selection and drive codelets)");
+    throw std::invalid_argument(
+        "the fused loop needs an M1/M2 architecture (grid world, "
+        "features, learner, selection and drive codelets)");
   cfg.world = *world;
   const std::string mode = param_of<std::string>(*features, "drive_mode");
   cfg.layout.drive = mode != "off";
@@ -101,8 +102,8 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       grid::fill(cfg.layout, world, s, table, f_next.data());
       support_next.scan(f_next.data(), n_features);
       const double q_sa = q[a];  // the weights have not changed since the selection
-      grid::td_update(w, f.data(), support, a, r, f_next.data(), support_next, s.dead,
-                      cfg.terminal, cfg.alpha, cfg.gamma, q_sa);
+      grid::td_update(w, f.data(), support, a, r, f_next.data(), support_next, s.dead, cfg.terminal,
+                      cfg.alpha, cfg.gamma, q_sa);
       f.swap(f_next);
       swap(support, support_next);
       ++result.steps;

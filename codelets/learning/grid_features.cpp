@@ -63,10 +63,11 @@ class GridFeatures final : public Codelet {
             (see_ ? static_cast<int>(world_->stations.size()) : 0) +
             (onehot_y_ ? world_->height : 0) + (onehot_x_ ? world_->width : 0);
     if (support_.bound() && size_ > FeatureSupport::kCapacity)
-      throw std::invalid_argument("the 'support' output holds at most " +
-                                  std::to_string(FeatureSupport::kCapacity) + " features, this "
-                                  "layout has " + std::to_string(size_) +
-                                  ": leave 'support' unbound (the readers then scan)");
+      throw std::invalid_argument(
+          "the 'support' output holds at most " + std::to_string(FeatureSupport::kCapacity) +
+          " features, this "
+          "layout has " +
+          std::to_string(size_) + ": leave 'support' unbound (the readers then scan)");
     features_.ref() = Vector::Zero(size_);
     features_.commit();
     if (support_.bound()) {

@@ -28,8 +28,10 @@ class LinearQLearner final : public Codelet {
                                false)
         .input<double>("reward", "the reward of this cycle's step")
         .input<std::int64_t>("action", "the action executed this cycle")
-        .input<grid::GridState>("world", "for terminal handling: the step was terminal when "
-                                         "the agent died", false)
+        .input<grid::GridState>("world",
+                                "for terminal handling: the step was terminal when "
+                                "the agent died",
+                                false)
         .output<Matrix>("weights", "the weights, actions x features (updated in place)")
         .output<double>("td_error", "the TD error of the last update", false)
         .param_double("alpha", 0.0001, "learning rate", 0.0, 1.0)

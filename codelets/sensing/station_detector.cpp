@@ -12,8 +12,7 @@ class StationDetector final : public Codelet {
  public:
   static Manifest manifest() {
     return Manifest("sensing.station_detector",
-                    "Distances from the agent's cell to every station (world's measure)",
-                    "sensing")
+                    "Distances from the agent's cell to every station (world's measure)", "sensing")
         .input<GridPosition>("position", "the agent's cell")
         .output<StationDistances>("distances", "distance to each station, in station order");
   }

@@ -1,7 +1,7 @@
 // The linear Q-learner: Q values (bit-exact against the dense loop), greedy ties, the TD
 // update in both terminal modes, weight initialisation and the epsilon schedule.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <limits>
 #include <vector>
 
@@ -55,8 +55,8 @@ TEST_CASE("grid: the kernels given a feature support give the dense bits", "[gri
   Rng rng(5);
   // Odd and even sizes (the scan compares two entries at a time), a dense vector, -0.0
   // (a zero) and NaN (not a zero, as for f[i] != 0.0).
-  for (const Eigen::Index n : {Eigen::Index{1}, Eigen::Index{3}, Eigen::Index{8},
-                               Eigen::Index{50}, Eigen::Index{51}}) {
+  for (const Eigen::Index n :
+       {Eigen::Index{1}, Eigen::Index{3}, Eigen::Index{8}, Eigen::Index{50}, Eigen::Index{51}}) {
     INFO("features: " << n);
     Weights w(kActionCount, n);
     for (Eigen::Index a = 0; a < w.rows(); ++a)
@@ -87,10 +87,10 @@ TEST_CASE("grid: the kernels given a feature support give the dense bits", "[gri
       for (const Terminal mode : {Terminal::Bootstrap, Terminal::Proper}) {
         for (const bool terminal : {false, true}) {
           Weights dense = w, sparse = w;
-          const double d1 = td_update(dense, f.data(), a, 0.5, g.data(), terminal, mode, 0.1,
-                                      0.9, q_sa);
-          const double d2 = td_update(sparse, f.data(), sf, a, 0.5, g.data(), sg, terminal,
-                                      mode, 0.1, 0.9, q_sa);
+          const double d1 =
+              td_update(dense, f.data(), a, 0.5, g.data(), terminal, mode, 0.1, 0.9, q_sa);
+          const double d2 =
+              td_update(sparse, f.data(), sf, a, 0.5, g.data(), sg, terminal, mode, 0.1, 0.9, q_sa);
           REQUIRE(d1 == d2);
           REQUIRE(dense == sparse);
         }

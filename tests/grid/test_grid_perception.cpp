@@ -2,7 +2,6 @@
 // tie rule, direction bits and See bits (spec section 4).
 #include <catch2/catch.hpp>
 #include <cmath>
-
 #include <cstring>
 #include <vector>
 
@@ -153,8 +152,7 @@ TEST_CASE("grid: the distance table and the features filled from it give distanc
           place(cfg, s, x, y, {17.25});
           fill(layout, cfg, s, plain.data());
           fill(layout, cfg, s, table, looked_up.data());
-          REQUIRE(std::memcmp(plain.data(), looked_up.data(), plain.size() * sizeof(double)) ==
-                  0);
+          REQUIRE(std::memcmp(plain.data(), looked_up.data(), plain.size() * sizeof(double)) == 0);
         }
       }
     }

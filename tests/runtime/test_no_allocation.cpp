@@ -1,17 +1,21 @@
 // The synchronous cycle allocates nothing: step() on a prepared mind (chains, containers of
 // every policy, publish-subscribe codelets, feedback reads, profiling) and a cached
-// settle() make no heap allocation.
+// settle() make no heap allocation; nor does a cycle of the M1 and M2 architectures (and
+// of the extensions), training or testing, episode starts included.
 //
 // This file replaces the global operator new/delete for the whole test executable. The
 // replacement counts only on a thread that switched counting on (a thread_local flag),
 // and only while it is on, so it is correct and cheap for every other test.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <new>
 
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "protocol/grid_protocol.hpp"
 #include "runtime_helpers.hpp"
 
 namespace {
@@ -78,8 +82,9 @@ void build(Mind& mind) {
   mind.create_memory<double>("m0", 1.0);
   for (int i = 0; i < 16; ++i) {
     mind.create_memory<double>(rt::numbered("m", i + 1));
-    mind.add<rt::AddDelta>(rt::numbered("add", i),
-                           Wiring{}.in("in", rt::numbered("m", i)).out("out", rt::numbered("m", i + 1)));
+    mind.add<rt::AddDelta>(
+        rt::numbered("add", i),
+        Wiring{}.in("in", rt::numbered("m", i)).out("out", rt::numbered("m", i + 1)));
   }
   int k = 0;
   for (const auto& name : policy_names()) {
@@ -89,7 +94,8 @@ void build(Mind& mind) {
     mind.create_container(box, dbl, p);
     mind.create_memory<double>(rt::joined("read_", name));
     for (int w = 0; w < 3; ++w)
-      mind.add<rt::RandomSource>(rt::numbered(box, w), Wiring{}.in("in", "m16", true).out("out", box));
+      mind.add<rt::RandomSource>(rt::numbered(box, w),
+                                 Wiring{}.in("in", "m16", true).out("out", box));
     Wiring read = Wiring{}.in("in", box).out("out", rt::joined("read_", name));
     if (k++ % 2 == 1) read.run_mode = RunMode::OnChange;
     mind.add<rt::AddDelta>(rt::joined("reader_", name), read);
@@ -143,4 +149,54 @@ TEST_CASE("observers that are connected do not make step() allocate either", "[a
   mind.run(100);
   CHECK(events > 100 * 40);
   CHECK(counter.count() == 0);
+}
+
+namespace {
+
+/// Allocations made by `cycles` cycles of the architecture in the given mode, after a
+/// warm-up episode; each death starts a new episode as the run protocol does (reset the
+/// world, settle), so episode starts are counted too.
+std::size_t allocations_in_cycles(const std::string& file, bool training, int cycles) {
+  (void)codelets::builtin_codelet_count();
+  const Architecture arch = load_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file);
+  auto mind = build_mind(arch, 42);
+  const protocol::Bindings b = protocol::resolve_bindings(*mind, arch);
+  const auto& world = *mind->find_service<grid::GridWorldConfig>();
+  CycleContext& ctx = mind->context();
+  ctx.learning = training;
+  ctx.exploring = training;
+  ctx.episodes_planned = 100;
+  const auto new_episode = [&] {
+    mind->begin_episode();
+    grid::reset(world, b.world->value, mind->rng());
+    b.world->touch();
+    mind->settle(*b.world);
+  };
+  new_episode();
+  for (int i = 0; i < 300; ++i) mind->step();  // warm-up: every lazy first use
+  new_episode();
+  CountAllocations counter;
+  for (int i = 0; i < cycles; ++i) {
+    mind->step();
+    if (b.world->value.dead || b.world->value.step >= 400) {
+      mind->end_episode();
+      new_episode();
+    }
+  }
+  return counter.count();
+}
+
+}  // namespace
+
+TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[alloc]") {
+  for (const char* file :
+       {"architectures/experiments/exp04.yaml", "architectures/experiments/exp10.yaml",
+        "architectures/published/exp01.yaml", "architectures/extensions/m2_mood.yaml",
+        "architectures/extensions/m2_habituation.yaml", "architectures/extensions/two_drives.yaml",
+        "architectures/extensions/slippery.yaml",
+        "architectures/extensions/closed_stations.yaml"}) {
+    INFO(file);
+    CHECK(allocations_in_cycles(file, true, 5000) == 0);
+    CHECK(allocations_in_cycles(file, false, 5000) == 0);
+  }
 }

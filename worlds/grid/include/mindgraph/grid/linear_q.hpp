@@ -11,7 +11,6 @@
 // all actions at once from a list of the non-zero features (about 10 of the spec's 50),
 // roughly twice as fast as five dense loops. td_update skips zeros the same way.
 #include <Eigen/Core>
-
 #include <vector>
 
 #include "mindgraph/random.hpp"

@@ -12,6 +12,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-ffp-contract=off -Wall -Wextra)
+# The libraries are shared (plugins link them), and -fPIC code may not inline or call
+# directly its own exported functions unless told that nobody interposes them: without this
+# the cycle loop calls run_steps() through the PLT. Both GCC and clang take it.
+add_compile_options(-fno-semantic-interposition)
 
 option(MINDGRAPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(MINDGRAPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

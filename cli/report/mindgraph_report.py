@@ -670,7 +670,10 @@ def draw_training(ax_r, ax_s, x, rm, rsd, sm, ssd, band_label, max_steps, legend
                       label=band_label)
     ax_r.plot(x, rm, color=C_REWARD, lw=1.2, label="mean")
     ax_r.set_ylabel("reward per episode")
-    ax_s.fill_between(x, sm - ssd, sm + ssd, color=C_STEPS, alpha=0.25, lw=0,
+    # Steps lie in [0, max_steps]: the band is clipped there (a std band of a bounded
+    # quantity would otherwise claim impossible values).
+    hi = sm + ssd if not max_steps else np.minimum(sm + ssd, max_steps)
+    ax_s.fill_between(x, np.maximum(sm - ssd, 0), hi, color=C_STEPS, alpha=0.25, lw=0,
                       label=band_label)
     ax_s.plot(x, sm, color=C_STEPS, lw=1.2, label="mean")
     if max_steps:
@@ -920,6 +923,14 @@ def plot_run(r, out_root, window, formats, heatmap_scale="linear"):
 GRID_NOTE = "(columns: metabolism; rows: model-world)"
 
 
+def _fit_title(fig, text, fontsize=12):
+    """Wraps each line of a figure title to the figure's width, so a one-column summary
+    (one experiment) does not cut its title at both edges."""
+    import textwrap
+    chars = max(20, int(fig.get_figwidth() * 72 / (0.6 * fontsize)))
+    return "\n".join(textwrap.fill(line, chars) for line in text.split("\n"))
+
+
 def grid_layout(groups):
     cols = [m for m in METABOLISM_ORDER if any(g["metabolism_name"] == m for g in groups)]
     cols += sorted({g["metabolism_name"] for g in groups} - set(METABOLISM_ORDER),
@@ -980,8 +991,8 @@ def fig_summary_training(groups, window):
                           g["runs"][0]["meta"]["max_steps"], legend=False)
             ax_r.text(0.99, 0.03, label, transform=ax_r.transAxes, ha="right",
                       va="bottom", fontsize=7, color="0.3")
-    fig.suptitle(f"Training: reward and steps per episode, mean over windows of {window} "
-                 "episodes\n" + GRID_NOTE)
+    fig.suptitle(_fit_title(fig, "Training: reward and steps per episode, mean over windows "
+                                 f"of {window} episodes\n" + GRID_NOTE))
     return fig
 
 
@@ -1006,7 +1017,7 @@ def fig_summary_heatmaps(groups, scale="linear"):
                          "visits" if n == 1 else f"visits (mean of {n} seeds)",
                          label_fontsize=7, scale=scale)
             ax.set_title(_group_title(g), fontsize=9)
-    fig.suptitle("Visits per cell over all training steps\n" + GRID_NOTE)
+    fig.suptitle(_fit_title(fig, "Visits per cell over all training steps\n" + GRID_NOTE))
     return fig
 
 
@@ -1056,7 +1067,7 @@ def fig_summary_test_drive(groups):
         proxies.append(Line2D([], [], ls="-", marker="_", ms=8, color="0.45",
                               label="±1 std across seeds"))
     lax.legend(handles=proxies, loc="center", ncol=min(ncol_leg, len(proxies)), fontsize=8)
-    fig.suptitle("Test: average drive of each test episode\n" + GRID_NOTE)
+    fig.suptitle(_fit_title(fig, "Test: average drive of each test episode\n" + GRID_NOTE))
     return fig
 
 

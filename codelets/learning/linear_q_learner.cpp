@@ -114,7 +114,11 @@ class LinearQLearner final : public Codelet {
       weights_.commit();
       if (td_error_.bound()) td_error_.set(delta);
     }
-    previous_ = f;  // same size: no allocation
+    // previous_ becomes f: only the entries of the two supports can differ (the rest are
+    // zeros in both), so they are the only ones written; -0.0 entries become +0.0, which no
+    // kernel can tell apart (they skip zeros).
+    for (const int i : support_) previous_[i] = 0.0;
+    for (const int i : support_next_) previous_[i] = f[i];
     swap(support_, support_next_);
     primed_ = true;
   }

@@ -59,7 +59,9 @@ void Mind::rethrow_wrapped(const Codelet& c, std::uint64_t when, bool threaded) 
   }
 }
 
-void Mind::run_list(std::span<Codelet* const> list) {
+// Flattened: run_steps() is inlined into this loop (the threaded workers call it too), which
+// saves a call per codelet per cycle; the only call left is the virtual proc().
+[[gnu::flatten]] void Mind::run_list(std::span<Codelet* const> list) {
   for (Codelet* c : list) {
     if (!c->enabled_.load(std::memory_order_relaxed)) continue;
     const bool on_change = c->run_mode_ == RunMode::OnChange;

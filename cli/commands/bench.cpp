@@ -28,6 +28,10 @@ struct BenchOptions {
   bool json = false;
 };
 
+// The targets (issue "Speed"; docs/performance.md), for the composed M1 and M2 graphs.
+constexpr double kTargetCyclesPerSecond = 5e6;
+constexpr double kTargetRatio = 1.5;
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -39,6 +43,24 @@ struct Composed {
   std::int64_t steps = 0;
   Matrix weights;
 };
+
+/// What timing one proc() costs by itself: the profiled run reads the clock before and after
+/// each codelet, so each figure of the breakdown includes about one clock call (from the
+/// read inside the first call to the read inside the second). The median cost of one call.
+double clock_call_ns() {
+  std::vector<double> samples;
+  for (int r = 0; r < 21; ++r) {
+    constexpr int kPairs = 20000;
+    const auto t0 = Clock::now();
+    for (int i = 0; i < kPairs; ++i) {
+      (void)Clock::now();  // an opaque call (vDSO): not optimised away
+      (void)Clock::now();
+    }
+    const double total = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    samples.push_back(total / (2.0 * kPairs));
+  }
+  return median(samples);
+}
 
 Composed run_composed(const Architecture& arch, const BenchOptions& o, bool profile,
                       nlohmann::ordered_json* breakdown) {
@@ -54,19 +76,23 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
   Composed c{rec.wall_seconds, rec.total_steps,
              protocol::resolve_bindings(*mind, arch).weights->value};
   if (breakdown) {
-    for (const Codelet* codelet : mind->order())
-      (*breakdown)[codelet->name()] = {
-          {"type", codelet->type_name()},
-          {"ns_per_cycle", codelet->proc_count() ? static_cast<double>(codelet->proc_time_ns()) /
-                                                       static_cast<double>(codelet->proc_count())
-                                                 : 0.0}};
+    for (const Codelet* codelet : mind->order()) {
+      const double timed = codelet->proc_count()
+                               ? static_cast<double>(codelet->proc_time_ns()) /
+                                     static_cast<double>(codelet->proc_count())
+                               : 0.0;
+      (*breakdown)[codelet->name()] = {{"type", codelet->type_name()}, {"ns_per_cycle", timed}};
+    }
   }
   return c;
 }
 
 nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o) {
   const Architecture arch = load_architecture(protocol::find_data_file(file));
-  std::vector<double> composed_rate, fused_rate;
+  // Composed and fused runs alternate, and each repetition gives its own ratio: the machine's
+  // speed drifts (a shared VM, frequency scaling), and a ratio of two medians taken minutes
+  // apart would mix that drift into the framework's overhead.
+  std::vector<double> composed_rate, fused_rate, ratio;
   Composed composed;
   protocol::FusedResult fused;
   const protocol::FusedConfig cfg = [&] {
@@ -80,6 +106,7 @@ nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o)
     fused = protocol::run_fused(cfg, o.seed, o.episodes, o.max_steps, o.episodes);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     fused_rate.push_back(static_cast<double>(fused.steps) / seconds);
+    ratio.push_back(fused_rate.back() / composed_rate.back());
   }
   nlohmann::ordered_json breakdown = nlohmann::ordered_json::object();
   run_composed(arch, o, true, &breakdown);
@@ -93,9 +120,17 @@ nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o)
   j["fused_cycles_per_s"] = f;
   j["fused_min_max"] = {*std::min_element(fused_rate.begin(), fused_rate.end()),
                         *std::max_element(fused_rate.begin(), fused_rate.end())};
-  j["ratio"] = f / c;  // composed time per cycle / fused time per cycle
+  j["ratio"] = median(ratio);  // composed time per cycle / fused time per cycle, paired
+  j["ratio_min_max"] = {*std::min_element(ratio.begin(), ratio.end()),
+                        *std::max_element(ratio.begin(), ratio.end())};
+  j["repetitions"] = o.repetitions;
+  // The targets of docs/performance.md, checked on these figures.
+  j["targets"] = {{"composed_cycles_per_s_at_least", kTargetCyclesPerSecond},
+                  {"ratio_at_most", kTargetRatio},
+                  {"met", c >= kTargetCyclesPerSecond && median(ratio) <= kTargetRatio}};
   j["identical_results"] = composed.steps == fused.steps && composed.weights == fused.weights;
   j["codelet_ns_per_cycle"] = breakdown;
+  j["clock_call_ns"] = clock_call_ns();  // about this much is in each breakdown figure
   return j;
 }
 
@@ -109,9 +144,17 @@ void print_text(const std::string& label, const nlohmann::ordered_json& j) {
   fmt::print("  fused     {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
              j["fused_cycles_per_s"].get<double>() / 1e6, j["fused_min_max"][0].get<double>() / 1e6,
              j["fused_min_max"][1].get<double>() / 1e6);
-  fmt::print("  ratio     {:>8.3f} (composed / fused time per cycle); identical results: {}\n",
-             j["ratio"].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
-  fmt::print("  per codelet (profiled run, ns per cycle incl. clock reads):\n");
+  fmt::print("  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
+             "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
+             j["ratio"].get<double>(), j["repetitions"].get<int>(),
+             j["ratio_min_max"][0].get<double>(), j["ratio_min_max"][1].get<double>(),
+             j["identical_results"].get<bool>() ? "yes" : "NO");
+  fmt::print("  targets   >= {:.0f} M cycles/s and ratio <= {:.1f}: {}\n",
+             kTargetCyclesPerSecond / 1e6, kTargetRatio,
+             j["targets"]["met"].get<bool>() ? "met" : "NOT met");
+  fmt::print("  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
+             "call):\n",
+             j["clock_call_ns"].get<double>());
   for (const auto& [name, c] : j["codelet_ns_per_cycle"].items())
     fmt::print("    {:<18} {:<26} {:>7.1f}\n", name, c["type"].get<std::string>(),
                c["ns_per_cycle"].get<double>());

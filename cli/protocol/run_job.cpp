@@ -92,14 +92,22 @@ std::string default_out_dir(const std::string& name, std::uint64_t seed) {
   return fmt::format("results/{}/seed{}", name, seed);
 }
 
-RunEstimate estimate_request(const RunRequest& req) {
-  const Architecture arch = load_architecture(req.architecture, req.overrides);
+namespace {
+/// The architecture's `run:` settings, with what the request (the command line) overrides.
+ProtocolSettings settings_of(const RunRequest& req, const Architecture& arch) {
   ProtocolSettings s = settings_from(arch);
   if (req.seed) s.seed = *req.seed;
   if (req.episodes) s.episodes = *req.episodes;
   if (req.max_steps) s.max_steps = *req.max_steps;
   if (req.test_episodes) s.test_episodes = *req.test_episodes;
   if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
+  return s;
+}
+}  // namespace
+
+RunEstimate estimate_request(const RunRequest& req) {
+  const Architecture arch = load_architecture(req.architecture, req.overrides);
+  const ProtocolSettings s = settings_of(req, arch);
   std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
   const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
   const Bindings b = resolve_bindings(*mind, arch);
@@ -187,12 +195,7 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
                                 "a number of episodes >= 0 (0: no checkpoints)", {}});
 
   const Architecture arch = load_architecture(req.architecture, req.overrides);
-  ProtocolSettings s = settings_from(arch);
-  if (req.seed) s.seed = *req.seed;
-  if (req.episodes) s.episodes = *req.episodes;
-  if (req.max_steps) s.max_steps = *req.max_steps;
-  if (req.test_episodes) s.test_episodes = *req.test_episodes;
-  if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
+  const ProtocolSettings s = settings_of(req, arch);
   const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
   const std::string architecture_text = architecture_json.dump();
   if (checkpoint)

@@ -147,3 +147,21 @@ TEST_CASE("cli: --help on the loader commands", "[loader][cli]") {
   CHECK(run_command(cli() + " validate --help", dir).out.find("--set") != std::string::npos);
 }
 #endif
+
+TEST_CASE("cli: docs/codelets.md is the catalogue the built-in manifests give", "[loader][cli]") {
+  // The page is generated (`mindgraph codelets --markdown -o docs/codelets.md`); a port or
+  // parameter added without regenerating it fails here.
+  const std::string dir = scratch_dir("codelets_doc");
+  const std::string md = dir + "/codelets.md";
+  const auto r = run_command(cli() + " codelets --markdown -o " + quote(md), dir);
+  REQUIRE(r.exit_code == 0);
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string committed = slurp(std::string(MINDGRAPH_SOURCE_DIR) + "/docs/codelets.md");
+  REQUIRE_FALSE(committed.empty());
+  CHECK(slurp(md) == committed);
+}

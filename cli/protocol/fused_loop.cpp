@@ -88,8 +88,8 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
 
   for (std::int64_t e = 0; e < episodes; ++e) {
     grid::reset(world, s, rng);
-    grid::fill(cfg.layout, world, s, table, f.data());
-    support.scan(f.data(), n_features);
+    support.build(
+        [&](int* nonzero) { return grid::fill(cfg.layout, world, s, table, f.data(), nonzero); });
     double episode_reward = 0;  // summed per episode, as the run protocol records it
     for (std::int64_t t = 0; t < max_steps; ++t) {
       grid::q_values(w, f.data(), support, q);
@@ -99,8 +99,9 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       double r = grid::r1(grid::drive(s.level[0], cfg.homeostasis));
       if (cfg.liking) r += grid::liking(world, grid::station_at(world, s.x, s.y));
       episode_reward += r;
-      grid::fill(cfg.layout, world, s, table, f_next.data());
-      support_next.scan(f_next.data(), n_features);
+      support_next.build([&](int* nonzero) {
+        return grid::fill(cfg.layout, world, s, table, f_next.data(), nonzero);
+      });
       const double q_sa = q[a];  // the weights have not changed since the selection
       grid::td_update(w, f.data(), support, a, r, f_next.data(), support_next, s.dead, cfg.terminal,
                       cfg.alpha, cfg.gamma, q_sa);

@@ -96,6 +96,12 @@ class GridFeatures final : public Codelet {
       nz[k] = i;
       k += v != 0.0 ? 1 : 0;
     };
+    // The bits (direction, See) change as the agent moves: converted, not branched on.
+    const auto put_bit = [&](int i, bool b) {
+      f[i] = static_cast<double>(b);
+      nz[k] = i;
+      k += static_cast<int>(b);
+    };
     int i = 0;
     for (int d = 0; d < drive_count_; ++d, ++i) {
       const double v = *drives_[d];
@@ -104,13 +110,13 @@ class GridFeatures final : public Codelet {
     const StationPercept& p = *percept_;
     if (min_dist_) put(i++, p.min_dist);
     if (direction_) {
-      put(i++, p.up ? 1.0 : 0.0);
-      put(i++, p.down ? 1.0 : 0.0);
-      put(i++, p.left ? 1.0 : 0.0);
-      put(i++, p.right ? 1.0 : 0.0);
+      put_bit(i++, p.up);
+      put_bit(i++, p.down);
+      put_bit(i++, p.left);
+      put_bit(i++, p.right);
     }
     if (see_)
-      for (int j = 0; j < p.count; ++j) put(i++, p.sees[j] ? 1.0 : 0.0);
+      for (int j = 0; j < p.count; ++j) put_bit(i++, p.sees[j]);
     const GridPosition& pos = *position_;
     if (onehot_y_) {
       move_hot(f + i, world_->height, last_y_, pos.y);

@@ -1,11 +1,13 @@
 // Perception: distances (both measures, the "counts as 0" rule), the nearest station and its
 // tie rule, direction bits and See bits (spec section 4).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "mindgraph/grid/features.hpp"
+#include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/grid/perception.hpp"
 
 using namespace mindgraph::grid;
@@ -151,8 +153,14 @@ TEST_CASE("grid: the distance table and the features filled from it give distanc
           GridState s;
           place(cfg, s, x, y, {17.25});
           fill(layout, cfg, s, plain.data());
-          fill(layout, cfg, s, table, looked_up.data());
+          std::vector<int> nonzero(plain.size());
+          const int count = fill(layout, cfg, s, table, looked_up.data(), nonzero.data());
           REQUIRE(std::memcmp(plain.data(), looked_up.data(), plain.size() * sizeof(double)) == 0);
+          // The support written beside the values: the non-zero entries, ascending.
+          Support scanned(static_cast<Eigen::Index>(plain.size()));
+          scanned.scan(plain.data(), static_cast<Eigen::Index>(plain.size()));
+          REQUIRE(count == scanned.count());
+          REQUIRE(std::equal(scanned.begin(), scanned.end(), nonzero.begin()));
         }
       }
     }

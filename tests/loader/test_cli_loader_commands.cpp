@@ -65,7 +65,8 @@ TEST_CASE("cli graph: DOT that graphviz renders", "[loader][cli]") {
   const std::string dir = scratch_dir("cli_graph");
   const std::string good = write_file(dir, "good.yaml", kGood);
   const std::string out = dir + "/good.dot";
-  auto r = run_command(cli() + " graph" + with_types() + " " + quote(good) + " -o " + quote(out), dir);
+  auto r =
+      run_command(cli() + " graph" + with_types() + " " + quote(good) + " -o " + quote(out), dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   std::ifstream in(out);
@@ -82,7 +83,8 @@ TEST_CASE("cli graph: DOT that graphviz renders", "[loader][cli]") {
   } else {
     WARN("graphviz 'dot' not installed: rendering not checked");
   }
-  r = run_command(cli() + " graph" + with_types() + " " + quote(good) + " --set memories.k=vector", dir);
+  r = run_command(cli() + " graph" + with_types() + " " + quote(good) + " --set memories.k=vector",
+                  dir);
   CHECK(r.exit_code == 2);
 }
 

@@ -68,10 +68,10 @@ void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridSta
     if (layout.direction) {
       const DirectionBits b =
           near.index >= 0 ? direction_to(cfg.stations[near.index], s.x, s.y) : DirectionBits{};
-      *p++ = b.up ? 1.0 : 0.0;
-      *p++ = b.down ? 1.0 : 0.0;
-      *p++ = b.left ? 1.0 : 0.0;
-      *p++ = b.right ? 1.0 : 0.0;
+      *p++ = static_cast<double>(b.up);
+      *p++ = static_cast<double>(b.down);
+      *p++ = static_cast<double>(b.left);
+      *p++ = static_cast<double>(b.right);
     }
   }
   if (layout.see) {
@@ -83,40 +83,58 @@ void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridSta
   if (layout.onehot_x) p = one_hot(p, cfg.width, s.x);
 }
 
-void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
-          const DistanceTable& table, double* out) {
+int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+         const DistanceTable& table, double* out, int* nonzero) {
   constexpr int kStack = 64;
   const int n = table.stations();
+  int k = 0;  // each index is written, the count moves on past a non-zero value
   if (n > kStack) {
     fill(layout, cfg, s, out);
-    return;
+    for (int i = 0; i < layout.size(cfg); ++i) {
+      nonzero[k] = i;
+      k += out[i] != 0.0 ? 1 : 0;
+    }
+    return k;
   }
   double distance[kStack];
   table.at(s.x, s.y, distance);
-  double* p = out;
+  int i = 0;
+  const auto put = [&](double v) {
+    out[i] = v;
+    nonzero[k] = i++;
+    k += v != 0.0 ? 1 : 0;
+  };
   if (layout.drive) {
-    for (std::size_t i = 0; i < cfg.needs.size(); ++i) {
-      const double d = drive(s.level[i], cfg.needs[i].homeostasis);
-      *p++ = layout.absolute_drive ? std::fabs(d) : d;
+    for (std::size_t j = 0; j < cfg.needs.size(); ++j) {
+      const double d = drive(s.level[j], cfg.needs[j].homeostasis);
+      put(layout.absolute_drive ? std::fabs(d) : d);
     }
   }
   if (layout.min_dist || layout.direction) {
     const NearestStation near = nearest_of(distance, n);
-    if (layout.min_dist) *p++ = near.distance;
+    if (layout.min_dist) put(near.distance);
     if (layout.direction) {
       const DirectionBits b =
           near.index >= 0 ? direction_to(cfg.stations[near.index], s.x, s.y) : DirectionBits{};
-      *p++ = b.up ? 1.0 : 0.0;
-      *p++ = b.down ? 1.0 : 0.0;
-      *p++ = b.left ? 1.0 : 0.0;
-      *p++ = b.right ? 1.0 : 0.0;
+      put(static_cast<double>(b.up));
+      put(static_cast<double>(b.down));
+      put(static_cast<double>(b.left));
+      put(static_cast<double>(b.right));
     }
   }
   if (layout.see) {
-    for (int j = 0; j < n; ++j) *p++ = sees(cfg, distance[j]) ? 1.0 : 0.0;
+    for (int j = 0; j < n; ++j) put(static_cast<double>(sees(cfg, distance[j])));
   }
-  if (layout.onehot_y) p = one_hot(p, cfg.height, s.y);
-  if (layout.onehot_x) p = one_hot(p, cfg.width, s.x);
+  if (layout.onehot_y) {
+    one_hot(out + i, cfg.height, s.y);
+    nonzero[k++] = i + s.y;
+    i += cfg.height;
+  }
+  if (layout.onehot_x) {
+    one_hot(out + i, cfg.width, s.x);
+    nonzero[k++] = i + s.x;
+  }
+  return k;
 }
 
 namespace {

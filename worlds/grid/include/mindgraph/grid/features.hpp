@@ -38,9 +38,11 @@ struct FeatureLayout {
 
 /// Writes the size(cfg) features of state `s` to out[0..size). Allocation-free.
 void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s, double* out);
-/// The same values, the distances looked up in `table` (made from `cfg`).
-void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
-          const DistanceTable& table, double* out);
+/// The same values, the distances looked up in `table` (made from `cfg`), and the indices
+/// of the non-zero ones written to nonzero[0..count), ascending (room for size(cfg)
+/// indices); returns count. Allocation-free.
+int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+         const DistanceTable& table, double* out, int* nonzero);
 
 /// The names, runs of numbered names shortened: "D1, MinDist, Up, Down, Left, Right, SeeA,
 /// SeeB, SeeC, SeeD, Y0..Y19, X0..X19". For messages.

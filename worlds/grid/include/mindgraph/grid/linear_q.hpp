@@ -61,6 +61,12 @@ class Support {
   void scan(const double* f, Eigen::Index n);
   /// Copies another support (allocation-free when it fits, which the caller ensures).
   void assign(SupportView other);
+  /// Lets `write(int* index)` put the indices in place (room for capacity()); it returns
+  /// their count. For code that finds the non-zero entries as it writes the vector.
+  template <class Write>
+  void build(Write&& write) {
+    count_ = write(index_.data());
+  }
   const int* begin() const { return index_.data(); }
   const int* end() const { return index_.data() + count_; }
   int count() const { return count_; }

@@ -22,11 +22,15 @@ for target in architecture weights; do
   dict=()
   [ -f "tests/fuzz/$target.dict" ] && dict=(-dict="tests/fuzz/$target.dict")
   echo "fuzz_$target: ${seconds} s"
+  # The first folder collects what the run finds; the others seed it. Regression folders
+  # may not exist (git keeps no empty folder): only those that do are passed.
+  corpora=("$build/work/$target" "$build/tests/fuzz/seeds/$target")
+  for d in tests/fuzz/regression/architecture tests/fuzz/regression/weights; do
+    [ -d "$d" ] && corpora+=("$d")
+  done
   if ! "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "${dict[@]}" \
-      -artifact_prefix="$build/artifacts/${target}-" \
-      "$build/work/$target" "$build/tests/fuzz/seeds/$target" \
-      tests/fuzz/regression/architecture tests/fuzz/regression/weights \
+      -artifact_prefix="$build/artifacts/${target}-" "${corpora[@]}" \
       >"$build/fuzz_$target.log" 2>&1; then
     status=1
     echo "fuzz_$target FAILED; see $build/fuzz_$target.log and $build/artifacts/"

@@ -79,7 +79,10 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
   const grid::DistanceTable table(world);
   grid::Support support(n_features);
   grid::Support support_next(n_features);
-  std::vector<std::int64_t> visits(static_cast<std::size_t>(world.width * world.height));
+  std::vector<std::int64_t>& visits = result.cell_visits;
+  visits.assign(static_cast<std::size_t>(world.width * world.height), 0);
+  const auto n_stations = static_cast<std::int64_t>(world.stations.size());
+  result.station_visits.assign(static_cast<std::size_t>(episodes * n_stations), 0);
   double q[grid::kActionCount];
   const grid::EpsilonSchedule schedule{1.0, cfg.epsilon_floor, planned_episodes};
   double epsilon = cfg.epsilon_start;
@@ -91,14 +94,20 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
     support.build(
         [&](int* nonzero) { return grid::fill(cfg.layout, world, s, table, f.data(), nonzero); });
     double episode_reward = 0;  // summed per episode, as the run protocol records it
+    double episode_discounted = 0;
+    double discount = 1.0;
+    std::int64_t* station_row = result.station_visits.data() + e * n_stations;
     for (std::int64_t t = 0; t < max_steps; ++t) {
       grid::q_values(w, f.data(), support, q);
       const int a = grid::epsilon_greedy(q, grid::kActionCount, epsilon, rng);
       grid::apply_action(world, s, a, slips ? &rng : nullptr);
       ++visits[static_cast<std::size_t>(s.x * world.height + s.y)];
       double r = grid::r1(grid::drive(s.level[0], cfg.homeostasis));
-      if (cfg.liking) r += grid::liking(world, grid::station_at(world, s.x, s.y));
+      if (cfg.liking) r += grid::liking(world, s.station);
+      if (s.station >= 0) ++station_row[s.station];
       episode_reward += r;
+      episode_discounted += discount * r;
+      discount *= cfg.gamma;
       support_next.build([&](int* nonzero) {
         return grid::fill(cfg.layout, world, s, table, f_next.data(), nonzero);
       });
@@ -111,6 +120,7 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       if (s.dead) break;
     }
     result.reward += episode_reward;
+    result.discounted_reward += episode_discounted;
     if (planned_episodes > 0) epsilon = schedule.next(epsilon);
   }
   return result;

@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // The motivational model's training loop written by hand as one fused loop, with no
 // framework in it: the floor that the composed codelet graph is measured against
 // (`mindgraph bench`). It calls the same mathematics (mindgraph::grid) in the same order
@@ -31,9 +32,14 @@ struct FusedConfig {
 /// std::invalid_argument when the mind is not an M1/M2-shaped graph.
 FusedConfig fused_config_from(const Mind& mind);
 
+/// What the run protocol records too (so that both sides of the bench do the same
+/// bookkeeping per step, not only the same mathematics).
 struct FusedResult {
   std::int64_t steps = 0;
-  double reward = 0;  // sum over episodes of each episode's reward sum
+  double reward = 0;                         // sum over episodes of each episode's reward sum
+  double discounted_reward = 0;              // the same for the discounted sums (gamma^t r_t)
+  std::vector<std::int64_t> cell_visits;     // x * height + y
+  std::vector<std::int64_t> station_visits;  // episode * stations + station: steps in it
   grid::Weights weights;
 };
 

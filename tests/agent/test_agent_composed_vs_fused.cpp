@@ -28,9 +28,15 @@ void check_same(const std::string& file, std::vector<std::string> overrides = {}
   REQUIRE(composed.rows() == fused.weights.rows());
   REQUIRE(composed.cols() == fused.weights.cols());
   CHECK(composed == fused.weights);
-  double reward = 0;
-  for (const auto& e : rec.episodes) reward += e.reward;
+  double reward = 0, discounted = 0;
+  for (const auto& e : rec.episodes) {
+    reward += e.reward;
+    discounted += e.discounted_reward;
+  }
   CHECK(reward == fused.reward);
+  CHECK(discounted == fused.discounted_reward);
+  CHECK(rec.cell_visits == fused.cell_visits);
+  CHECK(rec.station_visits == fused.station_visits);
 }
 }  // namespace
 

@@ -76,17 +76,17 @@ Codelet& Mind::codelet(std::string_view name) const {
                           (hint.empty() ? "" : "; " + hint));
 }
 
-Codelet& Mind::add_codelet(const std::string& name, const std::string& type,
-                           const Wiring& wiring) {
+Codelet& Mind::add_codelet(const std::string& name, const std::string& type, const Wiring& wiring) {
   const CodeletType* t = CodeletRegistry::global().find(type);
   if (t == nullptr)
-    throw InputError(Diagnostic{wiring.where, "unknown codelet type '" + type + "'", {},
+    throw InputError(Diagnostic{wiring.where,
+                                "unknown codelet type '" + type + "'",
+                                {},
                                 did_you_mean(type, CodeletRegistry::global().names())});
   return add_codelet(name, *t, wiring);
 }
 
-Codelet& Mind::add_codelet(const std::string& name, const CodeletType& type,
-                           const Wiring& wiring) {
+Codelet& Mind::add_codelet(const std::string& name, const CodeletType& type, const Wiring& wiring) {
   return install(name, type.manifest.type_name(), type.manifest, type.make, wiring);
 }
 
@@ -111,20 +111,21 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
     const PortSpec* spec = manifest.port(b.port);
     const char* kind = direction == PortDirection::Input ? "input" : "output";
     if (spec == nullptr || spec->direction != direction) {
-      problems.error(where, who + "has no " + kind + " port '" + b.port + "'",
-                     "one of: " + [&] {
-                       std::string s;
-                       for (const auto& p : manifest.port_names(direction))
-                         s += (s.empty() ? "" : ", ") + p;
-                       return s.empty() ? std::string("(none)") : s;
-                     }(),
-                     did_you_mean(b.port, manifest.port_names(direction)));
+      problems.error(
+          where, who + "has no " + kind + " port '" + b.port + "'",
+          "one of: " +
+              [&] {
+                std::string s;
+                for (const auto& p : manifest.port_names(direction))
+                  s += (s.empty() ? "" : ", ") + p;
+                return s.empty() ? std::string("(none)") : s;
+              }(),
+          did_you_mean(b.port, manifest.port_names(direction)));
       return;
     }
     Memory* memory = find_memory(b.memory);
     if (memory == nullptr) {
-      problems.error(where, who + kind + " '" + b.port + "' uses unknown memory '" + b.memory +
-                                "'",
+      problems.error(where, who + kind + " '" + b.port + "' uses unknown memory '" + b.memory + "'",
                      {}, did_you_mean(b.memory, keys_of(memory_by_name_)));
       return;
     }
@@ -175,11 +176,12 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
                      [&](const PortBinding& b) { return b.port == spec.name; }))
       problems.error(wiring.where,
                      who + "required " +
-                         (spec.direction == PortDirection::Input ? "input" : "output") +
-                         " port '" + spec.name + "' is not connected",
+                         (spec.direction == PortDirection::Input ? "input" : "output") + " port '" +
+                         spec.name + "' is not connected",
                      "a memory of type " + spec.type_name());
   for (const auto& b : wiring.broadcast) {
-    if (Memory* m = find_memory(b.memory)) node.broadcast.push_back(m);
+    if (Memory* m = find_memory(b.memory))
+      node.broadcast.push_back(m);
     else
       problems.error(b.where.file.empty() ? wiring.where : b.where,
                      who + "broadcast of unknown memory '" + b.memory + "'", {},
@@ -199,13 +201,15 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   }
   for (const auto& spec : manifest.params()) {
     if (config.params_.count(spec.name)) continue;
-    if (spec.default_value) config.params_[spec.name] = *spec.default_value;
-    else problems.error(wiring.where, who + "required parameter '" + spec.name + "' is missing",
-                        spec.expectation());
+    if (spec.default_value)
+      config.params_[spec.name] = *spec.default_value;
+    else
+      problems.error(wiring.where, who + "required parameter '" + spec.name + "' is missing",
+                     spec.expectation());
   }
   if (!(wiring.threshold >= 0.0 && wiring.threshold <= 1.0))
-    problems.error(wiring.where, who + "threshold " + std::to_string(wiring.threshold) +
-                                     " is outside [0, 1]",
+    problems.error(wiring.where,
+                   who + "threshold " + std::to_string(wiring.threshold) + " is outside [0, 1]",
                    "a number in [0, 1] (out-of-range thresholds are errors, not clamped)");
   if (wiring.time_step.count() < 0)
     problems.error(wiring.where, who + "negative time step", "a time step >= 0");
@@ -241,6 +245,8 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   codelet->threshold_.store(wiring.threshold, std::memory_order_relaxed);
   codelet->enabled_.store(wiring.enabled, std::memory_order_relaxed);
   codelet->run_mode_ = wiring.run_mode;
+  codelet->plain_ = !codelet->overrides_access_ && !codelet->overrides_activation_ &&
+                    wiring.run_mode == RunMode::Cycle;
   codelet->time_step_ = wiring.time_step;
   codelet->context_ = &context_;
   codelet->rng_ = &rng_;
@@ -284,8 +290,7 @@ void Mind::prepare() {
     watched_.emplace_back();
     if (nodes_[i].codelet->run_mode_ != RunMode::OnChange) continue;
     for (const Memory* m : nodes_[i].reads) watched_[i].emplace_back(m, ~std::uint64_t{0});
-    for (const Memory* m : nodes_[i].previous_reads)
-      watched_[i].emplace_back(m, ~std::uint64_t{0});
+    for (const Memory* m : nodes_[i].previous_reads) watched_[i].emplace_back(m, ~std::uint64_t{0});
   }
   settle_lists_.clear();
   prepared_ = true;

@@ -32,6 +32,10 @@ void Mind::snapshot_inputs(const Codelet& c) {
 void Mind::run_steps(Codelet& c) {
   if (c.overrides_access_) c.access_memory_objects();
   if (c.overrides_activation_) c.calculate_activation();
+  run_proc(c);
+}
+
+void Mind::run_proc(Codelet& c) {
   Codelet::add_to(c.runs_, 1);
   if (c.activation_.load(std::memory_order_relaxed) >=
       c.threshold_.load(std::memory_order_relaxed)) {
@@ -64,14 +68,23 @@ void Mind::rethrow_wrapped(const Codelet& c, std::uint64_t when, bool threaded) 
 [[gnu::flatten]] void Mind::run_list(std::span<Codelet* const> list) {
   for (Codelet* c : list) {
     if (!c->enabled_.load(std::memory_order_relaxed)) continue;
-    const bool on_change = c->run_mode_ == RunMode::OnChange;
-    if (on_change && !inputs_changed(*c)) continue;
-    try {  // zero cost unless something throws
-      run_steps(*c);
-    } catch (...) {
-      rethrow_wrapped(*c, context_.cycle, false);
+    if (c->plain_) [[likely]] {
+      // The common codelet: proc() only, every cycle. Nothing else to check for it.
+      try {
+        run_proc(*c);
+      } catch (...) {
+        rethrow_wrapped(*c, context_.cycle, false);
+      }
+    } else {
+      const bool on_change = c->run_mode_ == RunMode::OnChange;
+      if (on_change && !inputs_changed(*c)) continue;
+      try {  // zero cost unless something throws
+        run_steps(*c);
+      } catch (...) {
+        rethrow_wrapped(*c, context_.cycle, false);
+      }
+      if (on_change) snapshot_inputs(*c);
     }
-    if (on_change) snapshot_inputs(*c);
     // Outside the try: an observer's exception is the observer's, not the codelet's.
     if (observers_.codelets_) [[unlikely]]
       observers_.codelet_ran_(*c);

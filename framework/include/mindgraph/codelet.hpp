@@ -115,6 +115,9 @@ class Codelet {
   bool overrides_access_ = true;
   bool overrides_activation_ = true;
   RunMode run_mode_ = RunMode::Cycle;
+  // No access/activation step and RunMode::Cycle (set when the Mind adds the codelet): the
+  // synchronous loop then goes straight to the activation check and proc().
+  bool plain_ = false;
   std::chrono::microseconds time_step_{1000};
   std::uint32_t index_ = 0;  // position in Mind::nodes(): O(1) publish-subscribe bookkeeping
   std::atomic<std::uint64_t> runs_{0};
@@ -129,10 +132,9 @@ class Codelet {
 template <class C>
 struct CodeletHooks {
   static void apply(Codelet& c) {
-    c.overrides_access_ = !std::is_same_v<decltype(&C::access_memory_objects),
-                                          void (Codelet::*)()>;
-    c.overrides_activation_ = !std::is_same_v<decltype(&C::calculate_activation),
-                                              void (Codelet::*)()>;
+    c.overrides_access_ = !std::is_same_v<decltype(&C::access_memory_objects), void (Codelet::*)()>;
+    c.overrides_activation_ =
+        !std::is_same_v<decltype(&C::calculate_activation), void (Codelet::*)()>;
   }
 };
 

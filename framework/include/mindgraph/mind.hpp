@@ -166,14 +166,14 @@ class Mind {
 
  private:
   friend class Observers;
-  Codelet& install(const std::string& name, const std::string& type_name,
-                   const Manifest& manifest,
+  Codelet& install(const std::string& name, const std::string& type_name, const Manifest& manifest,
                    const std::function<std::unique_ptr<Codelet>(const CodeletConfig&)>& make,
                    const Wiring& wiring);
   void run_list(std::span<Codelet* const> list);
   /// access_memory_objects(), calculate_activation(), proc() if activation >= threshold,
   /// and the statistics: the part of a run that both modes share.
   void run_steps(Codelet& c);
+  void run_proc(Codelet& c);  // the activation check, proc() and its counters
   bool inputs_changed(const Codelet& c) const;
   void snapshot_inputs(const Codelet& c);
   void start_clock();

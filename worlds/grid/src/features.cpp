@@ -53,56 +53,29 @@ double* one_hot(double* p, int n, int hot) {
 
 }  // namespace
 
-void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
-          double* out) {
-  double* p = out;
-  if (layout.drive) {
-    for (std::size_t i = 0; i < cfg.needs.size(); ++i) {
-      const double d = drive(s.level[i], cfg.needs[i].homeostasis);
-      *p++ = layout.absolute_drive ? std::fabs(d) : d;
-    }
-  }
-  if (layout.min_dist || layout.direction) {
-    const NearestStation near = nearest_station(cfg, s.x, s.y);
-    if (layout.min_dist) *p++ = near.distance;
-    if (layout.direction) {
-      const DirectionBits b =
-          near.index >= 0 ? direction_to(cfg.stations[near.index], s.x, s.y) : DirectionBits{};
-      *p++ = static_cast<double>(b.up);
-      *p++ = static_cast<double>(b.down);
-      *p++ = static_cast<double>(b.left);
-      *p++ = static_cast<double>(b.right);
-    }
-  }
-  if (layout.see) {
-    for (const Station& st : cfg.stations) {
-      *p++ = sees(cfg, distance_to(cfg, st, s.x, s.y)) ? 1.0 : 0.0;
-    }
-  }
-  if (layout.onehot_y) p = one_hot(p, cfg.height, s.y);
-  if (layout.onehot_x) p = one_hot(p, cfg.width, s.x);
-}
+namespace {
 
-int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
-         const DistanceTable& table, double* out, int* nonzero) {
-  constexpr int kStack = 64;
-  const int n = table.stations();
-  int k = 0;  // each index is written, the count moves on past a non-zero value
-  if (n > kStack) {
-    fill(layout, cfg, s, out);
-    for (int i = 0; i < layout.size(cfg); ++i) {
-      nonzero[k] = i;
-      k += out[i] != 0.0 ? 1 : 0;
-    }
-    return k;
-  }
-  double distance[kStack];
-  table.at(s.x, s.y, distance);
+// The one definition of the features of state s, in the layout's order. distance(j) gives
+// the distance to station j; with kSupport, the indices of the non-zero features are written
+// to nonzero[] as the values are (each index is written, the count moves on past a non-zero
+// value), and their count is returned.
+template <bool kSupport, class Distance>
+int fill_features(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+                  Distance&& distance, double* out, int* nonzero) {
   int i = 0;
+  int k = 0;
   const auto put = [&](double v) {
     out[i] = v;
-    nonzero[k] = i++;
-    k += v != 0.0 ? 1 : 0;
+    if constexpr (kSupport) {
+      nonzero[k] = i;
+      k += v != 0.0 ? 1 : 0;
+    }
+    ++i;
+  };
+  const auto put_one_hot = [&](int n, int hot) {
+    one_hot(out + i, n, hot);
+    if constexpr (kSupport) nonzero[k++] = i + hot;
+    i += n;
   };
   if (layout.drive) {
     for (std::size_t j = 0; j < cfg.needs.size(); ++j) {
@@ -110,8 +83,9 @@ int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridStat
       put(layout.absolute_drive ? std::fabs(d) : d);
     }
   }
+  const int n = static_cast<int>(cfg.stations.size());
   if (layout.min_dist || layout.direction) {
-    const NearestStation near = nearest_of(distance, n);
+    const NearestStation near = nearest_by(n, distance);
     if (layout.min_dist) put(near.distance);
     if (layout.direction) {
       const DirectionBits b =
@@ -123,18 +97,26 @@ int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridStat
     }
   }
   if (layout.see) {
-    for (int j = 0; j < n; ++j) put(static_cast<double>(sees(cfg, distance[j])));
+    for (int j = 0; j < n; ++j) put(static_cast<double>(sees(cfg, distance(j))));
   }
-  if (layout.onehot_y) {
-    one_hot(out + i, cfg.height, s.y);
-    nonzero[k++] = i + s.y;
-    i += cfg.height;
-  }
-  if (layout.onehot_x) {
-    one_hot(out + i, cfg.width, s.x);
-    nonzero[k++] = i + s.x;
-  }
+  if (layout.onehot_y) put_one_hot(cfg.height, s.y);
+  if (layout.onehot_x) put_one_hot(cfg.width, s.x);
   return k;
+}
+
+}  // namespace
+
+void fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+          double* out) {
+  fill_features<false>(
+      layout, cfg, s, [&](int j) { return distance_to(cfg, cfg.stations[j], s.x, s.y); }, out,
+      nullptr);
+}
+
+int fill(const FeatureLayout& layout, const GridWorldConfig& cfg, const GridState& s,
+         const DistanceTable& table, double* out, int* nonzero) {
+  return fill_features<true>(
+      layout, cfg, s, [&](int j) { return table.distance(s.x, s.y, j); }, out, nonzero);
 }
 
 namespace {

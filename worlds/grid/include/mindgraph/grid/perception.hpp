@@ -67,14 +67,15 @@ class DistanceTable {
   int stations() const { return stations_; }
   bool tabled() const { return !table_.empty() || stations_ == 0; }
 
-  /// Writes the distance from (x, y), a cell of the world, to each station to out[j].
+  /// The distance from (x, y), a cell of the world, to station j.
+  double distance(int x, int y, int j) const {
+    if (table_.empty()) return distance_to(*cfg_, cfg_->stations[j], x, y);
+    return table_[offset(x, y) + static_cast<std::size_t>(j)];
+  }
+
+  /// Writes the distance from (x, y) to each station to out[j].
   void at(int x, int y, double* out) const {
-    if (!table_.empty()) {
-      const double* row = table_.data() + offset(x, y);
-      for (int j = 0; j < stations_; ++j) out[j] = row[j];
-      return;
-    }
-    for (int j = 0; j < stations_; ++j) out[j] = distance_to(*cfg_, cfg_->stations[j], x, y);
+    for (int j = 0; j < stations_; ++j) out[j] = distance(x, y, j);
   }
 
  private:
@@ -93,25 +94,28 @@ struct NearestStation {
   double distance;  // +infinity when the world has no station
 };
 
-/// The nearest station: the first one, in station order, with a strictly smaller distance
-/// (ties go to the earlier station).
-inline NearestStation nearest_station(const GridWorldConfig& cfg, int x, int y) {
+/// The nearest of n stations, distance(j) giving station j's: the first one, in station
+/// order, with a strictly smaller distance (ties go to the earlier station). The one rule
+/// behind nearest_station() and nearest_of().
+template <class Distance>
+NearestStation nearest_by(int n, Distance&& distance) {
   NearestStation best{-1, std::numeric_limits<double>::infinity()};
-  const int n = static_cast<int>(cfg.stations.size());
   for (int j = 0; j < n; ++j) {
-    const double d = distance_to(cfg, cfg.stations[j], x, y);
+    const double d = distance(j);
     if (d < best.distance) best = {j, d};
   }
   return best;
 }
 
-/// nearest_station() from the distances to each station, in station order (the same rule).
+/// The nearest station to cell (x, y).
+inline NearestStation nearest_station(const GridWorldConfig& cfg, int x, int y) {
+  return nearest_by(static_cast<int>(cfg.stations.size()),
+                    [&](int j) { return distance_to(cfg, cfg.stations[j], x, y); });
+}
+
+/// The same rule, from the distances to each station, in station order.
 inline NearestStation nearest_of(const double* distance, int n) {
-  NearestStation best{-1, std::numeric_limits<double>::infinity()};
-  for (int j = 0; j < n; ++j) {
-    if (distance[j] < best.distance) best = {j, distance[j]};
-  }
-  return best;
+  return nearest_by(n, [&](int j) { return distance[j]; });
 }
 
 /// Which way to move toward a station. Named after the move, so `right` means the station

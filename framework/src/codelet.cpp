@@ -15,12 +15,22 @@ void check_unit(double v, const std::string& codelet, const char* what) {
 
 void Codelet::set_activation(double a) {
   check_unit(a, name_, "activation");
+  const bool was = dispatch_eligible();
   activation_.store(a, std::memory_order_relaxed);
+  note_dispatch_change(was);
 }
 
 void Codelet::set_threshold(double t) {
   check_unit(t, name_, "threshold");
+  const bool was = dispatch_eligible();
   threshold_.store(t, std::memory_order_relaxed);
+  note_dispatch_change(was);
+}
+
+void Codelet::set_enabled(bool e) {
+  const bool was = dispatch_eligible();
+  enabled_.store(e, std::memory_order_relaxed);
+  note_dispatch_change(was);
 }
 
 CodeletError::CodeletError(std::string codelet, std::string type, std::uint64_t cycle,

@@ -250,6 +250,7 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   codelet->time_step_ = wiring.time_step;
   codelet->context_ = &context_;
   codelet->rng_ = &rng_;
+  codelet->dispatch_epoch_ = &dispatch_epoch_;
   codelet->index_ = static_cast<std::uint32_t>(nodes_.size());
   codelet->broadcast_.assign(node.broadcast.begin(), node.broadcast.end());
   Codelet& ref = *codelet;
@@ -293,6 +294,8 @@ void Mind::prepare() {
     for (const Memory* m : nodes_[i].previous_reads) watched_[i].emplace_back(m, ~std::uint64_t{0});
   }
   settle_lists_.clear();
+  detach_dispatch();
+  dispatch_.assign(order_.size(), Dispatch{nullptr, nullptr});  // run_cycle() fills it
   prepared_ = true;
 }
 

@@ -94,6 +94,7 @@ void Mind::load_runtime_state(std::istream& in) {
     }
   });
   if (get<std::uint64_t>(in) != nodes_.size()) mismatch("another number of codelets");
+  detach_dispatch();  // the counters below are stored whole
   for (auto& node : nodes_) {
     Codelet& c = *node.codelet;
     const auto activation = get<double>(in);

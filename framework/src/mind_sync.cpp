@@ -1,7 +1,10 @@
 // The synchronous, deterministic scheduler: step(), run(), settle(). The hot path is
-// run_list(): per codelet a few predictable branches and one virtual call to proc();
-// no lock, no allocation, no clock read (unless profiling), no signal call unless an
-// observer is connected (flags checked, not Signals2's empty(), which locks).
+// run_cycle(): per plain codelet one direct call to its proc() and one compare of the
+// dispatch epoch; the checks a codelet's state needs (enabled, activation >= threshold)
+// and its run counters are done once per change of that state, not per cycle. Everything
+// else goes through run_list(): per codelet a few predictable branches and one virtual
+// call. No lock, no allocation, no clock read (unless profiling), no signal call unless
+// an observer is connected (flags checked, not Signals2's empty(), which locks).
 #include <algorithm>
 #include <chrono>
 #include <set>
@@ -91,6 +94,96 @@ void Mind::rethrow_wrapped(const Codelet& c, std::uint64_t when, bool threaded) 
   }
 }
 
+void Mind::set_profiling(bool on) {
+  profiling_ = on;
+  dispatch_epoch_.fetch_add(1, std::memory_order_relaxed);  // the list does not time
+}
+
+void Mind::detach_dispatch() {
+  for (Dispatch& d : dispatch_) {
+    if (d.proc == nullptr) continue;
+    Codelet& c = *d.codelet;
+    const std::uint64_t n = c.batched();
+    Codelet::add_to(c.runs_, n);
+    Codelet::add_to(c.procs_, n);
+    c.batch_ = nullptr;
+    d.proc = nullptr;
+  }
+  dispatch_epoch_.fetch_add(1, std::memory_order_relaxed);  // rebuilt by the next cycle
+}
+
+void Mind::rebuild_dispatch() {
+  detach_dispatch();
+  dispatch_seen_ = dispatch_epoch_.load(std::memory_order_relaxed);
+  const std::uint64_t now = dispatch_cycles_.load(std::memory_order_relaxed);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    Codelet& c = *order_[i];
+    Dispatch& d = dispatch_[i];
+    d.codelet = &c;
+    if (!c.dispatch_eligible()) continue;  // the general path
+    d.proc = c.proc_fn_ != nullptr ? c.proc_fn_ : [](Codelet& x) { x.proc(); };
+    c.batch_ = &dispatch_cycles_;
+    c.batch_base_ = now;
+  }
+}
+
+void Mind::credit_dispatched(std::size_t end) {
+  for (std::size_t i = 0; i < end; ++i) {
+    if (dispatch_[i].proc == nullptr) continue;  // counted by the general path
+    Codelet::add_to(dispatch_[i].codelet->runs_, 1);
+    Codelet::add_to(dispatch_[i].codelet->procs_, 1);
+  }
+}
+
+// Not flattened: the loop keeps its few values in registers only when the general path
+// (run_list, with its observers and signals) stays out of line.
+void Mind::run_cycle() {
+  if (profiling_ || observers_.codelets_) [[unlikely]] {
+    run_list(order_);
+    return;
+  }
+  if (dispatch_epoch_.load(std::memory_order_relaxed) != dispatch_seen_) [[unlikely]]
+    rebuild_dispatch();
+  const std::uint64_t epoch = dispatch_seen_;
+  const Dispatch* const begin = dispatch_.data();
+  const Dispatch* const end = begin + dispatch_.size();
+  const Dispatch* d = begin;
+  try {  // zero cost unless something throws
+    for (; d != end; ++d) {
+      if (d->proc != nullptr) [[likely]]
+        d->proc(*d->codelet);
+      else
+        run_general(*d->codelet);
+      if (dispatch_epoch_.load(std::memory_order_relaxed) != epoch) [[unlikely]]
+        break;
+    }
+  } catch (...) {
+    dispatch_failed(static_cast<std::size_t>(d - begin));
+  }
+  if (d != end) [[unlikely]] {
+    // Run d changed some codelet's state (disabled one, moved a threshold): the rest of
+    // this cycle sees it at once, as in run_list(). The list is rebuilt next cycle.
+    const auto i = static_cast<std::size_t>(d - begin);
+    credit_dispatched(i + 1);
+    run_list(std::span<Codelet* const>(order_).subspan(i + 1));
+    return;
+  }
+  Codelet::add_to(dispatch_cycles_, 1);
+}
+
+void Mind::run_general(Codelet& c) {
+  Codelet* const one[] = {&c};
+  run_list(one);
+}
+
+void Mind::dispatch_failed(std::size_t i) {
+  credit_dispatched(i);
+  const Dispatch& d = dispatch_[i];
+  if (d.proc == nullptr) throw;  // from run_list(): already a CodeletError
+  Codelet::add_to(d.codelet->runs_, 1);  // it ran; its proc() did not finish
+  rethrow_wrapped(*d.codelet, context_.cycle, false);
+}
+
 void Mind::start_clock() {
   clock_.cycle = context_.cycle;
   if (wall_clock_) clock_.wall_ns = steady_now_ns();
@@ -104,7 +197,7 @@ void Mind::step() {
   start_clock();
   if (observers_.cycles_) [[unlikely]]
     observers_.cycle_begin_(*this, context_.cycle);
-  run_list(order_);
+  run_cycle();
   if (observers_.cycles_) [[unlikely]]
     observers_.cycle_end_(*this, context_.cycle);
   ++context_.cycle;

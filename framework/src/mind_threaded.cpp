@@ -83,6 +83,7 @@ Mind::~Mind() {
 void Mind::start() {
   check_not_running("start()");
   if (!prepared_) prepare();
+  detach_dispatch();  // the workers count each run themselves
   stop_requested_ = false;
   failed_ = false;
   first_error_ = nullptr;

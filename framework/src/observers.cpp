@@ -18,6 +18,13 @@ boost::signals2::connection Observers::on_memory_changed(const MemorySignal::slo
   return connection;
 }
 
+boost::signals2::connection Observers::on_codelet_ran(const CodeletSignal::slot_type& s) {
+  codelets_ = true;
+  // The dispatch list does not notify: the Mind goes back to the general path.
+  mind_->dispatch_epoch_.fetch_add(1, std::memory_order_relaxed);
+  return codelet_ran_.connect(s);
+}
+
 void Mind::forward_changes(Memory& m) {
   if (!observers_.forwarding_memories_) return;
   // A pointer to the Mind's signal, not a slot on the memory's own: one signal call per

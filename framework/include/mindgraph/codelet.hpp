@@ -17,6 +17,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mindgraph/cycle_context.hpp"
@@ -73,7 +74,7 @@ class Codelet {
   /// A disabled codelet is skipped (not counted as run) in every mode; safe to toggle
   /// from another thread while the threaded mode runs.
   bool enabled() const { return enabled_.load(std::memory_order_relaxed); }
-  void set_enabled(bool e) { enabled_.store(e, std::memory_order_relaxed); }
+  void set_enabled(bool e);
   RunMode run_mode() const { return run_mode_; }
   /// Threaded mode: pause between two runs of this codelet.
   std::chrono::microseconds time_step() const { return time_step_; }
@@ -81,9 +82,10 @@ class Codelet {
   // --- statistics -------------------------------------------------------------------
   /// Times the three steps ran (a disabled codelet, or a publish-subscribe one whose
   /// inputs did not change, does not run).
-  std::uint64_t run_count() const { return runs_.load(std::memory_order_relaxed); }
+  /// Read between cycles (inside proc(), this cycle's run may not be counted yet).
+  std::uint64_t run_count() const { return runs_.load(std::memory_order_relaxed) + batched(); }
   /// Times proc() ran (activation >= threshold).
-  std::uint64_t proc_count() const { return procs_.load(std::memory_order_relaxed); }
+  std::uint64_t proc_count() const { return procs_.load(std::memory_order_relaxed) + batched(); }
   /// Total wall time spent in proc(), ns; measured only with Mind::set_profiling(true).
   std::int64_t proc_time_ns() const { return time_ns_.load(std::memory_order_relaxed); }
 
@@ -105,6 +107,23 @@ class Codelet {
     counter.store(counter.load(std::memory_order_relaxed) + amount, std::memory_order_relaxed);
   }
 
+  // The synchronous loop's dispatch list (Mind::run_cycle) calls a plain codelet that is
+  // enabled and above its threshold without checking either, and counts its runs for the
+  // whole list at once: batch_ points to the Mind's count of completed cycles of the list,
+  // and the codelet's runs (and procs) since it joined are *batch_ - batch_base_.
+  bool dispatch_eligible() const {
+    return plain_ && enabled() && activation() >= threshold();
+  }
+  std::uint64_t batched() const {
+    return batch_ == nullptr ? 0 : batch_->load(std::memory_order_relaxed) - batch_base_;
+  }
+  // Called after a change of enabled, activation or threshold: when it changed whether the
+  // codelet can be on the dispatch list, the list is stale (the Mind sees the epoch move).
+  void note_dispatch_change(bool was_eligible) {
+    if (dispatch_epoch_ != nullptr && was_eligible != dispatch_eligible())
+      dispatch_epoch_->fetch_add(1, std::memory_order_relaxed);
+  }
+
   std::string name_;
   std::string type_name_;
   std::atomic<double> activation_{0.0};
@@ -123,6 +142,13 @@ class Codelet {
   std::atomic<std::uint64_t> runs_{0};
   std::atomic<std::uint64_t> procs_{0};
   std::atomic<std::int64_t> time_ns_{0};
+  // proc() of the concrete class, called directly (no vtable load; inlined into the thunk
+  // when the class is final). Set by CodeletHooks; the Mind falls back to a virtual call.
+  using ProcFn = void (*)(Codelet&);
+  ProcFn proc_fn_ = nullptr;
+  std::atomic<std::uint64_t>* dispatch_epoch_ = nullptr;  // the Mind's
+  const std::atomic<std::uint64_t>* batch_ = nullptr;     // see batched()
+  std::uint64_t batch_base_ = 0;
   const CycleContext* context_ = nullptr;
   Rng* rng_ = nullptr;
   std::vector<const Memory*> broadcast_;
@@ -135,6 +161,10 @@ struct CodeletHooks {
     c.overrides_access_ = !std::is_same_v<decltype(&C::access_memory_objects), void (Codelet::*)()>;
     c.overrides_activation_ =
         !std::is_same_v<decltype(&C::calculate_activation), void (Codelet::*)()>;
+    if constexpr (std::is_final_v<C> && requires(C& x) { x.proc(); })
+      c.proc_fn_ = [](Codelet& x) { static_cast<C&>(x).proc(); };  // devirtualized: C is final
+    else
+      c.proc_fn_ = [](Codelet& x) { x.proc(); };
   }
 };
 

@@ -135,7 +135,7 @@ class Mind {
   /// Stamp writes with wall time (one clock read per cycle). On by default.
   void set_wall_clock(bool on) { wall_clock_ = on; }
   /// Measure each codelet's proc() time (two clock reads per codelet). Off by default.
-  void set_profiling(bool on) { profiling_ = on; }
+  void set_profiling(bool on);
 
   // --- checkpoints --------------------------------------------------------------------
   /// The scheduler's own state between two cycles, for checkpoints (docs/robustness.md):
@@ -170,6 +170,15 @@ class Mind {
                    const std::function<std::unique_ptr<Codelet>(const CodeletConfig&)>& make,
                    const Wiring& wiring);
   void run_list(std::span<Codelet* const> list);
+  /// One cycle of order_ through the dispatch list (the hot path of step()).
+  void run_cycle();
+  void rebuild_dispatch();
+  /// Moves the batched run counts into each codelet's own counters and empties the list.
+  void detach_dispatch();
+  void credit_dispatched(std::size_t end);  // +1 run and proc to the list's plain entries < end
+  [[gnu::noinline]] void run_general(Codelet& c);  // one entry the list does not call directly
+  /// In a catch block: counts what ran of the failed cycle, rethrows as a CodeletError.
+  [[noreturn, gnu::noinline]] void dispatch_failed(std::size_t i);
   /// access_memory_objects(), calculate_activation(), proc() if activation >= threshold,
   /// and the statistics: the part of a run that both modes share.
   void run_steps(Codelet& c);
@@ -193,6 +202,18 @@ class Mind {
   std::map<std::type_index, std::shared_ptr<void>> services_;
   std::map<const Memory*, std::vector<Codelet*>> settle_lists_;
   std::vector<Codelet*> order_;
+  // The dispatch list: order_, with each codelet that is plain, enabled and above its
+  // threshold as a direct call (proc set), the others run by the general path (proc null).
+  // Valid while dispatch_epoch_ == dispatch_seen_; any change of a codelet's eligibility,
+  // of profiling or of the codelet observers moves the epoch.
+  struct Dispatch {
+    Codelet* codelet;
+    Codelet::ProcFn proc;
+  };
+  std::vector<Dispatch> dispatch_;
+  std::atomic<std::uint64_t> dispatch_epoch_{1};
+  std::uint64_t dispatch_seen_ = 0;
+  std::atomic<std::uint64_t> dispatch_cycles_{0};  // completed cycles of the list
   bool prepared_ = false;
   bool wall_clock_ = true;
   bool profiling_ = false;

@@ -32,10 +32,7 @@ class Observers {
     cycles_ = true;
     return cycle_end_.connect(s);
   }
-  boost::signals2::connection on_codelet_ran(const CodeletSignal::slot_type& s) {
-    codelets_ = true;
-    return codelet_ran_.connect(s);
-  }
+  boost::signals2::connection on_codelet_ran(const CodeletSignal::slot_type& s);
   boost::signals2::connection on_episode_begin(const EpisodeSignal::slot_type& s) {
     return episode_begin_.connect(s);
   }

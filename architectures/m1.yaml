@@ -27,6 +27,7 @@ memories:
   features: vector
   support: feature_support   # the non-zero features: the selection and learner skip the rest
   weights: matrix
+  q_values: vector           # the selection's Q(s, .): the learner takes Q(s, a) from it
   action: int
   epsilon: double
 
@@ -38,7 +39,7 @@ codelets:
       features: {memory: features, previous: true}
       weights: {memory: weights, previous: true}
       support: {memory: support, previous: true}
-    outputs: {action: action, epsilon: epsilon}
+    outputs: {action: action, epsilon: epsilon, q_values: q_values}
   motor:
     type: motor.grid
     group: motor
@@ -86,7 +87,8 @@ codelets:
     type: learning.linear_q
     group: learning
     params: {alpha: 0.0001, gamma: 0.9, init: paper, terminal: bootstrap}
-    inputs: {features: features, support: support, reward: reward, action: action, world: world}
+    inputs: {features: features, support: support, reward: reward, action: action,
+             q_values: q_values, world: world}
     outputs: {weights: weights}
 
 run:

@@ -28,6 +28,10 @@ class EpsilonGreedy final : public Codelet {
                                "`features`); unbound: the selection finds them",
                                false)
         .output<std::int64_t>("action", "the chosen action")
+        .output<Vector>("q_values",
+                        "Q(s, .) as this cycle's selection computed it (learning.linear_q "
+                        "reads it for Q(s, a) instead of computing it again)",
+                        false)
         .output<double>("epsilon", "the exploration rate of the current episode", false)
         .param_double("start", 1.0, "epsilon at the first episode", 0.0, 1.0)
         .param_double("floor", 0.01, "lowest epsilon", 0.0, 1.0)
@@ -42,6 +46,7 @@ class EpsilonGreedy final : public Codelet {
         weights_(c.input<Matrix>("weights")),
         support_(c.input<FeatureSupport>("support")),
         action_(c.output<std::int64_t>("action")),
+        q_out_(c.output<Vector>("q_values")),
         epsilon_(c.output<double>("epsilon")),
         epsilon_value_(c.param<double>("start")),
         floor_(c.param<double>("floor")),
@@ -56,13 +61,20 @@ class EpsilonGreedy final : public Codelet {
       throw std::logic_error("weights are " + std::to_string(w.rows()) + " x " +
                              std::to_string(w.cols()) + " but the features have " +
                              std::to_string(features_->size()) + " entries");
-    if (support_.bound()) {
-      grid::q_values(w, features_->data(), checked_support(*support_, w.cols()), q_.data());
-    } else {
-      grid::q_values(w, features_->data(), q_.data());
+    double* q = q_.data();
+    if (q_out_.bound()) {
+      Vector& out = q_out_.ref();
+      if (out.size() != n) out.resize(n);  // once: the weights keep their shape
+      q = out.data();
     }
-    const int a = context().exploring ? grid::epsilon_greedy(q_.data(), n, epsilon_value_, rng())
-                                      : grid::greedy(q_.data(), n);
+    if (support_.bound()) {
+      grid::q_values(w, features_->data(), checked_support(*support_, w.cols()), q);
+    } else {
+      grid::q_values(w, features_->data(), q);
+    }
+    const int a = context().exploring ? grid::epsilon_greedy(q, n, epsilon_value_, rng())
+                                      : grid::greedy(q, n);
+    if (q_out_.bound()) q_out_.commit();
     action_.set(a);
   }
 
@@ -87,6 +99,7 @@ class EpsilonGreedy final : public Codelet {
   Input<Matrix> weights_;
   Input<FeatureSupport> support_;
   Output<std::int64_t> action_;
+  Output<Vector> q_out_;
   Output<double> epsilon_;
   double epsilon_value_;
   double floor_;

@@ -28,6 +28,13 @@ class LinearQLearner final : public Codelet {
                                false)
         .input<double>("reward", "the reward of this cycle's step")
         .input<std::int64_t>("action", "the action executed this cycle")
+        .input<Vector>("q_values",
+                       "Q(s, .) from this cycle's selection (action.epsilon_greedy's "
+                       "`q_values`, same features and weights): Q(s, a) is taken from it. "
+                       "Used only when it was written this cycle, after the last update, "
+                       "and the learner ran the cycle before; else (unbound, threaded mode) "
+                       "the learner computes Q(s, a)",
+                       false)
         .input<grid::GridState>("world",
                                 "for terminal handling: the step was terminal when "
                                 "the agent died",
@@ -49,6 +56,7 @@ class LinearQLearner final : public Codelet {
         support_in_(c.input<FeatureSupport>("support")),
         reward_(c.input<double>("reward")),
         action_(c.input<std::int64_t>("action")),
+        q_in_(c.input<Vector>("q_values")),
         world_(c.input<grid::GridState>("world")),
         weights_(c.output<Matrix>("weights")),
         td_error_(c.output<double>("td_error")),
@@ -78,6 +86,15 @@ class LinearQLearner final : public Codelet {
 
   void on_episode_begin() override { primed_ = false; }
 
+  // The selection's Q(s, .) is this learner's Q(s, .) when the selection ran this cycle
+  // with the weights as this learner left them, on the features this learner kept last
+  // cycle. (In the threaded mode the cycle does not advance, so this is never true there.)
+  bool selection_q_fresh() const {
+    const std::uint64_t now = context().cycle;
+    return q_in_.bound() && last_cycle_ + 1 == now && q_in_.memory().timestamp() == now &&
+           weights_.memory().timestamp() < now;
+  }
+
   // The weights are in the output memory (saved with the memories). f(s) of the last cycle
   // and the primed flag are reset at every episode start; they are saved anyway, so that a
   // checkpoint restores this codelet exactly wherever it is taken.
@@ -106,7 +123,9 @@ class LinearQLearner final : public Codelet {
     if (primed_ && !context().settling && context().learning) {
       Matrix& w = weights_.ref();
       const int a = static_cast<int>(*action_);
-      const double q_sa = grid::q_value(w, a, previous_.data(), support_);
+      const double q_sa = selection_q_fresh() && a < q_in_->size()
+                              ? (*q_in_)[a]  // the same sums in the same order: the same bits
+                              : grid::q_value(w, a, previous_.data(), support_);
       const bool terminal = world_.bound() && world_->dead;
       const double delta =
           grid::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
@@ -121,6 +140,7 @@ class LinearQLearner final : public Codelet {
     for (const int i : support_next_) previous_[i] = f[i];
     swap(support_, support_next_);
     primed_ = true;
+    last_cycle_ = context().cycle;
   }
 
  private:
@@ -128,6 +148,7 @@ class LinearQLearner final : public Codelet {
   Input<FeatureSupport> support_in_;
   Input<double> reward_;
   Input<std::int64_t> action_;
+  Input<Vector> q_in_;
   Input<grid::GridState> world_;
   Output<Matrix> weights_;
   Output<double> td_error_;
@@ -138,6 +159,7 @@ class LinearQLearner final : public Codelet {
   grid::Support support_;       // the non-zero entries of previous_
   grid::Support support_next_;  // those of this cycle's f(s')
   bool primed_ = false;
+  std::uint64_t last_cycle_ = ~std::uint64_t{0};  // cycle of the last run (none: never)
 };
 MINDGRAPH_REGISTER_CODELET(LinearQLearner);
 

@@ -57,6 +57,31 @@ std::string get_string(std::istream& in) {
   return s;
 }
 
+// A memory's or a codelet's saved state: name, type and its bytes (MemoryState, CodeletState).
+template <class State>
+void put_states(std::ostream& out, const std::vector<State>& states) {
+  put<std::uint64_t>(out, states.size());
+  for (const State& st : states) {
+    put_string(out, st.name);
+    put_string(out, st.type);
+    put_string(out, st.bytes);
+  }
+}
+
+template <class State>
+std::vector<State> get_states(std::istream& in) {
+  const auto n = get<std::uint64_t>(in);
+  std::vector<State> states;
+  for (std::uint64_t i = 0; i < n && in; ++i) {
+    State st;
+    st.name = get_string(in);
+    st.type = get_string(in);
+    st.bytes = get_string(in);
+    states.push_back(std::move(st));
+  }
+  return states;
+}
+
 template <class T>
 void put_vector(std::ostream& out, const std::vector<T>& v, std::size_t count) {
   put<std::uint64_t>(out, count);
@@ -246,18 +271,8 @@ std::string payload_of(const Checkpoint& c) {
   put<std::uint8_t>(out, c.context.learning ? 1 : 0);
   put<std::uint8_t>(out, c.context.exploring ? 1 : 0);
   put(out, c.context.episodes_planned);
-  put<std::uint64_t>(out, c.memories.size());
-  for (const auto& m : c.memories) {
-    put_string(out, m.name);
-    put_string(out, m.type);
-    put_string(out, m.bytes);
-  }
-  put<std::uint64_t>(out, c.codelets.size());
-  for (const auto& s : c.codelets) {
-    put_string(out, s.name);
-    put_string(out, s.type);
-    put_string(out, s.bytes);
-  }
+  put_states(out, c.memories);
+  put_states(out, c.codelets);
   put_string(out, c.runtime);
   put_record(out, c.train);
   return std::move(out).str();
@@ -347,22 +362,8 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path) {
     c.context.learning = get<std::uint8_t>(p) != 0;
     c.context.exploring = get<std::uint8_t>(p) != 0;
     get(p, c.context.episodes_planned);
-    const auto n_memories = get<std::uint64_t>(p);
-    for (std::uint64_t i = 0; i < n_memories && p; ++i) {
-      MemoryState m;
-      m.name = get_string(p);
-      m.type = get_string(p);
-      m.bytes = get_string(p);
-      c.memories.push_back(std::move(m));
-    }
-    const auto n_codelets = get<std::uint64_t>(p);
-    for (std::uint64_t i = 0; i < n_codelets && p; ++i) {
-      CodeletState s;
-      s.name = get_string(p);
-      s.type = get_string(p);
-      s.bytes = get_string(p);
-      c.codelets.push_back(std::move(s));
-    }
+    c.memories = get_states<MemoryState>(p);
+    c.codelets = get_states<CodeletState>(p);
     c.runtime = get_string(p);
     c.train = get_record(p);
     if (p.peek() != std::char_traits<char>::eof())

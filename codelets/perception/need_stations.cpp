@@ -81,29 +81,10 @@ class NeedStations final : public Codelet {
     }
     if (best != current_ && score[best] > score[current_] + hysteresis_) current_ = best;
 
-    const GridPosition& p = *position_;
-    const StationDistances& dist = *distances_;
-    StationPercept& out = percept_.ref();
-    out.count = dist.count;
-    out.inside = grid::station_at(*world_, p.x, p.y);
-    out.nearest = -1;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < dist.count; ++j) {
-      out.sees[j] = grid::sees(*world_, dist.distance[j]);
-      if (world_->stations[static_cast<std::size_t>(j)].need != current_) continue;
-      if (dist.distance[j] < nearest) {
-        nearest = dist.distance[j];
-        out.nearest = j;
-      }
-    }
-    out.min_dist = out.nearest >= 0 ? nearest : 0.0;
-    grid::DirectionBits bits{};
-    if (out.nearest >= 0)
-      bits = grid::direction_to(world_->stations[static_cast<std::size_t>(out.nearest)], p.x, p.y);
-    out.up = bits.up;
-    out.down = bits.down;
-    out.left = bits.left;
-    out.right = bits.right;
+    const auto serves_attended = [&](int j) {
+      return world_->stations[static_cast<std::size_t>(j)].need == current_;
+    };
+    fill_station_percept(*world_, *position_, *distances_, serves_attended, percept_.ref());
     percept_.commit();
     if (attended_.bound()) attended_.set(current_);
   }

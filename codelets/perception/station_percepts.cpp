@@ -25,27 +25,8 @@ class StationPercepts final : public Codelet {
         percept_(c.output<StationPercept>("percept")) {}
 
   void proc() override {
-    const GridPosition& p = *position_;
-    const StationDistances& d = *distances_;
-    StationPercept& out = percept_.ref();
-    out.count = d.count;
-    out.inside = grid::station_at(*world_, p.x, p.y);
-    out.nearest = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < d.count; ++j) {
-      out.sees[j] = grid::sees(*world_, d.distance[j]);
-      if (d.distance[j] < best) {
-        best = d.distance[j];
-        out.nearest = j;
-      }
-    }
-    out.min_dist = out.nearest >= 0 ? best : 0.0;
-    grid::DirectionBits bits{};
-    if (out.nearest >= 0) bits = grid::direction_to(world_->stations[out.nearest], p.x, p.y);
-    out.up = bits.up;
-    out.down = bits.down;
-    out.left = bits.left;
-    out.right = bits.right;
+    fill_station_percept(*world_, *position_, *distances_, [](int) { return true; },
+                         percept_.ref());
     percept_.commit();
   }
 

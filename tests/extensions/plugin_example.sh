@@ -1,7 +1,7 @@
 #!/bin/sh
 # CTest extensions.plugin_example: the out-of-tree plugin example (examples/plugin_codelet)
 # against an installed copy of this build, from a clean copy of its folder. Same pattern as
-# tests/install/check_find_package.sh.
+# tests/install/check_find_package.sh (shared part: tests/install/install_prefix.sh).
 #
 # usage: plugin_example.sh BUILD_DIR SOURCE_DIR [extra cmake arguments for the example]
 set -eu
@@ -9,19 +9,8 @@ build=$1
 source=$2
 shift 2
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/mindgraph-plugin-example.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
-
-echo "== install $build into $tmp/prefix"
-cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" || {
-  cat "$tmp/install.log"
-  exit 1
-}
-test -f "$tmp/prefix/lib/cmake/mindgraph/mindgraphConfig.cmake" ||
-  test -f "$tmp/prefix/lib64/cmake/mindgraph/mindgraphConfig.cmake" || {
-  echo "no mindgraphConfig.cmake installed" >&2
-  exit 1
-}
+. "$(dirname "$0")/../install/install_prefix.sh"
+install_prefix "$build" plugin-example
 
 echo "== copy examples/plugin_codelet (without any build/ folder) to $tmp/plugin_codelet"
 mkdir -p "$tmp/plugin_codelet"

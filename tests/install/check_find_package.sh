@@ -8,19 +8,8 @@ build=$1
 source=$2
 shift 2
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/mindgraph-install.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
-
-echo "== install $build into $tmp/prefix"
-cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" || {
-  cat "$tmp/install.log"
-  exit 1
-}
-test -f "$tmp/prefix/lib/cmake/mindgraph/mindgraphConfig.cmake" ||
-  test -f "$tmp/prefix/lib64/cmake/mindgraph/mindgraphConfig.cmake" || {
-  echo "no mindgraphConfig.cmake installed" >&2
-  exit 1
-}
+. "$(dirname "$0")/install_prefix.sh"
+install_prefix "$build" install
 
 echo "== configure the consumer against it"
 cmake -S "$source/examples/find_package_consumer" -B "$tmp/consumer" \

@@ -3,10 +3,12 @@
 // is, and what it perceives of them. Fixed-size plain data, so a cycle copies them without
 // allocating; kMaxStations bounds a world's stations for these codelets.
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/grid/perception.hpp"
 
 namespace mindgraph::codelets {
 
@@ -36,6 +38,34 @@ struct StationPercept {
   std::array<bool, kMaxStations> sees{};
   int count = 0;
 };
+
+/// Fills the station percepts of an agent at p (perception.stations and
+/// perception.need_stations): inside, See bits, and the nearest station (first strictly
+/// smaller distance) among those `candidate(j)` accepts, with its distance and direction.
+template <class Candidate>
+void fill_station_percept(const grid::GridWorldConfig& world, const GridPosition& p,
+                          const StationDistances& d, Candidate candidate, StationPercept& out) {
+  out.count = d.count;
+  out.inside = grid::station_at(world, p.x, p.y);
+  out.nearest = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < d.count; ++j) {
+    const double dj = d.distance[static_cast<std::size_t>(j)];
+    out.sees[static_cast<std::size_t>(j)] = grid::sees(world, dj);
+    if (candidate(j) && dj < best) {
+      best = dj;
+      out.nearest = j;
+    }
+  }
+  out.min_dist = out.nearest >= 0 ? best : 0.0;
+  grid::DirectionBits bits{};
+  if (out.nearest >= 0)
+    bits = grid::direction_to(world.stations[static_cast<std::size_t>(out.nearest)], p.x, p.y);
+  out.up = bits.up;
+  out.down = bits.down;
+  out.left = bits.left;
+  out.right = bits.right;
+}
 
 /// The non-zero entries of a feature vector, ascending: learning.grid_features' optional
 /// `support` output, which the action selection and the learner read with the features so

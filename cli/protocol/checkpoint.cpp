@@ -37,7 +37,8 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
 constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ULL;
 
 [[noreturn]] void bad_file(const std::string& path, const std::string& what) {
-  throw InputError(Diagnostic{{path, 0, 0, {}}, what,
+  throw InputError(Diagnostic{{path, 0, 0, {}},
+                              what,
                               "a checkpoint written by this version of mindgraph for this run "
                               "(delete it to start the run again)",
                               {}});
@@ -85,7 +86,8 @@ std::vector<State> get_states(std::istream& in) {
 template <class T>
 void put_vector(std::ostream& out, const std::vector<T>& v, std::size_t count) {
   put<std::uint64_t>(out, count);
-  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(count * sizeof(T)));
+  out.write(reinterpret_cast<const char*>(v.data()),
+            static_cast<std::streamsize>(count * sizeof(T)));
 }
 
 template <class T>
@@ -93,7 +95,8 @@ std::vector<T> get_vector(std::istream& in) {
   const auto n = get<std::uint64_t>(in);
   if (n > kMaxSection / sizeof(T)) throw std::runtime_error("an array of " + std::to_string(n));
   std::vector<T> v(static_cast<std::size_t>(n));
-  if (n > 0 && !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+  if (n > 0 &&
+      !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
     throw std::runtime_error("the file ends inside an array");
   return v;
 }
@@ -102,8 +105,9 @@ template <class Derived>
 void get_resized(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
   const auto rows = get<std::int64_t>(in);
   const auto cols = get<std::int64_t>(in);
-  if (rows < 0 || cols < 0 || (rows > 0 && static_cast<std::uint64_t>(cols) > kMaxSection / 8 /
-                                                static_cast<std::uint64_t>(rows)))
+  if (rows < 0 || cols < 0 ||
+      (rows > 0 &&
+       static_cast<std::uint64_t>(cols) > kMaxSection / 8 / static_cast<std::uint64_t>(rows)))
     throw std::runtime_error(fmt::format("an array of {} x {}", rows, cols));
   if (Derived::ColsAtCompileTime == 1 && cols != 1)
     throw std::runtime_error("a matrix where a vector was expected");
@@ -122,7 +126,9 @@ struct ValueCodec {
 template <class T>
 ValueCodec plain_codec() {
   static_assert(std::is_trivially_copyable_v<T>);
-  return {[](std::ostream& out, const Memory& m) { put(out, static_cast<const MemoryOf<T>&>(m).value); },
+  return {[](std::ostream& out, const Memory& m) {
+            put(out, static_cast<const MemoryOf<T>&>(m).value);
+          },
           [](std::istream& in, Memory& m) { get(in, static_cast<MemoryOf<T>&>(m).value); }};
 }
 
@@ -144,20 +150,20 @@ const std::map<std::type_index, ValueCodec>& codecs() {
                          [](std::istream& in, Memory& m) {
                            static_cast<MemoryOf<std::string>&>(m).value = get_string(in);
                          }});
-    t.emplace(typeid(Vector),
-              ValueCodec{[](std::ostream& out, const Memory& m) {
-                           state_io::put_dense(out, static_cast<const MemoryOf<Vector>&>(m).value);
-                         },
-                         [](std::istream& in, Memory& m) {
-                           get_resized(in, static_cast<MemoryOf<Vector>&>(m).value);
-                         }});
-    t.emplace(typeid(Matrix),
-              ValueCodec{[](std::ostream& out, const Memory& m) {
-                           state_io::put_dense(out, static_cast<const MemoryOf<Matrix>&>(m).value);
-                         },
-                         [](std::istream& in, Memory& m) {
-                           get_resized(in, static_cast<MemoryOf<Matrix>&>(m).value);
-                         }});
+    t.emplace(typeid(Vector), ValueCodec{[](std::ostream& out, const Memory& m) {
+                                           state_io::put_dense(
+                                               out, static_cast<const MemoryOf<Vector>&>(m).value);
+                                         },
+                                         [](std::istream& in, Memory& m) {
+                                           get_resized(in, static_cast<MemoryOf<Vector>&>(m).value);
+                                         }});
+    t.emplace(typeid(Matrix), ValueCodec{[](std::ostream& out, const Memory& m) {
+                                           state_io::put_dense(
+                                               out, static_cast<const MemoryOf<Matrix>&>(m).value);
+                                         },
+                                         [](std::istream& in, Memory& m) {
+                                           get_resized(in, static_cast<MemoryOf<Matrix>&>(m).value);
+                                         }});
     return t;
   }();
   return table;
@@ -447,10 +453,11 @@ void check_same_run(const CheckpointHeader& saved, const std::string& path,
   };
   const auto setting = [&](const char* flag, std::int64_t now, std::int64_t then) {
     if (now != then)
-      mismatch(fmt::format("{} {} differs from the checkpoint's run ({} {})", flag, now, flag, then),
-               fmt::format("the settings of the interrupted run: omit {} to take the "
-                           "checkpoint's, or start a new run in another folder",
-                           flag));
+      mismatch(
+          fmt::format("{} {} differs from the checkpoint's run ({} {})", flag, now, flag, then),
+          fmt::format("the settings of the interrupted run: omit {} to take the "
+                      "checkpoint's, or start a new run in another folder",
+                      flag));
   };
   if (s.seed != saved.settings.seed)
     mismatch(fmt::format("--seed {} differs from the checkpoint's run (seed {})", s.seed,

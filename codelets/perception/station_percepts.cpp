@@ -25,8 +25,8 @@ class StationPercepts final : public Codelet {
         percept_(c.output<StationPercept>("percept")) {}
 
   void proc() override {
-    fill_station_percept(*world_, *position_, *distances_, [](int) { return true; },
-                         percept_.ref());
+    const auto every_station = [](int) { return true; };
+    fill_station_percept(*world_, *position_, *distances_, every_station, percept_.ref());
     percept_.commit();
   }
 

@@ -179,7 +179,7 @@ void Mind::run_general(Codelet& c) {
 void Mind::dispatch_failed(std::size_t i) {
   credit_dispatched(i);
   const Dispatch& d = dispatch_[i];
-  if (d.proc == nullptr) throw;  // from run_list(): already a CodeletError
+  if (d.proc == nullptr) throw;          // from run_list(): already a CodeletError
   Codelet::add_to(d.codelet->runs_, 1);  // it ran; its proc() did not finish
   rethrow_wrapped(*d.codelet, context_.cycle, false);
 }

@@ -71,8 +71,7 @@ Mind::~Mind() {
     } catch (const std::exception& e) {
       // A destructor must not throw; the error was the caller's to collect with stop().
       // Say so rather than lose it.
-      std::fprintf(stderr,
-                   "mindgraph: error of the threaded mode, not collected by stop(): %s\n",
+      std::fprintf(stderr, "mindgraph: error of the threaded mode, not collected by stop(): %s\n",
                    e.what());
     }
   }

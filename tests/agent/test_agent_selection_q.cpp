@@ -64,8 +64,8 @@ class Feeder final : public Codelet {
 }  // namespace
 
 TEST_CASE("Q(s, a) from the selection gives the bits the learner computes", "[agent]") {
-  for (const char* file : {"architectures/experiments/exp04.yaml",
-                           "architectures/experiments/exp10.yaml"}) {
+  for (const char* file :
+       {"architectures/experiments/exp04.yaml", "architectures/experiments/exp10.yaml"}) {
     INFO(file);
     const Matrix with = trained_weights(file, true);
     const Matrix without = trained_weights(file, false);

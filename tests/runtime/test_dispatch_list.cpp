@@ -5,7 +5,6 @@
 // changes them mid-cycle), profiling, codelet observers, exceptions, checkpoints and the
 // threaded mode after synchronous cycles.
 #include <catch2/catch.hpp>
-
 #include <sstream>
 #include <thread>
 
@@ -106,8 +105,7 @@ TEST_CASE("a run that disables a later codelet stops it in the same cycle", "[di
   CHECK(sw.proc_count() == 11);
 }
 
-TEST_CASE("profiling and codelet observers switched on mid-run see every codelet",
-          "[dispatch]") {
+TEST_CASE("profiling and codelet observers switched on mid-run see every codelet", "[dispatch]") {
   Chain chain(3);
   chain.mind.run(4);
   chain.mind.set_profiling(true);
@@ -121,8 +119,7 @@ TEST_CASE("profiling and codelet observers switched on mid-run see every codelet
   for (Codelet* c : chain.counters) CHECK(c->proc_count() == 9);
 }
 
-TEST_CASE("a failing dispatched codelet: the error names it, the counts stay right",
-          "[dispatch]") {
+TEST_CASE("a failing dispatched codelet: the error names it, the counts stay right", "[dispatch]") {
   Mind mind;
   mind.create_memory<double>("a");
   mind.create_memory<double>("b");
@@ -139,8 +136,7 @@ TEST_CASE("a failing dispatched codelet: the error names it, the counts stay rig
   CHECK(mind.memory("b").get<double>() == 3.0);
 }
 
-TEST_CASE("checkpointed counters include the dispatched runs and load back whole",
-          "[dispatch]") {
+TEST_CASE("checkpointed counters include the dispatched runs and load back whole", "[dispatch]") {
   Chain chain(2);
   chain.mind.run(5);
   std::stringstream state;

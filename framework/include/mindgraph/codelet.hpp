@@ -111,9 +111,7 @@ class Codelet {
   // enabled and above its threshold without checking either, and counts its runs for the
   // whole list at once: batch_ points to the Mind's count of completed cycles of the list,
   // and the codelet's runs (and procs) since it joined are *batch_ - batch_base_.
-  bool dispatch_eligible() const {
-    return plain_ && enabled() && activation() >= threshold();
-  }
+  bool dispatch_eligible() const { return plain_ && enabled() && activation() >= threshold(); }
   std::uint64_t batched() const {
     return batch_ == nullptr ? 0 : batch_->load(std::memory_order_relaxed) - batch_base_;
   }
@@ -161,7 +159,7 @@ struct CodeletHooks {
     c.overrides_access_ = !std::is_same_v<decltype(&C::access_memory_objects), void (Codelet::*)()>;
     c.overrides_activation_ =
         !std::is_same_v<decltype(&C::calculate_activation), void (Codelet::*)()>;
-    if constexpr (std::is_final_v<C> && requires(C& x) { x.proc(); })
+    if constexpr (std::is_final_v<C> && requires(C & x) { x.proc(); })
       c.proc_fn_ = [](Codelet& x) { static_cast<C&>(x).proc(); };  // devirtualized: C is final
     else
       c.proc_fn_ = [](Codelet& x) { x.proc(); };

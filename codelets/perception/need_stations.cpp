@@ -50,6 +50,7 @@ class NeedStations final : public Codelet {
 
   explicit NeedStations(const CodeletConfig& c)
       : world_(&c.service<grid::GridWorldConfig>()),
+        stations_(*world_),
         position_(c.input<GridPosition>("position")),
         distances_(c.input<StationDistances>("distances")),
         percept_(c.output<StationPercept>("percept")),
@@ -84,7 +85,8 @@ class NeedStations final : public Codelet {
     const auto serves_attended = [&](int j) {
       return world_->stations[static_cast<std::size_t>(j)].need == current_;
     };
-    fill_station_percept(*world_, *position_, *distances_, serves_attended, percept_.ref());
+    fill_station_percept(*world_, stations_, *position_, *distances_, serves_attended,
+                         percept_.ref());
     percept_.commit();
     if (attended_.bound()) attended_.set(current_);
   }
@@ -95,6 +97,7 @@ class NeedStations final : public Codelet {
 
  private:
   const grid::GridWorldConfig* world_;
+  grid::StationMap stations_;  // the station of every cell, computed once
   Input<GridPosition> position_;
   Input<StationDistances> distances_;
   std::array<Input<double>, kMaxDrives> drives_{};

@@ -20,18 +20,21 @@ class StationPercepts final : public Codelet {
   }
   explicit StationPercepts(const CodeletConfig& c)
       : world_(&c.service<grid::GridWorldConfig>()),
+        stations_(*world_),
         position_(c.input<GridPosition>("position")),
         distances_(c.input<StationDistances>("distances")),
         percept_(c.output<StationPercept>("percept")) {}
 
   void proc() override {
     const auto every_station = [](int) { return true; };
-    fill_station_percept(*world_, *position_, *distances_, every_station, percept_.ref());
+    fill_station_percept(*world_, stations_, *position_, *distances_, every_station,
+                         percept_.ref());
     percept_.commit();
   }
 
  private:
   const grid::GridWorldConfig* world_;
+  grid::StationMap stations_;  // the station of every cell, computed once
   Input<GridPosition> position_;
   Input<StationDistances> distances_;
   Output<StationPercept> percept_;

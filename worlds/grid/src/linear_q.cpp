@@ -116,12 +116,9 @@ void Support::scan(const double* f, Eigen::Index n) {
   count_ = nonzero_indices(f, n, index_.data());
 }
 
-void Support::assign(SupportView other) {
-  if (other.count > capacity())
-    throw std::logic_error("feature support: " + std::to_string(other.count) +
-                           " entries, room for " + std::to_string(capacity()));
-  std::copy(other.begin(), other.end(), index_.begin());
-  count_ = other.count;
+void Support::throw_too_small(int count) const {
+  throw std::logic_error("feature support: " + std::to_string(count) + " entries, room for " +
+                         std::to_string(capacity()));
 }
 
 double q_value(const Weights& w, int action, const double* f, SupportView support) {

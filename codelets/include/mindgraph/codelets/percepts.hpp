@@ -40,13 +40,15 @@ struct StationPercept {
 };
 
 /// Fills the station percepts of an agent at p (perception.stations and
-/// perception.need_stations): inside, See bits, and the nearest station (first strictly
-/// smaller distance) among those `candidate(j)` accepts, with its distance and direction.
+/// perception.need_stations): inside (looked up in `stations`, the world's StationMap), See
+/// bits, and the nearest station (first strictly smaller distance) among those
+/// `candidate(j)` accepts, with its distance and direction.
 template <class Candidate>
-void fill_station_percept(const grid::GridWorldConfig& world, const GridPosition& p,
-                          const StationDistances& d, Candidate candidate, StationPercept& out) {
+void fill_station_percept(const grid::GridWorldConfig& world, const grid::StationMap& stations,
+                          const GridPosition& p, const StationDistances& d, Candidate candidate,
+                          StationPercept& out) {
   out.count = d.count;
-  out.inside = grid::station_at(world, p.x, p.y);
+  out.inside = stations.at(p.x, p.y);
   out.nearest = -1;
   double best = std::numeric_limits<double>::infinity();
   for (int j = 0; j < d.count; ++j) {

@@ -59,8 +59,14 @@ class Support {
   /// Finds the non-zero entries of f[0..n), n at most the size given at construction.
   /// Allocation-free and branch-free (the pattern of zeros changes every step).
   void scan(const double* f, Eigen::Index n);
-  /// Copies another support (allocation-free when it fits, which the caller ensures).
-  void assign(SupportView other);
+  /// Copies another support (allocation-free when it fits, which the caller ensures). Inline:
+  /// the learner copies ~10 indices every cycle, cheaper than a call and a memmove.
+  void assign(SupportView other) {
+    if (other.count > capacity()) [[unlikely]]
+      throw_too_small(other.count);
+    for (int j = 0; j < other.count; ++j) index_[static_cast<std::size_t>(j)] = other.index[j];
+    count_ = other.count;
+  }
   /// Lets `write(int* index)` put the indices in place (room for capacity()); it returns
   /// their count. For code that finds the non-zero entries as it writes the vector.
   template <class Write>
@@ -78,6 +84,7 @@ class Support {
   }
 
  private:
+  [[noreturn]] void throw_too_small(int count) const;
   std::vector<int> index_;
   int count_ = 0;
 };

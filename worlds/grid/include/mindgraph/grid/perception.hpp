@@ -3,6 +3,7 @@
 // the station it is in, the distances to the stations, the nearest one and its direction,
 // and which stations it can see. Inline and allocation-free: called every cycle.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -87,6 +88,46 @@ class DistanceTable {
   const GridWorldConfig* cfg_;
   int stations_;
   std::vector<double> table_;
+};
+
+/// station_at() of every cell, computed once when the world is known (the stations do not
+/// move during a run), so "which station is the agent in" is one lookup per cycle instead of
+/// a pass over the stations. Cells outside the world, and worlds too large to table, fall
+/// back to station_at() itself, so at() is station_at() everywhere.
+class StationMap {
+ public:
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 22;  // 8 MiB of int16
+
+  explicit StationMap(const GridWorldConfig& cfg) : cfg_(&cfg) {
+    const std::size_t cells =
+        static_cast<std::size_t>(cfg.width) * static_cast<std::size_t>(cfg.height);
+    // int16 holds every station index a world can have here (the loaders bound them far
+    // lower); more stations than that are not tabled.
+    if (cells > kMaxCells || cfg.stations.size() > 32767) return;
+    table_.resize(cells);
+    for (int x = 0; x < cfg.width; ++x)
+      for (int y = 0; y < cfg.height; ++y)
+        table_[offset(x, y)] = static_cast<std::int16_t>(station_at(cfg, x, y));
+  }
+
+  bool tabled() const { return !table_.empty(); }
+
+  /// The index of the first station whose block holds (x, y); -1 outside every station.
+  int at(int x, int y) const {
+    // One unsigned compare per axis also rejects negative coordinates.
+    if (!table_.empty() && static_cast<unsigned>(x) < static_cast<unsigned>(cfg_->width) &&
+        static_cast<unsigned>(y) < static_cast<unsigned>(cfg_->height)) [[likely]]
+      return table_[offset(x, y)];
+    return station_at(*cfg_, x, y);
+  }
+
+ private:
+  std::size_t offset(int x, int y) const {
+    return static_cast<std::size_t>(x) * static_cast<std::size_t>(cfg_->height) +
+           static_cast<std::size_t>(y);
+  }
+  const GridWorldConfig* cfg_;
+  std::vector<std::int16_t> table_;
 };
 
 struct NearestStation {

@@ -104,6 +104,11 @@ TEST_CASE("grid: the kernels given a feature support give the dense bits", "[gri
   Support small(4);
   const double too_long[6] = {};
   REQUIRE_THROWS_WITH(small.scan(too_long, 6), Catch::Contains("6 features, room for 4"));
+  const int six[6] = {0, 1, 2, 3, 4, 5};
+  REQUIRE_THROWS_WITH(small.assign({six, 6}), Catch::Contains("6 entries, room for 4"));
+  small.assign({six + 1, 3});
+  REQUIRE(small.count() == 3);
+  REQUIRE(std::equal(small.begin(), small.end(), six + 1));
 }
 
 TEST_CASE("grid: greedy takes the lowest index among equal values", "[grid]") {

@@ -43,6 +43,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(framework)
 add_subdirectory(worlds)
 add_subdirectory(codelets)
+add_subdirectory(experiment)
 add_subdirectory(cli)
 
 if(MINDGRAPH_BUILD_TESTS)

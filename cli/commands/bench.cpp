@@ -10,9 +10,9 @@
 
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
-#include "protocol/data_files.hpp"
-#include "protocol/fused_loop.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/data_files.hpp"
+#include "mindgraph/experiment/fused_loop.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -66,15 +66,15 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
                       nlohmann::ordered_json* breakdown) {
   auto mind = build_mind(arch, o.seed);
   const auto& world = *mind->find_service<grid::GridWorldConfig>();
-  protocol::GridProtocol run(*mind, world, protocol::resolve_bindings(*mind, arch));
+  experiment::GridProtocol run(*mind, world, experiment::resolve_bindings(*mind, arch));
   mind->set_profiling(profile);
-  protocol::ProtocolSettings s;
+  experiment::ProtocolSettings s;
   s.episodes = o.episodes;
   s.max_steps = o.max_steps;
   s.seed = o.seed;
   const auto rec = run.train(s);
   Composed c{rec.wall_seconds, rec.total_steps,
-             protocol::resolve_bindings(*mind, arch).weights->value};
+             experiment::resolve_bindings(*mind, arch).weights->value};
   if (breakdown) {
     for (const Codelet* codelet : mind->order()) {
       const double timed = codelet->proc_count()
@@ -88,22 +88,22 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
 }
 
 nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o) {
-  const Architecture arch = load_architecture(protocol::find_data_file(file));
+  const Architecture arch = load_architecture(experiment::find_data_file(file));
   // Composed and fused runs alternate, and each repetition gives its own ratio: the machine's
   // speed drifts (a shared VM, frequency scaling), and a ratio of two medians taken minutes
   // apart would mix that drift into the framework's overhead.
   std::vector<double> composed_rate, fused_rate, ratio;
   Composed composed;
-  protocol::FusedResult fused;
-  const protocol::FusedConfig cfg = [&] {
+  experiment::FusedResult fused;
+  const experiment::FusedConfig cfg = [&] {
     auto mind = build_mind(arch, o.seed);
-    return protocol::fused_config_from(*mind);
+    return experiment::fused_config_from(*mind);
   }();
   for (int r = 0; r < o.repetitions; ++r) {
     composed = run_composed(arch, o, false, nullptr);
     composed_rate.push_back(static_cast<double>(composed.steps) / composed.seconds);
     const auto t0 = Clock::now();
-    fused = protocol::run_fused(cfg, o.seed, o.episodes, o.max_steps, o.episodes);
+    fused = experiment::run_fused(cfg, o.seed, o.episodes, o.max_steps, o.episodes);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     fused_rate.push_back(static_cast<double>(fused.steps) / seconds);
     ratio.push_back(fused_rate.back() / composed_rate.back());

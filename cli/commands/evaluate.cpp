@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -12,7 +12,7 @@ using namespace mindgraph;
 const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "evaluate", "Test given weights (authors' format) with the spec's test phase");
-  auto request = std::make_shared<protocol::RunRequest>();
+  auto request = std::make_shared<experiment::RunRequest>();
   sub->add_option("ARCH", request->architecture, "architecture file (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -26,8 +26,8 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
   return cli::Action{sub, [request] {
-    const auto summary = protocol::execute_run(*request);
-    std::cout << protocol::summary_line(summary) << '\n';
+    const auto summary = experiment::execute_run(*request);
+    std::cout << experiment::summary_line(summary) << '\n';
     return 0;
   }};
 }};

@@ -12,7 +12,7 @@
 
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "protocol/data_files.hpp"
+#include "mindgraph/experiment/data_files.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -21,9 +21,9 @@ constexpr const char* kPython = "/usr/bin/python3";
 
 std::string report_script() {
   try {
-    return protocol::find_data_file("cli/report/mindgraph_report.py");
+    return experiment::find_data_file("cli/report/mindgraph_report.py");
   } catch (const InputError&) {
-    return protocol::find_data_file("mindgraph_report.py");  // installed data directory
+    return experiment::find_data_file("mindgraph_report.py");  // installed data directory
   }
 }
 

@@ -6,9 +6,9 @@
 
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "protocol/interrupt.hpp"
-#include "protocol/run_job.hpp"
-#include "protocol/run_options.hpp"
+#include "mindgraph/experiment/interrupt.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "run_options.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -17,12 +17,12 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "run", "Train an architecture with the spec's protocol, then test it; writes a run folder "
              "(docs/outputs.md)");
-  auto request = std::make_shared<protocol::RunRequest>();
+  auto request = std::make_shared<experiment::RunRequest>();
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("ARCH", request->architecture,
                   "architecture file (YAML); optional with --resume (the checkpoint's)")
       ->check(CLI::ExistingFile);
-  protocol::add_run_options(*sub, *request);
+  cli::add_run_options(*sub, *request);
   sub->add_option("--out", request->out_dir, "output folder (default: results/NAME/seedSEED)");
   sub->add_option("--resume", request->resume_dir,
                   "continue the interrupted run in this folder from its checkpoint; options "
@@ -35,11 +35,11 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
                                   {}});
     request->progress = !*quiet;
     // SIGINT/SIGTERM: stop at the next episode boundary, checkpoint, write what is done.
-    const std::atomic<bool>& stop = protocol::install_interrupt_handlers();
-    const auto summary = protocol::execute_run(*request, &stop);
-    std::cout << protocol::summary_line(summary) << '\n';
+    const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
+    const auto summary = experiment::execute_run(*request, &stop);
+    std::cout << experiment::summary_line(summary) << '\n';
     if (summary.completed) return 0;
-    return protocol::interrupted_exit_code();
+    return experiment::interrupted_exit_code();
   }};
 }};
 

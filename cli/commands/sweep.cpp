@@ -18,11 +18,11 @@
 
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
-#include "protocol/checkpoint.hpp"
-#include "protocol/estimate.hpp"
-#include "protocol/interrupt.hpp"
-#include "protocol/run_job.hpp"
-#include "protocol/run_options.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/estimate.hpp"
+#include "mindgraph/experiment/interrupt.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "run_options.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -33,7 +33,7 @@ struct SweepOptions {
   std::string seeds = "42,11,37,59,17";
   unsigned jobs = 0;
   std::string out = "results";
-  protocol::RunRequest base;
+  experiment::RunRequest base;
 };
 
 std::vector<std::uint64_t> parse_seeds(const std::string& text) {
@@ -67,18 +67,18 @@ int run_sweep(const SweepOptions& o) {
   for (const auto& file : o.architectures)
     files.emplace_back(file, load_architecture(file, o.base.overrides).name);
   struct Job {
-    protocol::RunRequest request;
+    experiment::RunRequest request;
   };
   std::vector<Job> jobs;
   int skipped = 0;
   int resumed = 0;
   for (const auto& [file, name] : files) {
     for (auto seed : seeds) {
-      protocol::RunRequest r = o.base;
+      experiment::RunRequest r = o.base;
       r.architecture = file;
       r.seed = seed;
       r.out_dir = (fs::path(o.out) / name / fmt::format("seed{}", seed)).string();
-      if (protocol::run_completed(r.out_dir)) {
+      if (experiment::run_completed(r.out_dir)) {
         std::cout << fmt::format("{} seed {}: complete in {}, skipped\n", name, seed, r.out_dir);
         ++skipped;
         continue;
@@ -86,7 +86,7 @@ int run_sweep(const SweepOptions& o) {
       // An interrupted run continues from its checkpoint (the same run: a checkpoint of
       // other settings is an error for that run, reported below).
       std::error_code ec;
-      if (fs::exists(protocol::checkpoint_path(r.out_dir), ec)) {
+      if (fs::exists(experiment::checkpoint_path(r.out_dir), ec)) {
         r.resume_dir = r.out_dir;
         ++resumed;
       }
@@ -96,14 +96,14 @@ int run_sweep(const SweepOptions& o) {
   // Limits: every run's estimate before any run starts (a typo in --episodes must not
   // start 60 runs that cannot finish); the sum against the output folder's free space.
   if (!jobs.empty()) {
-    protocol::RunEstimate total;
-    std::map<std::string, protocol::RunEstimate> per_file;
+    experiment::RunEstimate total;
+    std::map<std::string, experiment::RunEstimate> per_file;
     for (const auto& job : jobs) {
       const auto& r = job.request;
       auto it = per_file.find(r.architecture);
       if (it == per_file.end()) {
-        it = per_file.emplace(r.architecture, protocol::estimate_request(r)).first;
-        protocol::check_limits(it->second, r.architecture, r.out_dir, r.force);
+        it = per_file.emplace(r.architecture, experiment::estimate_request(r)).first;
+        experiment::check_limits(it->second, r.architecture, r.out_dir, r.force);
       }
       total.steps += it->second.steps;
       total.seconds += it->second.seconds;
@@ -111,7 +111,7 @@ int run_sweep(const SweepOptions& o) {
       total.memory_bytes = std::max(total.memory_bytes, it->second.memory_bytes);
     }
     std::cerr << fmt::format("sweep: {} runs, {} (all runs, one worker)\n", jobs.size(),
-                             protocol::describe(total));
+                             experiment::describe(total));
     if (!o.base.force) {
       std::error_code ec;
       fs::create_directories(o.out, ec);
@@ -133,7 +133,7 @@ int run_sweep(const SweepOptions& o) {
                              resumed);
   // SIGINT/SIGTERM: every worker stops its run at the next episode boundary (checkpoint,
   // outputs so far); runs not started yet are not started. Exit 130/143.
-  const std::atomic<bool>& stop = protocol::install_interrupt_handlers();
+  const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
   std::atomic<std::size_t> next{0};
   std::mutex print_mutex;
   std::exception_ptr first_error;
@@ -146,11 +146,11 @@ int run_sweep(const SweepOptions& o) {
       for (std::size_t i = next++; i < jobs.size(); i = next++) {
         if (stop.load()) break;
         try {
-          const auto summary = protocol::execute_run(jobs[i].request, &stop);
+          const auto summary = experiment::execute_run(jobs[i].request, &stop);
           if (summary.interrupted) ++interrupted;
           else ++done;
           std::lock_guard lock(print_mutex);
-          std::cout << protocol::summary_line(summary) << std::endl;
+          std::cout << experiment::summary_line(summary) << std::endl;
         } catch (...) {
           std::lock_guard lock(print_mutex);
           ++failed;
@@ -175,7 +175,7 @@ int run_sweep(const SweepOptions& o) {
         "sweep command again to continue\n",
         interrupted.load(), not_started);
     if (first_error) std::rethrow_exception(first_error);
-    return protocol::interrupted_exit_code();
+    return experiment::interrupted_exit_code();
   }
   if (first_error) std::rethrow_exception(first_error);
   return 0;
@@ -191,7 +191,7 @@ const cli::CommandRegistration sweep_command{50, [](CLI::App& app) {
   sub->add_option("--seeds", o->seeds, "comma-separated seeds (default: the authors' five)");
   sub->add_option("--jobs", o->jobs, "workers (default: all cores)")->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out, "output folder: OUT/NAME/seedSEED per run (default results)");
-  protocol::add_run_options(*sub, o->base);
+  cli::add_run_options(*sub, o->base);
   sub->remove_option(sub->get_option("--seed"));
   return cli::Action{sub, [o] { return run_sweep(*o); }};
 }};

@@ -1,6 +1,6 @@
 // Mind::save_runtime_state / load_runtime_state: the scheduler's bookkeeping for
 // checkpoints. Values, codelet states, the random stream and the context are saved by the
-// caller (cli/protocol/checkpoint.cpp); this is what only the Mind can reach.
+// caller (experiment/src/checkpoint.cpp); this is what only the Mind can reach.
 #include <stdexcept>
 #include <string>
 

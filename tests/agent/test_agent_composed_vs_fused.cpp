@@ -6,8 +6,8 @@
 
 #include "agent_helpers.hpp"
 #include "mindgraph/architecture.hpp"
-#include "protocol/fused_loop.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/fused_loop.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
 using namespace mindgraph;
 
@@ -15,16 +15,16 @@ namespace {
 void check_same(const std::string& file, std::vector<std::string> overrides = {}) {
   const Architecture arch = load_architecture(testing::source_path(file), overrides);
   auto mind = build_mind(arch, 7);
-  const protocol::FusedConfig cfg = protocol::fused_config_from(*mind);
-  protocol::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
-                             protocol::resolve_bindings(*mind, arch));
-  protocol::ProtocolSettings s;
+  const experiment::FusedConfig cfg = experiment::fused_config_from(*mind);
+  experiment::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
+                             experiment::resolve_bindings(*mind, arch));
+  experiment::ProtocolSettings s;
   s.episodes = 150;
   s.max_steps = 400;
   const auto rec = run.train(s);
-  const auto fused = protocol::run_fused(cfg, 7, s.episodes, s.max_steps, s.episodes);
+  const auto fused = experiment::run_fused(cfg, 7, s.episodes, s.max_steps, s.episodes);
   CHECK(rec.total_steps == fused.steps);
-  const Matrix& composed = protocol::resolve_bindings(*mind, arch).weights->value;
+  const Matrix& composed = experiment::resolve_bindings(*mind, arch).weights->value;
   REQUIRE(composed.rows() == fused.weights.rows());
   REQUIRE(composed.cols() == fused.weights.cols());
   CHECK(composed == fused.weights);

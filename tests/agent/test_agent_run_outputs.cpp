@@ -8,14 +8,14 @@
 #include "agent_helpers.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/linear_q.hpp"
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 
 using namespace mindgraph;
 namespace fs = std::filesystem;
 
 namespace {
-protocol::RunRequest short_run(const std::string& arch, const fs::path& out) {
-  protocol::RunRequest r;
+experiment::RunRequest short_run(const std::string& arch, const fs::path& out) {
+  experiment::RunRequest r;
   r.architecture = testing::source_path(arch);
   r.episodes = 60;
   r.max_steps = 300;
@@ -34,7 +34,7 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 TEST_CASE("a run writes every file of the output contract", "[agent]") {
   const auto out = testing::scratch_dir("run_contract");
-  const auto summary = protocol::execute_run(short_run("architectures/experiments/exp10.yaml", out));
+  const auto summary = experiment::execute_run(short_run("architectures/experiments/exp10.yaml", out));
   CHECK(summary.completed);
   const auto train = testing::read_text(out / "train.csv");
   CHECK(first_line(train) ==
@@ -70,7 +70,7 @@ TEST_CASE("a run writes every file of the output contract", "[agent]") {
 
 TEST_CASE("steps in train.csv add up to the visits and the trace", "[agent]") {
   const auto out = testing::scratch_dir("run_sums");
-  const auto summary = protocol::execute_run(short_run("architectures/experiments/exp02.yaml", out));
+  const auto summary = experiment::execute_run(short_run("architectures/experiments/exp02.yaml", out));
   std::int64_t steps = 0, visits = 0;
   {
     std::istringstream in(testing::read_text(out / "train.csv"));
@@ -91,11 +91,11 @@ TEST_CASE("steps in train.csv add up to the visits and the trace", "[agent]") {
 TEST_CASE("the same seed gives the same bytes; another seed does not", "[agent][determinism]") {
   const auto a = testing::scratch_dir("det_a"), b = testing::scratch_dir("det_b"),
              c = testing::scratch_dir("det_c");
-  protocol::execute_run(short_run("architectures/experiments/exp07.yaml", a));
-  protocol::execute_run(short_run("architectures/experiments/exp07.yaml", b));
+  experiment::execute_run(short_run("architectures/experiments/exp07.yaml", a));
+  experiment::execute_run(short_run("architectures/experiments/exp07.yaml", b));
   auto other = short_run("architectures/experiments/exp07.yaml", c);
   other.seed = 43;
-  protocol::execute_run(other);
+  experiment::execute_run(other);
   for (const char* f : {"train.csv", "train_visits.csv", "train_station_visits.csv", "test.csv",
                         "test_trace.csv", "weights_last.csv", "weights_best.csv"}) {
     INFO(f);
@@ -106,10 +106,10 @@ TEST_CASE("the same seed gives the same bytes; another seed does not", "[agent][
 
 TEST_CASE("evaluate with a run's last weights reproduces its test phase", "[agent]") {
   const auto run_dir = testing::scratch_dir("eval_run"), eval_dir = testing::scratch_dir("eval");
-  protocol::execute_run(short_run("architectures/experiments/exp05.yaml", run_dir));
+  experiment::execute_run(short_run("architectures/experiments/exp05.yaml", run_dir));
   auto e = short_run("architectures/experiments/exp05.yaml", eval_dir);
   e.weights_file = (run_dir / "weights_last.csv").string();
-  const auto summary = protocol::execute_run(e);
+  const auto summary = experiment::execute_run(e);
   CHECK(summary.train_steps == 0);
   CHECK(testing::read_text(run_dir / "test.csv") == testing::read_text(eval_dir / "test.csv"));
   CHECK(testing::read_text(run_dir / "test_trace.csv") ==
@@ -122,11 +122,11 @@ TEST_CASE("evaluate with a run's last weights reproduces its test phase", "[agen
 TEST_CASE("evaluate rejects weights of another feature layout, naming both counts", "[agent]") {
   const auto run_dir = testing::scratch_dir("eval_46"), eval_dir = testing::scratch_dir("eval_50");
   // A 46-feature run (published M1 layout) evaluated by a 50-feature architecture.
-  protocol::execute_run(short_run("architectures/published/exp01.yaml", run_dir));
+  experiment::execute_run(short_run("architectures/published/exp01.yaml", run_dir));
   auto e = short_run("architectures/experiments/exp01.yaml", eval_dir);
   e.weights_file = (run_dir / "weights_last.csv").string();
   try {
-    protocol::execute_run(e);
+    experiment::execute_run(e);
     FAIL("expected an InputError");
   } catch (const InputError& error) {
     const std::string what = error.what();
@@ -138,7 +138,7 @@ TEST_CASE("evaluate rejects weights of another feature layout, naming both count
 
 TEST_CASE("epsilon decays linearly over the planned episodes", "[agent]") {
   const auto out = testing::scratch_dir("epsilon");
-  protocol::execute_run(short_run("architectures/experiments/exp03.yaml", out));
+  experiment::execute_run(short_run("architectures/experiments/exp03.yaml", out));
   std::istringstream in(testing::read_text(out / "train.csv"));
   std::string line;
   std::getline(in, line);

@@ -7,7 +7,7 @@
 #include "agent_helpers.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/mind.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
 using namespace mindgraph;
 
@@ -16,13 +16,13 @@ Matrix trained_weights(const std::string& file, bool learner_reads_q) {
   Architecture arch = load_architecture(testing::source_path(file));
   if (!learner_reads_q) arch.document["codelets"]["learner"]["inputs"].remove("q_values");
   auto mind = build_mind(arch, 3);
-  protocol::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
-                             protocol::resolve_bindings(*mind, arch));
-  protocol::ProtocolSettings s;
+  experiment::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
+                             experiment::resolve_bindings(*mind, arch));
+  experiment::ProtocolSettings s;
   s.episodes = 120;
   s.max_steps = 300;
   run.train(s);
-  return protocol::resolve_bindings(*mind, arch).weights->value;
+  return experiment::resolve_bindings(*mind, arch).weights->value;
 }
 
 constexpr double kPoison = 5.0;  // a Q(s, .) no weights here give

@@ -16,7 +16,7 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/grid/world.hpp"
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 
 using namespace mindgraph;
 namespace fs = std::filesystem;
@@ -73,8 +73,8 @@ std::vector<std::string> extension_files() {
   return files;
 }
 
-protocol::RunRequest short_run(const std::string& arch, const fs::path& out) {
-  protocol::RunRequest r;
+experiment::RunRequest short_run(const std::string& arch, const fs::path& out) {
+  experiment::RunRequest r;
   r.architecture = arch;
   r.episodes = 30;
   r.max_steps = 300;
@@ -100,7 +100,7 @@ TEST_CASE("extensions: every extension architecture validates and trains briefly
     for (const auto& p : problems) UNSCOPED_INFO(p.str());
     CHECK(problems.empty());
     const auto out = testing::scratch_dir("ext_" + fs::path(file).stem().string());
-    const auto summary = protocol::execute_run(short_run(file, out));
+    const auto summary = experiment::execute_run(short_run(file, out));
     CHECK(summary.completed);
     CHECK(count_lines(testing::read_text(out / "train.csv")) == 31);
     CHECK(count_lines(testing::read_text(out / "test.csv")) == 4);
@@ -349,8 +349,8 @@ TEST_CASE("extensions: slippery runs repeat per seed; the test phase differs by 
           "[extensions]") {
   const auto file = testing::source_path("architectures/extensions/slippery.yaml");
   const auto a = testing::scratch_dir("slip_a"), b = testing::scratch_dir("slip_b");
-  protocol::execute_run(short_run(file, a));
-  protocol::execute_run(short_run(file, b));
+  experiment::execute_run(short_run(file, a));
+  experiment::execute_run(short_run(file, b));
   CHECK(testing::read_text(a / "test_trace.csv") == testing::read_text(b / "test_trace.csv"));
   CHECK(testing::read_text(a / "train.csv") == testing::read_text(b / "train.csv"));
   // The same weights, greedy (the test phase draws nothing but the slips), from two seeds
@@ -367,7 +367,7 @@ TEST_CASE("extensions: slippery runs repeat per seed; the test phase differs by 
   auto r0 = r1;
   r0.out_dir = e0.string();
   r0.overrides = {"world.slip_probability=0"};
-  for (const auto* r : {&r1, &r1b, &r2, &r0}) protocol::execute_run(*r);
+  for (const auto* r : {&r1, &r1b, &r2, &r0}) experiment::execute_run(*r);
   const auto t1 = testing::read_text(e1 / "test_trace.csv");
   CHECK(t1 == testing::read_text(e1b / "test_trace.csv"));
   CHECK(t1 != testing::read_text(e2 / "test_trace.csv"));
@@ -388,7 +388,7 @@ TEST_CASE("extensions: a 30 x 30 world runs with 70 features", "[extensions]") {
   CHECK(f[10 + 30 + 29] == 1.0);  // X29
   const auto out = testing::scratch_dir("grid30");
   const auto summary =
-      protocol::execute_run(short_run(testing::source_path("architectures/extensions/grid30.yaml"), out));
+      experiment::execute_run(short_run(testing::source_path("architectures/extensions/grid30.yaml"), out));
   CHECK(summary.completed);
   CHECK(count_lines(testing::read_text(out / "train_visits.csv")) == 901);
   const auto info = nlohmann::json::parse(testing::read_text(out / "run.json"));

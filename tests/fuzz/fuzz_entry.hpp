@@ -25,7 +25,7 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/grid/world.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::fuzz {
 
@@ -74,19 +74,19 @@ inline std::vector<std::string> leading_overrides(std::string_view text) {
 inline void run_briefly(const Architecture& arch, Mind& mind) {
   const auto* world = mind.find_service<grid::GridWorldConfig>();
   if (world == nullptr) return;
-  protocol::Bindings b;
+  experiment::Bindings b;
   try {
-    b = protocol::resolve_bindings(mind, arch);
+    b = experiment::resolve_bindings(mind, arch);
   } catch (const InputError&) {
     return;
   }
-  protocol::ProtocolSettings s;
+  experiment::ProtocolSettings s;
   s.episodes = 2;
   s.max_steps = 30;
   s.test_episodes = 2;
   s.test_max_steps = 30;
   try {
-    protocol::GridProtocol run(mind, *world, b);
+    experiment::GridProtocol run(mind, *world, b);
     (void)run.train(s);
     (void)run.test(s);
   } catch (const CodeletError&) {

@@ -4,8 +4,8 @@
 // AtomicFile removes its temporary; run.json says "completed": false until the run is.
 #include <catch2/catch.hpp>
 
-#include "protocol/atomic_file.hpp"
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 #include "robustness_helpers.hpp"
 
 using namespace mindgraph;
@@ -14,9 +14,9 @@ using namespace mindgraph::robustness;
 TEST_CASE("AtomicFile: commit replaces, abandon leaves the old file", "[robustness][atomic]") {
   const auto dir = scratch_dir("atomic_file");
   const auto path = (dir / "out.csv").string();
-  protocol::write_file_atomically(path, "old,complete\n");
+  experiment::write_file_atomically(path, "old,complete\n");
   {
-    protocol::AtomicFile f(path);
+    experiment::AtomicFile f(path);
     f.write("new,half");
     CHECK(fs::exists(path + ".tmp"));
     CHECK(read_text(path) == "old,complete\n");
@@ -26,13 +26,13 @@ TEST_CASE("AtomicFile: commit replaces, abandon leaves the old file", "[robustne
   // A process killed while writing: the old file is still whole.
   const pid_t pid = fork();
   if (pid == 0) {
-    protocol::AtomicFile f(path);
+    experiment::AtomicFile f(path);
     f.write(std::string(1 << 20, 'x'));
     _exit(0);  // no commit, no destructor: what SIGKILL leaves
   }
   REQUIRE(wait_for(pid) == 0);
   CHECK(read_text(path) == "old,complete\n");
-  protocol::write_file_atomically(path, "new,complete\n");
+  experiment::write_file_atomically(path, "new,complete\n");
   CHECK(read_text(path) == "new,complete\n");
 }
 
@@ -42,7 +42,7 @@ TEST_CASE("a run folder never holds a temporary after a run, and stale ones are 
   // What a kill during writes leaves behind.
   write_text(dir / "train.csv.tmp", "episode,steps\n0,1");
   write_text(dir / "checkpoint.bin.tmp", "partial");
-  protocol::RunRequest r;
+  experiment::RunRequest r;
   r.architecture = source_path("architectures/experiments/exp06.yaml").string();
   r.episodes = 30;
   r.max_steps = 100;
@@ -51,7 +51,7 @@ TEST_CASE("a run folder never holds a temporary after a run, and stale ones are 
   r.checkpoint_every = 7;
   r.out_dir = dir.string();
   std::atomic<bool> stop{false};
-  const auto summary = protocol::execute_run(r, &stop);
+  const auto summary = experiment::execute_run(r, &stop);
   CHECK(summary.completed);
   for (const auto& entry : fs::directory_iterator(dir)) {
     INFO(entry.path().string());

@@ -10,10 +10,10 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "protocol/checkpoint.hpp"
-#include "protocol/grid_protocol.hpp"
-#include "protocol/run_job.hpp"
-#include "protocol/yaml_json.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/experiment/yaml_json.hpp"
 #include "robustness_helpers.hpp"
 
 using namespace mindgraph;
@@ -25,7 +25,7 @@ struct Built {
   Architecture arch;
   std::unique_ptr<Mind> mind;
   const grid::GridWorldConfig* world = nullptr;
-  protocol::Bindings bindings;
+  experiment::Bindings bindings;
 };
 
 Built build(const std::string& file, std::uint64_t seed) {
@@ -34,13 +34,13 @@ Built build(const std::string& file, std::uint64_t seed) {
   b.arch = load_architecture(source_path(file).string());
   b.mind = build_mind(b.arch, seed);
   b.world = b.mind->find_service<grid::GridWorldConfig>();
-  b.bindings = protocol::resolve_bindings(*b.mind, b.arch);
+  b.bindings = experiment::resolve_bindings(*b.mind, b.arch);
   return b;
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void require_same_record(const protocol::TrainRecord& a, const protocol::TrainRecord& b) {
+void require_same_record(const experiment::TrainRecord& a, const experiment::TrainRecord& b) {
   REQUIRE(a.episodes.size() == b.episodes.size());
   for (std::size_t e = 0; e < a.episodes.size(); ++e) {
     INFO("episode " << e);
@@ -58,8 +58,8 @@ void require_same_record(const protocol::TrainRecord& a, const protocol::TrainRe
   REQUIRE(a.best_weights == b.best_weights);
 }
 
-protocol::ProtocolSettings short_settings() {
-  protocol::ProtocolSettings s;
+experiment::ProtocolSettings short_settings() {
+  experiment::ProtocolSettings s;
   s.episodes = 120;
   s.max_steps = 300;
   s.test_episodes = 5;
@@ -75,13 +75,13 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
   INFO(file);
   const auto s = short_settings();
   Built a = build(file, s.seed);
-  std::vector<protocol::Checkpoint> taken;
-  protocol::TrainHooks hooks;
+  std::vector<experiment::Checkpoint> taken;
+  experiment::TrainHooks hooks;
   hooks.checkpoint_every = 25;
-  hooks.checkpoint = [&](const protocol::TrainRecord& r) {
-    taken.push_back(protocol::capture_checkpoint({}, *a.mind, r));
+  hooks.checkpoint = [&](const experiment::TrainRecord& r) {
+    taken.push_back(experiment::capture_checkpoint({}, *a.mind, r));
   };
-  protocol::GridProtocol run_a(*a.mind, *a.world, a.bindings);
+  experiment::GridProtocol run_a(*a.mind, *a.world, a.bindings);
   const auto rec_a = run_a.train(s, {}, hooks);
   const auto cycle_a = a.mind->context().cycle;
   const Rng rng_a = a.mind->rng();
@@ -95,13 +95,13 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
     INFO("resumed from the checkpoint after " << taken[k].train.episodes.size() << " episodes");
     const auto dir = scratch_dir("checkpoint_bits");
     const auto path = (dir / "checkpoint.bin").string();
-    protocol::write_checkpoint(path, taken[k]);
-    auto loaded = protocol::read_checkpoint(path);
+    experiment::write_checkpoint(path, taken[k]);
+    auto loaded = experiment::read_checkpoint(path);
     REQUIRE(loaded.has_value());
     Built b = build(file, s.seed);
-    protocol::restore_mind(*loaded, path, *b.mind);
-    protocol::GridProtocol run_b(*b.mind, *b.world, b.bindings);
-    protocol::TrainHooks resume;
+    experiment::restore_mind(*loaded, path, *b.mind);
+    experiment::GridProtocol run_b(*b.mind, *b.world, b.bindings);
+    experiment::TrainHooks resume;
     resume.resume_from = &loaded->train;
     const auto rec_b = run_b.train(s, {}, resume);
     require_same_record(rec_a, rec_b);
@@ -135,7 +135,7 @@ TEST_CASE("a run continued from any checkpoint ends bit for bit as the uninterru
 
 TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][checkpoint]") {
   const auto dir = scratch_dir("resume_refuses");
-  protocol::RunRequest r;
+  experiment::RunRequest r;
   r.architecture = source_path("architectures/experiments/exp02.yaml").string();
   r.episodes = 40;
   r.max_steps = 100;
@@ -144,17 +144,17 @@ TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][ch
   r.checkpoint_every = 10;
   r.out_dir = dir.string();
   std::atomic<bool> stop{true};  // stops at the first boundary: a checkpoint, no episode
-  const auto first = protocol::execute_run(r, &stop);
+  const auto first = experiment::execute_run(r, &stop);
   REQUIRE(first.interrupted);
   REQUIRE_FALSE(first.completed);
   const auto checkpoint = dir / "checkpoint.bin";
   REQUIRE(fs::exists(checkpoint));
 
-  const auto refused = [&](protocol::RunRequest q, const std::string& words) {
+  const auto refused = [&](experiment::RunRequest q, const std::string& words) {
     q.out_dir.clear();
     q.resume_dir = dir.string();
     try {
-      protocol::execute_run(q);
+      experiment::execute_run(q);
     } catch (const InputError& e) {
       const std::string what = e.what();
       INFO(what);
@@ -200,13 +200,13 @@ TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][ch
   q.out_dir.clear();
   q.resume_dir = dir.string();
   q.episodes.reset();  // taken from the checkpoint
-  const auto done = protocol::execute_run(q);
+  const auto done = experiment::execute_run(q);
   CHECK(done.completed);
   CHECK(done.resumed);
   CHECK(done.episodes_done == 40);
   CHECK_FALSE(fs::exists(checkpoint));
   // Resuming a completed run does nothing.
-  const auto again = protocol::execute_run(q);
+  const auto again = experiment::execute_run(q);
   CHECK(again.already_complete);
 }
 

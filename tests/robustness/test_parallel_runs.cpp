@@ -6,7 +6,7 @@
 
 #include <thread>
 
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 #include "robustness_helpers.hpp"
 
 using namespace mindgraph;
@@ -17,9 +17,9 @@ TEST_CASE("parallel runs with checkpoints, a shared stop flag, then resumes",
   const auto root = scratch_dir("parallel_runs");
   const char* files[] = {"architectures/experiments/exp05.yaml",
                          "architectures/experiments/exp09.yaml"};
-  std::vector<protocol::RunRequest> requests;
+  std::vector<experiment::RunRequest> requests;
   for (int i = 0; i < 2; ++i) {
-    protocol::RunRequest r;
+    experiment::RunRequest r;
     r.architecture = source_path(files[i]).string();
     r.episodes = 400;
     r.max_steps = 100;
@@ -30,11 +30,11 @@ TEST_CASE("parallel runs with checkpoints, a shared stop flag, then resumes",
     requests.push_back(r);
   }
   std::atomic<bool> stop{false};
-  std::vector<protocol::RunSummary> summaries(2);
+  std::vector<experiment::RunSummary> summaries(2);
   {
     std::vector<std::thread> workers;
     for (int i = 0; i < 2; ++i)
-      workers.emplace_back([&, i] { summaries[i] = protocol::execute_run(requests[i], &stop); });
+      workers.emplace_back([&, i] { summaries[i] = experiment::execute_run(requests[i], &stop); });
     std::thread stopper([&] {
       sleep_ms(30);
       stop.store(true);
@@ -51,7 +51,7 @@ TEST_CASE("parallel runs with checkpoints, a shared stop flag, then resumes",
     workers.emplace_back([&, i] {
       auto r = requests[i];
       r.resume_dir = r.out_dir;
-      summaries[i] = protocol::execute_run(r);
+      summaries[i] = experiment::execute_run(r);
     });
   }
   for (auto& w : workers) w.join();

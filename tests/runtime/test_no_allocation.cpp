@@ -15,7 +15,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 #include "runtime_helpers.hpp"
 
 namespace {
@@ -160,7 +160,7 @@ std::size_t allocations_in_cycles(const std::string& file, bool training, int cy
   (void)codelets::builtin_codelet_count();
   const Architecture arch = load_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file);
   auto mind = build_mind(arch, 42);
-  const protocol::Bindings b = protocol::resolve_bindings(*mind, arch);
+  const experiment::Bindings b = experiment::resolve_bindings(*mind, arch);
   const auto& world = *mind->find_service<grid::GridWorldConfig>();
   CycleContext& ctx = mind->context();
   ctx.learning = training;

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 class AtomicFile {
  public:
@@ -30,4 +30,4 @@ class AtomicFile {
 /// Writes `text` to `path` atomically (AtomicFile in one call).
 void write_file_atomically(const std::string& path, std::string_view text);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -2,11 +2,11 @@
 // The flags `run` and `sweep` share (one definition, so they cannot drift apart).
 #include <CLI/CLI.hpp>
 
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::cli {
 
-inline void add_run_options(CLI::App& sub, RunRequest& r) {
+inline void add_run_options(CLI::App& sub, mindgraph::experiment::RunRequest& r) {
   sub.add_option("--seed", r.seed, "seed of the run's random stream (default: run.seed, 42)");
   sub.add_option("--episodes", r.episodes, "training episodes (default 25000)")
       ->check(CLI::NonNegativeNumber);
@@ -26,4 +26,4 @@ inline void add_run_options(CLI::App& sub, RunRequest& r) {
                "run even when the estimate of time, disk or memory is beyond the limits");
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::cli

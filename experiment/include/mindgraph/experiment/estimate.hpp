@@ -8,9 +8,9 @@
 #include <string>
 
 #include "mindgraph/grid/world.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 /// The rate estimates assume: a conservative figure for the composed graph of the paper's
 /// architectures on one core of a 2020s x86-64 machine in a Release build (measured rates
@@ -41,4 +41,4 @@ std::string describe(const RunEstimate& e);
 void check_limits(const RunEstimate& e, const std::string& architecture_file,
                   const std::string& out_dir, bool force);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

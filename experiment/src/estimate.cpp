@@ -1,4 +1,4 @@
-#include "protocol/estimate.hpp"
+#include "mindgraph/experiment/estimate.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 std::string bytes_text(double b) {
   const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
@@ -94,4 +94,4 @@ void check_limits(const RunEstimate& e, const std::string& architecture_file,
   throw InputError(std::move(d));
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

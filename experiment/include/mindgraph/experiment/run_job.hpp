@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 struct RunRequest {
   std::string architecture;
@@ -66,4 +66,4 @@ bool run_completed(const std::string& dir);
 /// mean test drive -0.12 -> results/EXP01/seed42"
 std::string summary_line(const RunSummary& s);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "mindgraph/mind.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr std::int64_t kDefaultCheckpointEvery = 1000;
@@ -91,4 +91,4 @@ void check_same_run(const CheckpointHeader& saved, const std::string& path,
                     const std::string& architecture_file, const std::string& architecture_json,
                     const ProtocolSettings& settings);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

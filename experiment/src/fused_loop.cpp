@@ -1,4 +1,4 @@
-#include "protocol/fused_loop.hpp"
+#include "mindgraph/experiment/fused_loop.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -6,7 +6,7 @@
 #include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/grid/perception.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 const CodeletNode* find_type(const Mind& mind, std::string_view type) {
   for (const auto& n : mind.nodes())
@@ -126,4 +126,4 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
   return result;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

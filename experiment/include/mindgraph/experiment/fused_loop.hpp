@@ -12,7 +12,7 @@
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 struct FusedConfig {
   grid::GridWorldConfig world;
@@ -48,4 +48,4 @@ struct FusedResult {
 FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t episodes,
                       std::int64_t max_steps, std::int64_t planned_episodes);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

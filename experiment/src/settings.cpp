@@ -2,9 +2,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mindgraph/architecture.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 
 void read_count(const Architecture& arch, const char* key, std::int64_t& out, Diagnostics& d) {
@@ -97,4 +97,4 @@ Bindings resolve_bindings(Mind& mind, const Architecture& arch) {
   return b;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 nlohmann::ordered_json yaml_to_json(const YAML::Node& node);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

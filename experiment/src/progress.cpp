@@ -1,11 +1,11 @@
-#include "protocol/progress.hpp"
+#include "mindgraph/experiment/progress.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 Progress::Progress(std::string label, bool enabled)
     : label_(std::move(label)),
@@ -35,4 +35,4 @@ void Progress::finish() {
   drawn_ = false;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "mindgraph/grid/world.hpp"
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 void write_train_csv(const std::string& path, const TrainRecord& rec);
 void write_train_visits_csv(const std::string& path, const TrainRecord& rec,
@@ -20,4 +20,4 @@ void write_json(const std::string& path, const nlohmann::ordered_json& json);
 /// The world part of run.json (metabolism name, stations, ...), for the report.
 nlohmann::ordered_json world_json(const grid::GridWorldConfig& world);
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

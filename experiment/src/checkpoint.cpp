@@ -1,4 +1,4 @@
-#include "protocol/checkpoint.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
 
 #include <fmt/format.h>
 
@@ -15,9 +15,9 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/state_io.hpp"
-#include "protocol/atomic_file.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 namespace fs = std::filesystem;
 using state_io::get;
@@ -484,4 +484,4 @@ void check_same_run(const CheckpointHeader& saved, const std::string& path,
   }
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -6,7 +6,7 @@
 // action), for a run that does not stop soon enough. docs/robustness.md.
 #include <atomic>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 /// Installs the handlers (idempotent) and returns the flag they set.
 const std::atomic<bool>& install_interrupt_handlers();
@@ -24,4 +24,4 @@ int interrupted_exit_code();
 /// Tests: clears the flag (the handlers stay installed).
 void reset_interrupt_flag();
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

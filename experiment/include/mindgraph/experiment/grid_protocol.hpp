@@ -16,7 +16,7 @@ namespace mindgraph {
 struct Architecture;
 }
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 class AtomicFile;
 
@@ -127,4 +127,4 @@ class GridProtocol {
   Bindings b_;
 };
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -1,8 +1,8 @@
-#include "protocol/interrupt.hpp"
+#include "mindgraph/experiment/interrupt.hpp"
 
 #include <signal.h>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
@@ -52,4 +52,4 @@ void reset_interrupt_flag() {
   g_stop.store(false);
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -1,4 +1,4 @@
-#include "protocol/grid_protocol.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
 
 #include <fmt/format.h>
 
@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "mindgraph/grid/test_starts.hpp"
-#include "protocol/atomic_file.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -176,4 +176,4 @@ TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace,
   return rec;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -1,6 +1,6 @@
-#include "protocol/yaml_json.hpp"
+#include "mindgraph/experiment/yaml_json.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 nlohmann::ordered_json scalar_to_json(const YAML::Node& node) {
   const std::string& text = node.Scalar();
@@ -40,4 +40,4 @@ nlohmann::ordered_json yaml_to_json(const YAML::Node& node) {
   return nullptr;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

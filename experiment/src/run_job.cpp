@@ -1,4 +1,4 @@
-#include "protocol/run_job.hpp"
+#include "mindgraph/experiment/run_job.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -12,15 +12,15 @@
 #include "mindgraph/grid/features.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/world_registry.hpp"
-#include "protocol/atomic_file.hpp"
-#include "protocol/checkpoint.hpp"
-#include "protocol/estimate.hpp"
-#include "protocol/grid_protocol.hpp"
-#include "protocol/progress.hpp"
-#include "protocol/run_outputs.hpp"
-#include "protocol/yaml_json.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/estimate.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/progress.hpp"
+#include "mindgraph/experiment/run_outputs.hpp"
+#include "mindgraph/experiment/yaml_json.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 namespace fs = std::filesystem;
 
@@ -349,4 +349,4 @@ std::string summary_line(const RunSummary& s) {
       s.tests, s.mean_test_drive, s.completed ? "" : " (INCOMPLETE)", s.out_dir);
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

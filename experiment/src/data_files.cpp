@@ -1,4 +1,4 @@
-#include "protocol/data_files.hpp"
+#include "mindgraph/experiment/data_files.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -12,7 +12,7 @@
 #define MINDGRAPH_INSTALL_DATADIR "/usr/local/share/mindgraph"
 #endif
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 
 std::string find_data_file(const std::string& relative) {
   const std::vector<std::filesystem::path> roots = {std::filesystem::current_path(),
@@ -27,4 +27,4 @@ std::string find_data_file(const std::string& relative) {
   throw InputError(Diagnostic{{}, "cannot find '" + relative + "'", "one of: " + tried, {}});
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -1,10 +1,10 @@
-#include "protocol/run_outputs.hpp"
+#include "mindgraph/experiment/run_outputs.hpp"
 
 #include <fmt/format.h>
 
-#include "protocol/atomic_file.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 void commit(const std::string& path, const fmt::memory_buffer& buffer) {
   write_file_atomically(path, std::string_view(buffer.data(), buffer.size()));
@@ -100,4 +100,4 @@ nlohmann::ordered_json world_json(const grid::GridWorldConfig& world) {
   return w;
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

@@ -1,4 +1,4 @@
-#include "protocol/atomic_file.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace mindgraph::protocol {
+namespace mindgraph::experiment {
 namespace {
 [[noreturn]] void fail(const std::string& what, const std::string& path) {
   throw std::runtime_error("cannot " + what + " '" + path + "': " + std::strerror(errno));
@@ -54,4 +54,4 @@ void write_file_atomically(const std::string& path, std::string_view text) {
   file.commit();
 }
 
-}  // namespace mindgraph::protocol
+}  // namespace mindgraph::experiment

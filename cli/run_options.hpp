@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mindgraph/experiment/run_job.hpp"
+#include "plugin_options.hpp"
 
 namespace mindgraph::cli {
 
@@ -24,6 +25,7 @@ inline void add_run_options(CLI::App& sub, mindgraph::experiment::RunRequest& r)
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("--force", r.force,
                "run even when the estimate of time, disk or memory is beyond the limits");
+  add_allow_plugins(sub, r.allow_plugins);
 }
 
 }  // namespace mindgraph::cli

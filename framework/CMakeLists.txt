@@ -17,6 +17,9 @@ install(TARGETS mindgraph_framework EXPORT mindgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The installed plugin folder, the last entry of the plugin search path (plugin.hpp): a
+# plugin installed here is found by name, and loaded without --allow-plugins.
+install(DIRECTORY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mindgraph/plugins)
 
 if(MINDGRAPH_BUILD_BENCHMARKS)
   add_subdirectory(bench)

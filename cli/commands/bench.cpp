@@ -13,6 +13,7 @@
 #include "mindgraph/experiment/data_files.hpp"
 #include "mindgraph/experiment/fused_loop.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "plugin_options.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -26,6 +27,7 @@ struct BenchOptions {
   int repetitions = 5;
   std::uint64_t seed = 42;
   bool json = false;
+  bool allow_plugins = false;
 };
 
 // The targets (issue "Speed"; docs/performance.md), for the composed M1 and M2 graphs.
@@ -88,7 +90,8 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
 }
 
 nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o) {
-  const Architecture arch = load_architecture(experiment::find_data_file(file));
+  const Architecture arch =
+      load_architecture(experiment::find_data_file(file), {}, cli::load_options(o.allow_plugins));
   // Composed and fused runs alternate, and each repetition gives its own ratio: the machine's
   // speed drifts (a shared VM, frequency scaling), and a ratio of two medians taken minutes
   // apart would mix that drift into the framework's overhead.
@@ -172,6 +175,7 @@ const cli::CommandRegistration bench_command{70, [](CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "seed");
   sub->add_flag("--json", o->json, "print one JSON object");
+  cli::add_allow_plugins(*sub, o->allow_plugins);
   return cli::Action{sub, [o] {
     nlohmann::ordered_json out;
     out["m1"] = bench_one(o->m1, *o);

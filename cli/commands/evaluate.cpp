@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "plugin_options.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -25,6 +26,7 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   sub->add_option("--test-max-steps", request->test_max_steps, "steps per test (default 8000)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
+  cli::add_allow_plugins(*sub, request->allow_plugins);
   return cli::Action{sub, [request] {
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';

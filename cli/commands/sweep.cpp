@@ -65,7 +65,8 @@ int run_sweep(const SweepOptions& o) {
   // run starts, and plugins are loaded before the workers exist.
   std::vector<std::pair<std::string, std::string>> files;  // (path, name)
   for (const auto& file : o.architectures)
-    files.emplace_back(file, load_architecture(file, o.base.overrides).name);
+    files.emplace_back(
+        file, load_architecture(file, o.base.overrides, cli::load_options(o.base.allow_plugins)).name);
   struct Job {
     experiment::RunRequest request;
   };

@@ -1,4 +1,4 @@
-// `mindgraph validate FILE... [--set path=value]... [--plugin LIB]...`: loads and builds
+// `mindgraph validate FILE... [--set path=value]... [--plugin LIB]... [--allow-plugins]`: loads and builds
 // each architecture file and reports every problem (file:line:col, YAML path, what was
 // found and expected). Prints "FILE: ok" per good file; exit 2 when any file is bad.
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/plugin.hpp"
+#include "plugin_options.hpp"
 
 namespace {
 
@@ -20,6 +21,7 @@ const mindgraph::cli::CommandRegistration validate_command{20, [](CLI::App& app)
   auto files = std::make_shared<std::vector<std::string>>();
   auto sets = std::make_shared<std::vector<std::string>>();
   auto plugins = std::make_shared<std::vector<std::string>>();
+  auto allow = std::make_shared<bool>(false);
   sub->add_option("FILE", *files, "Architecture files (YAML)")->required();
   sub->add_option("--set", *sets,
                   "Override a value before checking: path=value, value as YAML "
@@ -27,14 +29,15 @@ const mindgraph::cli::CommandRegistration validate_command{20, [](CLI::App& app)
                   "world.stations[0].recharge=2); repeatable, applied to every FILE")
       ->allow_extra_args(false);
   sub->add_option("--plugin", *plugins,
-                  "Load this plugin library before checking (repeatable); plugins the "
-                  "files list under plugins: are loaded anyway")
+                  "Load this plugin library before checking (repeatable)")
       ->allow_extra_args(false);
-  return mindgraph::cli::Action{sub, [files, sets, plugins] {
+  mindgraph::cli::add_allow_plugins(*sub, *allow);
+  return mindgraph::cli::Action{sub, [files, sets, plugins, allow] {
     for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
     int bad = 0;
     for (const auto& file : *files) {
-      const auto problems = mindgraph::validate_architecture(file, *sets);
+      const auto problems =
+          mindgraph::validate_architecture(file, *sets, mindgraph::cli::load_options(*allow));
       if (problems.empty()) {
         std::cout << file << ": ok\n";
         continue;

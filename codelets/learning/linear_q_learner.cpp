@@ -69,8 +69,12 @@ class LinearQLearner final : public Codelet {
       throw std::invalid_argument(
           "the features memory '" + features_.memory().name() +
           "' is empty: declare the codelet that writes it before this learner");
+    const int actions = c.param<int>("actions");
+    // The selection picks among the weights' rows: the motor must execute as many actions.
+    c.declare_value_count("action", actions, CodeletConfig::ValueRole::Chooses,
+                          "learns " + std::to_string(actions) + " actions (params.actions)");
     Matrix& w = weights_.ref();
-    w.resize(c.param<int>("actions"), n_features);
+    w.resize(actions, n_features);
     const std::string init = c.param<std::string>("init");
     if (init == "zero") {
       w.setZero();

@@ -16,7 +16,12 @@ class GridMotor final : public Codelet {
   explicit GridMotor(const CodeletConfig& c)
       : world_cfg_(&c.service<grid::GridWorldConfig>()),
         action_(c.input<std::int64_t>("action")),
-        world_(c.output<grid::GridState>("world")) {}
+        world_(c.output<grid::GridState>("world")) {
+    // apply_action() takes 0 .. kActionCount-1 only: a learner with more actions is a
+    // load-time error (CodeletConfig::declare_value_count), not a failure mid-run.
+    c.declare_value_count("action", grid::kActionCount, CodeletConfig::ValueRole::Executes,
+                          "executes 5 actions (0 Stop, 1 Up, 2 Down, 3 Left, 4 Right)");
+  }
   void proc() override {
     grid::apply_action(*world_cfg_, world_.ref(), static_cast<int>(*action_),
                        world_cfg_->slip_probability > 0 ? &rng() : nullptr);

@@ -1,12 +1,14 @@
 #!/bin/sh
 # Builds the example plugin against an installed mindgraph and runs its tests.
 #
-# usage: build_and_test.sh INSTALL_PREFIX [extra cmake arguments]
+# usage: [BUILD_DIR=DIR] build_and_test.sh INSTALL_PREFIX [extra cmake arguments]
 #
 # INSTALL_PREFIX is where mindgraph was installed, e.g. after
 #   cmake --install build --prefix /tmp/mindgraph-install
-# The plugin lands in build/ next to this script: curiosity.yaml lists
-# build/libcuriosity_codelet.so, relative to itself.
+# It builds into BUILD_DIR (default: build/ next to this script); nothing is written
+# anywhere else. The plugin lands in BUILD_DIR/plugins/libcuriosity.so, the file
+# curiosity.yaml's `plugins: [curiosity]` resolves to when that folder is in
+# MINDGRAPH_PLUGIN_PATH (the tests set it).
 set -eu
 if [ $# -lt 1 ]; then
   echo "usage: $0 INSTALL_PREFIX [extra cmake arguments]" >&2
@@ -15,9 +17,10 @@ fi
 prefix=$(cd "$1" && pwd)
 shift
 here=$(cd "$(dirname "$0")" && pwd)
-echo "== configure $here against $prefix"
-cmake -S "$here" -B "$here/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release "$@"
+build=${BUILD_DIR:-$here/build}
+echo "== configure $here against $prefix, into $build"
+cmake -S "$here" -B "$build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release "$@"
 echo "== build"
-cmake --build "$here/build" --parallel 2
+cmake --build "$build" --parallel 2
 echo "== test"
-ctest --test-dir "$here/build" --output-on-failure
+ctest --test-dir "$build" --output-on-failure

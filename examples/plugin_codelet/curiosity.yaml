@@ -1,12 +1,14 @@
 # M1 plus a curiosity bonus from an out-of-tree plugin (curiosity.count_bonus, src/
-# count_bonus.cpp): reward = R1(D1) + beta / sqrt(1 + n(x, y)). The plugin path is relative to
-# this file: build_and_test.sh builds the library into build/ next to it. Self-contained (no
-# `extends`), so the folder can be copied anywhere and run against an installed mindgraph.
+# count_bonus.cpp): reward = R1(D1) + beta / sqrt(1 + n(x, y)). The plugin is named, not a
+# path: mindgraph finds libcuriosity.so in the plugin search path (MINDGRAPH_PLUGIN_PATH, then
+# the installed plugin folder); the build writes it to BUILD/plugins and its tests set
+# MINDGRAPH_PLUGIN_PATH to that folder. Self-contained (no `extends`), so the folder can be
+# copied anywhere and run against an installed mindgraph.
 name: CURIOSITY
 model: M1 + curiosity (plugin)
 description: M1 with a count-based curiosity bonus from the example plugin
 
-plugins: [build/libcuriosity_codelet.so]
+plugins: [curiosity]
 
 world: {type: grid, preset: same, metabolism: regular}
 

@@ -106,7 +106,8 @@ ProtocolSettings settings_of(const RunRequest& req, const Architecture& arch) {
 }  // namespace
 
 RunEstimate estimate_request(const RunRequest& req) {
-  const Architecture arch = load_architecture(req.architecture, req.overrides);
+  const Architecture arch = load_architecture(req.architecture, req.overrides,
+                                                 LoadOptions{PluginPolicy::from_environment(req.allow_plugins)});
   const ProtocolSettings s = settings_of(req, arch);
   std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
   const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
@@ -194,7 +195,8 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
                                 "--checkpoint-every is " + std::to_string(checkpoint_every),
                                 "a number of episodes >= 0 (0: no checkpoints)", {}});
 
-  const Architecture arch = load_architecture(req.architecture, req.overrides);
+  const Architecture arch = load_architecture(req.architecture, req.overrides,
+                                                 LoadOptions{PluginPolicy::from_environment(req.allow_plugins)});
   const ProtocolSettings s = settings_of(req, arch);
   const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
   const std::string architecture_text = architecture_json.dump();

@@ -13,8 +13,8 @@ namespace {
 /// better: use it when the diagnostic names a YAML path the table has.
 void relocate(Diagnostic& d, const Architecture& arch) {
   if (d.where.yaml_path.empty() || !arch.state) return;
-  const Located* l = arch.state->locations.find(d.where.yaml_path);
-  if (l == nullptr) return;
+  const auto l = arch.state->locations.find(d.where.yaml_path);
+  if (!l) return;
   const bool same_file = d.where.file == l->primary.file;
   const bool same_line = d.where.line > 0 &&
                          (d.where.line == l->key.line || d.where.line == l->value.line);
@@ -109,10 +109,15 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
 
 }  // namespace detail
 
-Architecture load_architecture(const std::string& file, const std::vector<std::string>& overrides) {
+Architecture load_architecture(const std::string& file, const std::vector<std::string>& overrides,
+                               const LoadOptions& options) {
+  HintBudget hints;  // bounded did-you-mean work per pass, however many names are wrong
   Diagnostics problems;
   auto arch = detail::read_architecture(file, overrides, problems);
   if (!arch) throw InputError(detail::ordered(problems.items(), {file}));
+  // Consent first: nothing is loaded when one plugin is not allowed.
+  if (!detail::resolve_listed_plugins(*arch, options.plugins, problems))
+    throw InputError(detail::ordered(problems.items(), arch->files));
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   detail::make_plan(*arch, problems, !plugins_ok);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch->files));
@@ -120,6 +125,7 @@ Architecture load_architecture(const std::string& file, const std::vector<std::s
 }
 
 std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
+  HintBudget hints;
   Diagnostics problems;
   const bool plugins_ok = detail::load_listed_plugins(arch, problems);
   const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
@@ -130,10 +136,14 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
 }
 
 std::vector<Diagnostic> validate_architecture(const std::string& file,
-                                              const std::vector<std::string>& overrides) {
+                                              const std::vector<std::string>& overrides,
+                                              const LoadOptions& options) {
+  HintBudget hints;  // bounded did-you-mean work per pass, however many names are wrong
   Diagnostics problems;
   auto arch = detail::read_architecture(file, overrides, problems);
   if (!arch) return detail::ordered(problems.items(), {file});
+  if (!detail::resolve_listed_plugins(*arch, options.plugins, problems))
+    return detail::ordered(problems.items(), arch->files);
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   const detail::Plan plan = detail::make_plan(*arch, problems, !plugins_ok);
   detail::build_from_plan(plan, *arch, 42, problems);

@@ -9,6 +9,9 @@
 //  - `extends` itself is consumed here and is not part of the resolved document.
 #include <algorithm>
 #include <filesystem>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "architecture_internal.hpp"
 
@@ -26,22 +29,35 @@ constexpr int kMaxMergeDepth = 64;             // as reading's nesting limit
 
 /// A shallow copy of a mapping without some top-level keys.
 YAML::Node without_keys(const YAML::Node& map, const std::vector<std::string>& drop) {
-  YAML::Node out(YAML::NodeType::Map);
+  NodeArena arena;
+  arena.join(map);
+  YAML::Node out = arena.map();
   for (auto it = map.begin(); it != map.end(); ++it) {
     if (!it->first.IsScalar()) continue;
     const std::string key = it->first.Scalar();
     if (std::find(drop.begin(), drop.end(), key) != drop.end()) continue;
-    out[key] = it->second;
+    out.force_insert(key, it->second);
   }
+  return out;
+}
+
+/// The entries of a mapping by key (the first of duplicate keys, as find_key): one pass,
+/// then O(1) lookups, where find_key per key would make merging two mappings quadratic.
+std::unordered_map<std::string, YAML::Node> index_of(const YAML::Node& map) {
+  std::unordered_map<std::string, YAML::Node> out;
+  if (!map.IsDefined() || !map.IsMap()) return out;
+  out.reserve(map.size());
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar()) out.emplace(it->first.Scalar(), it->second);
   return out;
 }
 
 class Merger {
  public:
   Merger(const LocationMap& parent_locs, const LocationMap& child_locs, LocationMap& out,
-         Diagnostics& problems, const std::string& child_file)
+         Diagnostics& problems, const std::string& child_file, NodeArena& arena)
       : parent_(parent_locs), child_(child_locs), out_(out), problems_(problems),
-        child_file_(child_file) {}
+        child_file_(child_file), arena_(arena) {}
 
   YAML::Node merge(const YAML::Node& p, const YAML::Node& c, const std::string& path,
                    int depth = 0) {
@@ -49,42 +65,45 @@ class Merger {
     // in a parent listed twice), would make this recursion endless (a stack overflow).
     // Reading the file already reported the nesting; stop at the same depth.
     if (depth > kMaxMergeDepth) return c;
-    YAML::Node out(YAML::NodeType::Map);
-    const std::vector<std::string> parent_keys = keys_of(p);
+    YAML::Node out = arena_.map();
+    const auto in_child = index_of(c);
+    std::unordered_set<std::string> in_parent;
     for (auto it = p.begin(); it != p.end(); ++it) {
       if (!it->first.IsScalar()) continue;
       const std::string key = it->first.Scalar();
+      in_parent.insert(key);
       const std::string cp = child_path(path, key);
-      const YAML::Node cv = find_key(c, key);
-      if (!cv.IsDefined()) {
-        out[key] = it->second;
+      const auto found = in_child.find(key);
+      if (found == in_child.end()) {
+        out.force_insert(key, it->second);
         continue;
       }
+      const YAML::Node& cv = found->second;
       if (cv.IsNull()) {  // removal
         out_.erase_subtree(cp);
         continue;
       }
       YAML::Node pv = it->second;
       if (path.empty() && key == "plugins" && pv.IsSequence() && cv.IsSequence()) {
-        YAML::Node both(YAML::NodeType::Sequence);
+        YAML::Node both = arena_.list();
         for (std::size_t i = 0; i < pv.size(); ++i) both.push_back(pv[i]);
         for (std::size_t i = 0; i < cv.size(); ++i) {
           both.push_back(cv[i]);
           out_.copy_subtree(child_, item_path(cp, i), item_path(cp, pv.size() + i));
         }
-        if (const Located* l = child_.find(cp)) {
+        if (const auto l = child_.find(cp)) {
           Located merged = *l;
-          if (const Located* pl = out_.find(cp)) merged.value = pl->value;
+          if (const auto pl = out_.find(cp)) merged.value = pl->value;
           out_.set(cp, merged);
         }
-        out[key] = both;
+        out.force_insert(key, both);
         continue;
       }
       if (path == "memories" && pv.IsScalar() && cv.IsMap()) {
         // Parent shorthand `name: double` meets a child mapping: merge as {type: double}.
-        YAML::Node expanded(YAML::NodeType::Map);
-        expanded["type"] = pv;
-        if (const Located* l = out_.find(cp)) {
+        YAML::Node expanded = arena_.map();
+        expanded.force_insert("type", pv);
+        if (const auto l = out_.find(cp)) {
           Located t = *l;
           t.key = t.value;
           t.primary = t.value;
@@ -94,18 +113,20 @@ class Merger {
         pv = expanded;
       }
       if (pv.IsMap() && cv.IsMap() && !type_changes(path, pv, cv)) {
-        out[key] = merge(pv, cv, cp, depth + 1);
-        if (const Located* l = child_.find(cp)) out_.set(cp, *l);
+        out.force_insert(key, merge(pv, cv, cp, depth + 1));
+        if (const auto l = child_.find(cp)) out_.set(cp, *l);
         continue;
       }
       out_.erase_subtree(cp);
       out_.copy_subtree(child_, cp, cp);
-      out[key] = cv;
+      out.force_insert(key, cv);
     }
+    std::optional<std::vector<std::string>> parent_keys;  // for hints, made once if needed
+    std::unordered_set<std::string> placed;  // the first of duplicate child keys (reported)
     for (auto it = c.begin(); it != c.end(); ++it) {
       if (!it->first.IsScalar()) continue;
       const std::string key = it->first.Scalar();
-      if (find_key(p, key).IsDefined()) continue;
+      if (in_parent.count(key) || !placed.insert(key).second) continue;
       const std::string cp = child_path(path, key);
       if (it->second.IsNull()) {
         if (path == "codelets" || path == "memories") {
@@ -114,11 +135,12 @@ class Merger {
                           "'" + key + ": null' removes " + kind + " '" + key +
                               "', but no parent file declares it",
                           "the name of a " + kind + " of a parent file",
-                          did_you_mean(key, parent_keys));
+                          did_you_mean(key, parent_keys ? *parent_keys
+                                                        : *(parent_keys = keys_of(p))));
         }
         continue;  // removing what is not there: nothing to do
       }
-      out[key] = it->second;
+      out.force_insert(key, it->second);
       out_.copy_subtree(child_, cp, cp);
     }
     return out;
@@ -137,15 +159,19 @@ class Merger {
   LocationMap& out_;
   Diagnostics& problems_;
   const std::string& child_file_;
+  NodeArena& arena_;
 };
 
-FileDoc merge_docs(const FileDoc& parent, const FileDoc& child, const std::string& child_file,
+FileDoc merge_docs(FileDoc parent, const FileDoc& child, const std::string& child_file,
                    Diagnostics& problems) {
   FileDoc r;
-  r.locations = parent.locations;
-  Merger merger(parent.locations, child.locations, r.locations, problems, child_file);
+  r.locations = std::move(parent.locations);
+  NodeArena arena;
+  arena.join(parent.doc);
+  arena.join(child.doc);
+  Merger merger(r.locations, child.locations, r.locations, problems, child_file, arena);
   r.doc = merger.merge(parent.doc, child.doc, "");
-  if (const Located* root = child.locations.find("")) r.locations.set("", *root);
+  if (const auto root = child.locations.find("")) r.locations.set("", *root);
   r.ok = parent.ok && child.ok;
   return r;
 }
@@ -194,10 +220,13 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
   const YAML::Node extends = find_key(self.doc, "extends");
   FileDoc child;
   child.doc = without_keys(self.doc, {"extends"});
-  child.locations = self.locations;
-  child.locations.erase_subtree("extends");
+  // The extends entries' locations serve the messages below; erased before returning.
+  child.locations = std::move(self.locations);
   child.ok = self.ok;
-  if (!extends.IsDefined() || extends.IsNull()) return child;
+  if (!extends.IsDefined() || extends.IsNull()) {
+    child.locations.erase_subtree("extends");
+    return child;
+  }
 
   std::vector<std::pair<std::string, std::string>> parents;  // (entry, yaml path)
   if (extends.IsScalar()) {
@@ -207,13 +236,14 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
       if (extends[i].IsScalar())
         parents.emplace_back(extends[i].Scalar(), item_path("extends", i));
       else
-        problems.error(self.locations.locate(item_path("extends", i), path),
+        problems.error(child.locations.locate(item_path("extends", i), path),
                        "an extends entry that is " + describe(extends[i]),
                        "the path of an architecture file");
     }
   } else {
-    problems.error(self.locations.locate("extends", path), "extends is " + describe(extends),
+    problems.error(child.locations.locate("extends", path), "extends is " + describe(extends),
                    "a file path or a list of file paths");
+    child.locations.erase_subtree("extends");
     child.ok = false;
     return child;
   }
@@ -223,7 +253,7 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
   bool have_base = false;
   bool parents_ok = true;
   for (const auto& [entry, entry_path] : parents) {
-    const SourceLocation at = self.locations.locate(entry_path, path);
+    const SourceLocation at = child.locations.locate(entry_path, path);
     if (entry.empty()) {
       problems.error(at, "empty extends entry", "the path of an architecture file");
       parents_ok = false;
@@ -239,22 +269,23 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
       continue;
     }
     // `name` and `description` describe the parent file only.
-    parent.doc = without_keys(parent.doc, {"name", "description"});
+    parent.doc.reset(without_keys(parent.doc, {"name", "description"}));
     parent.locations.erase_subtree("name");
     parent.locations.erase_subtree("description");
     if (!have_base) {
       base = std::move(parent);
       have_base = true;
     } else {
-      base = merge_docs(base, parent, resolved.string(), problems);
+      base = merge_docs(std::move(base), parent, resolved.string(), problems);
     }
   }
   chain.pop_back();
+  child.locations.erase_subtree("extends");
   if (!parents_ok || !have_base) {
     child.ok = false;
     if (!have_base) return child;
   }
-  FileDoc merged = merge_docs(base, child, path, problems);
+  FileDoc merged = merge_docs(std::move(base), child, path, problems);
   merged.ok = merged.ok && parents_ok;
   return merged;
 }

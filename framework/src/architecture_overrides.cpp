@@ -103,8 +103,8 @@ std::string path_string(const std::vector<Segment>& segs, std::size_t count) {
 class Setter {
  public:
   Setter(const std::vector<Segment>& segs, const YAML::Node& value, Diagnostics& problems,
-         const std::string& text)
-      : segs_(segs), value_(value), problems_(problems), text_(text) {}
+         const std::string& text, NodeArena& arena)
+      : segs_(segs), value_(value), problems_(problems), text_(text), arena_(arena) {}
 
   /// A copy of `node` with the value set at segs_[i..]; nothing on error (reported).
   std::optional<YAML::Node> set(const YAML::Node& node, std::size_t i) {
@@ -124,7 +124,7 @@ class Setter {
                  (last ? " (or " + std::to_string(node.size()) + " to append)" : std::string{}));
         return std::nullopt;
       }
-      YAML::Node out(YAML::NodeType::Sequence);
+      YAML::Node out = arena_.list();
       for (std::size_t k = 0; k < node.size(); ++k) {
         if (k != seg.index) {
           out.push_back(node[k]);
@@ -144,7 +144,7 @@ class Setter {
 
     YAML::Node map = node;
     if (!node.IsDefined() || node.IsNull()) {
-      map = YAML::Node(YAML::NodeType::Map);
+      map.reset(arena_.map());
     } else if (!node.IsMap()) {
       fail(full, "'" + here + "' is " + describe(node) + ", not a mapping",
            "a path through mappings");
@@ -191,26 +191,26 @@ class Setter {
                did_you_mean(seg.key, candidates));
           return std::nullopt;
         }
-        next = YAML::Node(YAML::NodeType::Map);
+        next.reset(arena_.map());
         created_.push_back(full);
       }
       auto inner = set(next, i + 1);
       if (!inner) return std::nullopt;
       replacement = *inner;
     }
-    YAML::Node out(YAML::NodeType::Map);
+    YAML::Node out = arena_.map();
     bool placed = false;
     for (auto it = map.begin(); it != map.end(); ++it) {
       if (!it->first.IsScalar()) continue;
       const std::string key = it->first.Scalar();
       if (key == seg.key) {
+        if (!placed && !remove) out.force_insert(key, replacement);
         placed = true;
-        if (!remove) out[key] = replacement;
       } else {
-        out[key] = it->second;
+        out.force_insert(key, it->second);
       }
     }
-    if (!placed && !remove) out[seg.key] = replacement;
+    if (!placed && !remove) out.force_insert(seg.key, replacement);
     return out;
   }
 
@@ -227,6 +227,7 @@ class Setter {
   const YAML::Node& value_;
   Diagnostics& problems_;
   const std::string& text_;
+  NodeArena& arena_;
   std::vector<std::string> created_;
 };
 
@@ -271,10 +272,13 @@ void apply_overrides(YAML::Node& doc, LocationMap& locations,
       for (const auto& d : local.items()) problems.add(d);
       continue;
     }
-    Setter setter(segs, value, problems, text);
+    NodeArena arena;
+    arena.join(doc);
+    arena.join(value);
+    Setter setter(segs, value, problems, text, arena);
     auto updated = setter.set(doc, 0);
     if (!updated) continue;
-    doc = *updated;
+    doc.reset(*updated);  // rebinds (operator= would write into the old root)
     locations.erase_subtree(canonical);
     if (!value.IsNull()) locations.copy_subtree(value_locations, canonical, canonical);
     for (const auto& p : setter.created())

@@ -12,7 +12,7 @@
 #include <set>
 
 #include "architecture_internal.hpp"
-#include "mindgraph/plugin.hpp"
+#include "mindgraph/safe_name.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph {
@@ -20,13 +20,17 @@ namespace mindgraph {
 const std::vector<SchemaKey>& architecture_schema() {
   static const std::vector<SchemaKey> schema = {
       {"name", "string", "the file's stem",
-       "Experiment name (run.json's \"experiment\"). Not inherited through extends."},
+       "Experiment name (run.json's \"experiment\", the results folder results/NAME): 1 to "
+       "64 letters, digits, '.', '_' or '-', not starting with '.'. Not inherited through "
+       "extends."},
       {"model", "string", "\"\"", "Free text naming the model, e.g. M2. Inherited."},
       {"description", "string", "\"\"", "Free text. Not inherited through extends."},
       {"extends", "string or list of strings", "none",
        "Parent file(s), relative to this file; merged in order, then this file on top."},
       {"plugins", "list of strings", "[]",
-       "Shared libraries registering codelet types, relative to the file that lists them. "
+       "Plugins (native code, loaded only with consent): names, found as lib<name>.so in "
+       "the plugin search path (MINDGRAPH_PLUGIN_PATH, then the installed plugin folder); "
+       "with --allow-plugins also library paths, relative to the file that lists them. "
        "Concatenated through extends."},
       {"world", "mapping", "none (no world)",
        "The environment; passed whole to the world type, which checks its other keys."},
@@ -124,11 +128,22 @@ bool prefix_matches(const std::vector<std::string>& pattern,
 
 }  // namespace
 
+namespace {
+/// The schema's paths split at the dots, once (schema_children runs per declaration).
+const std::vector<std::vector<std::string>>& schema_patterns() {
+  static const auto patterns = [] {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& key : architecture_schema()) out.push_back(split_dots(key.path));
+    return out;
+  }();
+  return patterns;
+}
+}  // namespace
+
 std::vector<std::string> schema_children(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
   std::vector<std::string> out;
-  for (const auto& key : architecture_schema()) {
-    const auto pattern = split_dots(key.path);
+  for (const auto& pattern : schema_patterns()) {
     if (pattern.size() != concrete.size() + 1 || !prefix_matches(pattern, concrete)) continue;
     if (!is_placeholder(pattern.back())) out.push_back(pattern.back());
   }
@@ -137,8 +152,7 @@ std::vector<std::string> schema_children(const std::string& concrete_path) {
 
 bool schema_has(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
-  for (const auto& key : architecture_schema()) {
-    const auto pattern = split_dots(key.path);
+  for (const auto& pattern : schema_patterns()) {
     if (pattern.size() == concrete.size() && prefix_matches(pattern, concrete)) return true;
   }
   return false;
@@ -288,6 +302,38 @@ Converted convert_param(const YAML::Node& n, const ParamSpec& spec) {
   return r;
 }
 
+/// `why` (a ParamSpec::check() text, "expected ..., found X") with X the value as written
+/// in the file: the scalar's text (1e30, 99999999999999999999), not its conversion.
+std::string found_as_written(const std::string& why, const ParamValue& value,
+                             const YAML::Node& n) {
+  const auto at = why.rfind(", found ");
+  if (at == std::string::npos || !n.IsScalar()) return why;
+  const bool text = std::holds_alternative<std::string>(value);
+  return why.substr(0, at) + ", found " + (text ? "'" + n.Scalar() + "'" : n.Scalar());
+}
+
+/// spec.check(value), naming the value as written; a list's items are checked one by one,
+/// so that the message names the item (`sub_path` "[2]") and its text.
+std::string check_as_written(const ParamSpec& spec, ParamValue& value, const YAML::Node& n,
+                             std::string& sub_path) {
+  std::string why = spec.check(value);
+  if (why.empty()) return why;
+  if (n.IsScalar()) return found_as_written(why, value, n);
+  if (!n.IsSequence()) return why;
+  if (const auto* items = std::get_if<std::vector<double>>(&value)) {
+    ParamSpec item = spec;
+    item.type = ParamType::Double;
+    for (std::size_t i = 0; i < items->size() && i < n.size(); ++i) {
+      ParamValue v = (*items)[i];
+      if (const std::string w = item.check(v); !w.empty()) {
+        sub_path = "[" + std::to_string(i) + "]";
+        return "item " + std::to_string(i) + ": " + found_as_written(w, v, n[i]);
+      }
+    }
+  }
+  return why;
+}
+
 /// A value the manifest accepts, passed instead of a bad required parameter so that the
 /// Mind still checks the codelet's ports (the bad value is reported by the loader).
 ParamValue placeholder(const ParamSpec& spec) {
@@ -298,7 +344,8 @@ ParamValue placeholder(const ParamSpec& spec) {
   };
   switch (spec.type) {
     case ParamType::Bool: return false;
-    case ParamType::Int: return static_cast<std::int64_t>(std::ceil(in_range(0.0)));
+    case ParamType::Int:  // within int64 (a manifest's bound may be any double)
+      return static_cast<std::int64_t>(std::clamp(std::ceil(in_range(0.0)), -9.2e18, 9.2e18));
     case ParamType::Double: return in_range(0.0);
     case ParamType::String:
       return spec.choices.empty() ? std::string{} : spec.choices.front();
@@ -327,6 +374,7 @@ class Checker {
       if (n.IsDefined() && !n.IsScalar())
         error(at(key), std::string(key) + " is " + describe(n), "a string");
     }
+    check_name();
     check_world();
     check_memories();
     check_codelets();
@@ -419,6 +467,24 @@ class Checker {
         if (std::find(out.begin(), out.end(), *s) == out.end()) out.push_back(*s);
   }
 
+  /// The architecture's name names its results folder (results/NAME/seedS) and heads the
+  /// report: a safe name (no '/', '..', newline or comma), given or the file's stem.
+  void check_name() {
+    const YAML::Node n = find_key(doc_, "name");
+    if (n.IsDefined() && !n.IsScalar()) return;  // reported
+    const std::string why = safe_name_problem(arch_.name);
+    if (why.empty()) return;
+    if (n.IsDefined())
+      error(value_at("name"), "name " + quoted_name(arch_.name) + " " + why +
+                                  " (it names the run's results folder)",
+            std::string("a name of ") + kSafeNameRule);
+    else
+      error({arch_.file, 0, 0, ""},
+            "the file has no name:, and its file name gives the architecture the name " +
+                quoted_name(arch_.name) + ", which " + why,
+            std::string("name: NAME in the file, NAME of ") + kSafeNameRule);
+  }
+
   // --- sections -----------------------------------------------------------------------------
   void check_world() {
     const YAML::Node w = find_key(doc_, "world");
@@ -445,7 +511,7 @@ class Checker {
       return;
     }
     plan_.has_world = true;
-    plan_.world = w;
+    plan_.world.reset(w);
     plan_.world_type = wt;
   }
 
@@ -456,6 +522,7 @@ class Checker {
       error(at("memories"), "memories is " + describe(ms), "a mapping: name -> declaration");
       return;
     }
+    plan_.memories.reserve(ms.size());
     for (auto it = ms.begin(); it != ms.end(); ++it) {
       if (!it->first.IsScalar()) continue;  // reported when the file was read
       if (memory_index_.count(it->first.Scalar())) continue;  // a duplicate key: reported
@@ -478,10 +545,10 @@ class Checker {
     YAML::Node type_node{YAML::NodeType::Undefined};
     std::string type_path = m.path;
     if (decl.IsScalar()) {
-      type_node = decl;
+      type_node.reset(decl);  // rebinds: operator= copies decl's whole yaml-cpp memory
     } else if (decl.IsMap()) {
       check_keys(decl, m.path, "in " + who);
-      type_node = find_key(decl, "type");
+      type_node.reset(find_key(decl, "type"));
       type_path = m.path + ".type";
       if (!type_node.IsDefined()) {
         error(key_at(m.path), who + " has no type", "type: one of " + join(TypeRegistry::global().names()));
@@ -553,7 +620,7 @@ class Checker {
     std::unique_ptr<Memory> scratch = m.type->make_memory(m.name, 0, &clock);
     try {
       m.type->from_yaml(*scratch, initial);
-      m.initial = initial;
+      m.initial.reset(initial);  // rebinds (operator= copies the document's memory)
     } catch (const InputError& e) {
       for (Diagnostic d : e.diagnostics()) {
         if (d.where.file.empty()) d.where = value_at(ip);
@@ -576,6 +643,7 @@ class Checker {
       return;
     }
     std::set<std::string> seen;
+    plan_.codelets.reserve(cs.size());
     for (auto it = cs.begin(); it != cs.end(); ++it) {
       if (!it->first.IsScalar()) continue;
       if (!seen.insert(it->first.Scalar()).second) continue;  // a duplicate key: reported
@@ -705,7 +773,7 @@ class Checker {
       }
       Converted v = convert_param(it->second, *spec);
       std::string why = v.why;
-      if (v.value) why = spec->check(*v.value);
+      if (v.value) why = check_as_written(*spec, *v.value, it->second, v.sub_path);
       if (why.empty()) {
         c.wiring.params[name] = std::move(*v.value);
         continue;
@@ -838,36 +906,6 @@ class Checker {
 };
 
 }  // namespace
-
-bool load_listed_plugins(const Architecture& arch, Diagnostics& problems) {
-  const std::size_t before = problems.size();
-  const YAML::Node plugins = find_key(arch.document, "plugins");
-  if (!plugins.IsDefined() || plugins.IsNull()) return true;
-  const auto locate = [&](const std::string& path) { return arch.locate(path); };
-  if (!plugins.IsSequence()) {
-    problems.error(locate("plugins"), "plugins is " + describe(plugins),
-                   "a list of shared library paths");
-    return false;
-  }
-  for (std::size_t i = 0; i < plugins.size(); ++i) {
-    const std::string path = item_path("plugins", i);
-    const SourceLocation where = locate(path);
-    if (!plugins[i].IsScalar() || plugins[i].Scalar().empty()) {
-      problems.error(where, "plugin entry is " + describe(plugins[i]),
-                     "the path of a shared library");
-      continue;
-    }
-    fs::path p(plugins[i].Scalar());
-    if (p.is_relative() && !where.file.empty() && where.file != "--set")
-      p = (fs::path(where.file).parent_path() / p).lexically_normal();
-    try {
-      load_plugin(p.string(), where);
-    } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) problems.add(d);
-    }
-  }
-  return problems.size() == before;
-}
 
 Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_failed) {
   Checker checker(arch, problems, plugins_failed);

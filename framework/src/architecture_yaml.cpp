@@ -10,6 +10,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "architecture_internal.hpp"
 
@@ -18,9 +19,6 @@ namespace detail {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kMaxDepth = 64;                  // architecture files are shallow
-constexpr std::size_t kMaxNodes = 200000;      // after alias expansion
-constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 
 bool is_below(const std::string& candidate, const std::string& path) {
   if (path.empty()) return true;
@@ -39,11 +37,6 @@ std::string parent_of(const std::string& path) {
   return dot == std::string::npos ? std::string{} : path.substr(0, dot);
 }
 
-SourceLocation with_path(SourceLocation where, const std::string& path) {
-  where.yaml_path = path;
-  return where;
-}
-
 std::vector<std::string> yaml_files_near(const fs::path& missing) {
   std::vector<std::string> out;
   std::error_code ec;
@@ -55,24 +48,6 @@ std::vector<std::string> yaml_files_near(const fs::path& missing) {
   }
   return out;
 }
-
-/// Counts documents (their start marks) without building them.
-struct DocumentCounter : YAML::EventHandler {
-  std::vector<YAML::Mark> starts;
-  bool stuck = false;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
 
 /// Only comments, blank lines and document markers.
 bool only_comments(const std::string& text) {
@@ -96,11 +71,13 @@ class Walk {
 
   bool visit(const YAML::Node& n, const std::string& path, const SourceLocation* key,
              int depth) {
+    // (A file's nodes and depth are bounded by scan_yaml() before it is built; these
+    // checks bound what --set values and merged documents add.)
     if (++nodes_ > kMaxNodes) {
       if (!reported_size_)
         problems_.error(key ? *key : at(n, path),
                         "the document expands to more than " + std::to_string(kMaxNodes) +
-                            " nodes (aliases repeated too often)",
+                            " values (limit of nodes, aliases expanded)",
                         "a smaller document");
       reported_size_ = true;
       return false;
@@ -123,7 +100,7 @@ class Walk {
     out_.set(path, loc);
     bool ok = true;
     if (n.IsMap()) {
-      std::map<std::string, SourceLocation> seen;
+      std::unordered_map<std::string, int> seen;  // key -> its line
       for (auto it = n.begin(); it != n.end(); ++it) {
         if (!it->first.IsScalar()) {
           problems_.error(at(it->first, path),
@@ -138,12 +115,11 @@ class Walk {
         if (auto s = seen.find(name); s != seen.end()) {
           problems_.error(kl,
                           "key '" + name + "' appears twice" +
-                              (s->second.line > 0 ? " (first at line " +
-                                                        std::to_string(s->second.line) + ")"
-                                                  : std::string{}),
+                              (s->second > 0 ? " (first at line " + std::to_string(s->second) + ")"
+                                             : std::string{}),
                           "each key once per mapping");
         } else {
-          seen.emplace(name, kl);
+          seen.emplace(name, kl.line);
         }
         ok = visit(it->second, cp, &kl, depth + 1) && ok;
         if (reported_size_) return false;
@@ -207,16 +183,37 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 }
 
 // --- LocationMap ---------------------------------------------------------------------------
-const Located* LocationMap::find(const std::string& path) const {
+LocationMap::Mark LocationMap::mark_of(const SourceLocation& where) {
+  std::uint32_t index = 0;
+  while (index < files_.size() && files_[index] != where.file) ++index;  // a few files
+  if (index == files_.size()) files_.push_back(where.file);
+  return {index, where.line, where.column};
+}
+
+SourceLocation LocationMap::location_of(const Mark& mark, const std::string& path) const {
+  return {mark.file < files_.size() ? files_[mark.file] : std::string{}, mark.line, mark.column,
+          path};
+}
+
+Located LocationMap::located(const Entry& e, const std::string& path) const {
+  return {location_of(e.key, path), location_of(e.value, path), location_of(e.primary, path)};
+}
+
+void LocationMap::set(const std::string& path, const Located& where) {
+  items_[path] = Entry{mark_of(where.key), mark_of(where.value), mark_of(where.primary)};
+}
+
+std::optional<Located> LocationMap::find(const std::string& path) const {
   auto it = items_.find(path);
-  return it == items_.end() ? nullptr : &it->second;
+  if (it == items_.end()) return std::nullopt;
+  return located(it->second, path);
 }
 
 SourceLocation LocationMap::locate(const std::string& path,
                                    const std::string& fallback_file) const {
   std::string p = path;
   for (;;) {
-    if (const Located* l = find(p)) return with_path(l->primary, path);
+    if (auto it = items_.find(p); it != items_.end()) return location_of(it->second.primary, path);
     if (p.empty()) break;
     p = parent_of(p);
   }
@@ -225,13 +222,14 @@ SourceLocation LocationMap::locate(const std::string& path,
 
 SourceLocation LocationMap::key_of(const std::string& path,
                                    const std::string& fallback_file) const {
-  if (const Located* l = find(path); l && l->key.line > 0) return l->key;
+  if (auto it = items_.find(path); it != items_.end() && it->second.key.line > 0)
+    return location_of(it->second.key, path);
   return locate(path, fallback_file);
 }
 
 SourceLocation LocationMap::value_of(const std::string& path,
                                      const std::string& fallback_file) const {
-  if (const Located* l = find(path)) return l->value;
+  if (auto it = items_.find(path); it != items_.end()) return location_of(it->second.value, path);
   return locate(path, fallback_file);
 }
 
@@ -249,13 +247,21 @@ void LocationMap::erase_subtree(const std::string& path) {
 
 void LocationMap::copy_subtree(const LocationMap& from, const std::string& src,
                                const std::string& dst) {
+  std::vector<std::uint32_t> file_ids(from.files_.size(), UINT32_MAX);  // from's -> ours
+  const auto translate = [&](Mark m) {
+    if (m.file < file_ids.size()) {
+      if (file_ids[m.file] == UINT32_MAX)
+        file_ids[m.file] = mark_of({from.files_[m.file], 0, 0, {}}).file;
+      m.file = file_ids[m.file];
+    }
+    return m;
+  };
   for (auto it = from.items_.lower_bound(src); it != from.items_.end(); ++it) {
     if (it->first.compare(0, src.size(), src) != 0) break;
     if (!is_below(it->first, src)) continue;
-    const std::string renamed = dst + it->first.substr(src.size());
-    Located l = it->second;
-    l.key.yaml_path = l.value.yaml_path = l.primary.yaml_path = renamed;
-    items_[renamed] = std::move(l);
+    const Entry& e = it->second;
+    items_[dst + it->first.substr(src.size())] =
+        Entry{translate(e.key), translate(e.value), translate(e.primary)};
   }
 }
 
@@ -296,11 +302,14 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
     return r;
   }
   const auto size = fs::file_size(p, ec);
+  const std::string byte_limit = "limit of bytes: 16 MiB, 16777216 bytes";
   if (!ec && size > kMaxFileBytes) {
-    problems.error(whole, "file is too large (" + std::to_string(size) + " bytes)",
-                   "an architecture file under 16 MiB");
+    problems.error(whole,
+                   "file is too large: " + std::to_string(size) + " bytes (" + byte_limit + ")",
+                   "an architecture file of at most 16 MiB");
     return r;
   }
+
   std::ifstream in(p, std::ios::binary);
   if (!in) {
     problems.error(included ? included_from : whole, "cannot read '" + path + "'",
@@ -312,8 +321,8 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
   while (text.size() <= kMaxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxFileBytes) {  // grew since file_size()
-    problems.error(whole, "file is too large (more than 16 MiB)",
-                   "an architecture file under 16 MiB");
+    problems.error(whole, "file is too large: more than 16 MiB (" + byte_limit + ")",
+                   "an architecture file of at most 16 MiB");
     return r;
   }
   if (text.find('\0') != std::string::npos) {
@@ -324,41 +333,62 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
                    "a YAML text file");
     return r;
   }
-  // YAML::Load reads the first document. (Not LoadAll: in yaml-cpp 0.7 it loops forever,
-  // allocating, on some malformed input such as "&a,"; see yaml-cpp PR #1319.)
+  // Limits before anything is built (yaml_scan.cpp). One pass over the bytes bounds the
+  // nodes and finds deep flows and other documents; only when the bound exceeds the node
+  // limit, or an alias may expand, or a second document may follow, does the event pass
+  // (a parse that builds nothing) run before YAML::Load, to stop at the first limit hit.
+  // (YAML::Load, not LoadAll: in yaml-cpp 0.7 LoadAll loops forever, allocating, on some
+  // malformed input such as "&a,"; see yaml-cpp PR #1319.)
+  const auto syntax_error = [&](const YAML::Exception& e) {
+    problems.error({path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                    e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
+                   "YAML syntax error: " + e.msg, "valid YAML");
+  };
+  const TextSummary summary = summarize_text(text);
+  if (summary.flow_depth > kMaxFlowDepthScanned) {
+    problems.error({path, summary.deepest.line + 1, summary.deepest.column + 1, ""},
+                   "nesting deeper than " + std::to_string(kMaxDepth) + " levels ('[' or '{' open " +
+                       "more than " + std::to_string(kMaxFlowDepthScanned) +
+                       " levels deep here; limit of depth)",
+                   "a shallower document (architecture files nest a few levels)");
+    return r;
+  }
+  YamlScan counter;
+  bool scanned = false;
+  const auto scan = [&] {
+    scanned = true;
+    try {
+      counter = scan_yaml(text, path, problems);
+    } catch (const YAML::Exception& e) {
+      syntax_error(e);
+      return false;
+    }
+    return !counter.limited;
+  };
+  if ((summary.node_bound > kMaxNodes || summary.has_alias_mark || summary.more_documents) &&
+      !scan())
+    return r;
   YAML::Node first;
   try {
     first = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    problems.error({path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                    e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
-                   "YAML syntax error: " + e.msg, "valid YAML");
+    syntax_error(e);
     return r;
   }
-  // Count the documents with a bounded event pass (a second document is an error, and so
-  // is a syntax error in it).
-  DocumentCounter counter;
-  try {
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
-    while (counter.starts.size() < 3 && parser.HandleNextDocument(counter)) {
-      const auto n = counter.starts.size();
-      if (n >= 2 && counter.starts[n - 1].pos <= counter.starts[n - 2].pos) {
-        counter.stuck = true;  // no progress: the parser cannot read this input
-        break;
-      }
-    }
-  } catch (const YAML::Exception& e) {
-    problems.error({path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                    e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
-                   "YAML syntax error: " + e.msg, "valid YAML");
-    return r;
+  // Without the event pass there is one document, or none when Load found no value: the
+  // event pass then tells an empty document from one the parser cannot read.
+  if (!scanned) {
+    if (first.IsDefined() && !first.IsNull())
+      counter.document_starts.push_back(YAML::Mark::null_mark());
+    else if (!scan())
+      return r;
   }
   const bool has_content = std::any_of(text.begin(), text.end(), [](unsigned char c) {
     return !std::isspace(c);
   }) && !only_comments(text);
-  if (counter.stuck || (first.IsNull() && has_content && counter.starts.size() != 1)) {
-    const YAML::Mark m = counter.starts.empty() ? YAML::Mark::null_mark() : counter.starts.back();
+  if (counter.stuck || (first.IsNull() && has_content && counter.document_starts.size() != 1)) {
+    const YAML::Mark m = counter.document_starts.empty() ? YAML::Mark::null_mark()
+                                                         : counter.document_starts.back();
     problems.error({path, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 0, ""},
                    "YAML syntax error: the parser cannot read this document", "valid YAML");
     return r;
@@ -370,11 +400,11 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
                    "a mapping of top-level keys (name, memories, codelets, ...)");
     return r;
   }
-  if (counter.starts.size() > 1) {
-    const YAML::Mark m = counter.starts[1];
+  if (counter.document_starts.size() > 1) {
+    const YAML::Mark m = counter.document_starts[1];
     problems.error({path, m.line >= 0 ? m.line + 1 : 0, 0, ""},
-                   "the file holds " + std::to_string(counter.starts.size()) +
-                       (counter.starts.size() >= 3 ? " or more" : "") + " YAML documents",
+                   "the file holds " + std::to_string(counter.document_starts.size()) +
+                       (counter.document_starts.size() >= 3 ? " or more" : "") + " YAML documents",
                    "one document (no second '---')");
   }
   const YAML::Node& doc = first;

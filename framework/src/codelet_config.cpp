@@ -37,9 +37,22 @@ Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDir
   return it->second.memory;
 }
 
+void CodeletConfig::declare_value_count(std::string_view port, std::int64_t count,
+                                        ValueRole role, std::string what) const {
+  if (const Memory* m = find_checked(port, {}, std::type_index(typeid(std::int64_t))))
+    value_counts_.push_back({m, count, role, std::move(what)});
+}
+
 void CodeletConfig::param_error(std::string_view name, const char* wanted) const {
   throw std::logic_error("codelet '" + name_ + "': parameter '" + std::string(name) +
                          "' is missing or not " + wanted);
+}
+
+void CodeletConfig::param_range_error(std::string_view name, std::int64_t value) const {
+  throw std::out_of_range("parameter '" + std::string(name) + "' is " + std::to_string(value) +
+                          ", beyond what this codelet takes (an int in [" +
+                          std::to_string(std::numeric_limits<int>::min()) + ", " +
+                          std::to_string(std::numeric_limits<int>::max()) + "])");
 }
 
 }  // namespace mindgraph

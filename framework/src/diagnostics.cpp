@@ -66,10 +66,33 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+namespace {
+constexpr std::size_t kUnlimited = static_cast<std::size_t>(-1);
+thread_local std::size_t hint_work_left = kUnlimited;
+}  // namespace
+
+HintBudget::HintBudget(std::size_t work) : saved_(hint_work_left) {
+  hint_work_left = std::min(work, saved_);
+}
+HintBudget::~HintBudget() { hint_work_left = saved_; }
+
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(1, name.size() / 3) + 1;
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: most candidates need no table.
+    const std::size_t cost =
+        1 + (c.size() + best_distance > name.size() && name.size() + best_distance > c.size()
+                 ? (name.size() + 1) * (c.size() + 1)
+                 : 0);
+    if (hint_work_left != kUnlimited) {
+      if (hint_work_left < cost) {
+        hint_work_left = 0;
+        return {};
+      }
+      hint_work_left -= cost;
+    }
+    if (cost == 1) continue;
     const std::size_t d = edit_distance(name, c);
     if (d < best_distance) {
       best_distance = d;

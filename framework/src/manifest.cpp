@@ -40,7 +40,8 @@ bool bad_number(double d, const ParamSpec& spec, std::string& why) {
     return true;
   }
   if (d < spec.min || d > spec.max) {
-    why = fmt::format("expected a {}, found {}", spec.expectation(), d);
+    why = fmt::format("expected {} {}, found {}", spec.type == ParamType::Int ? "an" : "a",
+                      spec.expectation(), d);
     return true;
   }
   return false;
@@ -64,7 +65,11 @@ std::string ParamSpec::check(ParamValue& value) const {
       if (!std::holds_alternative<bool>(value)) return "expected a bool, found " + found();
       return {};
     case ParamType::Int: {
-      if (auto* d = std::get_if<double>(&value); d && std::floor(*d) == *d && std::isfinite(*d))
+      // A whole double (2.0, 1e3) becomes an int only when int64 holds it: the cast of one
+      // out of range (1e30) is undefined behaviour, which showed another number.
+      if (auto* d = std::get_if<double>(&value);
+          d && std::isfinite(*d) && std::floor(*d) == *d && *d >= -9223372036854775808.0 &&
+          *d < 9223372036854775808.0)
         value = static_cast<std::int64_t>(*d);
       auto* i = std::get_if<std::int64_t>(&value);
       if (!i) return "expected an " + expectation() + ", found " + found();

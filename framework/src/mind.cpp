@@ -144,16 +144,13 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
       if (memory->is_container()) {
         container_outputs.emplace_back(b.port, static_cast<MemoryContainer*>(memory));
       } else {
-        const auto writes = [&](const CodeletNode& n) {
-          return std::find(n.writes.begin(), n.writes.end(), memory) != n.writes.end();
-        };
-        for (const auto& other : nodes_)
-          if (writes(other))
-            problems.error(where,
-                           who + "writes memory '" + b.memory + "', already written by codelet '" +
-                               other.codelet->name() + "'",
-                           "one writer per plain memory; use a container for several writers");
-        if (writes(node))
+        // The writer table, not a pass over every codelet: adding N codelets stays O(N log N).
+        if (auto w = writer_of_.find(memory); w != writer_of_.end())
+          problems.error(where,
+                         who + "writes memory '" + b.memory + "', already written by codelet '" +
+                             nodes_[w->second].codelet->name() + "'",
+                         "one writer per plain memory; use a container for several writers");
+        if (std::find(node.writes.begin(), node.writes.end(), memory) != node.writes.end())
           problems.error(where, who + "writes memory '" + b.memory + "' from two ports",
                          "one port per written memory");
       }
@@ -240,6 +237,37 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
     undo_members();
     throw;
   }
+  // The values it executes or chooses among, against the codelets added before.
+  const std::string self = "codelet '" + name + "' (type " + type_name + ")";
+  for (const auto& v : config.value_counts_) {
+    const auto it = value_counts_.find(v.memory);
+    if (it == value_counts_.end()) continue;
+    const ValueCounts& known = it->second;
+    const bool executes = v.role == CodeletConfig::ValueRole::Executes;
+    if (executes ? known.chooses <= v.count : known.executes >= v.count) continue;
+    undo_members();
+    const std::string& other = executes ? known.chooser : known.executor;
+    const std::string& other_what = executes ? known.chooser_what : known.executor_what;
+    throw InputError(Diagnostic{
+        wiring.where,
+        self + " " + v.what + ", but " + other + ", which uses memory '" + v.memory->name() +
+            "' too, " + other_what,
+        "no more values to choose among than are executed (here at most " +
+            std::to_string(executes ? v.count : known.executes) + ")",
+        {}});
+  }
+  for (const auto& v : config.value_counts_) {
+    ValueCounts& known = value_counts_[v.memory];
+    if (v.role == CodeletConfig::ValueRole::Executes && v.count < known.executes) {
+      known.executes = v.count;
+      known.executor = self;
+      known.executor_what = v.what;
+    } else if (v.role == CodeletConfig::ValueRole::Chooses && v.count > known.chooses) {
+      known.chooses = v.count;
+      known.chooser = self;
+      known.chooser_what = v.what;
+    }
+  }
   codelet->name_ = name;
   codelet->type_name_ = type_name;
   codelet->threshold_.store(wiring.threshold, std::memory_order_relaxed);
@@ -255,6 +283,8 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   codelet->broadcast_.assign(node.broadcast.begin(), node.broadcast.end());
   Codelet& ref = *codelet;
   node.codelet = std::move(codelet);
+  for (const Memory* m : node.writes)
+    if (!m->is_container()) writer_of_.emplace(m, nodes_.size());
   nodes_.push_back(std::move(node));
   codelet_by_name_.emplace(name, &ref);
   for (const auto& g : wiring.groups) add_to_group(g, ref);

@@ -77,6 +77,8 @@ Mind::~Mind() {
   }
   // Codelets go first, while the memories, clock and observers they may use still exist.
   nodes_.clear();
+  writer_of_.clear();
+  value_counts_.clear();
 }
 
 void Mind::start() {

@@ -1,26 +1,24 @@
-// Plugin loading (plugin.hpp). A plugin's static registrars run inside dlopen; when one of
-// them throws (a duplicate type name), glibc terminates the process: an exception cannot
-// cross dlopen. So each plugin is first opened in a forked child, which reports back
-// through a pipe what happened (loaded and named, no entry symbol, a registration error,
-// a crash); only a plugin that loads cleanly there is opened in this process.
+// Loading a plugin (plugin.hpp) in this process, without a trial load elsewhere: its
+// library is opened with the registries' static stage set, so that nothing a static
+// initialiser registers can throw inside dlopen (an exception cannot cross it: the
+// process would end) or reach the registries unchecked. Then the plugin's registration
+// function runs against a Registry stage, and what it registered is checked as a whole
+// and committed, or refused with an InputError.
+//
+// What static initialisers registered during the dlopen is sorted by the code that
+// registered: the plugin's own code may not (the plugin is refused, naming the types), the
+// libraries the plugin pulls in (mindgraph's codelet library in a program that did not
+// link it) register their built-in types as they do in any program.
 #include "mindgraph/plugin.hpp"
 
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <link.h>
 
-#include <cerrno>
-#include <cstring>
-#include <exception>
 #include <filesystem>
 #include <map>
 #include <mutex>
-#include <system_error>
 
-#include "mindgraph/registry.hpp"
+#include "registration_stage.hpp"
 
 namespace mindgraph {
 namespace {
@@ -47,59 +45,6 @@ std::vector<PluginInfo>& loaded() {
   return *l;
 }
 
-// --- the child side of the probe --------------------------------------------------------
-int g_probe_fd = -1;
-
-void write_all(int fd, const std::string& text) {
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-}
-
-[[noreturn]] void probe_terminate() {
-  std::string message = "E";
-  if (std::exception_ptr e = std::current_exception()) {
-    try {
-      std::rethrow_exception(e);
-    } catch (const std::exception& x) {
-      message += x.what();
-    } catch (...) {
-      message += "an exception that is not a std::exception";
-    }
-  } else {
-    message += "std::terminate was called";
-  }
-  write_all(g_probe_fd, message);
-  ::_exit(3);
-}
-
-[[noreturn]] void probe_child(const std::string& path, int fd) {
-  g_probe_fd = fd;
-  std::set_terminate(probe_terminate);
-  CodeletRegistry::global().set_origin(path);
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  if (handle == nullptr) {
-    const char* why = ::dlerror();
-    write_all(fd, std::string("D") + (why ? why : "unknown dlopen error"));
-    ::_exit(4);
-  }
-  void* entry = ::dlsym(handle, kPluginEntrySymbol);
-  if (entry == nullptr) {
-    write_all(fd, "S");
-    ::_exit(5);
-  }
-  const char* name = reinterpret_cast<const char* (*)()>(entry)();
-  write_all(fd, std::string("O") + (name ? name : ""));
-  ::_exit(0);
-}
-
-// --- the parent side ----------------------------------------------------------------------
 LoadResult failure(std::string message, std::string expected = {}) {
   LoadResult r;
   r.message = std::move(message);
@@ -107,96 +52,107 @@ LoadResult failure(std::string message, std::string expected = {}) {
   return r;
 }
 
-/// Opens `path` in a child process; returns the child's report.
-LoadResult probe(const std::string& path) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0)
-    throw std::system_error(errno, std::generic_category(), "pipe2 (plugin probe)");
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const int err = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::system_error(err, std::generic_category(), "fork (plugin probe)");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    probe_child(path, fds[1]);
-  }
-  ::close(fds[1]);
-  std::string report;
-  char buffer[4096];
-  constexpr int kTimeoutMs = 120000;
-  bool timed_out = false;
-  for (;;) {
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, kTimeoutMs);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) {
-      timed_out = true;
-      ::kill(pid, SIGKILL);
-      break;
-    }
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    report.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timed_out) return failure("loading plugin '" + path + "' did not finish within 120 s");
-  if (report.empty()) {
-    if (WIFSIGNALED(status))
-      return failure("plugin '" + path + "' crashed while loading (signal " +
-                         std::to_string(WTERMSIG(status)) + ", " + ::strsignal(WTERMSIG(status)) +
-                         ")",
-                     "a library whose static initialisers do not crash");
-    return failure("plugin '" + path + "' ended the process while loading (exit status " +
-                   std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-  }
-  const char kind = report[0];
-  const std::string text = report.substr(1);
-  switch (kind) {
-    case 'O': {
-      LoadResult r;
-      r.ok = true;
-      r.info = {path, text};
-      return r;
-    }
-    case 'D':
-      return failure("cannot load plugin '" + path + "': " + text,
-                     "a shared library built for this platform and linked to mindgraph");
-    case 'S':
-      return failure("plugin '" + path + "' has no entry symbol " + kPluginEntrySymbol + "()",
-                     "one MINDGRAPH_PLUGIN(\"name\") line in the plugin's sources");
-    case 'E':
-      return failure("plugin '" + path + "' failed while registering its types: " + text,
-                     "type names that are not registered yet");
-    default:
-      return failure("plugin '" + path + "': unexpected report from the loading process");
-  }
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
-/// The real load, in this process, after a clean probe.
-LoadResult open_here(const std::string& path) {
-  CodeletRegistry::global().set_origin(path);
+/// libcuriosity.so -> curiosity; curiosity.so.1 -> curiosity.
+std::string plugin_name_of(const std::string& path) {
+  std::string name = fs::path(path).filename().string();
+  if (const auto so = name.find(".so"); so != std::string::npos) name.resize(so);
+  if (name.rfind("lib", 0) == 0 && name.size() > 3) name.erase(0, 3);
+  return name;
+}
+
+/// The file of the loaded object that holds `address` (empty when none).
+std::string object_of(const void* address) {
+  Dl_info info{};
+  if (address == nullptr || ::dladdr(address, &info) == 0 || info.dli_fname == nullptr) return {};
+  return info.dli_fname;
+}
+
+const char* dl_error() {
+  const char* why = ::dlerror();
+  return why != nullptr ? why : "unknown dlopen error";
+}
+
+const std::string kRegisterHow =
+    "registrations in the plugin's MINDGRAPH_PLUGIN(registry) { registry.add_codelet<T>(); } "
+    "function (mindgraph/plugin.hpp)";
+
+LoadResult open_plugin(const std::string& path) {
+  // 1. The library, with static registrations held back.
+  detail::RegistrationStage statics;
+  detail::set_static_stage(&statics);
+  ::dlerror();
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  CodeletRegistry::global().set_origin("builtin");
-  if (handle == nullptr) {
-    const char* why = ::dlerror();
-    return failure("cannot load plugin '" + path + "': " + (why ? why : "unknown dlopen error"));
+  detail::set_static_stage(nullptr);
+  if (handle == nullptr)
+    return failure("cannot load plugin '" + path + "': " + dl_error(),
+                   "a shared library built for this platform and linked to mindgraph");
+  // The library stays loaded for the life of the process, also when it is refused: code
+  // of it may be referenced already (a library it pulled in registered types).
+  std::string self;
+  if (link_map* map = nullptr; ::dlinfo(handle, RTLD_DI_LINKMAP, &map) == 0 && map != nullptr)
+    self = map->l_name;
+  detail::RegistrationStage own =
+      statics.take_if([&](const void* caller) { return object_of(caller) == self; });
+  // Libraries the plugin pulled in: their built-in types, as in any program that links them.
+  if (!statics.empty()) {
+    const auto taken = statics.conflicts();
+    if (!taken.empty())
+      return failure("loading plugin '" + path + "' loads libraries whose types exist already: " +
+                         join(taken),
+                     "a plugin linked to the same mindgraph libraries as this program");
+    std::map<std::string, detail::RegistrationStage> by_library;
+    for (auto& c : statics.codelets) by_library[object_of(c.caller)].codelets.push_back(std::move(c));
+    for (auto& t : statics.types) by_library[object_of(t.caller)].types.push_back(std::move(t));
+    for (auto& w : statics.worlds) by_library[object_of(w.caller)].worlds.push_back(std::move(w));
+    for (auto& [library, stage] : by_library) stage.commit(library.empty() ? "builtin" : library);
   }
+  if (!own.empty())
+    return failure("plugin '" + path + "' registers " + join(own.names()) +
+                       " from static initialisers (MINDGRAPH_REGISTER_CODELET, "
+                       "MINDGRAPH_REGISTER_TYPE or a registry's add() at load time)",
+                   kRegisterHow);
+
+  // 2. The entry points.
+  void* abi = ::dlsym(handle, kPluginAbiSymbol);
   void* entry = ::dlsym(handle, kPluginEntrySymbol);
-  if (entry == nullptr)
+  if (abi == nullptr || entry == nullptr)
     return failure("plugin '" + path + "' has no entry symbol " + kPluginEntrySymbol + "()",
-                   "one MINDGRAPH_PLUGIN(\"name\") line in the plugin's sources");
-  // The library stays loaded for the life of the process: its types are in the registry.
-  const char* name = reinterpret_cast<const char* (*)()>(entry)();
+                   "one MINDGRAPH_PLUGIN(registry) { ... } block in the plugin's sources");
+  const int version = reinterpret_cast<int (*)()>(abi)();
+  if (version != MINDGRAPH_PLUGIN_ABI)
+    return failure("plugin '" + path + "' was built for plugin interface " +
+                       std::to_string(version) + ", this mindgraph has " +
+                       std::to_string(MINDGRAPH_PLUGIN_ABI),
+                   "the plugin rebuilt against this mindgraph");
+
+  // 3. Its registrations, checked as a whole.
+  detail::RegistrationStage stage;
+  Registry registry(stage);
+  try {
+    reinterpret_cast<void (*)(Registry&)>(entry)(registry);
+  } catch (const std::exception& e) {
+    return failure("plugin '" + path + "' failed while registering its types: " + e.what(),
+                   "a registration function that does not throw");
+  } catch (...) {
+    return failure("plugin '" + path +
+                       "' failed while registering its types: an exception that is not a "
+                       "std::exception",
+                   "a registration function that does not throw");
+  }
+  const auto taken = stage.conflicts();
+  if (!taken.empty())
+    return failure("plugin '" + path + "' registers names that exist already: " + join(taken),
+                   "type names that are not registered yet (nothing of this plugin was added)");
+  stage.commit(path);
   LoadResult r;
   r.ok = true;
-  r.info = {path, name ? name : ""};
+  r.info = {path, plugin_name_of(path)};
   return r;
 }
 
@@ -233,9 +189,7 @@ const PluginInfo& load_plugin(const std::string& path, const SourceLocation& whe
 
   auto it = results().find(key);
   if (it == results().end()) {
-    LoadResult r = probe(key);
-    if (r.ok) r = open_here(key);
-    it = results().emplace(key, std::move(r)).first;
+    it = results().emplace(key, open_plugin(key)).first;
     if (it->second.ok) loaded().push_back(it->second.info);
   }
   if (!it->second.ok)

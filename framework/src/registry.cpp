@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "registration_stage.hpp"
+
 namespace mindgraph {
 
 CodeletRegistry& CodeletRegistry::global() {
@@ -9,7 +11,12 @@ CodeletRegistry& CodeletRegistry::global() {
   return *registry;
 }
 
-void CodeletRegistry::add(CodeletType type) {
+// noinline: the return address must be the registering code's (registration_stage.hpp).
+__attribute__((noinline)) void CodeletRegistry::add(CodeletType type) {
+  if (detail::RegistrationStage* stage = detail::static_stage()) {
+    stage->codelets.push_back({std::move(type), __builtin_return_address(0)});
+    return;
+  }
   std::lock_guard lock(mutex_);
   if (type.origin.empty()) type.origin = origin_;
   const std::string name = type.manifest.type_name();

@@ -6,16 +6,13 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <queue>
 #include <set>
 
 namespace mindgraph {
 namespace {
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS>;
-
-bool contains(const std::vector<Memory*>& v, const Memory* m) {
-  return std::find(v.begin(), v.end(), m) != v.end();
-}
 
 /// A memory read through a container member counts as a read of the container.
 std::string describe_cycle(const std::vector<CodeletNode>& nodes,
@@ -34,13 +31,35 @@ std::string describe_cycle(const std::vector<CodeletNode>& nodes,
 }  // namespace
 
 std::vector<DependencyEdge> dependency_edges(const std::vector<CodeletNode>& nodes) {
+  // Who reads each memory, in codelet order (a current read before a previous-cycle read
+  // of the same codelet, each once): the edges come out in the order of a pass over every
+  // (writer, memory, reader), without its cost (quadratic in the codelets).
+  struct Reader {
+    std::size_t node;
+    bool previous;
+  };
+  std::map<const Memory*, std::vector<Reader>> readers;
+  const auto add = [&](const Memory* m, std::size_t r, bool previous) {
+    auto& list = readers[m];
+    for (auto it = list.rbegin(); it != list.rend() && it->node == r; ++it)
+      if (it->previous == previous) return;  // the codelet reads it through two ports
+    list.push_back({r, previous});
+  };
+  for (std::size_t r = 0; r < nodes.size(); ++r) {
+    for (const Memory* m : nodes[r].reads) add(m, r, false);
+    for (const Memory* m : nodes[r].previous_reads) add(m, r, true);
+  }
   std::vector<DependencyEdge> edges;
   for (std::size_t w = 0; w < nodes.size(); ++w) {
     for (const Memory* m : nodes[w].writes) {
-      for (std::size_t r = 0; r < nodes.size(); ++r) {
-        if (r == w) continue;  // a codelet reading what it writes: in place, no order
-        if (contains(nodes[r].reads, m)) edges.push_back({w, r, m, false});
-        if (contains(nodes[r].previous_reads, m)) edges.push_back({r, w, m, true});
+      const auto it = readers.find(m);
+      if (it == readers.end()) continue;
+      for (const Reader& reader : it->second) {
+        if (reader.node == w) continue;  // a codelet reading what it writes: in place, no order
+        if (reader.previous)
+          edges.push_back({reader.node, w, m, true});
+        else
+          edges.push_back({w, reader.node, m, false});
       }
     }
   }
@@ -73,11 +92,11 @@ std::vector<std::size_t> run_order(const std::vector<CodeletNode>& nodes) {
   // A cycle: report each strongly connected component with more than one codelet.
   std::vector<int> component(nodes.size());
   const int count = boost::strong_components(graph, component.data());
+  std::vector<std::vector<std::size_t>> members_of(static_cast<std::size_t>(count));
+  for (std::size_t v = 0; v < nodes.size(); ++v)
+    members_of[static_cast<std::size_t>(component[v])].push_back(v);
   std::vector<Diagnostic> problems;
-  for (int c = 0; c < count; ++c) {
-    std::vector<std::size_t> members;
-    for (std::size_t v = 0; v < nodes.size(); ++v)
-      if (component[v] == c) members.push_back(v);
+  for (const auto& members : members_of) {
     if (members.size() < 2) continue;
     std::string names;
     for (std::size_t v : members) names += (names.empty() ? "'" : ", '") + nodes[v].codelet->name() + "'";

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "mindgraph/memory.hpp"
+#include "registration_stage.hpp"
 
 namespace mindgraph {
 namespace {
@@ -91,6 +92,7 @@ std::string demangle(const char* mangled) {
 TypeRegistry& TypeRegistry::global() {
   // Function-local static: built-ins exist before any other static initialiser asks.
   static TypeRegistry* registry = [] {
+    detail::StageSuspension direct;  // the built-ins are never a plugin's
     auto* r = new TypeRegistry();
     add_scalar<bool>(*r, "bool");
     add_scalar<std::int64_t>(*r, "int");
@@ -103,14 +105,24 @@ TypeRegistry& TypeRegistry::global() {
   return *registry;
 }
 
-const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
+// noinline: the return address must be the registering code's (registration_stage.hpp).
+__attribute__((noinline)) const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
+  auto owned = std::make_unique<TypeInfo>(std::move(info));
+  if (detail::RegistrationStage* stage = detail::static_stage()) {
+    stage->types.push_back({std::move(owned), __builtin_return_address(0)});
+    return *stage->types.back().info;
+  }
+  return insert(std::move(owned));
+}
+
+const TypeInfo& TypeRegistry::insert(std::unique_ptr<TypeInfo> owned) {
   std::lock_guard lock(mutex_);
+  const TypeInfo& info = *owned;
   if (by_name_.count(info.name))
     throw std::logic_error("memory type '" + info.name + "' is registered twice");
   if (by_index_.count(info.index))
     throw std::logic_error("C++ type " + demangle(info.index.name()) +
                            " is registered twice (second name '" + info.name + "')");
-  auto owned = std::make_unique<TypeInfo>(std::move(info));
   const TypeInfo* raw = owned.get();
   by_index_.emplace(raw->index, raw);
   by_name_.emplace(raw->name, std::move(owned));

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "registration_stage.hpp"
+
 namespace mindgraph {
 
 WorldRegistry& WorldRegistry::global() {
@@ -9,7 +11,12 @@ WorldRegistry& WorldRegistry::global() {
   return *registry;
 }
 
-void WorldRegistry::add(WorldType type) {
+// noinline: the return address must be the registering code's (registration_stage.hpp).
+__attribute__((noinline)) void WorldRegistry::add(WorldType type) {
+  if (detail::RegistrationStage* stage = detail::static_stage()) {
+    stage->worlds.push_back({std::move(type), __builtin_return_address(0)});
+    return;
+  }
   std::lock_guard lock(mutex_);
   const std::string name = type.name;
   if (!types_.emplace(name, std::move(type)).second)

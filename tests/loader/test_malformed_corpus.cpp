@@ -1,6 +1,7 @@
 // The malformed corpus (tests/corpus/malformed): each file must give an InputError whose
 // diagnostics name the file and the expected line with the expected words — through the
-// library and through the built `mindgraph validate` (exit code 2, no crash).
+// library and through the built `mindgraph validate` (exit code 2, no crash). A case with
+// `allow_plugins: true` runs with consent to plugins (LoadOptions, --allow-plugins).
 #include <catch2/catch.hpp>
 
 #include <set>
@@ -18,7 +19,14 @@ struct Case {
   std::string file;  // the file the diagnostic names
   int line;
   std::vector<std::string> words;
+  bool allow_plugins = false;  // the case runs with consent to plugins (--allow-plugins)
 };
+
+mindgraph::LoadOptions options_of(const Case& c) {
+  mindgraph::LoadOptions o;
+  o.plugins.allow_any = c.allow_plugins;
+  return o;
+}
 
 std::vector<Case> corpus_cases() {
   const YAML::Node expected = YAML::LoadFile((kCorpus / "expected.yaml").string());
@@ -29,6 +37,7 @@ std::vector<Case> corpus_cases() {
     c.file = it->second["file"] ? it->second["file"].as<std::string>() : c.name;
     c.line = it->second["line"].as<int>();
     c.words = it->second["words"].as<std::vector<std::string>>();
+    c.allow_plugins = it->second["allow_plugins"] && it->second["allow_plugins"].as<bool>();
     out.push_back(std::move(c));
   }
   return out;
@@ -55,13 +64,13 @@ TEST_CASE("malformed corpus: the library reports each problem where it is", "[lo
   for (const Case& c : corpus_cases()) {
     const std::string path = (kCorpus / c.name).string();
     INFO("corpus file " << c.name);
-    const auto ds = mindgraph::validate_architecture(path);
+    const auto ds = mindgraph::validate_architecture(path, {}, options_of(c));
     INFO(all_text(ds));
     CHECK_FALSE(ds.empty());
     CHECK(find_problem(ds, c.file, c.line, c.words) != nullptr);
     for (const auto& d : ds) CHECK_FALSE(d.where.file.empty());
     // The two-step API throws InputError (from load or from build), nothing else.
-    CHECK_THROWS_AS(mindgraph::build_mind(mindgraph::load_architecture(path), 1),
+    CHECK_THROWS_AS(mindgraph::build_mind(mindgraph::load_architecture(path, {}, options_of(c)), 1),
                     mindgraph::InputError);
   }
 }
@@ -76,7 +85,8 @@ TEST_CASE("malformed corpus: `mindgraph validate` exits 2 and names file and lin
   for (const Case& c : corpus_cases()) {
     const std::string path = (kCorpus / c.name).string();
     INFO("corpus file " << c.name);
-    const CommandResult r = run_command(base + quote(path), scratch);
+    const CommandResult r =
+        run_command(base + (c.allow_plugins ? "--allow-plugins " : "") + quote(path), scratch);
     INFO("stderr: " << r.err);
     CHECK_FALSE(r.signaled);
     CHECK(r.exit_code == 2);

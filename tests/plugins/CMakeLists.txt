@@ -14,12 +14,19 @@ mindgraph_add_test_plugin(mindgraph_test_plugin good_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_noentry noentry_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_duplicate duplicate_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_types types_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_plugin_static static_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_plugin_throwing throwing_plugin.cpp)
+mindgraph_add_test_plugin(mindgraph_test_plugin_old_abi old_abi_plugin.cpp)
 
 target_compile_definitions(mindgraph_tests PRIVATE
   MINDGRAPH_TEST_PLUGIN_GOOD="$<TARGET_FILE:mindgraph_test_plugin>"
   MINDGRAPH_TEST_PLUGIN_NOENTRY="$<TARGET_FILE:mindgraph_test_plugin_noentry>"
   MINDGRAPH_TEST_PLUGIN_DUPLICATE="$<TARGET_FILE:mindgraph_test_plugin_duplicate>"
-  MINDGRAPH_TEST_PLUGIN_TYPES="$<TARGET_FILE:mindgraph_test_types>")
+  MINDGRAPH_TEST_PLUGIN_TYPES="$<TARGET_FILE:mindgraph_test_types>"
+  MINDGRAPH_TEST_PLUGIN_STATIC="$<TARGET_FILE:mindgraph_test_plugin_static>"
+  MINDGRAPH_TEST_PLUGIN_THROWING="$<TARGET_FILE:mindgraph_test_plugin_throwing>"
+  MINDGRAPH_TEST_PLUGIN_OLD_ABI="$<TARGET_FILE:mindgraph_test_plugin_old_abi>"
+  MINDGRAPH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # The CLI tests run the built program.
 if(TARGET mindgraph)
   target_compile_definitions(mindgraph_tests PRIVATE MINDGRAPH_CLI="$<TARGET_FILE:mindgraph>")

@@ -1,14 +1,13 @@
-// A well-formed plugin: one codelet type and one memory type, and the entry symbol.
+// A well-formed plugin: one codelet type and one memory type, registered by its
+// MINDGRAPH_PLUGIN function.
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/plugin.hpp"
-#include "mindgraph/registry.hpp"
 
 namespace {
 
 struct PluginPoint {
   double x = 0.0, y = 0.0;
 };
-MINDGRAPH_REGISTER_TYPE(PluginPoint, "test_plugin_point");
 
 class Scale : public mindgraph::Codelet {
  public:
@@ -29,7 +28,6 @@ class Scale : public mindgraph::Codelet {
   mindgraph::Output<double> out_;
   double factor_;
 };
-MINDGRAPH_REGISTER_CODELET(Scale);
 
 class PointWriter : public mindgraph::Codelet {
  public:
@@ -45,8 +43,11 @@ class PointWriter : public mindgraph::Codelet {
  private:
   mindgraph::Output<PluginPoint> point_;
 };
-MINDGRAPH_REGISTER_CODELET(PointWriter);
 
 }  // namespace
 
-MINDGRAPH_PLUGIN("test_plugin")
+MINDGRAPH_PLUGIN(registry) {
+  registry.add_memory_type<PluginPoint>("test_plugin_point");
+  registry.add_codelet<Scale>();
+  registry.add_codelet<PointWriter>();
+}

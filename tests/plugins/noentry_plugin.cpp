@@ -1,4 +1,5 @@
-// A plugin that forgot MINDGRAPH_PLUGIN: the loader must refuse it.
+// A plugin without MINDGRAPH_PLUGIN (it registers the old way, from a static initialiser):
+// the loader must refuse it, and its type must not reach the registry.
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/registry.hpp"
 

@@ -1,9 +1,10 @@
-// Codelet types and a world type for the loader tests, all named "test.*" / "test_world".
-// Compiled twice: into mindgraph_tests (tests/loader/test_fixture_types.cpp) and into the
-// plugin mindgraph_test_types (types_plugin.cpp), which the tests pass to the built
-// `mindgraph validate --plugin ...` so that the CLI sees the same types as the tests.
-// Everything has internal linkage: when the test program loads that plugin (to check the
-// duplicate-type error), no symbol of one copy can interpose the other's.
+// Codelet types and a world type for the loader tests, all named "test.*" / "test_world",
+// and register_test_types(), which registers them. Compiled twice: into mindgraph_tests
+// (tests/loader/test_fixture_types.cpp registers them at start-up) and into the plugin
+// mindgraph_test_types (types_plugin.cpp: its MINDGRAPH_PLUGIN function), which the tests
+// pass to the built `mindgraph validate --plugin ...` so that the CLI sees the same types
+// as the tests. Everything has internal linkage: when the test program loads that plugin
+// (to check the duplicate-type error), no symbol of one copy can interpose the other's.
 #include <yaml-cpp/yaml.h>
 
 #include <memory>
@@ -12,7 +13,7 @@
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
-#include "mindgraph/registry.hpp"
+#include "mindgraph/plugin_registry.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph::test_types {
@@ -56,19 +57,6 @@ void install_test_world(Mind& mind, const YAML::Node& section, const std::string
   mind.provide(world);
 }
 
-const bool test_world_registered = [] {
-  WorldRegistry::global().add(WorldType{
-      "test_world", "A world for the loader tests", install_test_world,
-      [](const Mind& mind) {
-        YAML::Node n;
-        if (const TestWorld* w = mind.find_service<TestWorld>()) {
-          n["size"] = w->size;
-          n["label"] = w->label;
-        }
-        return n;
-      }});
-  return true;
-}();
 
 class Source : public Codelet {
  public:
@@ -86,7 +74,6 @@ class Source : public Codelet {
   Output<double> out_;
   double value_;
 };
-MINDGRAPH_REGISTER_CODELET(Source);
 
 class Sink : public Codelet {
  public:
@@ -102,7 +89,6 @@ class Sink : public Codelet {
  private:
   Input<double> in_;
 };
-MINDGRAPH_REGISTER_CODELET(Sink);
 
 class Add : public Codelet {
  public:
@@ -131,7 +117,6 @@ class Add : public Codelet {
   Output<double> sum_;
   double alpha_;
 };
-MINDGRAPH_REGISTER_CODELET(Add);
 
 class NeedsRate : public Codelet {
  public:
@@ -149,7 +134,6 @@ class NeedsRate : public Codelet {
   Output<double> out_;
   double rate_;
 };
-MINDGRAPH_REGISTER_CODELET(NeedsRate);
 
 class VectorSink : public Codelet {
  public:
@@ -165,7 +149,6 @@ class VectorSink : public Codelet {
  private:
   Input<Vector> in_;
 };
-MINDGRAPH_REGISTER_CODELET(VectorSink);
 
 class Logger : public Codelet {
  public:
@@ -178,7 +161,6 @@ class Logger : public Codelet {
   explicit Logger(const CodeletConfig&) {}
   void proc() override {}
 };
-MINDGRAPH_REGISTER_CODELET(Logger);
 
 class WorldProbe : public Codelet {
  public:
@@ -195,7 +177,25 @@ class WorldProbe : public Codelet {
   Output<std::int64_t> size_;
   const TestWorld* world_;
 };
-MINDGRAPH_REGISTER_CODELET(WorldProbe);
+
+void register_test_types(Registry& r) {
+  r.add_world_type(WorldType{"test_world", "A world for the loader tests", install_test_world,
+                             [](const Mind& mind) {
+                               YAML::Node n;
+                               if (const TestWorld* w = mind.find_service<TestWorld>()) {
+                                 n["size"] = w->size;
+                                 n["label"] = w->label;
+                               }
+                               return n;
+                             }});
+  r.add_codelet<Source>();
+  r.add_codelet<Sink>();
+  r.add_codelet<Add>();
+  r.add_codelet<NeedsRate>();
+  r.add_codelet<VectorSink>();
+  r.add_codelet<Logger>();
+  r.add_codelet<WorldProbe>();
+}
 
 }  // namespace
 }  // namespace mindgraph::test_types

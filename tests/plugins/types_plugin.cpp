@@ -4,4 +4,4 @@
 
 #include "test_types.inc"
 
-MINDGRAPH_PLUGIN("test_types")
+MINDGRAPH_PLUGIN(registry) { mindgraph::test_types::register_test_types(registry); }

@@ -79,8 +79,8 @@ class CountBonus final : public mindgraph::Codelet {
   int height_ = 0;
   std::vector<double> counts_;
 };
-MINDGRAPH_REGISTER_CODELET(CountBonus);
-
 }  // namespace curiosity
 
-MINDGRAPH_PLUGIN("curiosity");
+// The plugin's one entry point: the loader calls it with the registry (nothing registers
+// from static initialisers in a plugin).
+MINDGRAPH_PLUGIN(registry) { registry.add_codelet<curiosity::CountBonus>(); }

@@ -1,7 +1,8 @@
 // The example plugin's own test, built against the installed mindgraph: loading the
-// architecture loads the plugin (its `plugins:` list); the codelet type is registered with the
+// architecture loads the plugin (its `plugins: [curiosity]`, found in MINDGRAPH_PLUGIN_PATH,
+// which CTest sets to the build's plugin folder); the codelet type is registered with the
 // plugin as its origin; the bonus follows beta / sqrt(1 + n) as the agent stays in one cell.
-// Usage: test_count_bonus path/to/curiosity.yaml
+// Usage: MINDGRAPH_PLUGIN_PATH=BUILD/plugins test_count_bonus path/to/curiosity.yaml
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -30,15 +31,25 @@ int main(int argc, char** argv) {
     // Makes sure the builtin codelet library is loaded (and so registered) in this program.
     check(mindgraph::codelets::builtin_codelet_count() > 0, "builtin codelet types registered");
 
-    const mindgraph::Architecture arch = mindgraph::load_architecture(argv[1]);
+    // The default options refuse every plugin: the command line's policy finds named
+    // plugins in the search path (and would need allow_any for a path).
+    bool refused = false;
+    try {
+      (void)mindgraph::load_architecture(argv[1]);
+    } catch (const mindgraph::InputError&) {
+      refused = true;
+    }
+    check(refused, "without a plugin policy the plugin is refused");
+    const mindgraph::Architecture arch = mindgraph::load_architecture(
+        argv[1], {}, mindgraph::LoadOptions{mindgraph::PluginPolicy::from_environment()});
     const auto* type = mindgraph::CodeletRegistry::global().find("curiosity.count_bonus");
     check(type != nullptr, "the plugin registered curiosity.count_bonus");
     if (type == nullptr) return 1;
-    check(type->origin.find("libcuriosity_codelet") != std::string::npos,
+    check(type->origin.find("libcuriosity.so") != std::string::npos,
           "its origin is the plugin library (" + type->origin + ")");
     bool listed = false;
     for (const auto& p : mindgraph::loaded_plugins()) listed = listed || p.name == "curiosity";
-    check(listed, "the plugin's entry symbol names it 'curiosity'");
+    check(listed, "the plugin is listed as loaded, named 'curiosity'");
 
     auto mind = mindgraph::build_mind(arch, 42);
     check(mind->find_codelet("curiosity") != nullptr, "the architecture's codelet exists");

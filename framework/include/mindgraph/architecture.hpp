@@ -16,6 +16,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/plugin.hpp"
 
 namespace mindgraph {
 
@@ -30,6 +31,9 @@ struct Architecture {
   std::string model;             // `model:` free text, e.g. "M2"
   YAML::Node run;                // the `run:` mapping (may be null)
   std::vector<std::string> files;  // every file read: the top-level file first, then parents
+  /// The plugin libraries `plugins:` resolved to, in order, loaded with the consent of
+  /// the LoadOptions the architecture was loaded with (build_mind() uses these).
+  std::vector<std::string> plugin_files;
 
   /// File, line, column where the value at `yaml_path` was defined (a parent file, the
   /// child file, or "--set"). Paths: "codelets.learner.params.alpha",
@@ -40,25 +44,38 @@ struct Architecture {
   std::shared_ptr<const detail::ArchitectureState> state;  // internal: the location table
 };
 
+/// How an architecture is loaded.
+struct LoadOptions {
+  /// Which of the plugins the file lists may be loaded. The default refuses them all: a
+  /// file that lists a plugin is then an error at its `plugins:` entry, before anything
+  /// is loaded. The command line uses PluginPolicy::from_environment(--allow-plugins).
+  PluginPolicy plugins;
+};
+
 /// Reads `file`, resolves `extends` (paths relative to the including file; cycles and
 /// missing files are errors), applies overrides ("path=value", value parsed as YAML:
 /// `world.recharge=[1,2,3,4]`, `codelets.learner.params.alpha=0.001`,
-/// `world.stations[0].recharge=2`), loads the plugins it lists and checks the schema
-/// (keys, value types, memory types and policies, codelet types and parameters, reads that
-/// nobody writes, run bindings). Throws InputError with every problem found.
+/// `world.stations[0].recharge=2`), checks that `options` allow every plugin it lists
+/// (none is loaded otherwise), loads them and checks the schema (keys, value types, memory
+/// types and policies, codelet types and parameters, reads that nobody writes, run
+/// bindings). Throws InputError with every problem found.
 Architecture load_architecture(const std::string& file,
-                               const std::vector<std::string>& overrides = {});
+                               const std::vector<std::string>& overrides = {},
+                               const LoadOptions& options = {});
 
-/// Loads plugins (paths relative to the file that lists them; already loaded ones are
-/// skipped), installs the world, creates memories and codelets in declaration order, runs
-/// Mind::prepare(); all problems in one InputError.
+/// Loads arch.plugin_files (already loaded ones are skipped), installs the world, creates
+/// memories and codelets in declaration order, runs Mind::prepare(); all problems in one
+/// InputError.
 std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed);
 
 /// load_architecture + build_mind in one pass that keeps going after errors (entries that
 /// failed are skipped, so that they cause no second error): every problem of the file, in
-/// file order. Empty: the file is good. Never throws InputError (other exceptions: bugs).
+/// file order. Empty: the file is good. A plugin `options` do not allow stops the pass
+/// before anything is loaded (only reading problems and the refusals are reported). Never
+/// throws InputError (other exceptions: bugs).
 std::vector<Diagnostic> validate_architecture(const std::string& file,
-                                              const std::vector<std::string>& overrides = {});
+                                              const std::vector<std::string>& overrides = {},
+                                              const LoadOptions& options = {});
 
 /// One key the loader accepts. Placeholders in angle brackets: `codelets.<name>.type`.
 /// docs/yaml-reference.md documents each of these (a test checks it).

@@ -3,10 +3,12 @@
 // type-checked against its manifest), its parameters checked and defaulted, and the
 // services of the Mind (a world, for example). A constructor takes what it needs once;
 // nothing is looked up by name afterwards.
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <typeindex>
+#include <vector>
 
 #include "mindgraph/manifest.hpp"
 #include "mindgraph/port.hpp"
@@ -49,14 +51,35 @@ class CodeletConfig {
   template <class S>
   S& service() const;
 
+  /// What a codelet does with the values 0 .. count-1 of the int memory bound to `port`:
+  /// it executes them (a motor: any other value fails at run time) or chooses among them
+  /// (a learner whose weights have `count` rows, from which the action selection picks).
+  /// The Mind checks, as it adds codelets, that no codelet chooses among more values of a
+  /// memory than another executes: an error when the file is loaded, naming both, instead
+  /// of a failure in the middle of a run. `what`, for the message: "learns 6 actions
+  /// (params.actions)".
+  enum class ValueRole { Executes, Chooses };
+  void declare_value_count(std::string_view port, std::int64_t count, ValueRole role,
+                           std::string what) const;
+
   // Filled by the Mind.
   std::map<std::string, Bound, std::less<>> ports_;
   std::map<std::string, ParamValue, std::less<>> params_;
+  // Filled by declare_value_count() (from the constructor, which gets a const config),
+  // read by the Mind.
+  struct ValueCount {
+    const Memory* memory;
+    std::int64_t count;
+    ValueRole role;
+    std::string what;
+  };
+  mutable std::vector<ValueCount> value_counts_;
 
  private:
   Memory* find_checked(std::string_view port, std::optional<PortDirection> direction,
                        std::optional<std::type_index> type) const;
   [[noreturn]] void param_error(std::string_view name, const char* wanted) const;
+  [[noreturn]] void param_range_error(std::string_view name, std::int64_t value) const;
   Mind* mind_;
   std::string name_;
   const Manifest* manifest_;
@@ -70,7 +93,12 @@ T CodeletConfig::param(std::string_view name) const {
     if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
   }
   if constexpr (std::is_same_v<T, int>) {
-    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<int>(*i);
+    if (auto* i = std::get_if<std::int64_t>(&it->second)) {
+      // An int64 parameter the manifest does not bound may not fit: refuse, never wrap.
+      if (*i < std::numeric_limits<int>::min() || *i > std::numeric_limits<int>::max())
+        param_range_error(name, *i);
+      return static_cast<int>(*i);
+    }
     param_error(name, "an int");
   } else {
     if (auto* v = std::get_if<T>(&it->second)) return *v;

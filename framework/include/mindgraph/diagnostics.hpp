@@ -57,8 +57,23 @@ class Diagnostics {
 /// Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
+/// Bounds the work of the "did you mean" hints made on this thread while it lives (the
+/// loader holds one per pass): once `work` candidate comparisons and edit-distance cells
+/// are spent, hints are left out. A generated file with thousands of unknown names, each
+/// compared with thousands of declared ones, would otherwise spend minutes on hints.
+class HintBudget {
+ public:
+  explicit HintBudget(std::size_t work = 50'000'000);
+  ~HintBudget();
+  HintBudget(const HintBudget&) = delete;
+  HintBudget& operator=(const HintBudget&) = delete;
+
+ private:
+  std::size_t saved_;
+};
+
 /// The closest candidate to `name` if it is close enough to be a plausible typo
-/// (edit distance <= max(1, size/3)), else empty.
+/// (edit distance <= max(1, size/3)), else empty (also when the HintBudget is spent).
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 /// "did you mean 'x'?" or empty.

@@ -268,14 +268,20 @@ T& Memory::mutable_ref() {
   return static_cast<MemoryOf<T>*>(this)->value;
 }
 
+/// The registry entry of memory type T under `name` (no YAML conversions).
 template <class T>
-const TypeInfo& TypeRegistry::add(std::string name) {
+TypeInfo type_info_of(std::string name) {
   TypeInfo info{std::move(name), std::type_index(typeid(T)), {}, {}, {}};
   info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
     const TypeInfo& self = TypeRegistry::global().get<T>();
     return std::unique_ptr<Memory>(new MemoryOf<T>(std::move(memory_name), id, self, clock));
   };
-  return add_info(std::move(info));
+  return info;
+}
+
+template <class T>
+const TypeInfo& TypeRegistry::add(std::string name) {
+  return add_info(type_info_of<T>(std::move(name)));
 }
 
 }  // namespace mindgraph

@@ -195,6 +195,16 @@ class Mind {
   std::vector<std::unique_ptr<Memory>> memories_;
   std::map<std::string, Memory*, std::less<>> memory_by_name_;
   std::vector<CodeletNode> nodes_;
+  std::map<const Memory*, std::size_t> writer_of_;  // plain memory -> its writer in nodes_
+  // CodeletConfig::declare_value_count: per int memory, the fewest values a codelet
+  // executes and the most a codelet chooses among, with who said so.
+  struct ValueCounts {
+    std::int64_t executes = INT64_MAX;
+    std::string executor, executor_what;
+    std::int64_t chooses = 0;
+    std::string chooser, chooser_what;
+  };
+  std::map<const Memory*, ValueCounts> value_counts_;
   std::map<std::string, Codelet*, std::less<>> codelet_by_name_;
   std::vector<std::unique_ptr<Manifest>> own_manifests_;
   std::map<std::string, std::vector<Codelet*>, std::less<>> codelet_groups_;

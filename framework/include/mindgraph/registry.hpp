@@ -1,10 +1,12 @@
 #pragma once
-// The registry of codelet types. Registering a type is one line next to its class:
+// The registry of codelet types. In the program and its libraries, registering a type is
+// one line next to its class:
 //
 //   MINDGRAPH_REGISTER_CODELET(SurvivalDrive);
 //
 // where SurvivalDrive has `static Manifest manifest();` and a constructor taking
-// `const CodeletConfig&`. Plugins register their types the same way when loaded.
+// `const CodeletConfig&`. Plugins do not use static registration: they register their
+// types in their MINDGRAPH_PLUGIN function (plugin.hpp), which the loader calls.
 #include <functional>
 #include <map>
 #include <memory>
@@ -28,7 +30,9 @@ class CodeletRegistry {
  public:
   static CodeletRegistry& global();
 
-  /// Throws std::logic_error on a duplicate type name (naming both origins).
+  /// Throws std::logic_error on a duplicate type name (naming both origins). While a
+  /// plugin's library is being opened, the type is held back for the plugin loader instead
+  /// (plugin.cpp: a plugin may not register from static initialisers).
   void add(CodeletType type);
   const CodeletType* find(std::string_view type_name) const;
   std::vector<std::string> names() const;
@@ -44,18 +48,21 @@ class CodeletRegistry {
   std::string origin_ = "builtin";
 };
 
+/// The registry entry of codelet class C (its manifest and a factory).
+template <class C>
+CodeletType codelet_type_of() {
+  return CodeletType{C::manifest(),
+                     [](const CodeletConfig& config) -> std::unique_ptr<Codelet> {
+                       auto codelet = std::make_unique<C>(config);
+                       CodeletHooks<C>::apply(*codelet);
+                       return codelet;
+                     },
+                     {}};
+}
+
 template <class C>
 struct CodeletRegistrar {
-  CodeletRegistrar() {
-    CodeletRegistry::global().add(CodeletType{
-        C::manifest(),
-        [](const CodeletConfig& config) -> std::unique_ptr<Codelet> {
-          auto codelet = std::make_unique<C>(config);
-          CodeletHooks<C>::apply(*codelet);
-          return codelet;
-        },
-        {}});
-  }
+  CodeletRegistrar() { CodeletRegistry::global().add(codelet_type_of<C>()); }
 };
 
 }  // namespace mindgraph

@@ -25,6 +25,9 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 
 class Memory;
 struct Clock;
+namespace detail {
+struct RegistrationStage;
+}
 
 /// Marker for ports that accept a memory of any type (recorders, loggers).
 struct AnyType {};
@@ -65,11 +68,15 @@ class TypeRegistry {
   std::string name_of(std::type_index index) const;
   std::vector<std::string> names() const;
 
-  /// Low-level: adds a fully built TypeInfo (duplicates of name or C++ type throw).
+  /// Low-level: adds a fully built TypeInfo (duplicates of name or C++ type throw). While a
+  /// plugin's library is being opened, the type is held back for the plugin loader instead
+  /// (a plugin may not register from static initialisers).
   const TypeInfo& add_info(TypeInfo info);
 
  private:
+  friend struct detail::RegistrationStage;  // commits a plugin's types (plugin.cpp)
   TypeRegistry() = default;
+  const TypeInfo& insert(std::unique_ptr<TypeInfo> info);
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<TypeInfo>, std::less<>> by_name_;
   std::map<std::type_index, const TypeInfo*> by_index_;

@@ -2,6 +2,7 @@
 #   line:  1-based line of the problem (0: the whole file)
 #   words: text the diagnostic must contain (all of them)
 #   file:  the file the diagnostic names, when it is not the corpus file itself
+#   allow_plugins: true when the case runs with consent to plugins (--allow-plugins)
 # tests/loader/test_malformed_corpus.cpp checks each with the library and with the built
 # `mindgraph validate` (exit code 2, the file and line on stderr, no crash).
 syntax_unclosed_flow.yaml: {line: 3, words: [YAML syntax error]}
@@ -49,8 +50,8 @@ extends_cycle_a.yaml: {file: extends_cycle_b.yaml, line: 3, words: [extends cycl
 extends_cycle_b.yaml: {file: extends_cycle_a.yaml, line: 2, words: [extends cycle]}
 extends_not_a_path.yaml: {line: 1, words: [extends is a mapping]}
 removes_unknown_codelet.yaml: {line: 3, words: ["removes codelet 'addr'", "did you mean 'adder'?"]}
-unknown_plugin.yaml: {line: 3, words: [plugin file, libno_such_plugin.so, not found]}
-plugin_not_a_library.yaml: {line: 2, words: [cannot load plugin, not_a_library.so]}
+unknown_plugin.yaml: {line: 3, allow_plugins: true, words: [plugin file, libno_such_plugin.so, not found]}
+plugin_not_a_library.yaml: {line: 2, allow_plugins: true, words: [cannot load plugin, not_a_library.so]}
 initial_bad_value.yaml: {line: 2, words: [initial value, not a vector]}
 initial_on_container.yaml: {line: 5, words: [container, initial]}
 duplicate_key.yaml: {line: 4, words: ["key 'src' appears twice", first at line 3]}

@@ -148,7 +148,7 @@ class WorldParser {
     if (!r_.expect_map(n, path)) return;
     r_.check_keys(n, path, keys);
     if (n["name"].IsDefined()) {
-      if (const auto s = r_.string(n["name"], child(path, "name"))) need.name = *s;
+      if (const auto s = r_.safe_name(n["name"], child(path, "name"), "need name")) need.name = *s;
     }
     read_number(n, path, "max", need.max);
     read_number(n, path, "min", need.min);
@@ -166,8 +166,20 @@ class WorldParser {
       // The spec draws 0..50 for a need of range [0, 50]: the default is the need's range,
       // which follows a range given here (else an earlier `needs:` entry's initial stays).
       if (!n["min"].IsDefined() && !n["max"].IsDefined()) return;
-      need.initial_min = static_cast<int>(std::ceil(need.min));
-      need.initial_max = static_cast<int>(std::floor(need.max));
+      // The initial level is an integer drawn from [min, max]: a range beyond an int's
+      // would be an out-of-range conversion (undefined behaviour), so it is an error.
+      const double lo = std::ceil(need.min), hi = std::floor(need.max);
+      if (!(lo >= -1e9 && hi <= 1e9)) {
+        r_.error(n, path,
+                 "found min " + written(n, "min", need.min) + ", max " +
+                     written(n, "max", need.max) +
+                     ": the initial level is drawn as an integer in [min, max], and this range "
+                     "goes beyond +-1e9",
+                 "initial: [lo, hi] with integers within +-1e9, or a smaller range");
+        return;
+      }
+      need.initial_min = static_cast<int>(lo);
+      need.initial_max = static_cast<int>(hi);
       return;
     }
     const std::string p = child(path, "initial");
@@ -183,12 +195,21 @@ class WorldParser {
     need.initial_max = lohi->second;
   }
 
+  /// A need's value for a message: as written in the need's mapping, else (a default or an
+  /// earlier entry's) formatted.
+  static std::string written(const YAML::Node& n, const char* key, double v) {
+    const YAML::Node given = n.IsMap() ? n[key] : YAML::Node();
+    return given.IsDefined() && given.IsScalar() ? given.Scalar() : num(v);
+  }
+
   void check_need(const YAML::Node& n, const std::string& path, const Need& need) {
     if (!(need.max > need.min)) {
-      r_.error(n, path, fmt::format("found max {} <= min {}", num(need.max), num(need.min)),
+      r_.error(n, path,
+               fmt::format("found max {} <= min {}", written(n, "max", need.max),
+                           written(n, "min", need.min)),
                "max > min");
     } else if (need.homeostasis < need.min || need.homeostasis > need.max) {
-      r_.error(n, path, fmt::format("found homeostasis {}", num(need.homeostasis)),
+      r_.error(n, path, fmt::format("found homeostasis {}", written(n, "homeostasis", need.homeostasis)),
                fmt::format("a level within [min, max] = [{}, {}]", num(need.min), num(need.max)));
     }
   }
@@ -289,7 +310,7 @@ class WorldParser {
     const std::size_t errors = diagnostics_.size();
     Station& st = cfg_.stations.back();
     if (n["name"].IsDefined()) {
-      if (const auto v = r_.string(n["name"], child(path, "name"))) st.name = *v;
+      if (const auto v = r_.safe_name(n["name"], child(path, "name"), "station name")) st.name = *v;
     }
     read_corner(n, path, st);
     read_block_size(n, path, st);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/safe_name.hpp"
 
 namespace mindgraph::grid::detail {
 
@@ -130,6 +131,21 @@ class YamlReader {
   }
 
   /// A list of exactly two integers, e.g. `[x, y]`.
+  /// A name that heads CSV columns of the run's files (a station's, a need's): a string
+  /// of the safe set (mindgraph/safe_name.hpp), else reported.
+  std::optional<std::string> safe_name(const YAML::Node& n, const std::string& path,
+                                       const std::string& what) {
+    const auto s = string(n, path);
+    if (!s) return std::nullopt;
+    if (const std::string why = safe_name_problem(*s); !why.empty()) {
+      error(n, path, what + " " + quoted_name(*s) + " " + why +
+                         " (it heads columns of the run's CSV files)",
+            std::string("a name of ") + kSafeNameRule);
+      return std::nullopt;
+    }
+    return s;
+  }
+
   std::optional<std::pair<int, int>> int_pair(const YAML::Node& n, const std::string& path,
                                               const std::string& expected) {
     if (!n.IsSequence() || n.size() != 2) {

@@ -26,6 +26,7 @@ struct RunRequest {
                            // checkpoint); options not given are the checkpoint's, options
                            // given must agree with it. ARCH may be empty then.
   bool force = false;      // run even when the estimate is beyond the limits
+  bool allow_plugins = false;  // --allow-plugins: consent to any plugin the file lists
 };
 
 struct RunSummary {

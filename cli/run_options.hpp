@@ -22,6 +22,9 @@ inline void add_run_options(CLI::App& sub, mindgraph::experiment::RunRequest& r)
                  "write a checkpoint every K training episodes (default 1000; 0: none; "
                  "docs/robustness.md)")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--record", r.record,
+                 "record these memories too: NAME[,NAME...], NAME[i] for an element, "
+                 "NAME:min+max for the training aggregates (docs/outputs.md)");
   sub.add_flag("--force", r.force,
                "run even when the estimate of time, disk or memory is beyond the limits");
 }

@@ -25,6 +25,8 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   sub->add_option("--test-max-steps", request->test_max_steps, "steps per test (default 8000)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
+  sub->add_option("--record", request->record,
+                  "record these memories per test step: NAME[,NAME...] (docs/outputs.md)");
   return cli::Action{sub, [request] {
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 using state_io::get;
 using state_io::put;
 
-constexpr std::string_view kMagic = "mindgraph checkpoint 1\n";
+// Version 2 added the recorded training rows (train_record.csv) to the record.
+constexpr std::string_view kMagic = "mindgraph checkpoint 2\n";
 // Anything longer is not a checkpoint this program wrote (and would not fit in memory).
 constexpr std::uint64_t kMaxSection = std::uint64_t{1} << 40;
 
@@ -202,6 +203,8 @@ void put_record(std::ostream& out, const TrainRecord& r) {
   put(out, r.wall_seconds);
   put(out, r.best_reward_per_step);
   state_io::put_dense(out, r.best_weights);
+  put_vector(out, r.recorded_episodes, r.recorded_episodes.size());
+  put_vector(out, r.recorded_values, r.recorded_values.size());
 }
 
 TrainRecord get_record(std::istream& in) {
@@ -229,6 +232,8 @@ TrainRecord get_record(std::istream& in) {
   get(in, r.wall_seconds);
   get(in, r.best_reward_per_step);
   get_resized(in, r.best_weights);
+  r.recorded_episodes = get_vector<std::int64_t>(in);
+  r.recorded_values = get_vector<double>(in);
   return r;
 }
 
@@ -286,6 +291,10 @@ std::string payload_of(const Checkpoint& c) {
 
 }  // namespace
 
+void write_train_record(std::ostream& out, const TrainRecord& record) { put_record(out, record); }
+
+TrainRecord read_train_record(std::istream& in) { return get_record(in); }
+
 std::string checkpoint_path(const std::string& out_dir) {
   return (fs::path(out_dir) / kCheckpointFile).string();
 }
@@ -322,6 +331,8 @@ Checkpoint capture_checkpoint(const CheckpointHeader& header, const Mind& mind,
   c.train.wall_seconds = record.wall_seconds;
   c.train.best_weights = record.best_weights;
   c.train.best_reward_per_step = record.best_reward_per_step;
+  c.train.recorded_episodes = record.recorded_episodes;
+  c.train.recorded_values = record.recorded_values;
   const std::size_t used = record.episodes.size() * record.stations;
   if (record.station_visits.size() < used)
     throw std::logic_error("the training record's station visits are shorter than its episodes");

@@ -5,18 +5,291 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "mindgraph/grid/test_starts.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/recorder.hpp"
+#include "mindgraph/grid/test_starts.hpp"
 
 namespace mindgraph::experiment {
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
+double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
 }  // namespace
 
-GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings)
-    : mind_(mind), world_(world), b_(bindings) {}
+GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings,
+                           ProtocolSettings settings)
+    : mind_(mind), world_(world), b_(bindings), s_(settings) {}
+
+std::int64_t GridProtocol::episodes_done() const {
+  switch (phase_) {
+    case Phase::Train: return static_cast<std::int64_t>(train_.episodes.size());
+    case Phase::Test: return static_cast<std::int64_t>(test_.tests.size());
+    case Phase::Done: return 0;
+  }
+  return 0;
+}
+
+std::int64_t GridProtocol::episodes_planned() const {
+  switch (phase_) {
+    case Phase::Train: return s_.episodes;
+    case Phase::Test: return s_.test_episodes;
+    case Phase::Done: return 0;
+  }
+  return 0;
+}
+
+void GridProtocol::restart(const ProtocolSettings& settings, Phase phase) {
+  s_ = settings;
+  phase_ = phase;
+  phase_started_ = false;
+  in_episode_ = false;
+  resumed_ = false;
+  t_ = 0;
+  if (phase == Phase::Train) {
+    train_ = TrainRecord{};
+    wall_before_ = 0;
+  }
+  if (phase != Phase::Done) test_ = TestRecord{};
+}
+
+void GridProtocol::resume_training(TrainRecord rec) {
+  const std::size_t n_stations = world_.stations.size();
+  const std::size_t cells = static_cast<std::size_t>(world_.width) * world_.height;
+  const auto first = static_cast<std::int64_t>(rec.episodes.size());
+  if (first > s_.episodes || rec.stations != n_stations || rec.cell_visits.size() != cells ||
+      rec.station_visits.size() != static_cast<std::size_t>(first) * n_stations ||
+      rec.best_weights.rows() != b_.weights->value.rows() ||
+      rec.best_weights.cols() != b_.weights->value.cols())
+    throw std::invalid_argument(fmt::format(
+        "the training record to continue ({} episodes, {} stations, {} cells) does not fit "
+        "this run ({} episodes, {} stations, {} cells)",
+        first, rec.stations, rec.cell_visits.size(), s_.episodes, n_stations, cells));
+  train_ = std::move(rec);
+  train_.interrupted = false;
+  wall_before_ = train_.wall_seconds;
+  phase_ = Phase::Train;
+  phase_started_ = false;
+  in_episode_ = false;
+  resumed_ = true;
+}
+
+void GridProtocol::skip_training() {
+  if (phase_ != Phase::Train) return;
+  if (in_episode_) throw std::logic_error("skip_training() in the middle of an episode");
+  phase_ = Phase::Test;
+  phase_started_ = false;
+}
+
+void GridProtocol::begin_phase() {
+  CycleContext& ctx = mind_.context();
+  mind_.set_wall_clock(false);  // nobody reads wall stamps in a run; saves a clock per cycle
+  phase_t0_ns_ = now_ns();
+  if (phase_ == Phase::Train) {
+    const std::size_t n_stations = world_.stations.size();
+    if (!resumed_) {
+      train_ = TrainRecord{};
+      train_.stations = n_stations;
+      train_.cell_visits.assign(static_cast<std::size_t>(world_.width) * world_.height, 0);
+      train_.best_weights = b_.weights->value;
+      wall_before_ = 0;
+    }
+    train_.episodes.reserve(static_cast<std::size_t>(s_.episodes));
+    train_.station_visits.resize(static_cast<std::size_t>(s_.episodes) * n_stations, 0);
+    ctx.learning = true;
+    ctx.exploring = true;
+    ctx.episodes_planned = s_.episodes;
+    if (recorder_) recorder_->begin_train(s_.episodes);
+  } else {
+    test_ = TestRecord{};
+    ctx.learning = false;
+    ctx.exploring = false;
+    ctx.episodes_planned = s_.test_episodes;
+    if (trace_) trace_->write("test,step,x,y,action,energy,drive,reward\n");
+    if (recorder_) recorder_->begin_test();
+  }
+  phase_started_ = true;
+}
+
+void GridProtocol::begin_episode() {
+  grid::GridState& state = b_.world->value;
+  t_ = 0;
+  if (phase_ == Phase::Train) {
+    const auto e = static_cast<std::int64_t>(train_.episodes.size());
+    mind_.begin_episode();
+    grid::reset(world_, state, mind_.rng());
+    b_.world->touch();
+    mind_.settle(*b_.world);
+    row_ = EpisodeRow{};
+    row_.epsilon = b_.epsilon ? b_.epsilon->value : 0.0;
+    station_row_ = train_.station_visits.data() + e * static_cast<std::int64_t>(train_.stations);
+    discount_ = 1.0;
+  } else {
+    const auto i = static_cast<std::int64_t>(test_.tests.size());
+    const auto [x, y] = grid::kTestStarts[static_cast<std::size_t>(i) % grid::kTestStarts.size()];
+    mind_.begin_episode();
+    grid::place_at_homeostasis(world_, state, x, y);
+    b_.world->touch();
+    mind_.settle(*b_.world);
+    test_row_ = TestRow{};
+    test_row_.test = static_cast<int>(i);
+    test_row_.start_x = x;
+    test_row_.start_y = y;
+    test_row_.station_visits.assign(world_.stations.size(), 0);
+    drive_sum_ = 0;
+    row_ = EpisodeRow{};
+  }
+  in_episode_ = true;
+}
+
+inline void GridProtocol::notify_cycle() const {
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->cycle) f(mind_);
+}
+
+inline bool GridProtocol::cycle() {
+  const grid::GridState& state = b_.world->value;
+  mind_.step();
+  ++t_;
+  if (phase_ == Phase::Train) {
+    ++train_.cell_visits[static_cast<std::size_t>(state.x * world_.height + state.y)];
+    if (state.station >= 0) ++station_row_[state.station];
+    const double reward = b_.reward->value;
+    row_.reward += reward;
+    row_.discounted_reward += discount_ * reward;
+    discount_ *= b_.gamma;
+    if (b_.reward_want) row_.reward_want += b_.reward_want->value;
+    if (b_.reward_like) row_.reward_like += b_.reward_like->value;
+    if (recorder_) recorder_->train_step();
+  } else {
+    if (state.station >= 0) ++test_row_.station_visits[static_cast<std::size_t>(state.station)];
+    drive_sum_ += b_.drive->value;
+    row_.reward += b_.reward->value;
+    if (trace_) {
+      fmt::format_to(std::back_inserter(trace_buffer_), "{},{},{},{},{},{},{},{}\n",
+                     test_row_.test, t_, state.x, state.y, b_.action->value, state.energy(),
+                     b_.drive->value, b_.reward->value);
+      if (trace_buffer_.size() > (1 << 20)) flush_trace();
+    }
+    if (recorder_) recorder_->test_step(test_row_.test, t_);
+  }
+  notify_cycle();
+  const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
+  return state.dead || t_ >= limit;
+}
+
+void GridProtocol::flush_trace() {
+  if (trace_ && !trace_buffer_.empty()) trace_->write(trace_buffer_);
+  trace_buffer_.clear();
+}
+
+void GridProtocol::end_episode() {
+  const grid::GridState& state = b_.world->value;
+  in_episode_ = false;
+  last_ = EpisodeStats{};
+  last_.phase = phase_;
+  last_.steps = t_;
+  last_.died = state.dead;
+  if (phase_ == Phase::Train) {
+    row_.steps = t_;
+    row_.died = state.dead;
+    if (!b_.reward_want) row_.reward_want = row_.reward;
+    train_.total_steps += t_;
+    mind_.end_episode();
+    last_.episode = static_cast<std::int64_t>(train_.episodes.size());
+    train_.episodes.push_back(row_);
+    const double per_step = t_ > 0 ? row_.reward / static_cast<double>(t_) : row_.reward;
+    if (per_step > train_.best_reward_per_step) {
+      train_.best_reward_per_step = per_step;
+      train_.best_weights = b_.weights->value;  // same shape: no allocation
+    }
+    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
+    if (recorder_) recorder_->end_train_episode(last_.episode);
+    last_.reward = row_.reward;
+    last_.discounted_reward = row_.discounted_reward;
+    last_.reward_want = row_.reward_want;
+    last_.reward_like = row_.reward_like;
+    last_.epsilon = row_.epsilon;
+  } else {
+    test_row_.steps = t_;
+    test_row_.mean_drive = t_ > 0 ? drive_sum_ / static_cast<double>(t_) : 0.0;
+    test_row_.final_energy = state.energy();
+    mind_.end_episode();
+    last_.episode = test_row_.test;
+    last_.reward = row_.reward;
+    last_.mean_drive = test_row_.mean_drive;
+    last_.final_energy = test_row_.final_energy;
+    test_.tests.push_back(std::move(test_row_));
+  }
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->episode) f(last_);
+  const bool phase_over = phase_ == Phase::Train
+                              ? static_cast<std::int64_t>(train_.episodes.size()) >= s_.episodes
+                              : static_cast<std::int64_t>(test_.tests.size()) >= s_.test_episodes;
+  if (phase_over) end_phase();
+}
+
+void GridProtocol::end_phase() {
+  const Phase ended = phase_;
+  if (ended == Phase::Train) {
+    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
+    phase_ = Phase::Test;
+  } else {
+    flush_trace();
+    test_.wall_seconds = seconds_since(phase_t0_ns_);
+    phase_ = Phase::Done;
+  }
+  phase_started_ = false;
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->phase) f(ended);
+}
+
+bool GridProtocol::step() {
+  if (phase_ == Phase::Done) return false;
+  if (!in_episode_) {
+    if (!phase_started_) begin_phase();
+    if (episodes_done() >= episodes_planned()) {  // an empty phase
+      end_phase();
+      return false;
+    }
+    begin_episode();
+  }
+  const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
+  if (t_ >= limit || cycle()) {
+    end_episode();
+    return true;
+  }
+  return false;
+}
+
+bool GridProtocol::run_episode() {
+  while (phase_ != Phase::Done) {
+    if (!in_episode_) {
+      if (!phase_started_) begin_phase();
+      if (episodes_done() >= episodes_planned()) {
+        end_phase();
+        continue;
+      }
+      begin_episode();
+    }
+    const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
+    if (t_ < limit)
+      while (!cycle()) {
+      }
+    end_episode();
+    return true;
+  }
+  return false;
+}
+
+void GridProtocol::save_state(std::ostream& out) const { write_train_record(out, train_); }
+
+void GridProtocol::load_state(std::istream& in) { resume_training(read_train_record(in)); }
+
+// --- whole phases ---------------------------------------------------------------------------
 
 TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
                                 const std::atomic<bool>* stop) {
@@ -27,153 +300,57 @@ TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& pro
 
 TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
                                 const TrainHooks& hooks) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::atomic<bool>* stop = hooks.stop;
-  TrainRecord rec;
-  const std::size_t n_stations = world_.stations.size();
-  const std::size_t cells = static_cast<std::size_t>(world_.width) * world_.height;
-  std::int64_t first = 0;
-  double wall_before = 0;
-  if (hooks.resume_from != nullptr) {
-    rec = std::move(*hooks.resume_from);
-    first = static_cast<std::int64_t>(rec.episodes.size());
-    wall_before = rec.wall_seconds;
-    if (first > s.episodes || rec.stations != n_stations || rec.cell_visits.size() != cells ||
-        rec.station_visits.size() != static_cast<std::size_t>(first) * n_stations ||
-        rec.best_weights.rows() != b_.weights->value.rows() ||
-        rec.best_weights.cols() != b_.weights->value.cols())
-      throw std::invalid_argument(fmt::format(
-          "the training record to continue ({} episodes, {} stations, {} cells) does not fit "
-          "this run ({} episodes, {} stations, {} cells)",
-          first, rec.stations, rec.cell_visits.size(), s.episodes, n_stations, cells));
-    rec.interrupted = false;
-  } else {
-    rec.stations = n_stations;
-    rec.cell_visits.assign(cells, 0);
-    rec.best_weights = b_.weights->value;
-  }
-  rec.episodes.reserve(static_cast<std::size_t>(s.episodes));
-  rec.station_visits.resize(static_cast<std::size_t>(s.episodes) * n_stations, 0);
+  restart(s, Phase::Train);
+  if (hooks.resume_from != nullptr) resume_training(std::move(*hooks.resume_from));
+  const std::int64_t first = static_cast<std::int64_t>(train_.episodes.size());
   const auto checkpoint = [&] {
     if (!hooks.checkpoint) return;
-    rec.wall_seconds = wall_before + seconds_since(t0);
-    hooks.checkpoint(rec);
+    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
+    hooks.checkpoint(train_);
   };
-
-  CycleContext& ctx = mind_.context();
-  ctx.learning = true;
-  ctx.exploring = true;
-  ctx.episodes_planned = s.episodes;
-  mind_.set_wall_clock(false);  // nobody reads wall stamps in a run; saves a clock per cycle
-  grid::GridState& state = b_.world->value;
-  const double& reward = b_.reward->value;
-  const double* want = b_.reward_want ? &b_.reward_want->value : nullptr;
-  const double* like = b_.reward_like ? &b_.reward_like->value : nullptr;
-  const std::int64_t height = world_.height;
-
+  begin_phase();
   const std::int64_t every = hooks.checkpoint_every;
   // A fresh run checkpoints before its first episode too: the run's identity is on disk
   // from the start, so `--resume DIR` alone works however early the run was killed.
   if (every > 0 && hooks.resume_from == nullptr) checkpoint();
   for (std::int64_t e = first; e < s.episodes; ++e) {
-    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      rec.interrupted = true;
+    if (hooks.stop != nullptr && hooks.stop->load(std::memory_order_relaxed)) {
+      train_.interrupted = true;
       checkpoint();
       break;
     }
     if (every > 0 && e > first && e % every == 0) checkpoint();
-    mind_.begin_episode();
-    grid::reset(world_, state, mind_.rng());
-    b_.world->touch();
-    mind_.settle(*b_.world);
-    EpisodeRow row;
-    row.epsilon = b_.epsilon ? b_.epsilon->value : 0.0;
-    std::int64_t* station_row = rec.station_visits.data() + e * static_cast<std::int64_t>(n_stations);
-    double discount = 1.0;
-    std::int64_t t = 0;
-    while (t < s.max_steps) {
-      mind_.step();
-      ++t;
-      ++rec.cell_visits[static_cast<std::size_t>(state.x * height + state.y)];
-      if (state.station >= 0) ++station_row[state.station];
-      row.reward += reward;
-      row.discounted_reward += discount * reward;
-      discount *= b_.gamma;
-      if (want) row.reward_want += *want;
-      if (like) row.reward_like += *like;
-      if (state.dead) break;
-    }
-    row.steps = t;
-    row.died = state.dead;
-    if (!want) row.reward_want = row.reward;
-    rec.total_steps += t;
-    mind_.end_episode();
-    rec.episodes.push_back(row);
-    const double per_step = t > 0 ? row.reward / static_cast<double>(t) : row.reward;
-    if (per_step > rec.best_reward_per_step) {
-      rec.best_reward_per_step = per_step;
-      rec.best_weights = b_.weights->value;  // same shape: no allocation
-    }
-    if (progress && (e % 64 == 63 || e + 1 == s.episodes)) progress(e + 1, s.episodes, rec.total_steps);
+    run_episode();
+    if (progress && (e % 64 == 63 || e + 1 == s.episodes))
+      progress(e + 1, s.episodes, train_.total_steps);
   }
-  if (!rec.interrupted && first < s.episodes && every > 0) checkpoint();  // training complete
-  rec.wall_seconds = wall_before + seconds_since(t0);
-  return rec;
+  if (s.episodes == first && phase_ == Phase::Train) end_phase();  // nothing left to run
+  if (!train_.interrupted && first < s.episodes && every > 0) checkpoint();  // complete
+  train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
+  return train_;
 }
 
 TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace,
                               const std::atomic<bool>* stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  TestRecord rec;
-  CycleContext& ctx = mind_.context();
-  ctx.learning = false;
-  ctx.exploring = false;
-  ctx.episodes_planned = s.test_episodes;
-  grid::GridState& state = b_.world->value;
-  fmt::memory_buffer buffer;
-  if (trace) trace->write("test,step,x,y,action,energy,drive,reward\n");
+  s_ = s;
+  phase_ = Phase::Test;
+  phase_started_ = false;
+  in_episode_ = false;
+  AtomicFile* const saved_trace = trace_;
+  trace_ = trace;
+  begin_phase();
   for (std::int64_t i = 0; i < s.test_episodes; ++i) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      rec.interrupted = true;
+      test_.interrupted = true;
+      flush_trace();
       break;
     }
-    const auto [x, y] = grid::kTestStarts[static_cast<std::size_t>(i) % grid::kTestStarts.size()];
-    mind_.begin_episode();
-    grid::place_at_homeostasis(world_, state, x, y);
-    b_.world->touch();
-    mind_.settle(*b_.world);
-    TestRow row;
-    row.test = static_cast<int>(i);
-    row.start_x = x;
-    row.start_y = y;
-    row.station_visits.assign(world_.stations.size(), 0);
-    double drive_sum = 0;
-    std::int64_t t = 0;
-    while (t < s.test_max_steps) {
-      mind_.step();
-      ++t;
-      if (state.station >= 0) ++row.station_visits[static_cast<std::size_t>(state.station)];
-      drive_sum += b_.drive->value;
-      if (trace) {
-        fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{}\n", i, t, state.x,
-                       state.y, b_.action->value, state.energy(), b_.drive->value,
-                       b_.reward->value);
-        if (buffer.size() > (1 << 20)) {
-          trace->write(std::string_view(buffer.data(), buffer.size()));
-          buffer.clear();
-        }
-      }
-      if (state.dead) break;
-    }
-    row.steps = t;
-    row.mean_drive = t > 0 ? drive_sum / static_cast<double>(t) : 0.0;
-    row.final_energy = state.energy();
-    mind_.end_episode();
-    rec.tests.push_back(std::move(row));
+    run_episode();
   }
-  if (trace) trace->write(std::string_view(buffer.data(), buffer.size()));
-  rec.wall_seconds = seconds_since(t0);
-  return rec;
+  if (s.test_episodes == 0) end_phase();
+  test_.wall_seconds = seconds_since(phase_t0_ns_);
+  trace_ = saved_trace;
+  return test_;
 }
 
 }  // namespace mindgraph::experiment

@@ -15,21 +15,16 @@
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/estimate.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/progress.hpp"
+#include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
 
 namespace mindgraph::experiment {
 namespace {
 namespace fs = std::filesystem;
-
-const grid::GridWorldConfig& grid_world_of(const Mind& mind, const Architecture& arch) {
-  if (const auto* w = mind.find_service<grid::GridWorldConfig>()) return *w;
-  throw InputError(Diagnostic{arch.locate("world"),
-                              "the grid_episodic run protocol needs a grid world",
-                              "world: {type: grid, ...}", {}});
-}
 
 /// The layout of the codelet writing the learner's features, for weight-file messages.
 std::string feature_layout_text(const Mind& mind, const grid::GridWorldConfig& world,
@@ -80,6 +75,7 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
 void remove_stale_temporaries(const fs::path& out) {
   static const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
                                          "train_station_visits.csv", "test.csv", "test_trace.csv",
+                                         "train_record.csv", "test_record.csv",
                                          "weights_last.csv", "weights_best.csv", kCheckpointFile};
   for (const char* name : kOutputs) {
     std::error_code ec;
@@ -93,25 +89,39 @@ std::string default_out_dir(const std::string& name, std::uint64_t seed) {
 }
 
 namespace {
-/// The architecture's `run:` settings, with what the request (the command line) overrides.
-ProtocolSettings settings_of(const RunRequest& req, const Architecture& arch) {
-  ProtocolSettings s = settings_from(arch);
-  if (req.seed) s.seed = *req.seed;
-  if (req.episodes) s.episodes = *req.episodes;
-  if (req.max_steps) s.max_steps = *req.max_steps;
-  if (req.test_episodes) s.test_episodes = *req.test_episodes;
-  if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
-  return s;
+/// What the request (the command line) sets of the experiment: --set, --seed, --record and
+/// the protocol keys given as flags (--episodes ...), checked against the protocol's
+/// manifest like the file's own `run:` values.
+ExperimentOptions options_of(const RunRequest& req) {
+  ExperimentOptions o;
+  o.overrides = req.overrides;
+  o.seed = req.seed;
+  o.record = req.record;
+  const auto flag = [&](const char* key, const std::optional<std::int64_t>& v) {
+    if (v) o.run_values.emplace_back(key, std::to_string(*v));
+  };
+  flag("episodes", req.episodes);
+  flag("max_steps", req.max_steps);
+  flag("test_episodes", req.test_episodes);
+  flag("test_max_steps", req.test_max_steps);
+  return o;
+}
+
+/// The run folder is the grid_episodic protocol's output contract (docs/outputs.md).
+GridProtocol& grid_protocol_of(Experiment& exp) {
+  if (auto* p = dynamic_cast<GridProtocol*>(&exp.protocol())) return *p;
+  throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
+                              "protocol '" + exp.run_config().protocol +
+                                  "' has no run folder writer in this version",
+                              "run.protocol: grid_episodic", {}});
 }
 }  // namespace
 
 RunEstimate estimate_request(const RunRequest& req) {
-  const Architecture arch = load_architecture(req.architecture, req.overrides);
-  const ProtocolSettings s = settings_of(req, arch);
-  std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
-  const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
-  const Bindings b = resolve_bindings(*mind, arch);
-  return estimate_run(s, world, static_cast<double>(b.weights->value.size()),
+  Experiment exp(req.architecture, options_of(req));
+  const GridProtocol& protocol = grid_protocol_of(exp);
+  return estimate_run(protocol.settings(), protocol.world(),
+                      static_cast<double>(protocol.bindings().weights->value.size()),
                       req.weights_file.empty(),
                       req.checkpoint_every.value_or(kDefaultCheckpointEvery));
 }
@@ -194,16 +204,20 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
                                 "--checkpoint-every is " + std::to_string(checkpoint_every),
                                 "a number of episodes >= 0 (0: no checkpoints)", {}});
 
-  const Architecture arch = load_architecture(req.architecture, req.overrides);
-  const ProtocolSettings s = settings_of(req, arch);
+  Experiment exp(req.architecture, options_of(req));
+  exp.stop_when(stop);
+  const Architecture& arch = exp.architecture();
+  GridProtocol& protocol = grid_protocol_of(exp);
+  const ProtocolSettings s = protocol.settings();
   const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
   const std::string architecture_text = architecture_json.dump();
   if (checkpoint)
     check_same_run(checkpoint->header, checkpoint_file, req.architecture, architecture_text, s);
 
-  std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
-  const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
-  const Bindings b = resolve_bindings(*mind, arch);
+  Mind* mind = &exp.mind();
+  const grid::GridWorldConfig& world = protocol.world();
+  const Bindings& b = protocol.bindings();
+  Recorder& recorder = exp.recorder();
   if (evaluating) {
     Matrix& w = b.weights->value;
     w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()),
@@ -255,9 +269,10 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
 
   const std::string command = evaluating ? "evaluate" : "run";
   auto info = run_json(command, arch, s, world, false);
+  info["protocol"] = exp.run_config().protocol;
+  if (!recorder.empty()) info["record"] = recorder.test_columns();
   write_json((out / "run.json").string(), info);
 
-  GridProtocol protocol(*mind, world, b);
   TrainRecord train;
   if (!evaluating) {
     Progress bar("train", req.progress);
@@ -267,10 +282,24 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     if (checkpoint_every > 0) {
       hooks.checkpoint = [&](const TrainRecord& record) {
         header.wall_seconds = wall_before + elapsed();
-        write_checkpoint(checkpoint_file, capture_checkpoint(header, *mind, record));
+        Checkpoint c = capture_checkpoint(header, *mind, record);
+        c.train.recorded_episodes = recorder.train_episodes();
+        c.train.recorded_values = recorder.train_values();
+        write_checkpoint(checkpoint_file, c);
       };
     }
-    if (checkpoint) hooks.resume_from = &checkpoint->train;
+    if (checkpoint) {
+      hooks.resume_from = &checkpoint->train;
+      try {
+        recorder.restore_train(checkpoint->train.recorded_episodes,
+                               checkpoint->train.recorded_values);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(Diagnostic{{checkpoint_file, 0, 0, {}},
+                                    std::string("the checkpoint does not fit this run: ") +
+                                        e.what(),
+                                    "a checkpoint of this run (delete it to start again)", {}});
+      }
+    }
     try {
       train = protocol.train(
           s,
@@ -288,17 +317,26 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     write_train_csv((out / "train.csv").string(), train);
     write_train_visits_csv((out / "train_visits.csv").string(), train, world);
     write_train_station_visits_csv((out / "train_station_visits.csv").string(), train, world);
+    if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
     grid::write_weights((out / "weights_last.csv").string(), b.weights->value);
     grid::write_weights((out / "weights_best.csv").string(), train.best_weights);
   }
   TestRecord test;
   if (!train.interrupted) {
     AtomicFile trace((out / "test_trace.csv").string());
+    std::optional<AtomicFile> record_file;
+    if (!recorder.empty()) {
+      record_file.emplace((out / "test_record.csv").string());
+      recorder.set_test_sink(&*record_file);
+    }
     test = protocol.test(s, &trace, stop);
+    recorder.flush_test();
+    recorder.set_test_sink(nullptr);
     if (!test.interrupted) {
       trace.commit();
+      if (record_file) record_file->commit();
       write_test_csv((out / "test.csv").string(), test, world);
-    }  // else the trace's temporary is removed: no test file of a partial test phase
+    }  // else the temporaries are removed: no test file of a partial test phase
   }
 
   summary.train_steps = train.total_steps;

@@ -1,52 +1,19 @@
-// The `run:` section and its bindings, checked with locations (file, line, YAML path).
+// The protocol `grid_episodic`: its manifest (run: keys and roles), its registration, and
+// the typed views of a resolved `run:` section (settings, bindings).
 #include <yaml-cpp/yaml.h>
 
 #include "mindgraph/architecture.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::experiment {
 namespace {
 
-void read_count(const Architecture& arch, const char* key, std::int64_t& out, Diagnostics& d) {
-  const YAML::Node node = arch.run ? arch.run[key] : YAML::Node();
-  if (!node || node.IsNull()) return;
-  std::int64_t v = 0;
-  if (!node.IsScalar() || !YAML::convert<std::int64_t>::decode(node, v) || v < 0) {
-    d.error(arch.locate(std::string("run.") + key),
-            "run." + std::string(key) + " is '" + (node.IsScalar() ? node.Scalar() : "?") + "'",
-            "a whole number >= 0");
-    return;
-  }
-  out = v;
-}
-
-template <class T>
-MemoryOf<T>* bind(Mind& mind, const Architecture& arch, const std::string& role, bool required,
-                  Diagnostics& d) {
-  std::string name = role;
-  const std::string path = "run.bindings." + role;
-  if (arch.run && arch.run["bindings"] && arch.run["bindings"][role])
-    name = arch.run["bindings"][role].as<std::string>();
-  Memory* m = mind.find_memory(name);
-  if (m == nullptr) {
-    if (required)
-      d.error(arch.locate(arch.run && arch.run["bindings"] && arch.run["bindings"][role]
-                              ? path
-                              : std::string("run")),
-              "the run protocol needs a memory for role '" + role + "' (memory '" + name +
-                  "' does not exist)",
-              "run: {bindings: {" + role + ": MEMORY}} naming a memory of type " +
-                  TypeRegistry::global().name_of(typeid(T)));
-    return nullptr;
-  }
-  if (m->is_container() || m->type().index != std::type_index(typeid(T))) {
-    d.error(arch.locate(path),
-            "memory '" + name + "' bound to role '" + role + "' holds " + m->type().name +
-                (m->is_container() ? " (a container)" : ""),
-            "a plain memory of type " + TypeRegistry::global().name_of(typeid(T)));
-    return nullptr;
-  }
-  return static_cast<MemoryOf<T>*>(m);
+ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
+  ParamSpec k{std::move(name), ParamType::Int, ParamValue{def}};
+  k.min = 0;
+  k.doc = std::move(doc);
+  return k;
 }
 
 /// The learner's gamma: the `gamma` parameter of the codelet that writes the weights.
@@ -67,34 +34,87 @@ double learner_gamma(const Mind& mind, const Memory* weights) {
 
 }  // namespace
 
-ProtocolSettings settings_from(const Architecture& arch) {
+const ProtocolManifest& grid_episodic_manifest() {
+  static const ProtocolManifest m = [] {
+    ProtocolManifest p;
+    p.name = "grid_episodic";
+    p.doc =
+        "The paper's protocol (docs/model.md, \"Protocol\"): a training phase of episodes from "
+        "random starts (epsilon-greedy, learning), then a test phase from the 50 fixed starts "
+        "at homeostasis (greedy, no learning). Writes train.csv, train_visits.csv, "
+        "train_station_visits.csv, test.csv, test_trace.csv and the weights "
+        "(docs/outputs.md).";
+    p.world = "grid";
+    p.add_key(count_key("episodes", 25000, "training episodes"))
+        .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
+        .add_key(count_key("test_episodes", 50,
+                           "test episodes (the 50 fixed starts, cycled beyond 50)"))
+        .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
+        .add_key(count_key("seed", 42, "seed of the run's random stream"))
+        .add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
+                           "training episodes between two checkpoints (0: none; "
+                           "docs/robustness.md)"));
+    p.add_role<grid::GridState>("world", "the grid world's state: reset by the protocol at "
+                                         "each episode's start (declare it external: true)")
+        .add_role<double>("reward", "the reward of each step (summed per episode)")
+        .add_role<double>("reward_want", "M2: the drive-reduction part of the reward", false)
+        .add_role<double>("reward_like", "M2: the liking part of the reward", false)
+        .add_role<double>("drive", "the drive (mean test drive, test_trace.csv)")
+        .add_role<std::int64_t>("action", "the action executed (test_trace.csv)")
+        .add_role<double>("epsilon", "the exploration rate (train.csv)", false)
+        .add_role<Matrix>("weights",
+                          "the learner's weights (weights_last.csv, weights_best.csv; "
+                          "evaluate loads them here); its writer's gamma discounts the reward");
+    return p;
+  }();
+  return m;
+}
+
+ProtocolSettings settings_from(const RunConfig& c) {
   ProtocolSettings s;
-  Diagnostics d;
-  read_count(arch, "episodes", s.episodes, d);
-  read_count(arch, "max_steps", s.max_steps, d);
-  read_count(arch, "test_episodes", s.test_episodes, d);
-  read_count(arch, "test_max_steps", s.test_max_steps, d);
-  std::int64_t seed = static_cast<std::int64_t>(s.seed);
-  read_count(arch, "seed", seed, d);
-  s.seed = static_cast<std::uint64_t>(seed);
-  d.throw_if_any();
+  s.episodes = c.integer("episodes");
+  s.max_steps = c.integer("max_steps");
+  s.test_episodes = c.integer("test_episodes");
+  s.test_max_steps = c.integer("test_max_steps");
+  s.seed = static_cast<std::uint64_t>(c.integer("seed"));
   return s;
 }
 
-Bindings resolve_bindings(Mind& mind, const Architecture& arch) {
+ProtocolSettings settings_from(const Architecture& arch) {
   Diagnostics d;
-  Bindings b;
-  b.world = bind<grid::GridState>(mind, arch, "world", true, d);
-  b.reward = bind<double>(mind, arch, "reward", true, d);
-  b.reward_want = bind<double>(mind, arch, "reward_want", false, d);
-  b.reward_like = bind<double>(mind, arch, "reward_like", false, d);
-  b.drive = bind<double>(mind, arch, "drive", true, d);
-  b.action = bind<std::int64_t>(mind, arch, "action", true, d);
-  b.epsilon = bind<double>(mind, arch, "epsilon", false, d);
-  b.weights = bind<Matrix>(mind, arch, "weights", true, d);
+  const RunConfig c = check_run_section(arch, nullptr, d);
   d.throw_if_any();
+  return settings_from(c);
+}
+
+Bindings bindings_from(const Mind& mind, const RunConfig& c) {
+  Bindings b;
+  b.world = c.bound<grid::GridState>("world");
+  b.reward = c.bound<double>("reward");
+  b.reward_want = c.bound<double>("reward_want");
+  b.reward_like = c.bound<double>("reward_like");
+  b.drive = c.bound<double>("drive");
+  b.action = c.bound<std::int64_t>("action");
+  b.epsilon = c.bound<double>("epsilon");
+  b.weights = c.bound<Matrix>("weights");
   b.gamma = learner_gamma(mind, b.weights);
   return b;
 }
+
+Bindings resolve_bindings(Mind& mind, const Architecture& arch) {
+  return bindings_from(mind, resolve_run_config(arch, mind));
+}
+
+namespace {
+const ProtocolRegistration grid_episodic_registration{ProtocolType{
+    grid_episodic_manifest(), true,
+    [](Mind& mind, const RunConfig& config) -> std::unique_ptr<Protocol> {
+      const auto* world = mind.find_service<grid::GridWorldConfig>();
+      if (world == nullptr)
+        throw std::logic_error("protocol grid_episodic: the mind has no grid world");
+      return std::make_unique<GridProtocol>(mind, *world, bindings_from(mind, config),
+                                            settings_from(config));
+    }}};
+}  // namespace
 
 }  // namespace mindgraph::experiment

@@ -1,6 +1,7 @@
 // Building a Mind from a checked plan, and the loader's public entry points.
 #include <set>
 
+#include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -136,7 +137,10 @@ std::vector<Diagnostic> validate_architecture(const std::string& file,
   if (!arch) return detail::ordered(problems.items(), {file});
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   const detail::Plan plan = detail::make_plan(*arch, problems, !plugins_ok);
-  detail::build_from_plan(plan, *arch, 42, problems);
+  const auto mind = detail::build_from_plan(plan, *arch, 42, problems);
+  // The sections of the layers above (run:, record:) see the mind as far as it was built:
+  // a memory that failed is missing from it (and reported already), not a second error.
+  check_architecture_sections(*arch, mind.get(), problems);
   return detail::ordered(problems.items(), arch->files);
 }
 

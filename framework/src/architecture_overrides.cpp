@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
 
 namespace mindgraph::detail {
@@ -178,7 +179,9 @@ class Setter {
       }
       if (!current.IsDefined() || current.IsNull()) {
         const std::vector<std::string> known = schema_children(here);
+        // The world type and the sections of the layers above check their own keys.
         const bool creatable = full.rfind("world.", 0) == 0 ||
+                               is_architecture_section(full.substr(0, full.find('.'))) ||
                                std::find(known.begin(), known.end(), seg.key) != known.end();
         if (!creatable) {
           std::vector<std::string> candidates = keys_of(map);

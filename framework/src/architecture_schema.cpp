@@ -12,6 +12,7 @@
 #include <set>
 
 #include "architecture_internal.hpp"
+#include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/plugin.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -30,7 +31,7 @@ const std::vector<SchemaKey>& architecture_schema() {
        "Concatenated through extends."},
       {"world", "mapping", "none (no world)",
        "The environment; passed whole to the world type, which checks its other keys."},
-      {"world.type", "string", "grid", "Registered world type."},
+      {"world.type", "string", "required", "Registered world type (`mindgraph worlds` lists them)."},
       {"memories", "mapping", "{}", "Memory declarations, in declaration order."},
       {"memories.<name>", "type name or mapping", "",
        "A memory; `name: double` is short for `name: {type: double}`. `~` removes a "
@@ -78,18 +79,6 @@ const std::vector<SchemaKey>& architecture_schema() {
        "on_change: publish-subscribe, runs only when an input changed."},
       {"codelets.<name>.time_step_ms", "number > 0", "1",
        "Threaded mode: pause between two runs."},
-      {"run", "mapping", "{}", "How `mindgraph run` runs the architecture."},
-      {"run.protocol", "string", "grid_episodic", "The run protocol."},
-      {"run.episodes", "int >= 0", "the protocol's", "Training episodes."},
-      {"run.max_steps", "int >= 0", "the protocol's", "Steps per training episode, at most."},
-      {"run.test_episodes", "int >= 0", "the protocol's", "Test episodes."},
-      {"run.test_max_steps", "int >= 0", "the protocol's", "Steps per test episode, at most."},
-      {"run.seed", "int >= 0", "42", "Seed of the run's random stream."},
-      {"run.checkpoint_every", "int >= 0", "0 (never)", "Episodes between two checkpoints."},
-      {"run.bindings", "mapping", "{}",
-       "Role -> memory name: which memories the protocol uses for its roles (the protocol "
-       "checks the roles, the loader that each memory exists)."},
-      {"run.bindings.<role>", "memory name", "", "The memory bound to a role."},
   };
   return schema;
 }
@@ -127,6 +116,10 @@ bool prefix_matches(const std::vector<std::string>& pattern,
 std::vector<std::string> schema_children(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
   std::vector<std::string> out;
+  // Sections owned by the layers above (run:, record:) are top-level keys too; their
+  // insides are theirs to check.
+  if (concrete.empty())
+    for (const auto& section : architecture_sections()) out.push_back(section.key);
   for (const auto& key : architecture_schema()) {
     const auto pattern = split_dots(key.path);
     if (pattern.size() != concrete.size() + 1 || !prefix_matches(pattern, concrete)) continue;
@@ -137,6 +130,7 @@ std::vector<std::string> schema_children(const std::string& concrete_path) {
 
 bool schema_has(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
+  if (!concrete.empty() && is_architecture_section(concrete.front())) return true;
   for (const auto& key : architecture_schema()) {
     const auto pattern = split_dots(key.path);
     if (pattern.size() == concrete.size() && prefix_matches(pattern, concrete)) return true;
@@ -330,7 +324,6 @@ class Checker {
     check_world();
     check_memories();
     check_codelets();
-    check_run();
     check_unwritten_reads();
     return std::move(plan_);
   }
@@ -427,21 +420,22 @@ class Checker {
       error(at("world"), "world is " + describe(w), "a mapping (world: {type: grid, ...})");
       return;
     }
-    std::string type = "grid";
+    // The framework knows no world type by name: the file says which one it uses.
     const YAML::Node t = find_key(w, "type");
-    if (t.IsDefined()) {
-      auto s = string_at(t, "world.type", "world type");
-      if (!s) return;
-      type = *s;
+    const auto names = WorldRegistry::global().names();
+    const std::string choices = names.empty()
+                                    ? std::string("a registered world type (none is registered)")
+                                    : "one of " + join(names);
+    if (!t.IsDefined()) {
+      error(key_at("world"), "world has no type", "world: {type: NAME, ...} with NAME " + choices);
+      return;
     }
-    const WorldType* wt = WorldRegistry::global().find(type);
+    auto type = string_at(t, "world.type", "world type");
+    if (!type) return;
+    const WorldType* wt = WorldRegistry::global().find(*type);
     if (wt == nullptr) {
-      const auto names = WorldRegistry::global().names();
-      error(t.IsDefined() ? value_at("world.type") : key_at("world"),
-            "unknown world type '" + type + "'" + (t.IsDefined() ? "" : " (the default)"),
-            names.empty() ? std::string("a registered world type (none is registered)")
-                          : "one of " + join(names),
-            did_you_mean(type, names));
+      error(value_at("world.type"), "unknown world type '" + *type + "'", choices,
+            did_you_mean(*type, names));
       return;
     }
     plan_.has_world = true;
@@ -766,42 +760,6 @@ class Checker {
     }
   }
 
-  void check_run() {
-    const YAML::Node run = find_key(doc_, "run");
-    if (!run.IsDefined() || run.IsNull()) return;
-    if (!run.IsMap()) {
-      error(at("run"), "run is " + describe(run), "a mapping (run: {episodes: 100, ...})");
-      return;
-    }
-    check_keys(run, "run", "in run");
-    const YAML::Node protocol = find_key(run, "protocol");
-    if (protocol.IsDefined()) string_at(protocol, "run.protocol", "run.protocol");
-    for (const char* key :
-         {"episodes", "max_steps", "test_episodes", "test_max_steps", "seed", "checkpoint_every"}) {
-      const YAML::Node n = find_key(run, key);
-      if (n.IsDefined()) int_at(n, std::string("run.") + key, std::string("run.") + key, 0);
-    }
-    const YAML::Node bindings = find_key(run, "bindings");
-    if (!bindings.IsDefined() || bindings.IsNull()) return;
-    if (!bindings.IsMap()) {
-      error(at("run.bindings"), "run.bindings is " + describe(bindings),
-            "a mapping: role -> memory name");
-      return;
-    }
-    std::vector<std::string> names;
-    for (const auto& m : plan_.memories) names.push_back(m.name);
-    for (auto it = bindings.begin(); it != bindings.end(); ++it) {
-      if (!it->first.IsScalar()) continue;
-      const std::string role = it->first.Scalar();
-      const std::string path = "run.bindings." + role;
-      auto memory = string_at(it->second, path, "run binding '" + role + "'");
-      if (!memory) continue;
-      if (!memory_index_.count(*memory))
-        error(value_at(path), "run binding '" + role + "' names unknown memory '" + *memory + "'",
-              "a memory declared under memories", did_you_mean(*memory, names));
-    }
-  }
-
   /// A read nobody writes: no writer codelet, no initial value, not external.
   void check_unwritten_reads() {
     std::set<std::string> written;
@@ -875,4 +833,12 @@ Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_fai
 }
 
 }  // namespace detail
+std::string read_param_value(const YAML::Node& node, const ParamSpec& spec, ParamValue& out) {
+  detail::Converted c = detail::convert_param(node, spec);
+  if (!c.value) return c.why;
+  std::string why = spec.check(*c.value);
+  if (why.empty()) out = std::move(*c.value);
+  return why;
+}
+
 }  // namespace mindgraph

@@ -7,6 +7,7 @@
 
 #include "loader_helpers.hpp"
 #include "mindgraph/architecture.hpp"
+#include "mindgraph/architecture_sections.hpp"
 
 using namespace loader_test;
 
@@ -42,7 +43,16 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
     CHECK(documented.emplace(key, cells).second);
   }
   const auto& schema = mindgraph::architecture_schema();
-  CHECK(documented.size() == schema.size());
+  // The sections of the layers above (run:, record:) are documented as `section` rows.
+  const auto sections = mindgraph::architecture_sections();
+  CHECK(documented.size() == schema.size() + sections.size());
+  for (const auto& section : sections) {
+    INFO("section " << section.key);
+    auto it = documented.find(section.key);
+    REQUIRE(it != documented.end());
+    CHECK(it->second[1] == "section");
+    CHECK(it->second[3] == section.doc);
+  }
   for (const auto& key : schema) {
     INFO("schema key " << key.path);
     auto it = documented.find(key.path);
@@ -53,8 +63,9 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
   }
   for (const auto& [key, cells] : documented) {
     INFO("documented key " << key);
-    CHECK(std::any_of(schema.begin(), schema.end(),
-                      [&](const mindgraph::SchemaKey& k) { return k.path == key; }));
+    CHECK((std::any_of(schema.begin(), schema.end(),
+                       [&](const mindgraph::SchemaKey& k) { return k.path == key; }) ||
+           mindgraph::is_architecture_section(key)));
   }
 }
 

@@ -13,7 +13,7 @@
 // it writes are byte for byte those of the uninterrupted run (except run.json's timings).
 //
 // File: "<run folder>/checkpoint.bin", written atomically (AtomicFile). Layout:
-//   line 1   "mindgraph checkpoint 1\n"
+//   line 1   "mindgraph checkpoint 2\n"
 //   u64      length of the header, then the header: JSON text (readable with `strings`)
 //   u64      length of the payload, then the payload (binary, this machine's layout)
 //   u64      FNV-1a 64 of header and payload: a damaged file is detected, not resumed
@@ -65,6 +65,11 @@ struct Checkpoint {
   std::string runtime;  // Mind::save_runtime_state: versions, stamps, pick state, ...
   TrainRecord train;
 };
+
+/// The training record in the checkpoint's binary layout (GridProtocol::save_state).
+void write_train_record(std::ostream& out, const TrainRecord& record);
+/// Reads it back; a damaged record throws std::runtime_error.
+TrainRecord read_train_record(std::istream& in);
 
 std::string checkpoint_path(const std::string& out_dir);
 

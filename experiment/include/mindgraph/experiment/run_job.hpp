@@ -18,6 +18,7 @@ struct RunRequest {
   std::optional<std::int64_t> episodes, max_steps, test_episodes, test_max_steps;
   std::string out_dir;                 // empty: results/<name>/seed<seed>
   std::string weights_file;            // evaluate: test these weights, no training
+  std::string record;                  // --record: values to record, added to record:
   bool progress = false;               // progress bar and the run's estimate on stderr
   // Checkpoints and resume (docs/robustness.md).
   std::optional<std::int64_t> checkpoint_every;  // episodes; 0: none; default 1000 (or the

@@ -1,0 +1,106 @@
+#pragma once
+// An experiment: an architecture, the Mind built from it, the protocol its `run:` section
+// names (checked against the protocol's manifest) and the recorder of its `record:`
+// section. The in-process way to run what `mindgraph run` runs, for C++ programs and the
+// front ends (Python, the live page):
+//
+//   mindgraph::experiment::Experiment exp("architectures/experiments/exp06.yaml",
+//                                         {.run_values = {{"episodes", "200"}}});
+//   exp.on_episode_end([&](const EpisodeStats& e) { ++episodes; });
+//   exp.run();                       // training, then test
+//
+// It advances by a cycle (step), an episode (run_episode) or a phase (run_phase); observers
+// are told after each cycle, at each episode's end and at each phase's end. request_stop()
+// (from an observer, a signal handler's flag or another thread) stops run()/run_phase() at
+// the next episode boundary; calling them again continues. Everything runs on the caller's
+// thread. Files are written by RunJob (run_job.hpp), which runs an Experiment into a folder.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/experiment/protocol.hpp"
+#include "mindgraph/experiment/recorder.hpp"
+
+namespace mindgraph::experiment {
+
+struct ExperimentOptions {
+  std::vector<std::string> overrides;  // "path=value", as --set
+  std::optional<std::uint64_t> seed;   // default: run.seed
+  /// `run:` keys set from outside the file (the CLI's --episodes ...): (key, value as YAML),
+  /// checked against the protocol's manifest like the file's own values.
+  std::vector<std::pair<std::string, std::string>> run_values;
+  std::string record;  // --record: comma-separated values, added to the file's record:
+};
+
+class Experiment {
+ public:
+  /// Loads the architecture (with options.overrides), checks its `run:` and `record:`
+  /// sections, builds the mind and the protocol. Bad input: InputError with every problem.
+  explicit Experiment(const std::string& architecture_file, ExperimentOptions options = {});
+  explicit Experiment(Architecture architecture, ExperimentOptions options = {});
+  ~Experiment();
+  Experiment(const Experiment&) = delete;
+  Experiment& operator=(const Experiment&) = delete;
+
+  const Architecture& architecture() const { return arch_; }
+  Mind& mind() { return *mind_; }
+  const Mind& mind() const { return *mind_; }
+  Protocol& protocol() { return *protocol_; }
+  const Protocol& protocol() const { return *protocol_; }
+  const RunConfig& run_config() const { return config_; }
+  std::uint64_t seed() const { return seed_; }
+  Recorder& recorder() { return recorder_; }
+  const Recorder& recorder() const { return recorder_; }
+
+  Phase phase() const { return protocol_->phase(); }
+  bool done() const { return phase() == Phase::Done; }
+
+  /// One cycle (starting an episode or a phase first when between two). True when the
+  /// cycle ended an episode.
+  bool step();
+  /// step() n times, or fewer when the experiment ends first; returns how many. (A step
+  /// that only moves past an empty phase runs no cycle.)
+  std::int64_t step(std::int64_t n);
+  /// To the end of the current (or next) episode. False when nothing was left.
+  bool run_episode();
+  /// To the end of the current phase, or a stop. True when the phase ended.
+  bool run_phase();
+  /// Training then test, or until a stop. True when the experiment is done.
+  bool run();
+
+  /// Stops run()/run_phase() at the next episode boundary. Thread-safe.
+  void request_stop() { stop_.store(true, std::memory_order_relaxed); }
+  /// Also stop when *flag becomes true (a signal handler's flag).
+  void stop_when(const std::atomic<bool>* flag) { external_stop_ = flag; }
+  bool stop_requested() const;
+  /// Clears a requested stop (to continue after one).
+  void clear_stop() { stop_.store(false, std::memory_order_relaxed); }
+
+  using CycleObserver = std::function<void(const Mind&)>;
+  using EpisodeObserver = std::function<void(const EpisodeStats&)>;
+  using PhaseObserver = std::function<void(Phase)>;
+  void on_cycle(CycleObserver f) { observers_.cycle.push_back(std::move(f)); }
+  void on_episode_end(EpisodeObserver f) { observers_.episode.push_back(std::move(f)); }
+  void on_phase_end(PhaseObserver f) { observers_.phase.push_back(std::move(f)); }
+
+ private:
+  void build(ExperimentOptions options);
+
+  Architecture arch_;
+  std::unique_ptr<Mind> mind_;
+  RunConfig config_;
+  std::uint64_t seed_ = 0;
+  Recorder recorder_;
+  std::unique_ptr<Protocol> protocol_;
+  Observers observers_;
+  std::atomic<bool> stop_{false};
+  const std::atomic<bool>* external_stop_ = nullptr;
+};
+
+}  // namespace mindgraph::experiment

@@ -1,0 +1,184 @@
+#pragma once
+// Run protocols, registered like codelets. A protocol is what happens around a Mind to make
+// it an experiment: its phases (training, test), how an episode starts (the world reset) and
+// ends, what is measured, and the files it adds to a run folder. Each protocol publishes a
+// manifest: its `run:` keys (type, default, range, description) and its roles (the memories
+// it reads or writes, bound under `run: bindings:`, with their types). `validate` checks a
+// file's `run:` section against the manifest of the protocol it names, in the same pass as
+// the rest of the file; `mindgraph protocols` prints the manifests and docs/protocols.md is
+// generated from them.
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <string>
+#include <typeindex>
+#include <vector>
+
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/manifest.hpp"
+#include "mindgraph/memory.hpp"
+#include "mindgraph/value_type.hpp"
+
+namespace mindgraph {
+struct Architecture;
+class Mind;
+}  // namespace mindgraph
+
+namespace mindgraph::experiment {
+
+/// A memory the protocol uses, bound in YAML by `run: bindings: {ROLE: MEMORY}` (default:
+/// the memory named as the role).
+struct RoleSpec {
+  std::string name;
+  std::type_index type;
+  bool required = true;
+  std::string doc;
+  std::string type_name() const { return TypeRegistry::global().name_of(type); }
+};
+
+struct ProtocolManifest {
+  std::string name;
+  std::string doc;
+  std::string world;            // the world type the protocol drives ("" when none)
+  std::vector<ParamSpec> keys;  // the `run:` keys besides protocol, bindings
+  std::vector<RoleSpec> roles;
+
+  const ParamSpec* key(std::string_view name) const;
+  const RoleSpec* role(std::string_view name) const;
+  std::vector<std::string> key_names() const;
+  std::vector<std::string> role_names() const;
+
+  template <class T>
+  ProtocolManifest& add_role(std::string role, std::string role_doc, bool required = true) {
+    roles.push_back({std::move(role), typeid(T), required, std::move(role_doc)});
+    return *this;
+  }
+  ProtocolManifest& add_key(ParamSpec spec) {
+    keys.push_back(std::move(spec));
+    return *this;
+  }
+};
+
+/// The `run:` section resolved against a manifest: every key with its value (defaults filled
+/// in) and every role bound to a memory of the built mind (optional roles may be null).
+struct RunConfig {
+  std::string protocol;
+  std::map<std::string, ParamValue, std::less<>> values;
+  std::map<std::string, Memory*, std::less<>> bindings;
+
+  std::int64_t integer(std::string_view key) const;
+  double number(std::string_view key) const;
+  /// The memory bound to `role` as MemoryOf<T> (nullptr for an unbound optional role).
+  template <class T>
+  MemoryOf<T>* bound(std::string_view role) const {
+    auto it = bindings.find(role);
+    return it == bindings.end() || it->second == nullptr ? nullptr
+                                                         : static_cast<MemoryOf<T>*>(it->second);
+  }
+};
+
+enum class Phase { Train, Test, Done };
+const char* phase_name(Phase p);
+
+/// What one finished episode measured. Fields a protocol does not measure stay 0.
+struct EpisodeStats {
+  Phase phase = Phase::Train;
+  std::int64_t episode = 0;  // index within its phase
+  std::int64_t steps = 0;
+  double reward = 0;             // sum over the episode's steps
+  double discounted_reward = 0;  // sum of gamma^t r_t
+  double reward_want = 0;        // M2's parts (reward_want = reward in M1)
+  double reward_like = 0;
+  double epsilon = 0;            // exploration rate at the episode's start
+  double mean_drive = 0;         // test episodes
+  double final_energy = 0;       // test episodes
+  bool died = false;
+};
+
+/// Who is told what, by the protocol (the Experiment holds the lists). Called on the
+/// thread that runs the protocol; an observer may call Experiment::request_stop().
+struct Observers {
+  std::vector<std::function<void(const Mind&)>> cycle;  // after every cycle of an episode
+  std::vector<std::function<void(const EpisodeStats&)>> episode;  // at an episode's end
+  std::vector<std::function<void(Phase)>> phase;  // at a phase's end (Train, then Test)
+};
+
+class Recorder;
+
+/// A protocol bound to one mind: a state machine of phases and episodes that can be
+/// advanced by a cycle, by an episode or by a phase. Everything runs on the caller's thread.
+class Protocol {
+ public:
+  virtual ~Protocol() = default;
+  virtual const ProtocolManifest& manifest() const = 0;
+
+  virtual Phase phase() const = 0;
+  /// Episodes done in the current phase, and planned.
+  virtual std::int64_t episodes_done() const = 0;
+  virtual std::int64_t episodes_planned() const = 0;
+  /// True between an episode's first and last cycle.
+  virtual bool in_episode() const = 0;
+  /// Steps of the current episode so far.
+  virtual std::int64_t episode_step() const = 0;
+
+  /// One cycle: starts the next episode (or phase) first when between two. Returns true
+  /// when the cycle ended an episode. Does nothing and returns false in Phase::Done.
+  virtual bool step() = 0;
+  /// Runs to the end of the current episode (the next one when between two); the fast
+  /// path. False when there was nothing left to run.
+  virtual bool run_episode() = 0;
+  /// Ends the training phase now (between episodes): `evaluate` tests given weights.
+  virtual void skip_training() = 0;
+
+  /// Receivers of the events; must outlive the protocol (null: none).
+  virtual void set_observers(const Observers* observers) = 0;
+  virtual void set_recorder(Recorder* recorder) = 0;
+
+  /// The protocol's own records (what a checkpoint must keep to continue the run).
+  virtual void save_state(std::ostream& out) const = 0;
+  virtual void load_state(std::istream& in) = 0;
+};
+
+struct ProtocolType {
+  ProtocolManifest manifest;
+  bool is_default = false;  // the protocol of a file whose `run:` names none
+  std::function<std::unique_ptr<Protocol>(Mind& mind, const RunConfig& config)> make;
+};
+
+class ProtocolRegistry {
+ public:
+  static ProtocolRegistry& global();
+  /// Duplicate names throw std::logic_error.
+  void add(ProtocolType type);
+  const ProtocolType* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+  /// The protocol of a file whose `run:` names none (the one registered as the default).
+  std::string default_name() const;
+
+ private:
+  ProtocolRegistry() = default;
+  std::deque<ProtocolType> types_;  // a deque: pointers from find() stay valid
+};
+
+/// Registers a protocol type from a static initialiser of its source file.
+struct ProtocolRegistration {
+  explicit ProtocolRegistration(ProtocolType type) {
+    ProtocolRegistry::global().add(std::move(type));
+  }
+};
+
+/// Checks the `run:` section of `arch` against the manifest of the protocol it names, in
+/// one pass, adding every problem to `problems` with file:line:col: an unknown protocol, an
+/// unknown key, a bad value, an unknown role, a binding to an unknown memory or to one of
+/// the wrong type, an unbound required role, a world of the wrong type. With `mind` (the
+/// mind built from `arch`), bindings are resolved to its memories. Returns what was
+/// resolved (complete when no problem was added).
+RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnostics& problems);
+
+/// The same, throwing InputError with every problem.
+RunConfig resolve_run_config(const Architecture& arch, Mind& mind);
+
+}  // namespace mindgraph::experiment

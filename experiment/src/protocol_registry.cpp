@@ -1,0 +1,103 @@
+#include <mutex>
+#include <stdexcept>
+
+#include "mindgraph/experiment/protocol.hpp"
+
+namespace mindgraph::experiment {
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::Train: return "train";
+    case Phase::Test: return "test";
+    case Phase::Done: return "done";
+  }
+  return "?";
+}
+
+const ParamSpec* ProtocolManifest::key(std::string_view n) const {
+  for (const auto& k : keys)
+    if (k.name == n) return &k;
+  return nullptr;
+}
+
+const RoleSpec* ProtocolManifest::role(std::string_view n) const {
+  for (const auto& r : roles)
+    if (r.name == n) return &r;
+  return nullptr;
+}
+
+std::vector<std::string> ProtocolManifest::key_names() const {
+  std::vector<std::string> out;
+  for (const auto& k : keys) out.push_back(k.name);
+  return out;
+}
+
+std::vector<std::string> ProtocolManifest::role_names() const {
+  std::vector<std::string> out;
+  for (const auto& r : roles) out.push_back(r.name);
+  return out;
+}
+
+std::int64_t RunConfig::integer(std::string_view key) const {
+  auto it = values.find(key);
+  if (it == values.end()) throw std::logic_error("run key '" + std::string(key) + "' not resolved");
+  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return *i;
+  throw std::logic_error("run key '" + std::string(key) + "' is not an int");
+}
+
+double RunConfig::number(std::string_view key) const {
+  auto it = values.find(key);
+  if (it == values.end()) throw std::logic_error("run key '" + std::string(key) + "' not resolved");
+  if (const auto* d = std::get_if<double>(&it->second)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+  throw std::logic_error("run key '" + std::string(key) + "' is not a number");
+}
+
+namespace {
+// Registration happens from static initialisers; lookups may come from several threads
+// (a sweep's workers), so the table is guarded.
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+ProtocolRegistry& ProtocolRegistry::global() {
+  static ProtocolRegistry registry;
+  return registry;
+}
+
+void ProtocolRegistry::add(ProtocolType type) {
+  std::lock_guard lock(registry_mutex());
+  for (const auto& t : types_) {
+    if (t.manifest.name == type.manifest.name)
+      throw std::logic_error("protocol '" + type.manifest.name + "' registered twice");
+    if (t.is_default && type.is_default)
+      throw std::logic_error("protocols '" + t.manifest.name + "' and '" + type.manifest.name +
+                             "' both registered as the default");
+  }
+  types_.push_back(std::move(type));
+}
+
+const ProtocolType* ProtocolRegistry::find(std::string_view name) const {
+  std::lock_guard lock(registry_mutex());
+  for (const auto& t : types_)
+    if (t.manifest.name == name) return &t;  // entries are never removed: stable
+  return nullptr;
+}
+
+std::vector<std::string> ProtocolRegistry::names() const {
+  std::lock_guard lock(registry_mutex());
+  std::vector<std::string> out;
+  for (const auto& t : types_) out.push_back(t.manifest.name);
+  return out;
+}
+
+std::string ProtocolRegistry::default_name() const {
+  std::lock_guard lock(registry_mutex());
+  for (const auto& t : types_)
+    if (t.is_default) return t.manifest.name;
+  return types_.empty() ? std::string{} : types_.front().manifest.name;
+}
+
+}  // namespace mindgraph::experiment

@@ -1,0 +1,222 @@
+// The `run:` section of an architecture, checked against the manifest of the protocol it
+// names. Registered as an architecture section, so that `validate` runs this same code in
+// its one pass; the Experiment runs it again on the mind it builds, so that everything
+// `run` would reject, `validate` has rejected.
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/architecture_sections.hpp"
+#include "mindgraph/experiment/protocol.hpp"
+#include "mindgraph/mind.hpp"
+#include "mindgraph/world_registry.hpp"
+
+namespace mindgraph::experiment {
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string shape_of(const YAML::Node& n) {
+  if (n.IsMap()) return "a mapping";
+  if (n.IsSequence()) return "a list";
+  if (n.IsNull()) return "empty";
+  return "'" + n.Scalar() + "'";
+}
+
+std::vector<std::string> document_memories(const Architecture& arch) {
+  std::vector<std::string> out;
+  const YAML::Node memories = arch.document["memories"];
+  if (memories.IsMap())
+    for (auto it = memories.begin(); it != memories.end(); ++it)
+      if (it->first.IsScalar() && !it->second.IsNull()) out.push_back(it->first.Scalar());
+  return out;
+}
+
+// Keys the experiment layer reads itself, whatever the protocol.
+constexpr const char* kProtocolKey = "protocol";
+constexpr const char* kBindingsKey = "bindings";
+
+void check_bindings(const Architecture& arch, const YAML::Node& run, const ProtocolManifest& m,
+                    const Mind* mind, RunConfig& config, Diagnostics& d) {
+  const YAML::Node bindings = run && run.IsMap() ? run[kBindingsKey] : YAML::Node();
+  std::map<std::string, std::string> named;  // role -> memory
+  if (bindings && !bindings.IsNull()) {
+    if (!bindings.IsMap()) {
+      d.error(arch.locate("run.bindings"), "run.bindings is " + shape_of(bindings),
+              "a mapping: role -> memory name");
+    } else {
+      for (auto it = bindings.begin(); it != bindings.end(); ++it) {
+        const std::string role = it->first.Scalar();
+        const std::string path = "run.bindings." + role;
+        if (m.role(role) == nullptr) {
+          d.error(arch.locate(path),
+                  "protocol '" + m.name + "' has no role '" + role + "'",
+                  "one of " + join(m.role_names()) + " (mindgraph protocols " + m.name + ")",
+                  did_you_mean(role, m.role_names()));
+          continue;
+        }
+        if (!it->second.IsScalar() || it->second.Scalar().empty()) {
+          d.error(arch.locate(path), "run binding '" + role + "' is " + shape_of(it->second),
+                  "a memory name");
+          continue;
+        }
+        named[role] = it->second.Scalar();
+      }
+    }
+  }
+  std::vector<std::string> memory_names;
+  if (mind != nullptr) {
+    for (const auto& mem : mind->memories()) memory_names.push_back(mem->name());
+  } else {
+    memory_names = document_memories(arch);
+  }
+  const std::set<std::string> declared_in_file = [&] {
+    const auto v = document_memories(arch);
+    return std::set<std::string>(v.begin(), v.end());
+  }();
+  for (const RoleSpec& role : m.roles) {
+    const auto it = named.find(role.name);
+    const bool explicit_binding = it != named.end();
+    const std::string memory = explicit_binding ? it->second : role.name;
+    const std::string path = explicit_binding ? "run.bindings." + role.name : std::string("run");
+    const bool exists = std::find(memory_names.begin(), memory_names.end(), memory) !=
+                        memory_names.end();
+    if (!exists) {
+      // A memory declared in the file that the mind lacks failed to build: reported already.
+      if (mind != nullptr && declared_in_file.count(memory)) continue;
+      if (explicit_binding) {
+        d.error(arch.locate(path),
+                "run binding '" + role.name + "' names unknown memory '" + memory + "'",
+                "a memory declared under memories, of type " + role.type_name(),
+                did_you_mean(memory, memory_names));
+      } else if (role.required) {
+        d.error(arch.locate(path),
+                "protocol '" + m.name + "' needs a memory for role '" + role.name +
+                    "' (unbound, and there is no memory named '" + role.name + "')",
+                "run: {bindings: {" + role.name + ": MEMORY}} naming a memory of type " +
+                    role.type_name());
+      }
+      continue;
+    }
+    if (mind == nullptr) continue;
+    Memory* mem = mind->find_memory(memory);
+    if (mem->is_container() || mem->type().index != role.type) {
+      d.error(arch.locate(explicit_binding ? path : "memories." + memory),
+              "memory '" + memory + "' bound to role '" + role.name + "' of protocol '" +
+                  m.name + "' holds " + mem->type().name +
+                  (mem->is_container() ? " (a container)" : ""),
+              "a plain memory of type " + role.type_name());
+      continue;
+    }
+    config.bindings[role.name] = mem;
+  }
+  for (const RoleSpec& role : m.roles)
+    if (!config.bindings.count(role.name)) config.bindings[role.name] = nullptr;
+}
+
+void check_world(const Architecture& arch, const ProtocolManifest& m, Diagnostics& d) {
+  if (m.world.empty()) return;
+  const YAML::Node world = arch.document["world"];
+  const YAML::Node type = world && world.IsMap() ? world["type"] : YAML::Node();
+  if (!world || world.IsNull()) {
+    d.error(arch.locate("run.protocol"),
+            "protocol '" + m.name + "' drives a " + m.world + " world, and the file declares none",
+            "world: {type: " + m.world + ", ...}");
+    return;
+  }
+  // A missing or unknown type is the world section's own error.
+  if (type && type.IsScalar() && type.Scalar() != m.world &&
+      WorldRegistry::global().find(type.Scalar()) != nullptr)
+    d.error(arch.locate("world.type"),
+            "protocol '" + m.name + "' drives a " + m.world + " world, this one is '" +
+                type.Scalar() + "'",
+            "world: {type: " + m.world + "} or another run.protocol");
+}
+
+}  // namespace
+
+RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnostics& d) {
+  RunConfig config;
+  const YAML::Node run = arch.document["run"];
+  if (run && !run.IsNull() && !run.IsMap()) {
+    d.error(arch.locate("run"), "run is " + shape_of(run), "a mapping (run: {episodes: 100, ...})");
+    return config;
+  }
+  const ProtocolRegistry& registry = ProtocolRegistry::global();
+  config.protocol = registry.default_name();
+  const YAML::Node protocol = run ? run[kProtocolKey] : YAML::Node();
+  if (protocol && !protocol.IsNull()) {
+    if (!protocol.IsScalar()) {
+      d.error(arch.locate("run.protocol"), "run.protocol is " + shape_of(protocol),
+              "a protocol name: one of " + join(registry.names()));
+      return config;
+    }
+    config.protocol = protocol.Scalar();
+  }
+  const ProtocolType* type = registry.find(config.protocol);
+  if (type == nullptr) {
+    d.error(arch.locate("run.protocol"), "unknown protocol '" + config.protocol + "'",
+            registry.names().empty() ? std::string("a registered protocol (none is registered)")
+                                     : "one of " + join(registry.names()) +
+                                           " (mindgraph protocols)",
+            did_you_mean(config.protocol, registry.names()));
+    return config;
+  }
+  const ProtocolManifest& m = type->manifest;
+  if (run && run.IsMap()) {
+    for (auto it = run.begin(); it != run.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (key == kProtocolKey || key == kBindingsKey || m.key(key) != nullptr) continue;
+      std::vector<std::string> known = m.key_names();
+      known.push_back(kProtocolKey);
+      known.push_back(kBindingsKey);
+      d.error(arch.locate("run." + key), "unknown key '" + key + "' in run",
+              "one of " + join(known) + " (the keys of protocol '" + m.name + "')",
+              did_you_mean(key, known));
+    }
+  }
+  for (const ParamSpec& spec : m.keys) {
+    const YAML::Node n = run && run.IsMap() ? run[spec.name] : YAML::Node();
+    if (!n || n.IsNull()) {
+      if (spec.default_value) config.values[spec.name] = *spec.default_value;
+      continue;
+    }
+    ParamValue v;
+    const std::string why = read_param_value(n, spec, v);
+    if (!why.empty()) {
+      d.error(arch.locate("run." + spec.name), "run." + spec.name + ": " + why);
+      continue;
+    }
+    config.values[spec.name] = std::move(v);
+  }
+  check_world(arch, m, d);
+  check_bindings(arch, run, m, mind, config, d);
+  return config;
+}
+
+RunConfig resolve_run_config(const Architecture& arch, Mind& mind) {
+  Diagnostics d;
+  RunConfig config = check_run_section(arch, &mind, d);
+  d.throw_if_any();
+  return config;
+}
+
+namespace {
+// validate's pass: the framework calls this for the `run:` section.
+const bool registered = [] {
+  register_architecture_section(
+      {"run", "How the experiment runs: the protocol, its keys and its role bindings "
+              "(docs/protocols.md)",
+       [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
+         check_run_section(arch, mind, d);
+       }});
+  return true;
+}();
+}  // namespace
+
+}  // namespace mindgraph::experiment

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mindgraph/architecture_sections.hpp"
+#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::experiment {
@@ -42,7 +43,8 @@ void apply_run_values(const std::vector<std::pair<std::string, std::string>>& va
 }  // namespace
 
 Experiment::Experiment(const std::string& architecture_file, ExperimentOptions options)
-    : arch_(load_architecture(architecture_file, options.overrides)) {
+    : arch_(((void)codelets::builtin_codelet_count(),
+             load_architecture(architecture_file, options.overrides))) {
   build(std::move(options));
 }
 
@@ -54,6 +56,7 @@ Experiment::Experiment(Architecture architecture, ExperimentOptions options)
 Experiment::~Experiment() = default;
 
 void Experiment::build(ExperimentOptions options) {
+  (void)codelets::builtin_codelet_count();  // the built-in codelet types are registered
   // The seed is a run key: read it (and every other key) before the mind exists, then
   // resolve the roles against the built mind with the same check validate runs.
   Diagnostics problems;

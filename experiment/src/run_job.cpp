@@ -269,7 +269,7 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
 
   const std::string command = evaluating ? "evaluate" : "run";
   auto info = run_json(command, arch, s, world, false);
-  info["protocol"] = exp.run_config().protocol;
+  info["protocol"]["name"] = exp.run_config().protocol;
   if (!recorder.empty()) info["record"] = recorder.test_columns();
   write_json((out / "run.json").string(), info);
 

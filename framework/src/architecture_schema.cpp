@@ -31,7 +31,7 @@ const std::vector<SchemaKey>& architecture_schema() {
        "Concatenated through extends."},
       {"world", "mapping", "none (no world)",
        "The environment; passed whole to the world type, which checks its other keys."},
-      {"world.type", "string", "required", "Registered world type (`mindgraph worlds` lists them)."},
+      {"world.type", "string", "required", "Registered world type, e.g. grid (docs/worlds.md)."},
       {"memories", "mapping", "{}", "Memory declarations, in declaration order."},
       {"memories.<name>", "type name or mapping", "",
        "A memory; `name: double` is short for `name: {type: double}`. `~` removes a "
@@ -417,7 +417,7 @@ class Checker {
     const YAML::Node w = find_key(doc_, "world");
     if (!w.IsDefined() || w.IsNull()) return;
     if (!w.IsMap()) {
-      error(at("world"), "world is " + describe(w), "a mapping (world: {type: grid, ...})");
+      error(at("world"), "world is " + describe(w), "a mapping (world: {type: NAME, ...})");
       return;
     }
     // The framework knows no world type by name: the file says which one it uses.

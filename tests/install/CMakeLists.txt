@@ -15,3 +15,9 @@ add_test(NAME install_find_package
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_find_package.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${MINDGRAPH_CONSUMER_ARGS})
 set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 600)
+# The experiment library from an out-of-tree program: examples/train_with_observer trains
+# the installed EXP06 for 200 episodes and counts with an observer.
+add_test(NAME install_experiment_example
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_experiment_example.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${MINDGRAPH_CONSUMER_ARGS})
+set_tests_properties(install_experiment_example PROPERTIES LABELS install TIMEOUT 600)

@@ -15,6 +15,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "runtime_helpers.hpp"
 
@@ -199,4 +200,31 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
     CHECK(allocations_in_cycles(file, true, 5000) == 0);
     CHECK(allocations_in_cycles(file, false, 5000) == 0);
   }
+}
+
+TEST_CASE("recording memories makes no heap allocation per cycle, training and testing",
+          "[alloc][record]") {
+  mindgraph::experiment::ExperimentOptions o;
+  o.run_values = {{"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"},
+                  {"test_max_steps", "1500"}};
+  o.record = "drive:mean+min+max+last+sum,mood,features[3],action:max";
+  mindgraph::experiment::Experiment e(
+      std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/extensions/m2_mood.yaml", o);
+  e.step(300);  // warm-up: every lazy first use, the recorder's buffers reserved
+  std::size_t training = 0, testing = 0;
+  {
+    CountAllocations counter;
+    while (e.phase() == mindgraph::experiment::Phase::Train && e.protocol().episode_step() < 300)
+      e.step();  // within one training episode: cycles, no episode boundary
+    training = counter.count();
+  }
+  while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
+  e.step(50);  // the test phase has begun: its buffers are reserved
+  {
+    CountAllocations counter;
+    for (int i = 0; i < 1000 && e.protocol().in_episode(); ++i) e.step();
+    testing = counter.count();
+  }
+  CHECK(training == 0);
+  CHECK(testing == 0);
 }

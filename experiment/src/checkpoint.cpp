@@ -243,6 +243,7 @@ nlohmann::ordered_json header_json(const CheckpointHeader& h) {
   j["architecture_file"] = h.architecture_file;
   j["architecture_path"] = h.architecture_path;
   j["overrides"] = h.overrides;
+  j["record"] = h.record;
   j["seed"] = h.settings.seed;
   j["episodes"] = h.settings.episodes;
   j["max_steps"] = h.settings.max_steps;
@@ -261,6 +262,7 @@ CheckpointHeader header_from(const nlohmann::json& j) {
   h.architecture_file = j.at("architecture_file").get<std::string>();
   h.architecture_path = j.at("architecture_path").get<std::string>();
   h.overrides = j.at("overrides").get<std::vector<std::string>>();
+  h.record = j.at("record").get<std::string>();
   h.settings.seed = j.at("seed").get<std::uint64_t>();
   h.settings.episodes = j.at("episodes").get<std::int64_t>();
   h.settings.max_steps = j.at("max_steps").get<std::int64_t>();

@@ -179,6 +179,13 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
                                                                : h.architecture_path;
       }
       if (req.overrides.empty()) req.overrides = h.overrides;
+      // The recorded columns are part of the training rows the checkpoint keeps.
+      if (req.record.empty()) req.record = h.record;
+      if (req.record != h.record)
+        throw InputError(Diagnostic{{"--record", 0, 0, {}},
+                                    "--record '" + req.record + "' differs from the run's ('" +
+                                        h.record + "') in " + checkpoint_file,
+                                    "--resume DIR without --record, or the same values", {}});
       if (!req.seed) req.seed = h.settings.seed;
       if (!req.episodes) req.episodes = h.settings.episodes;
       if (!req.max_steps) req.max_steps = h.settings.max_steps;
@@ -258,6 +265,7 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     header.architecture_path = fs::absolute(req.architecture, ec).lexically_normal().string();
   }
   header.overrides = req.overrides;
+  header.record = req.record;
   header.architecture_json = architecture_text;
   header.settings = s;
   header.checkpoint_every = checkpoint_every;

@@ -37,6 +37,7 @@ struct CheckpointHeader {
   std::string architecture_file;           // as given on the command line
   std::string architecture_path;           // absolute, for a resume from another directory
   std::vector<std::string> overrides;      // --set values, in order
+  std::string record;                      // --record values
   std::string architecture_json;           // the resolved architecture (JSON text)
   ProtocolSettings settings;
   std::int64_t checkpoint_every = kDefaultCheckpointEvery;

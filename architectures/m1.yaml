@@ -1,5 +1,5 @@
 # M1 ("wanting"): Hull's drive reduction. The reward comes from the survival drive alone.
-# The cognitive cycle (spec section 2), one cycle = one time step:
+# The cognitive cycle (docs/model.md section 2), one cycle = one time step:
 #   action selection (reads last cycle's features and weights) -> motor (the world steps)
 #   -> sensors -> percepts -> drive -> reward -> features -> learner.
 # This file follows the paper's reading (docs/readings.md): Euclidean distance, signed

@@ -11,7 +11,7 @@ using namespace mindgraph;
 
 const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "evaluate", "Test given weights (authors' format) with the spec's test phase");
+      "evaluate", "Test given weights (authors' format) with docs/model.md's test phase");
   auto request = std::make_shared<experiment::RunRequest>();
   sub->add_option("ARCH", request->architecture, "architecture file (YAML)")
       ->required()

@@ -1,4 +1,4 @@
-// mindgraph run ARCH: the spec's protocol (training, then test) and the run folder.
+// mindgraph run ARCH: docs/model.md's protocol (training, then test) and the run folder.
 // Checkpoints every --checkpoint-every episodes; --resume DIR continues an interrupted run;
 // SIGINT/SIGTERM stop it cleanly (exit 130/143). docs/robustness.md.
 #include <iostream>
@@ -15,7 +15,7 @@ using namespace mindgraph;
 
 const cli::CommandRegistration run_command{30, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "run", "Train an architecture with the spec's protocol, then test it; writes a run folder "
+      "run", "Train an architecture (docs/model.md's protocol), then test it; writes a run folder "
              "(docs/outputs.md)");
   auto request = std::make_shared<experiment::RunRequest>();
   auto quiet = std::make_shared<bool>(false);

@@ -1,4 +1,4 @@
-// drive.homeostatic: Hull's drive, D = level - homeostasis (the spec's survival drive D1 =
+// drive.homeostatic: Hull's drive, D = level - homeostasis (docs/model.md section 5: D1 =
 // S_b - 30). Negative below the homeostatic level, positive above.
 #include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/mind.hpp"

@@ -1,4 +1,4 @@
-// learning.grid_features: the learner's state features (spec section 6), in the order that
+// learning.grid_features: the learner's state features (docs/model.md section 7), in the order that
 // fixes the weight files: the drive(s), MinDist, Up/Down/Left/Right, See bits, one-hot Y,
 // one-hot X. Each group can be switched off (the published M1 weights: no See bits, 46).
 // The values equal grid::fill() for the same state, bit for bit (a test checks it).

@@ -1,4 +1,4 @@
-// learning.linear_q: Q-learning with a linear function approximator (spec section 6).
+// learning.linear_q: Q-learning with a linear function approximator (docs/model.md section 8).
 // Q(s, a) = w_a . f(s); after each step w_a += alpha (r + gamma max_a' Q(s', a') - Q(s, a)) f(s).
 // The weights live in the output memory itself (updated in place, no copy per cycle), so
 // the action selection reads them and the run protocol saves and loads them there.

@@ -1,5 +1,5 @@
 // motor.grid: executes the chosen action in the grid world, which then advances one step in
-// the spec's order (move, decay, recharge, cap, death). The world's state is this codelet's
+// docs/model.md's order (move, decay, recharge, cap, death). The world's state is this codelet's
 // output memory, updated in place. Slips (if the world has them) draw from the run's stream.
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"

@@ -1,4 +1,4 @@
-// perception.stations: the station percepts P_A..P_D (spec section 4): the station the
+// perception.stations: the station percepts P_A..P_D (docs/model.md section 4): the station the
 // agent is in, which stations it sees (distance <= field of view), the nearest one (first
 // strictly smaller distance), its distance (MinDist) and the direction bits toward it.
 #include "mindgraph/codelets/percepts.hpp"

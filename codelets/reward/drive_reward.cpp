@@ -1,4 +1,4 @@
-// reward.drive: M1's reward R1, from the drive alone (spec section 5): D when D < 0, 1 in
+// reward.drive: M1's reward R1, from the drive alone (docs/model.md section 6): D when D < 0, 1 in
 // homeostasis (0 <= D < 1), -0.5 D above. The "want" output repeats it for recorders that
 // keep the parts of M2's reward apart.
 #include "mindgraph/grid/motivation.hpp"

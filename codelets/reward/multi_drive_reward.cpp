@@ -2,7 +2,7 @@
 // "more needs and drives at once"), each drive with a CST-style priority and urgency threshold.
 //
 // For each drive i (ports drive, drive2, drive3, drive4, in this order):
-//   r_i       = R1(D_i)                      the spec's drive reward (section 5), per drive
+//   r_i       = R1(D_i)                      the drive reward (docs/model.md section 6), per drive
 //   deficit_i = max(0, -D_i)                 how far the need is below its homeostasis
 //   urgent_i  = deficit_i >= urgency_threshold_i
 //   w_i       = priority_i                   when no drive is urgent

@@ -1,5 +1,5 @@
 // sensing.station_detector: the distance from the agent to each station's centre, with the
-// spec's "at the station counts as 0" rule (Euclidean or Manhattan, as the world says).
+// "at the station counts as 0" rule of docs/model.md section 4 (Euclidean or Manhattan).
 #include <stdexcept>
 
 #include "mindgraph/codelets/percepts.hpp"

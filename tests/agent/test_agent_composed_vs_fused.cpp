@@ -1,7 +1,7 @@
 // The composed codelet graph (architectures from YAML) and the hand-fused loop compute the
 // same mathematics in the same order with the same random draws: after the same training
 // episodes their weights and step counts must agree bit for bit. This keeps `mindgraph
-// bench` honest and checks that the graph implements the spec's cycle exactly.
+// bench` honest and checks that the graph implements docs/model.md's cycle exactly.
 #include <catch2/catch.hpp>
 
 #include "agent_helpers.hpp"

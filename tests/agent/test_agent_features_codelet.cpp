@@ -1,6 +1,6 @@
 // The features codelet, fed by the sensing and perception codelets, writes exactly
 // grid::fill() of the world state (the definition the weight files follow), in both
-// layouts of the spec (50 features; 46 without See bits) and both distance readings.
+// layouts of docs/model.md (50 features; 46 without See bits) and both distance readings.
 #include <catch2/catch.hpp>
 
 #include "agent_helpers.hpp"

@@ -1,4 +1,4 @@
-// The feature vector (spec section 6): sizes, names, values of known states in the 50- and
+// The feature vector (docs/model.md section 7): sizes, names, values of known states in the 50- and
 // 46-feature layouts, and the `features:` YAML reader.
 #include <yaml-cpp/yaml.h>
 

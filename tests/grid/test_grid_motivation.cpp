@@ -1,4 +1,4 @@
-// Drive, the drive reward R1 and liking (spec sections 2 and 5).
+// Drive, the drive reward R1 and liking (docs/model.md sections 5 and 6).
 #include <catch2/catch.hpp>
 
 #include "mindgraph/grid/motivation.hpp"

@@ -1,5 +1,5 @@
 // Perception: distances (both measures, the "counts as 0" rule), the nearest station and its
-// tie rule, direction bits and See bits (spec section 4).
+// tie rule, direction bits and See bits (docs/model.md section 4).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

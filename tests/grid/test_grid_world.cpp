@@ -1,5 +1,5 @@
 // The grid world's dynamics: membership, moves, the energy update order, death, resets,
-// slips and closed stations (spec section 3).
+// slips and closed stations (docs/model.md section 3).
 #include <catch2/catch.hpp>
 #include <set>
 
@@ -20,7 +20,7 @@ GridState at(const GridWorldConfig& cfg, int x, int y, double energy) {
 
 }  // namespace
 
-TEST_CASE("grid: the reference worlds hold the spec's stations and values", "[grid]") {
+TEST_CASE("grid: the reference worlds hold docs/model.md's stations and values", "[grid]") {
   const GridWorldConfig same = reference_world(Metabolism::Slow, WorldKind::Same);
   const GridWorldConfig diff = reference_world(Metabolism::Fast, WorldKind::Different);
   REQUIRE(same.width == 20);
@@ -66,7 +66,7 @@ TEST_CASE("grid: station membership at each block's corners and just outside eac
     REQUIRE(station_at(cfg, s.x0, s.y0 - 1) == -1);      // bottom edge
     REQUIRE(station_at(cfg, s.x0 + 1, s.y0 + 2) == -1);  // top edge
   }
-  // The spec's example A (y0 2, x0 4): x 4..5, y 2..3.
+  // docs/model.md's station A (y0 2, x0 4): x 4..5, y 2..3.
   REQUIRE(station_at(cfg, 4, 2) == 0);
   REQUIRE(station_at(cfg, 2, 4) == -1);
 }
@@ -307,7 +307,7 @@ TEST_CASE("grid: a second need is recharged only by its own stations", "[grid]")
   REQUIRE(s.dead);  // water reached 0
 }
 
-TEST_CASE("grid: the 50 test starts are the spec's, in order", "[grid]") {
+TEST_CASE("grid: the 50 test starts are docs/model.md's, in order", "[grid]") {
   REQUIRE(kTestStarts.size() == 50);
   REQUIRE(kTestStarts[0] == std::pair{0, 0});
   REQUIRE(kTestStarts[3] == std::pair{19, 0});

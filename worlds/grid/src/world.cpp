@@ -37,7 +37,7 @@ std::string_view world_kind_name(WorldKind k) {
 
 std::vector<Station> reference_stations(WorldKind kind) {
   const bool same = kind == WorldKind::Same;
-  // The spec gives corners as (y0, x0): A (2, 4), B (4, 13), C (16, 2), D (14, 15).
+  // The paper gives corners as (y0, x0): A (2, 4), B (4, 13), C (16, 2), D (14, 15).
   // Fields: name, x0, y0, width, height, recharge, pleasure, need, closed.
   return {Station{"A", 4, 2, 2, 2, same ? 3.0 : 1.0, 3, 0, {}},
           Station{"B", 13, 4, 2, 2, same ? 3.0 : 4.0, 2, 0, {}},

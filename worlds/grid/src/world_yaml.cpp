@@ -163,7 +163,7 @@ class WorldParser {
   void read_initial(const YAML::Node& n, const std::string& path, Need& need) {
     const YAML::Node init = n["initial"];
     if (!init.IsDefined()) {
-      // The spec draws 0..50 for a need of range [0, 50]: the default is the need's range,
+      // docs/model.md draws 0..50 for a need of range [0, 50]: the default is the need's range,
       // which follows a range given here (else an earlier `needs:` entry's initial stays).
       if (!n["min"].IsDefined() && !n["max"].IsDefined()) return;
       need.initial_min = static_cast<int>(std::ceil(need.min));
@@ -312,7 +312,7 @@ class WorldParser {
       return;
     }
     const auto xy = r_.int_pair(c, child(path, "corner"),
-                                "[x0, y0], the lowest cell, x first (the spec writes (y0, x0))");
+                                "[x0, y0], the lowest cell, x first (the paper writes (y0, x0))");
     if (xy) st.x0 = xy->first, st.y0 = xy->second;
   }
 
@@ -459,7 +459,7 @@ class WorldParser {
     }
   }
 
-  // "same" / "different" when the stations are the spec's with one of its recharge sets.
+  // "same" / "different" when the stations are docs/model.md's, with one of its recharge sets.
   std::string infer_world_name() const {
     for (const WorldKind k : {WorldKind::Same, WorldKind::Different}) {
       std::vector<Station> ref = reference_stations(k);

@@ -28,7 +28,7 @@ struct StationDistances {
   int count = 0;
 };
 
-/// Station percepts P_A..P_D (spec section 4): which station the agent is in, which it can
+/// Station percepts P_A..P_D (docs/model.md section 4): which station the agent is in, which it can
 /// see, the nearest one, its distance and direction.
 struct StationPercept {
   int inside = -1;   // index of the station the agent is in, -1 outside

@@ -1,5 +1,5 @@
 #pragma once
-// The spec's protocol (section 7) on a Mind built from an architecture: a training phase of
+// The protocol of docs/model.md section 9 on a Mind built from an architecture: a training phase of
 // episodes from random starts, then a test phase from the 50 fixed starts, greedy, without
 // learning. The protocol only resets the world, steps the mind and reads memories; every
 // piece of the model is a codelet of the architecture.
@@ -115,7 +115,7 @@ class GridProtocol {
   /// The same, with checkpoints and resume.
   TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress,
                     const TrainHooks& hooks);
-  /// The test phase: the spec's fixed starts (cycled if more than 50), energy at
+  /// The test phase (docs/model.md section 9): the fixed starts (cycled past 50), energy at
   /// homeostasis, greedy, no learning. Streams test_trace.csv rows to `trace` if given.
   /// Stops between two test episodes when *stop becomes true (record.interrupted).
   TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr,

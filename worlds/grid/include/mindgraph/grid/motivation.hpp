@@ -1,5 +1,5 @@
 #pragma once
-// The motivational part of the model (spec sections 2 and 5): the drive D1 that a need
+// The motivational part of the model (docs/model.md sections 5 and 6): the drive D1 that a need
 // gives rise to, the drive reward R1 (M1, "wanting") and the hedonic value L_j (M2's
 // "liking"). M2's reward is R2 = r1(drive) + liking.
 #include "mindgraph/grid/world.hpp"

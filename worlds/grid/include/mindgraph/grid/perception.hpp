@@ -1,5 +1,5 @@
 #pragma once
-// What the agent perceives of the grid world (spec section 4, as in the authors' code):
+// What the agent perceives of the grid world (docs/model.md section 4, as in the authors' code):
 // the station it is in, the distances to the stations, the nearest one and its direction,
 // and which stations it can see. Inline and allocation-free: called every cycle.
 #include <cmath>
@@ -26,9 +26,9 @@ inline int station_at(const GridWorldConfig& cfg, int x, int y) {
 }
 
 /// The distance from cell (x, y) to the station's centre (x0 + (width-1)/2, y0 +
-/// (height-1)/2), which is the spec's (x0 + 0.5, y0 + 0.5) for 2 x 2 blocks. It counts as 0
+/// (height-1)/2), which is docs/model.md's (x0 + 0.5, y0 + 0.5) for 2 x 2 blocks. It counts as 0
 /// (the agent is at the station) when it is below 1 (Euclidean) or at most 1 (Manhattan), the
-/// spec's rule, and on every cell of the block. For the spec's 2 x 2 blocks both say the same
+/// model's rule, and on every cell of the block. For the model's 2 x 2 blocks both say the same
 /// (exactly the block's four cells); the second only matters for blocks of 3 or more cells a
 /// side, whose corners are farther than 1 from the centre. All values are exact in doubles.
 inline double distance_to(const GridWorldConfig& cfg, const Station& s, int x, int y) {
@@ -169,7 +169,7 @@ struct DirectionBits {
   friend bool operator==(const DirectionBits&, const DirectionBits&) = default;
 };
 
-/// The spec's bits for a block (y0, x0): right = x < x0; left = x > x0 + width - 1;
+/// docs/model.md's bits for a block (y0, x0): right = x < x0; left = x > x0 + width - 1;
 /// up = y < y0; down = y > y0 + height - 1.
 inline DirectionBits direction_to(const Station& s, int x, int y) {
   return DirectionBits{y<s.y0, y> s.y0 + s.height - 1, x > s.x0 + s.width - 1, x < s.x0};

@@ -1,5 +1,5 @@
 #pragma once
-// The spec's 50 fixed test starts (section 7), as (x, y), in the order the tests run.
+// The 50 fixed test starts of docs/model.md section 9, as (x, y), in the order the tests run.
 #include <array>
 #include <utility>
 

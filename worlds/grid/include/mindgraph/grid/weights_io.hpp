@@ -1,5 +1,5 @@
 #pragma once
-// The authors' weight-file format (shared/reference/README.md, docs/outputs.md): one line
+// The authors' weight-file format (docs/worlds.md, docs/outputs.md): one line
 // per action in the order Stop, Up, Down, Left, Right; each line that action's weights,
 // comma-separated, in the feature order of the architecture's feature layout.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The motivational model's grid world (spec/motivational-model.md, section 3): the
+// The motivational model's grid world (docs/model.md section 3): the
 // configuration (grid, needs, stations), the per-episode state and the dynamics of one step.
 // The state is plain data of fixed size, so a cognitive cycle can copy it into a memory and
 // update it without allocating.
@@ -45,7 +45,7 @@ struct Station {
   friend bool operator==(const Station&, const Station&) = default;
 };
 
-/// A physiological need (the spec's energy is need 0). The level decays by `decay` per step
+/// A physiological need (docs/model.md's energy is need 0). The level decays by `decay` per step
 /// and the agent dies when any level is <= min.
 struct Need {
   std::string name = "energy";
@@ -84,10 +84,10 @@ std::string_view metabolism_name(Metabolism m);
 /// "same" | "different".
 std::string_view world_kind_name(WorldKind k);
 
-/// The spec's four stations A (x0 4, y0 2), B (13, 4), C (2, 16), D (15, 14), all 2 x 2,
+/// docs/model.md's four stations A (x0 4, y0 2), B (13, 4), C (2, 16), D (15, 14), all 2 x 2,
 /// pleasure 3, 2, 4, 1; recharge 3, 3, 3, 3 ("same") or 1, 4, 3, 2 ("different").
 std::vector<Station> reference_stations(WorldKind kind);
-/// The spec's 20 x 20 world with one need "energy" (max 50, min 0, homeostasis 30, initial
+/// docs/model.md's 20 x 20 world with one need "energy" (max 50, min 0, homeostasis 30, initial
 /// 0..50) decaying at the given metabolism; world_name "same" or "different".
 GridWorldConfig reference_world(Metabolism metabolism, WorldKind kind);
 
@@ -117,7 +117,7 @@ inline bool is_open(const Station& s, std::int64_t step) {
   return true;
 }
 
-/// One step of the world, in the spec's order (section 3):
+/// One step of the world, in the order of docs/model.md section 3:
 ///  1. slip (only when slip_probability > 0 and slip_rng is given): one slip_rng->uniform();
 ///     if it is < slip_probability, one slip_rng->uniform_int(0, kActionCount - 2) = r picks
 ///     the replacement among the other actions (r if r < action, else r + 1);
@@ -139,7 +139,7 @@ void reset(const GridWorldConfig& cfg, GridState& s, Rng& rng);
 /// Starts an episode at a given cell with given need levels (test starts); no randomness.
 void place(const GridWorldConfig& cfg, GridState& s, int x, int y,
            const std::array<double, kMaxNeeds>& levels);
-/// place() with every need at its homeostasis level (the spec's test start: energy 30).
+/// place() with every need at its homeostasis level (docs/model.md's test start: energy 30).
 void place_at_homeostasis(const GridWorldConfig& cfg, GridState& s, int x, int y);
 
 }  // namespace mindgraph::grid

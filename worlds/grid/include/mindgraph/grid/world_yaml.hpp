@@ -18,7 +18,7 @@ namespace mindgraph::grid {
 ///   metabolism: slow|regular|fast|<n>   the first need's decay per step (default regular)
 ///   energy: {max, min, homeostasis, initial: [lo, hi]}   the first need
 ///   needs: [{name, max, min, homeostasis, decay, initial}, ...]   1..kMaxNeeds needs
-///   preset: same|different              the spec's stations (the default is "same")
+///   preset: same|different              docs/model.md's stations (default "same")
 ///   stations: [{name, corner: [x0, y0], size: [w, h], recharge, pleasure, need,
 ///               closed: [{from, to, period}]}]   corner is x first, then y; replaces
 ///                                       the preset's stations when both are given

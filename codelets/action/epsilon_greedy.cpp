@@ -1,4 +1,4 @@
-// action.epsilon_greedy: epsilon-greedy selection over Q(s, .) = W f(s), with the spec's
+// action.epsilon_greedy: epsilon-greedy over Q(s, .) = W f(s) (docs/model.md section 8), with the
 // linear decay: epsilon starts at `start` and after each training episode drops by
 // 1 / episodes (floor `floor`). Greedy (no random draw) when the run is not exploring
 // (the test phase). Ties go to the lowest action index.
@@ -37,7 +37,7 @@ class EpsilonGreedy final : public Codelet {
         .param_double("floor", 0.01, "lowest epsilon", 0.0, 1.0)
         .param_int("decay_episodes", 0,
                    "epsilon drops by 1/decay_episodes per episode; 0: the episodes the run "
-                   "plans (the spec's 1/total_episodes)",
+                   "plans (docs/model.md section 8)",
                    0);
   }
 

@@ -39,7 +39,7 @@ const ProtocolManifest& grid_episodic_manifest() {
     ProtocolManifest p;
     p.name = "grid_episodic";
     p.doc =
-        "The paper's protocol (docs/model.md, \"Protocol\"): a training phase of episodes from "
+        "The paper's protocol (docs/model.md section 9): a training phase of episodes from "
         "random starts (epsilon-greedy, learning), then a test phase from the 50 fixed starts "
         "at homeostasis (greedy, no learning). Writes train.csv, train_visits.csv, "
         "train_station_visits.csv, test.csv, test_trace.csv and the weights "

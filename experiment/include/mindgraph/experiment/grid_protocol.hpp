@@ -1,5 +1,5 @@
 #pragma once
-// The protocol `grid_episodic` (docs/model.md, "Protocol") on a Mind built from an
+// The protocol `grid_episodic` (docs/model.md section 9) on a Mind built from an
 // architecture: a training phase of episodes from random starts, then a test phase from the
 // 50 fixed starts, greedy, without learning. The protocol only resets the world, steps the
 // mind and reads memories; every piece of the model is a codelet of the architecture.
@@ -164,7 +164,7 @@ class GridProtocol final : public Protocol {
   /// The same, with checkpoints and resume.
   TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress,
                     const TrainHooks& hooks);
-  /// The test phase: the fixed starts (cycled if more than 50), energy at homeostasis,
+  /// The test phase (docs/model.md section 9): the fixed starts (cycled if more than 50), energy at homeostasis,
   /// greedy, no learning. Streams test_trace.csv rows to `trace` if given. Stops between
   /// two test episodes when *stop becomes true (record.interrupted).
   TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr,

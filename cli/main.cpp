@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::cli {
 
@@ -64,6 +65,12 @@ int main(int argc, char** argv) {
   } catch (const mindgraph::InputError& e) {
     std::cerr << e.what() << '\n';
     return 2;
+  } catch (const mindgraph::experiment::RunDiverged& e) {
+    std::cerr << "mindgraph: " << e.what() << '\n';
+    return mindgraph::experiment::kExitDiverged;
+  } catch (const mindgraph::experiment::OutputError& e) {
+    std::cerr << "mindgraph: " << e.what() << '\n';
+    return mindgraph::experiment::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "mindgraph: internal error: ";
     print_nested(e, 0);

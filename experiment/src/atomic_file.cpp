@@ -6,10 +6,13 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "mindgraph/experiment/run_errors.hpp"
+
 namespace mindgraph::experiment {
 namespace {
 [[noreturn]] void fail(const std::string& what, const std::string& path) {
-  throw std::runtime_error("cannot " + what + " '" + path + "': " + std::strerror(errno));
+  const int error = errno;
+  throw OutputError("cannot " + what + " '" + path + "': " + std::strerror(error), path, error);
 }
 }  // namespace
 

@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/recorder.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/grid/test_starts.hpp"
 
 namespace mindgraph::experiment {
@@ -18,7 +20,38 @@ std::int64_t now_ns() {
       .count();
 }
 double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
+
+constexpr const char* kLearningCause =
+    "the TD updates grew without bound: a learning rate (the learner's alpha) too large for "
+    "this architecture's features is the usual cause (the paper's alpha is 0.0001)";
+constexpr const char* kWorldCause =
+    "a value beyond a double's range: the world's numbers (metabolism, homeostasis, energy "
+    "bounds, recharge) or a reward weight are the usual cause";
+
+[[noreturn]] void diverged(Phase phase, std::int64_t episode, const std::string& quantity,
+                           double value, const char* cause) {
+  throw RunDiverged(fmt::format("the run diverged in {} episode {}: {} is {} ({}). The numbers "
+                                "are meaningless from here, so the run stops (incomplete); "
+                                "resuming would diverge again at the same episode",
+                                phase_name(phase), episode, quantity, value, cause),
+                    phase_name(phase), episode, quantity, value);
+}
 }  // namespace
+
+// Non-finite values are looked for once per episode (a few hundred numbers), not per step:
+// once a weight is NaN every later Q-value, choice and weight is too, so the episode where
+// it shows is the one to name.
+void GridProtocol::check_finite(std::int64_t episode) const {
+  const auto& w = b_.weights->value;
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!std::isfinite(w.data()[i])) diverged(phase_, episode, "a weight", w.data()[i], kLearningCause);
+  const double drive = b_.drive->value;
+  if (!std::isfinite(drive)) diverged(phase_, episode, "the drive", drive, kWorldCause);
+  if (!std::isfinite(row_.reward))
+    diverged(phase_, episode, "the episode's reward", row_.reward, kWorldCause);
+  if (phase_ == Phase::Test && !std::isfinite(drive_sum_))
+    diverged(phase_, episode, "the episode's summed drive", drive_sum_, kWorldCause);
+}
 
 GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings,
                            ProtocolSettings settings)
@@ -193,6 +226,8 @@ void GridProtocol::end_episode() {
   last_.phase = phase_;
   last_.steps = t_;
   last_.died = state.dead;
+  check_finite(phase_ == Phase::Train ? static_cast<std::int64_t>(train_.episodes.size())
+                                      : static_cast<std::int64_t>(test_.tests.size()));
   if (phase_ == Phase::Train) {
     row_.steps = t_;
     row_.died = state.dead;

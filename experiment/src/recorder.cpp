@@ -106,7 +106,10 @@ std::int64_t read_stride(const Architecture& arch, const YAML::Node& section, co
                          Diagnostics& problems) {
   const YAML::Node n = section[key];
   if (!n || n.IsNull()) return 1;
-  ParamSpec spec{key, ParamType::Int, ParamValue{std::int64_t{1}}};
+  ParamSpec spec{};
+  spec.name = key;
+  spec.type = ParamType::Int;
+  spec.default_value = ParamValue{std::int64_t{1}};
   spec.min = 1;
   spec.max = 1e9;
   ParamValue v;

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,6 +21,7 @@
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
 
@@ -246,7 +249,15 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   check_limits(estimate, req.architecture, summary.out_dir, req.force);
   if (req.progress) fmt::print(stderr, "{} seed {}: {}\n", arch.name, s.seed, describe(estimate));
 
-  fs::create_directories(out);
+  try {
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+      throw OutputError("cannot create the output folder '" + out.string() + "': " +
+                            (ec ? ec.message() : std::string("a file of that name exists")),
+                        out.string(), ec ? ec.value() : EEXIST);
+  }
   remove_stale_temporaries(out);
   if (!checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {
     std::error_code ec;
@@ -375,6 +386,29 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     // The run's files hold everything now: the checkpoint would only be a stale copy.
     std::error_code ec;
     fs::remove(checkpoint_file, ec);
+  }
+  } catch (const RunDiverged& e) {
+    // run.json says what happened; the training files are not written: their numbers are
+    // meaningless past the divergence.
+    nlohmann::ordered_json info = run_json(evaluating ? "evaluate" : "run", arch, s, world, false);
+    info["diverged"] = {{"phase", e.phase()},
+                        {"episode", e.episode()},
+                        {"quantity", e.quantity()},
+                        {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
+                        {"message", e.what()}};
+    write_json((out / "run.json").string(), info);
+    throw;
+  } catch (const OutputError& e) {
+    std::error_code ec;
+    const bool resumable = !evaluating && fs::exists(checkpoint_file, ec);
+    throw OutputError(
+        std::string(e.what()) + ". Nothing was left half-written in '" + summary.out_dir +
+            "'. " +
+            (resumable ? "Once the problem is fixed, mindgraph run --resume " + summary.out_dir +
+                             " continues from its last checkpoint"
+                       : std::string("No checkpoint was written yet: run the command again once "
+                                     "the problem is fixed")),
+        e.path(), e.error_number());
   }
   return summary;
 }

@@ -10,7 +10,10 @@ namespace mindgraph::experiment {
 namespace {
 
 ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
-  ParamSpec k{std::move(name), ParamType::Int, ParamValue{def}};
+  ParamSpec k{};
+  k.name = std::move(name);
+  k.type = ParamType::Int;
+  k.default_value = ParamValue{def};
   k.min = 0;
   k.doc = std::move(doc);
   return k;

@@ -16,7 +16,7 @@ class AtomicFile {
   ~AtomicFile();
 
   void write(std::string_view text);
-  /// Flushes, closes and renames onto the final path. Throws std::runtime_error naming the
+  /// Flushes, closes and renames onto the final path. Throws OutputError (run_errors.hpp) naming the
   /// file on any I/O error.
   void commit();
   const std::string& path() const { return path_; }

@@ -176,6 +176,9 @@ class GridProtocol final : public Protocol {
   /// One cycle and its bookkeeping; true when it ended the episode.
   bool cycle();
   void end_episode();
+  /// Throws RunDiverged (run_errors.hpp) when a weight, the drive or the episode's reward
+  /// is NaN or infinite.
+  void check_finite(std::int64_t episode) const;
   void end_phase();
   void notify_cycle() const;
   void flush_trace();

@@ -213,7 +213,10 @@ const bool registered = [] {
       {"run", "How the experiment runs: the protocol, its keys and its role bindings "
               "(docs/protocols.md)",
        [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
-         check_run_section(arch, mind, d);
+         // A file without run: is checked as a part (a parent to extend, a fixture), not as
+         // an experiment: its roles are checked when it is run (Experiment).
+         const YAML::Node run = arch.document["run"];
+         if (run && !run.IsNull()) check_run_section(arch, mind, d);
        }});
   return true;
 }();

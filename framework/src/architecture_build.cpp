@@ -116,6 +116,7 @@ Architecture load_architecture(const std::string& file, const std::vector<std::s
   if (!arch) throw InputError(detail::ordered(problems.items(), {file}));
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   detail::make_plan(*arch, problems, !plugins_ok);
+  check_architecture_sections(*arch, nullptr, problems);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch->files));
   return std::move(*arch);
 }
@@ -126,6 +127,7 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
   const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
   auto mind = detail::build_from_plan(plan, arch, seed, problems);
+  if (problems.empty()) check_architecture_sections(arch, mind.get(), problems);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
   return mind;
 }

@@ -45,7 +45,8 @@ struct Architecture {
 /// `world.recharge=[1,2,3,4]`, `codelets.learner.params.alpha=0.001`,
 /// `world.stations[0].recharge=2`), loads the plugins it lists and checks the schema
 /// (keys, value types, memory types and policies, codelet types and parameters, reads that
-/// nobody writes, run bindings). Throws InputError with every problem found.
+/// nobody writes) and the registered sections (run:, record: when the experiment library is
+/// loaded; architecture_sections.hpp). Throws InputError with every problem found.
 Architecture load_architecture(const std::string& file,
                                const std::vector<std::string>& overrides = {});
 

@@ -143,7 +143,7 @@ void add_items(const Architecture& arch, const YAML::Node& list, const std::stri
 
 RecordSpec record_spec_from(const Architecture& arch, Diagnostics& problems) {
   RecordSpec spec;
-  const YAML::Node section = arch.document["record"];
+  const YAML::Node section = section_of(arch, "record");
   if (!section || section.IsNull()) return spec;
   if (section.IsSequence()) {  // record: [mood, drive]: the values alone
     add_items(arch, section, "record", spec, problems);

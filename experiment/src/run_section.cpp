@@ -13,6 +13,14 @@
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph::experiment {
+
+YAML::Node section_of(const Architecture& arch, const char* key) {
+  // A document that is not a mapping (reported by the loader) has no sections; yaml-cpp
+  // throws on a key lookup into a scalar.
+  if (!arch.document || !arch.document.IsMap()) return YAML::Node();
+  return arch.document[key];
+}
+
 namespace {
 
 std::string join(const std::vector<std::string>& names) {
@@ -30,8 +38,8 @@ std::string shape_of(const YAML::Node& n) {
 
 std::vector<std::string> document_memories(const Architecture& arch) {
   std::vector<std::string> out;
-  const YAML::Node memories = arch.document["memories"];
-  if (memories.IsMap())
+  const YAML::Node memories = section_of(arch, "memories");
+  if (memories && memories.IsMap())
     for (auto it = memories.begin(); it != memories.end(); ++it)
       if (it->first.IsScalar() && !it->second.IsNull()) out.push_back(it->first.Scalar());
   return out;
@@ -121,7 +129,7 @@ void check_bindings(const Architecture& arch, const YAML::Node& run, const Proto
 
 void check_world(const Architecture& arch, const ProtocolManifest& m, Diagnostics& d) {
   if (m.world.empty()) return;
-  const YAML::Node world = arch.document["world"];
+  const YAML::Node world = section_of(arch, "world");
   const YAML::Node type = world && world.IsMap() ? world["type"] : YAML::Node();
   if (!world || world.IsNull()) {
     d.error(arch.locate("run.protocol"),
@@ -142,7 +150,7 @@ void check_world(const Architecture& arch, const ProtocolManifest& m, Diagnostic
 
 RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnostics& d) {
   RunConfig config;
-  const YAML::Node run = arch.document["run"];
+  const YAML::Node run = section_of(arch, "run");
   if (run && !run.IsNull() && !run.IsMap()) {
     d.error(arch.locate("run"), "run is " + shape_of(run), "a mapping (run: {episodes: 100, ...})");
     return config;
@@ -215,7 +223,7 @@ const bool registered = [] {
        [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
          // A file without run: is checked as a part (a parent to extend, a fixture), not as
          // an experiment: its roles are checked when it is run (Experiment).
-         const YAML::Node run = arch.document["run"];
+         const YAML::Node run = section_of(arch, "run");
          if (run && !run.IsNull()) check_run_section(arch, mind, d);
        }});
   return true;

@@ -26,7 +26,7 @@ codelets:
     outputs: {sum: x}
   sink: {type: test.sink, inputs: {in: x}}
   old_writer: {type: test.source, outputs: {out: old}}
-run: {episodes: 100, max_steps: 10}
+run: {protocol: test_episodic, episodes: 100, max_steps: 10}
 )";
 }  // namespace
 
@@ -113,8 +113,8 @@ memories:
 
 TEST_CASE("extends: several parents merge in order; a chain of three", "[loader][extends]") {
   const std::string dir = scratch_dir("extends_chain");
-  write_file(dir, "a.yaml", "model: A\nmemories: {m1: double}\nrun: {episodes: 1, seed: 1}\n");
-  write_file(dir, "b.yaml", "model: B\nmemories: {m2: double}\nrun: {episodes: 2}\n");
+  write_file(dir, "a.yaml", "model: A\nmemories: {m1: double}\nrun: {protocol: test_episodic, episodes: 1, seed: 1}\n");
+  write_file(dir, "b.yaml", "model: B\nmemories: {m2: double}\nrun: {protocol: test_episodic, episodes: 2}\n");
   write_file(dir, "sub/c.yaml", "extends: [../a.yaml, ../b.yaml]\nmemories: {m3: double}\n");
   const std::string d = write_file(dir, "d.yaml", "extends: sub/c.yaml\nname: D\n");
   const auto arch = mindgraph::load_architecture(d);

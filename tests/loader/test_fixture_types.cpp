@@ -3,6 +3,7 @@
 // for the CLI tests.
 #include <catch2/catch.hpp>
 
+#include "../plugins/test_protocol.inc"
 #include "../plugins/test_types.inc"
 
 TEST_CASE("loader fixtures: the test types are registered", "[loader]") {
@@ -10,4 +11,5 @@ TEST_CASE("loader fixtures: the test types are registered", "[loader]") {
                            "test.vector_sink", "test.logger", "test.world_probe"})
     CHECK(mindgraph::CodeletRegistry::global().find(name) != nullptr);
   CHECK(mindgraph::WorldRegistry::global().find("test_world") != nullptr);
+  CHECK(mindgraph::experiment::ProtocolRegistry::global().find("test_episodic") != nullptr);
 }

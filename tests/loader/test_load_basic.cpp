@@ -47,7 +47,7 @@ codelets:
   ext_reader: {type: test.sink, inputs: {in: ext}, group: readers}
   logger: {type: test.logger, inputs: {any: vec}}
 run:
-  protocol: grid_episodic
+  protocol: test_episodic
   episodes: 10
   max_steps: 100
   test_episodes: 2
@@ -181,7 +181,7 @@ codelets:
   one: {type: test.sourse, outputs: {out: b}}
   two: {type: test.add, params: {alpha: 7}, inputs: {a: b, b: b}, outputs: {sum: nowhere}}
   three: {type: test.sink, inputs: {inn: b}}
-run: {episods: 3}
+run: {protocol: test_episodic, episods: 3}
 )";
   const std::string file = write_file(dir, "many.yaml", text);
   try {

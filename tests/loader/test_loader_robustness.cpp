@@ -28,7 +28,7 @@ codelets:
     threshold: 0.5
   vs: {type: test.vector_sink, inputs: {in: v}}
   p: {type: test.source, outputs: {out: pool}}
-run: {episodes: 3, bindings: {reward: x}}
+run: {protocol: test_episodic, episodes: 3, bindings: {reward: x}}
 )";
 
 std::string mutate(const std::string& text, std::mt19937& rng) {

@@ -21,7 +21,7 @@ codelets:
     inputs: {a: k, b: k}
     outputs: {sum: x}
   sink: {type: test.sink, inputs: {in: x}}
-run: {episodes: 100}
+run: {protocol: test_episodic, episodes: 100}
 )";
 
 std::string base_file(const std::string& dir) { return write_file(dir, "base.yaml", kBase); }

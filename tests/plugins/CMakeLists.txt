@@ -14,6 +14,8 @@ mindgraph_add_test_plugin(mindgraph_test_plugin good_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_noentry noentry_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_duplicate duplicate_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_types types_plugin.cpp)
+# Its test protocol registers with the experiment library the program has loaded.
+target_link_libraries(mindgraph_test_types PRIVATE mindgraph::experiment)
 
 target_compile_definitions(mindgraph_tests PRIVATE
   MINDGRAPH_TEST_PLUGIN_GOOD="$<TARGET_FILE:mindgraph_test_plugin>"

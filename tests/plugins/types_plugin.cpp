@@ -2,6 +2,7 @@
 // (`mindgraph validate --plugin libmindgraph_test_types.so ...`).
 #include "mindgraph/plugin.hpp"
 
+#include "test_protocol.inc"
 #include "test_types.inc"
 
 MINDGRAPH_PLUGIN("test_types")

@@ -18,7 +18,7 @@ unknown_top_key.yaml: {line: 4, words: ["unknown key 'codelet'", "did you mean '
 unknown_memory_key.yaml: {line: 2, words: ["unknown key 'intial'", "did you mean 'initial'?"]}
 unknown_codelet_key.yaml: {line: 6, words: ["unknown key 'inptus'", "did you mean 'inputs'?"]}
 unknown_input_key.yaml: {line: 7, words: ["unknown key 'memroy'", "did you mean 'memory'?"]}
-unknown_run_key.yaml: {line: 4, words: ["unknown key 'max_step'", "did you mean 'max_steps'?"]}
+unknown_run_key.yaml: {line: 5, words: ["unknown key 'max_step'", "did you mean 'max_steps'?"]}
 unknown_codelet_type.yaml: {line: 4, words: ["unknown codelet type 'test.sourse'", "did you mean 'test.source'?"]}
 unknown_memory_type.yaml: {line: 3, words: ["unknown memory type 'doubel'", "did you mean 'double'?"]}
 unknown_container_policy.yaml: {line: 2, words: ["unknown container policy 'random_flt'", "did you mean 'random_flat'?"]}
@@ -61,7 +61,7 @@ broadcast_not_a_list.yaml: {line: 3, words: ["broadcast is 'a'", list of memory 
 world_unknown_type.yaml: {line: 2, words: ["unknown world type 'test_wrld'", "did you mean 'test_world'?"]}
 world_bad_key.yaml: {line: 3, words: ["unknown key 'sise'", "did you mean 'size'?"]}
 run_negative_episodes.yaml: {line: 2, words: [run.episodes, ">= 0"]}
-run_binding_unknown_memory.yaml: {line: 4, words: ["unknown memory 'rewrd'", "did you mean 'reward'?"]}
+run_binding_unknown_memory.yaml: {line: 5, words: ["unknown memory 'rewrd'", "did you mean 'reward'?"]}
 recursive_alias.yaml: {line: 2, words: [nesting deeper]}
 memory_no_type.yaml: {line: 2, words: ["memory 'a' has no type"]}
 codelet_no_type.yaml: {line: 3, words: ["codelet 'src' has no type"]}

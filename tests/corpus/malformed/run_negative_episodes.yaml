@@ -1,2 +1,2 @@
 memories: {a: double}
-run: {episodes: -5}
+run: {protocol: test_episodic, episodes: -5}

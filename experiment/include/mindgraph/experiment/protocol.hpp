@@ -22,6 +22,10 @@
 #include "mindgraph/memory.hpp"
 #include "mindgraph/value_type.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace mindgraph {
 struct Architecture;
 class Mind;
@@ -177,6 +181,10 @@ struct ProtocolRegistration {
 /// mind built from `arch`), bindings are resolved to its memories. Returns what was
 /// resolved (complete when no problem was added).
 RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnostics& problems);
+
+/// The top-level `key` of the architecture's document (an undefined node when the document
+/// is not a mapping or has no such key).
+YAML::Node section_of(const Architecture& arch, const char* key);
 
 /// The same, throwing InputError with every problem.
 RunConfig resolve_run_config(const Architecture& arch, Mind& mind);

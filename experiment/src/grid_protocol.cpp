@@ -138,6 +138,7 @@ void GridProtocol::begin_phase() {
     if (recorder_) recorder_->begin_train(s_.episodes);
   } else {
     test_ = TestRecord{};
+    test_.tests.reserve(static_cast<std::size_t>(s_.test_episodes));  // no growth per episode
     ctx.learning = false;
     ctx.exploring = false;
     ctx.episodes_planned = s_.test_episodes;

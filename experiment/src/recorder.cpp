@@ -10,6 +10,7 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::experiment {

@@ -118,16 +118,11 @@ TEST_CASE("protocols: what validate rejects, the Experiment (run) rejects with t
   }
 }
 
-TEST_CASE("protocols: docs/protocols.md is the catalogue the registered manifests give",
-          "[experiment][protocol][docs]") {
-  // Regenerate with: mindgraph protocols --markdown -o docs/protocols.md
-  std::ifstream in(std::string(MINDGRAPH_SOURCE_DIR) + "/docs/protocols.md", std::ios::binary);
-  std::stringstream committed;
-  committed << in.rdbuf();
-  CHECK(committed.str() == ex::protocol_catalogue_markdown());
+TEST_CASE("protocols: the catalogue as JSON and text", "[experiment][protocol]") {
   const std::string json = ex::protocol_catalogue_json("grid_episodic");
   CHECK_THAT(json, Catch::Contains("\"name\": \"grid_episodic\"") &&
                        Catch::Contains("\"type\": \"matrix\""));
+  CHECK_THAT(ex::protocol_catalogue_markdown(), Catch::Contains("## `grid_episodic` (default)"));
   CHECK_THROWS_AS(ex::protocol_catalogue_text("bogus"), mindgraph::InputError);
 }
 
@@ -150,5 +145,18 @@ TEST_CASE("protocols: the CLI validates with exit 2 and lists the protocols",
   CHECK_THAT(r.out, Catch::Contains("\"grid_episodic\""));
   r = run_command(quote(MINDGRAPH_CLI) + " protocols nope", dir);
   CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("protocols: docs/protocols.md is the catalogue the program's manifests give",
+          "[experiment][protocol][docs]") {
+  // Regenerate with: mindgraph protocols --markdown -o docs/protocols.md. (The program's,
+  // not this test program's: the loader tests register a protocol of their own.)
+  const std::string dir = scratch_dir("protocol_doc");
+  const auto r = run_command(quote(MINDGRAPH_CLI) + " protocols --markdown", dir);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(std::string(MINDGRAPH_SOURCE_DIR) + "/docs/protocols.md", std::ios::binary);
+  std::stringstream committed;
+  committed << in.rdbuf();
+  CHECK(committed.str() == r.out);
 }
 #endif

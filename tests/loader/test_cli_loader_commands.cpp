@@ -45,7 +45,7 @@ TEST_CASE("cli validate: ok files, bad files, --set", "[loader][cli]") {
 
   // --set before and after the file, repeated.
   r = run_command(cli() + " validate --set codelets.add.params.alpha=0.25" + with_types() + " " +
-                      quote(good) + " --set memories.k.initial=3",
+                      quote(good) + " --set codelets.src.enabled=true",
                   dir);
   INFO(r.err);
   CHECK(r.exit_code == 0);

@@ -97,14 +97,15 @@ codelets:
     run_mode: cycle
     time_step_ms: 1
 run:
-  protocol: p
+  protocol: test_episodic
   episodes: 1
   max_steps: 1
   test_episodes: 1
   test_max_steps: 1
   seed: 1
   checkpoint_every: 1
-  bindings: {role: a}
+  bindings: {reward: a}
+record: {values: [a, "s:min+max"], stride: 1, test_stride: 1}
 )");
   write_file(dir, "parent.yaml", "memories: {p: double}\n");
   const auto ds = mindgraph::validate_architecture(file);
@@ -113,7 +114,7 @@ run:
   // An unknown key is refused at every level the loader checks.
   for (const std::string& at : {std::string(""), std::string("memories.a."),
                                 std::string("codelets.x."), std::string("codelets.x.inputs.a."),
-                                std::string("run.")}) {
+                                std::string("run."), std::string("record.")}) {
     INFO("level '" << at << "'");
     const auto bad = mindgraph::validate_architecture(file, {at + "bogus_key=1"});
     CHECK(find_problem(bad, "--set", 0, {"unknown key 'bogus_key'"}));

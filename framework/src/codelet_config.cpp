@@ -37,7 +37,28 @@ Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDir
   return it->second.memory;
 }
 
+const Memory* CodeletConfig::param_memory(std::string_view name) const {
+  auto it = param_memories_.find(name);
+  return it == param_memories_.end() ? nullptr : it->second;
+}
+
+ParamSource CodeletConfig::param_source(std::string_view name) const {
+  const ParamSpec* spec = manifest_->param(name);
+  if (spec == nullptr || spec->type != ParamType::Double)
+    throw std::logic_error("codelet '" + name_ + "' (type " + manifest_->type_name() +
+                           ") asks for number parameter '" + std::string(name) +
+                           "', which its manifest does not declare");
+  if (auto it = param_memories_.find(name); it != param_memories_.end())
+    return ParamSource(*it->second, spec->min, spec->max, &spec->name);
+  return ParamSource(param<double>(name));
+}
+
 void CodeletConfig::param_error(std::string_view name, const char* wanted) const {
+  if (param_memories_.count(name))
+    throw std::logic_error("codelet '" + name_ + "': parameter '" + std::string(name) +
+                           "' is fed by memory '" + param_memories_.find(name)->second->name() +
+                           "' and has no constant: the codelet must read it with "
+                           "param_source()");
   throw std::logic_error("codelet '" + name_ + "': parameter '" + std::string(name) +
                          "' is missing or not " + wanted);
 }

@@ -152,6 +152,25 @@ Manifest& Manifest::add_param(ParamSpec spec) {
   return *this;
 }
 
+Manifest& Manifest::modulable() {
+  if (params_.empty()) throw std::logic_error(type_name_ + ": modulable() before any parameter");
+  ParamSpec& last = params_.back();
+  // A memory holds one double: a flag, a choice or a list cannot be fed by one.
+  if (last.type != ParamType::Double)
+    throw std::logic_error(type_name_ + ": parameter '" + last.name + "' is a " +
+                           std::string(param_type_name(last.type)) +
+                           "; only number parameters can be modulable");
+  last.modulable = true;
+  return *this;
+}
+
+std::vector<std::string> Manifest::modulable_param_names() const {
+  std::vector<std::string> out;
+  for (const auto& p : params_)
+    if (p.modulable) out.push_back(p.name);
+  return out;
+}
+
 namespace {
 template <class T>
 std::optional<ParamValue> opt(const std::optional<T>& v) {

@@ -15,6 +15,11 @@ std::vector<std::string> keys_of(const Map& map) {
   for (const auto& [key, value] : map) out.push_back(key);
   return out;
 }
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
+  return s;
+}
 }  // namespace
 
 Mind::Mind(std::uint64_t seed) : rng_(seed) { observers_.mind_ = this; }
@@ -187,6 +192,56 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
                      who + "broadcast of unknown memory '" + b.memory + "'", {},
                      did_you_mean(b.memory, keys_of(memory_by_name_)));
   }
+  // A modulable parameter fed by a memory: checked like an input port (the memory exists
+  // and holds a double) and read like one (node.reads, or previous_reads), so the schedule
+  // orders the codelet after the memory's writer.
+  const auto bind_param_memory = [&](const PortBinding& b) {
+    const SourceLocation& where = b.where.file.empty() ? wiring.where : b.where;
+    const ParamSpec* spec = manifest.param(b.port);
+    if (spec == nullptr) {
+      problems.error(where, who + "unknown parameter '" + b.port + "'", {},
+                     did_you_mean(b.port, manifest.param_names()));
+      return;
+    }
+    if (!spec->modulable) {
+      const auto names = manifest.modulable_param_names();
+      problems.error(
+          where, who + "parameter '" + b.port + "' is not modulable: it cannot be fed by a memory",
+          "a constant (" + spec->expectation() + ")",
+          names.empty() ? type_name + " has no modulable parameter"
+                        : "modulable parameters of " + type_name + ": " + comma_list(names));
+      return;
+    }
+    if (wiring.params.count(b.port)) {
+      problems.error(where, who + "parameter '" + b.port + "' has both a value and a memory",
+                     "one of the two");
+      return;
+    }
+    if (config.param_memories_.count(b.port)) {
+      problems.error(where, who + "parameter '" + b.port + "' is fed by two memories",
+                     "one memory per parameter");
+      return;
+    }
+    Memory* memory = find_memory(b.memory);
+    if (memory == nullptr) {
+      problems.error(where,
+                     who + "parameter '" + b.port + "' reads unknown memory '" + b.memory + "'", {},
+                     did_you_mean(b.memory, keys_of(memory_by_name_)));
+      return;
+    }
+    // One double, read through a pointer: a container's value is the member its policy
+    // picks at each read, and an int would need a conversion per read.
+    if (memory->is_container() || memory->type().index != std::type_index(typeid(double))) {
+      problems.error(where,
+                     who + "parameter '" + b.port + "' reads memory '" + b.memory + "', which " +
+                         (memory->is_container() ? std::string("is a container")
+                                                 : "holds " + memory->type().name),
+                     "a plain memory of type double");
+      return;
+    }
+    (b.previous ? node.previous_reads : node.reads).push_back(memory);
+    config.param_memories_[b.port] = static_cast<const MemoryOf<double>*>(memory);
+  };
   for (const auto& [pname, value] : wiring.params) {
     const ParamSpec* spec = manifest.param(pname);
     if (spec == nullptr) {
@@ -199,8 +254,9 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
       problems.error(wiring.where, who + "parameter '" + pname + "': " + why);
     config.params_[pname] = std::move(v);
   }
+  for (const auto& b : wiring.param_memories) bind_param_memory(b);
   for (const auto& spec : manifest.params()) {
-    if (config.params_.count(spec.name)) continue;
+    if (config.params_.count(spec.name) || config.param_memories_.count(spec.name)) continue;
     if (spec.default_value)
       config.params_[spec.name] = *spec.default_value;
     else

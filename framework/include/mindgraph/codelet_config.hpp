@@ -9,6 +9,7 @@
 #include <typeindex>
 
 #include "mindgraph/manifest.hpp"
+#include "mindgraph/param_source.hpp"
 #include "mindgraph/port.hpp"
 
 namespace mindgraph {
@@ -42,9 +43,16 @@ class CodeletConfig {
   bool bound(std::string_view port) const { return ports_.count(std::string(port)) != 0; }
   bool previous(std::string_view port) const;
 
-  /// Typed parameter; ints are accepted where doubles are declared.
+  /// Typed parameter; ints are accepted where doubles are declared. A parameter the
+  /// architecture feeds from a memory has no constant: reading it here is a logic_error
+  /// (a modulable parameter is read with param_source()).
   template <class T>
   T param(std::string_view name) const;
+  /// A number parameter as a per-cycle source: its constant, or the memory it is bound to
+  /// (only parameters the manifest marks modulable can be bound).
+  ParamSource param_source(std::string_view name) const;
+  /// The memory feeding a parameter (nullptr: a constant).
+  const Memory* param_memory(std::string_view name) const;
 
   template <class S>
   S& service() const;
@@ -52,6 +60,7 @@ class CodeletConfig {
   // Filled by the Mind.
   std::map<std::string, Bound, std::less<>> ports_;
   std::map<std::string, ParamValue, std::less<>> params_;
+  std::map<std::string, const MemoryOf<double>*, std::less<>> param_memories_;
 
  private:
   Memory* find_checked(std::string_view port, std::optional<PortDirection> direction,

@@ -43,6 +43,9 @@ struct ParamSpec {
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  // non-empty: a String must be one of these
   std::string doc;
+  /// Can be fed by a memory instead of a constant (`alpha: {memory: learning_rate}`): the
+  /// codelet reads it each cycle through a ParamSource (param_source.hpp). Numbers only.
+  bool modulable = false;
 
   /// Converts (int -> double, int list -> double list) and checks type, NaN/inf, range and
   /// choices. Returns an error text ("expected a number in [0, 1], found 3") or empty.
@@ -91,6 +94,12 @@ class Manifest {
                        std::string doc);
   Manifest& param_strings(std::string name, std::optional<std::vector<std::string>> def,
                           std::string doc);
+  /// Marks the parameter declared last as modulable (ParamSpec::modulable): an architecture
+  /// may bind it to a double memory. Only number parameters; the codelet must read it with
+  /// CodeletConfig::param_source(). Throws std::logic_error otherwise.
+  Manifest& modulable();
+  /// Names of the modulable parameters, in declaration order.
+  std::vector<std::string> modulable_param_names() const;
   Manifest& add_port(PortSpec spec);
   Manifest& add_param(ParamSpec spec);
 

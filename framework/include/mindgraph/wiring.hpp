@@ -26,6 +26,9 @@ struct Wiring {
   std::vector<PortBinding> outputs;
   std::vector<PortBinding> broadcast;  // readable, not ordered (port = memory name)
   std::map<std::string, ParamValue> params;
+  /// Modulable parameters fed by a memory (port = the parameter's name): read like an
+  /// input, so the codelet runs after the memory's writer unless `previous` is set.
+  std::vector<PortBinding> param_memories;
   std::vector<std::string> groups;
   double threshold = 0.0;
   bool enabled = true;
@@ -43,6 +46,11 @@ struct Wiring {
   }
   Wiring& param(std::string name, ParamValue value) {
     params[std::move(name)] = std::move(value);
+    return *this;
+  }
+  /// Feeds a modulable parameter from a double memory (`alpha: {memory: learning_rate}`).
+  Wiring& param_from(std::string param, std::string memory, bool previous = false) {
+    param_memories.push_back({std::move(param), std::move(memory), previous, {}});
     return *this;
   }
   Wiring& group(std::string name) {

@@ -79,7 +79,8 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
   }
 
   const auto uses_broken = [&](const CodeletPlan& c) {
-    for (const auto* list : {&c.wiring.inputs, &c.wiring.outputs, &c.wiring.broadcast})
+    for (const auto* list :
+         {&c.wiring.inputs, &c.wiring.outputs, &c.wiring.broadcast, &c.wiring.param_memories})
       for (const auto& b : *list)
         if (broken.count(b.memory)) return true;
     return false;

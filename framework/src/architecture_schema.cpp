@@ -55,7 +55,14 @@ const std::vector<SchemaKey>& architecture_schema() {
       {"codelets.<name>.params", "mapping", "{}", "Parameters, checked against the manifest."},
       {"codelets.<name>.params.<param>", "as the manifest declares", "the manifest's default",
        "One parameter: type, range and choices from the manifest; NaN and infinities are "
-       "errors."},
+       "errors. A modulable parameter may instead be {memory: NAME}."},
+      {"codelets.<name>.params.<param>.memory", "string", "required",
+       "The double memory that feeds a modulable parameter, read each cycle like an input "
+       "(the codelet runs after the memory's writer); its value is clamped into the "
+       "parameter's range."},
+      {"codelets.<name>.params.<param>.previous", "bool", "false",
+       "Read the memory's value of the previous cycle: the codelet runs before the "
+       "memory's writer."},
       {"codelets.<name>.inputs", "mapping", "{}", "Input ports: port -> memory."},
       {"codelets.<name>.inputs.<port>", "memory name or mapping", "",
        "The memory the port reads (current cycle)."},
@@ -703,6 +710,11 @@ class Checker {
               did_you_mean(name, names));
         continue;
       }
+      if (it->second.IsMap()) {
+        if (!check_param_memory(it->second, path, *spec, manifest, c, who) && !spec->default_value)
+          c.wiring.params[name] = placeholder(*spec);
+        continue;
+      }
       Converted v = convert_param(it->second, *spec);
       std::string why = v.why;
       if (v.value) why = spec->check(*v.value);
@@ -710,9 +722,47 @@ class Checker {
         c.wiring.params[name] = std::move(*v.value);
         continue;
       }
-      error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why);
+      error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why,
+            spec->modulable ? "a " + spec->expectation() + ", or {memory: NAME}" : std::string{});
       if (!spec->default_value) c.wiring.params[name] = placeholder(*spec);
     }
+  }
+
+  /// `param: {memory: NAME, previous: bool}`: a modulable parameter fed by a memory. The
+  /// shape and the manifest's modulable mark are checked here (the lines are known here);
+  /// the memory's existence and type are the Mind's checks, as for input ports, and whether
+  /// anything writes it is check_unwritten_reads()'. False when nothing was bound.
+  bool check_param_memory(const YAML::Node& v, const std::string& path, const ParamSpec& spec,
+                          const Manifest& manifest, CodeletPlan& c, const std::string& who) {
+    const std::string what = who + ": parameter '" + spec.name + "'";
+    if (!spec.modulable) {
+      const auto names = manifest.modulable_param_names();
+      error(value_at(path), what + " is not modulable: it cannot be fed by a memory",
+            "a " + spec.expectation(),
+            names.empty() ? manifest.type_name() + " has no modulable parameter"
+                          : "modulable parameters of " + manifest.type_name() + ": " + join(names));
+      return false;
+    }
+    check_keys(v, path, "in parameter '" + spec.name + "' of " + who);
+    bool ok = true;
+    bool previous = false;
+    const YAML::Node prev = find_key(v, "previous");
+    if (prev.IsDefined()) {
+      if (auto b = bool_at(prev, path + ".previous", what + ": previous"))
+        previous = *b;
+      else
+        ok = false;
+    }
+    const YAML::Node memory = find_key(v, "memory");
+    if (!memory.IsDefined()) {
+      error(value_at(path), what + " names no memory",
+            "memory: NAME (and optionally previous: true), or a " + spec.expectation());
+      return false;
+    }
+    const auto m = string_at(memory, path + ".memory", what + ": memory");
+    if (!m || !ok) return false;
+    c.wiring.param_memories.push_back({spec.name, *m, previous, value_at(path + ".memory")});
+    return true;
   }
 
   void check_bindings(const YAML::Node& decl, CodeletPlan& c, const std::string& who,
@@ -809,22 +859,24 @@ class Checker {
       for (const auto& b : c.wiring.outputs) written.insert(b.memory);
     std::set<std::string> reported;
     for (const auto& c : plan_.codelets) {
-      for (const auto& b : c.wiring.inputs) {
+      const auto reads = [&](const PortBinding& b, const std::string& as) {
         auto it = memory_index_.find(b.memory);
-        if (it == memory_index_.end()) continue;  // unknown memory: the Mind reports it
+        if (it == memory_index_.end()) return;  // unknown memory: the Mind reports it
         const MemoryPlan& m = plan_.memories[it->second];
-        if (!m.ok || written.count(m.name) || m.external) continue;
-        if (m.declares_initial && !m.container) continue;
-        if (!reported.insert(c.name + "\n" + m.name).second) continue;
+        if (!m.ok || written.count(m.name) || m.external) return;
+        if (m.declares_initial && !m.container) return;
+        if (!reported.insert(c.name + "\n" + m.name).second) return;
         error(b.where,
-              "codelet '" + c.name + "' reads memory '" + m.name +
-                  "', which nothing writes: no codelet outputs to it" +
+              "codelet '" + c.name + "' reads memory '" + m.name + "'" + as +
+                  ", which nothing writes: no codelet outputs to it" +
                   (m.container ? std::string{} : ", it has no initial value,") +
                   " and it is not external",
               "a codelet with an output to '" + m.name + "'" +
                   (m.container ? std::string{} : ", initial: in its declaration,") +
                   " or external: true when the run protocol writes it");
-      }
+      };
+      for (const auto& b : c.wiring.inputs) reads(b, "");
+      for (const auto& b : c.wiring.param_memories) reads(b, " for its parameter '" + b.port + "'");
     }
   }
 

@@ -3,8 +3,14 @@
 // 1 / episodes (floor `floor`). Greedy (no random draw) when the run is not exploring
 // (the test phase). Ties go to the lowest action index.
 //
+// The exploration rate a step uses is min(1, epsilon_scale * epsilon): `epsilon_scale` is
+// modulable, so a memory (an emotion) can raise or lower exploration from cycle to cycle
+// while the schedule keeps annealing it across episodes. Scale 1 (the default) is the
+// schedule alone, bit for bit. The `epsilon` output is the schedule's value.
+//
 // It reads the features and the weights of the previous cycle (declare both inputs with
 // `previous: true`): it chooses the action of this cycle from the state reached by the last.
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -38,7 +44,12 @@ class EpsilonGreedy final : public Codelet {
         .param_int("decay_episodes", 0,
                    "epsilon drops by 1/decay_episodes per episode; 0: the episodes the run "
                    "plans (the spec's 1/total_episodes)",
-                   0);
+                   0)
+        .param_double("epsilon_scale", 1.0,
+                      "factor on the scheduled epsilon, read each step; the step explores "
+                      "with min(1, epsilon_scale * epsilon)",
+                      0.0)
+        .modulable();
   }
 
   explicit EpsilonGreedy(const CodeletConfig& c)
@@ -50,7 +61,8 @@ class EpsilonGreedy final : public Codelet {
         epsilon_(c.output<double>("epsilon")),
         epsilon_value_(c.param<double>("start")),
         floor_(c.param<double>("floor")),
-        decay_episodes_(c.param<int>("decay_episodes")) {
+        decay_episodes_(c.param<int>("decay_episodes")),
+        scale_(c.param_source("epsilon_scale")) {
     if (epsilon_.bound()) epsilon_.set(epsilon_value_);
   }
 
@@ -72,8 +84,10 @@ class EpsilonGreedy final : public Codelet {
     } else {
       grid::q_values(w, features_->data(), q);
     }
-    const int a = context().exploring ? grid::epsilon_greedy(q, n, epsilon_value_, rng())
-                                      : grid::greedy(q, n);
+    const int a =
+        context().exploring
+            ? grid::epsilon_greedy(q, n, std::min(1.0, scale_.get() * epsilon_value_), rng())
+            : grid::greedy(q, n);
     if (q_out_.bound()) q_out_.commit();
     action_.set(a);
   }
@@ -104,6 +118,7 @@ class EpsilonGreedy final : public Codelet {
   double epsilon_value_;
   double floor_;
   int decay_episodes_;
+  ParamSource scale_;
   std::array<double, kMaxActions> q_{};
 };
 MINDGRAPH_REGISTER_CODELET(EpsilonGreedy);

@@ -42,6 +42,7 @@ class LinearQLearner final : public Codelet {
         .output<Matrix>("weights", "the weights, actions x features (updated in place)")
         .output<double>("td_error", "the TD error of the last update", false)
         .param_double("alpha", 0.0001, "learning rate", 0.0, 1.0)
+        .modulable()
         .param_double("gamma", 0.9, "discount factor", 0.0, 1.0)
         .param_int("actions", grid::kActionCount, "number of actions (weight rows)", 1, 64)
         .param_choice("init", "paper", {"paper", "code", "zero"},
@@ -60,7 +61,7 @@ class LinearQLearner final : public Codelet {
         world_(c.input<grid::GridState>("world")),
         weights_(c.output<Matrix>("weights")),
         td_error_(c.output<double>("td_error")),
-        alpha_(c.param<double>("alpha")),
+        alpha_(c.param_source("alpha")),
         gamma_(c.param<double>("gamma")),
         terminal_(c.param<std::string>("terminal") == "proper" ? grid::Terminal::Proper
                                                                : grid::Terminal::Bootstrap) {
@@ -129,7 +130,7 @@ class LinearQLearner final : public Codelet {
       const bool terminal = world_.bound() && world_->dead;
       const double delta =
           grid::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
-                          terminal, terminal_, alpha_, gamma_, q_sa);
+                          terminal, terminal_, alpha_.get(), gamma_, q_sa);
       weights_.commit();
       if (td_error_.bound()) td_error_.set(delta);
     }
@@ -152,7 +153,7 @@ class LinearQLearner final : public Codelet {
   Input<grid::GridState> world_;
   Output<Matrix> weights_;
   Output<double> td_error_;
-  double alpha_;
+  ParamSource alpha_;  // a constant, or a memory (an emotion's learning rate)
   double gamma_;
   grid::Terminal terminal_;
   Vector previous_;

@@ -1,5 +1,7 @@
 // reward.drive_plus_liking: M2's reward R2 = R1(D) + L_j, with the wanting (R1) and liking
-// (L_j) parts also written apart so that runs can record them separately.
+// (L_j) parts also written apart so that runs can record them separately. Each part has a
+// weight (want = want_weight R1, like = like_weight L), modulable so that a memory (an
+// emotion) can reweigh wanting against liking; weights 1 (the defaults) are M2 bit for bit.
 #include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/mind.hpp"
 
@@ -14,17 +16,23 @@ class DrivePlusLikingReward final : public Codelet {
         .input<double>("liking", "the hedonic value L_j")
         .output<double>("reward", "R2")
         .output<double>("want", "the wanting part R1", false)
-        .output<double>("like", "the liking part L_j", false);
+        .output<double>("like", "the liking part L_j", false)
+        .param_double("want_weight", 1.0, "weight of the wanting part R1")
+        .modulable()
+        .param_double("like_weight", 1.0, "weight of the liking part L_j")
+        .modulable();
   }
   explicit DrivePlusLikingReward(const CodeletConfig& c)
       : drive_(c.input<double>("drive")),
         liking_(c.input<double>("liking")),
         reward_(c.output<double>("reward")),
         want_(c.output<double>("want")),
-        like_(c.output<double>("like")) {}
+        like_(c.output<double>("like")),
+        want_weight_(c.param_source("want_weight")),
+        like_weight_(c.param_source("like_weight")) {}
   void proc() override {
-    const double want = grid::r1(*drive_);
-    const double like = *liking_;
+    const double want = want_weight_.get() * grid::r1(*drive_);
+    const double like = like_weight_.get() * *liking_;
     reward_.set(want + like);
     if (want_.bound()) want_.set(want);
     if (like_.bound()) like_.set(like);
@@ -36,6 +44,8 @@ class DrivePlusLikingReward final : public Codelet {
   Output<double> reward_;
   Output<double> want_;
   Output<double> like_;
+  ParamSource want_weight_;
+  ParamSource like_weight_;
 };
 MINDGRAPH_REGISTER_CODELET(DrivePlusLikingReward);
 

@@ -1,8 +1,10 @@
 // reward.emotion_modulated: M2's reward with an emotional state that changes the reward of
 // drive reduction (and, optionally, of liking):
-//   want   = max(0, 1 + want_gain * E) * R1(D)
-//   like   = max(0, 1 + like_gain * E) * L          (0 without a liking input)
+//   want   = want_weight * max(0, 1 + want_gain * E) * R1(D)
+//   like   = like_weight * max(0, 1 + like_gain * E) * L          (0 without a liking input)
 //   reward = want + like
+// The gains and the weights are modulable (a memory can feed them); weights 1 (the
+// defaults) leave the reward as it was without them, bit for bit.
 // E is any emotion signal: emotion.distress (in [0, 1]) or emotion.mood (in [-1, 1]). With
 // E = 0 (or both gains 0) this is exactly reward.drive_plus_liking (M2), or reward.drive (M1)
 // without a liking input. The defaults are meant for distress: want_gain 2 (full distress
@@ -28,7 +30,13 @@ class EmotionModulatedReward final : public Codelet {
         .output<double>("want", "the modulated wanting part", false)
         .output<double>("like", "the modulated liking part", false)
         .param_double("want_gain", 2.0, "change of the weight of R1 per unit of emotion")
-        .param_double("like_gain", -1.0, "change of the weight of L per unit of emotion");
+        .modulable()
+        .param_double("like_gain", -1.0, "change of the weight of L per unit of emotion")
+        .modulable()
+        .param_double("want_weight", 1.0, "weight of the modulated wanting part")
+        .modulable()
+        .param_double("like_weight", 1.0, "weight of the modulated liking part")
+        .modulable();
   }
 
   explicit EmotionModulatedReward(const CodeletConfig& c)
@@ -38,13 +46,18 @@ class EmotionModulatedReward final : public Codelet {
         reward_(c.output<double>("reward")),
         want_(c.output<double>("want")),
         like_(c.output<double>("like")),
-        want_gain_(c.param<double>("want_gain")),
-        like_gain_(c.param<double>("like_gain")) {}
+        want_gain_(c.param_source("want_gain")),
+        like_gain_(c.param_source("like_gain")),
+        want_weight_(c.param_source("want_weight")),
+        like_weight_(c.param_source("like_weight")) {}
 
   void proc() override {
     const double e = *emotion_;
-    const double want = std::max(0.0, 1.0 + want_gain_ * e) * grid::r1(*drive_);
-    const double like = liking_.bound() ? std::max(0.0, 1.0 + like_gain_ * e) * *liking_ : 0.0;
+    const double want =
+        want_weight_.get() * (std::max(0.0, 1.0 + want_gain_.get() * e) * grid::r1(*drive_));
+    const double like = liking_.bound() ? like_weight_.get() *
+                                              (std::max(0.0, 1.0 + like_gain_.get() * e) * *liking_)
+                                        : 0.0;
     reward_.set(want + like);
     if (want_.bound()) want_.set(want);
     if (like_.bound()) like_.set(like);
@@ -57,8 +70,10 @@ class EmotionModulatedReward final : public Codelet {
   Output<double> reward_;
   Output<double> want_;
   Output<double> like_;
-  double want_gain_;
-  double like_gain_;
+  ParamSource want_gain_;
+  ParamSource like_gain_;
+  ParamSource want_weight_;
+  ParamSource like_weight_;
 };
 MINDGRAPH_REGISTER_CODELET(EmotionModulatedReward);
 

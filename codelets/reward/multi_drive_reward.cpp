@@ -12,8 +12,10 @@
 //   urgency: dominate  w_i = priority_i for the urgent drives, 0 for the others (CST: an urgent
 //                      drive takes over; the other drives do not count until it is relieved)
 // Then
-//   want = sum_i w_i r_i,   like = L (the optional liking input, 0 when unbound),
-//   reward = want + like.
+//   want = want_weight * sum_i w_i r_i,   like = like_weight * L (the optional liking input,
+//   0 when unbound),   reward = want + like.
+// want_weight and like_weight are modulable (a memory can feed them); 1 (the defaults) leaves
+// the reward as it was without them, bit for bit.
 // `dominant` (optional output) is the index (0-based, port order) of the drive with the largest
 // deficit_i / urgency_threshold_i among the urgent ones, -1 when none is urgent.
 #include <algorithm>
@@ -57,8 +59,14 @@ class MultiDriveReward final : public Codelet {
         .param_choice("urgency", "dominate", {"dominate", "boost"},
                       "what an urgent drive does: dominate (the non-urgent drives weigh 0) or "
                       "boost (its priority is multiplied by urgency_boost)")
-        .param_double("urgency_boost", 2.0, "factor on the priority of an urgent drive "
-                      "(urgency: boost)", 1.0);
+        .param_double("urgency_boost", 2.0,
+                      "factor on the priority of an urgent drive "
+                      "(urgency: boost)",
+                      1.0)
+        .param_double("want_weight", 1.0, "weight of the drive part")
+        .modulable()
+        .param_double("like_weight", 1.0, "weight of the liking part")
+        .modulable();
   }
 
   explicit MultiDriveReward(const CodeletConfig& c)
@@ -68,7 +76,9 @@ class MultiDriveReward final : public Codelet {
         like_(c.output<double>("like")),
         dominant_(c.output<std::int64_t>("dominant")),
         dominate_(c.param<std::string>("urgency") == "dominate"),
-        boost_(c.param<double>("urgency_boost")) {
+        boost_(c.param<double>("urgency_boost")),
+        want_weight_(c.param_source("want_weight")),
+        like_weight_(c.param_source("like_weight")) {
     drives_[count_++] = c.input<double>("drive");
     drives_[count_++] = c.input<double>("drive2");
     for (const char* port : {"drive3", "drive4"})
@@ -114,7 +124,8 @@ class MultiDriveReward final : public Codelet {
       }
       want += w * r[i];
     }
-    const double like = liking_.bound() ? *liking_ : 0.0;
+    want *= want_weight_.get();
+    const double like = liking_.bound() ? like_weight_.get() * *liking_ : 0.0;
     reward_.set(want + like);
     if (want_.bound()) want_.set(want);
     if (like_.bound()) like_.set(like);
@@ -140,6 +151,8 @@ class MultiDriveReward final : public Codelet {
   Output<std::int64_t> dominant_;
   bool dominate_;
   double boost_;
+  ParamSource want_weight_;
+  ParamSource like_weight_;
   std::array<double, kMaxDrives> priority_{};
   std::array<double, kMaxDrives> threshold_{};
   std::array<bool, kMaxDrives> has_threshold_{};

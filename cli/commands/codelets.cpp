@@ -83,6 +83,7 @@ std::string as_json() {
                         {"type", std::string(mindgraph::param_type_name(p.type))},
                         {"required", !p.default_value.has_value()},
                         {"expectation", p.expectation()},
+                        {"modulable", p.modulable},
                         {"doc", p.doc}};
       pj["default"] = p.default_value ? param_json(*p.default_value) : nlohmann::json(nullptr);
       pj["min"] = std::isfinite(p.min) ? nlohmann::json(p.min) : nlohmann::json(nullptr);
@@ -101,7 +102,9 @@ std::string as_markdown() {
      << "Generated from the codelet manifests by `mindgraph codelets --markdown`; do not edit "
         "by hand. Each type's ports and parameters are what an architecture file's "
         "`codelets.<name>.inputs`, `outputs` and `params` are checked against "
-        "(docs/yaml-reference.md).\n";
+        "(docs/yaml-reference.md). A parameter marked (modulable) can be fed by a double "
+        "memory instead of a constant: `alpha: {memory: learning_rate}` "
+        "(docs/tutorials/modulate-a-parameter.md).\n";
   std::string role = "\x01";
   for (const CodeletType* t : sorted_types()) {
     const Manifest& m = t->manifest;
@@ -121,7 +124,8 @@ std::string as_markdown() {
     if (!m.params().empty()) {
       os << "\n| parameter | type | default | range / choices | doc |\n|---|---|---|---|---|\n";
       for (const ParamSpec& p : m.params())
-        os << "| `" << p.name << "` | " << mindgraph::param_type_name(p.type) << " | "
+        os << "| `" << p.name << "` | " << mindgraph::param_type_name(p.type)
+           << (p.modulable ? " (modulable)" : "") << " | "
            << (p.default_value ? "`" + cell(mindgraph::param_value_str(*p.default_value)) + "`"
                                : std::string("required"))
            << " | " << range_text(p) << " | " << cell(p.doc) << " |\n";
@@ -141,7 +145,8 @@ std::string as_text() {
       os << "    " << direction_name(p.direction) << " " << p.name << ": " << p.type_name()
          << (p.required ? "" : " (optional)") << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";
     for (const ParamSpec& p : m.params())
-      os << "    param " << p.name << ": " << p.expectation() << " = "
+      os << "    param " << p.name << ": " << p.expectation() << (p.modulable ? " (modulable)" : "")
+         << " = "
          << (p.default_value ? mindgraph::param_value_str(*p.default_value)
                              : std::string("(required)"))
          << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";

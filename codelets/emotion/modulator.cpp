@@ -26,7 +26,7 @@ class EmotionModulator final : public Codelet {
         .param_double("base", 1.0, "the value at E = 0")
         .param_double("gain", 1.0, "relative change of the value per unit of emotion")
         .param_double("min", 0.0, "lowest value")
-        .param_double("max", 1e300, "highest value");
+        .param_double("max", 1e300, "highest value (the default: no bound)");
   }
 
   explicit EmotionModulator(const CodeletConfig& c)

@@ -94,7 +94,8 @@ TEST_CASE("cli codelets: text, JSON and Markdown", "[loader][cli]") {
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("test.add") != std::string::npos);
-  CHECK(r.out.find("param alpha: number in [0, 1] = 0.5") != std::string::npos);
+  CHECK(r.out.find("param alpha: number in [0, 1] (modulable) = 0.5") != std::string::npos);
+  CHECK(r.out.find("param count: int in [0, 100] = 1") != std::string::npos);
 
   r = run_command(cli() + " codelets --json" + with_types(), dir);
   REQUIRE(r.exit_code == 0);
@@ -118,6 +119,7 @@ TEST_CASE("cli codelets: text, JSON and Markdown", "[loader][cli]") {
       CHECK(p["min"].as<double>() == 0.0);
       CHECK(p["max"].as<double>() == 1.0);
       CHECK(p["type"].as<std::string>() == "number");
+      CHECK(p["modulable"].as<bool>());
     }
     CHECK(alpha);
   }

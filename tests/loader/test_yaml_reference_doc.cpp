@@ -75,7 +75,7 @@ codelets:
   w: {type: test.source, params: {value: 1}, outputs: {out: c}}
   x:
     type: test.add
-    params: {alpha: 0.5}
+    params: {alpha: {memory: a, previous: true}}
     inputs: {a: {memory: a, previous: true}, b: c}
     outputs: {sum: s}
     broadcast: [a]
@@ -102,7 +102,7 @@ run:
   // An unknown key is refused at every level the loader checks.
   for (const std::string& at : {std::string(""), std::string("memories.a."),
                                 std::string("codelets.x."), std::string("codelets.x.inputs.a."),
-                                std::string("run.")}) {
+                                std::string("codelets.x.params.alpha."), std::string("run.")}) {
     INFO("level '" << at << "'");
     const auto bad = mindgraph::validate_architecture(file, {at + "bogus_key=1"});
     CHECK(find_problem(bad, "--set", 0, {"unknown key 'bogus_key'"}));

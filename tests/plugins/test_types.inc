@@ -111,7 +111,7 @@ class Add : public Codelet {
     m.input<double>("a", "first term");
     m.input<double>("b", "second term");
     m.output<double>("sum", "the result");
-    m.param_double("alpha", 0.5, "weight of a", 0.0, 1.0);
+    m.param_double("alpha", 0.5, "weight of a", 0.0, 1.0).modulable();
     m.param_int("count", 1, "a count", 0, 100);
     m.param_choice("mode", "signed", {"signed", "absolute"}, "sign handling");
     m.param_doubles("weights", std::vector<double>{}, "extra weights", -10.0, 10.0);
@@ -123,13 +123,13 @@ class Add : public Codelet {
   }
   explicit Add(const CodeletConfig& c)
       : a_(c.input<double>("a")), b_(c.input<double>("b")), sum_(c.output<double>("sum")),
-        alpha_(c.param<double>("alpha")) {}
-  void proc() override { sum_.set(alpha_ * a_.get() + b_.get()); }
+        alpha_(c.param_source("alpha")) {}
+  void proc() override { sum_.set(alpha_.get() * a_.get() + b_.get()); }
 
  private:
   Input<double> a_, b_;
   Output<double> sum_;
-  double alpha_;
+  ParamSource alpha_;
 };
 MINDGRAPH_REGISTER_CODELET(Add);
 

@@ -1,7 +1,8 @@
 // The synchronous cycle allocates nothing: step() on a prepared mind (chains, containers of
 // every policy, publish-subscribe codelets, feedback reads, profiling) and a cached
 // settle() make no heap allocation; nor does a cycle of the M1 and M2 architectures (and
-// of the extensions), training or testing, episode starts included.
+// of the extensions, one with a parameter fed by a memory), training or testing, episode
+// starts included.
 //
 // This file replaces the global operator new/delete for the whole test executable. The
 // replacement counts only on a thread that switched counting on (a thread_local flag),
@@ -194,7 +195,8 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
         "architectures/published/exp01.yaml", "architectures/extensions/m2_mood.yaml",
         "architectures/extensions/m2_habituation.yaml", "architectures/extensions/two_drives.yaml",
         "architectures/extensions/slippery.yaml",
-        "architectures/extensions/closed_stations.yaml"}) {
+        "architectures/extensions/closed_stations.yaml",
+        "architectures/extensions/m2_distress_learning.yaml"}) {  // alpha fed by a memory
     INFO(file);
     CHECK(allocations_in_cycles(file, true, 5000) == 0);
     CHECK(allocations_in_cycles(file, false, 5000) == 0);

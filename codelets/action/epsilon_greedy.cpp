@@ -41,15 +41,15 @@ class EpsilonGreedy final : public Codelet {
         .output<double>("epsilon", "the exploration rate of the current episode", false)
         .param_double("start", 1.0, "epsilon at the first episode", 0.0, 1.0)
         .param_double("floor", 0.01, "lowest epsilon", 0.0, 1.0)
-        .param_int("decay_episodes", 0,
-                   "epsilon drops by 1/decay_episodes per episode; 0: the episodes the run "
-                   "plans (the spec's 1/total_episodes)",
-                   0)
         .param_double("epsilon_scale", 1.0,
                       "factor on the scheduled epsilon, read each step; the step explores "
                       "with min(1, epsilon_scale * epsilon)",
                       0.0)
-        .modulable();
+        .modulable()
+        .param_int("decay_episodes", 0,
+                   "epsilon drops by 1/decay_episodes per episode; 0: the episodes the run "
+                   "plans (the spec's 1/total_episodes)",
+                   0);
   }
 
   explicit EpsilonGreedy(const CodeletConfig& c)

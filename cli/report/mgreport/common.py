@@ -1,0 +1,84 @@
+"""Small helpers shared by the modules: the input error, atomic writes, number text."""
+import math
+import os
+import re
+
+EXIT_INPUT = 2
+
+
+class ReportError(Exception):
+    """An input problem: reported as one line, exit status 2."""
+
+
+def write_text_atomic(path, text):
+    """Writes under a temporary name in the same folder, then renames: a file under its
+    final name is never half written."""
+    tmp = os.path.join(os.path.dirname(path) or ".",
+                       f".{os.path.basename(path)}.tmp{os.getpid()}")
+    try:
+        with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def nat_key(s):
+    """Sort key that puts EXP2 before EXP10."""
+    return [int(t) if t.isdigit() else t.lower() for t in re.split(r"(\d+)", s)]
+
+
+def safe_name(text):
+    """A folder or file name made of [A-Za-z0-9._+-]."""
+    return re.sub(r"[^A-Za-z0-9._+-]+", "_", text).strip("_") or "_"
+
+
+def num(v):
+    """Machine-readable number for the CSVs (shortest round-trip); '' for None."""
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, int):
+        return str(v)
+    v = float(v)
+    if math.isfinite(v) and v.is_integer() and abs(v) < 1e15:
+        return str(int(v))
+    return repr(v)
+
+
+def fmt(v, kind):
+    """Human-readable number for the page."""
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "–"
+    if kind == "drive":
+        return f"{v:.2f}"
+    if kind == "pct":
+        return f"{100.0 * v:.1f}%"
+    if kind == "time":
+        return f"{v:.2f}" if abs(v) < 10 else f"{v:.1f}" if abs(v) < 1000 else f"{v:,.0f}"
+    if kind == "rate":
+        if abs(v) >= 1e6:
+            return f"{v / 1e6:.2f} M"
+        if abs(v) >= 1e3:
+            return f"{v / 1e3:.1f} k"
+        return f"{v:.0f}"
+    if kind == "count":
+        return f"{v:.1f}" if not float(v).is_integer() else f"{int(v)}"
+    if kind == "reward":
+        return f"{v:,.1f}" if abs(v) < 1e5 else f"{v:,.0f}"
+    return str(v)
+
+
+def mean_std(values):
+    """(mean, sample std or None, n) of the values that are not None."""
+    v = [x for x in values if x is not None]
+    if not v:
+        return None, None, 0
+    m = sum(v) / len(v)
+    if len(v) < 2:
+        return m, None, len(v)
+    var = sum((x - m) ** 2 for x in v) / (len(v) - 1)
+    return m, math.sqrt(var), len(v)

@@ -1,0 +1,116 @@
+"""Runs of one experiment (its seeds) as a group, the numbers pooled across seeds, and
+experiments whose test results are identical."""
+import numpy as np
+
+from .common import mean_std, nat_key, safe_name
+from .measures import most_visited
+
+METABOLISM_ORDER = ["slow", "regular", "fast"]
+WORLD_ORDER = ["same", "different"]
+
+
+def group_key(meta):
+    return meta["experiment"] + ("" if meta["command"] == "run" else f" ({meta['command']})")
+
+
+def build_groups(runs):
+    by_key = {}
+    for r in runs:
+        by_key.setdefault(group_key(r["meta"]), []).append(r)
+    out = []
+    for key in sorted(by_key, key=nat_key):
+        rs = sorted(by_key[key], key=lambda r: (r["meta"]["seed"], r["dir"]))
+        m0 = rs[0]["meta"]
+        g = {"key": key, "id": safe_name(key), "runs": rs, "experiment": m0["experiment"],
+             "model": m0["model"], "metabolism_name": m0["metabolism_name"],
+             "world_name": m0["world_name"], "command": m0["command"],
+             "seeds": [r["meta"]["seed"] for r in rs], "warnings": []}
+        for field in ("model", "metabolism_name", "world_name"):
+            vals = sorted({r["meta"][field] for r in rs})
+            if len(vals) > 1:
+                g["warnings"].append(f"{key}: runs disagree on {field} ({', '.join(vals)}); "
+                                     f"using '{m0[field]}'")
+        if len(set(g["seeds"])) != len(g["seeds"]):
+            g["warnings"].append(f"{key}: the same seed appears in several run folders")
+        g["incomplete"] = [r["meta"]["seed"] for r in rs if not r["meta"]["completed"]]
+        g["stats"] = group_stats(g)
+        out.append(g)
+    return out
+
+
+def _pooled_shares(rs, key):
+    """Mean over the seeds of a share vector (None if no run has it, or worlds differ)."""
+    vals = [r["measures"][key] for r in rs if r["measures"][key] is not None]
+    if not vals or any(r["names"] != rs[0]["names"] for r in rs):
+        return None, None
+    arr = np.array(vals)
+    return arr.mean(axis=0), (arr.std(axis=0, ddof=1) if len(arr) > 1 else None)
+
+
+def group_stats(g):
+    rs = g["runs"]
+    s = {}
+    for k in ("mean_test_drive", "survival_k", "band_share", "test_near_any",
+              "in_nearest"):
+        s[k] = mean_std([r["measures"][k] for r in rs])
+    for k in ("train_wall_time_s", "steps_per_second"):
+        s[k] = mean_std([None if r["meta"]["command"] == "evaluate" else r["meta"][k]
+                         for r in rs])
+    s["survival_n"] = sorted({r["measures"]["survival_n"] for r in rs
+                              if r["measures"]["survival_n"] is not None})
+    for phase in ("train", "test"):
+        s[f"{phase}_share"] = _pooled_shares(rs, f"{phase}_share")
+        s[f"{phase}_near"] = _pooled_shares(rs, f"{phase}_near")
+        mean = s[f"{phase}_share"][0]
+        s[f"most_visited_{phase}"] = (most_visited(rs[0]["names"], mean)
+                                      if mean is not None else None)
+    return s
+
+
+def grid_layout(groups):
+    """The paper's layout: columns the metabolism, rows model-world."""
+    cols = [m for m in METABOLISM_ORDER if any(g["metabolism_name"] == m for g in groups)]
+    cols += sorted({g["metabolism_name"] for g in groups} - set(METABOLISM_ORDER), key=nat_key)
+
+    def world_key(w):
+        return (WORLD_ORDER.index(w) if w in WORLD_ORDER else len(WORLD_ORDER), nat_key(w))
+
+    row_keys = sorted({(g["model"], g["world_name"]) for g in groups},
+                      key=lambda k: (nat_key(k[0]), world_key(k[1])))
+    cells = {}
+    for g in groups:
+        cells.setdefault(((g["model"], g["world_name"]), g["metabolism_name"]), []).append(g)
+    rows, grid = [], {}
+    for rk in row_keys:
+        depth = max(len(cells.get((rk, c), [])) for c in cols)
+        for k in range(depth):
+            label = f"{rk[0]}-{rk[1]}" + (f" #{k + 1}" if k else "")
+            for ci, c in enumerate(cols):
+                lst = cells.get((rk, c), [])
+                if k < len(lst):
+                    grid[(len(rows), ci)] = lst[k]
+            rows.append(label)
+    return cols, rows, grid
+
+
+def identical_results(groups):
+    """Pairs of groups whose test.csv is identical, seed by seed: [{a, b, seeds (the
+    identical ones), common (seeds both have), trace_same (test_trace.csv too, apart from
+    the reward), behaviour_same (the same station and energy at every test step)}], for
+    pairs identical in at least one seed."""
+    out = []
+    for i, ga in enumerate(groups):
+        for gb in groups[i + 1:]:
+            a = {r["meta"]["seed"]: r for r in ga["runs"] if r["test_digest"] is not None}
+            b = {r["meta"]["seed"]: r for r in gb["runs"] if r["test_digest"] is not None}
+            common = sorted(set(a) & set(b))
+            same = [s for s in common if a[s]["test_digest"] == b[s]["test_digest"]]
+            if not same:
+                continue
+            def all_same(key):
+                return all(a[s][key] is not None and a[s][key] == b[s][key] for s in same)
+
+            out.append({"a": ga["key"], "b": gb["key"], "seeds": same, "common": common,
+                        "trace_same": all_same("trace_digest"),
+                        "behaviour_same": all_same("behaviour_digest")})
+    return out

@@ -1,0 +1,304 @@
+"""The driver: arguments, reading every run (in worker processes), then the figures (in
+worker processes), then the tables and the page.
+
+Every input is read and checked before anything is written, so a bad input leaves no
+output at all. The figure workers are forked after the runs are read: they find the
+groups in this module's memory (GROUPS) instead of receiving them pickled.
+"""
+import argparse
+import os
+import sys
+import time
+import traceback
+
+from . import (fig_maps, fig_summary, fig_test, fig_training, findings, graphs, groups as
+               groups_mod, page, tables)
+from .common import EXIT_INPUT, ReportError, write_text_atomic
+from .runs import CONTRACT_FILES, load_run
+from .style import save_fig
+
+GROUPS = []  # set before the figure workers fork
+
+
+def discover(paths):
+    """Run folders under the arguments, in order, without duplicates."""
+    found = []
+    for p in paths:
+        if not os.path.exists(p):
+            raise ReportError(f"{p}: no such file or directory")
+        if os.path.isfile(p):
+            if os.path.basename(p) != "run.json":
+                raise ReportError(f"{p}: not a folder (give a run folder, which holds "
+                                  "run.json, or a folder of run folders)")
+            p = os.path.dirname(p) or "."
+        here = []
+        for root, dirs, files in os.walk(p):
+            dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+            if "run.json" in files:
+                here.append(root)
+                dirs[:] = []
+            else:
+                present = [f for f in CONTRACT_FILES if f in files]
+                if present:
+                    raise ReportError(f"{os.path.join(root, 'run.json')}: file missing "
+                                      f"(the folder holds {', '.join(present)})")
+        if not here:
+            raise ReportError(f"{p}: no run folder (a folder holding run.json) found")
+        found.extend(here)
+    seen, out = set(), []
+    for d in found:
+        k = os.path.realpath(d)
+        if k not in seen:
+            seen.add(k)
+            out.append(d)
+    return out
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(
+        prog="mindgraph_report.py",
+        description="Figures, the paper's findings checked, and an offline HTML page from "
+                    "mindgraph run folders (docs/figures.md).")
+    ap.add_argument("paths", nargs="+", metavar="RUN_DIR_OR_SWEEP_DIR",
+                    help="a run folder (holds run.json) or a folder searched recursively")
+    ap.add_argument("--out", default="report", help="output folder (default: ./report)")
+    ap.add_argument("--window", type=int, default=100,
+                    help="episodes per training window (default: 100)")
+    ap.add_argument("--trace-test", type=int, default=0, metavar="N",
+                    help="test episode shown in the drive trace (default: 0)")
+    ap.add_argument("--record-tests", default="", metavar="LIST",
+                    help="test episodes drawn from test_record.csv, comma-separated "
+                         "(default: the first three)")
+    ap.add_argument("--formats", default="png,svg",
+                    help="comma-separated figure formats: png, svg, pdf (default: png,svg)")
+    ap.add_argument("--heatmap-scale", choices=("linear", "log"), default="linear",
+                    help="colour scale of each experiment's heat maps (the summary shows "
+                         "both; default: linear, as the paper)")
+    ap.add_argument("--per-run", action="store_true",
+                    help="also draw each run's own figures (one folder per seed)")
+    ap.add_argument("--mindgraph", default=None, metavar="PATH",
+                    help="the mindgraph program, to draw the architecture graphs (default: "
+                         "$MINDGRAPH_BIN, the source tree's build/bin, then PATH)")
+    ap.add_argument("--jobs", type=int, default=min(4, os.cpu_count() or 1),
+                    help="worker processes (default: min(4, CPUs))")
+    a = ap.parse_args(argv)
+    if a.window < 1:
+        ap.error("--window must be >= 1")
+    if a.trace_test < 0:
+        ap.error("--trace-test must be >= 0")
+    try:
+        a.record_tests = [int(t) for t in a.record_tests.split(",") if t.strip()]
+    except ValueError:
+        ap.error("--record-tests: comma-separated test numbers, e.g. 0,5,9")
+    fmts = [f.strip().lower() for f in a.formats.split(",") if f.strip()]
+    bad = [f for f in fmts if f not in ("png", "svg", "pdf")]
+    if not fmts or bad:
+        ap.error(f"--formats: unsupported {', '.join(bad) or '(empty)'}; use png, svg, pdf")
+    a.formats = list(dict.fromkeys(fmts))
+    return a
+
+
+# ----------------------------------------------------------------------------------------
+# Worker tasks.
+
+def _group_figures(g, out_dir, args):
+    """{stem: None if written, else why not} for one group (or one run as a group)."""
+    os.makedirs(out_dir, exist_ok=True)
+    produced = {}
+
+    def put(stem, make, why_not):
+        if why_not:
+            produced[stem] = why_not
+            return
+        save_fig(make(), out_dir, stem, args.formats)
+        produced[stem] = None
+
+    has_train = fig_training.training_data(g, 1) is not None
+    has_test = fig_test.test_drive_data(g) is not None
+    put("training", lambda: fig_training.fig_training(g, args.window),
+        None if has_train else "no training episodes (train.csv missing or empty)")
+    put("heatmap", lambda: fig_maps.fig_heatmaps(g, args.heatmap_scale),
+        None if (fig_maps.mean_grid(g, "train")[0] is not None
+                 or fig_maps.mean_grid(g, "test")[0] is not None)
+        else "no visits (train_visits.csv and test_trace.csv missing)")
+    put("test_drive", lambda: fig_test.fig_test_drive(g),
+        None if has_test else "no test episodes (test.csv missing or empty)")
+    put("test_drive_trace", lambda: fig_test.fig_trace(g),
+        None if any(r["traces"] for r in g["runs"])
+        else "no test steps (test_trace.csv missing or empty)")
+    put("station_share", lambda: fig_test.fig_station_share(g),
+        None if fig_test.share_data(g) else "no station visits")
+    if fig_training.has_train_record(g):
+        put("train_record", lambda: fig_training.fig_train_record(g, args.window), None)
+    if fig_test.has_test_record(g):
+        put("test_record", lambda: fig_test.fig_test_record(g), None)
+    return produced
+
+
+def task_group(gi, out_root, args):
+    g = GROUPS[gi]
+    return g["id"], _group_figures(g, os.path.join(out_root, g["id"]), args)
+
+
+def task_run(gi, ri, out_root, args):
+    g = GROUPS[gi]
+    r = g["runs"][ri]
+    single = dict(g, runs=[r], seeds=[r["meta"]["seed"]],
+                  incomplete=[] if r["meta"]["completed"] else [r["meta"]["seed"]])
+    single["stats"] = groups_mod.group_stats(single)
+    return r["out_id"], _group_figures(single, os.path.join(out_root, r["out_id"]), args)
+
+
+def task_summary(stem, out_root, args):
+    fig = fig_summary.SUMMARY_FIGURES[stem](GROUPS, args)
+    save_fig(fig, out_root, stem, args.formats)
+    return stem
+
+
+def task_graph(p, out_root, mindgraph):
+    return p["stem"], graphs.draw(p, out_root, mindgraph)
+
+
+def _pool(jobs):
+    if jobs <= 1:
+        return None
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+    try:
+        ctx = multiprocessing.get_context("fork")
+    except ValueError:
+        return None
+    return ProcessPoolExecutor(max_workers=jobs, mp_context=ctx)
+
+
+def _run_all(pool, calls):
+    """calls: [(fn, args...)]; results in order."""
+    if pool is None:
+        return [fn(*a) for fn, *a in calls]
+    futs = [pool.submit(fn, *a) for fn, *a in calls]
+    return [f.result() for f in futs]
+
+
+# ----------------------------------------------------------------------------------------
+
+def _assign_out_ids(groups):
+    used, warnings = {}, []
+    for g in groups:
+        warnings.extend(g["warnings"])
+        for r in g["runs"]:
+            base = r["run_id"]
+            used[base] = used.get(base, 0) + 1
+            r["out_id"] = base if used[base] == 1 else f"{base}-{used[base]}"
+            warnings.extend(f"{r['out_id']}: {w}" for w in r["warnings"])
+            if r["out_id"] != base:
+                warnings.append(f"{r['out_id']}: run id {base} already used (folder {r['dir']})")
+    return warnings
+
+
+def report(args, t0):
+    spec, findings_note = findings.load()
+    opts = {"trace_test": args.trace_test, "record_tests": args.record_tests,
+            "near_cells": spec["near_cells"] if spec else 2,
+            "drive_ranges": findings.drive_ranges(spec)}
+    run_dirs = discover(args.paths)
+    out_root = args.out
+    if os.path.exists(out_root) and not os.path.isdir(out_root):
+        raise ReportError(f"{out_root}: exists and is not a folder")
+    jobs = max(1, min(args.jobs, len(run_dirs)))
+
+    # 1. Read and check everything before writing anything.
+    pool = _pool(jobs)
+    try:
+        runs = _run_all(pool, [(load_run, d, opts) for d in run_dirs])
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    groups = groups_mod.build_groups(runs)
+    warnings = _assign_out_ids(groups)
+    if findings_note:
+        warnings.append(findings_note)
+    for w in warnings:
+        sys.stderr.write(f"warning: {w}\n")
+
+    # 2. The findings and the identical results (cheap, here).
+    by_key = {(r["meta"]["experiment"], r["meta"]["command"], r["meta"]["seed"]): r
+              for g in groups for r in g["runs"]}
+    for g in groups:
+        g["findings"] = findings.check_group(g, spec, by_key)
+    identical = groups_mod.identical_results(groups)
+    graph_plan = graphs.plan(groups)
+    mindgraph = graphs.find_mindgraph(args.mindgraph)
+
+    # 3. Figures, in workers forked now (they inherit GROUPS). The big summaries first,
+    # so that the pool does not end waiting on one of them.
+    GROUPS[:] = groups
+    os.makedirs(out_root, exist_ok=True)
+    calls = [(task_summary, stem, out_root, args) for stem in fig_summary.SUMMARY_FIGURES]
+    calls += [(task_group, gi, out_root, args) for gi in range(len(groups))]
+    if args.per_run:
+        calls += [(task_run, gi, ri, out_root, args) for gi, g in enumerate(groups)
+                  for ri in range(len(g["runs"]))]
+    graph_errors = []
+    if mindgraph:
+        calls += [(task_graph, p, out_root, mindgraph) for p in graph_plan]
+    elif graph_plan:
+        graph_errors.append("architecture graphs not drawn: the mindgraph program was not "
+                            "found (pass --mindgraph PATH or set MINDGRAPH_BIN)")
+    pool = _pool(max(1, min(args.jobs, len(calls))))
+    try:
+        results = _run_all(pool, calls)
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    produced, per_run, summary = {}, {}, {}
+    for call, res in zip(calls, results):
+        fn = call[0]
+        if fn is task_summary:
+            summary[res] = None
+        elif fn is task_group:
+            produced[res[0]] = res[1]
+        elif fn is task_run:
+            per_run[res[0]] = res[1]
+        else:
+            stem, err = res
+            p = next(p for p in graph_plan if p["stem"] == stem)
+            p["drawn"] = err is None
+            if err:
+                graph_errors.append(f"{p['label']}: {err}")
+    for err in graph_errors:
+        sys.stderr.write(f"warning: {err}\n")
+
+    # 4. Tables and the page.
+    write_text_atomic(os.path.join(out_root, "summary.csv"),
+                      tables.csv_text(tables.SUMMARY_COLS, tables.summary_rows(groups)))
+    write_text_atomic(os.path.join(out_root, "summary_runs.csv"),
+                      tables.csv_text(tables.RUN_COLS, tables.run_rows(groups)))
+    write_text_atomic(os.path.join(out_root, "findings.csv"),
+                      tables.csv_text(tables.FINDING_COLS, tables.finding_rows(groups)))
+    index = os.path.join(out_root, "index.html")
+    ctx = {"groups": groups, "out_root": out_root, "args": args, "formats": args.formats,
+           "produced": produced, "summary_produced": summary, "per_run_produced": per_run,
+           "warnings": warnings, "identical": identical,
+           "identical_notes": spec["identical"] if spec else [],
+           "findings_note": findings_note, "graph_plan": graph_plan,
+           "graph_errors": graph_errors, "elapsed": time.time() - t0}
+    write_text_atomic(index, page.build_html(ctx))
+    return index
+
+
+def main(argv=None):
+    t0 = time.time()
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        index = report(args, t0)
+    except ReportError as e:
+        sys.stderr.write(f"mindgraph report: error: {e}\n")
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        sys.stderr.write("mindgraph report: interrupted\n")
+        return 130
+    except Exception:  # a bug: say so plainly
+        sys.stderr.write("mindgraph report: internal error\n" + traceback.format_exc())
+        return 1
+    print(os.path.abspath(index))
+    return 0

@@ -11,10 +11,29 @@ nothing: no clock is read).
 Usage:
   make_fake_run.py OUT_DIR EXPERIMENT MODEL METABOLISM WORLD SEED EPISODES TEST_EPISODES
                    [--max-steps 5000] [--test-max-steps 8000] [--incomplete]
+                   [--prefer STATION] [--test-policy mixed|stay|home|nearest]
+                   [--reward-trend up|down]
+                   [--train-record NAME_AGG,...] [--test-record NAME,...] [--record-stride K]
 
   METABOLISM: slow | regular | fast (or any name: decay 1)   WORLD: same | different | ...
   --incomplete writes run.json with "completed": false and the training files of the
   first half of the episodes, but no test files and no weights (an interrupted run).
+
+Controls for tests whose answers must be known in advance:
+  --prefer        the station training concentrates on and the test policy goes to
+                  (default: drawn from the model, the world and the seed)
+  --test-policy   mixed (default): a homeostatic policy with random slips, mostly to the
+                  preferred station; stay: walk to the preferred station and stop there;
+                  home: go to the preferred station when the drive is below 0.5, step out
+                  when sated; nearest: walk to the station nearest the start and stop.
+                  stay, home and nearest draw no random number: the same arguments give
+                  the same test files whatever the experiment or seed.
+  --reward-trend  up (default): reward per episode rises with training; down: it rises,
+                  then falls over the second half.
+  --train-record  write train_record.csv with these columns (after `episode`), one row
+                  every --record-stride episodes
+  --test-record   write test_record.csv with these columns (after `test,step`); a column
+                  named drive or energy holds the trace's value, others a smooth series
 
 Used by tests/report/test_report.py; also handy to try the report without a build.
 """
@@ -91,9 +110,12 @@ def preferred_station(model, world, rng):
     return int(np.argmax(score))
 
 
-def fake_training(rng, episodes, max_steps, decay, model, pref, quality):
+def fake_training(rng, episodes, max_steps, decay, model, pref, quality, trend="up"):
     e = np.arange(episodes)
     progress = 1.0 - np.exp(-e / max(1.0, episodes / 5.0))
+    if trend == "down":  # learns, then unlearns over the second half
+        progress = progress * np.where(e < episodes / 2, 1.0,
+                                       1.0 - 1.6 * (e - episodes / 2) / episodes)
     e0 = rng.integers(0, 51, episodes).astype(float)
     naive = np.maximum(1.0, np.ceil(e0 / decay * rng.uniform(0.9, 2.5, episodes)))
     survives = rng.random(episodes) < progress * quality
@@ -147,7 +169,28 @@ def fake_training(rng, episodes, max_steps, decay, model, pref, quality):
                 epsilon=epsilon, died=died, station_cols=station_cols, grid=grid)
 
 
-def fake_test(rng, test_episodes, test_max_steps, decay, recharge, model, pref):
+def nearest_station(x, y):
+    """The station whose centre is nearest (Euclidean); ties: the first."""
+    d = [((x0 + 0.5 - x) ** 2 + (y0 + 0.5 - y) ** 2) for _, x0, y0 in STATIONS]
+    return int(np.argmin(d))
+
+
+def toward(x, y, target):
+    """The first move (Right, Left, Up, Down) that brings (x, y) closer to the station."""
+    _, tx0, ty0 = STATIONS[target]
+    if x < tx0:
+        return 4
+    if x > tx0 + 1:
+        return 3
+    if y < ty0:
+        return 1
+    if y > ty0 + 1:
+        return 2
+    return 0
+
+
+def fake_test(rng, test_episodes, test_max_steps, decay, recharge, model, pref,
+              policy="mixed"):
     """Simulate the test phase with a simple policy in the real dynamics."""
     m2 = model.upper().startswith("M2")
     moves = [(0, 0), (0, 1), (0, -1), (-1, 0), (1, 0)]
@@ -155,15 +198,29 @@ def fake_test(rng, test_episodes, test_max_steps, decay, recharge, model, pref):
     for t in range(test_episodes):
         sx, sy = TEST_STARTS[t % len(TEST_STARTS)]
         x, y, energy = sx, sy, HOMEOSTASIS
-        target = pref if rng.random() < 0.8 else int(rng.integers(0, 4))
+        if policy == "mixed":
+            target = pref if rng.random() < 0.8 else int(rng.integers(0, 4))
+            threshold = rng.uniform(0.2, 0.9)
+        else:
+            target = nearest_station(sx, sy) if policy == "nearest" else pref
+            threshold = 0.5
         _, tx0, ty0 = STATIONS[target]
-        threshold = rng.uniform(0.2, 0.9)
         visits = [0, 0, 0, 0]
         drive_sum, n = 0.0, 0
         for step in range(1, test_max_steps + 1):
             here = station_of(x, y)
             d1 = energy - HOMEOSTASIS
-            if rng.random() < 0.03:
+            if policy in ("stay", "nearest"):
+                a = toward(x, y, target)
+            elif policy == "home":
+                if d1 < threshold:
+                    a = toward(x, y, target)
+                elif here >= 0:  # sated: step out of the station, to the right or left
+                    _, hx0, _ = STATIONS[here]
+                    a = 4 if x > hx0 else 3
+                else:
+                    a = 0
+            elif rng.random() < 0.03:
                 a = int(rng.integers(0, 5))
             elif d1 < threshold:
                 if here == target:
@@ -203,6 +260,32 @@ def fake_test(rng, test_episodes, test_max_steps, decay, recharge, model, pref):
     return tests, trace
 
 
+def write_train_record(out_dir, cols, tr, stride):
+    """train_record.csv: `episode`, then the columns, one row every `stride` episodes.
+    Each column is a smooth function of the episode plus a little noise, offset by its
+    position, so that every column is distinguishable in a figure."""
+    episodes = np.arange(0, len(tr["steps"]), stride)
+    rows = []
+    for e in episodes:
+        phase = e / max(1.0, len(tr["steps"]))
+        rows.append([int(e)] + [float(np.sin(6.0 * phase + k) + k + 0.05 * ((e * 7 + k) % 11))
+                                for k in range(len(cols))])
+    write_csv(os.path.join(out_dir, "train_record.csv"), ["episode"] + cols, rows)
+
+
+def write_test_record(out_dir, cols, trace):
+    """test_record.csv: `test,step`, then the columns, one row per test step. A column
+    named drive or energy is that value of test_trace.csv; the others are smooth series."""
+    src = {"energy": 5, "drive": 6}
+    rows = []
+    for row in trace:
+        test, step = row[0], row[1]
+        rows.append([test, step] + [row[src[c]] if c in src else
+                                    float(np.cos(step / 50.0 + k) + test * 0.01)
+                                    for k, c in enumerate(cols)])
+    write_csv(os.path.join(out_dir, "test_record.csv"), ["test", "step"] + cols, rows)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out_dir")
@@ -216,6 +299,13 @@ def main(argv=None):
     ap.add_argument("--max-steps", type=int, default=5000)
     ap.add_argument("--test-max-steps", type=int, default=8000)
     ap.add_argument("--incomplete", action="store_true")
+    ap.add_argument("--prefer", choices=[s[0] for s in STATIONS])
+    ap.add_argument("--test-policy", choices=("mixed", "stay", "home", "nearest"),
+                    default="mixed")
+    ap.add_argument("--reward-trend", choices=("up", "down"), default="up")
+    ap.add_argument("--train-record", default="")
+    ap.add_argument("--test-record", default="")
+    ap.add_argument("--record-stride", type=int, default=1)
     a = ap.parse_args(argv)
     if a.episodes < 1 or a.test_episodes < 1 or a.max_steps < 1 or a.test_max_steps < 1:
         ap.error("episodes, test episodes and step limits must be >= 1")
@@ -225,10 +315,13 @@ def main(argv=None):
     recharge = RECHARGE.get(a.world, RECHARGE["same"])
     os.makedirs(a.out_dir, exist_ok=True)
     pref = preferred_station(a.model, a.world, rng)
+    if a.prefer:
+        pref = [s[0] for s in STATIONS].index(a.prefer)
     quality = {"slow": 0.95, "regular": 0.8, "fast": 0.45}.get(a.metabolism, 0.7)
 
     episodes_written = a.episodes if not a.incomplete else max(1, a.episodes // 2)
-    tr = fake_training(rng, episodes_written, a.max_steps, decay, a.model, pref, quality)
+    tr = fake_training(rng, episodes_written, a.max_steps, decay, a.model, pref, quality,
+                       a.reward_trend)
     names = [s[0] for s in STATIONS]
     write_csv(os.path.join(a.out_dir, "train.csv"),
               ["episode", "steps", "reward", "discounted_reward", "reward_want",
@@ -243,18 +336,22 @@ def main(argv=None):
 
     if not a.incomplete:
         tests, trace = fake_test(rng, a.test_episodes, a.test_max_steps, decay, recharge,
-                                 a.model, pref)
+                                 a.model, pref, a.test_policy)
         write_csv(os.path.join(a.out_dir, "test.csv"),
                   ["test", "start_x", "start_y", "steps", "mean_drive", "final_energy"]
                   + ["visits_" + n for n in names], tests)
         write_csv(os.path.join(a.out_dir, "test_trace.csv"),
                   ["test", "step", "x", "y", "action", "energy", "drive", "reward"], trace)
+        if a.test_record:
+            write_test_record(a.out_dir, a.test_record.split(","), trace)
         nfeat = 46 if a.model.upper().startswith("M1") else 50
         for which in ("last", "best"):
             w = rng.uniform(0.0, 0.01, (5, nfeat))
             write_atomic(os.path.join(a.out_dir, f"weights_{which}.csv"),
                          "\n".join(",".join(repr(float(v)) for v in row) for row in w) + "\n")
 
+    if a.train_record:
+        write_train_record(a.out_dir, a.train_record.split(","), tr, max(1, a.record_stride))
     train_steps = int(tr["steps"].sum())
     sps = float(rng.uniform(6e6, 9e6))
     train_wall = train_steps / sps

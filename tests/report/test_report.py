@@ -1,62 +1,30 @@
 #!/usr/bin/python3
-"""Tests of the report generator cli/report/mindgraph_report.py.
+"""Tests of the report generator (cli/report/mindgraph_report.py): the files it writes,
+the numbers of its tables, its page, and its errors.
 
 Run with Debian's interpreter (it has numpy and matplotlib):
-    /usr/bin/python3 tests/report/test_report.py [--report PATH/mindgraph_report.py] [-v]
-CTest registers it as `report.python` (tests/report/CMakeLists.txt). The script under
-test is found from, in order: --report PATH, $MINDGRAPH_REPORT_SCRIPT, the source tree
-(../../cli/report/mindgraph_report.py). make_fake_run.py is looked up next to it unless
-$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise. Exit status 77 (CTest: skipped) when numpy
-or matplotlib is missing.
-
-The expected numbers are recomputed here with the csv and statistics modules only, not
-with the report's own code.
+    /usr/bin/python3 tests/report/test_report.py [-v]
+CTest registers it as `report.files` (tests/report/CMakeLists.txt). The expected numbers
+are recomputed here with the csv and statistics modules only, not with the report's own
+code.
 """
-import csv
-import html.parser
-import importlib.util
 import json
 import os
 import shutil
 import statistics
-import subprocess
-import sys
-import tempfile
 import unittest
 import xml.etree.ElementTree as ET
+import re
+from urllib.parse import unquote
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+from helpers import (EPISODES, MINDGRAPH, TESTS, LinkParser, TempRoot, assert_png_ok, load_meta,
+                     make_run, read_rows, run_report, write_rows)
 
+import numpy  # noqa: E402 (after helpers: it exits 77 without numpy)
 
-def _pop_arg(name):
-    if name in sys.argv:
-        i = sys.argv.index(name)
-        if i + 1 < len(sys.argv):
-            value = sys.argv[i + 1]
-            del sys.argv[i:i + 2]
-            return value
-    return None
-
-
-REPORT = (_pop_arg("--report") or os.environ.get("MINDGRAPH_REPORT_SCRIPT")
-          or os.path.join(HERE, "..", "..", "cli", "report", "mindgraph_report.py"))
-REPORT = os.path.abspath(REPORT)
-FAKE = os.path.abspath(os.environ.get("MINDGRAPH_FAKE_RUN_SCRIPT")
-                       or os.path.join(os.path.dirname(REPORT), "make_fake_run.py"))
-PYTHON = sys.executable or "/usr/bin/python3"
-
-try:
-    import numpy  # noqa: F401
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.image as mpimg
-except ImportError as exc:  # pragma: no cover
-    print(f"skipping the report tests: {exc} (run with /usr/bin/python3)")
-    sys.exit(77)
-
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-PER_RUN = ["training", "heatmap", "test_drive", "test_drive_trace", "station_share"]
-SUMMARY = ["summary_training", "summary_heatmaps", "summary_test_drive"]
+PER_GROUP = ["training", "heatmap", "test_drive", "test_drive_trace", "station_share"]
+SUMMARY = ["summary_training", "summary_heatmaps", "summary_heatmaps_log",
+           "summary_test_drive", "summary_station_share"]
 
 # (folder under the temp root, experiment, model, metabolism, world, seed)
 RUNS = [
@@ -66,92 +34,45 @@ RUNS = [
     ("sweep/exp10/seed11", "EXP10", "M2", "slow", "different", 11),
     ("single/exp06", "EXP06", "M1", "fast", "different", 7),  # some tests die
 ]
-EPISODES, TESTS, MAX_STEPS, TEST_MAX_STEPS = 400, 12, 300, 250
-
-
-def make_run(folder, exp, model, metab, world, seed, *extra):
-    subprocess.run([PYTHON, FAKE, folder, exp, model, metab, world, str(seed),
-                    str(EPISODES), str(TESTS), "--max-steps", str(MAX_STEPS),
-                    "--test-max-steps", str(TEST_MAX_STEPS), *extra],
-                   check=True, capture_output=True, text=True)
-
-
-def run_report(*args):
-    return subprocess.run([PYTHON, REPORT, *args], capture_output=True, text=True)
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def expected_run(folder):
     """Numbers of one run, from its files, computed independently of the report."""
-    with open(os.path.join(folder, "run.json")) as f:
-        meta = json.load(f)
+    meta = load_meta(folder)
     rows = read_rows(os.path.join(folder, "test.csv"))
     names = [s["name"] for s in meta["world"]["stations"]]
     drives = [float(r["mean_drive"]) for r in rows]
-    survived = sum(1 for r in rows
-                   if int(r["steps"]) == meta["protocol"]["test_max_steps"])
-    sums = {n: sum(int(r["visits_" + n]) for r in rows) for n in names}
+    survived = sum(1 for r in rows if int(r["steps"]) == meta["protocol"]["test_max_steps"])
+    total = sum(int(r["steps"]) for r in rows)
+    shares = {n: sum(int(r["visits_" + n]) for r in rows) / total for n in names}
     return {"meta": meta, "names": names, "mean_drive": statistics.fmean(drives),
-            "survived": survived, "n": len(rows), "sums": sums}
+            "survived": survived, "n": len(rows), "shares": shares}
 
 
-def top_stations(names, sums):
-    best = max(sums.values())
+def top_stations(names, shares):
+    best = max(shares.values())
     if best == 0:
         return "none"
-    return "/".join(n for n in names if sums[n] == best)
-
-
-class LinkParser(html.parser.HTMLParser):
-    def __init__(self):
-        super().__init__()
-        self.imgs, self.hrefs, self.scripts = [], [], []
-
-    def handle_starttag(self, tag, attrs):
-        a = dict(attrs)
-        if tag == "img":
-            self.imgs.append(a.get("src", ""))
-        elif tag == "a" and "href" in a:
-            self.hrefs.append(a["href"])
-        elif tag in ("script", "link"):
-            self.scripts.append(a)
-
-
-def assert_png_ok(tc, path):
-    with open(path, "rb") as f:
-        tc.assertEqual(f.read(8), PNG_SIGNATURE, f"{path}: not a PNG")
-    img = mpimg.imread(path)
-    tc.assertGreaterEqual(img.ndim, 2, path)
-    tc.assertGreater(img.shape[0], 200, f"{path}: too small")
-    tc.assertGreater(img.shape[1], 200, f"{path}: too small")
-    rgb = img[..., :3] if img.ndim == 3 else img
-    tc.assertGreater(float(rgb.std()), 0.02, f"{path}: blank")
-    flat = rgb.reshape(-1, rgb.shape[-1]) if rgb.ndim == 3 else rgb.reshape(-1, 1)
-    tc.assertGreater(len(numpy.unique(flat[::7], axis=0)), 8, f"{path}: nearly one colour")
+    return "/".join(n for n in names if shares[n] == best)
 
 
 class ReportTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="mindgraph_report_test_")
+        cls.root = TempRoot("mindgraph_report_test_")
+        cls.tmp = cls.root.path
         for sub, exp, model, metab, world, seed in RUNS:
             make_run(os.path.join(cls.tmp, sub), exp, model, metab, world, seed)
         cls.out = os.path.join(cls.tmp, "out")
         cls.proc = run_report(os.path.join(cls.tmp, "sweep", "exp01"),
                               os.path.join(cls.tmp, "sweep", "exp10"),
                               os.path.join(cls.tmp, "single", "exp06"),
-                              "--out", cls.out, "--window", "50", "--trace-test", "3")
+                              "--out", cls.out, "--window", "50", "--trace-test", "3",
+                              "--per-run")
 
     @classmethod
     def tearDownClass(cls):
-        if os.environ.get("MINDGRAPH_KEEP_TEST_OUTPUT"):
-            print(f"\ntest output kept in {cls.tmp}")
-        else:
-            shutil.rmtree(cls.tmp, ignore_errors=True)
+        cls.root.cleanup()
 
     def copy_run(self, sub, name):
         dst = os.path.join(self.tmp, "cases", name)
@@ -165,21 +86,37 @@ class ReportTest(unittest.TestCase):
         printed = self.proc.stdout.strip().splitlines()[-1]
         self.assertTrue(os.path.samefile(printed, os.path.join(self.out, "index.html")))
 
+    def expected_pngs(self):
+        rel = [f"{s}.png" for s in SUMMARY]
+        for exp in sorted({r[1] for r in RUNS}):
+            rel += [f"{exp}/{f}.png" for f in PER_GROUP]
+        for _, exp, _, _, _, seed in RUNS:  # --per-run
+            rel += [f"{exp}_seed{seed}/{f}.png" for f in PER_GROUP]
+        if MINDGRAPH:
+            rel += ["graphs/graph_1.png", "graphs/graph_2.png"]  # M1 and M2
+        return rel
+
     def test_expected_files_exist(self):
         self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
-        expected = ["index.html", "summary.csv", "summary_runs.csv"]
-        expected += [f"{s}.{ext}" for s in SUMMARY for ext in ("png", "svg")]
-        for _, exp, _, _, _, seed in RUNS:
-            expected += [f"{exp}_seed{seed}/{f}.{ext}" for f in PER_RUN for ext in ("png", "svg")]
+        expected = ["index.html", "summary.csv", "summary_runs.csv", "findings.csv"]
+        for rel in self.expected_pngs():
+            expected += [rel, rel[:-4] + ".svg"]
         for rel in expected:
             self.assertTrue(os.path.isfile(os.path.join(self.out, rel)), rel)
         leftovers = [f for _, _, files in os.walk(self.out) for f in files if ".tmp" in f]
         self.assertEqual(leftovers, [], "temporary files left behind")
 
+    def test_no_record_figures_without_record_files(self):
+        for d, _, files in os.walk(self.out):
+            self.assertFalse([f for f in files if "_record" in f], d)
+        with open(os.path.join(self.out, "index.html"), encoding="utf-8") as f:
+            self.assertNotIn("record.csv", f.read())
+
     def test_pngs_valid_and_not_blank(self):
         pngs = [os.path.join(d, f) for d, _, files in os.walk(self.out)
                 for f in files if f.endswith(".png")]
-        self.assertEqual(len(pngs), len(SUMMARY) + len(RUNS) * len(PER_RUN))
+        self.assertEqual(sorted(os.path.relpath(p, self.out) for p in pngs),
+                         sorted(self.expected_pngs()))
         for p in pngs:
             with self.subTest(png=os.path.relpath(p, self.out)):
                 assert_png_ok(self, p)
@@ -208,8 +145,10 @@ class ReportTest(unittest.TestCase):
                 self.assertAlmostEqual(float(k_text), statistics.fmean(ks), places=9)
                 self.assertEqual(int(n_text), TESTS)
                 names = runs[0]["names"]
-                pooled = {n: sum(r["sums"][n] for r in runs) for n in names}
-                self.assertEqual(row["most_visited_test"], top_stations(names, pooled))
+                mean_share = {n: statistics.fmean(r["shares"][n] for r in runs) for n in names}
+                self.assertEqual(row["most_visited_test"], top_stations(names, mean_share))
+                self.assertAlmostEqual(float(row["most_visited_test_share"]),
+                                       max(mean_share.values()), places=9)
                 seeds = sorted(r["meta"]["seed"] for r in runs)
                 self.assertEqual(row["seeds"], " ".join(map(str, seeds)))
                 times = [r["meta"]["train_wall_time_s"] for r in runs]
@@ -238,7 +177,7 @@ class ReportTest(unittest.TestCase):
             row = rows[f"{exp}_seed{seed}"]
             self.assertAlmostEqual(float(row["mean_test_drive"]), e["mean_drive"], places=12)
             self.assertEqual(row["test_survival"], f"{e['survived']}/{e['n']}")
-            self.assertEqual(row["most_visited_test"], top_stations(e["names"], e["sums"]))
+            self.assertEqual(row["most_visited_test"], top_stations(e["names"], e["shares"]))
             self.assertEqual(row["completed"], "1")
             self.assertEqual(int(row["train_episodes"]), EPISODES)
 
@@ -251,7 +190,6 @@ class ReportTest(unittest.TestCase):
         local = [u for u in p.imgs + p.hrefs if not u.startswith("#")]
         for u in local:
             self.assertNotRegex(u, r"^[a-z]+:", f"non-relative link {u}")
-            from urllib.parse import unquote
             self.assertTrue(os.path.exists(os.path.join(self.out, unquote(u))), u)
         self.assertEqual(p.scripts, [], "index.html must not load scripts or stylesheets")
         self.assertNotIn("http://", text)
@@ -266,7 +204,16 @@ class ReportTest(unittest.TestCase):
 
     def test_trace_test_option(self):
         with open(os.path.join(self.out, "index.html"), encoding="utf-8") as f:
-            self.assertIn("(test 3)", f.read())
+            self.assertIn("drive trace of test 3", f.read())
+
+    def test_most_visited_never_without_its_share(self):
+        with open(os.path.join(self.out, "index.html"), encoding="utf-8") as f:
+            text = f.read()
+
+        cells = re.findall(r'<td class="most">([^<]*)</td>', text)
+        self.assertTrue(cells, "no most-visited cell found")
+        for cell in cells:
+            self.assertRegex(cell, r"^[A-D](/[A-D])* \([0-9.]+% of the test steps\)$")
 
     def test_survival_counts_include_deaths(self):
         e = expected_run(os.path.join(self.tmp, "single", "exp06"))
@@ -280,10 +227,7 @@ class ReportTest(unittest.TestCase):
         rows = read_rows(p)
         for r in rows:
             r["visits_A"], r["visits_B"], r["visits_C"], r["visits_D"] = "5", "0", "5", "1"
-        with open(p, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]), lineterminator="\n")
-            w.writeheader()
-            w.writerows(rows)
+        write_rows(p, rows)
         out = os.path.join(self.tmp, "out_tie")
         proc = run_report(d, "--out", out, "--formats", "png")
         self.assertEqual(proc.returncode, 0, proc.stderr)
@@ -292,11 +236,9 @@ class ReportTest(unittest.TestCase):
 
     # --- module-level unit checks ------------------------------------------------------
     def test_window_stats(self):
-        spec = importlib.util.spec_from_file_location("mindgraph_report", REPORT)
-        mod = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(mod)
+        from mgreport.fig_training import window_stats
         v = numpy.arange(10, dtype=float)
-        x, m, s = mod.window_stats(v, 4)
+        x, m, s = window_stats(v, 4)
         self.assertEqual(list(m), [1.5, 5.5, 8.5])
         self.assertAlmostEqual(s[0], statistics.pstdev([0, 1, 2, 3]))
         self.assertEqual(list(x), [1.5, 5.5, 8.5])
@@ -316,9 +258,10 @@ class ReportTest(unittest.TestCase):
         with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
             text = f.read()
         self.assertIn("incomplete", text)
-        self.assertTrue(os.path.isfile(os.path.join(out, "EXP03_seed5", "training.png")))
-        self.assertFalse(os.path.exists(os.path.join(out, "EXP03_seed5", "test_drive.png")))
-        self.assertFalse(os.path.exists(os.path.join(out, "EXP06_seed7", "training.svg")))
+        self.assertTrue(os.path.isfile(os.path.join(out, "EXP03", "training.png")))
+        self.assertFalse(os.path.exists(os.path.join(out, "EXP03", "test_drive.png")))
+        self.assertFalse(os.path.exists(os.path.join(out, "EXP06", "training.svg")))
+        self.assertFalse(os.path.exists(os.path.join(out, "EXP06_seed7")), "no --per-run")
 
     # --- errors ------------------------------------------------------------------------
     def assert_fails(self, proc, *needles):

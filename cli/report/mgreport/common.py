@@ -82,3 +82,20 @@ def mean_std(values):
         return m, None, len(v)
     var = sum((x - m) ** 2 for x in v) / (len(v) - 1)
     return m, math.sqrt(var), len(v)
+
+
+def exp_title(d, seed=None):
+    """'EXP10 (M2, slow, different)' for a group or a run's meta, with the seed(s)."""
+    name = d.get("key", d.get("experiment"))
+    t = f"{name} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
+    if seed is not None:
+        t += f", seed {seed}"
+    return t
+
+
+def seeds_text(g):
+    n = len(g["runs"])
+    text = f"{n} seeds" if n > 1 else f"seed {g['seeds'][0]}"
+    if g["incomplete"]:
+        text += " [incomplete]"
+    return text

@@ -14,8 +14,8 @@ from matplotlib import patheffects
 from matplotlib.colors import LogNorm, Normalize
 from matplotlib.patches import Rectangle
 
-from .common import fmt
-from .style import count_unit, exp_title, seeds_text
+from .common import exp_title, fmt, seeds_text
+from .style import count_unit
 
 
 def make_norm(grids, scale):

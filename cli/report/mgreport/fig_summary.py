@@ -11,7 +11,8 @@ import matplotlib.pyplot as plt
 
 from . import fig_maps, fig_test, fig_training
 from .groups import grid_layout
-from .style import exp_title, no_data, seeds_text
+from .common import exp_title, seeds_text
+from .style import no_data
 
 GRID_NOTE = "columns: metabolism; rows: model-world"
 

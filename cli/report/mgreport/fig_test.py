@@ -6,8 +6,9 @@ import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from .common import exp_title, seeds_text
 from .style import (C_BAND, C_DIED, C_DRIVE, C_TEST, C_TRAIN, SERIES_COLOURS,
-                    STATION_COLOURS, exp_title, seeds_text)
+                    STATION_COLOURS)
 
 BAND_LABEL = "homeostasis (0 ≤ D1 < 1)"
 

@@ -14,7 +14,8 @@ the paper).
 import numpy as np
 import matplotlib.pyplot as plt
 
-from .style import C_PER_STEP, C_REWARD, C_STEPS, SERIES_COLOURS, exp_title, seeds_text
+from .common import exp_title, seeds_text
+from .style import C_PER_STEP, C_REWARD, C_STEPS, SERIES_COLOURS
 
 SERIES = [("reward", "reward per episode", C_REWARD),
           ("per_step", "reward per step\n(episode mean)", C_PER_STEP),

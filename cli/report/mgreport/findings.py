@@ -342,7 +342,7 @@ def _head(c, g, per_seed):
         where = "inside" if c.get("by", "inside") == "inside" else "near"
         return (f"mean {where}-share over the seeds: "
                 + ", ".join(f"{n} {fmt(x, 'pct')}" for n, x in zip(ranked, v)))
-    pm = "" if std is None else f" ± {{}}"
+    pm = "" if std is None else " ± {}"
     if kind == "mean_drive":
         return f"difference {fmt(mean, 'drive')}" + (pm.format(fmt(std, "drive")) if pm else "")
     if kind == "trend":

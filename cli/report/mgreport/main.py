@@ -11,11 +11,19 @@ import sys
 import time
 import traceback
 
-from . import (fig_maps, fig_summary, fig_test, fig_training, findings, graphs, groups as
-               groups_mod, page, tables)
+from . import findings, graphs, groups as groups_mod, page, tables
 from .common import EXIT_INPUT, ReportError, write_text_atomic
 from .runs import CONTRACT_FILES, load_run
-from .style import save_fig
+
+# The figure modules import matplotlib (a second or more): only once the inputs are read,
+# so that a bad input is reported at once.
+fig_maps = fig_summary = fig_test = fig_training = save_fig = None
+
+
+def _import_figures():
+    global fig_maps, fig_summary, fig_test, fig_training, save_fig
+    from . import fig_maps, fig_summary, fig_test, fig_training  # noqa: F811
+    from .style import save_fig  # noqa: F811
 
 GROUPS = []  # set before the figure workers fork
 
@@ -195,19 +203,17 @@ def _assign_out_ids(groups):
     return warnings
 
 
-def report(args, t0):
+def read_all(args):
+    """Steps 1 and 2: every run read and checked, grouped, the findings checked. Nothing
+    is written yet."""
     spec, findings_note = findings.load()
     opts = {"trace_test": args.trace_test, "record_tests": args.record_tests,
             "near_cells": spec["near_cells"] if spec else 2,
             "drive_ranges": findings.drive_ranges(spec)}
     run_dirs = discover(args.paths)
-    out_root = args.out
-    if os.path.exists(out_root) and not os.path.isdir(out_root):
-        raise ReportError(f"{out_root}: exists and is not a folder")
-    jobs = max(1, min(args.jobs, len(run_dirs)))
-
-    # 1. Read and check everything before writing anything.
-    pool = _pool(jobs)
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise ReportError(f"{args.out}: exists and is not a folder")
+    pool = _pool(max(1, min(args.jobs, len(run_dirs))))
     try:
         runs = _run_all(pool, [(load_run, d, opts) for d in run_dirs])
     finally:
@@ -217,20 +223,27 @@ def report(args, t0):
     warnings = _assign_out_ids(groups)
     if findings_note:
         warnings.append(findings_note)
-    for w in warnings:
-        sys.stderr.write(f"warning: {w}\n")
-
-    # 2. The findings and the identical results (cheap, here).
     by_key = {(r["meta"]["experiment"], r["meta"]["command"], r["meta"]["seed"]): r
               for g in groups for r in g["runs"]}
     for g in groups:
         g["findings"] = findings.check_group(g, spec, by_key)
-    identical = groups_mod.identical_results(groups)
-    graph_plan = graphs.plan(groups)
-    mindgraph = graphs.find_mindgraph(args.mindgraph)
+    return {"groups": groups, "warnings": warnings, "findings_note": findings_note,
+            "identical": groups_mod.identical_results(groups),
+            "identical_notes": spec["identical"] if spec else []}
 
-    # 3. Figures, in workers forked now (they inherit GROUPS). The big summaries first,
-    # so that the pool does not end waiting on one of them.
+
+def draw_all(args, st, tmp):
+    """Step 3: the figures and graphs, in workers forked now (they inherit GROUPS). The
+    big summaries go first, so that the pool does not end waiting on one of them."""
+    _import_figures()
+    out_root, groups = args.out, st["groups"]
+    mindgraph = graphs.find_mindgraph(args.mindgraph)
+    if mindgraph:
+        graph_plan, graph_errors = graphs.plan(groups, mindgraph, tmp)
+    else:
+        graph_plan, graph_errors = [], ["architecture graphs not drawn: the mindgraph "
+                                        "program was not found (pass --mindgraph PATH or "
+                                        "set MINDGRAPH_BIN)"]
     GROUPS[:] = groups
     os.makedirs(out_root, exist_ok=True)
     calls = [(task_summary, stem, out_root, args) for stem in fig_summary.SUMMARY_FIGURES]
@@ -238,37 +251,34 @@ def report(args, t0):
     if args.per_run:
         calls += [(task_run, gi, ri, out_root, args) for gi, g in enumerate(groups)
                   for ri in range(len(g["runs"]))]
-    graph_errors = []
-    if mindgraph:
-        calls += [(task_graph, p, out_root, mindgraph) for p in graph_plan]
-    elif graph_plan:
-        graph_errors.append("architecture graphs not drawn: the mindgraph program was not "
-                            "found (pass --mindgraph PATH or set MINDGRAPH_BIN)")
+    calls += [(task_graph, p, out_root, mindgraph) for p in graph_plan]
     pool = _pool(max(1, min(args.jobs, len(calls))))
     try:
         results = _run_all(pool, calls)
     finally:
         if pool is not None:
             pool.shutdown()
-    produced, per_run, summary = {}, {}, {}
+    st.update(produced={}, per_run_produced={}, summary_produced={}, graph_plan=graph_plan,
+              graph_errors=graph_errors)
     for call, res in zip(calls, results):
         fn = call[0]
         if fn is task_summary:
-            summary[res] = None
+            st["summary_produced"][res] = None
         elif fn is task_group:
-            produced[res[0]] = res[1]
+            st["produced"][res[0]] = res[1]
         elif fn is task_run:
-            per_run[res[0]] = res[1]
+            st["per_run_produced"][res[0]] = res[1]
         else:
             stem, err = res
             p = next(p for p in graph_plan if p["stem"] == stem)
             p["drawn"] = err is None
             if err:
                 graph_errors.append(f"{p['label']}: {err}")
-    for err in graph_errors:
-        sys.stderr.write(f"warning: {err}\n")
 
-    # 4. Tables and the page.
+
+def write_all(args, st, t0):
+    """Step 4: the tables and the page."""
+    out_root, groups = args.out, st["groups"]
     write_text_atomic(os.path.join(out_root, "summary.csv"),
                       tables.csv_text(tables.SUMMARY_COLS, tables.summary_rows(groups)))
     write_text_atomic(os.path.join(out_root, "summary_runs.csv"),
@@ -276,14 +286,21 @@ def report(args, t0):
     write_text_atomic(os.path.join(out_root, "findings.csv"),
                       tables.csv_text(tables.FINDING_COLS, tables.finding_rows(groups)))
     index = os.path.join(out_root, "index.html")
-    ctx = {"groups": groups, "out_root": out_root, "args": args, "formats": args.formats,
-           "produced": produced, "summary_produced": summary, "per_run_produced": per_run,
-           "warnings": warnings, "identical": identical,
-           "identical_notes": spec["identical"] if spec else [],
-           "findings_note": findings_note, "graph_plan": graph_plan,
-           "graph_errors": graph_errors, "elapsed": time.time() - t0}
+    ctx = dict(st, out_root=out_root, args=args, formats=args.formats,
+               elapsed=time.time() - t0)
     write_text_atomic(index, page.build_html(ctx))
     return index
+
+
+def report(args, t0):
+    st = read_all(args)
+    for w in st["warnings"]:
+        sys.stderr.write(f"warning: {w}\n")
+    with graphs.temp_folder() as tmp:
+        draw_all(args, st, tmp)
+    for err in st["graph_errors"]:
+        sys.stderr.write(f"warning: {err}\n")
+    return write_all(args, st, t0)
 
 
 def main(argv=None):

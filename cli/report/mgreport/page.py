@@ -6,9 +6,8 @@ import json
 import os
 import urllib.parse
 
-from .common import fmt
+from .common import exp_title, fmt, seeds_text
 from .graphs import GRAPH_DIR
-from .style import exp_title, seeds_text
 
 e = html.escape
 
@@ -213,7 +212,7 @@ def _summary_table(groups):
             f"<tr{cls}><td><a href=\"#exp-{e(g['id'])}\">{e(g['key'])}</a>{flag}</td>"
             f"<td>{e(g['model'])}</td><td>{e(g['metabolism_name'])}</td>"
             f"<td>{e(g['world_name'])}</td><td>{e(', '.join(map(str, g['seeds'])))}</td>"
-            f"<td>{most_visited_html(s['most_visited_test'])}</td>"
+            f'<td class="most">{most_visited_html(s["most_visited_test"])}</td>'
             f'<td class="n">{_pm(s["mean_test_drive"], "drive")}</td>'
             f'<td class="n">{_pm_pct(s["band_share"])}</td>'
             f'<td class="n">{_survival(s, nr)}</td><td class="n">{agree}</td>'
@@ -262,10 +261,11 @@ def _runs_table(g):
         cls = "" if meta["completed"] else ' class="incomplete"'
         surv = "–" if m["survival_k"] is None else f"{m['survival_k']}/{m['survival_n']}"
         ev = meta["command"] == "evaluate"
+        most = m["most_visited_test"] if m["test_share"] is not None else None
         parts.append(
             f'<tr{cls} id="run-{e(r["out_id"])}"><td class="n">{meta["seed"]}</td>'
             f"<td>{'yes' if meta['completed'] else 'no'}</td>"
-            f"<td>{most_visited_html(m['most_visited_test'] if m['test_share'] is not None else None)}</td>"
+            f'<td class="most">{most_visited_html(most)}</td>'
             f'<td class="n">{fmt(m["mean_test_drive"], "drive")}</td>'
             f'<td class="n">{fmt(m["band_share"], "pct")}</td><td class="n">{surv}</td>'
             f'<td class="n">{"–" if ev else fmt(meta["train_wall_time_s"], "time")}</td>'

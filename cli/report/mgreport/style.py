@@ -67,23 +67,6 @@ def no_data(ax, text):
         sp.set_visible(False)
 
 
-def exp_title(d, seed=None):
-    """'EXP10 (M2, slow, different)' for a group or a run's meta, with the seed(s)."""
-    name = d.get("key", d.get("experiment"))
-    t = f"{name} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
-    if seed is not None:
-        t += f", seed {seed}"
-    return t
-
-
-def seeds_text(g):
-    n = len(g["runs"])
-    text = f"{n} seeds" if n > 1 else f"seed {g['seeds'][0]}"
-    if g["incomplete"]:
-        text += " [incomplete]"
-    return text
-
-
 def count_unit(vmax):
     """(divisor, unit words) that keep colour-bar numbers short and say their scale in
     words rather than in a small exponent."""

@@ -8,5 +8,10 @@ if(TARGET benchmark::benchmark)
   target_link_libraries(mindgraph PRIVATE benchmark::benchmark)
 endif()
 install(TARGETS mindgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The report: its entry script, the paper's findings it checks, and its package.
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/mindgraph_report.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/report/findings.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph OPTIONAL)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/report/mgreport
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph FILES_MATCHING PATTERN "*.py"
+  PATTERN "__pycache__" EXCLUDE)

@@ -1,11 +1,14 @@
-// mindgraph report RUN_DIR... : the paper's figures for every run and a summary across runs
-// (an offline index.html). The plotting is matplotlib's (cli/report/mindgraph_report.py),
-// run with Debian's /usr/bin/python3, which has python3-matplotlib.
+// mindgraph report RUN_DIR... : the paper's figures and findings per experiment and a summary
+// across runs (an offline index.html). The plotting is matplotlib's
+// (cli/report/mindgraph_report.py), run with Debian's /usr/bin/python3, which has
+// python3-matplotlib. The script draws the architecture graphs with this very program
+// (--mindgraph), so that it never picks another build's.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,12 +53,16 @@ int run_python(const std::vector<std::string>& args) {
 
 const cli::CommandRegistration report_command{60, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "report", "Figures (PNG + SVG) for each run and a summary page across runs (index.html)");
+      "report",
+      "The paper's figures and findings per experiment, and a summary page (index.html)");
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("report");
   auto window = std::make_shared<int>(100);
   auto trace_test = std::make_shared<int>(0);
   auto formats = std::make_shared<std::string>("png,svg");
+  auto heatmap_scale = std::make_shared<std::string>("linear");
+  auto record_tests = std::make_shared<std::string>();
+  auto per_run = std::make_shared<bool>(false);
   sub->add_option("RUN_DIR", *dirs, "run folders, or folders holding run folders (a sweep)")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -65,13 +72,25 @@ const cli::CommandRegistration report_command{60, [](CLI::App& app) {
   sub->add_option("--trace-test", *trace_test, "test episode whose drive trace is plotted")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--formats", *formats, "figure formats, comma-separated (default png,svg)");
+  sub->add_option("--heatmap-scale", *heatmap_scale,
+                  "colour scale of each experiment's heat maps: linear or log (default linear)")
+      ->check(CLI::IsMember({"linear", "log"}));
+  sub->add_option("--record-tests", *record_tests,
+                  "test episodes drawn from test_record.csv, comma-separated (default: first 3)");
+  sub->add_flag("--per-run", *per_run, "also draw each run's own figures");
   return cli::Action{sub, [=] {
     std::vector<std::string> args{kPython, report_script()};
     args.insert(args.end(), dirs->begin(), dirs->end());
     for (const std::string& a : {std::string("--out"), *out, std::string("--window"),
                                  std::to_string(*window), std::string("--trace-test"),
-                                 std::to_string(*trace_test), std::string("--formats"), *formats})
+                                 std::to_string(*trace_test), std::string("--formats"), *formats,
+                                 std::string("--heatmap-scale"), *heatmap_scale})
       args.push_back(a);
+    if (!record_tests->empty()) args.insert(args.end(), {"--record-tests", *record_tests});
+    if (*per_run) args.push_back("--per-run");
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) args.insert(args.end(), {"--mindgraph", self.string()});
     return run_python(args);
   }};
 }};

@@ -122,7 +122,7 @@ def fig_heatmaps(g, scale):
         norm = make_norm([grid], scale)
         mesh = draw_heatmap(ax, grid, meta, norm, share_labels(g, which))
         what = "visits" if n == 1 else f"visits, mean of {n} seeds"
-        colourbar(fig, mesh, ax, what, norm, fraction=0.046, pad=0.03)
+        colourbar(fig, mesh, ax, what, norm, fraction=0.046, pad=0.03, shrink=0.9)
         ax.set_title(title + "\nlabels: share of the phase's steps inside the station",
                      fontsize=8)
     fig.suptitle(f"{exp_title(g)}, {seeds_text(g)}")

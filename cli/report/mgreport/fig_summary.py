@@ -33,6 +33,8 @@ def fig_summary_training(groups, window):
     datas = {k: fig_training.training_data(g, window) for k, g in grid.items()}
     ylims = fig_training.training_limits(list(datas.values()))
     fig = plt.figure(figsize=(4.3 * nc, 4.6 * nr + 0.9), layout="constrained")
+    # Stacked panels: room between them for the half of a tick label that sticks out.
+    fig.get_layout_engine().set(h_pad=0.09)
     sub = fig.subfigures(nr, nc, squeeze=False)
     for ri in range(nr):
         for ci in range(nc):

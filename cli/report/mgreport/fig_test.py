@@ -125,6 +125,7 @@ def fig_trace(g):
     rs = [r for r in g["runs"] if r["traces"]]
     n = len(rs)
     fig = plt.figure(figsize=(8, 1.0 + 2.1 * n), layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.06)  # room for the tick labels at the panel edges
     gs = fig.add_gridspec(2 * n, 1, height_ratios=[4, 1.3] * n)
     drives = np.concatenate([next(iter(r["traces"].values()))["drive"] for r in rs])
     lo, hi = min(float(drives.min()), -1.0), max(float(drives.max()), 2.0)

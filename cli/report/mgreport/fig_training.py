@@ -126,6 +126,7 @@ def draw_training(axes, d, ylims=None, legend=True, ylabels=True):
 def fig_training(g, window):
     d = training_data(g, window)
     fig, axes = plt.subplots(3, 1, figsize=(7.2, 7.0), sharex=True, layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.09)  # room for the tick labels at the panel edges
     draw_training(axes, d)
     axes[0].set_title("reward per episode: the sum over the episode (R1 for M1, R2 for M2); "
                       "longer episodes sum more steps", loc="left", fontsize=8)

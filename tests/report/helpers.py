@@ -3,8 +3,8 @@ report, checking PNGs and links.
 
 The scripts under test are found from, in order: $MINDGRAPH_REPORT_SCRIPT, the source
 tree (../../cli/report/mindgraph_report.py); make_fake_run.py next to it unless
-$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise. $MINDGRAPH_BIN, when set (CTest sets it to the
-built program), lets the tests draw architecture graphs. Exit status 77 (CTest: skipped)
+$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise. $MINDGRAPH_BIN (CTest sets it to the built
+program; else the source tree's build/bin/mindgraph, if any) draws architecture graphs. Exit status 77 (CTest: skipped)
 when numpy or matplotlib is missing: run with Debian's /usr/bin/python3.
 """
 import csv
@@ -23,9 +23,12 @@ REPORT = os.path.abspath(os.environ.get("MINDGRAPH_REPORT_SCRIPT")
 REPORT_DIR = os.path.dirname(REPORT)
 FAKE = os.path.abspath(os.environ.get("MINDGRAPH_FAKE_RUN_SCRIPT")
                        or os.path.join(REPORT_DIR, "make_fake_run.py"))
-MINDGRAPH = os.environ.get("MINDGRAPH_BIN") or None
 PYTHON = sys.executable or "/usr/bin/python3"
 SOURCE_ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+# The program that draws the architecture graphs: as the report would find it.
+MINDGRAPH = os.environ.get("MINDGRAPH_BIN") or next(
+    (p for p in [os.path.join(SOURCE_ROOT, "build", "bin", "mindgraph")]
+     if os.access(p, os.X_OK)), None)
 
 try:
     import numpy  # noqa: F401

@@ -67,8 +67,7 @@ class ReportTest(unittest.TestCase):
         cls.proc = run_report(os.path.join(cls.tmp, "sweep", "exp01"),
                               os.path.join(cls.tmp, "sweep", "exp10"),
                               os.path.join(cls.tmp, "single", "exp06"),
-                              "--out", cls.out, "--window", "50", "--trace-test", "3",
-                              "--per-run")
+                              "--out", cls.out, "--window", "50", "--trace-test", "3")
 
     @classmethod
     def tearDownClass(cls):
@@ -90,8 +89,6 @@ class ReportTest(unittest.TestCase):
         rel = [f"{s}.png" for s in SUMMARY]
         for exp in sorted({r[1] for r in RUNS}):
             rel += [f"{exp}/{f}.png" for f in PER_GROUP]
-        for _, exp, _, _, _, seed in RUNS:  # --per-run
-            rel += [f"{exp}_seed{seed}/{f}.png" for f in PER_GROUP]
         if MINDGRAPH:
             rel += ["graphs/graph_1.png", "graphs/graph_2.png"]  # M1 and M2
         return rel
@@ -229,10 +226,13 @@ class ReportTest(unittest.TestCase):
             r["visits_A"], r["visits_B"], r["visits_C"], r["visits_D"] = "5", "0", "5", "1"
         write_rows(p, rows)
         out = os.path.join(self.tmp, "out_tie")
-        proc = run_report(d, "--out", out, "--formats", "png")
+        proc = run_report(d, "--out", out, "--formats", "png", "--per-run")
         self.assertEqual(proc.returncode, 0, proc.stderr)
         row = read_rows(os.path.join(out, "summary_runs.csv"))[0]
         self.assertEqual(row["most_visited_test"], "A/C")
+        # --per-run: the run's own figures too, in a folder named after the run.
+        for f in PER_GROUP:
+            assert_png_ok(self, os.path.join(out, "EXP10_seed42", f + ".png"))
 
     # --- module-level unit checks ------------------------------------------------------
     def test_window_stats(self):

@@ -5,6 +5,7 @@ reads sixty of them, so the parse is numpy's C text parser (np.fromstring) on th
 body at once; the row and column checks are vectorised byte scans. Only when the fast
 parse fails does a slow loop look for the bad field, to name its line and column.
 """
+import re
 import warnings
 
 import numpy as np
@@ -41,12 +42,16 @@ def _header_mismatch(got, expected):
 
 
 def split_header(path, data):
-    """(header fields, body bytes) of a CSV file's contents."""
-    if not data.strip():
+    """(header fields, body bytes) of a CSV file's contents. The body is copied once
+    (a trace is 27 MB): no strip() of the whole file."""
+    if re.search(rb"\S", data) is None:
         raise ReportError(f"{path}: line 1: empty file, expected a header")
     nl = data.find(b"\n")
     head = (data if nl < 0 else data[:nl]).decode("utf-8", "replace")
-    body = b"" if nl < 0 else data[nl + 1:].rstrip(b"\n")
+    end = len(data)
+    while end > nl + 1 and data[end - 1] == 10:  # trailing newlines
+        end -= 1
+    body = b"" if nl < 0 else data[nl + 1:end]
     return [h.strip() for h in head.split(",")], body
 
 

@@ -255,7 +255,7 @@ class RecordedSeries(unittest.TestCase):
         # Windows of 50 episodes over rows every 5 episodes: 10 rows a window, whose
         # episodes 0, 5, ..., 45 have the mean 22.5.
         self.assertAlmostEqual(float(line.get_xdata()[0]), 22.5)
-        self.assertIn("recorded every 5 episodes", fig._suptitle.get_text())
+        self.assertIn("recorded every 5 episodes", fig._suptitle.get_text().replace("\n", " "))
 
     def test_test_record_selected_tests_and_drive_matches_trace(self):
         from mgreport import runs as runs_mod

@@ -4,23 +4,15 @@ Within one summary figure every panel of a kind shares its y range (and the heat
 one colour scale), so panels can be compared at a glance; y labels are drawn on the
 first column only and the colour bar once, so nothing collides.
 """
-import textwrap
-
 import numpy as np
 import matplotlib.pyplot as plt
 
 from . import fig_maps, fig_test, fig_training
 from .groups import grid_layout
 from .common import exp_title, seeds_text
-from .style import no_data
+from .style import no_data, wrap_title as _title
 
 GRID_NOTE = "columns: metabolism; rows: model-world"
-
-
-def _title(fig, text, fontsize=12):
-    """Wraps each line of a figure title to the figure's width."""
-    chars = max(20, int(fig.get_figwidth() * 72 / (0.6 * fontsize)))
-    return "\n".join(textwrap.fill(line, chars) for line in text.split("\n"))
 
 
 def _panel_title(g):

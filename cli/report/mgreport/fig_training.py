@@ -15,7 +15,7 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 from .common import exp_title, seeds_text
-from .style import C_PER_STEP, C_REWARD, C_STEPS, SERIES_COLOURS
+from .style import C_PER_STEP, C_REWARD, C_STEPS, SERIES_COLOURS, wrap_title
 
 SERIES = [("reward", "reward per episode", C_REWARD),
           ("per_step", "reward per step\n(episode mean)", C_PER_STEP),
@@ -167,7 +167,7 @@ def fig_train_record(g, window):
     n = len(names)
     ncol = 2 if n > 1 else 1
     nrow = (n + ncol - 1) // ncol
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 2.3 * nrow + 0.8),
+    fig, axes = plt.subplots(nrow, ncol, figsize=(max(7.2, 4.2 * ncol), 2.3 * nrow + 1.0),
                              squeeze=False, sharex=True, layout="constrained")
     windows = [(s,) + _record_windows(rec, window) for s, rec in recs]
     for j, name in enumerate(names):
@@ -181,7 +181,6 @@ def fig_train_record(g, window):
         if len(windows) > 1 and len({len(v) for v in lines}) == 1:
             ax.plot(windows[0][1], np.mean(lines, axis=0), color="black", lw=1.5,
                     label="mean of the seeds")
-        ax.set_title(name, loc="left", fontsize=9)
         ax.set_ylabel(name)
         if j == 0:
             ax.legend(loc="best", fontsize=7)
@@ -191,8 +190,9 @@ def fig_train_record(g, window):
         axes[-1, c].set_xlabel("episode")
     stride = windows[0][3]
     note = f", recorded every {stride:g} episodes" if stride > 1 else ""
-    fig.suptitle(f"{exp_title(g)}, {seeds_text(g)}\nrecorded values per training episode "
-                 f"(train_record.csv{note}), means over windows of {window} episodes")
+    fig.suptitle(wrap_title(fig, f"{exp_title(g)}, {seeds_text(g)}\nrecorded values per "
+                            f"training episode (train_record.csv{note}), means over windows "
+                            f"of {window} episodes"))
     return fig
 
 

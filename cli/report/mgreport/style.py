@@ -1,5 +1,6 @@
 """matplotlib set-up (Agg, no display), the palette, and saving figures atomically."""
 import os
+import textwrap
 
 import matplotlib
 
@@ -55,6 +56,13 @@ def save_fig(fig, out_dir, stem, formats):
                 raise
     finally:
         plt.close(fig)
+
+
+def wrap_title(fig, text, fontsize=12):
+    """Each line of a figure title wrapped to the figure's width (a narrow figure would
+    cut it at both edges)."""
+    chars = max(20, int(fig.get_figwidth() * 72 / (0.6 * fontsize)))
+    return "\n".join(textwrap.fill(line, chars) for line in text.split("\n"))
 
 
 def no_data(ax, text):

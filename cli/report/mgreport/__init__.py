@@ -10,5 +10,6 @@ Modules, in the order the data flows:
   graphs     each architecture's graph, drawn by `mindgraph graph`
   tables     summary.csv, summary_runs.csv, findings.csv
   page       index.html
+  tasks      the work of the figure workers
   main       arguments, worker processes, the order of the work
 """

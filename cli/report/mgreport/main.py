@@ -2,8 +2,10 @@
 worker processes), then the tables and the page.
 
 Every input is read and checked before anything is written, so a bad input leaves no
-output at all. The figure workers are forked after the runs are read: they find the
-groups in this module's memory (GROUPS) instead of receiving them pickled.
+output at all. The figure workers (tasks.py) are forked after the runs are read: they find
+the groups in memory (tasks.GROUPS) instead of receiving them pickled. tasks.py imports
+matplotlib (a second or more), so it is imported only then: a bad input is reported at
+once.
 """
 import argparse
 import os
@@ -14,19 +16,6 @@ import traceback
 from . import findings, graphs, groups as groups_mod, page, tables
 from .common import EXIT_INPUT, ReportError, write_text_atomic
 from .runs import CONTRACT_FILES, load_run
-
-# The figure modules import matplotlib (a second or more): only once the inputs are read,
-# so that a bad input is reported at once.
-fig_maps = fig_summary = fig_test = fig_training = save_fig = None
-
-
-def _import_figures():
-    global fig_maps, fig_summary, fig_test, fig_training, save_fig
-    from . import fig_maps, fig_summary, fig_test, fig_training  # noqa: F811
-    from .style import save_fig  # noqa: F811
-
-GROUPS = []  # set before the figure workers fork
-
 
 def discover(paths):
     """Run folders under the arguments, in order, without duplicates."""
@@ -106,67 +95,6 @@ def parse_args(argv):
     return a
 
 
-# ----------------------------------------------------------------------------------------
-# Worker tasks.
-
-def _group_figures(g, out_dir, args):
-    """{stem: None if written, else why not} for one group (or one run as a group)."""
-    os.makedirs(out_dir, exist_ok=True)
-    produced = {}
-
-    def put(stem, make, why_not):
-        if why_not:
-            produced[stem] = why_not
-            return
-        save_fig(make(), out_dir, stem, args.formats)
-        produced[stem] = None
-
-    has_train = fig_training.training_data(g, 1) is not None
-    has_test = fig_test.test_drive_data(g) is not None
-    put("training", lambda: fig_training.fig_training(g, args.window),
-        None if has_train else "no training episodes (train.csv missing or empty)")
-    put("heatmap", lambda: fig_maps.fig_heatmaps(g, args.heatmap_scale),
-        None if (fig_maps.mean_grid(g, "train")[0] is not None
-                 or fig_maps.mean_grid(g, "test")[0] is not None)
-        else "no visits (train_visits.csv and test_trace.csv missing)")
-    put("test_drive", lambda: fig_test.fig_test_drive(g),
-        None if has_test else "no test episodes (test.csv missing or empty)")
-    put("test_drive_trace", lambda: fig_test.fig_trace(g),
-        None if any(r["traces"] for r in g["runs"])
-        else "no test steps (test_trace.csv missing or empty)")
-    put("station_share", lambda: fig_test.fig_station_share(g),
-        None if fig_test.share_data(g) else "no station visits")
-    if fig_training.has_train_record(g):
-        put("train_record", lambda: fig_training.fig_train_record(g, args.window), None)
-    if fig_test.has_test_record(g):
-        put("test_record", lambda: fig_test.fig_test_record(g), None)
-    return produced
-
-
-def task_group(gi, out_root, args):
-    g = GROUPS[gi]
-    return g["id"], _group_figures(g, os.path.join(out_root, g["id"]), args)
-
-
-def task_run(gi, ri, out_root, args):
-    g = GROUPS[gi]
-    r = g["runs"][ri]
-    single = dict(g, runs=[r], seeds=[r["meta"]["seed"]],
-                  incomplete=[] if r["meta"]["completed"] else [r["meta"]["seed"]])
-    single["stats"] = groups_mod.group_stats(single)
-    return r["out_id"], _group_figures(single, os.path.join(out_root, r["out_id"]), args)
-
-
-def task_summary(stem, out_root, args):
-    fig = fig_summary.SUMMARY_FIGURES[stem](GROUPS, args)
-    save_fig(fig, out_root, stem, args.formats)
-    return stem
-
-
-def task_graph(p, out_root, mindgraph):
-    return p["stem"], graphs.draw(p, out_root, mindgraph)
-
-
 def _pool(jobs):
     if jobs <= 1:
         return None
@@ -235,7 +163,8 @@ def read_all(args):
 def draw_all(args, st, tmp):
     """Step 3: the figures and graphs, in workers forked now (they inherit GROUPS). The
     big summaries go first, so that the pool does not end waiting on one of them."""
-    _import_figures()
+    from . import tasks
+    from .fig_summary import SUMMARY_FIGURES
     out_root, groups = args.out, st["groups"]
     mindgraph = graphs.find_mindgraph(args.mindgraph)
     if mindgraph:
@@ -244,14 +173,14 @@ def draw_all(args, st, tmp):
         graph_plan, graph_errors = [], ["architecture graphs not drawn: the mindgraph "
                                         "program was not found (pass --mindgraph PATH or "
                                         "set MINDGRAPH_BIN)"]
-    GROUPS[:] = groups
+    tasks.GROUPS[:] = groups
     os.makedirs(out_root, exist_ok=True)
-    calls = [(task_summary, stem, out_root, args) for stem in fig_summary.SUMMARY_FIGURES]
-    calls += [(task_group, gi, out_root, args) for gi in range(len(groups))]
+    calls = [(tasks.summary, stem, out_root, args) for stem in SUMMARY_FIGURES]
+    calls += [(tasks.group, gi, out_root, args) for gi in range(len(groups))]
     if args.per_run:
-        calls += [(task_run, gi, ri, out_root, args) for gi, g in enumerate(groups)
+        calls += [(tasks.run, gi, ri, out_root, args) for gi, g in enumerate(groups)
                   for ri in range(len(g["runs"]))]
-    calls += [(task_graph, p, out_root, mindgraph) for p in graph_plan]
+    calls += [(tasks.graph, p, out_root, mindgraph) for p in graph_plan]
     pool = _pool(max(1, min(args.jobs, len(calls))))
     try:
         results = _run_all(pool, calls)
@@ -262,11 +191,11 @@ def draw_all(args, st, tmp):
               graph_errors=graph_errors)
     for call, res in zip(calls, results):
         fn = call[0]
-        if fn is task_summary:
+        if fn is tasks.summary:
             st["summary_produced"][res] = None
-        elif fn is task_group:
+        elif fn is tasks.group:
             st["produced"][res[0]] = res[1]
-        elif fn is task_run:
+        elif fn is tasks.run:
             st["per_run_produced"][res[0]] = res[1]
         else:
             stem, err = res

@@ -40,6 +40,14 @@ FusedConfig fused_config_from(const Mind& mind) {
     throw std::invalid_argument(
         "the fused loop needs an M1/M2 architecture (grid world, "
         "features, learner, selection and drive codelets)");
+  // The fused loop has constants only: a parameter fed by a memory would silently be the
+  // default here, and the bench's comparison would compare two different models.
+  for (const auto& node : mind.nodes())
+    if (!node.wiring.param_memories.empty())
+      throw std::invalid_argument("the fused loop has no parameters fed by memories: codelet '" +
+                                  node.codelet->name() + "' reads '" +
+                                  node.wiring.param_memories.front().port + "' from memory '" +
+                                  node.wiring.param_memories.front().memory + "'");
   cfg.world = *world;
   const std::string mode = param_of<std::string>(*features, "drive_mode");
   cfg.layout.drive = mode != "off";

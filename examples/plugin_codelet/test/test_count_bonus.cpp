@@ -9,6 +9,7 @@
 
 #include <mindgraph/architecture.hpp>
 #include <mindgraph/codelets/percepts.hpp>
+#include <mindgraph/experiment/protocol.hpp>
 #include <mindgraph/grid/world.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/registry.hpp>
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   try {
     // Makes sure the builtin codelet library is loaded (and so registered) in this program.
     check(mindgraph::codelets::builtin_codelet_count() > 0, "builtin codelet types registered");
+    // And the experiment library, which checks the file's run: section.
+    check(mindgraph::experiment::ProtocolRegistry::global().find("grid_episodic") != nullptr,
+          "the run protocols registered");
 
     const mindgraph::Architecture arch = mindgraph::load_architecture(argv[1]);
     const auto* type = mindgraph::CodeletRegistry::global().find("curiosity.count_bonus");

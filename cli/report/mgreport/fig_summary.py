@@ -44,7 +44,7 @@ def fig_summary_training(groups, window):
                          ha="right", va="bottom", fontsize=6.5, color="0.3")
     fig.suptitle(_title(fig, "Training: reward per episode, reward per step and steps per "
                              f"episode, means over windows of {window} episodes\nthin lines: "
-                             "each seed; band: ±1 std; " + GRID_NOTE + "; y ranges shared"))
+                             "each seed; band: ±1 std\n" + GRID_NOTE + "; y ranges shared"))
     return fig
 
 
@@ -128,7 +128,7 @@ def fig_summary_station_share(groups):
             ax.set_title(_panel_title(g), fontsize=8)
     fig.suptitle(_title(fig, "Share of the steps spent inside each station, training and "
                              "test\nbars: mean of the seeds, error bars ±1 std, dots: each "
-                             "seed; " + GRID_NOTE + "; y range shared"))
+                             "seed\n" + GRID_NOTE + "; y range shared"))
     return fig
 
 

@@ -4,6 +4,8 @@ Within one summary figure every panel of a kind shares its y range (and the heat
 one colour scale), so panels can be compared at a glance; y labels are drawn on the
 first column only and the colour bar once, so nothing collides.
 """
+import math
+
 import numpy as np
 import matplotlib.pyplot as plt
 
@@ -82,9 +84,12 @@ def fig_summary_test_drive(groups):
     nr, nc = len(rows), len(cols)
     datas = {k: fig_test.test_drive_data(g) for k, g in grid.items()}
     ylim = fig_test.drive_limits(list(datas.values()))
-    fig = plt.figure(figsize=(4.4 * nc, 3.0 * nr + 1.2), layout="constrained")
-    gs = fig.add_gridspec(nr + 1, nc, height_ratios=[3.0] * nr + [0.5])
-    several = False
+    several = any(d is not None and len(d[1]) > 1 for d in datas.values())
+    handles = fig_test.test_drive_legend(several)
+    ncol = min(len(handles), 2 * nc)
+    legend_h = 0.25 * math.ceil(len(handles) / ncol) + 0.2  # inches: one line per row
+    fig = plt.figure(figsize=(4.4 * nc, 3.0 * nr + legend_h + 0.9), layout="constrained")
+    gs = fig.add_gridspec(nr + 1, nc, height_ratios=[3.0] * nr + [legend_h])
     for ri in range(nr):
         for ci in range(nc):
             ax = fig.add_subplot(gs[ri, ci])
@@ -93,12 +98,10 @@ def fig_summary_test_drive(groups):
                 no_data(ax, f"no run\n{rows[ri]}, {cols[ci]}" if g is None else "no test data")
                 continue
             fig_test.draw_test_drive(ax, d, ylim=ylim)
-            several = several or len(d[1]) > 1
             if ci == 0:
                 ax.set_ylabel("mean drive D1")
             ax.set_title(_panel_title(g), fontsize=8)
-    fig_test.legend_row(fig.add_subplot(gs[nr, :]), fig_test.test_drive_legend(several),
-                        ncol=6 if nc > 1 else 2)
+    fig_test.legend_row(fig.add_subplot(gs[nr, :]), handles, ncol=ncol)
     fig.suptitle(_title(fig, "Test: average drive of each test episode\n" + GRID_NOTE
                         + "; y range shared"))
     return fig

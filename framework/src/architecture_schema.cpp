@@ -708,10 +708,11 @@ class Checker {
       if (v.value) why = spec->check(*v.value);
       if (why.empty()) {
         c.wiring.params[name] = std::move(*v.value);
+        c.wiring.param_where[name] = value_at(path);  // for the codelet's own checks
         continue;
       }
       error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why);
-      if (!spec->default_value) c.wiring.params[name] = placeholder(*spec);
+      if (!spec->default_value && !spec->optional) c.wiring.params[name] = placeholder(*spec);
     }
   }
 

@@ -1,6 +1,7 @@
 #include "mindgraph/codelet_config.hpp"
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/wiring.hpp"
 
 namespace mindgraph {
 
@@ -35,6 +36,23 @@ Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDir
                        TypeRegistry::global().name_of(*type) + " but memory '" +
                        it->second.memory->name() + "' holds " + it->second.memory->type().name);
   return it->second.memory;
+}
+
+const SourceLocation& CodeletConfig::param_location(std::string_view name) const {
+  static const SourceLocation nowhere;
+  if (wiring_ == nullptr) return nowhere;
+  if (auto it = wiring_->param_where.find(std::string(name)); it != wiring_->param_where.end())
+    return it->second;
+  return wiring_->where;
+}
+
+void CodeletConfig::reject_param(std::string_view name, const std::string& message,
+                                 const std::string& expected) const {
+  throw InputError(Diagnostic{param_location(name),
+                              "codelet '" + name_ + "' (type " + manifest_->type_name() +
+                                  "): parameter '" + std::string(name) + "': " + message,
+                              expected,
+                              {}});
 }
 
 void CodeletConfig::param_error(std::string_view name, const char* wanted) const {

@@ -8,12 +8,14 @@
 #include <string>
 #include <typeindex>
 
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/manifest.hpp"
 #include "mindgraph/port.hpp"
 
 namespace mindgraph {
 
 class Mind;
+struct Wiring;
 
 class CodeletConfig {
  public:
@@ -45,6 +47,16 @@ class CodeletConfig {
   /// Typed parameter; ints are accepted where doubles are declared.
   template <class T>
   T param(std::string_view name) const;
+  /// Whether the parameter has a value: always for those with a default or required, for
+  /// an optional one (ParamSpec::optional) only when the architecture gives it.
+  bool has(std::string_view name) const { return params_.count(name) != 0; }
+  /// Where the architecture gives the parameter (its value's file, line and column), else
+  /// where it declares the codelet.
+  const SourceLocation& param_location(std::string_view name) const;
+  /// Rejects the parameter's value: throws InputError at param_location(name), naming the
+  /// codelet, for a value that is valid alone but not with the rest (another source).
+  [[noreturn]] void reject_param(std::string_view name, const std::string& message,
+                                 const std::string& expected = {}) const;
 
   template <class S>
   S& service() const;
@@ -52,6 +64,7 @@ class CodeletConfig {
   // Filled by the Mind.
   std::map<std::string, Bound, std::less<>> ports_;
   std::map<std::string, ParamValue, std::less<>> params_;
+  const Wiring* wiring_ = nullptr;
 
  private:
   Memory* find_checked(std::string_view port, std::optional<PortDirection> direction,
@@ -66,16 +79,8 @@ template <class T>
 T CodeletConfig::param(std::string_view name) const {
   auto it = params_.find(name);
   if (it == params_.end()) param_error(name, "a value");
-  if constexpr (std::is_same_v<T, double>) {
-    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-  }
-  if constexpr (std::is_same_v<T, int>) {
-    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<int>(*i);
-    param_error(name, "an int");
-  } else {
-    if (auto* v = std::get_if<T>(&it->second)) return *v;
-    param_error(name, "another type");
-  }
+  if (auto v = param_as<T>(it->second)) return *v;
+  param_error(name, std::is_same_v<T, int> ? "an int" : "another type");
 }
 
 }  // namespace mindgraph

@@ -26,6 +26,7 @@ struct Wiring {
   std::vector<PortBinding> outputs;
   std::vector<PortBinding> broadcast;  // readable, not ordered (port = memory name)
   std::map<std::string, ParamValue> params;
+  std::map<std::string, SourceLocation> param_where;  // each given value's place (the loader)
   std::vector<std::string> groups;
   double threshold = 0.0;
   bool enabled = true;

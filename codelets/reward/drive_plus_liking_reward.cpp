@@ -1,6 +1,6 @@
 // reward.drive_plus_liking: M2's reward R2 = R1(D) + L_j, with the wanting (R1) and liking
 // (L_j) parts also written apart so that runs can record them separately.
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -23,9 +23,9 @@ class DrivePlusLikingReward final : public Codelet {
         want_(c.output<double>("want")),
         like_(c.output<double>("like")) {}
   void proc() override {
-    const double want = grid::r1(*drive_);
     const double like = *liking_;
-    reward_.set(want + like);
+    reward_.set(motivation::r2(*drive_, like));
+    const double want = motivation::r1(*drive_);
     if (want_.bound()) want_.set(want);
     if (like_.bound()) like_.set(like);
   }

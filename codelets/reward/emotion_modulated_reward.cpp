@@ -9,7 +9,7 @@
 // triples the weight of the drive reward), like_gain -1 (full distress silences pleasure).
 #include <algorithm>
 
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -43,7 +43,7 @@ class EmotionModulatedReward final : public Codelet {
 
   void proc() override {
     const double e = *emotion_;
-    const double want = std::max(0.0, 1.0 + want_gain_ * e) * grid::r1(*drive_);
+    const double want = std::max(0.0, 1.0 + want_gain_ * e) * motivation::r1(*drive_);
     const double like = liking_.bound() ? std::max(0.0, 1.0 + like_gain_ * e) * *liking_ : 0.0;
     reward_.set(want + like);
     if (want_.bound()) want_.set(want);

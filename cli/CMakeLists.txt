@@ -9,4 +9,5 @@ if(TARGET benchmark::benchmark)
 endif()
 install(TARGETS mindgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/mindgraph_report.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/variants.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph OPTIONAL)

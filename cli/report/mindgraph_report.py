@@ -44,6 +44,7 @@ try:
     from matplotlib.colors import LogNorm
     from matplotlib.patches import Rectangle
     from cycler import cycler
+    import variants  # sweep.json: runs grouped by grid variant (variants.py, next to this file)
 except ImportError as exc:  # pragma: no cover - depends on the interpreter
     sys.stderr.write(
         f"mindgraph report: {exc}. This program needs numpy and matplotlib; run it with "
@@ -1522,8 +1523,13 @@ def main(argv=None):
         write_text_atomic(os.path.join(out_root, "summary_runs.csv"),
                           csv_text(RUN_COLS, run_rows(groups, out_root)))
         index = os.path.join(out_root, "index.html")
-        write_text_atomic(index, build_html(groups, out_root, args, args.formats, skipped,
-                                            warnings, time.time() - t0))
+        page = build_html(groups, out_root, args, args.formats, skipped, warnings,
+                          time.time() - t0)
+        try:
+            page = variants.add_to_page(page, args.paths, out_root, args.formats)
+        except variants.VariantError as e:
+            raise ReportError(str(e)) from None
+        write_text_atomic(index, page)
     except ReportError as e:
         sys.stderr.write(f"mindgraph report: error: {e}\n")
         return EXIT_INPUT

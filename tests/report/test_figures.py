@@ -25,7 +25,8 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import QuadMesh  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
-from mgreport import fig_maps, fig_summary, fig_test, fig_training  # noqa: E402
+from mgreport import fig_maps, fig_records, fig_summary, fig_test, fig_training  # noqa: E402
+from mgreport import recorded  # noqa: E402
 
 RUNS = [("exp01/s1", "EXP01", "M1", "slow", "same", 1),
         ("exp01/s2", "EXP01", "M1", "slow", "same", 2),
@@ -227,6 +228,10 @@ class RecordedSeries(unittest.TestCase):
             make_run(os.path.join(t, "rec", f"s{seed}"), "EXP07", "M2", "slow", "same", seed,
                      "--train-record", "mood_mean,drive_max", "--record-stride", "5",
                      "--test-record", "mood,drive", episodes=300, tests=6)
+        # A vector recorded whole (docs/outputs.md: NAME_0, NAME_1, ...).
+        make_run(os.path.join(t, "vec", "s1"), "TWO_DRIVES", "M1", "slow", "same", 1,
+                 "--train-record", "needs_0_mean,needs_1_mean,needs_0_max,mood_mean",
+                 "--test-record", "needs_0,needs_1,drive", episodes=100, tests=3)
         cls.out = os.path.join(t, "out")
         cls.proc = run_report(os.path.join(t, "rec"), "--out", cls.out, "--formats", "png",
                               "--record-tests", "1,4")
@@ -247,7 +252,7 @@ class RecordedSeries(unittest.TestCase):
         self.assertIn("EXP07/test_record.png", text)
 
     def test_train_record_one_panel_per_column_on_episode_numbers(self):
-        fig = fig_training.fig_train_record(self.groups[0], 50)
+        fig = fig_records.fig_train_record(self.groups[0], 50)
         panels = [ax for ax in fig.axes if ax.get_visible()]
         self.assertEqual([ax.get_ylabel() for ax in panels], ["mood_mean", "drive_max"])
         self.assertEqual(overlaps_across_panels(fig), [])
@@ -256,6 +261,30 @@ class RecordedSeries(unittest.TestCase):
         # episodes 0, 5, ..., 45 have the mean 22.5.
         self.assertAlmostEqual(float(line.get_xdata()[0]), 22.5)
         self.assertIn("recorded every 5 episodes", fig._suptitle.get_text().replace("\n", " "))
+
+    def test_vector_elements_share_a_panel(self):
+        self.assertEqual(recorded.panels(["needs_0_mean", "needs_1_mean", "needs_0_max",
+                                          "mood_mean", "x_2"], training=True),
+                         [("needs_*_mean", [0, 1]), ("needs_0_max", [2]), ("mood_mean", [3]),
+                          ("x_2", [4])])
+        self.assertEqual(recorded.panels(["needs_0", "needs_1", "drive"], training=False),
+                         [("needs_*", [0, 1]), ("drive", [2])])
+        g = load_groups([os.path.join(self.root.path, "vec")])[0]
+        fig = fig_records.fig_train_record(g, 20)
+        panels = [ax for ax in fig.axes if ax.get_visible()]
+        self.assertEqual([ax.get_ylabel() for ax in panels],
+                         ["needs_*_mean", "needs_0_max", "mood_mean"])
+        self.assertEqual(len(panels[0].get_lines()), 2)
+        fig = fig_records.fig_test_record(g)
+        panels = [ax for ax in fig.axes if ax.get_visible()]
+        self.assertEqual([ax.get_ylabel() for ax in panels], ["needs_*", "drive"])
+        self.assertEqual(len(panels[0].get_lines()), 2 * 3)  # two elements, three tests
+        self.assertEqual(overlaps_across_panels(fig), [])
+
+    def test_nan_episodes_do_not_blank_a_window(self):
+        v = np.array([1.0, np.nan, 3.0, np.nan, np.nan, np.nan, 5.0])
+        np.testing.assert_allclose(recorded.window_means(v, 3)[[0, 2]], [2.0, 5.0])
+        self.assertTrue(np.isnan(recorded.window_means(v, 3)[1]))
 
     def test_test_record_selected_tests_and_drive_matches_trace(self):
         from mgreport import runs as runs_mod
@@ -268,7 +297,7 @@ class RecordedSeries(unittest.TestCase):
         j = again["records"]["test"]["names"].index("drive")
         np.testing.assert_allclose(tests[1]["values"][:, j], again["traces"][1]["drive"])
         self.groups[0]["runs"][0] = again
-        fig = fig_test.fig_test_record(self.groups[0])
+        fig = fig_records.fig_test_record(self.groups[0])
         self.assertEqual([ax.get_ylabel() for ax in fig.axes], ["mood", "drive"])
         self.assertEqual(overlaps_across_panels(fig), [])
         self.assertEqual([line.get_label() for line in fig.axes[0].get_lines()],

@@ -6,7 +6,9 @@ Modules, in the order the data flows:
   measures   what a run shows: station shares, drive shares, trends (small, picklable)
   groups     runs of one experiment (seeds) pooled; identical results across experiments
   findings   the paper's findings (findings.yaml) checked against the measures
-  fig_*      figures (matplotlib, Agg): per experiment, per run, summary grids
+  recorded   the recorded series' columns grouped into panels (a vector's elements)
+  fig_*      figures (matplotlib, Agg): training, heat maps, test, recorded series,
+             summary grids
   graphs     each architecture's graph, drawn by `mindgraph graph`
   tables     summary.csv, summary_runs.csv, findings.csv
   page       index.html

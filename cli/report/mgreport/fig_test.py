@@ -1,14 +1,12 @@
 """Test figures: the average drive of each test episode (the paper's test figure), the
-drive over one test episode, the share of steps spent in each station, and the recorded
-series of test_record.csv."""
+drive over one test episode, and the share of steps spent in each station."""
 import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from .common import exp_title, seeds_text
-from .style import (C_BAND, C_DIED, C_DRIVE, C_TEST, C_TRAIN, SERIES_COLOURS,
-                    STATION_COLOURS)
+from .style import C_BAND, C_DIED, C_DRIVE, C_TEST, C_TRAIN, STATION_COLOURS
 
 BAND_LABEL = "homeostasis (0 ≤ D1 < 1)"
 
@@ -227,31 +225,4 @@ def fig_station_share(g):
     ax.set_title(f"{exp_title(g)}, {seeds_text(g)}\nsteps spent inside each station"
                  + ("\nbars: mean of the seeds, error bars ±1 std, dots: each seed"
                     if several else ""), fontsize=8.5)
-    return fig
-
-
-def has_test_record(g):
-    return any("test" in r["records"] for r in g["runs"])
-
-
-def fig_test_record(g):
-    """Each recorded column over the steps of a few test episodes of the first seed that
-    has test_record.csv (selectable with --record-tests)."""
-    r = next(r for r in g["runs"] if "test" in r["records"])
-    rec = r["records"]["test"]
-    names = rec["names"]
-    n = len(names)
-    fig, axes = plt.subplots(n, 1, figsize=(7.6, 1.0 + 1.8 * n), squeeze=False, sharex=True,
-                             layout="constrained")
-    for j, name in enumerate(names):
-        ax = axes[j, 0]
-        for k, (test, tr) in enumerate(rec["tests"].items()):
-            ax.plot(tr["step"], tr["values"][:, j], lw=0.9,
-                    color=SERIES_COLOURS[k % len(SERIES_COLOURS)], label=f"test {test}")
-        ax.set_ylabel(name)
-        if j == 0:
-            ax.legend(loc="best", fontsize=7, ncol=min(4, len(rec["tests"])))
-    axes[-1, 0].set_xlabel("step")
-    fig.suptitle(f"{exp_title(g)}, seed {r['meta']['seed']}\nrecorded values over test "
-                 f"episodes {', '.join(map(str, rec['tests']))} (test_record.csv)")
     return fig

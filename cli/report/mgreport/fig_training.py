@@ -1,6 +1,5 @@
 """Training figures: reward per episode, reward per step and steps per episode over
-windows of episodes (the paper's training figure, plus the per-step reward); and the
-recorded series of train_record.csv.
+windows of episodes (the paper's training figure, plus the per-step reward).
 
 Reward per episode is a sum over the episode's steps, so it moves with the episode's
 length: an agent that learns to survive longer can collect a lower (more negative) sum
@@ -15,7 +14,7 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 from .common import exp_title, seeds_text
-from .style import C_PER_STEP, C_REWARD, C_STEPS, SERIES_COLOURS, wrap_title
+from .style import C_PER_STEP, C_REWARD, C_STEPS
 
 SERIES = [("reward", "reward per episode", C_REWARD),
           ("per_step", "reward per step\n(episode mean)", C_PER_STEP),
@@ -136,66 +135,3 @@ def fig_training(g, window):
     fig.suptitle(f"{exp_title(g)}, {seeds_text(g)}\ntraining, means over windows of "
                  f"{window} episodes")
     return fig
-
-
-# ----------------------------------------------------------------------------------------
-# Recorded series per training episode (train_record.csv).
-
-def _record_windows(rec, window):
-    """Window means of every recorded column. The file may skip episodes (a stride): a
-    window covers `window` episodes, i.e. window / stride rows."""
-    ep = rec["episode"]
-    stride = float(np.median(np.diff(ep))) if len(ep) > 1 else 1.0
-    w_rows = max(1, int(round(window / max(stride, 1.0))))
-    if not len(ep):
-        return np.empty(0), np.empty((0, len(rec["names"]))), stride
-    cols = []
-    xw = None
-    for j in range(rec["values"].shape[1]):
-        _, m, _ = window_stats(rec["values"][:, j], w_rows)
-        cols.append(m)
-    # The x of a window: the mean episode number of its rows.
-    _, xw, _ = window_stats(ep, w_rows)
-    return xw, np.array(cols).T, stride
-
-
-def fig_train_record(g, window):
-    recs = [(r["meta"]["seed"], r["records"]["train"]) for r in g["runs"]
-            if "train" in r["records"]]
-    names = recs[0][1]["names"]
-    recs = [(s, rec) for s, rec in recs if rec["names"] == names]
-    n = len(names)
-    ncol = 2 if n > 1 else 1
-    nrow = (n + ncol - 1) // ncol
-    fig, axes = plt.subplots(nrow, ncol, figsize=(max(7.2, 4.2 * ncol), 2.3 * nrow + 1.0),
-                             squeeze=False, sharex=True, layout="constrained")
-    windows = [(s,) + _record_windows(rec, window) for s, rec in recs]
-    for j, name in enumerate(names):
-        ax = axes[j // ncol, j % ncol]
-        lines = []
-        for k, (seed, xw, vals, _) in enumerate(windows):
-            colour = SERIES_COLOURS[k % len(SERIES_COLOURS)]
-            ax.plot(xw, vals[:, j], lw=0.7 if len(windows) > 1 else 1.2, color=colour,
-                    alpha=0.8, label=f"seed {seed}")
-            lines.append(vals[:, j])
-        if len(windows) > 1 and len({len(v) for v in lines}) == 1:
-            ax.plot(windows[0][1], np.mean(lines, axis=0), color="black", lw=1.5,
-                    label="mean of the seeds")
-        ax.set_ylabel(name)
-        if j == 0:
-            ax.legend(loc="best", fontsize=7)
-    for j in range(n, nrow * ncol):
-        axes[j // ncol, j % ncol].set_visible(False)
-    for c in range(ncol):
-        axes[-1, c].set_xlabel("episode")
-    stride = windows[0][3]
-    note = f", recorded every {stride:g} episodes" if stride > 1 else ""
-    fig.suptitle(wrap_title(fig, f"{exp_title(g)}, {seeds_text(g)}\nrecorded values per "
-                            f"training episode (train_record.csv{note}), means over windows "
-                            f"of {window} episodes"))
-    return fig
-
-
-def has_train_record(g):
-    return any("train" in r["records"] for r in g["runs"])
-

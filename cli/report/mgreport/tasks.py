@@ -4,7 +4,8 @@ read and find them in GROUPS (set by main.draw_all), so the tasks carry indices,
 data."""
 import os
 
-from . import fig_maps, fig_summary, fig_test, fig_training, graphs, groups as groups_mod
+from . import (fig_maps, fig_records, fig_summary, fig_test, fig_training, graphs,
+               groups as groups_mod)
 from .style import save_fig
 
 GROUPS = []
@@ -37,10 +38,10 @@ def _group_figures(g, out_dir, args):
         else "no test steps (test_trace.csv missing or empty)")
     put("station_share", lambda: fig_test.fig_station_share(g),
         None if fig_test.share_data(g) else "no station visits")
-    if fig_training.has_train_record(g):
-        put("train_record", lambda: fig_training.fig_train_record(g, args.window), None)
-    if fig_test.has_test_record(g):
-        put("test_record", lambda: fig_test.fig_test_record(g), None)
+    if fig_records.has_train_record(g):
+        put("train_record", lambda: fig_records.fig_train_record(g, args.window), None)
+    if fig_records.has_test_record(g):
+        put("test_record", lambda: fig_records.fig_test_record(g), None)
     return produced
 
 

@@ -252,15 +252,28 @@ class RecordedSeries(unittest.TestCase):
         self.assertIn("EXP07/test_record.png", text)
 
     def test_train_record_one_panel_per_column_on_episode_numbers(self):
-        fig = fig_records.fig_train_record(self.groups[0], 50)
+        fig = fig_records.fig_train_record(self.groups[0], 25)
         panels = [ax for ax in fig.axes if ax.get_visible()]
         self.assertEqual([ax.get_ylabel() for ax in panels], ["mood_mean", "drive_max"])
         self.assertEqual(overlaps_across_panels(fig), [])
         line = panels[0].get_lines()[0]
-        # Windows of 50 episodes over rows every 5 episodes: 10 rows a window, whose
-        # episodes 0, 5, ..., 45 have the mean 22.5.
-        self.assertAlmostEqual(float(line.get_xdata()[0]), 22.5)
-        self.assertIn("recorded every 5 episodes", fig._suptitle.get_text().replace("\n", " "))
+        # Windows of 25 episodes over rows every 5 episodes: 5 rows a window, whose
+        # episodes 0, 5, ..., 20 have the mean 10.
+        self.assertAlmostEqual(float(line.get_xdata()[0]), 10.0)
+        title = fig._suptitle.get_text().replace("\n", " ")
+        self.assertIn("recorded every 5 episodes", title)
+        self.assertIn("windows of 25 episodes", title)
+
+    def test_short_runs_get_smaller_windows_not_one_point(self):
+        # 300 episodes with the paper's window of 100 would be three points; 60 recorded
+        # rows with a window of 20 rows, three: both get about ten.
+        g = self.groups[0]
+        d = fig_training.training_data(g, 100)
+        self.assertEqual(d["window"], 30)
+        self.assertEqual(len(d["x"]), 10)
+        fig = fig_records.fig_train_record(g, 100)
+        self.assertEqual(len(fig.axes[0].get_lines()[0].get_xdata()), 10)
+        self.assertIn("windows of 30 episodes", fig._suptitle.get_text().replace("\n", " "))
 
     def test_vector_elements_share_a_panel(self):
         self.assertEqual(recorded.panels(["needs_0_mean", "needs_1_mean", "needs_0_max",

@@ -7,6 +7,7 @@ import matplotlib.pyplot as plt
 
 from . import recorded
 from .common import exp_title, seeds_text
+from .fig_training import effective_window
 from .style import SERIES_COLOURS, wrap_title
 
 
@@ -29,16 +30,17 @@ def _grid(n, row_height):
 
 
 def _train_windows(rec, window):
-    """(x, window means [W, columns], stride). The file may skip episodes (a stride): a
-    window covers `window` episodes, i.e. window / stride rows; its x is the mean episode
-    number of its rows."""
+    """(x, window means [W, columns], stride, episodes per window). The file may skip
+    episodes (a stride): a window covers `window` episodes, i.e. window / stride rows
+    (fewer for a short run); its x is the mean episode number of its rows."""
     ep = rec["episode"]
     stride = float(np.median(np.diff(ep))) if len(ep) > 1 else 1.0
     w_rows = max(1, int(round(window / max(stride, 1.0))))
+    w_rows = effective_window(len(ep), w_rows)
     cols = [recorded.window_means(rec["values"][:, j], w_rows)
             for j in range(rec["values"].shape[1])]
     return (recorded.window_means(ep, w_rows),
-            np.array(cols).T if cols else np.empty((0, 0)), stride)
+            np.array(cols).T if cols else np.empty((0, 0)), stride, w_rows * stride)
 
 
 def fig_train_record(g, window):
@@ -54,7 +56,7 @@ def fig_train_record(g, window):
         ax = axes[p // ncol, p % ncol]
         if len(cols) == 1:  # one value: each seed, and their mean
             j = cols[0]
-            for k, (seed, xw, vals, _) in enumerate(windows):
+            for k, (seed, xw, vals, _, _) in enumerate(windows):
                 ax.plot(xw, vals[:, j], lw=0.7 if len(windows) > 1 else 1.2, alpha=0.8,
                         color=SERIES_COLOURS[k % len(SERIES_COLOURS)], label=f"seed {seed}")
             if len(windows) > 1 and same_x:
@@ -75,11 +77,11 @@ def fig_train_record(g, window):
             ax.legend(loc="best", fontsize=7)
     for c in range(ncol):
         axes[-1, c].set_xlabel("episode")
-    stride = windows[0][3]
+    stride, per_window = windows[0][3], windows[0][4]
     note = f", recorded every {stride:g} episodes" if stride > 1 else ""
     fig.suptitle(wrap_title(fig, f"{exp_title(g)}, {seeds_text(g)}\nrecorded values per "
                             f"training episode (train_record.csv{note}), means over windows "
-                            f"of {window} episodes"))
+                            f"of {per_window:g} episodes"))
     return fig
 
 

@@ -42,7 +42,10 @@ def fig_summary_training(groups, window):
                 continue
             sub[ri, ci].suptitle(_panel_title(g), fontsize=8.5)
             fig_training.draw_training(axes, d, ylims=ylims, legend=False, ylabels=ci == 0)
-            axes[0].text(0.99, 0.03, d["band_label"], transform=axes[0].transAxes,
+            note = d["band_label"]
+            if d["window"] != window:  # a short run: smaller windows
+                note += f"; windows of {d['window']}"
+            axes[0].text(0.99, 0.03, note, transform=axes[0].transAxes,
                          ha="right", va="bottom", fontsize=6.5, color="0.3")
     fig.suptitle(_title(fig, "Training: reward per episode, reward per step and steps per "
                              f"episode, means over windows of {window} episodes\nthin lines: "

@@ -21,6 +21,16 @@ SERIES = [("reward", "reward per episode", C_REWARD),
           ("steps", "steps per episode", C_STEPS)]
 
 
+MIN_WINDOWS = 10
+
+
+def effective_window(n, window):
+    """The window actually used over n values: `window`, or smaller for a short run, so
+    that a curve has about MIN_WINDOWS points instead of one invisible point (a 60-episode
+    run with the paper's window of 100). The figures say which window they used."""
+    return max(1, min(window, n // MIN_WINDOWS))
+
+
 def window_stats(values, w):
     """Mean and std (ddof 0) over consecutive windows of w values; the last window may be
     shorter. Returns (x = mean index of the window, mean, std)."""
@@ -49,6 +59,7 @@ def training_data(g, window):
     if not rs:
         return None
     n = min(len(r["train"]["steps"]) for r in rs)
+    window = effective_window(n, window)
     series = {}
     x = None
     for name, _, _ in SERIES:
@@ -68,7 +79,7 @@ def training_data(g, window):
     label = (f"±1 std within windows of {window} episodes" if len(rs) == 1
              else f"±1 std across {len(rs)} seeds")
     return {"x": x, "n_seeds": len(rs), "band_label": label, "series": series,
-            "max_steps": rs[0]["meta"]["max_steps"]}
+            "max_steps": rs[0]["meta"]["max_steps"], "window": window}
 
 
 def training_limits(datas):
@@ -133,5 +144,5 @@ def fig_training(g, window):
                       loc="left", fontsize=8)
     axes[2].set_title("steps (actions) per episode", loc="left", fontsize=8)
     fig.suptitle(f"{exp_title(g)}, {seeds_text(g)}\ntraining, means over windows of "
-                 f"{window} episodes")
+                 f"{d['window']} episodes")
     return fig

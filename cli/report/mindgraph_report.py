@@ -44,7 +44,6 @@ try:
     from matplotlib.colors import LogNorm
     from matplotlib.patches import Rectangle
     from cycler import cycler
-    import variants  # sweep.json: runs grouped by grid variant (variants.py, next to this file)
 except ImportError as exc:  # pragma: no cover - depends on the interpreter
     sys.stderr.write(
         f"mindgraph report: {exc}. This program needs numpy and matplotlib; run it with "
@@ -1525,6 +1524,8 @@ def main(argv=None):
         index = os.path.join(out_root, "index.html")
         page = build_html(groups, out_root, args, args.formats, skipped, warnings,
                           time.time() - t0)
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import variants  # a sweep folder's grid variants (variants.py, next to this file)
         try:
             page = variants.add_to_page(page, args.paths, out_root, args.formats)
         except variants.VariantError as e:

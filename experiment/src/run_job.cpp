@@ -22,7 +22,10 @@
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_identity.hpp"
+#include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
+#include "mindgraph/experiment/run_preview.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
 
 namespace mindgraph::experiment {
@@ -74,17 +77,39 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
   j["architecture"] = yaml_to_json(arch.document);
   return j;
 }
+const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
+                                "train_station_visits.csv", "test.csv", "test_trace.csv",
+                                "train_record.csv", "test_record.csv",
+                                "weights_last.csv", "weights_best.csv", kCheckpointFile};
+
 /// "<file>.tmp" of an output file or the checkpoint, left by a run killed while writing it.
 void remove_stale_temporaries(const fs::path& out) {
-  static const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
-                                         "train_station_visits.csv", "test.csv", "test_trace.csv",
-                                         "train_record.csv", "test_record.csv",
-                                         "weights_last.csv", "weights_best.csv", kCheckpointFile};
   for (const char* name : kOutputs) {
     std::error_code ec;
     fs::remove(out / (std::string(name) + ".tmp"), ec);
   }
 }
+
+/// A folder of another configuration replaced (--force): none of its files may stay behind
+/// to mix with the new run's.
+void remove_run_files(const fs::path& out) {
+  for (const char* name : kOutputs) fs::remove(out / name);
+}
+
+/// What a run holds while it writes its folder: the folder's lock, and run.json as first
+/// written (a run that fails after that records its error there: docs/sweeps.md, status).
+struct RunGuard {
+  std::optional<RunLock> lock;
+  std::string run_json;
+  nlohmann::ordered_json info;
+  void hold(const std::string& dir) {
+    if (lock) return;
+    lock.emplace(dir);
+    if (const auto& dead = lock->stale_owner())
+      fmt::print(stderr, "note: {} was locked by {}, which has ended; lock taken over\n", dir,
+                 dead->describe());
+  }
+};
 }  // namespace
 
 std::string default_out_dir(const std::string& name, std::uint64_t seed) {
@@ -129,6 +154,22 @@ RunEstimate estimate_request(const RunRequest& req) {
                       req.checkpoint_every.value_or(kDefaultCheckpointEvery));
 }
 
+RunPreview preview_request(const RunRequest& req) {
+  Experiment exp(req.architecture, options_of(req));
+  const GridProtocol& protocol = grid_protocol_of(exp);
+  RunPreview p;
+  p.name = exp.architecture().name;
+  p.seed = protocol.settings().seed;
+  p.identity = make_identity(req.weights_file.empty() ? "run" : "evaluate",
+                             yaml_to_json(exp.architecture().document), exp.run_config(),
+                             req.record, req.weights_file);
+  p.estimate = estimate_run(protocol.settings(), protocol.world(),
+                            static_cast<double>(protocol.bindings().weights->value.size()),
+                            req.weights_file.empty(),
+                            req.checkpoint_every.value_or(kDefaultCheckpointEvery));
+  return p;
+}
+
 bool run_completed(const std::string& dir) {
   std::ifstream in(fs::path(dir) / "run.json");
   if (!in) return false;
@@ -136,13 +177,18 @@ bool run_completed(const std::string& dir) {
   return !json.is_discarded() && json.is_object() && json.value("completed", false);
 }
 
-RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop) {
+namespace {
+RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* stop,
+                         RunGuard& guard) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   RunRequest req = request;
   const bool evaluating = !req.weights_file.empty();
+  // One writer per folder, from before anything in it is read until the run ends.
+  if (const std::string& dir = req.resume_dir.empty() ? req.out_dir : req.resume_dir; !dir.empty())
+    guard.hold(dir);
 
   // --- resume: the checkpoint says what the run is; the request may only agree with it.
   std::optional<Checkpoint> checkpoint;
@@ -242,6 +288,26 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   const fs::path out(summary.out_dir);
   if (checkpoint_file.empty()) checkpoint_file = checkpoint_path(summary.out_dir);
 
+  // --- identity: the folder holds nothing, this run (skip or continue it), or another
+  // configuration (refused unless --force; docs/sweeps.md).
+  guard.hold(summary.out_dir);
+  const RunIdentity identity = make_identity(evaluating ? "evaluate" : "run", architecture_json,
+                                             exp.run_config(), req.record, req.weights_file);
+  if (!req.expected_config_hash.empty() && identity.hash != req.expected_config_hash)
+    throw InputError(Diagnostic{
+        {req.architecture, 0, 0, {}},
+        fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
+                    "architecture file or mindgraph changed since the sweep was planned)",
+                    summary.out_dir, req.expected_config_hash, identity.hash),
+        "the sweep planned again (run the same mindgraph sweep command)", {}});
+  const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
+  if (verdict == FolderVerdict::Skip) {
+    summary.completed = true;
+    summary.skipped = true;
+    return summary;
+  }
+  if (verdict == FolderVerdict::Replace) remove_run_files(out);
+
   // --- limits: refuse absurd runs before anything is written.
   const RunEstimate estimate =
       estimate_run(s, world, static_cast<double>(b.weights->value.size()), !evaluating,
@@ -290,7 +356,11 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   auto info = run_json(command, arch, s, world, false);
   info["protocol"]["name"] = exp.run_config().protocol;
   if (!recorder.empty()) info["record"] = recorder.test_columns();
+  info["config_hash"] = identity.hash;
+  info["config"] = identity.config;
   write_json((out / "run.json").string(), info);
+  guard.run_json = (out / "run.json").string();
+  guard.info = info;
 
   TrainRecord train;
   if (!evaluating) {
@@ -412,8 +482,31 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   }
   return summary;
 }
+}  // namespace
+
+RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop) {
+  RunGuard guard;
+  try {
+    return run_in_folder(request, stop, guard);
+  } catch (const std::exception& e) {
+    // The run had started: its run.json says why it did not finish (sweep --status).
+    if (!guard.run_json.empty()) {
+      guard.info["error"] = e.what();
+      try {
+        write_json(guard.run_json, guard.info);
+      } catch (const std::exception& also) {
+        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n",
+                   guard.run_json, also.what());
+      }
+    }
+    throw;
+  }
+}
 
 std::string summary_line(const RunSummary& s) {
+  if (s.skipped)
+    return fmt::format("{} seed {}: complete in {} (same config_hash), skipped", s.name, s.seed,
+                       s.out_dir);
   if (s.already_complete)
     return fmt::format("{} seed {}: already complete in {}, nothing to resume", s.name, s.seed,
                        s.out_dir);

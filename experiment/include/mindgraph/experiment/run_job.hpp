@@ -26,7 +26,9 @@ struct RunRequest {
   std::string resume_dir;  // continue the interrupted run in this folder (from its
                            // checkpoint); options not given are the checkpoint's, options
                            // given must agree with it. ARCH may be empty then.
-  bool force = false;      // run even when the estimate is beyond the limits
+  bool force = false;      // run even when the estimate is beyond the limits, and over a
+                           // folder of another configuration (run_identity.hpp)
+  std::string expected_config_hash;  // a sweep's plan: refuse when the run's differs
 };
 
 struct RunSummary {
@@ -44,13 +46,16 @@ struct RunSummary {
   bool interrupted = false;       // stopped by *stop (a signal): checkpoint and outputs so far
   bool resumed = false;           // continued from a checkpoint
   bool already_complete = false;  // --resume of a folder whose run had completed: nothing done
+  bool skipped = false;           // the folder held this run, complete (same config_hash)
   std::int64_t episodes_done = 0; // training episodes in the outputs
 };
 
 /// The folder a request writes to (resolves the default; loads the architecture's name).
 std::string default_out_dir(const std::string& name, std::uint64_t seed);
 
-/// Runs (or continues, with resume_dir) one job. With `stop`: when *stop becomes true the
+/// Runs (or continues, with resume_dir) one job, holding its folder's lock (run_lock.hpp)
+/// throughout. A folder with this run complete is skipped; one with another configuration
+/// is refused unless force (run_identity.hpp). With `stop`: when *stop becomes true the
 /// run ends at the next episode boundary, writes a checkpoint and the outputs so far, and
 /// returns with completed false and interrupted true.
 RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop = nullptr);

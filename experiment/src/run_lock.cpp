@@ -1,0 +1,179 @@
+#include "mindgraph/experiment/run_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "mindgraph/diagnostics.hpp"
+
+namespace mindgraph::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+std::mutex& table_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::set<std::string>& held_in_process() {
+  static std::set<std::string> held;
+  return held;
+}
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown host";
+  return name;
+}
+
+std::string read_fd(int fd) {
+  std::string text;
+  char buffer[512];
+  if (lseek(fd, 0, SEEK_SET) < 0) return text;
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  return text;
+}
+
+/// The owner a lock file names; nothing when it is empty or not ours.
+std::optional<LockOwner> parse_owner(const std::string& text) {
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("pid")) return std::nullopt;
+  LockOwner o;
+  o.pid = j.value("pid", 0L);
+  o.host = j.value("host", std::string("unknown host"));
+  return o;
+}
+
+[[noreturn]] void io_error(const std::string& what, const std::string& path);
+
+/// flock(LOCK_EX | LOCK_NB), tried a few times over ~0.1 s: `lock_owner` (a status query)
+/// holds a shared lock for a moment, which must not turn a writer away.
+bool lock_exclusive(int fd, const std::string& path) {
+  for (int attempt = 0;; ++attempt) {
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return true;
+    if (errno != EWOULDBLOCK) io_error("cannot lock", path);
+    if (attempt == 5) return false;
+    usleep(20000);
+  }
+}
+
+void io_error(const std::string& what, const std::string& path) {
+  throw std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+}
+
+InputError in_use(const std::string& dir, const std::string& file, const LockOwner& owner) {
+  Diagnostic d;
+  d.where.file = file;
+  d.message = "'" + dir + "' is in use by " + owner.describe();
+  d.expected =
+      "another --out, or wait until that run ends (a dead writer's lock is taken over by the "
+      "next run)";
+  return InputError(std::move(d));
+}
+
+}  // namespace
+
+std::string LockOwner::describe() const { return "PID " + std::to_string(pid) + " on " + host; }
+
+RunLock::RunLock(const std::string& dir) : dir_(dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    fs::create_directories(dir);  // throws filesystem_error naming it
+    created_dir_ = true;
+  }
+  const fs::path file = fs::path(dir) / kLockFile;
+  key_ = fs::absolute(file).lexically_normal().string();
+  const LockOwner self{static_cast<long>(getpid()), host_name()};
+  {
+    std::lock_guard guard(table_mutex());
+    if (!held_in_process().insert(key_).second) {
+      if (created_dir_) fs::remove(dir, ec);
+      throw in_use(dir, file.string(), self);
+    }
+  }
+  try {
+    for (;;) {
+      fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd_ < 0) io_error("cannot open the lock file", file.string());
+      if (!lock_exclusive(fd_, file.string())) {
+        const auto owner = parse_owner(read_fd(fd_));
+        ::close(fd_);
+        fd_ = -1;
+        throw in_use(dir, file.string(), owner.value_or(LockOwner{0, "an unknown host"}));
+      }
+      // The previous holder removes the file when it releases the lock: a lock taken on a
+      // file that is no longer at its path locks nothing. Try again on the new file.
+      struct stat held {}, at_path {};
+      if (fstat(fd_, &held) == 0 && ::stat(file.c_str(), &at_path) == 0 &&
+          held.st_ino == at_path.st_ino && held.st_dev == at_path.st_dev)
+        break;
+      ::close(fd_);
+      fd_ = -1;
+    }
+    // Content left in a file we could lock is a dead writer's: take it over.
+    stale_ = parse_owner(read_fd(fd_));
+    const std::string text = nlohmann::json{{"pid", self.pid}, {"host", self.host}}.dump() + "\n";
+    if (ftruncate(fd_, 0) != 0 || lseek(fd_, 0, SEEK_SET) < 0 ||
+        write(fd_, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+      io_error("cannot write the lock file", file.string());
+  } catch (...) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    std::lock_guard guard(table_mutex());
+    held_in_process().erase(key_);
+    if (created_dir_) fs::remove(dir, ec);  // only when still empty
+    throw;
+  }
+}
+
+RunLock::RunLock(RunLock&& other) noexcept
+    : dir_(std::move(other.dir_)),
+      key_(std::move(other.key_)),
+      fd_(other.fd_),
+      created_dir_(other.created_dir_),
+      stale_(std::move(other.stale_)) {
+  other.fd_ = -1;
+  other.key_.clear();
+}
+
+RunLock::~RunLock() {
+  if (fd_ < 0) return;
+  // Unlink while still holding the lock, then close (which releases it): a writer waiting
+  // on the old file notices it is gone (the inode check above).
+  std::error_code ec;
+  fs::remove(fs::path(dir_) / kLockFile, ec);
+  ::close(fd_);
+  {
+    std::lock_guard guard(table_mutex());
+    held_in_process().erase(key_);
+  }
+  if (created_dir_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+}
+
+std::optional<LockOwner> lock_owner(const std::string& dir) {
+  const fs::path file = fs::path(dir) / kLockFile;
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;  // no lock file: nobody writes there
+  std::optional<LockOwner> owner;
+  if (flock(fd, LOCK_SH | LOCK_NB) != 0) {
+    owner = parse_owner(read_fd(fd)).value_or(LockOwner{0, "an unknown host"});
+  } else {
+    flock(fd, LOCK_UN);
+    // A lock held in this process on a filesystem without per-file locks shows in the table.
+    std::lock_guard guard(table_mutex());
+    if (held_in_process().count(fs::absolute(file).lexically_normal().string()))
+      owner = LockOwner{static_cast<long>(getpid()), host_name()};
+  }
+  ::close(fd);
+  return owner;
+}
+
+}  // namespace mindgraph::experiment

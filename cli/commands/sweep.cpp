@@ -1,27 +1,23 @@
-// mindgraph sweep ARCH... : every architecture x seed as an independent run on a pool of
-// workers. Each run is exactly what `mindgraph run` would do alone (same code path, its own
-// Mind and random stream), so its files do not depend on --jobs. Runs already complete in
-// the output folder are skipped and interrupted ones continue from their checkpoint, so an
-// interrupted sweep resumes where it stopped, and its files are those of an uninterrupted
-// one. SIGINT/SIGTERM stop every running job at an episode boundary (docs/robustness.md).
+// mindgraph sweep ARCH... : every architecture x grid variant x seed as an independent run
+// (docs/sweeps.md). The plan, the identity and lock rules, the worker pool, the Slurm
+// script and the status live in the experiment library (sweep_plan.hpp, sweep_runner.hpp,
+// slurm.hpp, sweep_status.hpp); this file maps the flags to them. Three forms:
+//   sweep ARCH... [--grid KEY=V1,V2]... [--seeds ...] [--out OUT] [--slurm [...]] [--dry-run]
+//   sweep --task I [--plan-hash H] OUT     (one run of OUT/sweep.json: a Slurm array task)
+//   sweep --status OUT [--json]
 #include <fmt/format.h>
 
-#include <atomic>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <iostream>
-#include <mutex>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <thread>
+#include <memory>
 
 #include "command.hpp"
-#include "mindgraph/architecture.hpp"
-#include "mindgraph/experiment/checkpoint.hpp"
-#include "mindgraph/experiment/estimate.hpp"
-#include "mindgraph/experiment/interrupt.hpp"
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/experiment/slurm.hpp"
+#include "mindgraph/experiment/sweep_plan.hpp"
+#include "mindgraph/experiment/sweep_runner.hpp"
+#include "mindgraph/experiment/sweep_status.hpp"
 #include "run_options.hpp"
 
 namespace {
@@ -29,171 +25,138 @@ using namespace mindgraph;
 namespace fs = std::filesystem;
 
 struct SweepOptions {
-  std::vector<std::string> architectures;
+  std::vector<std::string> positional;  // ARCH... or, with --task/--status, OUT
   std::string seeds = "42,11,37,59,17";
   unsigned jobs = 0;
   std::string out = "results";
+  std::vector<std::string> grid;
   experiment::RunRequest base;
+  bool slurm = false;
+  bool dry_run = false;
+  experiment::SlurmOptions slurm_options;
+  std::optional<std::size_t> task;
+  std::string plan_hash;
+  bool status = false;
+  bool json = false;
 };
 
-std::vector<std::uint64_t> parse_seeds(const std::string& text) {
-  std::vector<std::uint64_t> seeds;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    std::uint64_t v = 0;
-    try {
-      v = std::stoull(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || item.front() == '-')
-      throw InputError(Diagnostic{{"--seeds", 0, 0, {}}, "seed '" + item + "' is not a whole number",
-                                  "a comma-separated list of whole numbers, e.g. 42,11,37", {}});
-    seeds.push_back(v);
-  }
-  if (seeds.empty())
-    throw InputError(Diagnostic{{"--seeds", 0, 0, {}}, "no seeds given", "e.g. --seeds 42,11", {}});
-  return seeds;
+InputError usage(const std::string& flag, const std::string& message, const std::string& expected) {
+  Diagnostic d;
+  d.where.file = flag;
+  d.message = message;
+  d.expected = expected;
+  return InputError(std::move(d));
 }
 
+const std::string& sweep_folder(const SweepOptions& o, const char* flag) {
+  if (o.positional.size() != 1)
+    throw usage(flag, fmt::format("{} takes one sweep folder, {} given", flag, o.positional.size()),
+                fmt::format("mindgraph sweep {} OUT", flag));
+  return o.positional[0];
+}
 
-int run_sweep(const SweepOptions& o) {
-  const auto seeds = parse_seeds(o.seeds);
-  // Load every architecture once, up front, in this thread: bad files fail before any
-  // run starts, and plugins are loaded before the workers exist.
-  std::vector<std::pair<std::string, std::string>> files;  // (path, name)
-  for (const auto& file : o.architectures)
-    files.emplace_back(file, load_architecture(file, o.base.overrides).name);
-  struct Job {
-    experiment::RunRequest request;
-  };
-  std::vector<Job> jobs;
-  int skipped = 0;
-  int resumed = 0;
-  for (const auto& [file, name] : files) {
-    for (auto seed : seeds) {
-      experiment::RunRequest r = o.base;
-      r.architecture = file;
-      r.seed = seed;
-      r.out_dir = (fs::path(o.out) / name / fmt::format("seed{}", seed)).string();
-      if (experiment::run_completed(r.out_dir)) {
-        std::cout << fmt::format("{} seed {}: complete in {}, skipped\n", name, seed, r.out_dir);
-        ++skipped;
-        continue;
-      }
-      // An interrupted run continues from its checkpoint (the same run: a checkpoint of
-      // other settings is an error for that run, reported below).
-      std::error_code ec;
-      if (fs::exists(experiment::checkpoint_path(r.out_dir), ec)) {
-        r.resume_dir = r.out_dir;
-        ++resumed;
-      }
-      jobs.push_back({std::move(r)});
-    }
+int plan_and_run(const SweepOptions& o) {
+  experiment::SweepSpec spec;
+  spec.architectures = o.positional;
+  spec.seeds = experiment::parse_seeds(o.seeds);
+  for (const auto& g : o.grid) spec.grid.push_back(experiment::parse_grid_axis(g));
+  spec.out = o.out;
+  spec.base = o.base;
+  const experiment::SweepPlan plan = experiment::plan_sweep(spec);
+  for (const auto& w : plan.warnings) std::cerr << "warning: " << w << '\n';
+  const auto pending = plan.pending();
+  experiment::SlurmOptions slurm = o.slurm_options;
+  if (o.slurm) {
+    std::error_code ec;
+    slurm.program = fs::read_symlink("/proc/self/exe", ec).string();
+    if (ec) slurm.program = fs::absolute("mindgraph").string();
   }
-  // Limits: every run's estimate before any run starts (a typo in --episodes must not
-  // start 60 runs that cannot finish); the sum against the output folder's free space.
-  if (!jobs.empty()) {
-    experiment::RunEstimate total;
-    std::map<std::string, experiment::RunEstimate> per_file;
-    for (const auto& job : jobs) {
-      const auto& r = job.request;
-      auto it = per_file.find(r.architecture);
-      if (it == per_file.end()) {
-        it = per_file.emplace(r.architecture, experiment::estimate_request(r)).first;
-        experiment::check_limits(it->second, r.architecture, r.out_dir, r.force);
-      }
-      total.steps += it->second.steps;
-      total.seconds += it->second.seconds;
-      total.disk_bytes += it->second.disk_bytes;
-      total.memory_bytes = std::max(total.memory_bytes, it->second.memory_bytes);
-    }
-    std::cerr << fmt::format("sweep: {} runs, {} (all runs, one worker)\n", jobs.size(),
-                             experiment::describe(total));
-    if (!o.base.force) {
-      std::error_code ec;
-      fs::create_directories(o.out, ec);
-      const auto space = fs::space(o.out, ec);
-      if (!ec && static_cast<double>(space.available) < total.disk_bytes)
-        throw InputError(Diagnostic{
-            {o.out, 0, 0, {}},
-            fmt::format("the sweep writes ~{:.1f} GiB but '{}' has {:.1f} GiB free",
-                        total.disk_bytes / (1u << 30), o.out,
-                        static_cast<double>(space.available) / (1u << 30)),
-            "fewer runs, episodes or steps, another --out, or --force", {}});
-    }
+  if (o.dry_run) {
+    std::cout << experiment::plan_text(plan);
+    if (o.slurm && !pending.empty())
+      std::cout << "\n" << experiment::slurm_script(plan, pending, slurm);
+    std::cout << "dry run: nothing written, nothing " << (o.slurm ? "submitted" : "run") << '\n';
+    return 0;
   }
-  const unsigned workers = std::max(1u, std::min<unsigned>(
-      o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency()),
-      static_cast<unsigned>(std::max<std::size_t>(1, jobs.size()))));
-  if (resumed > 0)
-    std::cout << fmt::format("sweep: {} interrupted runs continue from their checkpoints\n",
-                             resumed);
-  // SIGINT/SIGTERM: every worker stops its run at the next episode boundary (checkpoint,
-  // outputs so far); runs not started yet are not started. Exit 130/143.
-  const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
-  std::atomic<std::size_t> next{0};
-  std::mutex print_mutex;
-  std::exception_ptr first_error;
-  int failed = 0;
-  std::atomic<int> interrupted{0};
-  std::atomic<int> done{0};
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
-      for (std::size_t i = next++; i < jobs.size(); i = next++) {
-        if (stop.load()) break;
-        try {
-          const auto summary = experiment::execute_run(jobs[i].request, &stop);
-          if (summary.interrupted) ++interrupted;
-          else ++done;
-          std::lock_guard lock(print_mutex);
-          std::cout << experiment::summary_line(summary) << std::endl;
-        } catch (...) {
-          std::lock_guard lock(print_mutex);
-          ++failed;
-          if (!first_error) first_error = std::current_exception();
-          try {
-            throw;
-          } catch (const std::exception& e) {
-            std::cerr << "run " << jobs[i].request.out_dir << " failed: " << e.what() << '\n';
-          }
-        }
-      }
-    });
+  experiment::write_sweep_index(plan);
+  if (!o.slurm) return experiment::run_sweep(plan, o.jobs, std::cout, std::cerr);
+  if (pending.empty()) {
+    std::cout << fmt::format("sweep: all {} runs complete in {}; nothing to submit\n",
+                             plan.runs.size(), o.out);
+    return 0;
   }
-  for (auto& t : pool) t.join();
-  const std::size_t not_started =
-      jobs.size() - static_cast<std::size_t>(done.load() + interrupted.load() + failed);
-  std::cout << fmt::format("sweep: {} runs done, {} skipped (complete), {} failed; {} workers\n",
-                           done.load(), skipped, failed, workers);
-  if (stop.load()) {
-    std::cout << fmt::format(
-        "sweep: interrupted ({} runs stopped at a checkpoint, {} not started); run the same "
-        "sweep command again to continue\n",
-        interrupted.load(), not_started);
-    if (first_error) std::rethrow_exception(first_error);
-    return experiment::interrupted_exit_code();
-  }
-  if (first_error) std::rethrow_exception(first_error);
+  const auto job = experiment::submit_to_slurm(plan, pending, slurm);
+  std::cout << fmt::format(
+      "sweep: submitted Slurm job {}: {} array tasks of {} runs ({} complete); script {}; "
+      "logs {}/slurm/logs/; mindgraph sweep --status {}\n",
+      job.job_id, pending.size(), plan.runs.size(), plan.runs.size() - pending.size(),
+      job.script_file, o.out, o.out);
   return 0;
 }
 
 const cli::CommandRegistration sweep_command{50, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "sweep", "Run every architecture x seed on a pool of workers (resumable)");
+      "sweep", "Run every architecture x grid variant x seed, locally on a pool of workers or as "
+               "a Slurm job array (resumable; docs/sweeps.md)");
   auto o = std::make_shared<SweepOptions>();
-  sub->add_option("ARCH", o->architectures, "architecture files")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sub->add_option("ARCH", o->positional,
+                  "architecture files (with --task or --status: the sweep folder)");
   sub->add_option("--seeds", o->seeds, "comma-separated seeds (default: the authors' five)");
   sub->add_option("--jobs", o->jobs, "workers (default: all cores)")->check(CLI::PositiveNumber);
-  sub->add_option("--out", o->out, "output folder: OUT/NAME/seedSEED per run (default results)");
+  sub->add_option("--out", o->out,
+                  "sweep folder: OUT/NAME[/VARIANT]/seedSEED per run, OUT/sweep.json (default "
+                  "results)");
+  sub->add_option("--grid", o->grid,
+                  "KEY=V1,V2[,...]: a --set path and its values; repeatable, the cartesian "
+                  "product of all (docs/sweeps.md)");
   cli::add_run_options(*sub, o->base);
   sub->remove_option(sub->get_option("--seed"));
-  return cli::Action{sub, [o] { return run_sweep(*o); }};
+  sub->get_option("--force")->description(
+      "run even when the estimates are beyond the limits, and replace run folders of another "
+      "configuration");
+  auto* slurm = sub->add_flag("--slurm", o->slurm,
+                              "submit the runs as a Slurm job array (sbatch) instead of running "
+                              "them here");
+  sub->add_option("--partition", o->slurm_options.partition, "Slurm partition")->needs(slurm);
+  sub->add_option("--time", o->slurm_options.time, "Slurm time limit per run, e.g. 2:00:00")
+      ->needs(slurm);
+  sub->add_option("--cpus-per-task", o->slurm_options.cpus_per_task, "CPUs per run (default 1)")
+      ->check(CLI::PositiveNumber)
+      ->needs(slurm);
+  sub->add_option("--max-parallel", o->slurm_options.max_parallel,
+                  "at most K runs at once on the cluster")
+      ->check(CLI::PositiveNumber)
+      ->needs(slurm);
+  sub->add_option("--sbatch-arg", o->slurm_options.sbatch_args,
+                  "one more sbatch option, e.g. --sbatch-arg=--qos=low (repeatable)")
+      ->needs(slurm);
+  sub->add_flag("--dry-run", o->dry_run,
+                "print the plan (and with --slurm the script); write, run and submit nothing");
+  auto* task = sub->add_option("--task", o->task,
+                               "run I of OUT/sweep.json, as a Slurm array task does");
+  sub->add_option("--plan-hash", o->plan_hash, "with --task: refuse unless sweep.json is this plan")
+      ->needs(task);
+  auto* status = sub->add_flag("--status", o->status,
+                               "where the sweep in OUT stands: complete, running, interrupted, "
+                               "failed, pending (also from squeue/sacct)");
+  sub->add_flag("--json", o->json, "with --status: as one JSON object")->needs(status);
+  task->excludes(status);
+  slurm->excludes(task)->excludes(status);
+  return cli::Action{sub, [o] {
+    if (o->status) {
+      const auto s = experiment::sweep_status(sweep_folder(*o, "--status"));
+      if (o->json) std::cout << experiment::status_json(s).dump(2) << '\n';
+      else std::cout << experiment::status_text(s);
+      return 0;
+    }
+    if (o->task)
+      return experiment::run_sweep_task(sweep_folder(*o, "--task"), *o->task, o->plan_hash,
+                                        std::cout, std::cerr);
+    if (o->positional.empty())
+      throw usage("ARCH", "no architecture file given",
+                  "mindgraph sweep ARCH... [options], --task I OUT or --status OUT");
+    return plan_and_run(*o);
+  }};
 }};
 
 }  // namespace

@@ -162,13 +162,15 @@ SlurmSubmission submit_to_slurm(const SweepPlan& plan, const std::vector<std::si
 
 std::vector<std::string> slurm_jobs(const std::string& out) {
   std::vector<std::string> ids;
-  for (const auto& job : read_jobs(out)["jobs"]) ids.push_back(job.value("job_id", std::string{}));
+  const auto jobs = read_jobs(out);  // (a named object: the loop must not outlive it)
+  for (const auto& job : jobs["jobs"]) ids.push_back(job.value("job_id", std::string{}));
   return ids;
 }
 
 SlurmTaskStates slurm_task_states(const std::string& out) {
   SlurmTaskStates result;
   const auto jobs = slurm_jobs(out);
+  result.jobs = jobs;
   if (jobs.empty()) return result;
   bool squeue_missing = false, sacct_missing = false;
   std::string sacct_problem;
@@ -179,7 +181,8 @@ SlurmTaskStates slurm_task_states(const std::string& out) {
       if (!r.found) {
         sacct_missing = true;
       } else if (r.exit_code != 0) {
-        sacct_problem = r.err.substr(0, r.err.find('\n'));
+        const std::string& said = r.err.empty() ? r.out : r.err;
+        sacct_problem = said.substr(0, said.find('\n'));
       } else {
         parse_task_lines(r.out, job, states);
         result.queried = true;

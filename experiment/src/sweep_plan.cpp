@@ -378,8 +378,9 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
 namespace mindgraph::experiment {
 
 std::string plan_text(const SweepPlan& plan) {
-  std::string text = fmt::format("plan {}: {} runs into {} ({} to run)\n", plan.plan_hash,
-                                 plan.runs.size(), plan.out, plan.pending().size());
+  std::string text = fmt::format("plan {}: {} runs into {} ({} to run: {})\n", plan.plan_hash,
+                                 plan.runs.size(), plan.out, plan.pending().size(),
+                                 describe(plan.total));
   for (const auto& r : plan.runs)
     text += fmt::format("  {:>3} {}  config_hash {}  {}\n", r.index, r.folder, r.config_hash,
                         r.complete ? "complete" : "to run");

@@ -121,7 +121,10 @@ std::string status_text(const SweepStatus& s) {
     std::string counts;
     for (const auto& [state, n] : s.slurm.counts)
       counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, state);
-    text += "slurm: " + (counts.empty() ? std::string("no task known") : counts) + "\n";
+    std::string jobs;
+    for (const auto& job : s.slurm.jobs) jobs += (jobs.empty() ? "" : ", ") + job;
+    text += fmt::format("slurm: job{} {}: {}\n", s.slurm.jobs.size() == 1 ? "" : "s", jobs,
+                        counts.empty() ? std::string("no task queued or running") : counts);
   }
   for (const auto& note : s.slurm.notes) text += "slurm: " + note + "\n";
   return text;
@@ -149,6 +152,7 @@ nlohmann::ordered_json status_json(const SweepStatus& s) {
   }
   j["runs"] = std::move(runs);
   nlohmann::ordered_json slurm;
+  slurm["jobs"] = s.slurm.jobs;
   slurm["queried"] = s.slurm.queried;
   slurm["states"] = s.slurm.counts;
   slurm["notes"] = s.slurm.notes;

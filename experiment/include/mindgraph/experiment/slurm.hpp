@@ -49,6 +49,7 @@ SlurmSubmission submit_to_slurm(const SweepPlan& plan, const std::vector<std::si
 std::vector<std::string> slurm_jobs(const std::string& out);
 
 struct SlurmTaskStates {
+  std::vector<std::string> jobs;             // the sweep's jobs (jobs.json)
   std::map<std::size_t, std::string> state;  // run index -> the state of its latest task
   std::map<std::string, int> counts;         // state -> tasks (latest per run)
   std::vector<std::string> notes;            // what could not be asked (no squeue, no sacct)

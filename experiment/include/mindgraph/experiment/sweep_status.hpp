@@ -47,7 +47,8 @@ SweepStatus sweep_status(const std::string& out);
 std::string status_text(const SweepStatus& status);
 
 /// {"out", "plan_hash", "total", "complete", "running", "interrupted", "failed", "pending",
-///  "runs": [{"index", "folder", "state", "detail", "slurm"}], "slurm": {...}}
+///  "runs": [{"index", "folder", "state", "detail", "slurm"}],
+///  "slurm": {"jobs", "queried", "states", "notes"}}
 nlohmann::ordered_json status_json(const SweepStatus& status);
 
 }  // namespace mindgraph::experiment

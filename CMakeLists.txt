@@ -20,6 +20,11 @@ add_compile_options(-fno-semantic-interposition)
 option(MINDGRAPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(MINDGRAPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MINDGRAPH_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+# CI turns this on: the build is warning-free with GCC 12 and clang 14, and stays so.
+option(MINDGRAPH_WERROR "Treat compiler warnings as errors (-Werror)" OFF)
+if(MINDGRAPH_WERROR)
+  add_compile_options(-Werror)
+endif()
 set(MINDGRAPH_SANITIZE "" CACHE STRING "Sanitizers: '', 'address,undefined' or 'thread'")
 
 if(MINDGRAPH_SANITIZE)

@@ -2,10 +2,13 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::cli {
 
@@ -31,6 +34,28 @@ void print_nested(const std::exception& e, int depth) {
 }
 }  // namespace
 
+bool refused_unknown_command(const CLI::App& app, int argc, char** argv, std::ostream& err) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return false;
+  const std::string word = argv[1];
+  std::vector<std::string> names;
+  std::size_t width = 0;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->check_name(word)) return false;
+    names.push_back(sub->get_name());
+    width = std::max(width, names.back().size());
+  }
+  // CLI11 alone would say "The following arguments were not expected: frob", which a new
+  // user reads as a problem with the arguments, not with the command's name.
+  const std::string hint = mindgraph::did_you_mean(word, names);
+  err << "mindgraph: unknown command '" << word << "'" << (hint.empty() ? "" : "; " + hint)
+      << "\ncommands:\n";
+  for (const CLI::App* sub : app.get_subcommands({}))
+    err << "  " << sub->get_name() << std::string(width + 2 - sub->get_name().size(), ' ')
+        << sub->get_description() << '\n';
+  err << "Run 'mindgraph COMMAND --help' for a command's options.\n";
+  return true;
+}
+
 }  // namespace mindgraph::cli
 
 int main(int argc, char** argv) {
@@ -45,6 +70,7 @@ int main(int argc, char** argv) {
                    [](const auto& a, const auto& b) { return a.order < b.order; });
   std::vector<Action> actions;
   for (const auto& c : commands) actions.push_back(c.setup(app));
+  if (refused_unknown_command(app, argc, argv, std::cerr)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -64,6 +90,12 @@ int main(int argc, char** argv) {
   } catch (const mindgraph::InputError& e) {
     std::cerr << e.what() << '\n';
     return 2;
+  } catch (const mindgraph::experiment::RunDiverged& e) {
+    std::cerr << "mindgraph: " << e.what() << '\n';
+    return mindgraph::experiment::kExitDiverged;
+  } catch (const mindgraph::experiment::OutputError& e) {
+    std::cerr << "mindgraph: " << e.what() << '\n';
+    return mindgraph::experiment::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "mindgraph: internal error: ";
     print_nested(e, 0);

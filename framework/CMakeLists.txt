@@ -13,6 +13,11 @@ target_link_libraries(mindgraph_framework
   PUBLIC Eigen3::Eigen yaml-cpp Boost::boost fmt::fmt Threads::Threads
   PRIVATE Boost::graph ${CMAKE_DL_LIBS})
 target_compile_definitions(mindgraph_framework PUBLIC MINDGRAPH_VERSION="${PROJECT_VERSION}")
+# "Same seed, same bits" needs every translation unit that does the model's arithmetic
+# (the inline mathematics in the public headers included) compiled without FMA
+# contraction: a usage requirement, so that code built against the installed package
+# (plugins, programs) gets it too, not only this build.
+target_compile_options(mindgraph_framework INTERFACE -ffp-contract=off)
 install(TARGETS mindgraph_framework EXPORT mindgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

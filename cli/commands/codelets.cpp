@@ -58,8 +58,26 @@ std::string cell(std::string s) {
   return out;
 }
 
+/// The types to show: all (no names given) or the named ones, in the catalogue's order.
+/// An unknown name is an input error with the closest type name.
+std::vector<std::string> g_only;
+
 std::vector<const CodeletType*> sorted_types() {
   auto all = mindgraph::CodeletRegistry::global().all();
+  if (!g_only.empty()) {
+    std::vector<std::string> known;
+    for (const CodeletType* t : all) known.push_back(t->manifest.type_name());
+    for (const auto& name : g_only)
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw mindgraph::InputError(mindgraph::Diagnostic{
+            {"codelets", 0, 0, ""},
+            "no codelet type '" + name + "'",
+            "a registered type (mindgraph codelets lists them)",
+            mindgraph::did_you_mean(name, known)});
+    std::erase_if(all, [](const CodeletType* t) {
+      return std::find(g_only.begin(), g_only.end(), t->manifest.type_name()) == g_only.end();
+    });
+  }
   std::stable_sort(all.begin(), all.end(), [](const CodeletType* a, const CodeletType* b) {
     if (a->manifest.role() != b->manifest.role()) return a->manifest.role() < b->manifest.role();
     return a->manifest.type_name() < b->manifest.type_name();
@@ -83,6 +101,7 @@ std::string as_json() {
                         {"type", std::string(mindgraph::param_type_name(p.type))},
                         {"required", !p.default_value.has_value()},
                         {"expectation", p.expectation()},
+                        {"modulable", p.modulable},
                         {"doc", p.doc}};
       pj["default"] = p.default_value ? param_json(*p.default_value) : nlohmann::json(nullptr);
       pj["min"] = std::isfinite(p.min) ? nlohmann::json(p.min) : nlohmann::json(nullptr);
@@ -101,7 +120,9 @@ std::string as_markdown() {
      << "Generated from the codelet manifests by `mindgraph codelets --markdown`; do not edit "
         "by hand. Each type's ports and parameters are what an architecture file's "
         "`codelets.<name>.inputs`, `outputs` and `params` are checked against "
-        "(docs/yaml-reference.md).\n";
+        "(docs/yaml-reference.md). A parameter marked (modulable) can be fed by a double "
+        "memory instead of a constant: `alpha: {memory: learning_rate}` "
+        "(docs/tutorials/modulate-a-parameter.md).\n";
   std::string role = "\x01";
   for (const CodeletType* t : sorted_types()) {
     const Manifest& m = t->manifest;
@@ -121,7 +142,8 @@ std::string as_markdown() {
     if (!m.params().empty()) {
       os << "\n| parameter | type | default | range / choices | doc |\n|---|---|---|---|---|\n";
       for (const ParamSpec& p : m.params())
-        os << "| `" << p.name << "` | " << mindgraph::param_type_name(p.type) << " | "
+        os << "| `" << p.name << "` | " << mindgraph::param_type_name(p.type)
+           << (p.modulable ? " (modulable)" : "") << " | "
            << (p.default_value ? "`" + cell(mindgraph::param_value_str(*p.default_value)) + "`"
                                : std::string("required"))
            << " | " << range_text(p) << " | " << cell(p.doc) << " |\n";
@@ -141,7 +163,8 @@ std::string as_text() {
       os << "    " << direction_name(p.direction) << " " << p.name << ": " << p.type_name()
          << (p.required ? "" : " (optional)") << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";
     for (const ParamSpec& p : m.params())
-      os << "    param " << p.name << ": " << p.expectation() << " = "
+      os << "    param " << p.name << ": " << p.expectation() << (p.modulable ? " (modulable)" : "")
+         << " = "
          << (p.default_value ? mindgraph::param_value_str(*p.default_value)
                              : std::string("(required)"))
          << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";
@@ -150,11 +173,13 @@ std::string as_text() {
 }
 
 const mindgraph::cli::CommandRegistration codelets_command{40, [](CLI::App& app) {
-  auto* sub = app.add_subcommand("codelets", "List every codelet type with its manifest");
+  auto* sub = app.add_subcommand(
+      "codelets", "List every codelet type with its manifest (or only the TYPEs named)");
   auto json = std::make_shared<bool>(false);
   auto markdown = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
   auto plugins = std::make_shared<std::vector<std::string>>();
+  sub->add_option("TYPE", g_only, "Show only these codelet types, e.g. learning.linear_q");
   auto* j = sub->add_flag("--json", *json, "JSON: one object per type, for tools");
   auto* md = sub->add_flag("--markdown", *markdown,
                            "Markdown: the codelet catalogue (docs/codelets.md)");

@@ -6,13 +6,14 @@
 #include "command.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "plugin_options.hpp"
+#include "run_options.hpp"
 
 namespace {
 using namespace mindgraph;
 
 const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "evaluate", "Test given weights (authors' format) with the spec's test phase");
+      "evaluate", "Test given weights (authors' format) with docs/model.md's test phase");
   auto request = std::make_shared<experiment::RunRequest>();
   sub->add_option("ARCH", request->architecture, "architecture file (YAML)")
       ->required()
@@ -21,12 +22,16 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
                   "weight file: 5 lines (Stop, Up, Down, Left, Right), comma-separated")
       ->required();
   sub->add_option("--out", request->out_dir, "output folder (default: results/NAME/seedSEED)");
-  sub->add_option("--test-episodes", request->test_episodes, "test episodes (default 50)")
+  sub->add_option("--test-episodes", request->test_episodes,
+                  cli::run_key_help("test episodes", "test_episodes"))
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--test-max-steps", request->test_max_steps, "steps per test (default 8000)")
+  sub->add_option("--test-max-steps", request->test_max_steps,
+                  cli::run_key_help("steps per test episode", "test_max_steps"))
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
   cli::add_allow_plugins(*sub, request->allow_plugins);
+  sub->add_option("--record", request->record,
+                  "record these memories per test step: NAME[,NAME...] (docs/outputs.md)");
   return cli::Action{sub, [request] {
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,21 +17,20 @@
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/estimate.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/progress.hpp"
+#include "mindgraph/experiment/recorder.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_identity.hpp"
+#include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
+#include "mindgraph/experiment/run_preview.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
 
 namespace mindgraph::experiment {
 namespace {
 namespace fs = std::filesystem;
-
-const grid::GridWorldConfig& grid_world_of(const Mind& mind, const Architecture& arch) {
-  if (const auto* w = mind.find_service<grid::GridWorldConfig>()) return *w;
-  throw InputError(Diagnostic{arch.locate("world"),
-                              "the grid_episodic run protocol needs a grid world",
-                              "world: {type: grid, ...}", {}});
-}
 
 /// The layout of the codelet writing the learner's features, for weight-file messages.
 std::string feature_layout_text(const Mind& mind, const grid::GridWorldConfig& world,
@@ -76,16 +77,39 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
   j["architecture"] = yaml_to_json(arch.document);
   return j;
 }
+const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
+                                "train_station_visits.csv", "test.csv", "test_trace.csv",
+                                "train_record.csv", "test_record.csv",
+                                "weights_last.csv", "weights_best.csv", kCheckpointFile};
+
 /// "<file>.tmp" of an output file or the checkpoint, left by a run killed while writing it.
 void remove_stale_temporaries(const fs::path& out) {
-  static const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
-                                         "train_station_visits.csv", "test.csv", "test_trace.csv",
-                                         "weights_last.csv", "weights_best.csv", kCheckpointFile};
   for (const char* name : kOutputs) {
     std::error_code ec;
     fs::remove(out / (std::string(name) + ".tmp"), ec);
   }
 }
+
+/// A folder of another configuration replaced (--force): none of its files may stay behind
+/// to mix with the new run's.
+void remove_run_files(const fs::path& out) {
+  for (const char* name : kOutputs) fs::remove(out / name);
+}
+
+/// What a run holds while it writes its folder: the folder's lock, and run.json as first
+/// written (a run that fails after that records its error there: docs/sweeps.md, status).
+struct RunGuard {
+  std::optional<RunLock> lock;
+  std::string run_json;
+  nlohmann::ordered_json info;
+  void hold(const std::string& dir) {
+    if (lock) return;
+    lock.emplace(dir);
+    if (const auto& dead = lock->stale_owner())
+      fmt::print(stderr, "note: {} was locked by {}, which has ended; lock taken over\n", dir,
+                 dead->describe());
+  }
+};
 }  // namespace
 
 std::string default_out_dir(const std::string& name, std::uint64_t seed) {
@@ -93,28 +117,60 @@ std::string default_out_dir(const std::string& name, std::uint64_t seed) {
 }
 
 namespace {
-/// The architecture's `run:` settings, with what the request (the command line) overrides.
-ProtocolSettings settings_of(const RunRequest& req, const Architecture& arch) {
-  ProtocolSettings s = settings_from(arch);
-  if (req.seed) s.seed = *req.seed;
-  if (req.episodes) s.episodes = *req.episodes;
-  if (req.max_steps) s.max_steps = *req.max_steps;
-  if (req.test_episodes) s.test_episodes = *req.test_episodes;
-  if (req.test_max_steps) s.test_max_steps = *req.test_max_steps;
-  return s;
+/// What the request (the command line) sets of the experiment: --set, --seed, --record and
+/// the protocol keys given as flags (--episodes ...), checked against the protocol's
+/// manifest like the file's own `run:` values.
+ExperimentOptions options_of(const RunRequest& req) {
+  ExperimentOptions o;
+  o.overrides = req.overrides;
+  o.seed = req.seed;
+  o.record = req.record;
+  o.load = LoadOptions{PluginPolicy::from_environment(req.allow_plugins)};
+  const auto flag = [&](const char* key, const std::optional<std::int64_t>& v) {
+    if (v) o.run_values.emplace_back(key, std::to_string(*v));
+  };
+  flag("episodes", req.episodes);
+  flag("max_steps", req.max_steps);
+  flag("test_episodes", req.test_episodes);
+  flag("test_max_steps", req.test_max_steps);
+  // One default for checkpoint_every: the protocol manifest's (kDefaultCheckpointEvery),
+  // which a file's run.checkpoint_every replaces and --checkpoint-every replaces again.
+  flag("checkpoint_every", req.checkpoint_every);
+  return o;
+}
+
+/// The run folder is the grid_episodic protocol's output contract (docs/outputs.md).
+GridProtocol& grid_protocol_of(Experiment& exp) {
+  if (auto* p = dynamic_cast<GridProtocol*>(&exp.protocol())) return *p;
+  throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
+                              "protocol '" + exp.run_config().protocol +
+                                  "' has no run folder writer in this version",
+                              "run.protocol: grid_episodic", {}});
 }
 }  // namespace
 
 RunEstimate estimate_request(const RunRequest& req) {
-  const Architecture arch = load_architecture(req.architecture, req.overrides,
-                                                 LoadOptions{PluginPolicy::from_environment(req.allow_plugins)});
-  const ProtocolSettings s = settings_of(req, arch);
-  std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
-  const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
-  const Bindings b = resolve_bindings(*mind, arch);
-  return estimate_run(s, world, static_cast<double>(b.weights->value.size()),
-                      req.weights_file.empty(),
-                      req.checkpoint_every.value_or(kDefaultCheckpointEvery));
+  Experiment exp(req.architecture, options_of(req));
+  const GridProtocol& protocol = grid_protocol_of(exp);
+  return estimate_run(protocol.settings(), protocol.world(),
+                      static_cast<double>(protocol.bindings().weights->value.size()),
+                      req.weights_file.empty(), exp.run_config().integer("checkpoint_every"));
+}
+
+RunPreview preview_request(const RunRequest& req) {
+  Experiment exp(req.architecture, options_of(req));
+  const GridProtocol& protocol = grid_protocol_of(exp);
+  RunPreview p;
+  p.name = exp.architecture().name;
+  p.seed = protocol.settings().seed;
+  p.identity = make_identity(req.weights_file.empty() ? "run" : "evaluate",
+                             yaml_to_json(exp.architecture().document), exp.run_config(),
+                             req.record, req.weights_file);
+  p.estimate = estimate_run(protocol.settings(), protocol.world(),
+                            static_cast<double>(protocol.bindings().weights->value.size()),
+                            req.weights_file.empty(),
+                            exp.run_config().integer("checkpoint_every"));
+  return p;
 }
 
 bool run_completed(const std::string& dir) {
@@ -124,13 +180,18 @@ bool run_completed(const std::string& dir) {
   return !json.is_discarded() && json.is_object() && json.value("completed", false);
 }
 
-RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop) {
+namespace {
+RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* stop,
+                         RunGuard& guard) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   RunRequest req = request;
   const bool evaluating = !req.weights_file.empty();
+  // One writer per folder, from before anything in it is read until the run ends.
+  if (const std::string& dir = req.resume_dir.empty() ? req.out_dir : req.resume_dir; !dir.empty())
+    guard.hold(dir);
 
   // --- resume: the checkpoint says what the run is; the request may only agree with it.
   std::optional<Checkpoint> checkpoint;
@@ -170,6 +231,13 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
                                                                : h.architecture_path;
       }
       if (req.overrides.empty()) req.overrides = h.overrides;
+      // The recorded columns are part of the training rows the checkpoint keeps.
+      if (req.record.empty()) req.record = h.record;
+      if (req.record != h.record)
+        throw InputError(Diagnostic{{"--record", 0, 0, {}},
+                                    "--record '" + req.record + "' differs from the run's ('" +
+                                        h.record + "') in " + checkpoint_file,
+                                    "--resume DIR without --record, or the same values", {}});
       if (!req.seed) req.seed = h.settings.seed;
       if (!req.episodes) req.episodes = h.settings.episodes;
       if (!req.max_steps) req.max_steps = h.settings.max_steps;
@@ -189,23 +257,22 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   }
   if (req.architecture.empty())
     throw InputError(Diagnostic{{}, "no architecture file given", "mindgraph run ARCH", {}});
-  const std::int64_t checkpoint_every = req.checkpoint_every.value_or(kDefaultCheckpointEvery);
-  if (checkpoint_every < 0)
-    throw InputError(Diagnostic{{"--checkpoint-every", 0, 0, {}},
-                                "--checkpoint-every is " + std::to_string(checkpoint_every),
-                                "a number of episodes >= 0 (0: no checkpoints)", {}});
-
-  const Architecture arch = load_architecture(req.architecture, req.overrides,
-                                                 LoadOptions{PluginPolicy::from_environment(req.allow_plugins)});
-  const ProtocolSettings s = settings_of(req, arch);
+  Experiment exp(req.architecture, options_of(req));
+  exp.stop_when(stop);
+  // Checked >= 0 against the protocol's manifest, with the other run: keys.
+  const std::int64_t checkpoint_every = exp.run_config().integer("checkpoint_every");
+  const Architecture& arch = exp.architecture();
+  GridProtocol& protocol = grid_protocol_of(exp);
+  const ProtocolSettings s = protocol.settings();
   const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
   const std::string architecture_text = architecture_json.dump();
   if (checkpoint)
     check_same_run(checkpoint->header, checkpoint_file, req.architecture, architecture_text, s);
 
-  std::unique_ptr<Mind> mind = build_mind(arch, s.seed);
-  const grid::GridWorldConfig& world = grid_world_of(*mind, arch);
-  const Bindings b = resolve_bindings(*mind, arch);
+  Mind* mind = &exp.mind();
+  const grid::GridWorldConfig& world = protocol.world();
+  const Bindings& b = protocol.bindings();
+  Recorder& recorder = exp.recorder();
   if (evaluating) {
     Matrix& w = b.weights->value;
     w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()),
@@ -220,6 +287,26 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   const fs::path out(summary.out_dir);
   if (checkpoint_file.empty()) checkpoint_file = checkpoint_path(summary.out_dir);
 
+  // --- identity: the folder holds nothing, this run (skip or continue it), or another
+  // configuration (refused unless --force; docs/sweeps.md).
+  guard.hold(summary.out_dir);
+  const RunIdentity identity = make_identity(evaluating ? "evaluate" : "run", architecture_json,
+                                             exp.run_config(), req.record, req.weights_file);
+  if (!req.expected_config_hash.empty() && identity.hash != req.expected_config_hash)
+    throw InputError(Diagnostic{
+        {req.architecture, 0, 0, {}},
+        fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
+                    "architecture file or mindgraph changed since the sweep was planned)",
+                    summary.out_dir, req.expected_config_hash, identity.hash),
+        "the sweep planned again (run the same mindgraph sweep command)", {}});
+  const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
+  if (verdict == FolderVerdict::Skip) {
+    summary.completed = true;
+    summary.skipped = true;
+    return summary;
+  }
+  if (verdict == FolderVerdict::Replace) remove_run_files(out);
+
   // --- limits: refuse absurd runs before anything is written.
   const RunEstimate estimate =
       estimate_run(s, world, static_cast<double>(b.weights->value.size()), !evaluating,
@@ -227,7 +314,15 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
   check_limits(estimate, req.architecture, summary.out_dir, req.force);
   if (req.progress) fmt::print(stderr, "{} seed {}: {}\n", arch.name, s.seed, describe(estimate));
 
-  fs::create_directories(out);
+  try {
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+      throw OutputError("cannot create the output folder '" + out.string() + "': " +
+                            (ec ? ec.message() : std::string("a file of that name exists")),
+                        out.string(), ec ? ec.value() : EEXIST);
+  }
   remove_stale_temporaries(out);
   if (!checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {
     std::error_code ec;
@@ -246,6 +341,7 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     header.architecture_path = fs::absolute(req.architecture, ec).lexically_normal().string();
   }
   header.overrides = req.overrides;
+  header.record = req.record;
   header.architecture_json = architecture_text;
   header.settings = s;
   header.checkpoint_every = checkpoint_every;
@@ -257,9 +353,14 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
 
   const std::string command = evaluating ? "evaluate" : "run";
   auto info = run_json(command, arch, s, world, false);
+  info["protocol"]["name"] = exp.run_config().protocol;
+  if (!recorder.empty()) info["record"] = recorder.test_columns();
+  info["config_hash"] = identity.hash;
+  info["config"] = identity.config;
   write_json((out / "run.json").string(), info);
+  guard.run_json = (out / "run.json").string();
+  guard.info = info;
 
-  GridProtocol protocol(*mind, world, b);
   TrainRecord train;
   if (!evaluating) {
     Progress bar("train", req.progress);
@@ -269,10 +370,24 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     if (checkpoint_every > 0) {
       hooks.checkpoint = [&](const TrainRecord& record) {
         header.wall_seconds = wall_before + elapsed();
-        write_checkpoint(checkpoint_file, capture_checkpoint(header, *mind, record));
+        Checkpoint c = capture_checkpoint(header, *mind, record);
+        c.train.recorded_episodes = recorder.train_episodes();
+        c.train.recorded_values = recorder.train_values();
+        write_checkpoint(checkpoint_file, c);
       };
     }
-    if (checkpoint) hooks.resume_from = &checkpoint->train;
+    if (checkpoint) {
+      hooks.resume_from = &checkpoint->train;
+      try {
+        recorder.restore_train(checkpoint->train.recorded_episodes,
+                               checkpoint->train.recorded_values);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(Diagnostic{{checkpoint_file, 0, 0, {}},
+                                    std::string("the checkpoint does not fit this run: ") +
+                                        e.what(),
+                                    "a checkpoint of this run (delete it to start again)", {}});
+      }
+    }
     try {
       train = protocol.train(
           s,
@@ -290,17 +405,26 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     write_train_csv((out / "train.csv").string(), train);
     write_train_visits_csv((out / "train_visits.csv").string(), train, world);
     write_train_station_visits_csv((out / "train_station_visits.csv").string(), train, world);
+    if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
     grid::write_weights((out / "weights_last.csv").string(), b.weights->value);
     grid::write_weights((out / "weights_best.csv").string(), train.best_weights);
   }
   TestRecord test;
   if (!train.interrupted) {
     AtomicFile trace((out / "test_trace.csv").string());
+    std::optional<AtomicFile> record_file;
+    if (!recorder.empty()) {
+      record_file.emplace((out / "test_record.csv").string());
+      recorder.set_test_sink(&*record_file);
+    }
     test = protocol.test(s, &trace, stop);
+    recorder.flush_test();
+    recorder.set_test_sink(nullptr);
     if (!test.interrupted) {
       trace.commit();
+      if (record_file) record_file->commit();
       write_test_csv((out / "test.csv").string(), test, world);
-    }  // else the trace's temporary is removed: no test file of a partial test phase
+    }  // else the temporaries are removed: no test file of a partial test phase
   }
 
   summary.train_steps = train.total_steps;
@@ -332,10 +456,56 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
     std::error_code ec;
     fs::remove(checkpoint_file, ec);
   }
+  } catch (const RunDiverged& e) {
+    // run.json says what happened; the training files are not written: their numbers are
+    // meaningless past the divergence.
+    nlohmann::ordered_json info = run_json(evaluating ? "evaluate" : "run", arch, s, world, false);
+    info["diverged"] = {{"phase", e.phase()},
+                        {"episode", e.episode()},
+                        {"quantity", e.quantity()},
+                        {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
+                        {"message", e.what()}};
+    write_json((out / "run.json").string(), info);
+    throw;
+  } catch (const OutputError& e) {
+    std::error_code ec;
+    const bool resumable = !evaluating && fs::exists(checkpoint_file, ec);
+    throw OutputError(
+        std::string(e.what()) + ". Nothing was left half-written in '" + summary.out_dir +
+            "'. " +
+            (resumable ? "Once the problem is fixed, mindgraph run --resume " + summary.out_dir +
+                             " continues from its last checkpoint"
+                       : std::string("No checkpoint was written yet: run the command again once "
+                                     "the problem is fixed")),
+        e.path(), e.error_number());
+  }
   return summary;
+}
+}  // namespace
+
+RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop) {
+  RunGuard guard;
+  try {
+    return run_in_folder(request, stop, guard);
+  } catch (const std::exception& e) {
+    // The run had started: its run.json says why it did not finish (sweep --status).
+    if (!guard.run_json.empty()) {
+      guard.info["error"] = e.what();
+      try {
+        write_json(guard.run_json, guard.info);
+      } catch (const std::exception& also) {
+        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n",
+                   guard.run_json, also.what());
+      }
+    }
+    throw;
+  }
 }
 
 std::string summary_line(const RunSummary& s) {
+  if (s.skipped)
+    return fmt::format("{} seed {}: complete in {} (same config_hash), skipped", s.name, s.seed,
+                       s.out_dir);
   if (s.already_complete)
     return fmt::format("{} seed {}: already complete in {}, nothing to resume", s.name, s.seed,
                        s.out_dir);

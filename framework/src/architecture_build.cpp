@@ -1,6 +1,7 @@
 // Building a Mind from a checked plan, and the loader's public entry points.
 #include <set>
 
+#include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -79,7 +80,8 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
   }
 
   const auto uses_broken = [&](const CodeletPlan& c) {
-    for (const auto* list : {&c.wiring.inputs, &c.wiring.outputs, &c.wiring.broadcast})
+    for (const auto* list :
+         {&c.wiring.inputs, &c.wiring.outputs, &c.wiring.broadcast, &c.wiring.param_memories})
       for (const auto& b : *list)
         if (broken.count(b.memory)) return true;
     return false;
@@ -120,6 +122,7 @@ Architecture load_architecture(const std::string& file, const std::vector<std::s
     throw InputError(detail::ordered(problems.items(), arch->files));
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   detail::make_plan(*arch, problems, !plugins_ok);
+  check_architecture_sections(*arch, nullptr, problems);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch->files));
   return std::move(*arch);
 }
@@ -131,6 +134,7 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
   const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
   auto mind = detail::build_from_plan(plan, arch, seed, problems);
+  if (problems.empty()) check_architecture_sections(arch, mind.get(), problems);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
   return mind;
 }
@@ -146,7 +150,10 @@ std::vector<Diagnostic> validate_architecture(const std::string& file,
     return detail::ordered(problems.items(), arch->files);
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   const detail::Plan plan = detail::make_plan(*arch, problems, !plugins_ok);
-  detail::build_from_plan(plan, *arch, 42, problems);
+  const auto mind = detail::build_from_plan(plan, *arch, 42, problems);
+  // The sections of the layers above (run:, record:) see the mind as far as it was built:
+  // a memory that failed is missing from it (and reported already), not a second error.
+  check_architecture_sections(*arch, mind.get(), problems);
   return detail::ordered(problems.items(), arch->files);
 }
 

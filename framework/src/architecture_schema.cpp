@@ -12,6 +12,8 @@
 #include <set>
 
 #include "architecture_internal.hpp"
+#include "mindgraph/architecture_sections.hpp"
+#include "mindgraph/plugin.hpp"
 #include "mindgraph/safe_name.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -34,7 +36,7 @@ const std::vector<SchemaKey>& architecture_schema() {
        "Concatenated through extends."},
       {"world", "mapping", "none (no world)",
        "The environment; passed whole to the world type, which checks its other keys."},
-      {"world.type", "string", "grid", "Registered world type."},
+      {"world.type", "string", "required", "Registered world type, e.g. grid (docs/worlds.md)."},
       {"memories", "mapping", "{}", "Memory declarations, in declaration order."},
       {"memories.<name>", "type name or mapping", "",
        "A memory; `name: double` is short for `name: {type: double}`. `~` removes a "
@@ -59,7 +61,14 @@ const std::vector<SchemaKey>& architecture_schema() {
       {"codelets.<name>.params", "mapping", "{}", "Parameters, checked against the manifest."},
       {"codelets.<name>.params.<param>", "as the manifest declares", "the manifest's default",
        "One parameter: type, range and choices from the manifest; NaN and infinities are "
-       "errors."},
+       "errors. A modulable parameter may instead be {memory: NAME}."},
+      {"codelets.<name>.params.<param>.memory", "string", "required",
+       "The double memory that feeds a modulable parameter, read each cycle like an input "
+       "(the codelet runs after the memory's writer); its value is clamped into the "
+       "parameter's range."},
+      {"codelets.<name>.params.<param>.previous", "bool", "false",
+       "Read the memory's value of the previous cycle: the codelet runs before the "
+       "memory's writer."},
       {"codelets.<name>.inputs", "mapping", "{}", "Input ports: port -> memory."},
       {"codelets.<name>.inputs.<port>", "memory name or mapping", "",
        "The memory the port reads (current cycle)."},
@@ -82,18 +91,6 @@ const std::vector<SchemaKey>& architecture_schema() {
        "on_change: publish-subscribe, runs only when an input changed."},
       {"codelets.<name>.time_step_ms", "number > 0", "1",
        "Threaded mode: pause between two runs."},
-      {"run", "mapping", "{}", "How `mindgraph run` runs the architecture."},
-      {"run.protocol", "string", "grid_episodic", "The run protocol."},
-      {"run.episodes", "int >= 0", "the protocol's", "Training episodes."},
-      {"run.max_steps", "int >= 0", "the protocol's", "Steps per training episode, at most."},
-      {"run.test_episodes", "int >= 0", "the protocol's", "Test episodes."},
-      {"run.test_max_steps", "int >= 0", "the protocol's", "Steps per test episode, at most."},
-      {"run.seed", "int >= 0", "42", "Seed of the run's random stream."},
-      {"run.checkpoint_every", "int >= 0", "0 (never)", "Episodes between two checkpoints."},
-      {"run.bindings", "mapping", "{}",
-       "Role -> memory name: which memories the protocol uses for its roles (the protocol "
-       "checks the roles, the loader that each memory exists)."},
-      {"run.bindings.<role>", "memory name", "", "The memory bound to a role."},
   };
   return schema;
 }
@@ -143,6 +140,10 @@ const std::vector<std::vector<std::string>>& schema_patterns() {
 std::vector<std::string> schema_children(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
   std::vector<std::string> out;
+  // Sections owned by the layers above (run:, record:) are top-level keys too; their
+  // insides are theirs to check.
+  if (concrete.empty())
+    for (const auto& section : architecture_sections()) out.push_back(section.key);
   for (const auto& pattern : schema_patterns()) {
     if (pattern.size() != concrete.size() + 1 || !prefix_matches(pattern, concrete)) continue;
     if (!is_placeholder(pattern.back())) out.push_back(pattern.back());
@@ -152,6 +153,7 @@ std::vector<std::string> schema_children(const std::string& concrete_path) {
 
 bool schema_has(const std::string& concrete_path) {
   const auto concrete = split_dots(concrete_path);
+  if (!concrete.empty() && is_architecture_section(concrete.front())) return true;
   for (const auto& pattern : schema_patterns()) {
     if (pattern.size() == concrete.size() && prefix_matches(pattern, concrete)) return true;
   }
@@ -378,7 +380,6 @@ class Checker {
     check_world();
     check_memories();
     check_codelets();
-    check_run();
     check_unwritten_reads();
     return std::move(plan_);
   }
@@ -490,24 +491,25 @@ class Checker {
     const YAML::Node w = find_key(doc_, "world");
     if (!w.IsDefined() || w.IsNull()) return;
     if (!w.IsMap()) {
-      error(at("world"), "world is " + describe(w), "a mapping (world: {type: grid, ...})");
+      error(at("world"), "world is " + describe(w), "a mapping (world: {type: NAME, ...})");
       return;
     }
-    std::string type = "grid";
+    // The framework knows no world type by name: the file says which one it uses.
     const YAML::Node t = find_key(w, "type");
-    if (t.IsDefined()) {
-      auto s = string_at(t, "world.type", "world type");
-      if (!s) return;
-      type = *s;
+    const auto names = WorldRegistry::global().names();
+    const std::string choices = names.empty()
+                                    ? std::string("a registered world type (none is registered)")
+                                    : "one of " + join(names);
+    if (!t.IsDefined()) {
+      error(key_at("world"), "world has no type", "world: {type: NAME, ...} with NAME " + choices);
+      return;
     }
-    const WorldType* wt = WorldRegistry::global().find(type);
+    auto type = string_at(t, "world.type", "world type");
+    if (!type) return;
+    const WorldType* wt = WorldRegistry::global().find(*type);
     if (wt == nullptr) {
-      const auto names = WorldRegistry::global().names();
-      error(t.IsDefined() ? value_at("world.type") : key_at("world"),
-            "unknown world type '" + type + "'" + (t.IsDefined() ? "" : " (the default)"),
-            names.empty() ? std::string("a registered world type (none is registered)")
-                          : "one of " + join(names),
-            did_you_mean(type, names));
+      error(value_at("world.type"), "unknown world type '" + *type + "'", choices,
+            did_you_mean(*type, names));
       return;
     }
     plan_.has_world = true;
@@ -771,6 +773,11 @@ class Checker {
               did_you_mean(name, names));
         continue;
       }
+      if (it->second.IsMap()) {
+        if (!check_param_memory(it->second, path, *spec, manifest, c, who) && !spec->default_value)
+          c.wiring.params[name] = placeholder(*spec);
+        continue;
+      }
       Converted v = convert_param(it->second, *spec);
       std::string why = v.why;
       if (v.value) why = check_as_written(*spec, *v.value, it->second, v.sub_path);
@@ -778,9 +785,47 @@ class Checker {
         c.wiring.params[name] = std::move(*v.value);
         continue;
       }
-      error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why);
+      error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why,
+            spec->modulable ? "a " + spec->expectation() + ", or {memory: NAME}" : std::string{});
       if (!spec->default_value) c.wiring.params[name] = placeholder(*spec);
     }
+  }
+
+  /// `param: {memory: NAME, previous: bool}`: a modulable parameter fed by a memory. The
+  /// shape and the manifest's modulable mark are checked here (the lines are known here);
+  /// the memory's existence and type are the Mind's checks, as for input ports, and whether
+  /// anything writes it is check_unwritten_reads()'. False when nothing was bound.
+  bool check_param_memory(const YAML::Node& v, const std::string& path, const ParamSpec& spec,
+                          const Manifest& manifest, CodeletPlan& c, const std::string& who) {
+    const std::string what = who + ": parameter '" + spec.name + "'";
+    if (!spec.modulable) {
+      const auto names = manifest.modulable_param_names();
+      error(value_at(path), what + " is not modulable: it cannot be fed by a memory",
+            "a " + spec.expectation(),
+            names.empty() ? manifest.type_name() + " has no modulable parameter"
+                          : "modulable parameters of " + manifest.type_name() + ": " + join(names));
+      return false;
+    }
+    check_keys(v, path, "in parameter '" + spec.name + "' of " + who);
+    bool ok = true;
+    bool previous = false;
+    const YAML::Node prev = find_key(v, "previous");
+    if (prev.IsDefined()) {
+      if (auto b = bool_at(prev, path + ".previous", what + ": previous"))
+        previous = *b;
+      else
+        ok = false;
+    }
+    const YAML::Node memory = find_key(v, "memory");
+    if (!memory.IsDefined()) {
+      error(value_at(path), what + " names no memory",
+            "memory: NAME (and optionally previous: true), or a " + spec.expectation());
+      return false;
+    }
+    const auto m = string_at(memory, path + ".memory", what + ": memory");
+    if (!m || !ok) return false;
+    c.wiring.param_memories.push_back({spec.name, *m, previous, value_at(path + ".memory")});
+    return true;
   }
 
   void check_bindings(const YAML::Node& decl, CodeletPlan& c, const std::string& who,
@@ -834,42 +879,6 @@ class Checker {
     }
   }
 
-  void check_run() {
-    const YAML::Node run = find_key(doc_, "run");
-    if (!run.IsDefined() || run.IsNull()) return;
-    if (!run.IsMap()) {
-      error(at("run"), "run is " + describe(run), "a mapping (run: {episodes: 100, ...})");
-      return;
-    }
-    check_keys(run, "run", "in run");
-    const YAML::Node protocol = find_key(run, "protocol");
-    if (protocol.IsDefined()) string_at(protocol, "run.protocol", "run.protocol");
-    for (const char* key :
-         {"episodes", "max_steps", "test_episodes", "test_max_steps", "seed", "checkpoint_every"}) {
-      const YAML::Node n = find_key(run, key);
-      if (n.IsDefined()) int_at(n, std::string("run.") + key, std::string("run.") + key, 0);
-    }
-    const YAML::Node bindings = find_key(run, "bindings");
-    if (!bindings.IsDefined() || bindings.IsNull()) return;
-    if (!bindings.IsMap()) {
-      error(at("run.bindings"), "run.bindings is " + describe(bindings),
-            "a mapping: role -> memory name");
-      return;
-    }
-    std::vector<std::string> names;
-    for (const auto& m : plan_.memories) names.push_back(m.name);
-    for (auto it = bindings.begin(); it != bindings.end(); ++it) {
-      if (!it->first.IsScalar()) continue;
-      const std::string role = it->first.Scalar();
-      const std::string path = "run.bindings." + role;
-      auto memory = string_at(it->second, path, "run binding '" + role + "'");
-      if (!memory) continue;
-      if (!memory_index_.count(*memory))
-        error(value_at(path), "run binding '" + role + "' names unknown memory '" + *memory + "'",
-              "a memory declared under memories", did_you_mean(*memory, names));
-    }
-  }
-
   /// A read nobody writes: no writer codelet, no initial value, not external.
   void check_unwritten_reads() {
     std::set<std::string> written;
@@ -877,22 +886,24 @@ class Checker {
       for (const auto& b : c.wiring.outputs) written.insert(b.memory);
     std::set<std::string> reported;
     for (const auto& c : plan_.codelets) {
-      for (const auto& b : c.wiring.inputs) {
+      const auto reads = [&](const PortBinding& b, const std::string& as) {
         auto it = memory_index_.find(b.memory);
-        if (it == memory_index_.end()) continue;  // unknown memory: the Mind reports it
+        if (it == memory_index_.end()) return;  // unknown memory: the Mind reports it
         const MemoryPlan& m = plan_.memories[it->second];
-        if (!m.ok || written.count(m.name) || m.external) continue;
-        if (m.declares_initial && !m.container) continue;
-        if (!reported.insert(c.name + "\n" + m.name).second) continue;
+        if (!m.ok || written.count(m.name) || m.external) return;
+        if (m.declares_initial && !m.container) return;
+        if (!reported.insert(c.name + "\n" + m.name).second) return;
         error(b.where,
-              "codelet '" + c.name + "' reads memory '" + m.name +
-                  "', which nothing writes: no codelet outputs to it" +
+              "codelet '" + c.name + "' reads memory '" + m.name + "'" + as +
+                  ", which nothing writes: no codelet outputs to it" +
                   (m.container ? std::string{} : ", it has no initial value,") +
                   " and it is not external",
               "a codelet with an output to '" + m.name + "'" +
                   (m.container ? std::string{} : ", initial: in its declaration,") +
                   " or external: true when the run protocol writes it");
-      }
+      };
+      for (const auto& b : c.wiring.inputs) reads(b, "");
+      for (const auto& b : c.wiring.param_memories) reads(b, " for its parameter '" + b.port + "'");
     }
   }
 
@@ -913,4 +924,12 @@ Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_fai
 }
 
 }  // namespace detail
+std::string read_param_value(const YAML::Node& node, const ParamSpec& spec, ParamValue& out) {
+  detail::Converted c = detail::convert_param(node, spec);
+  if (!c.value) return c.why;
+  std::string why = spec.check(*c.value);
+  if (why.empty()) out = std::move(*c.value);
+  return why;
+}
+
 }  // namespace mindgraph

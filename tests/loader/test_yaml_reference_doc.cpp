@@ -7,6 +7,7 @@
 
 #include "loader_helpers.hpp"
 #include "mindgraph/architecture.hpp"
+#include "mindgraph/architecture_sections.hpp"
 
 using namespace loader_test;
 
@@ -42,7 +43,16 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
     CHECK(documented.emplace(key, cells).second);
   }
   const auto& schema = mindgraph::architecture_schema();
-  CHECK(documented.size() == schema.size());
+  // The sections of the layers above (run:, record:) are documented as `section` rows.
+  const auto sections = mindgraph::architecture_sections();
+  CHECK(documented.size() == schema.size() + sections.size());
+  for (const auto& section : sections) {
+    INFO("section " << section.key);
+    auto it = documented.find(section.key);
+    REQUIRE(it != documented.end());
+    CHECK(it->second[1] == "section");
+    CHECK(it->second[3] == section.doc);
+  }
   for (const auto& key : schema) {
     INFO("schema key " << key.path);
     auto it = documented.find(key.path);
@@ -53,8 +63,9 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
   }
   for (const auto& [key, cells] : documented) {
     INFO("documented key " << key);
-    CHECK(std::any_of(schema.begin(), schema.end(),
-                      [&](const mindgraph::SchemaKey& k) { return k.path == key; }));
+    CHECK((std::any_of(schema.begin(), schema.end(),
+                       [&](const mindgraph::SchemaKey& k) { return k.path == key; }) ||
+           mindgraph::is_architecture_section(key)));
   }
 }
 
@@ -75,7 +86,7 @@ codelets:
   w: {type: test.source, params: {value: 1}, outputs: {out: c}}
   x:
     type: test.add
-    params: {alpha: 0.5}
+    params: {alpha: {memory: a, previous: true}}
     inputs: {a: {memory: a, previous: true}, b: c}
     outputs: {sum: s}
     broadcast: [a]
@@ -86,14 +97,15 @@ codelets:
     run_mode: cycle
     time_step_ms: 1
 run:
-  protocol: p
+  protocol: test_episodic
   episodes: 1
   max_steps: 1
   test_episodes: 1
   test_max_steps: 1
   seed: 1
   checkpoint_every: 1
-  bindings: {role: a}
+  bindings: {reward: a}
+record: {values: [a, "s:min+max"], stride: 1, test_stride: 1}
 )");
   write_file(dir, "parent.yaml", "memories: {p: double}\n");
   const auto ds = mindgraph::validate_architecture(file);
@@ -102,7 +114,8 @@ run:
   // An unknown key is refused at every level the loader checks.
   for (const std::string& at : {std::string(""), std::string("memories.a."),
                                 std::string("codelets.x."), std::string("codelets.x.inputs.a."),
-                                std::string("run.")}) {
+                                std::string("codelets.x.params.alpha."), std::string("run."),
+                                std::string("record.")}) {
     INFO("level '" << at << "'");
     const auto bad = mindgraph::validate_architecture(file, {at + "bogus_key=1"});
     CHECK(find_problem(bad, "--set", 0, {"unknown key 'bogus_key'"}));

@@ -17,6 +17,8 @@ mindgraph_add_test_plugin(mindgraph_test_types types_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_static static_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_throwing throwing_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_old_abi old_abi_plugin.cpp)
+# Its test protocol registers with the experiment library the program has loaded.
+target_link_libraries(mindgraph_test_types PRIVATE mindgraph::experiment)
 
 target_compile_definitions(mindgraph_tests PRIVATE
   MINDGRAPH_TEST_PLUGIN_GOOD="$<TARGET_FILE:mindgraph_test_plugin>"

@@ -1,7 +1,8 @@
 // The synchronous cycle allocates nothing: step() on a prepared mind (chains, containers of
 // every policy, publish-subscribe codelets, feedback reads, profiling) and a cached
 // settle() make no heap allocation; nor does a cycle of the M1 and M2 architectures (and
-// of the extensions), training or testing, episode starts included.
+// of the extensions, one with a parameter fed by a memory), training or testing, episode
+// starts included.
 //
 // This file replaces the global operator new/delete for the whole test executable. The
 // replacement counts only on a thread that switched counting on (a thread_local flag),
@@ -15,6 +16,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "runtime_helpers.hpp"
 
@@ -194,9 +196,37 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
         "architectures/published/exp01.yaml", "architectures/extensions/m2_mood.yaml",
         "architectures/extensions/m2_habituation.yaml", "architectures/extensions/two_drives.yaml",
         "architectures/extensions/slippery.yaml",
-        "architectures/extensions/closed_stations.yaml"}) {
+        "architectures/extensions/closed_stations.yaml",
+        "architectures/extensions/m2_distress_learning.yaml"}) {  // alpha fed by a memory
     INFO(file);
     CHECK(allocations_in_cycles(file, true, 5000) == 0);
     CHECK(allocations_in_cycles(file, false, 5000) == 0);
   }
+}
+
+TEST_CASE("recording memories makes no heap allocation per cycle, training and testing",
+          "[alloc][record]") {
+  mindgraph::experiment::ExperimentOptions o;
+  o.run_values = {{"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"},
+                  {"test_max_steps", "1500"}};
+  o.record = "drive:mean+min+max+last+sum,mood,features[3],action:max";
+  mindgraph::experiment::Experiment e(
+      std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/extensions/m2_mood.yaml", o);
+  e.step(300);  // warm-up: every lazy first use, the recorder's buffers reserved
+  std::size_t training = 0, testing = 0;
+  {
+    CountAllocations counter;
+    while (e.phase() == mindgraph::experiment::Phase::Train && e.protocol().episode_step() < 300)
+      e.step();  // within one training episode: cycles, no episode boundary
+    training = counter.count();
+  }
+  while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
+  e.step(50);  // the test phase has begun: its buffers are reserved
+  {
+    CountAllocations counter;
+    for (int i = 0; i < 1000 && e.protocol().in_episode(); ++i) e.step();
+    testing = counter.count();
+  }
+  CHECK(training == 0);
+  CHECK(testing == 0);
 }

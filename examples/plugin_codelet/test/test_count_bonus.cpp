@@ -10,6 +10,7 @@
 
 #include <mindgraph/architecture.hpp>
 #include <mindgraph/codelets/percepts.hpp>
+#include <mindgraph/experiment/protocol.hpp>
 #include <mindgraph/grid/world.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/registry.hpp>
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   try {
     // Makes sure the builtin codelet library is loaded (and so registered) in this program.
     check(mindgraph::codelets::builtin_codelet_count() > 0, "builtin codelet types registered");
+    // And the experiment library, which checks the file's run: section.
+    check(mindgraph::experiment::ProtocolRegistry::global().find("grid_episodic") != nullptr,
+          "the run protocols registered");
 
     // The default options refuse every plugin: the command line's policy finds named
     // plugins in the search path (and would need allow_any for a path).

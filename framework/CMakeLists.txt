@@ -11,7 +11,7 @@ target_include_directories(mindgraph_framework PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mindgraph_framework
   PUBLIC Eigen3::Eigen yaml-cpp Boost::boost fmt::fmt Threads::Threads
-  PRIVATE Boost::graph ${CMAKE_DL_LIBS})
+  PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(mindgraph_framework PUBLIC MINDGRAPH_VERSION="${PROJECT_VERSION}")
 # "Same seed, same bits" needs every translation unit that does the model's arithmetic
 # (the inline mathematics in the public headers included) compiled without FMA

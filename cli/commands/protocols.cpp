@@ -33,9 +33,15 @@ const mindgraph::cli::CommandRegistration protocols_command{45, [](CLI::App& app
       return 0;
     }
     std::ofstream os(*out, std::ios::binary);
-    if (!os)
-      throw mindgraph::InputError(mindgraph::Diagnostic{
-          {*out, 0, 0, ""}, "cannot write the output file", "a writable path", {}});
+    if (!os) {
+      // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
+      // Diagnostic temporary thrown from this lambda.
+      mindgraph::Diagnostic d;
+      d.where.file = *out;
+      d.message = "cannot write the output file";
+      d.expected = "a writable path";
+      throw mindgraph::InputError(std::move(d));
+    }
     os << text;
     if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
     return 0;

@@ -31,10 +31,14 @@ std::string report_script() {
 }
 
 int run_python(const std::vector<std::string>& args) {
-  if (access(kPython, X_OK) != 0)
-    throw InputError(Diagnostic{{}, std::string("the report needs ") + kPython +
-                                        " with python3-matplotlib",
-                                "apt-get install python3-matplotlib (./test.sh installs it)", {}});
+  if (access(kPython, X_OK) != 0) {
+    // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
+    // Diagnostic with an empty location thrown here.
+    Diagnostic d;
+    d.message = std::string("the report needs ") + kPython + " with python3-matplotlib";
+    d.expected = "apt-get install python3-matplotlib (./test.sh installs it)";
+    throw InputError(std::move(d));
+  }
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

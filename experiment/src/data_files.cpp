@@ -24,7 +24,12 @@ std::string find_data_file(const std::string& relative) {
     if (std::filesystem::exists(candidate)) return candidate.string();
     tried += (tried.empty() ? "" : ", ") + candidate.string();
   }
-  throw InputError(Diagnostic{{}, "cannot find '" + relative + "'", "one of: " + tried, {}});
+  // Filled member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a
+  // braced Diagnostic with an empty location thrown from here.
+  Diagnostic d;
+  d.message = "cannot find '" + relative + "'";
+  d.expected = "one of: " + tried;
+  throw InputError(std::move(d));
 }
 
 }  // namespace mindgraph::experiment

@@ -54,7 +54,7 @@ class Diagnostics {
   std::vector<Diagnostic> items_;
 };
 
-/// Levenshtein distance, for "did you mean" hints.
+/// Edit distance with transpositions (optimal string alignment), for "did you mean" hints.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// Bounds the work of the "did you mean" hints made on this thread while it lives (the

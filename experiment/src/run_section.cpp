@@ -204,6 +204,12 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
   }
   check_world(arch, m, d);
   check_bindings(arch, run, m, mind, config, d);
+  // A mind without codelets runs, and computes nothing: the protocol would write a run
+  // folder of zeros (an emptied codelets:, or every codelet removed with ~).
+  if (mind != nullptr && mind->nodes().empty())
+    d.error(arch.locate("codelets"),
+            "the architecture has no codelets, and protocol '" + m.name + "' runs it",
+            "codelets: the agent's codelets (a file without them is a part: leave out run:)");
   return config;
 }
 

@@ -81,6 +81,9 @@ class Merger {
       const YAML::Node& cv = found->second;
       if (cv.IsNull()) {  // removal
         out_.erase_subtree(cp);
+        // The removal keeps its own place, so that a message about what is missing now
+        // (an emptied codelets:) points at the `key: ~` line, not at the top of the file.
+        out_.copy_subtree(child_, cp, cp);
         continue;
       }
       YAML::Node pv = it->second;

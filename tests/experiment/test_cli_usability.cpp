@@ -55,7 +55,7 @@ TEST_CASE("cli: codelets TYPE prints that manifest only; an unknown type is an e
   CHECK(one.out.rfind("learning.linear_q", 0) == 0);
   CHECK(has(one.out, "param alpha"));
   CHECK_FALSE(has(one.out, "motor.grid"));
-  CHECK_FALSE(has(one.out, "action.epsilon_greedy"));
+  CHECK_FALSE(has(one.out, "sensing.battery"));
 
   const CommandResult json = run_command(cli() + " codelets --json motor.grid", dir);
   CHECK(json.exit_code == 0);

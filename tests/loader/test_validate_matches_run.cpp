@@ -40,13 +40,23 @@ TEST_CASE("validate: a learner with more actions than the motor executes is reje
 
 TEST_CASE("validate: an emptied codelets: is rejected at its line", "[loader][validate]") {
   const std::string dir = scratch_dir("validate_empty_codelets");
-  for (const std::string value : {"{}", "~", ""}) {
-    INFO("codelets: " << value);
-    const std::string arch =
-        write_file(dir, "empty.yaml", "extends: " + m1_path() + "\ncodelets: " + value + "\n");
+  // (`codelets: {}` in a child changes nothing: mappings merge.)
+  std::string every_one_removed = "extends: " + m1_path() + "\ncodelets:\n";
+  for (const char* c : {"select", "motor", "battery_sensor", "position_sensor", "station_detector",
+                        "station_percepts", "survival_drive", "reward", "features", "learner"})
+    every_one_removed += std::string("  ") + c + ": ~\n";
+  for (const std::string& text : {"extends: " + m1_path() + "\ncodelets: ~\n",
+                                  "extends: " + m1_path() + "\ncodelets:\n",
+                                  every_one_removed}) {
+    INFO(text);
+    const std::string arch = write_file(dir, "empty.yaml", text);
     const auto problems = mindgraph::validate_architecture(arch);
     INFO(all_text(problems));
-    REQUIRE_FALSE(problems.empty());
-    CHECK(find_problem(problems, arch, 2, {"codelets"}) != nullptr);
+    CHECK(find_problem(problems, arch, 2,
+                       {"the architecture has no codelets, and protocol 'grid_episodic' runs it"}) !=
+          nullptr);
   }
+  // A part (no run:) may have no codelets: it is checked as a part.
+  const std::string part = write_file(dir, "part.yaml", "memories:\n  x: double\n");
+  CHECK(mindgraph::validate_architecture(part).empty());
 }

@@ -1,7 +1,6 @@
 #pragma once
 // The flags `run` and `sweep` share (one definition, so they cannot drift apart).
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 #include "mindgraph/experiment/checkpoint.hpp"
@@ -16,8 +15,8 @@ namespace mindgraph::cli {
 /// a file's own run: value wins over it.
 inline std::string run_key_help(const std::string& what, const char* key) {
   const ParamSpec* spec = experiment::grid_episodic_manifest().key(key);
-  const std::string def = spec && spec->default_value ? param_value_str(*spec->default_value)
-                                                      : std::string("none");
+  const std::string def =
+      spec && spec->default_value ? param_value_str(*spec->default_value) : std::string("none");
   return what + " (default: the file's run." + key + ", else " + def + ")";
 }
 
@@ -28,14 +27,14 @@ inline void add_run_options(CLI::App& sub, mindgraph::experiment::RunRequest& r)
   sub.add_option("--max-steps", r.max_steps,
                  run_key_help("steps per training episode", "max_steps"))
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--test-episodes", r.test_episodes,
-                 run_key_help("test episodes", "test_episodes"))
+  sub.add_option("--test-episodes", r.test_episodes, run_key_help("test episodes", "test_episodes"))
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--test-max-steps", r.test_max_steps,
                  run_key_help("steps per test episode", "test_max_steps"))
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--set", r.overrides, "override a value of the architecture: path=value "
-                                       "(repeatable; docs/yaml-reference.md)");
+  sub.add_option("--set", r.overrides,
+                 "override a value of the architecture: path=value "
+                 "(repeatable; docs/yaml-reference.md)");
   sub.add_option("--checkpoint-every", r.checkpoint_every,
                  "write a checkpoint every K training episodes (default: the file's "
                  "run.checkpoint_every, else " +

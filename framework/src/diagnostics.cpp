@@ -84,8 +84,7 @@ std::string closest_name(std::string_view name, const std::vector<std::string>& 
   std::string best;
   // A plausible typo: one edit in a name of up to 3 characters, two up to 8 ("alfa" for
   // "alpha"), a third of the length beyond.
-  const std::size_t allowed =
-      name.size() <= 3 ? 1 : std::max<std::size_t>(2, name.size() / 3);
+  const std::size_t allowed = name.size() <= 3 ? 1 : std::max<std::size_t>(2, name.size() / 3);
   std::size_t best_distance = allowed + 1;
   for (const auto& c : candidates) {
     // The distance is at least the difference in length: most candidates need no table.

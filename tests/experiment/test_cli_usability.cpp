@@ -3,7 +3,6 @@
 // a run would use and says that a file's run: value wins; checkpoint_every has one default
 // in code, help and docs; a mistyped --set key gets a did-you-mean wherever it is.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <sstream>
 

@@ -29,10 +29,15 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
                   "not given are the checkpoint's (docs/robustness.md)");
   sub->add_flag("--quiet", *quiet, "no progress bar");
   return cli::Action{sub, [request, quiet] {
-    if (request->architecture.empty() && request->resume_dir.empty())
-      throw InputError(Diagnostic{{"ARCH", 0, 0, {}}, "no architecture file given",
-                                  "mindgraph run ARCH [options], or mindgraph run --resume DIR",
-                                  {}});
+    if (request->architecture.empty() && request->resume_dir.empty()) {
+      // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
+      // Diagnostic temporary thrown from this lambda.
+      Diagnostic d;
+      d.where.file = "ARCH";
+      d.message = "no architecture file given";
+      d.expected = "mindgraph run ARCH [options], or mindgraph run --resume DIR";
+      throw InputError(std::move(d));
+    }
     request->progress = !*quiet;
     // SIGINT/SIGTERM: stop at the next episode boundary, checkpoint, write what is done.
     const std::atomic<bool>& stop = experiment::install_interrupt_handlers();

@@ -18,8 +18,14 @@ std::vector<const ProtocolType*> selected(const std::string& name) {
     if (t == nullptr) {
       std::string all;
       for (const auto& n : registry.names()) all += (all.empty() ? "" : ", ") + n;
-      throw InputError(Diagnostic{{"PROTOCOL", 0, 0, {}}, "unknown protocol '" + name + "'",
-                                  "one of " + all, did_you_mean(name, registry.names())});
+      // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
+      // Diagnostic temporary thrown here.
+      Diagnostic d;
+      d.where.file = "PROTOCOL";
+      d.message = "unknown protocol '" + name + "'";
+      d.expected = "one of " + all;
+      d.hint = did_you_mean(name, registry.names());
+      throw InputError(std::move(d));
     }
     out.push_back(t);
     return out;

@@ -4,6 +4,8 @@
 // sweep.json as the index a Slurm task reads its run from.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/sweep_plan.hpp"
 #include "sweep_helpers.hpp"

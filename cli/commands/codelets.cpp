@@ -58,6 +58,17 @@ std::string cell(std::string s) {
   return out;
 }
 
+// "a grid world" or "a grid world and a logger": the services a manifest declares.
+std::string needs_text(const Manifest& m) {
+  std::string out;
+  for (std::size_t i = 0; i < m.services().size(); ++i)
+    out += (i == 0                         ? ""
+            : i + 1 == m.services().size() ? " and "
+                                           : ", ") +
+           std::string("a ") + m.services()[i].name;
+  return out;
+}
+
 std::vector<const CodeletType*> sorted_types() {
   auto all = mindgraph::CodeletRegistry::global().all();
   std::stable_sort(all.begin(), all.end(), [](const CodeletType* a, const CodeletType* b) {
@@ -73,6 +84,8 @@ std::string as_json() {
     const Manifest& m = t->manifest;
     nlohmann::json j{{"type", m.type_name()}, {"role", m.role()}, {"doc", m.doc()},
                      {"origin", t->origin}};
+    j["needs"] = nlohmann::json::array();
+    for (const auto& n : m.services()) j["needs"].push_back(n.name);
     j["ports"] = nlohmann::json::array();
     for (const PortSpec& p : m.ports())
       j["ports"].push_back({{"name", p.name}, {"direction", direction_name(p.direction)},
@@ -81,7 +94,7 @@ std::string as_json() {
     for (const ParamSpec& p : m.params()) {
       nlohmann::json pj{{"name", p.name},
                         {"type", std::string(mindgraph::param_type_name(p.type))},
-                        {"required", !p.default_value.has_value()},
+                        {"required", !p.default_value.has_value() && !p.optional},
                         {"expectation", p.expectation()},
                         {"modulable", p.modulable},
                         {"doc", p.doc}};
@@ -115,6 +128,7 @@ std::string as_markdown() {
     os << "\n### `" << m.type_name() << "`\n\n" << (m.doc().empty() ? "(no doc)" : m.doc())
        << "\n";
     if (t->origin != "builtin") os << "\nFrom plugin `" << t->origin << "`.\n";
+    if (!m.services().empty()) os << "\nNeeds: " << needs_text(m) << ".\n";
     if (!m.ports().empty()) {
       os << "\n| port | direction | memory type | required | doc |\n|---|---|---|---|---|\n";
       for (const PortSpec& p : m.ports())
@@ -127,6 +141,7 @@ std::string as_markdown() {
         os << "| `" << p.name << "` | " << mindgraph::param_type_name(p.type)
            << (p.modulable ? " (modulable)" : "") << " | "
            << (p.default_value ? "`" + cell(mindgraph::param_value_str(*p.default_value)) + "`"
+               : p.optional    ? std::string("optional")
                                : std::string("required"))
            << " | " << range_text(p) << " | " << cell(p.doc) << " |\n";
     }
@@ -141,6 +156,7 @@ std::string as_text() {
     os << m.type_name() << (m.role().empty() ? "" : "  [" + m.role() + "]")
        << (t->origin != "builtin" ? "  (from " + t->origin + ")" : "") << "\n";
     if (!m.doc().empty()) os << "    " << m.doc() << "\n";
+    if (!m.services().empty()) os << "    needs " << needs_text(m) << "\n";
     for (const PortSpec& p : m.ports())
       os << "    " << direction_name(p.direction) << " " << p.name << ": " << p.type_name()
          << (p.required ? "" : " (optional)") << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";
@@ -148,6 +164,7 @@ std::string as_text() {
       os << "    param " << p.name << ": " << p.expectation() << (p.modulable ? " (modulable)" : "")
          << " = "
          << (p.default_value ? mindgraph::param_value_str(*p.default_value)
+             : p.optional    ? std::string("(optional)")
                              : std::string("(required)"))
          << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";
   }

@@ -14,8 +14,9 @@
 #include <array>
 #include <stdexcept>
 
+#include "mindgraph/codelets/learning/exploration.hpp"
+#include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
 
@@ -80,23 +81,23 @@ class EpsilonGreedy final : public Codelet {
       q = out.data();
     }
     if (support_.bound()) {
-      grid::q_values(w, features_->data(), checked_support(*support_, w.cols()), q);
+      learning::q_values(w, features_->data(), checked_support(*support_, w.cols()), q);
     } else {
-      grid::q_values(w, features_->data(), q);
+      learning::q_values(w, features_->data(), q);
     }
-    const int a =
-        context().exploring
-            ? grid::epsilon_greedy(q, n, std::min(1.0, scale_.get() * epsilon_value_), rng())
-            : grid::greedy(q, n);
+    const int a = context().exploring
+                      ? learning::epsilon_greedy(
+                            q, n, learning::scaled_epsilon(epsilon_value_, scale_.get()), rng())
+                      : learning::greedy(q, n);
     if (q_out_.bound()) q_out_.commit();
     action_.set(a);
   }
 
   void on_episode_end() override {
     if (!context().exploring) return;
-    const long total = decay_episodes_ > 0 ? decay_episodes_ : context().episodes_planned;
+    const long total = learning::decay_length(decay_episodes_, context().episodes_planned);
     if (total <= 0) return;
-    grid::EpsilonSchedule schedule{1.0, floor_, total};
+    learning::EpsilonSchedule schedule{1.0, floor_, total};
     epsilon_value_ = schedule.next(epsilon_value_);
     if (epsilon_.bound()) epsilon_.set(epsilon_value_);
   }

@@ -8,8 +8,8 @@
 // previous cycle itself. During Mind::settle() (episode start) it only records f(s0).
 #include <stdexcept>
 
+#include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
@@ -63,8 +63,8 @@ class LinearQLearner final : public Codelet {
         td_error_(c.output<double>("td_error")),
         alpha_(c.param_source("alpha")),
         gamma_(c.param<double>("gamma")),
-        terminal_(c.param<std::string>("terminal") == "proper" ? grid::Terminal::Proper
-                                                               : grid::Terminal::Bootstrap) {
+        terminal_(c.param<std::string>("terminal") == "proper" ? learning::Terminal::Proper
+                                                               : learning::Terminal::Bootstrap) {
     const auto n_features = features_->size();
     if (n_features == 0)
       throw std::invalid_argument(
@@ -76,13 +76,14 @@ class LinearQLearner final : public Codelet {
     if (init == "zero") {
       w.setZero();
     } else {
-      grid::init_weights(w, init == "code" ? grid::WeightInit::Code : grid::WeightInit::Paper,
-                         c.mind().rng());
+      learning::init_weights(
+          w, init == "code" ? learning::WeightInit::Code : learning::WeightInit::Paper,
+          c.mind().rng());
     }
     weights_.commit();
     previous_ = Vector::Zero(n_features);
-    support_ = grid::Support(n_features);
-    support_next_ = grid::Support(n_features);
+    support_ = learning::Support(n_features);
+    support_next_ = learning::Support(n_features);
   }
 
   void on_episode_begin() override { primed_ = false; }
@@ -126,11 +127,11 @@ class LinearQLearner final : public Codelet {
       const int a = static_cast<int>(*action_);
       const double q_sa = selection_q_fresh() && a < q_in_->size()
                               ? (*q_in_)[a]  // the same sums in the same order: the same bits
-                              : grid::q_value(w, a, previous_.data(), support_);
+                              : learning::q_value(w, a, previous_.data(), support_);
       const bool terminal = world_.bound() && world_->dead;
       const double delta =
-          grid::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
-                          terminal, terminal_, alpha_.get(), gamma_, q_sa);
+          learning::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
+                              terminal, terminal_, alpha_.get(), gamma_, q_sa);
       weights_.commit();
       if (td_error_.bound()) td_error_.set(delta);
     }
@@ -155,10 +156,10 @@ class LinearQLearner final : public Codelet {
   Output<double> td_error_;
   ParamSource alpha_;  // a constant, or a memory (an emotion's learning rate)
   double gamma_;
-  grid::Terminal terminal_;
+  learning::Terminal terminal_;
   Vector previous_;
-  grid::Support support_;       // the non-zero entries of previous_
-  grid::Support support_next_;  // those of this cycle's f(s')
+  learning::Support support_;       // the non-zero entries of previous_
+  learning::Support support_next_;  // those of this cycle's f(s')
   bool primed_ = false;
   std::uint64_t last_cycle_ = ~std::uint64_t{0};  // cycle of the last run (none: never)
 };

@@ -32,6 +32,7 @@ class HabituatingLiking final : public Codelet {
                     "habituation (h_j - floor) per step inside and recovers by recovery (1 - "
                     "h_j) per step away",
                     "liking")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<StationPercept>("percept", "the station percepts")
         .output<double>("liking", "the hedonic value L_j h_j (0 outside)")
         .output<double>("satiety", "1 - h_j of the occupied station after the step (0 outside)",

@@ -1,7 +1,7 @@
 // liking.station_pleasure: M2's liking, the fixed hedonic value L_j of the station the agent
 // is in (0 outside). Unrelated to need satisfaction: a closed station is still liked.
+#include "mindgraph/codelets/liking/liking.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -13,6 +13,7 @@ class StationLiking final : public Codelet {
                     "Liking L_j: the pleasure of the station the agent is in (world's "
                     "pleasure values), 0 outside",
                     "liking")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<StationPercept>("percept", "the station percepts")
         .output<double>("liking", "the hedonic value L_j")
         .param_double("scale", 1.0, "multiplies every pleasure value", 0.0);
@@ -22,10 +23,7 @@ class StationLiking final : public Codelet {
         percept_(c.input<StationPercept>("percept")),
         liking_(c.output<double>("liking")),
         scale_(c.param<double>("scale")) {}
-  void proc() override {
-    const double l = grid::liking(*world_, percept_->inside);
-    liking_.set(scale_ == 1.0 ? l : scale_ * l);
-  }
+  void proc() override { liking_.set(motivation::liking(*world_, percept_->inside, scale_)); }
 
  private:
   const grid::GridWorldConfig* world_;

@@ -10,6 +10,7 @@ class GridMotor final : public Codelet {
  public:
   static Manifest manifest() {
     return Manifest("motor.grid", "Moves the agent: one step of the grid world", "motor")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<std::int64_t>("action", "0 Stop, 1 Up, 2 Down, 3 Left, 4 Right")
         .output<grid::GridState>("world", "the grid world's state (updated in place)");
   }

@@ -32,6 +32,7 @@ class NeedStations final : public Codelet {
                     "to the stations of the need that presses most (priority x deficit, with "
                     "hysteresis): motivated attention",
                     "perception")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<GridPosition>("position", "the agent's cell")
         .input<StationDistances>("distances", "distance to each station")
         .input<double>("drive", "the drive of need 0 (energy)")

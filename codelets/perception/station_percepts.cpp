@@ -14,6 +14,7 @@ class StationPercepts final : public Codelet {
                     "Station percepts: inside which station, which are visible, the nearest "
                     "one, its distance and direction",
                     "perception")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<GridPosition>("position", "the agent's cell")
         .input<StationDistances>("distances", "distance to each station")
         .output<StationPercept>("percept", "the station percepts");

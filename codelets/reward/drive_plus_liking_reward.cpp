@@ -2,7 +2,7 @@
 // (L_j) parts also written apart so that runs can record them separately. Each part has a
 // weight (want = want_weight R1, like = like_weight L), modulable so that a memory (an
 // emotion) can reweigh wanting against liking; weights 1 (the defaults) are M2 bit for bit.
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -31,9 +31,11 @@ class DrivePlusLikingReward final : public Codelet {
         want_weight_(c.param_source("want_weight")),
         like_weight_(c.param_source("like_weight")) {}
   void proc() override {
-    const double want = want_weight_.get() * grid::r1(*drive_);
-    const double like = like_weight_.get() * *liking_;
-    reward_.set(want + like);
+    const auto parts =
+        motivation::r2_parts(*drive_, *liking_, want_weight_.get(), like_weight_.get());
+    const double want = parts.want;
+    const double like = parts.like;
+    reward_.set(parts.reward());
     if (want_.bound()) want_.set(want);
     if (like_.bound()) like_.set(like);
   }

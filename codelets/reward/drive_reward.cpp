@@ -1,7 +1,7 @@
 // reward.drive: M1's reward R1, from the drive alone (docs/model.md section 6): D when D < 0, 1 in
 // homeostasis (0 <= D < 1), -0.5 D above. The "want" output repeats it for recorders that
 // keep the parts of M2's reward apart.
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -19,7 +19,7 @@ class DriveReward final : public Codelet {
         reward_(c.output<double>("reward")),
         want_(c.output<double>("want")) {}
   void proc() override {
-    const double r = grid::r1(*drive_);
+    const double r = motivation::r1(*drive_);
     reward_.set(r);
     if (want_.bound()) want_.set(r);
   }

@@ -11,7 +11,7 @@
 // triples the weight of the drive reward), like_gain -1 (full distress silences pleasure).
 #include <algorithm>
 
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -53,8 +53,8 @@ class EmotionModulatedReward final : public Codelet {
 
   void proc() override {
     const double e = *emotion_;
-    const double want =
-        want_weight_.get() * (std::max(0.0, 1.0 + want_gain_.get() * e) * grid::r1(*drive_));
+    const double want = want_weight_.get() *
+                        (std::max(0.0, 1.0 + want_gain_.get() * e) * motivation::r1(*drive_));
     const double like = liking_.bound() ? like_weight_.get() *
                                               (std::max(0.0, 1.0 + like_gain_.get() * e) * *liking_)
                                         : 0.0;

@@ -23,7 +23,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -102,7 +102,7 @@ class MultiDriveReward final : public Codelet {
     double dominant_ratio = -1.0;
     for (int i = 0; i < count_; ++i) {
       const double d = *drives_[i];
-      r[i] = grid::r1(d);
+      r[i] = motivation::r1(d);
       const double deficit = d < 0.0 ? -d : 0.0;
       urgent[i] = has_threshold_[i] && deficit >= threshold_[i];
       if (!urgent[i]) continue;

@@ -13,6 +13,7 @@ class StationDetector final : public Codelet {
   static Manifest manifest() {
     return Manifest("sensing.station_detector",
                     "Distances from the agent's cell to every station (world's measure)", "sensing")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<GridPosition>("position", "the agent's cell")
         .output<StationDistances>("distances", "distance to each station, in station order");
   }

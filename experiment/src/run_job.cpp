@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mindgraph/architecture.hpp"
-#include "mindgraph/grid/features.hpp"
+#include "mindgraph/codelets/learning/features.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/world_registry.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
@@ -32,27 +32,15 @@ namespace fs = std::filesystem;
 /// The layout of the codelet writing the learner's features, for weight-file messages.
 std::string feature_layout_text(const Mind& mind, const grid::GridWorldConfig& world,
                                 const Bindings& b) {
-  for (const auto& node : mind.nodes()) {
-    if (node.codelet->type_name() != "learning.grid_features") continue;
-    grid::FeatureLayout layout;
-    const auto flag = [&](const char* name, bool& out) {
-      if (auto it = node.wiring.params.find(name); it != node.wiring.params.end())
-        if (auto* v = std::get_if<bool>(&it->second)) out = *v;
-    };
-    if (auto it = node.wiring.params.find("drive_mode"); it != node.wiring.params.end()) {
-      if (auto* v = std::get_if<std::string>(&it->second)) {
-        layout.drive = *v != "off";
-        layout.absolute_drive = *v == "absolute";
-      }
-    }
-    flag("min_dist", layout.min_dist);
-    flag("direction", layout.direction);
-    flag("see", layout.see);
-    flag("onehot_y", layout.onehot_y);
-    flag("onehot_x", layout.onehot_x);
-    if (layout.size(world) == b.weights->value.cols()) return grid::describe(layout, world);
-  }
-  return {};
+  // The layout as the features codelet was built with it: the learner is the writer of the
+  // weights, the features codelet the writer of the learner's features.
+  const CodeletNode* learner = mind.writer_of(*b.weights);
+  const Memory* features = learner != nullptr ? learner->port("features") : nullptr;
+  const CodeletNode* node = features != nullptr ? mind.writer_of(*features) : nullptr;
+  if (node == nullptr || node->codelet->type_name() != "learning.grid_features") return {};
+  const learning::FeatureLayout layout = learning::feature_layout(*node);
+  if (layout.size(world) != b.weights->value.cols()) return {};
+  return learning::describe(layout, world);
 }
 
 nlohmann::ordered_json run_json(const std::string& command, const Architecture& arch,

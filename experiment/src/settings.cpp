@@ -19,20 +19,13 @@ ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
   return k;
 }
 
-/// The learner's gamma: the `gamma` parameter of the codelet that writes the weights.
+/// The learner's gamma: the `gamma` parameter (resolved, its default filled in) of the
+/// codelet that writes the weights. A learner without one discounts nothing (gamma 1):
+/// the discounted reward is then the plain sum.
 double learner_gamma(const Mind& mind, const Memory* weights) {
-  for (const auto& node : mind.nodes()) {
-    for (const Memory* w : node.writes) {
-      if (w != weights) continue;
-      if (auto it = node.wiring.params.find("gamma"); it != node.wiring.params.end()) {
-        if (auto* d = std::get_if<double>(&it->second)) return *d;
-        if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-      }
-      if (const ParamSpec* spec = node.manifest->param("gamma"); spec && spec->default_value)
-        if (auto* d = std::get_if<double>(&*spec->default_value)) return *d;
-    }
-  }
-  return 0.9;
+  const CodeletNode* learner = weights != nullptr ? mind.writer_of(*weights) : nullptr;
+  if (learner == nullptr || !learner->has_param("gamma")) return 1.0;
+  return learner->param<double>("gamma");
 }
 
 }  // namespace

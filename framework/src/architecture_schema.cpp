@@ -705,7 +705,8 @@ class Checker {
         continue;
       }
       if (it->second.IsMap()) {
-        if (!check_param_memory(it->second, path, *spec, manifest, c, who) && !spec->default_value)
+        if (!check_param_memory(it->second, path, *spec, manifest, c, who) &&
+            !spec->default_value && !spec->optional)
           c.wiring.params[name] = placeholder(*spec);
         continue;
       }
@@ -714,11 +715,12 @@ class Checker {
       if (v.value) why = spec->check(*v.value);
       if (why.empty()) {
         c.wiring.params[name] = std::move(*v.value);
+        c.wiring.param_where[name] = value_at(path);  // for the codelet's own checks
         continue;
       }
       error(value_at(path + v.sub_path), who + ": parameter '" + name + "': " + why,
             spec->modulable ? "a " + spec->expectation() + ", or {memory: NAME}" : std::string{});
-      if (!spec->default_value) c.wiring.params[name] = placeholder(*spec);
+      if (!spec->default_value && !spec->optional) c.wiring.params[name] = placeholder(*spec);
     }
   }
 

@@ -1,6 +1,7 @@
 #include "mindgraph/codelet_config.hpp"
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/wiring.hpp"
 
 namespace mindgraph {
 
@@ -51,6 +52,23 @@ ParamSource CodeletConfig::param_source(std::string_view name) const {
   if (auto it = param_memories_.find(name); it != param_memories_.end())
     return ParamSource(*it->second, spec->min, spec->max, &spec->name);
   return ParamSource(param<double>(name));
+}
+
+const SourceLocation& CodeletConfig::param_location(std::string_view name) const {
+  static const SourceLocation nowhere;
+  if (wiring_ == nullptr) return nowhere;
+  if (auto it = wiring_->param_where.find(std::string(name)); it != wiring_->param_where.end())
+    return it->second;
+  return wiring_->where;
+}
+
+void CodeletConfig::reject_param(std::string_view name, const std::string& message,
+                                 const std::string& expected) const {
+  throw InputError(Diagnostic{param_location(name),
+                              "codelet '" + name_ + "' (type " + manifest_->type_name() +
+                                  "): parameter '" + std::string(name) + "': " + message,
+                              expected,
+                              {}});
 }
 
 void CodeletConfig::param_error(std::string_view name, const char* wanted) const {

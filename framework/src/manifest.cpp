@@ -134,6 +134,19 @@ std::vector<std::string> Manifest::param_names() const {
   return out;
 }
 
+const ServiceSpec* Manifest::service(std::type_index type) const {
+  for (const auto& s : services_)
+    if (s.type == type) return &s;
+  return nullptr;
+}
+
+Manifest& Manifest::add_service(ServiceSpec spec) {
+  if (service(spec.type))
+    throw std::logic_error(type_name_ + ": service '" + spec.name + "' twice");
+  services_.push_back(std::move(spec));
+  return *this;
+}
+
 Manifest& Manifest::add_port(PortSpec spec) {
   if (port(spec.name)) throw std::logic_error(type_name_ + ": port '" + spec.name + "' twice");
   ports_.push_back(std::move(spec));
@@ -190,6 +203,12 @@ Manifest& Manifest::param_int(std::string name, std::optional<std::int64_t> def,
 Manifest& Manifest::param_double(std::string name, std::optional<double> def, std::string doc,
                                  double min, double max) {
   return add_param({std::move(name), ParamType::Double, opt(def), min, max, {}, std::move(doc)});
+}
+Manifest& Manifest::param_double_optional(std::string name, std::string doc, double min,
+                                          double max) {
+  ParamSpec spec{std::move(name), ParamType::Double, std::nullopt, min, max, {}, std::move(doc)};
+  spec.optional = true;
+  return add_param(std::move(spec));
 }
 Manifest& Manifest::param_string(std::string name, std::optional<std::string> def,
                                  std::string doc) {

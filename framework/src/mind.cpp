@@ -74,6 +74,24 @@ Codelet* Mind::find_codelet(std::string_view name) const {
   return it == codelet_by_name_.end() ? nullptr : it->second;
 }
 
+const CodeletNode* Mind::writer_of(const Memory& memory) const {
+  if (memory.is_container()) return nullptr;
+  for (const CodeletNode& n : nodes_)
+    if (std::find(n.writes.begin(), n.writes.end(), &memory) != n.writes.end()) return &n;
+  return nullptr;
+}
+
+const CodeletNode* Mind::node_of(const Codelet& codelet) const {
+  for (const CodeletNode& n : nodes_)
+    if (n.codelet.get() == &codelet) return &n;
+  return nullptr;
+}
+
+void CodeletNode::throw_no_param(std::string_view name) const {
+  throw std::logic_error("codelet '" + codelet->name() + "' (type " + codelet->type_name() +
+                         ") has no parameter '" + std::string(name) + "' of the type asked for");
+}
+
 Codelet& Mind::codelet(std::string_view name) const {
   if (Codelet* c = find_codelet(name)) return *c;
   const std::string hint = did_you_mean(name, keys_of(codelet_by_name_));
@@ -104,6 +122,7 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   const std::string who = "codelet '" + name + "' (type " + type_name + "): ";
   if (codelet_by_name_.count(name)) problems.error(wiring.where, who + "declared twice");
   CodeletConfig config(*this, name, manifest);
+  config.wiring_ = &wiring;
   CodeletNode node;
   node.manifest = &manifest;
   node.wiring = wiring;
@@ -256,7 +275,9 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   }
   for (const auto& b : wiring.param_memories) bind_param_memory(b);
   for (const auto& spec : manifest.params()) {
-    if (config.params_.count(spec.name) || config.param_memories_.count(spec.name)) continue;
+    if (config.params_.count(spec.name) || config.param_memories_.count(spec.name) ||
+        spec.optional)
+      continue;
     if (spec.default_value)
       config.params_[spec.name] = *spec.default_value;
     else
@@ -269,6 +290,12 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
                    "a number in [0, 1] (out-of-range thresholds are errors, not clamped)");
   if (wiring.time_step.count() < 0)
     problems.error(wiring.where, who + "negative time step", "a time step >= 0");
+  for (const ServiceSpec& service : manifest.services())
+    if (!has_service(service.type))
+      problems.error(wiring.where,
+                     who + "needs a " + service.name + ", which this mind does not have",
+                     "an architecture that declares one (its `world:` section), or a program "
+                     "that provides it (Mind::provide) before adding the codelet");
   problems.throw_if_any();
 
   for (auto& [port, container] : container_outputs) {
@@ -311,6 +338,8 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   codelet->broadcast_.assign(node.broadcast.begin(), node.broadcast.end());
   Codelet& ref = *codelet;
   node.codelet = std::move(codelet);
+  node.params = std::move(config.params_);
+  for (const auto& [port, bound] : config.ports_) node.ports.emplace(port, bound.memory);
   nodes_.push_back(std::move(node));
   codelet_by_name_.emplace(name, &ref);
   for (const auto& g : wiring.groups) add_to_group(g, ref);

@@ -8,8 +8,8 @@
 #include "agent_helpers.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
-#include "mindgraph/grid/motivation.hpp"
 #include "mindgraph/grid/world.hpp"
 
 using namespace mindgraph;
@@ -133,7 +133,7 @@ TEST_CASE("the weights of M2's reward parts can come from memories", "[agent][pa
   bool liked = false;
   for (int i = 0; i < 2000; ++i) {
     agent.run(1);
-    const double want = 0.5 * grid::r1(drive.value);
+    const double want = 0.5 * motivation::r1(drive.value);
     const double like = 2.0 * liking.value;
     CHECK(agent.number("reward_want").value == want);
     CHECK(agent.number("reward_like").value == like);

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "agent_helpers.hpp"
+#include "mindgraph/codelets/learning/exploration.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/grid/linear_q.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 
 using namespace mindgraph;
@@ -142,7 +142,7 @@ TEST_CASE("epsilon decays linearly over the planned episodes", "[agent]") {
   std::istringstream in(testing::read_text(out / "train.csv"));
   std::string line;
   std::getline(in, line);
-  const grid::EpsilonSchedule schedule{1.0, 0.01, 60};
+  const learning::EpsilonSchedule schedule{1.0, 0.01, 60};
   long e = 0;
   while (std::getline(in, line)) {
     std::vector<std::string> cols;

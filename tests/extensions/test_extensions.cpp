@@ -14,7 +14,7 @@
 
 #include "../agent/agent_helpers.hpp"
 #include "mindgraph/architecture.hpp"
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 
@@ -413,12 +413,12 @@ TEST_CASE("extensions: two drives: water stations serve water only; the reward c
   CHECK(m.value("drive") == 9.0);
   CHECK(m.value("thirst") == -7.5);
   // Nothing urgent (energy deficit 0 < 15, water 7.5 < 10): R1(9) + R1(-7.5).
-  CHECK(m.value("reward") == grid::r1(9.0) + grid::r1(-7.5));
+  CHECK(m.value("reward") == motivation::r1(9.0) + motivation::r1(-7.5));
   m.start(4, 2, {40, 8, 0, 0});  // in A, water 7.5 after the step: deficit 12.5, urgent
   m.act(0);
   CHECK(m.state->level[0] == 42.0);
   CHECK(m.state->level[1] == 7.5);
-  CHECK(m.value("reward") == grid::r1(-12.5));  // dominate: the water drive alone
+  CHECK(m.value("reward") == motivation::r1(-12.5));  // dominate: the water drive alone
   // The report's drive is the energy drive.
   const Architecture arch =
       load_architecture(testing::source_path("architectures/extensions/two_drives.yaml"));

@@ -134,7 +134,7 @@ inline void weights_one(std::string_view bytes, const std::filesystem::path& fil
   const int shapes[][2] = {{5, 50}, {5, 46}, {1, 1}, {3, 2}};
   for (const auto& shape : shapes) {
     try {
-      const grid::Weights w = grid::read_weights(file.string(), shape[0], shape[1], "fuzz layout");
+      const Matrix w = grid::read_weights(file.string(), shape[0], shape[1], "fuzz layout");
       if (w.rows() != shape[0] || w.cols() != shape[1])
         throw FuzzViolation("read_weights returned the wrong shape");
       for (Eigen::Index i = 0; i < w.size(); ++i)

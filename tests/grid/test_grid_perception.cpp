@@ -6,11 +6,12 @@
 #include <cstring>
 #include <vector>
 
-#include "mindgraph/grid/features.hpp"
-#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/codelets/learning/features.hpp"
+#include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/grid/perception.hpp"
 
 using namespace mindgraph::grid;
+namespace learning = mindgraph::learning;
 using Distance = GridWorldConfig::Distance;
 
 namespace {
@@ -137,7 +138,7 @@ TEST_CASE("grid: the distance table and the features filled from it give distanc
       const DistanceTable table(cfg);
       REQUIRE(table.tabled());
       REQUIRE(table.stations() == static_cast<int>(cfg.stations.size()));
-      const FeatureLayout layout;
+      const learning::FeatureLayout layout;
       std::vector<double> plain(static_cast<std::size_t>(layout.size(cfg)));
       std::vector<double> looked_up(plain.size());
       for (int x = 0; x < cfg.width; ++x) {
@@ -152,12 +153,14 @@ TEST_CASE("grid: the distance table and the features filled from it give distanc
           REQUIRE(a.distance == b.distance);
           GridState s;
           place(cfg, s, x, y, {17.25});
-          fill(layout, cfg, s, plain.data());
+          plain = learning::features_of(layout, cfg, s);
           std::vector<int> nonzero(plain.size());
-          const int count = fill(layout, cfg, s, table, looked_up.data(), nonzero.data());
+          learning::HotCells hot;
+          const int count = learning::fill(layout, cfg, StationMap(cfg), table, s, looked_up.data(),
+                                           nonzero.data(), hot);
           REQUIRE(std::memcmp(plain.data(), looked_up.data(), plain.size() * sizeof(double)) == 0);
           // The support written beside the values: the non-zero entries, ascending.
-          Support scanned(static_cast<Eigen::Index>(plain.size()));
+          learning::Support scanned(static_cast<Eigen::Index>(plain.size()));
           scanned.scan(plain.data(), static_cast<Eigen::Index>(plain.size()));
           REQUIRE(count == scanned.count());
           REQUIRE(std::equal(scanned.begin(), scanned.end(), nonzero.begin()));

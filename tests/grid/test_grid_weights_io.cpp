@@ -9,6 +9,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/random.hpp"
 
 using namespace mindgraph;
 using namespace mindgraph::grid;
@@ -66,7 +67,7 @@ std::string message_of(const std::string& path, int features = 50) {
 
 TEST_CASE("grid: weights round-trip to the bit", "[grid]") {
   TempDir dir;
-  Weights w(5, 6);
+  Matrix w(5, 6);
   Rng rng(3);
   for (Eigen::Index a = 0; a < 5; ++a) {
     for (Eigen::Index i = 0; i < 6; ++i) w(a, i) = rng.uniform(-30, 30);
@@ -80,7 +81,7 @@ TEST_CASE("grid: weights round-trip to the bit", "[grid]") {
   const std::string path = (dir.path / "w.csv").string();
   write_weights(path, w);
   REQUIRE_FALSE(fs::exists(path + ".tmp"));
-  const Weights back = read_weights(path, 5, 6);
+  const Matrix back = read_weights(path, 5, 6);
   for (Eigen::Index a = 0; a < 5; ++a) {
     for (Eigen::Index i = 0; i < 6; ++i) {
       REQUIRE(std::signbit(back(a, i)) == std::signbit(w(a, i)));
@@ -101,7 +102,7 @@ TEST_CASE("grid: weights: the authors' layout variants are accepted", "[grid]") 
   TempDir dir;
   // Spaces, "\r\n", a leading '+', exponents, trailing empty lines.
   const std::string text = " 1.5 , -2e-3,+3\r\n4,5,6\r\n7,8,9\n10,11,12\n13,14,15\n\n\n";
-  const Weights w = read_weights(dir.file("ok.csv", text), 5, 3);
+  const Matrix w = read_weights(dir.file("ok.csv", text), 5, 3);
   REQUIRE(w(0, 0) == 1.5);
   REQUIRE(w(0, 1) == -0.002);
   REQUIRE(w(0, 2) == 3);

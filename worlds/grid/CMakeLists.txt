@@ -1,12 +1,11 @@
-# mindgraph::grid: the motivational model's grid world (stations, needs, dynamics), its
-# perception and reward functions, the feature layout, the linear Q-learner's mathematics
-# and the authors' weight-file format. Pure functions on plain data; the codelets that put
-# them into a cognitive cycle live in codelets/.
+# mindgraph::grid: the motivational model's grid world alone: cells, stations, needs,
+# motion, what can be perceived of it (distances, directions, visibility), its `world:`
+# YAML, and the authors' weight-file format (text I/O of a matrix, no learning in it). Pure
+# functions on plain data. The model's agent (drives, rewards, liking, features, the
+# learner's mathematics) lives with its codelets in codelets/ (mindgraph::codelets).
 add_library(mindgraph_grid SHARED
   src/world.cpp
   src/world_yaml.cpp
-  src/features.cpp
-  src/linear_q.cpp
   src/weights_io.cpp
   src/world_type.cpp)
 add_library(mindgraph::grid ALIAS mindgraph_grid)

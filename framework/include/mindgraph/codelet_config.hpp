@@ -8,6 +8,7 @@
 #include <string>
 #include <typeindex>
 
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/manifest.hpp"
 #include "mindgraph/param_source.hpp"
 #include "mindgraph/port.hpp"
@@ -15,6 +16,7 @@
 namespace mindgraph {
 
 class Mind;
+struct Wiring;
 
 class CodeletConfig {
  public:
@@ -53,6 +55,16 @@ class CodeletConfig {
   ParamSource param_source(std::string_view name) const;
   /// The memory feeding a parameter (nullptr: a constant).
   const Memory* param_memory(std::string_view name) const;
+  /// Whether the parameter has a value: always for those with a default or required, for
+  /// an optional one (ParamSpec::optional) only when the architecture gives it.
+  bool has(std::string_view name) const { return params_.count(name) != 0; }
+  /// Where the architecture gives the parameter (its value's file, line and column), else
+  /// where it declares the codelet.
+  const SourceLocation& param_location(std::string_view name) const;
+  /// Rejects the parameter's value: throws InputError at param_location(name), naming the
+  /// codelet, for a value that is valid alone but not with the rest (another source).
+  [[noreturn]] void reject_param(std::string_view name, const std::string& message,
+                                 const std::string& expected = {}) const;
 
   template <class S>
   S& service() const;
@@ -61,6 +73,7 @@ class CodeletConfig {
   std::map<std::string, Bound, std::less<>> ports_;
   std::map<std::string, ParamValue, std::less<>> params_;
   std::map<std::string, const MemoryOf<double>*, std::less<>> param_memories_;
+  const Wiring* wiring_ = nullptr;
 
  private:
   Memory* find_checked(std::string_view port, std::optional<PortDirection> direction,
@@ -75,16 +88,8 @@ template <class T>
 T CodeletConfig::param(std::string_view name) const {
   auto it = params_.find(name);
   if (it == params_.end()) param_error(name, "a value");
-  if constexpr (std::is_same_v<T, double>) {
-    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-  }
-  if constexpr (std::is_same_v<T, int>) {
-    if (auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<int>(*i);
-    param_error(name, "an int");
-  } else {
-    if (auto* v = std::get_if<T>(&it->second)) return *v;
-    param_error(name, "another type");
-  }
+  if (auto v = param_as<T>(it->second)) return *v;
+  param_error(name, std::is_same_v<T, int> ? "an int" : "another type");
 }
 
 }  // namespace mindgraph

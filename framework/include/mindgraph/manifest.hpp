@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <typeindex>
 #include <variant>
 #include <vector>
@@ -38,7 +39,7 @@ std::string param_value_str(const ParamValue& v);
 struct ParamSpec {
   std::string name;
   ParamType type;
-  std::optional<ParamValue> default_value;  // none: the parameter is required
+  std::optional<ParamValue> default_value;  // none: required, unless `optional`
   double min = -std::numeric_limits<double>::infinity();  // inclusive, numbers and lists
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  // non-empty: a String must be one of these
@@ -46,12 +47,38 @@ struct ParamSpec {
   /// Can be fed by a memory instead of a constant (`alpha: {memory: learning_rate}`): the
   /// codelet reads it each cycle through a ParamSource (param_source.hpp). Numbers only.
   bool modulable = false;
+  /// No default and not required: the codelet sees whether it was given
+  /// (CodeletConfig::has) — for a value that checks another source instead of setting it.
+  bool optional = false;
 
   /// Converts (int -> double, int list -> double list) and checks type, NaN/inf, range and
   /// choices. Returns an error text ("expected a number in [0, 1], found 3") or empty.
   std::string check(ParamValue& value) const;
   /// "number in [0, 1]", "one of signed|absolute", ... for messages and docs.
   std::string expectation() const;
+};
+
+/// Converts a checked parameter value to T (ints are accepted where doubles are declared);
+/// nullopt when it holds another type. CodeletConfig::param and CodeletNode::param use it.
+template <class T>
+std::optional<T> param_as(const ParamValue& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  }
+  if constexpr (std::is_same_v<T, int>) {
+    if (auto* i = std::get_if<std::int64_t>(&v)) return static_cast<int>(*i);
+    return std::nullopt;
+  } else {
+    if (auto* x = std::get_if<T>(&v)) return *x;
+    return std::nullopt;
+  }
+}
+
+/// A service a codelet needs from its Mind (a world), named in words ("grid world"): the
+/// Mind checks it when the codelet is added, so a missing one is reported by that name.
+struct ServiceSpec {
+  std::type_index type;
+  std::string name;
 };
 
 class Manifest {
@@ -63,6 +90,9 @@ class Manifest {
   const std::string& role() const { return role_; }
   const std::vector<PortSpec>& ports() const { return ports_; }
   const std::vector<ParamSpec>& params() const { return params_; }
+  const std::vector<ServiceSpec>& services() const { return services_; }
+  /// The declared service of that C++ type, nullptr when the manifest does not declare it.
+  const ServiceSpec* service(std::type_index type) const;
   const PortSpec* port(std::string_view name) const;
   const ParamSpec* param(std::string_view name) const;
   std::vector<std::string> port_names(PortDirection d) const;
@@ -100,8 +130,19 @@ class Manifest {
   Manifest& modulable();
   /// Names of the modulable parameters, in declaration order.
   std::vector<std::string> modulable_param_names() const;
+  /// A number that may be left out (no default; ParamSpec::optional).
+  Manifest& param_double_optional(std::string name, std::string doc,
+                                  double min = -std::numeric_limits<double>::infinity(),
+                                  double max = std::numeric_limits<double>::infinity());
+  /// The codelet needs the service S (c.service<S>() in its constructor), `name` saying
+  /// what it is in words: "grid world".
+  template <class S>
+  Manifest& needs(std::string name) {
+    return add_service({typeid(S), std::move(name)});
+  }
   Manifest& add_port(PortSpec spec);
   Manifest& add_param(ParamSpec spec);
+  Manifest& add_service(ServiceSpec spec);
 
  private:
   std::string type_name_;
@@ -109,6 +150,7 @@ class Manifest {
   std::string role_;
   std::vector<PortSpec> ports_;
   std::vector<ParamSpec> params_;
+  std::vector<ServiceSpec> services_;
 };
 
 }  // namespace mindgraph

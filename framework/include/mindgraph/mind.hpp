@@ -40,16 +40,40 @@ namespace mindgraph {
 
 class Schedule;
 
-/// One codelet of the mind, with its resolved connections (for the graph and checks).
+/// One codelet of the mind, with its resolved connections and parameters (for the graph,
+/// checks, and the tools that read what a codelet was built with).
 struct CodeletNode {
   std::unique_ptr<Codelet> codelet;
   const Manifest* manifest = nullptr;
-  Wiring wiring;
+  Wiring wiring;  // as declared
+  /// The parameters the codelet was built with: checked, converted, defaults filled in (an
+  /// optional parameter that was not given is absent). Read these, not wiring.params.
+  std::map<std::string, ParamValue, std::less<>> params;
+  /// The memory each bound port uses (for an output to a container: the codelet's member).
+  std::map<std::string, Memory*, std::less<>> ports;
   std::vector<Memory*> reads;           // current-cycle reads
   std::vector<Memory*> previous_reads;  // previous-cycle (feedback) reads
   std::vector<Memory*> writes;          // the memory (a container, not its member)
   std::vector<Memory*> targets;         // what its outputs write: for a container, its member
   std::vector<Memory*> broadcast;
+
+  /// A resolved parameter (as CodeletConfig::param gave it to the constructor); throws
+  /// std::logic_error naming the codelet when it has none of that name or type.
+  template <class T>
+  T param(std::string_view name) const {
+    if (auto it = params.find(name); it != params.end())
+      if (auto v = param_as<T>(it->second)) return *v;
+    throw_no_param(name);
+  }
+  bool has_param(std::string_view name) const { return params.count(name) != 0; }
+  /// The memory bound to a port, nullptr when the port is unbound.
+  Memory* port(std::string_view name) const {
+    auto it = ports.find(name);
+    return it == ports.end() ? nullptr : it->second;
+  }
+
+ private:
+  [[noreturn]] void throw_no_param(std::string_view name) const;
 };
 
 class Mind {
@@ -86,6 +110,11 @@ class Mind {
   Codelet* find_codelet(std::string_view name) const;
   Codelet& codelet(std::string_view name) const;
   const std::vector<CodeletNode>& nodes() const { return nodes_; }
+  /// The codelet that writes a plain memory (its only writer), nullptr when none does or the
+  /// memory is a container (several writers). Not for the cycle: it walks the nodes.
+  const CodeletNode* writer_of(const Memory& memory) const;
+  /// The node of a codelet of this mind, nullptr for another.
+  const CodeletNode* node_of(const Codelet& codelet) const;
 
   // --- groups (CST's codelet groups and memory groups) --------------------------------
   void add_to_group(const std::string& group, Codelet& codelet);
@@ -103,6 +132,7 @@ class Mind {
     auto it = services_.find(std::type_index(typeid(S)));
     return it == services_.end() ? nullptr : static_cast<S*>(it->second.get());
   }
+  bool has_service(std::type_index type) const { return services_.count(type) != 0; }
 
   // --- synchronous mode -------------------------------------------------------------
   /// Computes the run order; step() calls it when needed. Throws InputError on a
@@ -251,8 +281,16 @@ C& Mind::add(const std::string& name, const Wiring& wiring) {
 template <class S>
 S& CodeletConfig::service() const {
   if (S* s = mind_->find_service<S>()) return *s;
-  throw std::logic_error("codelet '" + name_ + "' needs a service of C++ type " +
-                         std::string(typeid(S).name()) + " that the mind does not provide");
+  // Declared in the manifest (Manifest::needs), a missing service is reported in its words
+  // before the constructor runs; this is for a codelet that did not declare it.
+  const ServiceSpec* spec = manifest_->service(typeid(S));
+  throw std::logic_error("codelet '" + name_ + "' needs " +
+                         (spec ? "a " + spec->name
+                               : "a service its manifest does not declare (C++ type " +
+                                     std::string(typeid(S).name()) +
+                                     "; declare it with "
+                                     "Manifest::needs<S>(\"what it is\"))") +
+                         ", which the mind does not provide");
 }
 
 }  // namespace mindgraph

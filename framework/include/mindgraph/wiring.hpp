@@ -29,6 +29,7 @@ struct Wiring {
   /// Modulable parameters fed by a memory (port = the parameter's name): read like an
   /// input, so the codelet runs after the memory's writer unless `previous` is set.
   std::vector<PortBinding> param_memories;
+  std::map<std::string, SourceLocation> param_where;  // each given value's place (the loader)
   std::vector<std::string> groups;
   double threshold = 0.0;
   bool enabled = true;

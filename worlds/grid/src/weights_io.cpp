@@ -133,7 +133,7 @@ std::string count_message(const std::string& which, int count, int expected,
   return msg;
 }
 
-void read_fields(const std::string& path, int line_no, const std::vector<Field>& fields, Weights& w,
+void read_fields(const std::string& path, int line_no, const std::vector<Field>& fields, Matrix& w,
                  Diagnostics& d) {
   for (std::size_t i = 0; i < fields.size(); ++i) {
     double v = 0;
@@ -152,8 +152,8 @@ void read_fields(const std::string& path, int line_no, const std::vector<Field>&
 
 }  // namespace
 
-Weights read_weights(const std::string& path, int expected_actions, int expected_features,
-                     std::string_view layout) {
+Matrix read_weights(const std::string& path, int expected_actions, int expected_features,
+                    std::string_view layout) {
   const std::string text = read_all(path);
   check_text(path, text);
   const std::vector<std::string> lines = split_lines(text);
@@ -187,7 +187,7 @@ Weights read_weights(const std::string& path, int expected_actions, int expected
                           field_count(fields.front()), expected_features, layout),
             per_line);
   }
-  Weights w(expected_actions, expected_features);
+  Matrix w(expected_actions, expected_features);
   w.setZero();
   for (int i = 0; i < n_lines && d.size() < kMaxDiagnostics; ++i) {
     const int count = field_count(fields[i]);
@@ -203,7 +203,7 @@ Weights read_weights(const std::string& path, int expected_actions, int expected
   return w;
 }
 
-void write_weights(const std::string& path, const Weights& w) {
+void write_weights(const std::string& path, const Matrix& w) {
   const std::string tmp = path + ".tmp";
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/grid/perception.hpp"
 
 namespace mindgraph::codelets {
@@ -80,7 +80,7 @@ struct FeatureSupport {
 
 /// The support as the kernels take it, after the checks that keep them inside a vector of
 /// n features (a support made for another vector, or a damaged one, is an error).
-inline grid::SupportView checked_support(const FeatureSupport& s, long n) {
+inline learning::SupportView checked_support(const FeatureSupport& s, long n) {
   if (s.count < 0 || s.count > n || s.count > FeatureSupport::kCapacity ||
       (s.count > 0 && (s.index[0] < 0 || s.index[static_cast<std::size_t>(s.count - 1)] >= n)))
     throw std::logic_error("the feature support (" + std::to_string(s.count) +

@@ -1,11 +1,13 @@
 #pragma once
 // The authors' weight-file format (docs/worlds.md, docs/outputs.md): one line
 // per action in the order Stop, Up, Down, Left, Right; each line that action's weights,
-// comma-separated, in the feature order of the architecture's feature layout.
+// comma-separated, in the feature order of the architecture's feature layout. Text I/O of
+// a matrix (actions x features): it knows neither the world nor the learner, so it stays
+// with the world's files that the published runs came with.
 #include <string>
 #include <string_view>
 
-#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/value_type.hpp"
 
 namespace mindgraph::grid {
 
@@ -15,12 +17,12 @@ namespace mindgraph::grid {
 /// each, naming the file, line and column): a missing or empty file, binary content, the
 /// wrong number of lines, a line with the wrong number of weights (naming both counts and,
 /// when given, `layout` as describe() writes it), a field that is not a number, NaN or inf.
-Weights read_weights(const std::string& path, int expected_actions, int expected_features,
-                     std::string_view layout = {});
+Matrix read_weights(const std::string& path, int expected_actions, int expected_features,
+                    std::string_view layout = {});
 
 /// Writes w in the same format, each double in its shortest form that reads back to the
 /// same bits, to "<path>.tmp" first and then renamed onto path, so a file under its final
 /// name is always complete. Throws std::runtime_error naming the file when writing fails.
-void write_weights(const std::string& path, const Weights& w);
+void write_weights(const std::string& path, const Matrix& w);
 
 }  // namespace mindgraph::grid

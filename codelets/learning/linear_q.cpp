@@ -1,4 +1,4 @@
-#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/codelets/learning/linear_q.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 #include <emmintrin.h>
 #endif
 
-namespace mindgraph::grid {
+namespace mindgraph::learning {
 
 void init_weights(Weights& w, WeightInit init, Rng& rng) {
   const double lo = init == WeightInit::Paper ? 0.001 : 0.0;
@@ -46,7 +46,7 @@ int nonzero_indices(const double* f, Eigen::Index n, int* idx) {
   return k;
 }
 
-// The five actions (docs/model.md section 3), with the sums in registers.
+// The spec's five actions, with the sums in registers.
 constexpr Eigen::Index kFixedActions = 5;
 
 // Feature-major: each sum still adds its terms in feature order, so it is bit-identical to
@@ -184,19 +184,4 @@ double td_update(Weights& w, const double* f, SupportView support, int action, d
   return update_row(w, f, support.index, support.count, action, target, alpha, q_sa);
 }
 
-double EpsilonSchedule::next(double eps) const {
-  return std::max(floor, eps - 1.0 / static_cast<double>(total_episodes));
-}
-
-double EpsilonSchedule::after(long episodes_done) const {
-  double eps = start;
-  for (long e = 0; e < episodes_done; ++e) eps = next(eps);
-  return eps;
-}
-
-int epsilon_greedy(const double* q, int n, double eps, Rng& rng) {
-  if (rng.uniform() < eps) return static_cast<int>(rng.uniform_int(0, n - 1));
-  return greedy(q, n);
-}
-
-}  // namespace mindgraph::grid
+}  // namespace mindgraph::learning

@@ -1,24 +1,28 @@
 #pragma once
-// The learner's mathematics (docs/model.md section 8): Q(s, a) = w_a . f(s) with one weight row per
-// action, the TD(0) Q-learning update, epsilon-greedy selection and the linear epsilon
-// schedule. Allocation-free per step.
+// The linear Q-learner's mathematics (spec section 6): Q(s, a) = w_a . f(s) with one weight
+// row per action and the TD(0) Q-learning update. Written once: learning.linear_q and
+// action.epsilon_greedy call it, and so does the fused benchmark loop (experiment/), so both
+// sides of `mindgraph bench` run the same code. Nothing here knows a world. Allocation-free
+// per step. (Selection and the epsilon schedule: exploration.hpp.)
 //
 // Bits: q_value is THE definition of Q. It sums w[a][i] * f[i] sequentially in feature
 // order, starting from +0.0, with no FMA (the project compiles with -ffp-contract=off). It
 // skips features that are exactly 0: for finite weights, adding w * 0.0 (= +-0.0) to the sum
 // never changes it, so the result is bit-identical to the plain dense loop; only a weight
 // that is already inf or NaN (a diverged run) would differ. q_values gives the same bits for
-// all actions at once from a list of the non-zero features (about 10 of docs/model.md's 50),
+// all actions at once from a list of the non-zero features (about 10 of the spec's 50),
 // roughly twice as fast as five dense loops. td_update skips zeros the same way.
 #include <Eigen/Core>
 #include <vector>
 
 #include "mindgraph/random.hpp"
+#include "mindgraph/value_type.hpp"
 
-namespace mindgraph::grid {
+namespace mindgraph::learning {
 
-/// actions x features, row-major: row a is contiguous, as in the weight files.
-using Weights = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// actions x features, row-major: row a is contiguous, as in the weight files. The
+/// framework's matrix memory type, so the weights live in a memory without a copy.
+using Weights = Matrix;
 
 enum class WeightInit {
   Paper,  // U(0.001, 0.009)
@@ -40,7 +44,7 @@ inline double q_value(const Weights& w, int action, const double* f) {
 }
 
 /// The non-zero entries of a feature vector, in feature order: `count` indices, ascending.
-/// The kernels below that take one visit only these: docs/model.md's 50 features have about 10
+/// The kernels below that take one visit only these: the spec's 50 features have about 10
 /// non-zero ones. A view: the indices live in a Support or in a feature_support memory.
 struct SupportView {
   const int* index = nullptr;
@@ -100,15 +104,6 @@ void q_values(const Weights& w, const double* f, SupportView support, double* ou
 /// max over a of q_value(w, a, f).
 double max_q(const Weights& w, const double* f);
 
-/// The action with the largest value; the lowest index among equal ones.
-inline int greedy(const double* q, int n) {
-  int best = 0;
-  for (int a = 1; a < n; ++a) {
-    if (q[a] > q[best]) best = a;
-  }
-  return best;
-}
-
 enum class Terminal {
   Bootstrap,  // the authors: the target is r + gamma * max Q(s', .) even on the dying step
   Proper,     // the target is r alone on a terminal (dying) step
@@ -130,22 +125,4 @@ double td_update(Weights& w, const double* f, SupportView support, int action, d
                  const double* f_next, SupportView support_next, bool terminal, Terminal mode,
                  double alpha, double gamma, double q_sa);
 
-/// Linear decay: after each episode epsilon = max(floor, epsilon - 1 / total_episodes),
-/// computed by repeated subtraction as the authors' code does (so the bits of epsilon after
-/// n episodes are those of n subtractions, not of start - n / total).
-struct EpsilonSchedule {
-  double start = 1.0;
-  double floor = 0.01;
-  long total_episodes = 25000;
-  /// The epsilon after one more episode.
-  double next(double eps) const;
-  /// The epsilon used in episode `episodes_done` (0-based): start after 0 episodes.
-  double after(long episodes_done) const;
-};
-
-/// Draws one rng.uniform(); if it is < eps, returns rng.uniform_int(0, n - 1) (a second
-/// draw); else greedy(q, n). The first draw happens even when eps is 0, so the stream does not
-/// depend on eps; the test phase calls greedy() and draws nothing.
-int epsilon_greedy(const double* q, int n, double eps, Rng& rng);
-
-}  // namespace mindgraph::grid
+}  // namespace mindgraph::learning

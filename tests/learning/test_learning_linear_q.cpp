@@ -5,11 +5,13 @@
 #include <limits>
 #include <vector>
 
-#include "mindgraph/grid/features.hpp"
-#include "mindgraph/grid/linear_q.hpp"
+#include "mindgraph/codelets/learning/exploration.hpp"
+#include "mindgraph/codelets/learning/features.hpp"
+#include "mindgraph/codelets/learning/linear_q.hpp"
 
 using namespace mindgraph;
 using namespace mindgraph::grid;
+using namespace mindgraph::learning;
 
 namespace {
 
@@ -27,7 +29,7 @@ Weights small_weights() {
 
 }  // namespace
 
-TEST_CASE("grid: Q values skip zero features with the dense loop's exact bits", "[grid]") {
+TEST_CASE("learning: Q values skip zero features with the dense loop's exact bits", "[learning]") {
   const GridWorldConfig cfg = reference_world(Metabolism::Slow, WorldKind::Same);
   const FeatureLayout layout;
   Rng rng(17);
@@ -41,7 +43,7 @@ TEST_CASE("grid: Q values skip zero features with the dense loop's exact bits", 
     GridState s;
     reset(cfg, s, rng);
     s.level[0] += rng.uniform();  // non-integer drives
-    fill(layout, cfg, s, f.data());
+    f = features_of(layout, cfg, s);
     q_values(w, f.data(), q);
     for (int a = 0; a < kActionCount; ++a) {
       REQUIRE(q_value(w, a, f.data()) == dense_q(w, a, f.data()));
@@ -51,7 +53,7 @@ TEST_CASE("grid: Q values skip zero features with the dense loop's exact bits", 
   }
 }
 
-TEST_CASE("grid: the kernels given a feature support give the dense bits", "[grid]") {
+TEST_CASE("learning: the kernels given a feature support give the dense bits", "[learning]") {
   Rng rng(5);
   // Odd and even sizes (the scan compares two entries at a time), a dense vector, -0.0
   // (a zero) and NaN (not a zero, as for f[i] != 0.0).
@@ -111,7 +113,7 @@ TEST_CASE("grid: the kernels given a feature support give the dense bits", "[gri
   REQUIRE(std::equal(small.begin(), small.end(), six + 1));
 }
 
-TEST_CASE("grid: greedy takes the lowest index among equal values", "[grid]") {
+TEST_CASE("learning: greedy takes the lowest index among equal values", "[learning]") {
   const double ties[] = {1, 3, 3, 2, 3};
   REQUIRE(greedy(ties, 5) == 1);
   const double flat[] = {0, 0, 0, 0, 0};
@@ -122,7 +124,7 @@ TEST_CASE("grid: greedy takes the lowest index among equal values", "[grid]") {
   REQUIRE(greedy(neg_zero, 2) == 0);  // -0 == +0: a tie
 }
 
-TEST_CASE("grid: the TD update, bootstrapping and proper terminal handling", "[grid]") {
+TEST_CASE("learning: the TD update, bootstrapping and proper terminal handling", "[learning]") {
   const double f[] = {1, 0, 2};
   const double f_next[] = {0, 1, 0};
   const double alpha = 0.1, gamma = 0.9, reward = 1;
@@ -169,7 +171,7 @@ TEST_CASE("grid: the TD update, bootstrapping and proper terminal handling", "[g
   }
 }
 
-TEST_CASE("grid: weight initialisation, row by row, in both ranges", "[grid]") {
+TEST_CASE("learning: weight initialisation, row by row, in both ranges", "[learning]") {
   Weights w(kActionCount, 50);
   Rng rng(42), replay(42);
   init_weights(w, WeightInit::Code, rng);
@@ -186,7 +188,7 @@ TEST_CASE("grid: weight initialisation, row by row, in both ranges", "[grid]") {
   REQUIRE(w(0, 1) == 0.001 + (0.009 - 0.001) * replay.uniform());
 }
 
-TEST_CASE("grid: epsilon decays linearly by repeated subtraction to its floor", "[grid]") {
+TEST_CASE("learning: epsilon decays linearly by repeated subtraction to its floor", "[learning]") {
   const EpsilonSchedule sched{1.0, 0.01, 25000};
   REQUIRE(sched.after(0) == 1.0);
   REQUIRE(sched.after(1) == 1.0 - 1.0 / 25000);
@@ -204,7 +206,8 @@ TEST_CASE("grid: epsilon decays linearly by repeated subtraction to its floor", 
   REQUIRE(short_run.after(10) == 0.05);
 }
 
-TEST_CASE("grid: epsilon-greedy draws one uniform, and one integer when exploring", "[grid]") {
+TEST_CASE("learning: epsilon-greedy draws one uniform, and one integer when exploring",
+          "[learning]") {
   const double q[] = {0, 2, 1, 2, 0};
   SECTION("epsilon 0: greedy, one draw") {
     Rng rng(1), replay(1);

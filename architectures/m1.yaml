@@ -66,9 +66,8 @@ codelets:
     inputs: {position: position, distances: distances}
     outputs: {percept: percept}
   survival_drive:
-    type: drive.homeostatic
+    type: drive.homeostatic      # D1 = energy - the world's energy.homeostasis (30)
     group: drive
-    params: {homeostasis: 30}
     inputs: {level: battery}
     outputs: {drive: drive}
   reward:

@@ -1,6 +1,13 @@
 // drive.homeostatic: Hull's drive, D = level - homeostasis (docs/model.md section 5: D1 =
-// S_b - 30). Negative below the homeostatic level, positive above.
-#include "mindgraph/grid/motivation.hpp"
+// S_b - 30). Negative below the homeostatic level, positive above. The homeostatic level is
+// the world's need's (world.energy.homeostasis, world.needs[i].homeostasis): one source, so
+// an override of the world moves the drive, and the test phase's "at homeostasis" start
+// (the run protocol reads the same need), together.
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -9,21 +16,45 @@ class HomeostaticDrive final : public Codelet {
  public:
   static Manifest manifest() {
     return Manifest("drive.homeostatic",
-                    "Drive D = level - homeostasis (the survival drive D1 = S_b - 30)", "drive")
+                    "Drive D = level - homeostasis (the survival drive D1 = S_b - 30), the "
+                    "homeostasis of the world's need",
+                    "drive")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<double>("level", "the need's level (battery sensor)")
         .output<double>("drive", "the drive D")
-        .param_double("homeostasis", 30.0, "the homeostatic level of the need");
+        .param_string("need", std::string(),
+                      "the need's name in world.needs; empty: the first need (the spec's "
+                      "energy)")
+        .param_double_optional("homeostasis",
+                               "a check, not a setting: the homeostatic level is the need's "
+                               "(world.energy.homeostasis); a value given here must equal it, "
+                               "else the architecture does not load");
   }
   explicit HomeostaticDrive(const CodeletConfig& c)
-      : level_(c.input<double>("level")),
-        drive_(c.output<double>("drive")),
-        homeostasis_(c.param<double>("homeostasis")) {}
-  void proc() override { drive_.set(grid::drive(*level_, homeostasis_)); }
+      : level_(c.input<double>("level")), drive_(c.output<double>("drive")) {
+    const auto& world = c.service<grid::GridWorldConfig>();
+    const std::string need_name = c.param<std::string>("need");
+    int need = 0;
+    try {
+      need = motivation::need_index(world, need_name);
+    } catch (const std::invalid_argument& e) {
+      c.reject_param("need", e.what(), "the name of one of the world's needs");
+    }
+    const grid::Need& n = world.needs[static_cast<std::size_t>(need)];
+    homeostasis_ = n.homeostasis;
+    if (c.has("homeostasis") && c.param<double>("homeostasis") != homeostasis_)
+      c.reject_param("homeostasis",
+                     fmt::format("{} disagrees with the homeostasis of the world's need '{}', {}",
+                                 c.param<double>("homeostasis"), n.name, homeostasis_),
+                     "no homeostasis here (the drive takes the need's; set it in the world, "
+                     "e.g. world.energy.homeostasis), or the need's value");
+  }
+  void proc() override { drive_.set(motivation::drive(*level_, homeostasis_)); }
 
  private:
   Input<double> level_;
   Output<double> drive_;
-  double homeostasis_;
+  double homeostasis_ = 0;
 };
 MINDGRAPH_REGISTER_CODELET(HomeostaticDrive);
 

@@ -1,12 +1,11 @@
 // drive.need: Hull's drive D = level - homeostasis for a named need of the grid world, the
 // homeostatic level taken from the world's `needs:` entry (so that `--set
-// world.needs[1].homeostasis=...` moves the drive too; drive.homeostatic takes it as a
-// parameter instead). Reads the need's level from a sensor (sensing.battery with `need: N`).
+// world.needs[1].homeostasis=...` moves the drive too), with the deficit as a second
+// output. Reads the need's level from a sensor (sensing.battery with `need: N`).
 #include <stdexcept>
 #include <string>
 
-#include "mindgraph/grid/motivation.hpp"
-#include "mindgraph/grid/world.hpp"
+#include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/mind.hpp"
 
 namespace mindgraph::codelets {
@@ -18,6 +17,7 @@ class NeedDrive final : public Codelet {
                     "Drive D = level - homeostasis, the homeostasis of a named need of the "
                     "world",
                     "drive")
+        .needs<grid::GridWorldConfig>("grid world")
         .input<double>("level", "the need's level (sensing.battery with need: N)")
         .output<double>("drive", "the drive D")
         .output<double>("deficit", "max(0, -D): how far the need is below homeostasis", false)
@@ -28,20 +28,15 @@ class NeedDrive final : public Codelet {
         drive_(c.output<double>("drive")),
         deficit_(c.output<double>("deficit")) {
     const auto& world = c.service<grid::GridWorldConfig>();
-    const std::string need = c.param<std::string>("need");
-    std::string names;
-    for (const auto& n : world.needs) {
-      if (n.name == need) {
-        homeostasis_ = n.homeostasis;
-        return;
-      }
-      names += (names.empty() ? "" : ", ") + n.name;
+    try {
+      const int need = motivation::need_index(world, c.param<std::string>("need"));
+      homeostasis_ = world.needs[static_cast<std::size_t>(need)].homeostasis;
+    } catch (const std::invalid_argument& e) {
+      c.reject_param("need", e.what(), "the name of one of the world's needs");
     }
-    throw std::invalid_argument("params.need is '" + need + "', but the world's needs are " +
-                                names);
   }
   void proc() override {
-    const double d = grid::drive(*level_, homeostasis_);
+    const double d = motivation::drive(*level_, homeostasis_);
     drive_.set(d);
     if (deficit_.bound()) deficit_.set(d < 0.0 ? -d : 0.0);
   }

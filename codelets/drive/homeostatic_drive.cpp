@@ -23,7 +23,7 @@ class HomeostaticDrive final : public Codelet {
         .input<double>("level", "the need's level (battery sensor)")
         .output<double>("drive", "the drive D")
         .param_string("need", std::string(),
-                      "the need's name in world.needs; empty: the first need (the spec's "
+                      "the need's name in world.needs; empty: the first need (docs/model.md's "
                       "energy)")
         .param_double_optional("homeostasis",
                                "a check, not a setting: the homeostatic level is the need's "

@@ -46,7 +46,7 @@ int nonzero_indices(const double* f, Eigen::Index n, int* idx) {
   return k;
 }
 
-// The spec's five actions, with the sums in registers.
+// The five actions (docs/model.md section 3), with the sums in registers.
 constexpr Eigen::Index kFixedActions = 5;
 
 // Feature-major: each sum still adds its terms in feature order, so it is bit-identical to

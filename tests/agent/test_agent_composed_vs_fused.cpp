@@ -17,7 +17,7 @@ void check_same(const std::string& file, std::vector<std::string> overrides = {}
   auto mind = build_mind(arch, 7);
   const experiment::FusedConfig cfg = experiment::fused_config_from(*mind);
   experiment::GridProtocol run(*mind, *mind->find_service<grid::GridWorldConfig>(),
-                             experiment::resolve_bindings(*mind, arch));
+                               experiment::resolve_bindings(*mind, arch));
   experiment::ProtocolSettings s;
   s.episodes = 150;
   s.max_steps = 400;
@@ -54,4 +54,30 @@ TEST_CASE("the equality holds for the other readings too", "[agent]") {
   check_same("architectures/experiments/exp09.yaml",
              {"world.distance=manhattan", "codelets.learner.params.terminal=proper",
               "codelets.features.params.drive_mode=absolute"});
+}
+
+// The fused loop takes each parameter from the codelet built with it: constants other than
+// the defaults (the reward's weights, the liking's scale, the exploration scale, a decay
+// length of its own) reach both sides, so the equality still holds. A loop that re-derived
+// them, or ignored one, would train another model and fail here.
+TEST_CASE("the equality holds with constants other than the defaults", "[agent]") {
+  check_same("architectures/experiments/exp10.yaml",
+             {"codelets.reward.params.want_weight=1.5", "codelets.reward.params.like_weight=0.25",
+              "codelets.liking.params.scale=2", "codelets.select.params.epsilon_scale=0.5",
+              "codelets.select.params.decay_episodes=60", "world.energy.homeostasis=25"});
+  check_same("architectures/experiments/exp04.yaml",
+             {"codelets.select.params.epsilon_scale=3", "codelets.learner.params.gamma=0.8",
+              "codelets.learner.params.alpha=0.001"});
+}
+
+TEST_CASE("the fused loop refuses a graph it does not replicate, saying why", "[agent]") {
+  const auto refuse = [](const std::string& file, std::vector<std::string> overrides,
+                         const std::string& why) {
+    const Architecture arch = load_architecture(testing::source_path(file), overrides);
+    auto mind = build_mind(arch, 7);
+    CHECK_THROWS_WITH(experiment::fused_config_from(*mind), Catch::Matchers::Contains(why));
+  };
+  refuse("architectures/experiments/exp04.yaml", {"codelets.learner.params.init=zero"},
+         "no zero init");
+  refuse("architectures/extensions/m2_distress_learning.yaml", {}, "no parameters fed by memories");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Hull's drive (spec sections 2 and 5): the drive D that a need gives rise to, and the need
+// Hull's drive (docs/model.md section 5): the drive D that a need gives rise to, and the need
 // it is computed for. Written once: drive.homeostatic, drive.need and the fused benchmark
 // loop call these. The homeostatic level is the world's (its need's `homeostasis`), never a
 // second copy, so `--set world.energy.homeostasis=25` moves the drive, the features and the
@@ -11,7 +11,7 @@
 
 namespace mindgraph::motivation {
 
-/// D = level - homeostasis: negative below the homeostatic level, positive above (the spec's
+/// D = level - homeostasis: negative below the homeostatic level, positive above (docs/model.md's
 /// survival drive D1 = S_b - 30).
 inline double drive(double level, double homeostasis) { return level - homeostasis; }
 

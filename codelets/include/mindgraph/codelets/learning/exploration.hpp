@@ -1,5 +1,5 @@
 #pragma once
-// Action selection over Q(s, .) (spec section 6): greedy, epsilon-greedy, and the linear
+// Action selection over Q(s, .) (docs/model.md section 8): greedy, epsilon-greedy, and the linear
 // epsilon schedule. Written once: action.epsilon_greedy, the run protocol's test phase
 // (greedy) and the fused benchmark loop call these, so both sides of `mindgraph bench` draw
 // the same random numbers in the same order.
@@ -44,7 +44,7 @@ struct EpsilonSchedule {
 };
 
 /// The number of episodes epsilon decays over: `decay_episodes` when it is > 0, else the
-/// episodes the run plans (the spec's 1 / total_episodes). 0 or less: epsilon stays.
+/// episodes the run plans (docs/model.md's 1 / total_episodes). 0 or less: epsilon stays.
 inline long decay_length(long decay_episodes, long planned_episodes) {
   return decay_episodes > 0 ? decay_episodes : planned_episodes;
 }

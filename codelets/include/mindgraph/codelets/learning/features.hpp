@@ -1,13 +1,13 @@
 #pragma once
-// The learner's state features f(s) (spec section 6). The order is fixed, and it fixes the
+// The learner's state features f(s) (docs/model.md section 7). The order is fixed, and it fixes the
 // columns of the weight files:
-//   1. the drives D1..Dn, one per drive input (the spec's world: D1 only), signed or absolute
+//   1. the drives D1..Dn, one per drive input (docs/model.md's world: D1 only), signed or absolute
 //   2. MinDist, the distance to the nearest station
 //   3. Up, Down, Left, Right, the direction bits toward the nearest station
 //   4. See<name> for each station, in station order (SeeA..SeeD)
 //   5. one-hot Y: Y0..Y(height-1)
 //   6. one-hot X: X0..X(width-1)
-// Each group can be switched off; the spec's world gives 50 features, 46 without See bits
+// Each group can be switched off; docs/model.md's world gives 50 features, 46 without See bits
 // (the layout of the published M1 weights).
 //
 // Written once: write_features() is the definition; learning.grid_features calls it on its

@@ -1,6 +1,6 @@
 #pragma once
-// The linear Q-learner's mathematics (spec section 6): Q(s, a) = w_a . f(s) with one weight
-// row per action and the TD(0) Q-learning update. Written once: learning.linear_q and
+// The linear Q-learner's mathematics (docs/model.md section 8): Q(s, a) = w_a . f(s) with one
+// weight row per action and the TD(0) Q-learning update. Written once: learning.linear_q and
 // action.epsilon_greedy call it, and so does the fused benchmark loop (experiment/), so both
 // sides of `mindgraph bench` run the same code. Nothing here knows a world. Allocation-free
 // per step. (Selection and the epsilon schedule: exploration.hpp.)
@@ -10,7 +10,7 @@
 // skips features that are exactly 0: for finite weights, adding w * 0.0 (= +-0.0) to the sum
 // never changes it, so the result is bit-identical to the plain dense loop; only a weight
 // that is already inf or NaN (a diverged run) would differ. q_values gives the same bits for
-// all actions at once from a list of the non-zero features (about 10 of the spec's 50),
+// all actions at once from a list of the non-zero features (about 10 of docs/model.md's 50),
 // roughly twice as fast as five dense loops. td_update skips zeros the same way.
 #include <Eigen/Core>
 #include <vector>
@@ -44,7 +44,7 @@ inline double q_value(const Weights& w, int action, const double* f) {
 }
 
 /// The non-zero entries of a feature vector, in feature order: `count` indices, ascending.
-/// The kernels below that take one visit only these: the spec's 50 features have about 10
+/// The kernels below that take one visit only these: docs/model.md's 50 features have about 10
 /// non-zero ones. A view: the indices live in a Support or in a feature_support memory.
 struct SupportView {
   const int* index = nullptr;

@@ -1,5 +1,5 @@
 #pragma once
-// M2's liking (spec section 5): the fixed hedonic value L_j of a station. Written once:
+// M2's liking (docs/model.md section 6): the fixed hedonic value L_j of a station. Written once:
 // liking.station_pleasure and the fused benchmark loop call it.
 #include "mindgraph/grid/world.hpp"
 

@@ -6,7 +6,8 @@ packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev
   libboost-dev libboost-graph-dev libeigen3-dev libyaml-cpp-dev
   catch2 libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy python3-yaml graphviz
+  python3 python3-matplotlib python3-numpy python3-yaml python3-pytest graphviz
+  slurm-wlm
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -30,3 +30,15 @@ if(EXISTS /usr/bin/python3)
 else()
   message(STATUS "report tests not registered: /usr/bin/python3 not found")
 endif()
+
+# cli/report/mgreport/variants.py (a sweep's runs by grid variant): pytest, with Debian's interpreter
+# (python3-pytest; .ci/install-deps.sh installs it).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME report.variants
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_variants.py)
+  set_tests_properties(report.variants PROPERTIES
+    ENVIRONMENT "MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mplconfig"
+    TIMEOUT 600
+    LABELS "report;python")
+endif()

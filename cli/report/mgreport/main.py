@@ -13,7 +13,7 @@ import sys
 import time
 import traceback
 
-from . import findings, graphs, groups as groups_mod, page, tables
+from . import findings, graphs, groups as groups_mod, page, tables, variants
 from .common import EXIT_INPUT, ReportError, write_text_atomic
 from .runs import CONTRACT_FILES, load_run
 
@@ -217,7 +217,12 @@ def write_all(args, st, t0):
     index = os.path.join(out_root, "index.html")
     ctx = dict(st, out_root=out_root, args=args, formats=args.formats,
                elapsed=time.time() - t0)
-    write_text_atomic(index, page.build_html(ctx))
+    html = page.build_html(ctx)
+    try:  # a sweep's grid variants (sweep.json), compared in a section of their own
+        html = variants.add_to_page(html, args.paths, out_root, args.formats)
+    except variants.VariantError as e:
+        raise ReportError(str(e)) from None
+    write_text_atomic(index, html)
     return index
 
 

@@ -26,7 +26,12 @@ nlohmann::ordered_json value_json(const ParamValue& v) {
   return std::visit([](const auto& x) { return nlohmann::ordered_json(x); }, v);
 }
 
+/// The hash of a weight file's bytes. Only a regular file of a sane size is read (not
+/// /dev/zero, not a FIFO): anything else is refused by the weight reader, which names it.
 std::string file_digest(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (64u << 20) || ec)
+    return hex_digest(fnv1a64("unreadable:" + path));
   std::ifstream in(path, std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return hex_digest(fnv1a64(bytes));

@@ -77,10 +77,10 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
   j["architecture"] = yaml_to_json(arch.document);
   return j;
 }
-const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
-                                "train_station_visits.csv", "test.csv", "test_trace.csv",
-                                "train_record.csv", "test_record.csv",
-                                "weights_last.csv", "weights_best.csv", kCheckpointFile};
+const char* const kOutputs[] = {
+    "run.json",         "train.csv",        "train_visits.csv", "train_station_visits.csv",
+    "test.csv",         "test_trace.csv",   "train_record.csv", "test_record.csv",
+    "weights_last.csv", "weights_best.csv", kCheckpointFile};
 
 /// "<file>.tmp" of an output file or the checkpoint, left by a run killed while writing it.
 void remove_stale_temporaries(const fs::path& out) {
@@ -299,7 +299,8 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
         fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
                     "architecture file or mindgraph changed since the sweep was planned)",
                     summary.out_dir, req.expected_config_hash, identity.hash),
-        "the sweep planned again (run the same mindgraph sweep command)", {}});
+        "the sweep planned again (run the same mindgraph sweep command)",
+        {}});
   const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
   if (verdict == FolderVerdict::Skip) {
     summary.completed = true;
@@ -495,8 +496,8 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
       try {
         write_json(guard.run_json, guard.info);
       } catch (const std::exception& also) {
-        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n",
-                   guard.run_json, also.what());
+        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n", guard.run_json,
+                   also.what());
       }
     }
     throw;

@@ -38,7 +38,8 @@ std::string read_fd(int fd) {
   std::string text;
   char buffer[512];
   if (lseek(fd, 0, SEEK_SET) < 0) return text;
-  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;)
+    text.append(buffer, static_cast<std::size_t>(n));
   return text;
 }
 
@@ -111,7 +112,8 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
       }
       // The previous holder removes the file when it releases the lock: a lock taken on a
       // file that is no longer at its path locks nothing. Try again on the new file.
-      struct stat held {}, at_path {};
+      struct stat held {
+      }, at_path{};
       if (fstat(fd_, &held) == 0 && ::stat(file.c_str(), &at_path) == 0 &&
           held.st_ino == at_path.st_ino && held.st_dev == at_path.st_dev)
         break;

@@ -39,7 +39,9 @@ void check_line(const std::string& flag, const std::string& value) {
     throw flag_error(flag, "'" + value + "' holds a line break", "one line");
 }
 
-fs::path slurm_dir(const std::string& out) { return fs::absolute(out).lexically_normal() / "slurm"; }
+fs::path slurm_dir(const std::string& out) {
+  return fs::absolute(out).lexically_normal() / "slurm";
+}
 
 std::string now_utc() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -104,8 +106,7 @@ std::string slurm_script(const SweepPlan& plan, const std::vector<std::size_t>& 
       throw flag_error("--sbatch-arg", "'" + arg + "' is not an sbatch option",
                        "an option as sbatch takes it, e.g. --sbatch-arg=--qos=low");
   }
-  if (o.cpus_per_task == 0)
-    throw flag_error("--cpus-per-task", "0 CPUs per task", "a number >= 1");
+  if (o.cpus_per_task == 0) throw flag_error("--cpus-per-task", "0 CPUs per task", "a number >= 1");
   if (o.program.empty()) throw flag_error("--slurm", "no mindgraph program to run", "its path");
   const fs::path out = fs::absolute(plan.out).lexically_normal();
   std::string s = "#!/bin/bash\n";
@@ -146,8 +147,9 @@ SlurmSubmission submit_to_slurm(const SweepPlan& plan, const std::vector<std::si
     throw flag_error("--slurm", "sbatch is not on PATH",
                      "a machine with the Slurm client commands (or --dry-run to see the script)");
   if (result.exit_code != 0)
-    throw flag_error("sbatch", fmt::format("sbatch refused the job (exit {}): {}", result.exit_code,
-                                           result.err.empty() ? result.out : result.err),
+    throw flag_error("sbatch",
+                     fmt::format("sbatch refused the job (exit {}): {}", result.exit_code,
+                                 result.err.empty() ? result.out : result.err),
                      "options the cluster accepts (--partition, --time, --sbatch-arg)");
   s.job_id = result.out.substr(0, result.out.find_first_of(";\n"));
   if (s.job_id.empty() || s.job_id.find_first_not_of("0123456789") != std::string::npos)
@@ -177,7 +179,8 @@ SlurmTaskStates slurm_task_states(const std::string& out) {
   for (const auto& job : jobs) {  // oldest first: a later job's state of a run wins
     std::map<std::size_t, std::string> states;
     if (!sacct_missing) {
-      const auto r = detail::run_program({"sacct", "-n", "-P", "-X", "-j", job, "-o", "JobID,State"});
+      const auto r =
+          detail::run_program({"sacct", "-n", "-P", "-X", "-j", job, "-o", "JobID,State"});
       if (!r.found) {
         sacct_missing = true;
       } else if (r.exit_code != 0) {

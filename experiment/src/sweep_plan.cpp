@@ -128,7 +128,8 @@ std::vector<std::size_t> SweepPlan::pending() const {
 
 GridAxis parse_grid_axis(const std::string& text) {
   const auto eq = text.find('=');
-  const std::string expected = "KEY=V1,V2[,...], KEY a --set path (e.g. codelets.learner.params.alpha=0.001,0.01)";
+  const std::string expected =
+      "KEY=V1,V2[,...], KEY a --set path (e.g. codelets.learner.params.alpha=0.001,0.01)";
   if (eq == std::string::npos || eq == 0)
     throw InputError(flag_error("--grid", "'" + text + "' has no KEY=", expected));
   GridAxis axis;
@@ -140,8 +141,7 @@ GridAxis parse_grid_axis(const std::string& text) {
   axis.values = split_values(text.substr(eq + 1));
   for (const auto& v : axis.values)
     if (v.empty())
-      throw InputError(
-          flag_error("--grid", "'" + text + "' has an empty value", expected));
+      throw InputError(flag_error("--grid", "'" + text + "' has an empty value", expected));
   return axis;
 }
 
@@ -162,7 +162,8 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
                                   "a comma-separated list of whole numbers, e.g. 42,11,37"));
     seeds.push_back(v);
   }
-  if (seeds.empty()) throw InputError(flag_error("--seeds", "no seeds given", "e.g. --seeds 42,11"));
+  if (seeds.empty())
+    throw InputError(flag_error("--seeds", "no seeds given", "e.g. --seeds 42,11"));
   return seeds;
 }
 
@@ -223,8 +224,8 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
         throw InputError(flag_error("--grid", "'" + axis.key + "' is given by two --grid flags",
                                     "each key once, with all its values: --grid KEY=V1,V2"));
       if (keys.count(axis.key))
-        throw InputError(flag_error("--grid", "'" + axis.key + "' is given by --set and --grid",
-                                    "one of them"));
+        throw InputError(
+            flag_error("--grid", "'" + axis.key + "' is given by --set and --grid", "one of them"));
       std::vector<std::string> values;
       std::set<std::string> seen;
       for (const auto& v : axis.values) {
@@ -289,9 +290,9 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
         run.request.out_dir = (fs::path(spec.out) / run.folder).string();
         run.request.expected_config_hash = run.config_hash;
         if (const auto it = by_hash.find(run.config_hash); it != by_hash.end()) {
-          plan.warnings.push_back(fmt::format("{} is the same run as {} (config_hash {}): it runs once",
-                                              run.folder, plan.runs[it->second].folder,
-                                              run.config_hash));
+          plan.warnings.push_back(
+              fmt::format("{} is the same run as {} (config_hash {}): it runs once", run.folder,
+                          plan.runs[it->second].folder, run.config_hash));
           continue;
         }
         run.index = plan.runs.size();
@@ -359,12 +360,12 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
     const auto space = fs::space(existing, ec);
     if (!ec && static_cast<double>(space.available) < plan.total.disk_bytes)
-      throw InputError(flag_error(
-          spec.out,
-          fmt::format("the sweep writes ~{:.1f} GiB but '{}' has {:.1f} GiB free",
-                      plan.total.disk_bytes / (1u << 30), spec.out,
-                      static_cast<double>(space.available) / (1u << 30)),
-          "fewer runs, episodes or steps, another --out, or --force"));
+      throw InputError(
+          flag_error(spec.out,
+                     fmt::format("the sweep writes ~{:.1f} GiB but '{}' has {:.1f} GiB free",
+                                 plan.total.disk_bytes / (1u << 30), spec.out,
+                                 static_cast<double>(space.available) / (1u << 30)),
+                     "fewer runs, episodes or steps, another --out, or --force"));
   }
 
   std::string hashed;
@@ -378,9 +379,9 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
 namespace mindgraph::experiment {
 
 std::string plan_text(const SweepPlan& plan) {
-  std::string text = fmt::format("plan {}: {} runs into {} ({} to run: {})\n", plan.plan_hash,
-                                 plan.runs.size(), plan.out, plan.pending().size(),
-                                 describe(plan.total));
+  std::string text =
+      fmt::format("plan {}: {} runs into {} ({} to run: {})\n", plan.plan_hash, plan.runs.size(),
+                  plan.out, plan.pending().size(), describe(plan.total));
   for (const auto& r : plan.runs)
     text += fmt::format("  {:>3} {}  config_hash {}  {}\n", r.index, r.folder, r.config_hash,
                         r.complete ? "complete" : "to run");

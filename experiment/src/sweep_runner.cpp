@@ -51,8 +51,10 @@ int run_sweep(const SweepPlan& plan, unsigned jobs, std::ostream& out, std::ostr
         if (stop.load()) break;
         try {
           const auto summary = execute_run(requests[i], &stop);
-          if (summary.interrupted) ++interrupted;
-          else ++done;
+          if (summary.interrupted)
+            ++interrupted;
+          else
+            ++done;
           std::lock_guard lock(print_mutex);
           out << summary_line(summary) << std::endl;
         } catch (...) {

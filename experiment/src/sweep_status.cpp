@@ -15,11 +15,16 @@ namespace fs = std::filesystem;
 
 const char* run_state_name(RunState state) {
   switch (state) {
-    case RunState::Complete: return "complete";
-    case RunState::Running: return "running";
-    case RunState::Interrupted: return "interrupted";
-    case RunState::Failed: return "failed";
-    case RunState::Pending: return "pending";
+    case RunState::Complete:
+      return "complete";
+    case RunState::Running:
+      return "running";
+    case RunState::Interrupted:
+      return "interrupted";
+    case RunState::Failed:
+      return "failed";
+    case RunState::Pending:
+      return "pending";
   }
   return "pending";
 }
@@ -58,9 +63,8 @@ RunStatusLine folder_state(const PlannedRun& run) {
   } else {
     line.state = RunState::Interrupted;
     std::error_code ec;
-    line.detail = fs::exists(checkpoint_path(dir), ec)
-                      ? "continues from its checkpoint"
-                      : "no checkpoint: starts over";
+    line.detail = fs::exists(checkpoint_path(dir), ec) ? "continues from its checkpoint"
+                                                       : "no checkpoint: starts over";
   }
   return line;
 }
@@ -68,7 +72,7 @@ RunStatusLine folder_state(const PlannedRun& run) {
 /// Slurm's word on a run the folder does not show as complete or running.
 void apply_slurm(RunStatusLine& line, const std::string& state) {
   line.slurm = state;
-  static const std::set<std::string> kFailed = {"FAILED",  "TIMEOUT",   "OUT_OF_MEMORY",
+  static const std::set<std::string> kFailed = {"FAILED",    "TIMEOUT",   "OUT_OF_MEMORY",
                                                 "NODE_FAIL", "BOOT_FAIL", "DEADLINE"};
   if (line.state == RunState::Complete || line.state == RunState::Running) return;
   if (state == "RUNNING" || state == "COMPLETING" || state == "CONFIGURING") {
@@ -95,11 +99,21 @@ SweepStatus sweep_status(const std::string& out) {
     if (const auto it = status.slurm.state.find(run.index); it != status.slurm.state.end())
       apply_slurm(line, it->second);
     switch (line.state) {
-      case RunState::Complete: ++status.complete; break;
-      case RunState::Running: ++status.running; break;
-      case RunState::Interrupted: ++status.interrupted; break;
-      case RunState::Failed: ++status.failed; break;
-      case RunState::Pending: ++status.pending; break;
+      case RunState::Complete:
+        ++status.complete;
+        break;
+      case RunState::Running:
+        ++status.running;
+        break;
+      case RunState::Interrupted:
+        ++status.interrupted;
+        break;
+      case RunState::Failed:
+        ++status.failed;
+        break;
+      case RunState::Pending:
+        ++status.pending;
+        break;
     }
     status.runs.push_back(std::move(line));
   }
@@ -107,9 +121,9 @@ SweepStatus sweep_status(const std::string& out) {
 }
 
 std::string status_text(const SweepStatus& s) {
-  std::string text = fmt::format(
-      "{}: {} runs: {} complete, {} running, {} interrupted, {} failed, {} pending\n", s.out,
-      s.total(), s.complete, s.running, s.interrupted, s.failed, s.pending);
+  std::string text =
+      fmt::format("{}: {} runs: {} complete, {} running, {} interrupted, {} failed, {} pending\n",
+                  s.out, s.total(), s.complete, s.running, s.interrupted, s.failed, s.pending);
   for (const auto& line : s.runs) {
     if (line.state == RunState::Complete) continue;
     text += fmt::format("  {:<11} {:>3} {}", run_state_name(line.state), line.index, line.folder);
@@ -147,7 +161,8 @@ nlohmann::ordered_json status_json(const SweepStatus& s) {
     r["folder"] = line.folder;
     r["state"] = run_state_name(line.state);
     r["detail"] = line.detail;
-    r["slurm"] = line.slurm.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(line.slurm);
+    r["slurm"] =
+        line.slurm.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(line.slurm);
     runs.push_back(std::move(r));
   }
   j["runs"] = std::move(runs);

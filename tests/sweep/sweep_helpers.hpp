@@ -10,8 +10,8 @@ namespace mindgraph::sweep_test {
 using namespace mindgraph::robustness;
 
 inline std::vector<std::string> tiny() {
-  return {"--episodes", "30", "--max-steps", "200", "--test-episodes", "2", "--test-max-steps",
-          "200"};
+  return {"--episodes",      "30", "--max-steps",      "200",
+          "--test-episodes", "2",  "--test-max-steps", "200"};
 }
 
 inline std::string arch(const std::string& name) {

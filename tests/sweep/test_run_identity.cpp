@@ -93,11 +93,14 @@ TEST_CASE("identity: a folder's verdict", "[sweep][identity]") {
   const auto other = identity(31);
   const auto text = refusal(root / "done", other);
   INFO(text);
-  CHECK(contains(text, "'" + (root / "done").string() + "' holds a complete run of another "
-                       "configuration (config_hash " + id.hash + " there, " + other.hash +
-                       " here): run.episodes: 30 there, 31 here"));
+  CHECK(contains(text, "'" + (root / "done").string() +
+                           "' holds a complete run of another "
+                           "configuration (config_hash " +
+                           id.hash + " there, " + other.hash +
+                           " here): run.episodes: 30 there, 31 here"));
   CHECK(contains(text, "or --force to replace it"));
-  CHECK(contains(refusal(root / "half", other), "holds an interrupted run of another configuration"));
+  CHECK(
+      contains(refusal(root / "half", other), "holds an interrupted run of another configuration"));
   CHECK(experiment::check_folder((root / "done").string(), other, true) == FolderVerdict::Replace);
 
   // Evaluate into a training run's folder.
@@ -107,7 +110,8 @@ TEST_CASE("identity: a folder's verdict", "[sweep][identity]") {
   // run.json of an older mindgraph, or not JSON.
   fs::create_directories(root / "old");
   write_text(root / "old" / "run.json", R"({"completed": true})");
-  CHECK(contains(refusal(root / "old", id), "without a config_hash (written by an older mindgraph)"));
+  CHECK(
+      contains(refusal(root / "old", id), "without a config_hash (written by an older mindgraph)"));
   fs::create_directories(root / "junk");
   write_text(root / "junk" / "run.json", "not json");
   CHECK(contains(refusal(root / "junk", id), "not mindgraph's"));
@@ -140,8 +144,9 @@ TEST_CASE("identity: run skips its own complete folder, refuses another configur
   const auto refused = mg(other, root / "refused.log");
   INFO(refused.output);
   CHECK(refused.code == 2);
-  CHECK(contains(refused.output, "'" + out.string() + "' holds a complete run of another "
-                                 "configuration"));
+  CHECK(contains(refused.output, "'" + out.string() +
+                                     "' holds a complete run of another "
+                                     "configuration"));
   CHECK(contains(refused.output, "architecture world.metabolism: \"slow\" there, \"fast\" here"));
   CHECK(fs::last_write_time(out / "train.csv") == before);
 
@@ -164,9 +169,9 @@ TEST_CASE("identity: evaluate --out into a training folder is refused unless --f
   const auto a = mg({"run", arch("exp01"), "--quiet", "--out", out.string()}, root / "a.log");
   REQUIRE(a.code == 0);
   fs::copy_file(out / "weights_last.csv", root / "w.csv");
-  const std::vector<std::string> eval = {"evaluate", arch("exp01"), "--weights",
-                                         (root / "w.csv").string(), "--out", out.string(),
-                                         "--test-episodes", "2"};
+  const std::vector<std::string> eval = {
+      "evaluate", arch("exp01"), "--weights",       (root / "w.csv").string(),
+      "--out",    out.string(),  "--test-episodes", "2"};
   const auto refused = mg(eval, root / "refused.log", false);
   INFO(refused.output);
   CHECK(refused.code == 2);
@@ -186,20 +191,21 @@ TEST_CASE("identity: a sweep with changed settings refuses before any run", "[sw
   const auto root = scratch_dir("identity_sweep");
   const auto out = root / "sweep";
   const std::vector<std::string> sweep = {"sweep", arch("exp01"), arch("exp02"), "--seeds",
-                                          "42,11", "--out", out.string()};
+                                          "42,11", "--out",       out.string()};
   const auto a = mg(sweep, root / "a.log");
   INFO(a.output);
   REQUIRE(a.code == 0);
   const auto before = fs::last_write_time(out / "EXP02" / "seed11" / "train.csv");
   auto changed = sweep;
-  changed.insert(changed.end(), {"--episodes", "31", "--max-steps", "200", "--test-episodes",
-                                 "2", "--test-max-steps", "200"});
+  changed.insert(changed.end(), {"--episodes", "31", "--max-steps", "200", "--test-episodes", "2",
+                                 "--test-max-steps", "200"});
   const auto b = mg(changed, root / "b.log", false);
   INFO(b.output);
   CHECK(b.code == 2);
   for (const char* folder : {"EXP01/seed42", "EXP01/seed11", "EXP02/seed42", "EXP02/seed11"})
-    CHECK(contains(b.output, "'" + (out / folder).string() + "' holds a complete run of another "
-                             "configuration"));
+    CHECK(contains(b.output, "'" + (out / folder).string() +
+                                 "' holds a complete run of another "
+                                 "configuration"));
   CHECK(contains(b.output, "run.episodes: 30 there, 31 here"));
   CHECK_FALSE(contains(b.output, "runs done"));
   CHECK(fs::last_write_time(out / "EXP02" / "seed11" / "train.csv") == before);
@@ -219,8 +225,8 @@ TEST_CASE("identity: an interrupted folder of another configuration is not resum
   REQUIRE(wait_for(pid) == 130);
   REQUIRE(fs::exists(dir / "checkpoint.bin"));
   CHECK(run_json(dir)["completed"] == false);
-  const auto b = mg({"sweep", arch("exp01"), "--seeds", "42", "--out", out.string()},
-                    root / "b.log");
+  const auto b =
+      mg({"sweep", arch("exp01"), "--seeds", "42", "--out", out.string()}, root / "b.log");
   INFO(b.output);
   CHECK(b.code == 2);
   CHECK(contains(b.output, "holds an interrupted run of another configuration"));

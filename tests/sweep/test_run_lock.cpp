@@ -3,10 +3,10 @@
 // with "in use by PID N on HOST" (exit 2 from the program); a dead writer's lock is taken
 // over; the file goes when the lock is released, and a finished folder holds only the
 // run's files.
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <thread>
 
 #include "mindgraph/diagnostics.hpp"
@@ -148,15 +148,15 @@ TEST_CASE("lock: two programs into one --out; a killed writer's folder is taken 
                          root / "second.log", false);
   INFO(second.output);
   CHECK(second.code == 2);
-  CHECK(contains(second.output, "'" + out.string() + "' is in use by PID " +
-                                    std::to_string(first) + " on " + this_host()));
+  CHECK(contains(second.output, "'" + out.string() + "' is in use by PID " + std::to_string(first) +
+                                    " on " + this_host()));
   // Killed: the kernel drops its lock; the file stays, stale, and the next writer takes it
   // over (here a short run replacing the interrupted one: --force).
   kill(first, SIGKILL);
   CHECK(wait_for(first) == 128 + SIGKILL);
   REQUIRE(fs::exists(out / "run.lock"));
-  const auto next = mg({"run", arch("exp01"), "--quiet", "--force", "--out", out.string()},
-                       root / "next.log");
+  const auto next =
+      mg({"run", arch("exp01"), "--quiet", "--force", "--out", out.string()}, root / "next.log");
   INFO(next.output);
   CHECK(next.code == 0);
   CHECK(contains(next.output, "note: " + out.string() + " was locked by PID " +

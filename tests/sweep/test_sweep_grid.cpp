@@ -46,15 +46,15 @@ TEST_CASE("grid: --grid and --seeds text", "[sweep][grid]") {
   CHECK(a.values == std::vector<std::string>{"0.001", "0.01"});
   CHECK(ex::parse_grid_axis("k=[1,2],[3],'a,b'").values ==
         std::vector<std::string>{"[1,2]", "[3]", "'a,b'"});
-  CHECK(contains(error_of([] { ex::parse_grid_axis("alpha"); }), "--grid: error: 'alpha' has no KEY="));
+  CHECK(contains(error_of([] { ex::parse_grid_axis("alpha"); }),
+                 "--grid: error: 'alpha' has no KEY="));
   CHECK(contains(error_of([] { ex::parse_grid_axis("a=1,,2"); }), "has an empty value"));
   CHECK(contains(error_of([] { ex::parse_grid_axis("a b=1"); }), "is not a --set path"));
   CHECK(ex::parse_seeds("42,11") == std::vector<std::uint64_t>{42, 11});
   CHECK(contains(error_of([] { ex::parse_seeds("42,x"); }), "--seeds: error: seed 'x'"));
 }
 
-TEST_CASE("grid: labels are path-safe, with a short hash when changed or long",
-          "[sweep][grid]") {
+TEST_CASE("grid: labels are path-safe, with a short hash when changed or long", "[sweep][grid]") {
   CHECK(ex::path_safe_label("alpha=0.0003,metabolism=fast") == "alpha=0.0003,metabolism=fast");
   const auto slash = ex::path_safe_label("mode=a/b");
   CHECK(slash.rfind("mode=a_b-", 0) == 0);
@@ -68,10 +68,9 @@ TEST_CASE("grid: labels are path-safe, with a short hash when changed or long",
 
 TEST_CASE("grid: the plan is files x variants x seeds with readable folders", "[sweep][grid]") {
   const auto root = scratch_dir("grid_plan");
-  const auto plan = ex::plan_sweep(
-      spec_of(root / "out", {arch("exp01"), arch("exp02")},
-              {"codelets.learner.params.alpha=0.001,0.01", "world.metabolism=slow,fast"},
-              {42, 11}));
+  const auto plan = ex::plan_sweep(spec_of(
+      root / "out", {arch("exp01"), arch("exp02")},
+      {"codelets.learner.params.alpha=0.001,0.01", "world.metabolism=slow,fast"}, {42, 11}));
   REQUIRE(plan.runs.size() == 16);
   CHECK(plan.grid[0].alias == "alpha");
   CHECK(plan.grid[1].alias == "metabolism");
@@ -81,8 +80,8 @@ TEST_CASE("grid: the plan is files x variants x seeds with readable folders", "[
   CHECK(plan.runs[4].folder == "EXP01/alpha=0.01,metabolism=slow/seed42");
   CHECK(plan.runs[8].folder == "EXP02/alpha=0.001,metabolism=slow/seed42");
   CHECK(plan.runs[5].values ==
-        std::vector<std::pair<std::string, std::string>>{
-            {"codelets.learner.params.alpha", "0.01"}, {"world.metabolism", "slow"}});
+        std::vector<std::pair<std::string, std::string>>{{"codelets.learner.params.alpha", "0.01"},
+                                                         {"world.metabolism", "slow"}});
   std::set<std::string> hashes;
   for (const auto& r : plan.runs) {
     CHECK(r.index == static_cast<std::size_t>(&r - plan.runs.data()));
@@ -110,10 +109,11 @@ TEST_CASE("grid: aliases tell keys with the same last part apart", "[sweep][grid
 
 TEST_CASE("grid: duplicates are dropped with a warning", "[sweep][grid]") {
   const auto root = scratch_dir("grid_duplicates");
-  const std::string again = source_path("architectures/experiments/../experiments/exp01.yaml").string();
-  const auto plan = ex::plan_sweep(spec_of(root / "out", {arch("exp01"), again},
-                                           {"codelets.learner.params.alpha=0.001,0.001,1e-3"},
-                                           {42, 42}));
+  const std::string again =
+      source_path("architectures/experiments/../experiments/exp01.yaml").string();
+  const auto plan =
+      ex::plan_sweep(spec_of(root / "out", {arch("exp01"), again},
+                             {"codelets.learner.params.alpha=0.001,0.001,1e-3"}, {42, 42}));
   REQUIRE(plan.runs.size() == 1);
   const auto& w = plan.warnings;
   REQUIRE(w.size() == 4);
@@ -140,9 +140,9 @@ TEST_CASE("grid: two configurations in one folder are refused before anything is
   CHECK(contains(text, published));
   CHECK_FALSE(fs::exists(root / "out"));
   // Through the program: exit 2, nothing run.
-  const auto r = mg({"sweep", arch("exp01"), published, "--seeds", "42", "--out",
-                     (root / "cli").string()},
-                    root / "cli.log");
+  const auto r =
+      mg({"sweep", arch("exp01"), published, "--seeds", "42", "--out", (root / "cli").string()},
+         root / "cli.log");
   CHECK(r.code == 2);
   CHECK(contains(r.output, "two runs of different configurations map to this folder"));
   CHECK_FALSE(fs::exists(root / "cli"));
@@ -151,14 +151,16 @@ TEST_CASE("grid: two configurations in one folder are refused before anything is
 TEST_CASE("grid: bad grids are refused", "[sweep][grid]") {
   const auto root = scratch_dir("grid_bad");
   const auto twice = error_of([&] {
-    ex::plan_sweep(spec_of(root / "out", {arch("exp01")}, {"world.metabolism=slow", "world.metabolism=fast"}, {42}));
+    ex::plan_sweep(spec_of(root / "out", {arch("exp01")},
+                           {"world.metabolism=slow", "world.metabolism=fast"}, {42}));
   });
   CHECK(contains(twice, "'world.metabolism' is given by two --grid flags"));
   auto spec = spec_of(root / "out", {arch("exp01")}, {"world.metabolism=slow"}, {42});
   spec.base.overrides = {"world.metabolism=fast"};
   CHECK(contains(error_of([&] { ex::plan_sweep(spec); }), "is given by --set and --grid"));
   const auto bad_value = error_of([&] {
-    ex::plan_sweep(spec_of(root / "out", {arch("exp01")}, {"codelets.learner.params.alpha=abc"}, {42}));
+    ex::plan_sweep(
+        spec_of(root / "out", {arch("exp01")}, {"codelets.learner.params.alpha=abc"}, {42}));
   });
   CHECK(contains(bad_value, "the sweep's run alpha=abc seed 42 is not valid"));
   CHECK(contains(bad_value, "parameter 'alpha'"));
@@ -213,9 +215,9 @@ TEST_CASE("grid: a grid sweep, then each run again as a task, gives the same fil
           "[sweep][grid]") {
   const auto root = scratch_dir("grid_tasks");
   const auto local = root / "local";
-  const std::vector<std::string> sweep = {"sweep", arch("exp01"), "--seeds", "42,11", "--grid",
-                                          "world.metabolism=slow,fast", "--jobs", "2",
-                                          "--out", local.string()};
+  const std::vector<std::string> sweep = {
+      "sweep",  arch("exp01"), "--seeds", "42,11",       "--grid", "world.metabolism=slow,fast",
+      "--jobs", "2",           "--out",   local.string()};
   const auto a = mg(sweep, root / "a.log");
   INFO(a.output);
   REQUIRE(a.code == 0);
@@ -231,9 +233,9 @@ TEST_CASE("grid: a grid sweep, then each run again as a task, gives the same fil
   fs::copy_file(local / "sweep.json", tasks / "sweep.json");
   const auto plan_hash = nlohmann::json::parse(read_text(local / "sweep.json"))["plan_hash"];
   for (int i = 0; i < 4; ++i) {
-    const auto t = mg({"sweep", "--task", std::to_string(i), "--plan-hash", plan_hash,
-                       tasks.string()},
-                      root / "task.log", false);
+    const auto t =
+        mg({"sweep", "--task", std::to_string(i), "--plan-hash", plan_hash, tasks.string()},
+           root / "task.log", false);
     INFO(t.output);
     REQUIRE(t.code == 0);
   }
@@ -242,8 +244,7 @@ TEST_CASE("grid: a grid sweep, then each run again as a task, gives the same fil
     INFO(folder);
     CHECK(folder_contents(local / folder) == folder_contents(tasks / folder));
   }
-  const auto wrong = mg({"sweep", "--task", "0", "--plan-hash", "0123456789abcdef",
-                         tasks.string()},
+  const auto wrong = mg({"sweep", "--task", "0", "--plan-hash", "0123456789abcdef", tasks.string()},
                         root / "wrong.log", false);
   CHECK(wrong.code == 2);
   CHECK(contains(wrong.output, "this task was submitted for plan 0123456789abcdef"));

@@ -1,8 +1,9 @@
 // The Slurm job-array script (docs/sweeps.md): one array task per run still to do, each
 // running `mindgraph sweep --task I --plan-hash H OUT`; --dry-run prints it and the plan and
 // writes nothing; a missing sbatch is exit 2. (The real cluster: slurm_cluster.sh.)
-#include <catch2/catch.hpp>
 #include <stdlib.h>
+
+#include <catch2/catch.hpp>
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/slurm.hpp"
@@ -21,11 +22,11 @@ TEST_CASE("slurm: array specs", "[sweep][slurm]") {
 TEST_CASE("slurm: the script and --dry-run", "[sweep][slurm]") {
   const auto root = scratch_dir("slurm_script");
   const auto out = root / "out";
-  const auto r = mg({"sweep", arch("exp01"), arch("exp02"), "--seeds", "42,11", "--out",
-                     out.string(), "--slurm", "--partition", "short", "--time", "1:00:00",
-                     "--cpus-per-task", "1", "--max-parallel", "3", "--sbatch-arg=--qos=low",
-                     "--dry-run"},
-                    root / "dry.log");
+  const auto r =
+      mg({"sweep", arch("exp01"), arch("exp02"), "--seeds", "42,11", "--out", out.string(),
+          "--slurm", "--partition", "short", "--time", "1:00:00", "--cpus-per-task", "1",
+          "--max-parallel", "3", "--sbatch-arg=--qos=low", "--dry-run"},
+         root / "dry.log");
   INFO(r.output);
   REQUIRE(r.code == 0);
   CHECK(contains(r.output, ": 4 runs into " + out.string() + " (4 to run: at most "));
@@ -42,13 +43,13 @@ TEST_CASE("slurm: the script and --dry-run", "[sweep][slurm]") {
   CHECK(contains(r.output, "dry run: nothing written, nothing submitted"));
   CHECK_FALSE(fs::exists(out));
 
-  const auto bad = mg({"sweep", arch("exp01"), "--out", out.string(), "--slurm",
-                       "--sbatch-arg=qos", "--dry-run"},
-                      root / "bad.log");
+  const auto bad = mg(
+      {"sweep", arch("exp01"), "--out", out.string(), "--slurm", "--sbatch-arg=qos", "--dry-run"},
+      root / "bad.log");
   CHECK(bad.code == 2);
   CHECK(contains(bad.output, "--sbatch-arg: error: 'qos' is not an sbatch option"));
-  const auto orphan = mg({"sweep", arch("exp01"), "--out", out.string(), "--partition", "p"},
-                         root / "orphan.log");
+  const auto orphan =
+      mg({"sweep", arch("exp01"), "--out", out.string(), "--partition", "p"}, root / "orphan.log");
   CHECK(orphan.code == 2);
   CHECK(contains(orphan.output, "--partition requires --slurm"));
 }
@@ -59,9 +60,9 @@ TEST_CASE("slurm: without sbatch on PATH, --slurm is exit 2 and submits nothing"
   fs::create_directories(root / "empty-bin");
   const std::string saved = getenv("PATH") ? getenv("PATH") : "";
   setenv("PATH", (root / "empty-bin").c_str(), 1);
-  const auto r = mg({"sweep", arch("exp01"), "--seeds", "42", "--out", (root / "out").string(),
-                     "--slurm"},
-                    root / "r.log");
+  const auto r =
+      mg({"sweep", arch("exp01"), "--seeds", "42", "--out", (root / "out").string(), "--slurm"},
+         root / "r.log");
   setenv("PATH", saved.c_str(), 1);
   INFO(r.output);
   CHECK(r.code == 2);

@@ -14,9 +14,9 @@ namespace ex = mindgraph::experiment;
 TEST_CASE("status: complete, running, interrupted, failed, pending", "[sweep][status]") {
   const auto root = scratch_dir("status_states");
   const auto out = root / "sweep";
-  const auto a = mg({"sweep", arch("exp01"), "--seeds", "1,2,3,4,5,6", "--jobs", "2", "--out",
-                     out.string()},
-                    root / "a.log");
+  const auto a =
+      mg({"sweep", arch("exp01"), "--seeds", "1,2,3,4,5,6", "--jobs", "2", "--out", out.string()},
+         root / "a.log");
   INFO(a.output);
   REQUIRE(a.code == 0);
   const auto all = mg({"sweep", "--status", out.string(), "--json"}, root / "all.log", false);
@@ -58,7 +58,7 @@ TEST_CASE("status: complete, running, interrupted, failed, pending", "[sweep][st
   const auto text = ex::status_text(s);
   INFO(text);
   CHECK(contains(text, out.string() + ": 6 runs: 1 complete, 1 running, 1 interrupted, 2 failed, "
-                       "1 pending"));
+                                      "1 pending"));
   CHECK(contains(text, "pending       4 EXP01/seed5"));
   CHECK_FALSE(contains(text, "EXP01/seed1"));  // complete runs are counted, not listed
   const auto js = ex::status_json(s);
@@ -76,8 +76,8 @@ TEST_CASE("status: a run that fails after starting records why", "[sweep][status
   const auto out = root / "sweep";
   // train.csv cannot be written: its name is taken by a folder.
   fs::create_directories(out / "EXP01" / "seed42" / "train.csv");
-  const auto a = mg({"sweep", arch("exp01"), "--seeds", "42", "--out", out.string()},
-                    root / "a.log");
+  const auto a =
+      mg({"sweep", arch("exp01"), "--seeds", "42", "--out", out.string()}, root / "a.log");
   INFO(a.output);
   CHECK(a.code != 0);
   CHECK(contains(a.output, "0 runs done, 0 skipped (complete), 1 failed"));

@@ -54,14 +54,14 @@ struct SweepSpec {
 
 struct PlannedRun {
   std::size_t index = 0;
-  std::string experiment;    // the architecture's name
-  std::string architecture;  // absolute path
-  std::string variant;       // label; empty without a grid
+  std::string experiment;                                   // the architecture's name
+  std::string architecture;                                 // absolute path
+  std::string variant;                                      // label; empty without a grid
   std::vector<std::pair<std::string, std::string>> values;  // (grid key, value)
   std::uint64_t seed = 0;
   std::string folder;  // relative to the sweep folder, '/'-separated
   std::string config_hash;
-  RunRequest request;  // out_dir: the sweep folder / folder
+  RunRequest request;     // out_dir: the sweep folder / folder
   bool complete = false;  // its folder holds it, complete (planning time)
 };
 
@@ -70,9 +70,9 @@ struct SweepPlan {
   std::vector<GridAxis> grid;
   std::vector<std::uint64_t> seeds;
   std::vector<PlannedRun> runs;
-  std::string plan_hash;              // of every run's folder and config_hash
-  std::vector<std::string> warnings;  // duplicates dropped
-  RunEstimate total;                  // of the runs not complete yet
+  std::string plan_hash;                     // of every run's folder and config_hash
+  std::vector<std::string> warnings;         // duplicates dropped
+  RunEstimate total;                         // of the runs not complete yet
   std::vector<std::size_t> pending() const;  // indices of the runs not complete
 };
 

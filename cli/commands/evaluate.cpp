@@ -27,6 +27,9 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
   sub->add_option("--record", request->record,
                   "record these memories per test step: NAME[,NAME...] (docs/outputs.md)");
+  sub->add_flag("--force", request->force,
+                "replace the run in --out when it is of another configuration, a training "
+                "run among them (docs/sweeps.md, identity)");
   return cli::Action{sub, [request] {
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';

@@ -103,6 +103,13 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
   try {
     for (;;) {
       fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd_ < 0 && errno == ENOENT) {
+        // The folder went in the meantime: a holder that had created it removed it, empty,
+        // when it released its lock. Make it again (it is this lock's to remove now).
+        fs::create_directories(dir);
+        created_dir_ = true;
+        continue;
+      }
       if (fd_ < 0) io_error("cannot open the lock file", file.string());
       if (!lock_exclusive(fd_, file.string())) {
         const auto owner = parse_owner(read_fd(fd_));

@@ -177,6 +177,7 @@ std::string path_safe_label(const std::string& text) {
   // "." and ".." are not folders of their own; a leading '-' reads as an option.
   const bool special = safe.empty() || safe == "." || safe == ".." || safe.front() == '-';
   if (safe == text && text.size() <= 64 && !special) return safe;
+  if (!safe.empty() && (safe.front() == '-' || safe.front() == '.')) safe.front() = '_';
   return safe.substr(0, 40) + "-" + hex_digest(fnv1a64(text), 8);
 }
 

@@ -44,6 +44,7 @@ int run_sweep(const SweepPlan& plan, unsigned jobs, std::ostream& out, std::ostr
   int failed = 0;
   std::atomic<int> interrupted{0};
   std::atomic<int> done{0};
+  std::atomic<int> skipped_later{0};  // completed by another writer since the plan
   std::vector<std::thread> pool;
   for (unsigned w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
@@ -53,6 +54,8 @@ int run_sweep(const SweepPlan& plan, unsigned jobs, std::ostream& out, std::ostr
           const auto summary = execute_run(requests[i], &stop);
           if (summary.interrupted)
             ++interrupted;
+          else if (summary.skipped)
+            ++skipped_later;
           else
             ++done;
           std::lock_guard lock(print_mutex);
@@ -76,9 +79,11 @@ int run_sweep(const SweepPlan& plan, unsigned jobs, std::ostream& out, std::ostr
   }
   for (auto& t : pool) t.join();
   const std::size_t not_started =
-      requests.size() - static_cast<std::size_t>(done.load() + interrupted.load() + failed);
+      requests.size() -
+      static_cast<std::size_t>(done.load() + skipped_later.load() + interrupted.load() + failed);
   out << fmt::format("sweep: {} runs done, {} skipped (complete), {} failed; {} workers\n",
-                     done.load(), skipped, failed, workers);
+                     done.load(), skipped + static_cast<std::size_t>(skipped_later.load()), failed,
+                     workers);
   if (stop.load()) {
     out << fmt::format(
         "sweep: interrupted ({} runs stopped at a checkpoint, {} not started); run the same "

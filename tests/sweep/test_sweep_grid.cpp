@@ -3,6 +3,7 @@
 // one rule for duplicates (dropped with a warning) and collisions (refused, all listed),
 // sweep.json as the index a Slurm task reads its run from.
 #include <catch2/catch.hpp>
+#include <set>
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/sweep_plan.hpp"

@@ -184,6 +184,7 @@ class WorldProbe : public Codelet {
  public:
   static Manifest manifest() {
     Manifest m("test.world_probe", "Writes the test world's size (needs test_world)", "test");
+    m.needs<TestWorld>("test world");
     m.output<std::int64_t>("size", "the world's size");
     return m;
   }

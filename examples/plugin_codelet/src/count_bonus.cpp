@@ -27,6 +27,7 @@ class CountBonus final : public mindgraph::Codelet {
                                "Curiosity bonus beta / sqrt(1 + n(x, y)), n the visits of the "
                                "cell (example plugin)",
                                "reward")
+        .needs<mindgraph::grid::GridWorldConfig>("grid world")  // its size, for the counts
         .input<GridPosition>("position", "the agent's cell")
         .output<double>("bonus", "the curiosity bonus")
         .output<double>("visits", "n(x, y) of the current cell before this step", false)

@@ -102,10 +102,11 @@ TEST_CASE("grid: aliases tell keys with the same last part apart", "[sweep][grid
   const auto root = scratch_dir("grid_alias");
   const auto plan = ex::plan_sweep(spec_of(
       root / "out", {arch("exp01")},
-      {"codelets.survival_drive.params.homeostasis=30", "world.energy.homeostasis=30,31"}, {42}));
+      {"codelets.survival_drive.params.homeostasis=30", "world.energy.homeostasis=30"}, {42}));
   CHECK(plan.grid[0].alias == "params.homeostasis");
   CHECK(plan.grid[1].alias == "energy.homeostasis");
-  CHECK(plan.runs.at(1).folder == "EXP01/params.homeostasis=30,energy.homeostasis=31/seed42");
+  // (the drive's homeostasis is only a check of the world's, so the two must agree)
+  CHECK(plan.runs.at(0).folder == "EXP01/params.homeostasis=30,energy.homeostasis=30/seed42");
 }
 
 TEST_CASE("grid: duplicates are dropped with a warning", "[sweep][grid]") {

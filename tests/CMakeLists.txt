@@ -1,18 +1,36 @@
-# One Catch2 executable; one source file per feature under tests/<area>/.
+# One Catch2 executable; one source file per feature under tests/<area>/; each test case a
+# CTest test of its own (catch_discover.cmake).
 find_package(Catch2 2.13 REQUIRED)
 file(GLOB MINDGRAPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
-add_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
-target_link_libraries(mindgraph_tests PRIVATE mindgraph::framework Catch2::Catch2)
-foreach(lib mindgraph_grid mindgraph_codelets mindgraph_experiment)
-  if(TARGET ${lib})
-    target_link_libraries(mindgraph_tests PRIVATE ${lib})
+function(mindgraph_test_executable target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE mindgraph::framework Catch2::Catch2)
+  foreach(lib mindgraph_grid mindgraph_codelets mindgraph_experiment)
+    if(TARGET ${lib})
+      target_link_libraries(${target} PRIVATE ${lib})
+    endif()
+  endforeach()
+  target_compile_definitions(${target} PRIVATE
+    MINDGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MINDGRAPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endfunction()
+mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
+
+# The files holding [threaded] test cases also make mindgraph_threaded_tests, which the
+# ThreadSanitizer stage of test.sh builds instead of the whole suite (its build time is
+# spent on what TSan is for). Read at configure time: a file that gains its first
+# [threaded] test case needs a CMake re-run to join.
+set(MINDGRAPH_THREADED_TEST_SOURCES)
+foreach(src IN LISTS MINDGRAPH_TEST_SOURCES)
+  file(STRINGS ${src} threaded_hits REGEX "\\[threaded\\]")
+  if(threaded_hits)
+    list(APPEND MINDGRAPH_THREADED_TEST_SOURCES ${src})
   endif()
 endforeach()
-target_compile_definitions(mindgraph_tests PRIVATE
-  MINDGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MINDGRAPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-include(${CMAKE_CURRENT_SOURCE_DIR}/catch_discover.cmake OPTIONAL)
-add_test(NAME unit COMMAND mindgraph_tests)
+mindgraph_test_executable(mindgraph_threaded_tests catch_main.cpp
+  ${MINDGRAPH_THREADED_TEST_SOURCES})
+set_target_properties(mindgraph_threaded_tests PROPERTIES EXCLUDE_FROM_ALL ON)
+include(${CMAKE_CURRENT_SOURCE_DIR}/catch_discover.cmake)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
   add_subdirectory(report)
 endif()
@@ -25,6 +43,7 @@ endif()
 # The robustness tests drive the built `mindgraph` program (kill -9 / resume, signals).
 if(TARGET mindgraph)
   add_dependencies(mindgraph_tests mindgraph)
+  add_dependencies(mindgraph_threaded_tests mindgraph)
 endif()
 if(MINDGRAPH_BUILD_FUZZERS)
   add_subdirectory(fuzz)

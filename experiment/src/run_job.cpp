@@ -104,7 +104,14 @@ struct RunGuard {
   nlohmann::ordered_json info;
   void hold(const std::string& dir) {
     if (lock) return;
-    lock.emplace(dir);
+    try {
+      lock.emplace(dir);
+    } catch (const OutputError& e) {  // the folder cannot be written at all (exit 5)
+      throw OutputError(std::string(e.what()) +
+                            ". Nothing was written: run the command again once the problem "
+                            "is fixed",
+                        e.path(), e.error_number());
+    }
     if (const auto& dead = lock->stale_owner())
       fmt::print(stderr, "note: {} was locked by {}, which has ended; lock taken over\n", dir,
                  dead->describe());
@@ -467,6 +474,7 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
                         {"quantity", e.quantity()},
                         {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
                         {"message", e.what()}};
+    guard.info = info;  // execute_run adds the error to this record, keeping "diverged"
     write_json((out / "run.json").string(), info);
     throw;
   } catch (const OutputError& e) {

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
@@ -67,7 +68,9 @@ bool lock_exclusive(int fd, const std::string& path) {
 }
 
 void io_error(const std::string& what, const std::string& path) {
-  throw std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+  // An I/O fault, not a bug: exit 5 like every other output fault (docs/robustness.md).
+  const int error_number = errno;
+  throw OutputError(what + " '" + path + "': " + std::strerror(error_number), path, error_number);
 }
 
 InputError in_use(const std::string& dir, const std::string& file, const LockOwner& owner) {

@@ -46,6 +46,25 @@ add_subdirectory(codelets)
 add_subdirectory(experiment)
 add_subdirectory(cli)
 
+# The Python module (docs/python.md), for Debian's /usr/bin/python3 even when another
+# python comes first on PATH. Built whenever pybind11 is found.
+option(MINDGRAPH_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ON)
+if(MINDGRAPH_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  if(NOT DEFINED PYTHON_EXECUTABLE AND DEFINED Python3_EXECUTABLE)
+    set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found: the Python module is NOT built "
+                   "(apt-get install pybind11-dev python3-dev, or .ci/install-deps.sh)")
+  endif()
+endif()
+
 if(MINDGRAPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,6 +7,7 @@ packages=(
   libboost-dev libboost-graph-dev libeigen3-dev libyaml-cpp-dev
   catch2 libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-yaml graphviz
+  pybind11-dev python3-dev python3-pytest python3-nbclient python3-ipykernel python3-nbformat
 )
 missing=()
 for p in "${packages[@]}"; do

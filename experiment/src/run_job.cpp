@@ -216,6 +216,7 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
 
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  if (req.on_episode) exp.on_episode_end(req.on_episode);
   const Architecture& arch = exp.architecture();
   GridProtocol& protocol = grid_protocol_of(exp);
   const ProtocolSettings s = protocol.settings();

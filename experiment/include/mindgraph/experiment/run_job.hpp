@@ -5,11 +5,14 @@
 // the same run done alone.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace mindgraph::experiment {
+
+struct EpisodeStats;
 
 struct RunRequest {
   std::string architecture;
@@ -27,6 +30,10 @@ struct RunRequest {
                            // checkpoint); options not given are the checkpoint's, options
                            // given must agree with it. ARCH may be empty then.
   bool force = false;      // run even when the estimate is beyond the limits
+  /// Told at each episode's end (both phases), on the running thread, at an episode
+  /// boundary (it may set *stop). For front ends: Python's on_episode callback and its
+  /// Ctrl-C check. Does not change what is written.
+  std::function<void(const EpisodeStats&)> on_episode;
 };
 
 struct RunSummary {

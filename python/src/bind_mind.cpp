@@ -1,0 +1,168 @@
+// mg.load, mg.Architecture, mg.Mind: load an architecture file, build a mind, step it,
+// read and write its memories by name.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+#include "handles.hpp"
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
+
+namespace mindgraph::python {
+
+PyArchitecture load(const std::string& file, const std::vector<std::string>& overrides) {
+  (void)codelets::builtin_codelet_count();  // the built-in codelet types are registered
+  // validate_architecture is load + build in one pass that reports every problem (the
+  // world's keys are only checked when it is built): the report `mindgraph validate` and
+  // `run` print.
+  std::vector<Diagnostic> problems = validate_architecture(file, overrides);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  PyArchitecture a;
+  a.arch = std::make_shared<const Architecture>(load_architecture(file, overrides));
+  a.file = file;
+  a.overrides = overrides;
+  return a;
+}
+
+namespace {
+
+std::vector<std::string> memory_names(const Mind& m) {
+  std::vector<std::string> out;
+  for (const auto& mem : m.memories())
+    if (mem->parent() == nullptr) out.push_back(mem->name());
+  return out;
+}
+
+Memory& memory_or_key_error(const Mind& m, const std::string& name) {
+  if (Memory* mem = m.find_memory(name)) return *mem;
+  const std::string hint = did_you_mean(name, memory_names(m));
+  throw py::key_error("no memory '" + name + "' in this mind" + (hint.empty() ? "" : "; " + hint));
+}
+
+/// "world.distance=manhattan" from a Python key and value (strings as they are, the rest
+/// in YAML spelling).
+std::string override_text(const std::string& key, py::handle v) {
+  std::string text;
+  if (py::isinstance<py::bool_>(v)) {
+    text = v.cast<bool>() ? "true" : "false";
+  } else if (v.is_none()) {
+    text = "null";
+  } else if (py::isinstance<py::str>(v)) {
+    text = v.cast<std::string>();
+  } else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    text = "[";
+    bool first = true;
+    for (auto e : v) {
+      if (!first) text += ", ";
+      first = false;
+      text += py::str(e).cast<std::string>();
+    }
+    text += "]";
+  } else {
+    text = py::repr(v).cast<std::string>();
+  }
+  return key + "=" + text;
+}
+
+}  // namespace
+
+void bind_mind(py::module_& m) {
+  py::class_<PyArchitecture>(m, "Architecture",
+                             "A loaded architecture file (extends resolved, overrides applied, "
+                             "checked). Build minds from it with build(seed).")
+      .def_property_readonly("name", [](const PyArchitecture& a) { return a.arch->name; })
+      .def_property_readonly("model", [](const PyArchitecture& a) { return a.arch->model; })
+      .def_property_readonly("file", [](const PyArchitecture& a) { return a.file; })
+      .def_property_readonly("overrides", [](const PyArchitecture& a) { return a.overrides; })
+      .def_property_readonly(
+          "run",
+          [](const PyArchitecture& a) {
+            const auto s = experiment::settings_from(*a.arch);
+            py::dict d;
+            d["episodes"] = s.episodes;
+            d["max_steps"] = s.max_steps;
+            d["test_episodes"] = s.test_episodes;
+            d["test_max_steps"] = s.test_max_steps;
+            d["seed"] = s.seed;
+            return d;
+          },
+          "the protocol settings of the file's run: section (defaults filled in)")
+      .def(
+          "build",
+          [](const PyArchitecture& a, std::optional<std::uint64_t> seed) {
+            PyMind pm;
+            pm.arch = a.arch;
+            const std::uint64_t s = seed ? *seed : experiment::settings_from(*a.arch).seed;
+            pm.mind = build_mind(*a.arch, s);
+            return pm;
+          },
+          py::arg("seed") = py::none(),
+          "A new Mind (default seed: the file's run.seed).")
+      .def("__repr__", [](const PyArchitecture& a) {
+        return "<mindgraph.Architecture " + a.arch->name + " from " + a.file + ">";
+      });
+
+  m.def(
+      "_load",
+      [](const std::string& file, py::object overrides) {
+        std::vector<std::string> texts;
+        if (!overrides.is_none()) {
+          if (py::isinstance<py::dict>(overrides)) {
+            for (auto kv : overrides.cast<py::dict>())
+              texts.push_back(override_text(py::str(kv.first).cast<std::string>(), kv.second));
+          } else {
+            for (auto e : overrides) texts.push_back(e.cast<std::string>());
+          }
+        }
+        return load(file, texts);
+      },
+      py::arg("path"), py::arg("overrides") = py::none());
+
+  py::class_<PyMind>(m, "Mind",
+                     "A built mind: memories and codelets, stepped synchronously (one cycle = "
+                     "every enabled codelet once, in dependency order).")
+      .def(
+          "step",
+          [](PyMind& pm, std::uint64_t n) {
+            // Python codelets take the GIL back for their own proc().
+            py::gil_scoped_release release;
+            for (std::uint64_t i = 0; i < n; ++i) pm.mind->step();
+          },
+          py::arg("n") = 1, "Runs n cycles.")
+      .def_property_readonly("cycle",
+                             [](const PyMind& pm) { return pm.mind->context().cycle; })
+      .def_property_readonly("memories",
+                             [](const PyMind& pm) { return memory_names(*pm.mind); })
+      .def_property_readonly("codelets",
+                             [](const PyMind& pm) {
+                               std::vector<std::string> out;
+                               for (const auto& n : pm.mind->nodes())
+                                 out.push_back(n.codelet->name());
+                               return out;
+                             })
+      .def(
+          "type_of",
+          [](const PyMind& pm, const std::string& name) {
+            return memory_or_key_error(*pm.mind, name).type().name;
+          },
+          "The registered type name of a memory ('double', 'vector', 'grid_state', ...).")
+      .def("__getitem__",
+           [](const PyMind& pm, const std::string& name) {
+             return to_python(memory_or_key_error(*pm.mind, name));
+           })
+      .def("__setitem__",
+           [](PyMind& pm, const std::string& name, py::handle value) {
+             from_python(memory_or_key_error(*pm.mind, name), value);
+           })
+      .def("__contains__",
+           [](const PyMind& pm, const std::string& name) {
+             return pm.mind->find_memory(name) != nullptr;
+           })
+      .def("__repr__", [](const PyMind& pm) {
+        return "<mindgraph.Mind " + pm.arch->name + " at cycle " +
+               std::to_string(pm.mind->context().cycle) + ">";
+      });
+}
+
+}  // namespace mindgraph::python

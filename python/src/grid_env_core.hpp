@@ -1,0 +1,64 @@
+#pragma once
+// The grid world as a reinforcement-learning environment, without a Mind: the world, the
+// features and the reward of an M1/M2 architecture, read off its built mind by the same
+// function the fused benchmark loop uses (fused_config_from), and computed by the same
+// functions the codelets call (grid::reset/apply_action, grid::fill, grid::r1/liking).
+// One slot is one environment: plain data, stepped without allocation or virtual call, so
+// a vector of them is a tight loop over arrays (GridVectorEnv).
+#include <cstdint>
+#include <vector>
+
+#include "mindgraph/grid/features.hpp"
+#include "mindgraph/grid/perception.hpp"
+#include "mindgraph/grid/world.hpp"
+#include "mindgraph/mind.hpp"
+
+namespace mindgraph::python {
+
+struct EnvModel {
+  grid::GridWorldConfig world;
+  grid::FeatureLayout layout;
+  bool liking = false;        // M2: reward = R1 + L_j
+  double homeostasis = 30;    // the drive codelet's
+  std::int64_t max_steps = 5000;  // the protocol's training step limit: truncation
+  int features = 0;
+};
+
+/// The model of an M1/M2 mind (world, features, reward) with the protocol's step limit.
+/// std::invalid_argument when the mind is not M1/M2-shaped (its reward is not R1 or R2).
+EnvModel env_model_from(const Mind& mind, std::int64_t max_steps);
+
+struct EnvSlot {
+  grid::GridState state;
+  Rng rng;
+  std::int64_t t = 0;
+  bool done = true;  // terminated or truncated: the next step resets (vector env)
+};
+
+class EnvStepper {
+ public:
+  explicit EnvStepper(EnvModel model);
+  const EnvModel& model() const { return model_; }
+
+  /// A new episode from the slot's stream (grid::reset: needs, then x, then y).
+  void reset(EnvSlot& slot, double* obs) const;
+  /// A new episode at a given cell and need levels (no randomness).
+  void place(EnvSlot& slot, int x, int y, const double* levels, int n_levels, double* obs) const;
+  /// One step: the world moves, the features and the reward of the new state. Returns the
+  /// reward; sets terminated (a need at its min) and truncated (the step limit).
+  double step(EnvSlot& slot, int action, double* obs, bool& terminated, bool& truncated) const;
+
+  /// N slots per call, next-step auto-reset (Gymnasium's default, AutoresetMode.NEXT_STEP):
+  /// a slot that finished on the previous call is reset and its action ignored (reward 0,
+  /// not terminated, not truncated). Actions are checked first (std::invalid_argument).
+  void step_all(EnvSlot* slots, int n, const std::int64_t* actions, double* obs, double* reward,
+                bool* terminated, bool* truncated) const;
+
+ private:
+  void features(const grid::GridState& s, double* obs) const;
+  EnvModel model_;
+  grid::DistanceTable table_;
+  std::vector<int> nonzero_;  // fill()'s index output, unused here
+};
+
+}  // namespace mindgraph::python

@@ -1,0 +1,25 @@
+// The extension module mindgraph._mindgraph; the package mindgraph (python/mindgraph/)
+// re-exports it with the pure-Python parts (spaces, the env wrappers). docs/python.md.
+#include <pybind11/pybind11.h>
+
+#include "mindgraph/diagnostics.hpp"
+
+namespace py = pybind11;
+
+namespace mindgraph::python {
+void bind_mind(py::module_& m);
+void bind_experiment(py::module_& m);
+void bind_codelet(py::module_& m);
+void bind_env(py::module_& m);
+}  // namespace mindgraph::python
+
+PYBIND11_MODULE(_mindgraph, m) {
+  m.doc() = "mindgraph's C++ core (docs/python.md); use the package `mindgraph`.";
+  // The same file:line:col report the CLI prints (InputError::what()).
+  py::register_exception<mindgraph::InputError>(m, "InputError", PyExc_ValueError);
+  m.attr("__version__") = MINDGRAPH_VERSION;
+  mindgraph::python::bind_mind(m);
+  mindgraph::python::bind_experiment(m);
+  mindgraph::python::bind_codelet(m);
+  mindgraph::python::bind_env(m);
+}

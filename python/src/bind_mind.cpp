@@ -8,6 +8,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/grid/world.hpp"
 
 namespace mindgraph::python {
 
@@ -63,6 +64,38 @@ std::string override_text(const std::string& key, py::handle v) {
     text = py::repr(v).cast<std::string>();
   }
   return key + "=" + text;
+}
+
+/// mind["world"] = {"x": 3, "y": 4, "energy": 20} (or "levels": [...]): a new episode's
+/// start at that cell, as the test phase places the agent (grid::place; needs at
+/// homeostasis when no level is given).
+void place_world(PyMind& pm, Memory& mem, py::handle value) {
+  const auto* cfg = pm.mind->find_service<grid::GridWorldConfig>();
+  if (cfg == nullptr || !py::isinstance<py::dict>(value))
+    throw py::type_error("memory '" + mem.name() +
+                         "' (type grid_state): expected a dict {x, y, energy or levels}");
+  const py::dict d = value.cast<py::dict>();
+  if (!d.contains("x") || !d.contains("y"))
+    throw py::type_error("memory '" + mem.name() + "' (type grid_state): the dict needs x and y");
+  const int x = d["x"].cast<int>(), y = d["y"].cast<int>();
+  if (x < 0 || x >= cfg->width || y < 0 || y >= cfg->height)
+    throw py::value_error("cell (" + std::to_string(x) + ", " + std::to_string(y) +
+                          ") is outside the grid");
+  auto& state = mem.mutable_ref<grid::GridState>();
+  std::vector<double> levels;
+  if (d.contains("levels")) levels = d["levels"].cast<std::vector<double>>();
+  if (d.contains("energy")) levels = {d["energy"].cast<double>()};
+  if (levels.empty()) {
+    grid::place_at_homeostasis(*cfg, state, x, y);
+  } else {
+    if (levels.size() != cfg->needs.size())
+      throw py::type_error("memory '" + mem.name() + "': expected " +
+                           std::to_string(cfg->needs.size()) + " need level(s)");
+    std::array<double, grid::kMaxNeeds> l{};
+    std::copy(levels.begin(), levels.end(), l.begin());
+    grid::place(*cfg, state, x, y, l);
+  }
+  mem.touch();
 }
 
 }  // namespace
@@ -153,8 +186,20 @@ void bind_mind(py::module_& m) {
            })
       .def("__setitem__",
            [](PyMind& pm, const std::string& name, py::handle value) {
-             from_python(memory_or_key_error(*pm.mind, name), value);
+             Memory& mem = memory_or_key_error(*pm.mind, name);
+             if (mem.type().index == typeid(grid::GridState)) return place_world(pm, mem, value);
+             from_python(mem, value);
            })
+      .def(
+          "settle",
+          [](PyMind& pm, const std::string& name) {
+            py::gil_scoped_release release;
+            pm.mind->settle(memory_or_key_error(*pm.mind, name));
+          },
+          "Brings the memories derived from `name` up to date after an outside change (a "
+          "world placed by mind['world'] = {...}), without advancing time: Mind::settle.")
+      .def("begin_episode", [](PyMind& pm) { pm.mind->begin_episode(); })
+      .def("end_episode", [](PyMind& pm) { pm.mind->end_episode(); })
       .def("__contains__",
            [](const PyMind& pm, const std::string& name) {
              return pm.mind->find_memory(name) != nullptr;

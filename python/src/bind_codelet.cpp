@@ -93,7 +93,8 @@ void add_param(Manifest& m, const std::string& name, py::handle def, const std::
     else
       m.param_doubles(name, def.cast<std::vector<double>>(), doc);
   } else {
-    throw py::type_error("parameter '" + name + "': the default must be a bool, int, float, str "
+    throw py::type_error("parameter '" + name +
+                         "': the default must be a bool, int, float, str "
                          "or a list of numbers or strings, not " +
                          py::str(def.get_type().attr("__name__")).cast<std::string>());
   }
@@ -114,30 +115,31 @@ void register_codelet(py::object cls, const std::string& type_name, const std::s
   // The registry lives until the process ends, after the interpreter: it must never drop
   // a Python reference then (no GIL). The class is kept alive on purpose, for ever.
   PyObject* klass = cls.release().ptr();
-  CodeletType type{
-      manifest,
-      [klass](const CodeletConfig& c) -> std::unique_ptr<Codelet> {
-        py::gil_scoped_acquire gil;
-        py::object self = py::reinterpret_borrow<py::object>(klass)();
-        CodeletBase* base = nullptr;
-        try {
-          base = &self.cast<CodeletBase&>();
-        } catch (const py::cast_error&) {
-          throw std::invalid_argument("Python codelet '" + c.name() +
-                                      "': its __init__ must call super().__init__()");
-        }
-        base->name = c.name();
-        for (const auto& p : c.manifest().ports()) {
-          auto& ports = p.direction == PortDirection::Input ? base->inputs : base->outputs;
-          ports[p.name] = c.bound(p.name) ? c.memory(p.name) : nullptr;
-        }
-        for (const auto& [n, v] : c.params_) base->params[py::str(n)] = param_to_python(v);
-        if (py::hasattr(self, "setup")) self.attr("setup")();
-        auto codelet = std::make_unique<PythonCodelet>(std::move(self), base);
-        CodeletHooks<PythonCodelet>::apply(*codelet);
-        return codelet;
-      },
-      "python"};
+  CodeletType type{manifest,
+                   [klass](const CodeletConfig& c) -> std::unique_ptr<Codelet> {
+                     py::gil_scoped_acquire gil;
+                     py::object self = py::reinterpret_borrow<py::object>(klass)();
+                     CodeletBase* base = nullptr;
+                     try {
+                       base = &self.cast<CodeletBase&>();
+                     } catch (const py::cast_error&) {
+                       throw std::invalid_argument("Python codelet '" + c.name() +
+                                                   "': its __init__ must call super().__init__()");
+                     }
+                     base->name = c.name();
+                     for (const auto& p : c.manifest().ports()) {
+                       auto& ports =
+                           p.direction == PortDirection::Input ? base->inputs : base->outputs;
+                       ports[p.name] = c.bound(p.name) ? c.memory(p.name) : nullptr;
+                     }
+                     for (const auto& [n, v] : c.params_)
+                       base->params[py::str(n)] = param_to_python(v);
+                     if (py::hasattr(self, "setup")) self.attr("setup")();
+                     auto codelet = std::make_unique<PythonCodelet>(std::move(self), base);
+                     CodeletHooks<PythonCodelet>::apply(*codelet);
+                     return codelet;
+                   },
+                   "python"};
   try {
     CodeletRegistry::global().add(std::move(type));
   } catch (const std::logic_error& e) {

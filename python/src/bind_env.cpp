@@ -157,8 +157,8 @@ class VectorCore {
 void bind_env(py::module_& m) {
   py::class_<SingleCore>(m, "_GridEnvCore")
       .def(py::init<const PyArchitecture&, std::uint64_t>())
-      .def("reset", &SingleCore::reset, py::arg("seed") = py::none(),
-           py::arg("cell") = py::none(), py::arg("levels") = py::none())
+      .def("reset", &SingleCore::reset, py::arg("seed") = py::none(), py::arg("cell") = py::none(),
+           py::arg("levels") = py::none())
       .def("step", &SingleCore::step)
       .def("info", &SingleCore::info)
       .def("model", [](const SingleCore& c) { return model_info(c.stepper()); });

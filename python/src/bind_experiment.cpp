@@ -118,16 +118,17 @@ void bind_experiment(py::module_& m) {
       m, "Experiment",
       "An architecture's protocol (its run: section): training, then test, written to a run "
       "folder exactly as `mindgraph run` writes it.")
-      .def(py::init([](const PyArchitecture& a, std::optional<std::uint64_t> seed,
-                       std::string record) { return PyExperiment{a, seed, std::move(record)}; }),
+      .def(py::init(
+               [](const PyArchitecture& a, std::optional<std::uint64_t> seed, std::string record) {
+                 return PyExperiment{a, seed, std::move(record)};
+               }),
            py::arg("architecture"), py::arg("seed") = py::none(), py::arg("record") = "")
       .def_property_readonly("architecture", [](const PyExperiment& e) { return e.arch; })
       .def("run", &run, py::kw_only(), py::arg("episodes") = py::none(),
            py::arg("max_steps") = py::none(), py::arg("test_episodes") = py::none(),
            py::arg("test_max_steps") = py::none(), py::arg("out") = py::none(),
            py::arg("on_episode") = py::none(), py::arg("checkpoint_every") = py::none(),
-           py::arg("resume") = py::none(), py::arg("progress") = false,
-           py::arg("force") = false,
+           py::arg("resume") = py::none(), py::arg("progress") = false, py::arg("force") = false,
            "Runs the protocol into the folder `out` (default results/NAME/seedSEED); returns "
            "the run's summary. on_episode(episode, stats) is called at every episode's end.");
 }

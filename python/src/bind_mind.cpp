@@ -130,8 +130,7 @@ void bind_mind(py::module_& m) {
             pm.mind = build_mind(*a.arch, s);
             return pm;
           },
-          py::arg("seed") = py::none(),
-          "A new Mind (default seed: the file's run.seed).")
+          py::arg("seed") = py::none(), "A new Mind (default seed: the file's run.seed).")
       .def("__repr__", [](const PyArchitecture& a) {
         return "<mindgraph.Architecture " + a.arch->name + " from " + a.file + ">";
       });
@@ -158,15 +157,22 @@ void bind_mind(py::module_& m) {
       .def(
           "step",
           [](PyMind& pm, std::uint64_t n) {
-            // Python codelets take the GIL back for their own proc().
-            py::gil_scoped_release release;
-            for (std::uint64_t i = 0; i < n; ++i) pm.mind->step();
+            // Without the GIL (Python codelets take it back for their own proc()); Ctrl-C
+            // is checked every kSignalCheck cycles, between two cycles.
+            constexpr std::uint64_t kSignalCheck = 1 << 16;
+            for (std::uint64_t done = 0; done < n;) {
+              const std::uint64_t chunk = std::min(kSignalCheck, n - done);
+              {
+                py::gil_scoped_release release;
+                for (std::uint64_t i = 0; i < chunk; ++i) pm.mind->step();
+              }
+              done += chunk;
+              if (done < n && PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
           },
           py::arg("n") = 1, "Runs n cycles.")
-      .def_property_readonly("cycle",
-                             [](const PyMind& pm) { return pm.mind->context().cycle; })
-      .def_property_readonly("memories",
-                             [](const PyMind& pm) { return memory_names(*pm.mind); })
+      .def_property_readonly("cycle", [](const PyMind& pm) { return pm.mind->context().cycle; })
+      .def_property_readonly("memories", [](const PyMind& pm) { return memory_names(*pm.mind); })
       .def_property_readonly("codelets",
                              [](const PyMind& pm) {
                                std::vector<std::string> out;

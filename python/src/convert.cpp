@@ -85,8 +85,9 @@ py::object to_python(const Memory& m) {
     return d;
   }
   if (m.type().to_yaml) return yaml_to_python(m.type().to_yaml(m));
-  type_error(m, "this type has no Python form (readable: double, int, bool, string, vector, "
-                "matrix, and types with a YAML form)");
+  type_error(m,
+             "this type has no Python form (readable: double, int, bool, string, vector, "
+             "matrix, and types with a YAML form)");
 }
 
 void from_python(Memory& m, py::handle value) {
@@ -94,16 +95,20 @@ void from_python(Memory& m, py::handle value) {
   if (m.is_container()) type_error(m, "a container is written through its members");
   if (t == typeid(double)) {
     if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value) || !is_number(value))
-      type_error(m, "expected a number, got " + std::string(py::str(value.get_type().attr("__name__"))));
+      type_error(
+          m, "expected a number, got " + std::string(py::str(value.get_type().attr("__name__"))));
     m.set<double>(value.cast<double>());
   } else if (t == typeid(std::int64_t)) {
     if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__"))
-      type_error(m, "expected an integer, got " + std::string(py::str(value.get_type().attr("__name__"))));
+      type_error(
+          m, "expected an integer, got " + std::string(py::str(value.get_type().attr("__name__"))));
     m.set<std::int64_t>(value.cast<std::int64_t>());
   } else if (t == typeid(bool)) {
     if (!py::isinstance<py::bool_>(value) &&
-        !(py::hasattr(value, "dtype") && py::str(value.attr("dtype")).cast<std::string>() == "bool"))
-      type_error(m, "expected a bool, got " + std::string(py::str(value.get_type().attr("__name__"))));
+        !(py::hasattr(value, "dtype") &&
+          py::str(value.attr("dtype")).cast<std::string>() == "bool"))
+      type_error(m,
+                 "expected a bool, got " + std::string(py::str(value.get_type().attr("__name__"))));
     m.set<bool>(value.cast<bool>());
   } else if (t == typeid(std::string)) {
     if (!py::isinstance<py::str>(value)) type_error(m, "expected a str");
@@ -118,8 +123,8 @@ void from_python(Memory& m, py::handle value) {
     }
     if (!a || (!py::isinstance<py::array>(value) && !py::isinstance<py::list>(value) &&
                !py::isinstance<py::tuple>(value)))
-      type_error(m, std::string("expected a numpy array of numbers (") +
-                        (matrix ? "2-D" : "1-D") + ")");
+      type_error(
+          m, std::string("expected a numpy array of numbers (") + (matrix ? "2-D" : "1-D") + ")");
     if (a.dtype().kind() == 'O' || a.dtype().kind() == 'U' || a.dtype().kind() == 'S')
       type_error(m, "expected numbers");
     auto arr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -127,7 +132,8 @@ void from_python(Memory& m, py::handle value) {
       Matrix& dst = m.mutable_ref<Matrix>();
       if (arr.ndim() != 2)
         type_error(m, "expected a 2-D array, got " + std::to_string(arr.ndim()) + "-D");
-      const auto r = static_cast<Eigen::Index>(arr.shape(0)), c = static_cast<Eigen::Index>(arr.shape(1));
+      const auto r = static_cast<Eigen::Index>(arr.shape(0)),
+                 c = static_cast<Eigen::Index>(arr.shape(1));
       if (dst.size() != 0 && (dst.rows() != r || dst.cols() != c))
         type_error(m, "shape (" + std::to_string(r) + ", " + std::to_string(c) +
                           ") differs from the memory's (" + std::to_string(dst.rows()) + ", " +
@@ -147,8 +153,9 @@ void from_python(Memory& m, py::handle value) {
     }
     m.touch();
   } else {
-    type_error(m, "Python cannot write this type (writable: double, int, bool, string, vector, "
-                  "matrix)");
+    type_error(m,
+               "Python cannot write this type (writable: double, int, bool, string, vector, "
+               "matrix)");
   }
 }
 

@@ -17,13 +17,15 @@ EnvModel env_model_from(const Mind& mind, std::int64_t max_steps) {
     if (t.rfind("reward.", 0) != 0) continue;
     ++rewards;
     if (t != "reward.drive" && t != "reward.drive_plus_liking")
-      throw std::invalid_argument("the grid environment computes M1's reward R1 (reward.drive) "
-                                  "or M2's R2 (reward.drive_plus_liking); codelet '" +
-                                  n.codelet->name() + "' is a " + t);
+      throw std::invalid_argument(
+          "the grid environment computes M1's reward R1 (reward.drive) "
+          "or M2's R2 (reward.drive_plus_liking); codelet '" +
+          n.codelet->name() + "' is a " + t);
   }
   if (rewards != 1)
-    throw std::invalid_argument("the grid environment needs an M1/M2 architecture (one reward "
-                                "codelet, reward.drive or reward.drive_plus_liking)");
+    throw std::invalid_argument(
+        "the grid environment needs an M1/M2 architecture (one reward "
+        "codelet, reward.drive or reward.drive_plus_liking)");
   const experiment::FusedConfig f = experiment::fused_config_from(mind);
   if (f.world.needs.size() != 1)
     throw std::invalid_argument("the grid environment has one need (energy); this world has " +

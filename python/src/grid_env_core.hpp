@@ -18,8 +18,8 @@ namespace mindgraph::python {
 struct EnvModel {
   grid::GridWorldConfig world;
   grid::FeatureLayout layout;
-  bool liking = false;        // M2: reward = R1 + L_j
-  double homeostasis = 30;    // the drive codelet's
+  bool liking = false;            // M2: reward = R1 + L_j
+  double homeostasis = 30;        // the drive codelet's
   std::int64_t max_steps = 5000;  // the protocol's training step limit: truncation
   int features = 0;
 };

@@ -1,8 +1,12 @@
 # The Python front end's tests (pytest, Debian's python3-pytest), when the module is built.
-if(TARGET _mindgraph)
+# Not in sanitizer builds: the extension would need the sanitizer's runtime loaded before
+# the interpreter starts (the lead's ASan/TSan builds test the C++ parts).
+if(TARGET _mindgraph AND NOT MINDGRAPH_SANITIZE)
   add_test(NAME python
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python PROPERTIES
     ENVIRONMENT "MINDGRAPH_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONPATH=${PROJECT_BINARY_DIR}/python"
     TIMEOUT 900)
+elseif(TARGET _mindgraph)
+  message(STATUS "MINDGRAPH_SANITIZE is set: the Python tests are not registered")
 endif()

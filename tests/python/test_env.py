@@ -71,13 +71,13 @@ def test_equal_to_the_composed_mind(fixture, kind, request):
     mind = arch.build(seed=5)
     env = mg.GridEnv(arch, seed=0)
     assert env.reward_kind == kind
-    for start in [(3, 4, 20.0), (15, 15, 45.0), (0, 19, 8.0)]:
+    liked = 0
+    for start in [(4, 2, 20.0), (3, 4, 20.0), (15, 15, 45.0), (0, 19, 8.0)]:
         mind["world"] = {"x": start[0], "y": start[1], "energy": start[2]}
         mind.settle("world")
         obs, info = env.reset(options={"start": start[:2], "levels": [start[2]]})
         assert np.array_equal(obs, mind["features"])
         assert info["position"] == start[:2] and info["energy"] == start[2]
-        liked = 0
         for t in range(400):
             mind.step()
             obs, reward, terminated, truncated, info = env.step(mind["action"])
@@ -90,6 +90,7 @@ def test_equal_to_the_composed_mind(fixture, kind, request):
             liked += info["station"] >= 0
             if terminated:
                 break
+    assert liked > 0  # steps in a station: for M2 the reward compared includes the liking
 
 
 def test_truncation_at_the_protocol_step_limit(exp06):

@@ -62,6 +62,11 @@ def test_callback_exception_stops_and_propagates(tmp_path, exp06):
         assert "stop here" in str(e)
     info = json.loads((out / "run.json").read_text())
     assert info["completed"] is False
+    # The checkpoint at the stop continues from Python too.
+    again = mg.Experiment(mg.load(exp06), seed=1).run(resume=str(out))
+    assert again["completed"] and again["resumed"]
+    assert again["episodes_done"] == 400
+    assert json.loads((out / "run.json").read_text())["completed"] is True
 
 
 CHILD = r"""
@@ -102,3 +107,29 @@ def test_ctrl_c_stops_cleanly_and_the_folder_resumes(tmp_path, exp06, cli, build
                        text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert json.loads((out / "run.json").read_text())["completed"] is True
+
+
+MIND_CHILD = r"""
+import sys, mindgraph as mg
+mind = mg.load(sys.argv[1]).build(seed=1)
+mind.step(10)
+print("running", flush=True)
+try:
+    mind.step(10**12)
+except KeyboardInterrupt:
+    print("interrupted at", mind.cycle, flush=True)
+    sys.exit(130)
+"""
+
+
+def test_ctrl_c_stops_a_long_mind_step(exp06, build_dir):
+    env = dict(os.environ, PYTHONPATH=str(build_dir / "python"))
+    p = subprocess.Popen([sys.executable, "-c", MIND_CHILD, exp06], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env)
+    assert p.stdout.readline().strip() == "running"
+    time.sleep(0.3)
+    p.send_signal(signal.SIGINT)
+    stdout, stderr = p.communicate(timeout=60)
+    assert p.returncode == 130, stderr
+    assert stdout.startswith("interrupted at")
+    assert int(stdout.split()[-1]) > 10

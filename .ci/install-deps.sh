@@ -8,6 +8,7 @@ packages=(
   catch2 libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-yaml python3-pytest graphviz
   slurm-wlm
+  pybind11-dev python3-dev python3-nbclient python3-ipykernel python3-nbformat
 )
 missing=()
 for p in "${packages[@]}"; do

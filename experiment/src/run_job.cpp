@@ -257,6 +257,7 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
 
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  if (req.on_episode) exp.on_episode_end(req.on_episode);
   const Architecture& arch = exp.architecture();
   GridProtocol& protocol = grid_protocol_of(exp);
   const ProtocolSettings s = protocol.settings();

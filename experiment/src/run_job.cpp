@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mindgraph/architecture.hpp"
-#include "mindgraph/grid/features.hpp"
+#include "mindgraph/codelets/learning/features.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/world_registry.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
@@ -35,27 +35,15 @@ namespace fs = std::filesystem;
 /// The layout of the codelet writing the learner's features, for weight-file messages.
 std::string feature_layout_text(const Mind& mind, const grid::GridWorldConfig& world,
                                 const Bindings& b) {
-  for (const auto& node : mind.nodes()) {
-    if (node.codelet->type_name() != "learning.grid_features") continue;
-    grid::FeatureLayout layout;
-    const auto flag = [&](const char* name, bool& out) {
-      if (auto it = node.wiring.params.find(name); it != node.wiring.params.end())
-        if (auto* v = std::get_if<bool>(&it->second)) out = *v;
-    };
-    if (auto it = node.wiring.params.find("drive_mode"); it != node.wiring.params.end()) {
-      if (auto* v = std::get_if<std::string>(&it->second)) {
-        layout.drive = *v != "off";
-        layout.absolute_drive = *v == "absolute";
-      }
-    }
-    flag("min_dist", layout.min_dist);
-    flag("direction", layout.direction);
-    flag("see", layout.see);
-    flag("onehot_y", layout.onehot_y);
-    flag("onehot_x", layout.onehot_x);
-    if (layout.size(world) == b.weights->value.cols()) return grid::describe(layout, world);
-  }
-  return {};
+  // The layout as the features codelet was built with it: the learner is the writer of the
+  // weights, the features codelet the writer of the learner's features.
+  const CodeletNode* learner = mind.writer_of(*b.weights);
+  const Memory* features = learner != nullptr ? learner->port("features") : nullptr;
+  const CodeletNode* node = features != nullptr ? mind.writer_of(*features) : nullptr;
+  if (node == nullptr || node->codelet->type_name() != "learning.grid_features") return {};
+  const learning::FeatureLayout layout = learning::feature_layout(*node);
+  if (layout.size(world) != b.weights->value.cols()) return {};
+  return learning::describe(layout, world);
 }
 
 nlohmann::ordered_json run_json(const std::string& command, const Architecture& arch,
@@ -77,10 +65,10 @@ nlohmann::ordered_json run_json(const std::string& command, const Architecture& 
   j["architecture"] = yaml_to_json(arch.document);
   return j;
 }
-const char* const kOutputs[] = {"run.json",        "train.csv",          "train_visits.csv",
-                                "train_station_visits.csv", "test.csv", "test_trace.csv",
-                                "train_record.csv", "test_record.csv",
-                                "weights_last.csv", "weights_best.csv", kCheckpointFile};
+const char* const kOutputs[] = {
+    "run.json",         "train.csv",        "train_visits.csv", "train_station_visits.csv",
+    "test.csv",         "test_trace.csv",   "train_record.csv", "test_record.csv",
+    "weights_last.csv", "weights_best.csv", kCheckpointFile};
 
 /// "<file>.tmp" of an output file or the checkpoint, left by a run killed while writing it.
 void remove_stale_temporaries(const fs::path& out) {
@@ -104,7 +92,14 @@ struct RunGuard {
   nlohmann::ordered_json info;
   void hold(const std::string& dir) {
     if (lock) return;
-    lock.emplace(dir);
+    try {
+      lock.emplace(dir);
+    } catch (const OutputError& e) {  // the folder cannot be written at all (exit 5)
+      throw OutputError(std::string(e.what()) +
+                            ". Nothing was written: run the command again once the problem "
+                            "is fixed",
+                        e.path(), e.error_number());
+    }
     if (const auto& dead = lock->stale_owner())
       fmt::print(stderr, "note: {} was locked by {}, which has ended; lock taken over\n", dir,
                  dead->describe());
@@ -259,6 +254,7 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
     throw InputError(Diagnostic{{}, "no architecture file given", "mindgraph run ARCH", {}});
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  if (req.on_episode) exp.on_episode_end(req.on_episode);
   // Checked >= 0 against the protocol's manifest, with the other run: keys.
   const std::int64_t checkpoint_every = exp.run_config().integer("checkpoint_every");
   const Architecture& arch = exp.architecture();
@@ -298,7 +294,8 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
         fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
                     "architecture file or mindgraph changed since the sweep was planned)",
                     summary.out_dir, req.expected_config_hash, identity.hash),
-        "the sweep planned again (run the same mindgraph sweep command)", {}});
+        "the sweep planned again (run the same mindgraph sweep command)",
+        {}});
   const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
   if (verdict == FolderVerdict::Skip) {
     summary.completed = true;
@@ -465,6 +462,7 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
                         {"quantity", e.quantity()},
                         {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
                         {"message", e.what()}};
+    guard.info = info;  // execute_run adds the error to this record, keeping "diverged"
     write_json((out / "run.json").string(), info);
     throw;
   } catch (const OutputError& e) {
@@ -494,8 +492,8 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
       try {
         write_json(guard.run_json, guard.info);
       } catch (const std::exception& also) {
-        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n",
-                   guard.run_json, also.what());
+        fmt::print(stderr, "note: the failure could not be recorded in {}: {}\n", guard.run_json,
+                   also.what());
       }
     }
     throw;

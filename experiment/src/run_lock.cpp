@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
@@ -38,7 +39,8 @@ std::string read_fd(int fd) {
   std::string text;
   char buffer[512];
   if (lseek(fd, 0, SEEK_SET) < 0) return text;
-  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;)
+    text.append(buffer, static_cast<std::size_t>(n));
   return text;
 }
 
@@ -66,7 +68,9 @@ bool lock_exclusive(int fd, const std::string& path) {
 }
 
 void io_error(const std::string& what, const std::string& path) {
-  throw std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+  // An I/O fault, not a bug: exit 5 like every other output fault (docs/robustness.md).
+  const int error_number = errno;
+  throw OutputError(what + " '" + path + "': " + std::strerror(error_number), path, error_number);
 }
 
 InputError in_use(const std::string& dir, const std::string& file, const LockOwner& owner) {
@@ -102,6 +106,13 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
   try {
     for (;;) {
       fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd_ < 0 && errno == ENOENT) {
+        // The folder went in the meantime: a holder that had created it removed it, empty,
+        // when it released its lock. Make it again (it is this lock's to remove now).
+        fs::create_directories(dir);
+        created_dir_ = true;
+        continue;
+      }
       if (fd_ < 0) io_error("cannot open the lock file", file.string());
       if (!lock_exclusive(fd_, file.string())) {
         const auto owner = parse_owner(read_fd(fd_));
@@ -111,7 +122,8 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
       }
       // The previous holder removes the file when it releases the lock: a lock taken on a
       // file that is no longer at its path locks nothing. Try again on the new file.
-      struct stat held {}, at_path {};
+      struct stat held {
+      }, at_path{};
       if (fstat(fd_, &held) == 0 && ::stat(file.c_str(), &at_path) == 0 &&
           held.st_ino == at_path.st_ino && held.st_dev == at_path.st_dev)
         break;

@@ -5,11 +5,14 @@
 // the same run done alone.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace mindgraph::experiment {
+
+struct EpisodeStats;
 
 struct RunRequest {
   std::string architecture;
@@ -30,6 +33,10 @@ struct RunRequest {
                            // folder of another configuration (run_identity.hpp)
   std::string expected_config_hash;  // a sweep's plan: refuse when the run's differs
   bool allow_plugins = false;  // --allow-plugins: consent to any plugin the file lists
+  /// Told at each episode's end (both phases), on the running thread, at an episode
+  /// boundary (it may set *stop). For front ends: Python's on_episode callback and its
+  /// Ctrl-C check. Does not change what is written.
+  std::function<void(const EpisodeStats&)> on_episode;
 };
 
 struct RunSummary {

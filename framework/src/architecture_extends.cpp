@@ -113,7 +113,9 @@ class Merger {
           t.key.yaml_path = t.value.yaml_path = t.primary.yaml_path = cp + ".type";
           out_.set(cp + ".type", t);
         }
-        pv = expanded;
+        // reset, not `=`: yaml-cpp's assignment would rewrite the parent's node itself
+        // (now inside `expanded`), making `type` the mapping that contains it.
+        pv.reset(expanded);
       }
       if (pv.IsMap() && cv.IsMap() && !type_changes(path, pv, cv)) {
         out.force_insert(key, merge(pv, cv, cp, depth + 1));

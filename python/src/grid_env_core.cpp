@@ -4,7 +4,9 @@
 #include <string>
 
 #include "mindgraph/experiment/fused_loop.hpp"
-#include "mindgraph/grid/motivation.hpp"
+#include "mindgraph/codelets/drive/drive.hpp"
+#include "mindgraph/codelets/liking/liking.hpp"
+#include "mindgraph/codelets/reward/reward.hpp"
 
 namespace mindgraph::python {
 
@@ -34,7 +36,10 @@ EnvModel env_model_from(const Mind& mind, std::int64_t max_steps) {
   m.world = f.world;
   m.layout = f.layout;
   m.liking = f.liking;
-  m.homeostasis = f.homeostasis;
+  m.liking_scale = f.liking_scale;
+  m.want_weight = f.want_weight;
+  m.like_weight = f.like_weight;
+  m.homeostasis = f.world.needs.front().homeostasis;
   m.max_steps = max_steps;
   m.features = f.layout.size(f.world);
   return m;
@@ -43,11 +48,15 @@ EnvModel env_model_from(const Mind& mind, std::int64_t max_steps) {
 EnvStepper::EnvStepper(EnvModel model)
     : model_(std::move(model)),
       table_(model_.world),
+      stations_(model_.world),
       nonzero_(static_cast<std::size_t>(model_.features)) {}
 
 inline void EnvStepper::features(const grid::GridState& s, double* obs) const {
-  // fill() writes every feature (no state kept between calls); nonzero_ is scratch.
-  grid::fill(model_.layout, model_.world, s, table_, obs, const_cast<int*>(nonzero_.data()));
+  // fill() writes every feature; the one-hot blocks are cleared each time (HotCells
+  // unknown), since obs is the caller's buffer, not one the stepper owns. nonzero_ is scratch.
+  learning::HotCells hot;
+  learning::fill(model_.layout, model_.world, stations_, table_, s, obs,
+                 const_cast<int*>(nonzero_.data()), hot);
 }
 
 void EnvStepper::reset(EnvSlot& slot, double* obs) const {
@@ -85,8 +94,12 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
   grid::apply_action(w, slot.state, action, w.slip_probability > 0 ? &slot.rng : nullptr);
   ++slot.t;
   // What reward.drive / reward.drive_plus_liking compute from the drive codelet's D1.
-  double r = grid::r1(grid::drive(slot.state.level[0], model_.homeostasis));
-  if (model_.liking) r += grid::liking(w, slot.state.station);
+  const double d = motivation::drive(slot.state.level[0], model_.homeostasis);
+  const double r = model_.liking
+                       ? motivation::r2(d, motivation::liking(w, slot.state.station,
+                                                              model_.liking_scale),
+                                        model_.want_weight, model_.like_weight)
+                       : motivation::r1(d);
   features(slot.state, obs);
   terminated = slot.state.dead;
   truncated = !terminated && slot.t >= model_.max_steps;

@@ -2,13 +2,14 @@
 // The grid world as a reinforcement-learning environment, without a Mind: the world, the
 // features and the reward of an M1/M2 architecture, read off its built mind by the same
 // function the fused benchmark loop uses (fused_config_from), and computed by the same
-// functions the codelets call (grid::reset/apply_action, grid::fill, grid::r1/liking).
+// functions the codelets call (grid::reset/apply_action, learning::fill, motivation::drive,
+// r1/r2 and liking: docs/model.md sections 5-7).
 // One slot is one environment: plain data, stepped without allocation or virtual call, so
 // a vector of them is a tight loop over arrays (GridVectorEnv).
 #include <cstdint>
 #include <vector>
 
-#include "mindgraph/grid/features.hpp"
+#include "mindgraph/codelets/learning/features.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
@@ -17,9 +18,12 @@ namespace mindgraph::python {
 
 struct EnvModel {
   grid::GridWorldConfig world;
-  grid::FeatureLayout layout;
-  bool liking = false;            // M2: reward = R1 + L_j
-  double homeostasis = 30;        // the drive codelet's
+  learning::FeatureLayout layout;
+  bool liking = false;  // M2: reward = R1 + L_j
+  double liking_scale = 1.0;
+  double want_weight = 1.0;  // M2's reward weights (reward.drive_plus_liking)
+  double like_weight = 1.0;
+  double homeostasis = 30;  // the world's need's (the drive reads it: one source)
   std::int64_t max_steps = 5000;  // the protocol's training step limit: truncation
   int features = 0;
 };
@@ -58,6 +62,7 @@ class EnvStepper {
   void features(const grid::GridState& s, double* obs) const;
   EnvModel model_;
   grid::DistanceTable table_;
+  grid::StationMap stations_;
   std::vector<int> nonzero_;  // fill()'s index output, unused here
 };
 

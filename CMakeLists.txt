@@ -44,6 +44,7 @@ add_subdirectory(framework)
 add_subdirectory(worlds)
 add_subdirectory(codelets)
 add_subdirectory(experiment)
+add_subdirectory(live)
 add_subdirectory(cli)
 
 if(MINDGRAPH_BUILD_TESTS)

@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "command.hpp"
+#include "live_options.hpp"
+#include "mindgraph/experiment/interrupt.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 
 namespace {
@@ -27,9 +29,13 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   sub->add_option("--set", request->overrides, "override: path=value (repeatable)");
   sub->add_option("--record", request->record,
                   "record these memories per test step: NAME[,NAME...] (docs/outputs.md)");
-  return cli::Action{sub, [request] {
+  auto live = std::make_shared<cli::LiveRequest>();
+  cli::add_live_options(*sub, *live);
+  return cli::Action{sub, [sub, request, live] {
+    const auto live_run = cli::LiveRun::start(*sub, *live, *request);
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';
+    if (live_run) live_run->linger(*live, experiment::install_interrupt_handlers());
     return 0;
   }};
 }};

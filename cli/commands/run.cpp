@@ -8,6 +8,7 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/interrupt.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "live_options.hpp"
 #include "run_options.hpp"
 
 namespace {
@@ -28,7 +29,9 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
                   "continue the interrupted run in this folder from its checkpoint; options "
                   "not given are the checkpoint's (docs/robustness.md)");
   sub->add_flag("--quiet", *quiet, "no progress bar");
-  return cli::Action{sub, [request, quiet] {
+  auto live = std::make_shared<cli::LiveRequest>();
+  cli::add_live_options(*sub, *live);
+  return cli::Action{sub, [sub, request, quiet, live] {
     if (request->architecture.empty() && request->resume_dir.empty())
       throw InputError(Diagnostic{{"ARCH", 0, 0, {}}, "no architecture file given",
                                   "mindgraph run ARCH [options], or mindgraph run --resume DIR",
@@ -36,8 +39,10 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
     request->progress = !*quiet;
     // SIGINT/SIGTERM: stop at the next episode boundary, checkpoint, write what is done.
     const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
+    const auto live_run = cli::LiveRun::start(*sub, *live, *request);
     const auto summary = experiment::execute_run(*request, &stop);
     std::cout << experiment::summary_line(summary) << '\n';
+    if (live_run) live_run->linger(*live, stop);
     if (summary.completed) return 0;
     return experiment::interrupted_exit_code();
   }};

@@ -216,6 +216,14 @@ RunSummary execute_run(const RunRequest& request, const std::atomic<bool>* stop)
 
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  // Told before `exp` goes (declared after it, destroyed before it), however the run ends.
+  struct Detach {
+    const std::function<void(Experiment*)>& observe;
+    ~Detach() {
+      if (observe) observe(nullptr);
+    }
+  } detach{req.observe};
+  if (req.observe) req.observe(&exp);
   const Architecture& arch = exp.architecture();
   GridProtocol& protocol = grid_protocol_of(exp);
   const ProtocolSettings s = protocol.settings();

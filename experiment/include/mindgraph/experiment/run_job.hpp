@@ -5,11 +5,14 @@
 // the same run done alone.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace mindgraph::experiment {
+
+class Experiment;
 
 struct RunRequest {
   std::string architecture;
@@ -27,6 +30,9 @@ struct RunRequest {
                            // checkpoint); options not given are the checkpoint's, options
                            // given must agree with it. ARCH may be empty then.
   bool force = false;      // run even when the estimate is beyond the limits
+  /// Called with the experiment once it is built, before anything runs (the live page
+  /// registers its observers), and with nullptr before the experiment is destroyed.
+  std::function<void(Experiment*)> observe;
 };
 
 struct RunSummary {

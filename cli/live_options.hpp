@@ -1,0 +1,119 @@
+#pragma once
+// The live page's flags on `run` and `evaluate` (docs/live.md): --live [PORT], --live-port,
+// --live-host, --live-token, --live-paused, --live-wait; and what they start: a
+// LiveSession attached to the run's experiment and a Server over it.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/live/server.hpp"
+#include "mindgraph/live/session.hpp"
+
+namespace mindgraph::cli {
+
+struct LiveRequest {
+  std::string live;  // --live [PORT]: "" when given without a port
+  std::optional<int> port;
+  std::string host = "127.0.0.1";
+  std::string token;
+  bool paused = false;
+  bool wait = false;
+  bool given = false;  // --live or --live-port was given
+};
+
+inline void add_server_options(CLI::App& sub, LiveRequest& r, const std::string& prefix) {
+  sub.add_option("--" + prefix + "host", r.host,
+                 "address the page listens on (default 127.0.0.1: this machine only; anything "
+                 "else exposes the run to the network, docs/live.md)");
+  sub.add_option("--" + prefix + "token", r.token,
+                 "the token every request must carry (default: random per process)");
+}
+
+inline void add_live_options(CLI::App& sub, LiveRequest& r) {
+  sub.add_option("--live", r.live,
+                 "serve the live page while running, on PORT (0 or none: a free port); prints "
+                 "its URL on stderr (docs/live.md)")
+      ->expected(0, 1);
+  sub.add_option("--live-port", r.port, "the live page's port (0: a free one); implies --live")
+      ->check(CLI::Range(0, 65535));
+  add_server_options(sub, r, "live-");
+  sub.add_flag("--live-paused", r.paused, "with --live: start paused (the page resumes it)");
+  sub.add_flag("--live-wait", r.wait,
+               "with --live: after the run, keep serving its last state until Ctrl-C");
+}
+
+/// The port of --live PORT / --live-port (InputError for a bad one).
+inline std::uint16_t live_port(const LiveRequest& r) {
+  if (r.port) return static_cast<std::uint16_t>(*r.port);
+  if (r.live.empty()) return 0;
+  std::size_t used = 0;
+  int port = -1;
+  try {
+    port = std::stoi(r.live, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != r.live.size() || port < 0 || port > 65535)
+    throw InputError(Diagnostic{{"--live", 0, 0, {}}, "--live '" + r.live + "' is not a port",
+                                "--live, --live 0 (a free port) or --live PORT (1..65535)", {}});
+  return static_cast<std::uint16_t>(port);
+}
+
+/// Starts a server over `source` and prints its URL, or throws InputError naming the flag.
+inline std::unique_ptr<live::Server> serve(live::Source& source, const LiveRequest& r,
+                                           std::uint16_t port, const char* flag) {
+  live::ServerOptions o;
+  o.host = r.host;
+  o.port = port;
+  o.token = r.token;
+  std::unique_ptr<live::Server> server;
+  try {
+    server = std::make_unique<live::Server>(source, o);
+  } catch (const std::runtime_error& e) {
+    throw InputError(Diagnostic{{flag, 0, 0, {}}, e.what(),
+                                "a free port (0 picks one) on an address of this machine", {}});
+  }
+  std::cerr << "live: " << server->url() << std::endl;
+  return server;
+}
+
+/// A run with the live page: the session attaches when the experiment is built, and the
+/// server starts then (so its first answer already describes the architecture).
+struct LiveRun {
+  std::unique_ptr<live::LiveSession> session;
+  std::unique_ptr<live::Server> server;
+
+  /// Sets request.observe when the live page was asked for; nullptr otherwise.
+  static std::unique_ptr<LiveRun> start(CLI::App& sub, const LiveRequest& r,
+                                        experiment::RunRequest& request) {
+    if (sub.count("--live") == 0 && sub.count("--live-port") == 0) return nullptr;
+    const std::uint16_t port = live_port(r);
+    auto run = std::make_unique<LiveRun>();
+    live::SessionOptions so;
+    so.start_paused = r.paused;
+    run->session = std::make_unique<live::LiveSession>(so);
+    LiveRun* self = run.get();
+    const LiveRequest options = r;
+    request.observe = [self, options, port](experiment::Experiment* exp) {
+      self->session->attach(exp);
+      if (exp != nullptr && !self->server) self->server = serve(*self->session, options, port, "--live");
+    };
+    return run;
+  }
+
+  /// --live-wait: serve the last state until *stop (Ctrl-C).
+  void linger(const LiveRequest& r, const std::atomic<bool>& stop) {
+    if (!r.wait || !server) return;
+    std::cerr << "live: the run has ended; serving its last state until Ctrl-C" << std::endl;
+    while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+};
+
+}  // namespace mindgraph::cli

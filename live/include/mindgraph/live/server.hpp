@@ -1,0 +1,47 @@
+#pragma once
+// The live page's HTTP and WebSocket server (Boost.Beast), on its own thread: the page
+// (compiled into the program), the JSON API of docs/live.md, and the stream of frames.
+//
+// Security: binds 127.0.0.1 unless told otherwise; every request carries the token (query
+// `token`, `Authorization: Bearer TOKEN`, or the cookie the page gets on its first load);
+// a WebSocket upgrade whose Origin is not the server's own is refused (403).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "mindgraph/live/source.hpp"
+
+namespace mindgraph::live {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;  // 0: a free port
+  std::string token;       // empty: a random one (std::random_device)
+  double stream_fps = 30;  // frames sent per second to each WebSocket client, at most
+};
+
+/// 32 hex digits from std::random_device.
+std::string random_token();
+
+class Server {
+ public:
+  /// Binds and listens (std::runtime_error naming host:port when it cannot), then serves
+  /// `source` on a thread of its own until stop() or destruction.
+  Server(Source& source, ServerOptions options);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  std::uint16_t port() const;
+  const std::string& token() const;
+  /// "http://127.0.0.1:PORT/?token=TOKEN"
+  std::string url() const;
+  void stop();
+
+  struct Impl;  // server.cpp's (public only for its session classes)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mindgraph::live

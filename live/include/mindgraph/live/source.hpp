@@ -1,0 +1,39 @@
+#pragma once
+// What the live server serves: a running experiment (LiveSession) or a finished run folder
+// (RunFolder). The server calls these from its own thread; implementations are thread-safe.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace mindgraph::live {
+
+/// A control request the source refuses (unknown command, bad value): HTTP 400 with the
+/// message.
+class ControlError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Source {
+ public:
+  virtual ~Source() = default;
+  /// "live" (a running experiment) or "view" (a run folder).
+  virtual std::string mode() const = 0;
+  /// GET /api/architecture.
+  virtual std::string architecture_json() const = 0;
+  /// GET /api/state: the newest frame.
+  virtual std::string state_json() = 0;
+  /// The newest frame as JSON into `out` when it is newer than `seen` (then `seen` is
+  /// updated); false when there is none newer.
+  virtual bool frame_since(std::uint64_t& seen, std::string& out) = 0;
+  /// POST /api/control: the reply; ControlError for a bad request.
+  virtual nlohmann::json control(const nlohmann::json& request) = 0;
+  /// GET /api/files/NAME: one file of the run folder (view), nullopt when there is none.
+  virtual std::optional<std::string> file(std::string_view name) const = 0;
+};
+
+}  // namespace mindgraph::live

@@ -1,0 +1,231 @@
+// The page: live mode (a running experiment: frames from the WebSocket /api/stream,
+// controls by POST /api/control) or view mode (a finished run folder: the page replays its
+// test traces itself and draws its training curves). The API is docs/live.md's.
+"use strict";
+(function () {
+  const $ = (id) => document.getElementById(id);
+  const params = new URLSearchParams(location.search);
+  // The token comes in the URL once; the page keeps it for this tab (and the server set a
+  // cookie) so it can leave the address bar.
+  let token = params.get("token") || sessionStorage.getItem("mindgraph_token") || "";
+  if (params.get("token")) sessionStorage.setItem("mindgraph_token", token);
+
+  const api = async (path, options = {}) => {
+    options.headers = Object.assign({ Authorization: "Bearer " + token }, options.headers || {});
+    const r = await fetch(path, options);
+    const text = await r.text();
+    if (!r.ok) {
+      let msg = text;
+      try { msg = JSON.parse(text).error; } catch (e) { /* not JSON */ }
+      throw new Error(`${path}: ${r.status} ${msg}`);
+    }
+    return text;
+  };
+  const message = (text) => { $("message").textContent = text || ""; };
+
+  let arch = null, world = null, graph = null, mode = "live";
+  const charts = {};
+  const chartOf = (name) => charts[name] || (charts[name] = new MG.Chart($("charts"), name));
+  let lastEpisodes = -1;
+
+  // --- drawing a frame (both modes) ---------------------------------------------------------
+  function series(frame) {
+    // energy, drive, reward, epsilon, then every recorded value.
+    const out = {};
+    const b = (arch && arch.bindings) || {};
+    const mem = frame.memories || {};
+    if (frame.world) out.energy = frame.world.energy;
+    for (const role of ["drive", "reward", "epsilon"]) {
+      const name = b[role] || role;
+      if (typeof mem[name] === "number") out[role] = mem[name];
+    }
+    for (const col of (arch && arch.recorded) || []) {
+      if (typeof mem[col] === "number") { out[col] = mem[col]; continue; }
+      const m = /^(.*)_(\d+)$/.exec(col);
+      if (m && Array.isArray(mem[m[1]])) out[col] = mem[m[1]][Number(m[2])];
+    }
+    return out;
+  }
+  function show(frame) {
+    $("phase").textContent = frame.phase;
+    $("episode").textContent = frame.episode;
+    $("episodes-planned").textContent = frame.episodes_planned;
+    $("step").textContent = frame.step;
+    $("cycle").textContent = frame.cycle;
+    $("rate").textContent = MG.fmt(Math.round(frame.cycles_per_second || 0));
+    const status = frame.done && mode === "live" ? "done" : frame.paused ? "paused" : "running";
+    $("status").textContent = status;
+    $("status").className = "status " + status;
+    if (world) world.update(frame);
+    if (graph) graph.update(frame);
+    const s = series(frame);
+    for (const k in s) chartOf(k).push(frame.cycle, s[k]);
+    if (frame.last_episode && frame.episodes_ended !== lastEpisodes) {
+      lastEpisodes = frame.episodes_ended;
+      chartOf("episode reward").push(frame.episodes_ended, frame.last_episode.reward);
+      chartOf("episode steps").push(frame.episodes_ended, frame.last_episode.steps);
+    }
+  }
+  function draw() {
+    if (world) world.draw($("show-heat").checked, $("show-trail").checked);
+    for (const k in charts) charts[k].draw();
+    requestAnimationFrame(draw);
+  }
+
+  // --- live mode ----------------------------------------------------------------------------
+  const live = {
+    control: async (body) => {
+      try {
+        await api("/api/control", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+        message("");
+      } catch (e) { message(e.message); }
+    },
+    start() {
+      $("pause").onclick = () => live.control({ command: "pause" });
+      $("resume").onclick = () => live.control({ command: "resume" });
+      $("step-cycle").onclick = () => live.control({ command: "step" });
+      $("step-episode").onclick = () => live.control({ command: "step_episode" });
+      $("speed").onchange = () => live.control({ command: "speed", cycles_per_second: Number($("speed").value) });
+      const connect = () => {
+        const ws = new WebSocket(`ws://${location.host}/api/stream?token=${encodeURIComponent(token)}`);
+        ws.onmessage = (ev) => show(JSON.parse(ev.data));
+        ws.onclose = () => {
+          api("/api/state").then((t) => { const f = JSON.parse(t); show(f); if (!f.done) setTimeout(connect, 1000); })
+            .catch(() => { $("status").textContent = "disconnected"; $("status").className = "status"; });
+        };
+      };
+      api("/api/state").then((t) => show(JSON.parse(t))).catch((e) => message(e.message));
+      connect();
+    },
+  };
+
+  // --- view mode: replay of a run folder ----------------------------------------------------
+  const parseCsv = (text) => {
+    const lines = text.trim().split("\n");
+    const head = lines.shift().split(",");
+    return { head, rows: lines.map((l) => l.split(",").map(Number)) };
+  };
+  const view = {
+    tests: [],        // per test: rows of test_trace.csv
+    record: null,     // test_record.csv by "test:step"
+    test: 0, index: 0, paused: true, stepsToRun: 0, toEpisodeEnd: false, speed: 50, cycle: 0, timer: null,
+    async start(state) {
+      const files = state.files || [];
+      const get = (f) => files.includes(f) ? api("/api/files/" + f) : Promise.resolve(null);
+      const [train, visits, trace, record] = await Promise.all([
+        get("train.csv"), get("train_visits.csv"), get("test_trace.csv"), get("test_record.csv")]);
+      if (train) {
+        const t = parseCsv(train);
+        const every = Math.max(1, Math.floor(t.rows.length / 1000));
+        for (const col of ["reward", "steps", "epsilon"]) {
+          const c = t.head.indexOf(col);
+          if (c < 0) continue;
+          const xs = [], ys = [];
+          for (let i = 0; i < t.rows.length; i += every) { xs.push(t.rows[i][0]); ys.push(t.rows[i][c]); }
+          chartOf("training " + col + " per episode").set(xs, ys);
+        }
+      }
+      if (visits && world) {
+        const v = parseCsv(visits), arr = new Array(arch.world.width * arch.world.height).fill(0);
+        for (const [x, y, n] of v.rows) arr[x * arch.world.height + y] = n;
+        view.trainVisits = arr;
+      }
+      if (record) {
+        const r = parseCsv(record);
+        view.recordHead = r.head;
+        view.record = new Map(r.rows.map((row) => [row[0] + ":" + row[1], row]));
+      }
+      if (trace) {
+        const t = parseCsv(trace);
+        for (const row of t.rows) (view.tests[row[0]] = view.tests[row[0]] || []).push(row);
+      }
+      const sel = $("replay-test");
+      sel.hidden = false;
+      view.tests.forEach((rows, i) => { if (rows) sel.append(new Option(`test ${i} (${rows.length} steps)`, i)); });
+      sel.onchange = () => view.load(Number(sel.value));
+      $("pause").onclick = () => { view.paused = true; view.render(); };
+      $("resume").onclick = () => { view.paused = false; view.stepsToRun = 0; view.toEpisodeEnd = false; };
+      $("step-cycle").onclick = () => { view.paused = true; view.advance(); view.render(); };
+      $("step-episode").onclick = () => { view.paused = false; view.toEpisodeEnd = true; };
+      $("speed").onchange = () => { view.speed = Number($("speed").value) || 1000; };
+      $("speed").value = "50";
+      if (!view.tests.length) { message("this run folder has no test_trace.csv to replay"); show(Object.assign({}, state, { episode: 0, episodes_planned: 0, step: 0, cycle: 0 })); return; }
+      view.load(view.tests.findIndex((r) => r));
+      view.paused = false;
+      setInterval(() => view.tick(), 20);
+    },
+    load(test) {
+      view.test = test; view.index = 0;
+      if (world) { world.localVisits.fill(0); world.trail = []; }
+      view.render();
+    },
+    advance() {
+      const rows = view.tests[view.test];
+      if (view.index + 1 < rows.length) { view.index++; view.cycle++; return true; }
+      const next = view.tests.findIndex((r, i) => r && i > view.test);
+      if (view.toEpisodeEnd || next < 0) { view.paused = true; view.toEpisodeEnd = false; return false; }
+      view.cycle++;
+      view.load(next);
+      $("replay-test").value = String(next);
+      return true;
+    },
+    tick() {
+      if (view.paused) return;
+      const now = performance.now();
+      view.budget = (view.budget || 0) + view.speed * Math.min(0.2, (now - (view.last || now)) / 1000);
+      view.last = now;
+      let n = Math.floor(view.budget);
+      view.budget -= n;
+      while (n-- > 0 && !view.paused) {
+        const rows = view.tests[view.test];
+        if (view.toEpisodeEnd && view.index + 1 >= rows.length) { view.paused = true; view.toEpisodeEnd = false; break; }
+        if (!view.advance()) break;
+      }
+      view.render();
+    },
+    render() {
+      const row = view.tests[view.test][view.index];  // test,step,x,y,action,energy,drive,reward
+      const b = arch.bindings || {};
+      const memories = {};
+      memories[b.drive || "drive"] = row[6];
+      memories[b.reward || "reward"] = row[7];
+      memories[b.action || "action"] = row[4];
+      const rec = view.record && view.record.get(row[0] + ":" + row[1]);
+      if (rec) view.recordHead.slice(2).forEach((col, i) => { memories[col] = rec[i + 2]; });
+      show({
+        mode: "view", phase: "test", episode: row[0], episodes_planned: view.tests.length, step: row[1],
+        cycle: view.cycle, paused: view.paused, done: false, cycles_per_second: view.paused ? 0 : view.speed, memories,
+        world: { x: row[2], y: row[3], energy: row[5], step: row[1], dead: row[5] <= 0, open: arch.world ? view.openAt(row[1]) : [] },
+        visits: null,
+      });
+      if (world && $("show-heat").checked && view.trainVisits && view.index === 0) { /* the test's own visits are drawn */ }
+    },
+    openAt() { return []; },
+  };
+
+  // --- start ----------------------------------------------------------------------------------
+  (async () => {
+    try {
+      const info = JSON.parse(await api("/api/info"));
+      mode = info.mode;
+      arch = JSON.parse(await api("/api/architecture"));
+      $("arch-name").textContent = arch.name + (arch.model ? " (" + arch.model + ")" : "");
+      $("mode").textContent = mode === "live" ? "live" : "view of a finished run";
+      document.title = "mindgraph " + mode + ": " + arch.name;
+      if (arch.world) {
+        world = new MG.World($("world"), arch.world);
+        $("needs").textContent = arch.world.needs.map((n) => n.name).join(", ");
+      }
+      if (arch.codelets && arch.codelets.length) graph = new MG.Graph($("graph"), arch);
+      else if (arch.error) $("graph").textContent = arch.error;
+      for (const k of ["energy", "drive", "reward", "epsilon"]) chartOf(k);
+      for (const col of arch.recorded || []) chartOf(col);
+      requestAnimationFrame(draw);
+      if (mode === "live") live.start();
+      else await view.start(JSON.parse(await api("/api/state")));
+    } catch (e) {
+      message(e.message);
+      $("status").textContent = "error";
+    }
+  })();
+})();

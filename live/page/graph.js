@@ -1,0 +1,107 @@
+// The architecture graph (SVG): one column per role (codelets' first group) in the order
+// their first codelet runs; codelets numbered in run order, each followed by the memories
+// it alone writes; memories written from outside (the world) or by several codelets in a
+// first column. Edges carry the codelet's port; dashed: previous-cycle read; dotted:
+// broadcast. Values are written on the nodes as frames arrive.
+"use strict";
+window.MG = window.MG || {};
+MG.Graph = class {
+  constructor(parent, arch) {
+    this.arch = arch;
+    this.nodes = {};   // "c:name" / "m:name" -> {x, y, w, h, value: <text>}
+    const NS = "http://www.w3.org/2000/svg";
+    const el = (tag, attrs, text) => {
+      const e = document.createElementNS(NS, tag);
+      for (const k in attrs) e.setAttribute(k, attrs[k]);
+      if (text !== undefined) e.textContent = text;
+      return e;
+    };
+    const colW = 190, boxW = 160, boxH = 34, gap = 14;
+    const writerCount = {};
+    for (const m of arch.memories) writerCount[m.name] = m.writers.length;
+    const columns = [{ role: "world / shared", items: [] }];
+    for (const m of arch.memories) if (writerCount[m.name] !== 1) columns[0].items.push("m:" + m.name);
+    const byName = {};
+    for (const c of arch.codelets) byName[c.name] = c;
+    for (const r of arch.roles) {
+      const col = { role: r.role || "(no group)", items: [] };
+      for (const name of r.codelets) {
+        col.items.push("c:" + name);
+        for (const o of byName[name].outputs) if (writerCount[o.memory] === 1) col.items.push("m:" + o.memory);
+      }
+      columns.push(col);
+    }
+    let height = 0;
+    const svg = el("svg", {});
+    const edgeLayer = el("g", {}), nodeLayer = el("g", {});
+    svg.append(edgeLayer, nodeLayer);
+    columns.forEach((col, i) => {
+      const x = 10 + i * colW;
+      nodeLayer.append(el("text", { x, y: 14, "font-weight": "bold" }, col.role));
+      let y = 26;
+      for (const id of col.items) {
+        if (this.nodes[id]) continue;
+        const isCodelet = id.startsWith("c:");
+        const name = id.slice(2);
+        const g = el("g", { "data-node": id });
+        if (isCodelet) {
+          const c = byName[name];
+          g.append(el("rect", { x, y, width: boxW, height: boxH, rx: 5, fill: "#e8f1fa", stroke: "#5b8fc7" }));
+          g.append(el("text", { x: x + 5, y: y + 13 }, `${c.order + 1}. ${name}`));
+        } else {
+          const m = arch.memories.find((mm) => mm.name === name);
+          g.append(el("rect", { x, y, width: boxW, height: boxH, rx: 16, fill: m && m.container ? "#fff4e0" : "#fff", stroke: "#777" }));
+          g.append(el("text", { x: x + 8, y: y + 13 }, `${name} : ${m ? m.type : "?"}`));
+        }
+        const value = el("text", { x: x + (isCodelet ? 5 : 8), y: y + 27, fill: "#1565c0" }, "");
+        g.append(value);
+        nodeLayer.append(g);
+        this.nodes[id] = { x, y, w: boxW, h: boxH, value };
+        y += boxH + gap;
+      }
+      height = Math.max(height, y);
+    });
+    for (const e of arch.edges) {
+      const a = this.nodes[(e.kind === "write" ? "c:" : "m:") + e.from];
+      const b = this.nodes[(e.kind === "write" ? "m:" : "c:") + e.to];
+      if (!a || !b) continue;
+      const x1 = a.x + a.w, y1 = a.y + a.h / 2;
+      const x2 = b.x, y2 = b.y + b.h / 2;
+      const sameColumn = Math.abs(a.x - b.x) < 1;
+      const d = sameColumn
+        ? `M${a.x + a.w / 2},${a.y + a.h} C${a.x + a.w / 2 + 30},${(a.y + b.y) / 2 + a.h / 2} ${b.x + b.w / 2 + 30},${(a.y + b.y) / 2 + a.h / 2} ${b.x + b.w / 2},${b.y}`
+        : `M${x1},${y1} C${x1 + 40},${y1} ${x2 - 40},${y2} ${x2},${y2}`;
+      const style = e.kind === "previous" ? { "stroke-dasharray": "5,3", stroke: "#d55e00" }
+        : e.kind === "broadcast" ? { "stroke-dasharray": "1,3", stroke: "#888" }
+        : e.kind === "param" ? { stroke: "#8e24aa" } : { stroke: "#999" };
+      edgeLayer.append(el("path", Object.assign({ d, fill: "none", "stroke-width": 1 }, style)));
+      const lx = sameColumn ? a.x + a.w / 2 + 24 : (x1 + x2) / 2, ly = sameColumn ? (a.y + b.y) / 2 + a.h / 2 : (y1 + y2) / 2;
+      edgeLayer.append(el("text", { x: lx, y: ly - 2, fill: "#666", "font-size": 9 }, e.label));
+    }
+    svg.setAttribute("width", 20 + columns.length * colW);
+    svg.setAttribute("height", height + 10);
+    parent.innerHTML = "";
+    if (arch.error) parent.append(Object.assign(document.createElement("p"), { className: "error", textContent: arch.error }));
+    parent.append(svg);
+  }
+  update(frame) {
+    if (frame.memories)
+      for (const name in frame.memories) {
+        const n = this.nodes["m:" + name];
+        if (!n) continue;
+        const v = frame.memories[name];
+        n.value.textContent = Array.isArray(v)
+          ? "[" + v.slice(0, 4).map(MG.fmt).join(", ") + (v.length > 4 ? ", ..." : "") + "]"
+          : MG.fmt(v);
+      }
+    if (frame.codelets)
+      for (const c of frame.codelets) {
+        const n = this.nodes["c:" + c.name];
+        if (n) n.value.textContent = `runs ${c.runs} · act ${MG.fmt(c.activation)}`;
+      }
+    if (frame.world) {
+      const n = this.nodes["m:" + (this.arch.bindings && this.arch.bindings.world || "world")];
+      if (n) n.value.textContent = `(${frame.world.x}, ${frame.world.y}) E ${MG.fmt(frame.world.energy)}`;
+    }
+  }
+};

@@ -1,0 +1,355 @@
+// The server: one io_context on one thread, asynchronous Beast sessions (the pattern of
+// Boost.Beast's advanced server example, without SSL). Everything runs on that thread; the
+// source is the only thing shared with the mind's thread.
+#include "mindgraph/live/server.hpp"
+
+#include <fmt/format.h>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <chrono>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "mindgraph/live/assets.hpp"
+
+namespace mindgraph::live {
+namespace {
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using Request = http::request<http::string_body>;
+using Response = http::response<http::string_body>;
+
+std::string_view sv(beast::string_view s) { return {s.data(), s.size()}; }
+
+/// The value of query parameter `key` in `target` ("/api/state?token=abc"), undecoded
+/// (tokens are hex).
+std::string query_value(std::string_view target, std::string_view key) {
+  const auto q = target.find('?');
+  if (q == std::string_view::npos) return {};
+  std::string_view rest = target.substr(q + 1);
+  while (!rest.empty()) {
+    const auto amp = rest.find('&');
+    const std::string_view pair = rest.substr(0, amp);
+    const auto eq = pair.find('=');
+    if (pair.substr(0, eq) == key && eq != std::string_view::npos)
+      return std::string(pair.substr(eq + 1));
+    if (amp == std::string_view::npos) break;
+    rest = rest.substr(amp + 1);
+  }
+  return {};
+}
+
+std::string cookie_value(std::string_view cookies, std::string_view key) {
+  while (!cookies.empty()) {
+    const auto semi = cookies.find(';');
+    std::string_view pair = cookies.substr(0, semi);
+    while (!pair.empty() && pair.front() == ' ') pair.remove_prefix(1);
+    const auto eq = pair.find('=');
+    if (eq != std::string_view::npos && pair.substr(0, eq) == key)
+      return std::string(pair.substr(eq + 1));
+    if (semi == std::string_view::npos) break;
+    cookies = cookies.substr(semi + 1);
+  }
+  return {};
+}
+
+/// Equal strings, in a time that does not depend on where they differ.
+bool same_secret(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return diff == 0;
+}
+
+constexpr std::string_view kCookie = "mindgraph_token";
+}  // namespace
+
+std::string random_token() {
+  std::random_device rd;
+  std::string t;
+  for (int i = 0; i < 4; ++i) t += fmt::format("{:08x}", rd());
+  return t;
+}
+
+struct Server::Impl {
+  Source& source;
+  ServerOptions options;
+  net::io_context ioc{1};
+  tcp::acceptor acceptor{ioc};
+  std::uint16_t port = 0;
+  std::thread thread;
+
+  Impl(Source& s, ServerOptions o) : source(s), options(std::move(o)) {}
+
+  /// Which way the request carries the token; empty when it does not.
+  bool authorised(const Request& req, bool& by_query) const {
+    by_query = false;
+    const std::string q = query_value(sv(req.target()), "token");
+    if (!q.empty() && same_secret(q, options.token)) {
+      by_query = true;
+      return true;
+    }
+    const auto auth = req.find(http::field::authorization);
+    if (auth != req.end()) {
+      const std::string_view v = sv(auth->value());
+      if (v.substr(0, 7) == "Bearer " && same_secret(std::string(v.substr(7)), options.token))
+        return true;
+    }
+    const auto cookie = req.find(http::field::cookie);
+    if (cookie != req.end() &&
+        same_secret(cookie_value(sv(cookie->value()), kCookie), options.token))
+      return true;
+    return false;
+  }
+
+  /// A WebSocket's Origin, when there is one, must be this server as the page saw it (the
+  /// request's Host): another site's page may not open the stream.
+  static bool origin_allowed(const Request& req) {
+    const auto origin = req.find(http::field::origin);
+    if (origin == req.end()) return true;  // not a browser: a script
+    const auto host = req.find(http::field::host);
+    if (host == req.end()) return false;
+    const std::string_view o = sv(origin->value());
+    const std::string_view h = sv(host->value());
+    return o == "http://" + std::string(h);
+  }
+
+  Response reply(const Request& req, http::status status, std::string body,
+                 std::string_view type = "application/json") const {
+    Response res{status, req.version()};
+    res.set(http::field::server, "mindgraph-live");
+    res.set(http::field::content_type, std::string(type));
+    res.set(http::field::cache_control, "no-store");
+    res.set("X-Content-Type-Options", "nosniff");
+    res.keep_alive(req.keep_alive());
+    res.body() = std::move(body);
+    res.prepare_payload();
+    return res;
+  }
+
+  static std::string error_body(const std::string& message) {
+    return nlohmann::json{{"error", message}}.dump();
+  }
+
+  Response handle(const Request& req) {
+    bool by_query = false;
+    if (!authorised(req, by_query))
+      return reply(req, http::status::unauthorized,
+                   error_body("missing or wrong token: add ?token=TOKEN (printed by mindgraph "
+                              "on start) or the header Authorization: Bearer TOKEN"));
+    std::string_view path = sv(req.target());
+    path = path.substr(0, path.find('?'));
+    try {
+      if (req.method() == http::verb::get || req.method() == http::verb::head) {
+        if (path == "/api/architecture") return reply(req, http::status::ok, source.architecture_json());
+        if (path == "/api/state") return reply(req, http::status::ok, source.state_json());
+        if (path == "/api/info")
+          return reply(req, http::status::ok,
+                       nlohmann::json{{"mode", source.mode()}, {"stream_fps", options.stream_fps}}.dump());
+        if (path.substr(0, 11) == "/api/files/") {
+          if (auto text = source.file(path.substr(11)))
+            return reply(req, http::status::ok, std::move(*text), "text/plain; charset=utf-8");
+          return reply(req, http::status::not_found,
+                       error_body("no file '" + std::string(path.substr(11)) + "' in this run"));
+        }
+        if (const Asset* a = find_asset(path)) {
+          Response res = reply(req, http::status::ok, std::string(a->data), a->content_type);
+          // The page keeps the token: its scripts and the stream send it back as a cookie.
+          if (by_query)
+            res.set(http::field::set_cookie, std::string(kCookie) + "=" + options.token +
+                                                 "; Path=/; HttpOnly; SameSite=Strict");
+          return res;
+        }
+        return reply(req, http::status::not_found, error_body("no page at " + std::string(path)));
+      }
+      if (req.method() == http::verb::post && path == "/api/control") {
+        const auto body = nlohmann::json::parse(req.body(), nullptr, false);
+        if (body.is_discarded())
+          return reply(req, http::status::bad_request,
+                       error_body("the body is not JSON: expected {\"command\": ...}"));
+        return reply(req, http::status::ok, source.control(body).dump());
+      }
+      return reply(req, http::status::method_not_allowed,
+                   error_body(std::string(sv(req.method_string())) + " " + std::string(path) +
+                              ": expected GET (or POST /api/control)"));
+    } catch (const ControlError& e) {
+      return reply(req, http::status::bad_request, error_body(e.what()));
+    }
+  }
+};
+
+namespace {
+
+class WsSession : public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(tcp::socket&& socket, Server::Impl& server)
+      : ws_(std::move(socket)), timer_(ws_.get_executor()), server_(server) {}
+
+  void run(Request req) {
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
+      if (ec) return;
+      self->read();
+      self->tick();
+    });
+  }
+
+ private:
+  void read() {
+    // Only to see the client's close; what it sends is ignored (controls are POSTs).
+    ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (ec) {
+        self->closed_ = true;
+        self->timer_.cancel();
+        return;
+      }
+      self->in_.consume(self->in_.size());
+      self->read();
+    });
+  }
+  void tick() {
+    if (closed_) return;
+    timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / server_.options.stream_fps)));
+    timer_.async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (ec || self->closed_) return;
+      if (!self->server_.source.frame_since(self->seen_, self->out_)) return self->tick();
+      self->ws_.text(true);
+      self->ws_.async_write(net::buffer(self->out_),
+                            [self](beast::error_code wec, std::size_t) {
+                              if (wec) {
+                                self->closed_ = true;
+                                return;
+                              }
+                              self->tick();
+                            });
+    });
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  net::steady_timer timer_;
+  Server::Impl& server_;
+  beast::flat_buffer in_;
+  std::string out_;
+  std::uint64_t seen_ = 0;
+  bool closed_ = false;
+};
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket&& socket, Server::Impl& server)
+      : stream_(std::move(socket)), server_(server) {}
+  void run() { read(); }
+
+ private:
+  void read() {
+    req_ = {};
+    stream_.expires_after(std::chrono::seconds(60));
+    http::async_read(stream_, buffer_, req_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                       if (ec) return self->close();
+                       self->on_request();
+                     });
+  }
+  void on_request() {
+    if (websocket::is_upgrade(req_)) {
+      bool by_query = false;
+      std::string_view path = sv(req_.target());
+      path = path.substr(0, path.find('?'));
+      if (!server_.authorised(req_, by_query))
+        return send(server_.reply(req_, http::status::unauthorized,
+                                  Server::Impl::error_body("missing or wrong token")));
+      if (!Server::Impl::origin_allowed(req_))
+        return send(server_.reply(
+            req_, http::status::forbidden,
+            Server::Impl::error_body("WebSocket from a foreign Origin refused")));
+      if (path != "/api/stream")
+        return send(server_.reply(req_, http::status::not_found,
+                                  Server::Impl::error_body("the stream is at /api/stream")));
+      stream_.expires_never();
+      std::make_shared<WsSession>(stream_.release_socket(), server_)->run(std::move(req_));
+      return;
+    }
+    send(server_.handle(req_));
+  }
+  void send(Response res) {
+    auto shared = std::make_shared<Response>(std::move(res));
+    http::async_write(stream_, *shared,
+                      [self = shared_from_this(), shared](beast::error_code ec, std::size_t) {
+                        if (ec || shared->need_eof()) return self->close();
+                        self->read();
+                      });
+  }
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+  }
+
+  beast::tcp_stream stream_;
+  Server::Impl& server_;
+  beast::flat_buffer buffer_;
+  Request req_;
+};
+
+void accept(Server::Impl& impl) {
+  impl.acceptor.async_accept(net::make_strand(impl.ioc),
+                             [&impl](beast::error_code ec, tcp::socket socket) {
+                               if (ec == net::error::operation_aborted) return;
+                               if (!ec) std::make_shared<HttpSession>(std::move(socket), impl)->run();
+                               accept(impl);
+                             });
+}
+
+}  // namespace
+
+Server::Server(Source& source, ServerOptions options)
+    : impl_(std::make_unique<Impl>(source, std::move(options))) {
+  Impl& s = *impl_;
+  if (s.options.token.empty()) s.options.token = random_token();
+  if (!(s.options.stream_fps > 0)) s.options.stream_fps = 30;
+  beast::error_code ec;
+  const auto address = net::ip::make_address(s.options.host, ec);
+  if (ec)
+    throw std::runtime_error("--live-host '" + s.options.host +
+                             "' is not an IP address (expected e.g. 127.0.0.1 or 0.0.0.0)");
+  const tcp::endpoint endpoint{address, s.options.port};
+  const auto fail = [&](const char* what) {
+    throw std::runtime_error(fmt::format("live: cannot {} {}:{}: {}", what, s.options.host,
+                                         s.options.port, ec.message()));
+  };
+  s.acceptor.open(endpoint.protocol(), ec);
+  if (ec) fail("open");
+  s.acceptor.set_option(net::socket_base::reuse_address(true), ec);
+  s.acceptor.bind(endpoint, ec);
+  if (ec) fail("bind");
+  s.acceptor.listen(net::socket_base::max_listen_connections, ec);
+  if (ec) fail("listen on");
+  s.port = s.acceptor.local_endpoint().port();
+  accept(s);
+  s.thread = std::thread([&s] { s.ioc.run(); });
+}
+
+Server::~Server() { stop(); }
+
+void Server::stop() {
+  if (!impl_ || !impl_->thread.joinable()) return;
+  impl_->ioc.stop();
+  impl_->thread.join();
+}
+
+std::uint16_t Server::port() const { return impl_->port; }
+const std::string& Server::token() const { return impl_->options.token; }
+std::string Server::url() const {
+  return fmt::format("http://{}:{}/?token={}", impl_->options.host, impl_->port,
+                     impl_->options.token);
+}
+
+}  // namespace mindgraph::live

@@ -1,0 +1,202 @@
+// The live page in a real browser (Debian's chromium, driven by puppeteer-core): a run of
+// M2 with --live; the page shows the agent moving and the counters advancing; Pause stops
+// them, Step advances the cycle by exactly one, Resume runs again; the page also works for
+// two_drives.yaml, an emotion architecture (m2_mood.yaml) and `mindgraph view`.
+// Screenshots go to OUT_DIR (test artefacts). Also: a request without the token and a
+// WebSocket with a foreign Origin are refused.
+//
+//   node live_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR
+"use strict";
+const { spawn, execFileSync } = require("child_process");
+const fs = require("fs");
+const net = require("net");
+const path = require("path");
+const http = require("http");
+
+const [binary, sourceDir, outDir] = process.argv.slice(2);
+if (!binary || !sourceDir || !outDir) {
+  console.error("usage: node live_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR");
+  process.exit(2);
+}
+const chromium = process.env.CHROMIUM || "/usr/bin/chromium";
+if (!fs.existsSync(chromium)) {
+  // In CI a missing browser is a failure, never a skip (.ci/install-deps.sh installs it).
+  console.error(`FAIL: no chromium at ${chromium} (apt-get install chromium)`);
+  process.exit(1);
+}
+const puppeteer = require("puppeteer-core");
+fs.mkdirSync(outDir, { recursive: true });
+
+let failures = 0;
+const check = (ok, what) => {
+  console.log(`${ok ? "ok" : "FAIL"}: ${what}`);
+  if (!ok) failures++;
+};
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/// Starts `mindgraph ARGS`, resolves with {proc, url, port, token} once it prints its URL.
+function start(args) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(binary, args, { cwd: sourceDir, stdio: ["ignore", "ignore", "pipe"] });
+    let err = "";
+    const timer = setTimeout(() => reject(new Error("no URL printed in 60 s: " + err)), 60000);
+    proc.stderr.on("data", (d) => {
+      err += d.toString();
+      const m = /live: (http:\/\/127\.0\.0\.1:(\d+)\/\?token=([0-9a-f]+))/.exec(err);
+      if (m) {
+        clearTimeout(timer);
+        resolve({ proc, url: m[1], port: Number(m[2]), token: m[3] });
+      }
+    });
+    proc.on("exit", (code) => reject(new Error(`mindgraph exited (${code}) before serving: ${err}`)));
+  });
+}
+function stop(run) {
+  return new Promise((resolve) => {
+    if (run.proc.exitCode !== null) return resolve();
+    run.proc.removeAllListeners("exit");
+    run.proc.on("exit", () => resolve());
+    run.proc.kill("SIGKILL");
+  });
+}
+/// Resolves with the raw status line of a request.
+function rawRequest(port, text) {
+  return new Promise((resolve, reject) => {
+    const s = net.connect(port, "127.0.0.1", () => s.write(text));
+    let got = "";
+    s.on("data", (d) => { got += d.toString(); if (got.includes("\r\n")) { s.destroy(); resolve(got.split("\r\n")[0]); } });
+    s.on("error", reject);
+    setTimeout(() => { s.destroy(); resolve(got.split("\r\n")[0] || "(no answer)"); }, 5000);
+  });
+}
+const upgrade = (port, token, origin) =>
+  rawRequest(port, `GET /api/stream?token=${token} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n` +
+    "Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n" +
+    `Sec-WebSocket-Version: 13\r\n${origin ? "Origin: " + origin + "\r\n" : ""}\r\n`);
+function status(url) {
+  return new Promise((resolve) => http.get(url, (r) => { r.resume(); resolve(r.statusCode); }).on("error", () => resolve(0)));
+}
+
+async function counter(page, id) {
+  return Number(await page.$eval("#" + id, (e) => e.textContent));
+}
+async function waitFor(page, fn, what, timeout = 15000, ...args) {
+  try {
+    await page.waitForFunction(fn, { timeout, polling: 50 }, ...args);
+    return true;
+  } catch (e) {
+    check(false, what + " (timed out)");
+    return false;
+  }
+}
+
+async function main() {
+  const browser = await puppeteer.launch({
+    executablePath: chromium,
+    headless: "new",
+    args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
+  });
+  const run = await start(["run", "architectures/m2.yaml", "--episodes", "1000000", "--quiet",
+    "--checkpoint-every", "0", "--out", path.join(outDir, "m2_run"), "--live", "0"]);
+  try {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1400, height: 1100 });
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(e.message));
+    await page.goto(run.url);
+    await waitFor(page, () => Number(document.getElementById("cycle").textContent) > 0, "the cycle counter starts");
+    const agent0 = await page.$eval("#world", (e) => e.dataset.agent);
+    const cycle0 = await counter(page, "cycle");
+    await sleep(800);
+    const agent1 = await page.$eval("#world", (e) => e.dataset.agent);
+    const cycle1 = await counter(page, "cycle");
+    check(cycle1 > cycle0, `the cycle counter advances (${cycle0} -> ${cycle1})`);
+    check(agent0 !== undefined && agent0 !== agent1, `the agent moves (${agent0} -> ${agent1})`);
+    check(await page.$$eval("#graph [data-node]", (n) => n.length) > 10, "the architecture graph is drawn");
+
+    await page.click("#pause");
+    await waitFor(page, () => document.getElementById("status").textContent === "paused", "Pause: the page says paused");
+    const paused = await counter(page, "cycle");
+    await sleep(1000);
+    check(await counter(page, "cycle") === paused, `Pause: the counters stop (${paused})`);
+
+    await page.click("#step-cycle");
+    const stepped = await waitFor(page, (c) => Number(document.getElementById("cycle").textContent) === c + 1,
+      "Step: the cycle counter goes to +1", 10000, paused);
+    await sleep(600);
+    const after = await counter(page, "cycle");
+    check(stepped && after === paused + 1, `Step: exactly one cycle (${paused} -> ${after})`);
+
+    await page.click("#resume");
+    await waitFor(page, (c) => Number(document.getElementById("cycle").textContent) > c + 100,
+      "Resume: the counters run again", 15000, after);
+    check(true, "Resume: the counters run again");
+    await sleep(500);
+    await page.screenshot({ path: path.join(outDir, "live_m2.png"), fullPage: true });
+    check(errors.length === 0, "no script error on the page" + (errors.length ? ": " + errors.join("; ") : ""));
+
+    // Refusals.
+    check(await status(`http://127.0.0.1:${run.port}/api/state`) === 401, "a request without the token is refused (401)");
+    check(await status(`http://127.0.0.1:${run.port}/api/state?token=wrong`) === 401, "a wrong token is refused (401)");
+    const foreign = await upgrade(run.port, run.token, "http://evil.example");
+    check(/ 403 /.test(foreign), `a WebSocket with a foreign Origin is refused (${foreign})`);
+    const own = await upgrade(run.port, run.token, `http://127.0.0.1:${run.port}`);
+    check(/ 101 /.test(own), `a WebSocket from the page's own Origin is accepted (${own})`);
+    await page.close();
+  } finally {
+    await stop(run);
+  }
+
+  // Other architectures: several needs, an emotion.
+  for (const [file, shot] of [["architectures/extensions/two_drives.yaml", "live_two_drives.png"],
+                              ["architectures/extensions/m2_mood.yaml", "live_m2_mood.png"]]) {
+    const r = await start(["run", file, "--episodes", "1000000", "--quiet", "--checkpoint-every", "0",
+      "--out", path.join(outDir, path.basename(file, ".yaml") + "_run"), "--live", "0"]);
+    try {
+      const page = await browser.newPage();
+      await page.setViewport({ width: 1400, height: 1100 });
+      const errors = [];
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(r.url);
+      await waitFor(page, () => Number(document.getElementById("cycle").textContent) > 1000, `${file}: the counters advance`);
+      await sleep(700);
+      check(await page.$$eval("#graph [data-node]", (n) => n.length) > 10, `${file}: the graph is drawn`);
+      await page.screenshot({ path: path.join(outDir, shot), fullPage: true });
+      check(errors.length === 0, `${file}: no script error` + (errors.length ? ": " + errors.join("; ") : ""));
+      await page.close();
+    } finally {
+      await stop(r);
+    }
+  }
+
+  // mindgraph view over a finished run: the page replays its test traces.
+  const folder = path.join(outDir, "view_run");
+  execFileSync(binary, ["run", "architectures/extensions/m2_mood.yaml", "--episodes", "30", "--test-episodes", "3",
+    "--quiet", "--checkpoint-every", "0", "--out", folder], { cwd: sourceDir, stdio: "ignore" });
+  const v = await start(["view", folder, "--port", "0"]);
+  try {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1400, height: 1100 });
+    await page.goto(v.url);
+    await waitFor(page, () => Number(document.getElementById("cycle").textContent) > 5, "view: the replay advances");
+    await page.click("#pause");
+    await sleep(200);
+    const c = await counter(page, "cycle");
+    await page.click("#step-cycle");
+    await sleep(200);
+    check(await counter(page, "cycle") === c + 1, "view: Step advances the replay by one");
+    check(await page.$$eval(".chart", (n) => n.length) > 4, "view: the training curves and series are drawn");
+    await page.screenshot({ path: path.join(outDir, "view_m2_mood.png"), fullPage: true });
+    await page.close();
+  } finally {
+    await stop(v);
+  }
+  await browser.close();
+  console.log(failures ? `${failures} check(s) failed` : "all checks passed");
+  process.exit(failures ? 1 : 0);
+}
+
+main().catch((e) => {
+  console.error("FAIL:", e);
+  process.exit(1);
+});

@@ -7,7 +7,11 @@ packages=(
   libboost-dev libboost-graph-dev libeigen3-dev libyaml-cpp-dev
   catch2 libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-yaml graphviz
+  chromium nodejs
 )
+# The live page's browser test (tests/live) needs npm too; a nodejs that brings its own
+# (NodeSource's) must not be replaced by Debian's npm package.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

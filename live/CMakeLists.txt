@@ -19,3 +19,9 @@ add_library(mindgraph::live ALIAS mindgraph_live)
 target_include_directories(mindgraph_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mindgraph_live PUBLIC mindgraph::experiment nlohmann_json::nlohmann_json
                                             Threads::Threads)
+
+# The cost benchmark (docs/live.md's figure): steps/s with and without a streaming client.
+if(MINDGRAPH_BUILD_BENCHMARKS)
+  add_executable(mindgraph_live_cost bench/live_cost.cpp)
+  target_link_libraries(mindgraph_live_cost PRIVATE mindgraph::live)
+endif()

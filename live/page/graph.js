@@ -31,6 +31,7 @@ MG.Graph = class {
       }
       columns.push(col);
     }
+    if (!columns[0].items.length) columns.shift();
     let height = 0;
     const svg = el("svg", {});
     const edgeLayer = el("g", {}), nodeLayer = el("g", {});

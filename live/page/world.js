@@ -18,7 +18,11 @@ MG.World = class {
     if (!this.world || !frame.world) return;
     const w = frame.world;
     const key = frame.phase + ":" + frame.episode;
-    if (key !== this.episodeKey || (this.agent && w.step < this.agent.step)) { this.trail = []; this.episodeKey = key; }
+    // A new episode starts a new trail when the frames follow every cycle (paused or slowed
+    // down); at full speed the frames are samples and the trail spans episodes.
+    const following = frame.paused || frame.speed > 0 || frame.mode === "view";
+    if (key !== this.episodeKey && following) this.trail = [];
+    this.episodeKey = key;
     if (!this.agent || this.agent.x !== w.x || this.agent.y !== w.y || this.agent.step !== w.step) {
       this.trail.push([w.x, w.y]);
       if (this.trail.length > 300) this.trail.shift();
@@ -48,7 +52,7 @@ MG.World = class {
           for (let y = 0; y < g.height; y++) {
             const v = this.visits[x * g.height + y];
             if (!v) continue;
-            c.fillStyle = `rgba(33, 102, 172, ${0.08 + 0.7 * Math.log1p(v) / Math.log1p(max)})`;
+            c.fillStyle = `rgba(33, 102, 172, ${0.05 + 0.75 * Math.sqrt(v / max)})`;
             c.fillRect(X(x), Y(y), s, s);
           }
     }

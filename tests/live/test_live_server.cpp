@@ -1,0 +1,236 @@
+// The live server's HTTP and WebSocket API (docs/live.md), driven by a Beast client: the
+// token is required (query, Bearer header or the page's cookie), refusals say why, the
+// page and the JSON API are served, controls reach the session, the stream sends frames,
+// and a WebSocket with a foreign Origin is refused (403).
+#include <utility>  // before Boost 1.74's asio/awaitable.hpp, which uses std::exchange
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/live/run_folder.hpp"
+#include "mindgraph/live/server.hpp"
+#include "mindgraph/live/session.hpp"
+
+namespace ex = mindgraph::experiment;
+namespace live = mindgraph::live;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using namespace std::chrono_literals;
+
+namespace {
+struct Reply {
+  unsigned status = 0;
+  std::string body;
+  std::string cookie;
+};
+
+Reply request(std::uint16_t port, http::verb verb, const std::string& target,
+              const std::string& bearer = {}, const std::string& body = {},
+              const std::string& cookie = {}) {
+  net::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  http::request<http::string_body> req{verb, target, 11};
+  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  if (!bearer.empty()) req.set(http::field::authorization, "Bearer " + bearer);
+  if (!cookie.empty()) req.set(http::field::cookie, cookie);
+  if (!body.empty()) {
+    req.set(http::field::content_type, "application/json");
+    req.body() = body;
+    req.prepare_payload();
+  }
+  http::write(stream, req);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> res;
+  http::read(stream, buffer, res);
+  beast::error_code ec;
+  stream.socket().shutdown(tcp::socket::shutdown_both, ec);
+  Reply r{res.result_int(), res.body(), {}};
+  if (auto it = res.find(http::field::set_cookie); it != res.end())
+    r.cookie = std::string(it->value());
+  return r;
+}
+
+/// The status of a WebSocket handshake (101 accepted), and the first frame when accepted.
+std::pair<unsigned, std::string> stream_once(std::uint16_t port, const std::string& target,
+                                             const std::string& origin) {
+  net::io_context ioc;
+  websocket::stream<beast::tcp_stream> ws(ioc);
+  beast::get_lowest_layer(ws).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  ws.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
+    if (!origin.empty()) req.set(http::field::origin, origin);
+  }));
+  websocket::response_type res;
+  beast::error_code ec;
+  ws.handshake(res, "127.0.0.1:" + std::to_string(port), target, ec);
+  if (ec) return {res.result_int(), {}};
+  beast::flat_buffer buffer;
+  ws.read(buffer);
+  std::string frame = beast::buffers_to_string(buffer.data());
+  ws.close(websocket::close_code::normal, ec);
+  return {101, frame};
+}
+
+std::string arch_path(const char* name) {
+  return std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/" + name;
+}
+}  // namespace
+
+TEST_CASE("the live server needs the token, serves the page and the API", "[live][threaded]") {
+  ex::ExperimentOptions o;
+  o.run_values = {{"episodes", "100000"}, {"max_steps", "400"}};
+  ex::Experiment exp(arch_path("extensions/two_drives.yaml"), o);
+  live::LiveSession session;
+  session.attach(&exp);
+  live::Server server(session, {"127.0.0.1", 0, "secret42", 30});
+  const std::uint16_t port = server.port();
+  CHECK(port != 0);
+  CHECK(server.url() == "http://127.0.0.1:" + std::to_string(port) + "/?token=secret42");
+  std::thread mind([&] { exp.run(); });
+
+  SECTION("no token, a wrong token: 401 with how to give it") {
+    const Reply none = request(port, http::verb::get, "/api/state");
+    CHECK(none.status == 401);
+    CHECK_THAT(none.body, Catch::Contains("?token=TOKEN") && Catch::Contains("Bearer"));
+    CHECK(request(port, http::verb::get, "/api/state?token=secret4").status == 401);
+    CHECK(request(port, http::verb::get, "/api/state", "nope").status == 401);
+    CHECK(request(port, http::verb::get, "/?token=wrong").status == 401);
+    CHECK(request(port, http::verb::post, "/api/control", {}, R"({"command":"pause"})").status ==
+          401);
+    CHECK_FALSE(session.latest().paused);
+  }
+  SECTION("the page, with the token kept as a cookie") {
+    const Reply page = request(port, http::verb::get, "/?token=secret42");
+    CHECK(page.status == 200);
+    CHECK_THAT(page.body, Catch::Contains("<!doctype html>"));
+    CHECK_THAT(page.cookie, Catch::Contains("mindgraph_token=secret42") &&
+                                Catch::Contains("HttpOnly"));
+    const Reply script =
+        request(port, http::verb::get, "/app.js", {}, {}, "mindgraph_token=secret42");
+    CHECK(script.status == 200);
+    CHECK_THAT(script.body, Catch::Contains("/api/stream"));
+    CHECK(request(port, http::verb::get, "/nothing", "secret42").status == 404);
+  }
+  SECTION("architecture and state") {
+    const auto arch = nlohmann::json::parse(request(port, http::verb::get, "/api/architecture",
+                                                    "secret42").body);
+    CHECK(arch["name"] == "TWO_DRIVES");
+    CHECK(arch["world"]["needs"].size() == 2);
+    CHECK(arch["roles"].size() > 3);
+    CHECK(arch["run_order"].size() == arch["codelets"].size());
+    CHECK(arch["edges"].size() > 10);
+    bool labelled = true;
+    for (const auto& e : arch["edges"]) labelled = labelled && !e["label"].get<std::string>().empty();
+    CHECK(labelled);
+    const auto state =
+        nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    for (const char* key : {"phase", "episode", "cycle", "memories", "world", "codelets"})
+      CHECK(state.contains(key));
+    CHECK(state["world"]["needs"].size() == 2);
+  }
+  SECTION("controls: pause holds, step advances by one, errors are 400 with the message") {
+    const Reply paused =
+        request(port, http::verb::post, "/api/control", "secret42", R"({"command":"pause"})");
+    CHECK(paused.status == 200);
+    std::uint64_t cycle = 0;
+    for (int i = 0; i < 500; ++i) {
+      const auto s = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+      if (s["paused"] == true) {
+        cycle = s["cycle"];
+        break;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    REQUIRE(cycle > 0);
+    std::this_thread::sleep_for(150ms);
+    auto s = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    CHECK(s["cycle"] == cycle);
+    CHECK(request(port, http::verb::post, "/api/control", "secret42", R"({"command":"step"})")
+              .status == 200);
+    for (int i = 0; i < 500 && s["cycle"] == cycle; ++i) {
+      std::this_thread::sleep_for(5ms);
+      s = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    }
+    CHECK(s["cycle"] == cycle + 1);
+    const Reply bad =
+        request(port, http::verb::post, "/api/control", "secret42", R"({"command":"fly"})");
+    CHECK(bad.status == 400);
+    CHECK_THAT(bad.body, Catch::Contains("unknown command 'fly'"));
+    const Reply not_json = request(port, http::verb::post, "/api/control", "secret42", "{oops");
+    CHECK(not_json.status == 400);
+    CHECK_THAT(not_json.body, Catch::Contains("not JSON"));
+    session.resume();
+  }
+  SECTION("the stream: frames with the token; a foreign Origin is refused") {
+    const auto [status, frame] = stream_once(port, "/api/stream?token=secret42", "");
+    CHECK(status == 101);
+    const auto f = nlohmann::json::parse(frame);
+    CHECK(f.contains("cycle"));
+    CHECK(f["mode"] == "live");
+    CHECK(stream_once(port, "/api/stream?token=secret42",
+                      "http://127.0.0.1:" + std::to_string(port)).first == 101);
+    CHECK(stream_once(port, "/api/stream?token=secret42", "http://evil.example").first == 403);
+    CHECK(stream_once(port, "/api/stream?token=secret42", "http://127.0.0.1:1").first == 403);
+    CHECK(stream_once(port, "/api/stream", "").first == 401);
+  }
+  exp.request_stop();
+  session.resume();
+  mind.join();
+}
+
+TEST_CASE("the server says which address it cannot use", "[live][threaded]") {
+  ex::ExperimentOptions o;
+  o.run_values = {{"episodes", "1"}};
+  ex::Experiment exp(arch_path("m2.yaml"), o);
+  live::LiveSession session;
+  session.attach(&exp);
+  live::Server first(session, {"127.0.0.1", 0, "t", 30});
+  CHECK_THROWS_WITH(live::Server(session, {"127.0.0.1", first.port(), "t", 30}),
+                    Catch::Contains("cannot bind 127.0.0.1:" + std::to_string(first.port())));
+  CHECK_THROWS_WITH(live::Server(session, {"localhost:80", 0, "t", 30}),
+                    Catch::Contains("is not an IP address"));
+  CHECK(live::random_token().size() == 32);
+  CHECK(live::random_token() != live::random_token());
+}
+
+TEST_CASE("a run folder is served for mindgraph view", "[live]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "mindgraph_test_live_view";
+  fs::remove_all(dir);
+  CHECK_THROWS_AS(live::RunFolder(dir.string()), mindgraph::InputError);
+  ex::RunRequest r;
+  r.architecture = arch_path("extensions/m2_mood.yaml");
+  r.episodes = 5;
+  r.test_episodes = 2;
+  r.test_max_steps = 50;
+  r.checkpoint_every = 0;
+  r.out_dir = dir.string();
+  r.record = "mood";
+  ex::execute_run(r);
+  live::RunFolder folder(dir.string());
+  const auto arch = nlohmann::json::parse(folder.architecture_json());
+  CHECK_FALSE(arch.contains("error"));
+  CHECK(arch["codelets"].size() > 10);
+  CHECK(arch["recorded"] == nlohmann::json::array({"mood"}));
+  const auto state = nlohmann::json::parse(folder.state_json());
+  CHECK(state["mode"] == "view");
+  CHECK(state["files"].size() >= 7);
+  CHECK(folder.file("test_trace.csv").value().rfind("test,step,x,y", 0) == 0);
+  CHECK_FALSE(folder.file("../run.json"));
+  CHECK_FALSE(folder.file("checkpoint.bin"));
+  CHECK_THROWS_AS(folder.control({{"command", "pause"}}), live::ControlError);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,178 @@
+// The live session between a running experiment and the server: frames are published
+// while the mind runs; pause holds the mind's thread between two cycles; step advances by
+// exactly the cycles asked; step_episode runs to the episode's end; resume runs on; speed
+// slows the cycles down; bad controls are refused with a message; and watching a run does
+// not change it (same bits as without the page).
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <thread>
+
+#include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/live/session.hpp"
+
+namespace ex = mindgraph::experiment;
+namespace live = mindgraph::live;
+using namespace std::chrono_literals;
+
+namespace {
+std::string arch_path(const char* name) {
+  return std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/" + name;
+}
+ex::ExperimentOptions run_of(int episodes) {
+  ex::ExperimentOptions o;
+  o.run_values = {{"episodes", std::to_string(episodes)}, {"max_steps", "400"},
+                  {"test_episodes", "3"}, {"test_max_steps", "400"}};
+  return o;
+}
+
+/// Waits (up to 10 s) until `ok(frame)` holds for the newest frame; returns that frame.
+template <class F>
+live::Frame wait_frame(live::LiveSession& s, F ok) {
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (std::chrono::steady_clock::now() < until) {
+    live::Frame f = s.latest();
+    if (ok(f)) return f;
+    std::this_thread::sleep_for(2ms);
+  }
+  FAIL("timed out waiting for a frame");
+  return {};
+}
+
+/// Runs `exp` on a thread of its own; joins on destruction.
+struct Runner {
+  ex::Experiment& exp;
+  std::thread thread;
+  explicit Runner(ex::Experiment& e) : exp(e), thread([this] { exp.run(); }) {}
+  ~Runner() {
+    if (thread.joinable()) thread.join();
+  }
+};
+}  // namespace
+
+TEST_CASE("a live session publishes frames of the running mind", "[live][threaded]") {
+  ex::Experiment exp(arch_path("m2.yaml"), run_of(200));
+  live::LiveSession session;
+  session.attach(&exp);
+  const live::Frame first = session.latest();
+  CHECK(first.seq == 1);
+  CHECK(first.has_world);
+  CHECK(first.open.size() == 4);
+  CHECK(first.visits.size() == 400);
+  {
+    Runner runner(exp);
+  }
+  session.attach(nullptr);
+  const live::Frame last = session.latest();
+  CHECK(last.done);
+  CHECK(last.seq >= 2);
+  CHECK(last.phase == ex::Phase::Done);
+  CHECK(last.episodes_ended == 203);
+  const nlohmann::json state = nlohmann::json::parse(session.state_json());
+  CHECK(state["phase"] == "done");
+  CHECK(state["memories"].contains("drive"));
+  CHECK(state["memories"]["features"].is_array());
+  CHECK(state["world"]["open"].size() == 4);
+  CHECK(state["codelets"].size() == exp.mind().nodes().size());
+  CHECK(state["last_episode"]["phase"] == "test");
+  // A control after the run's end is refused.
+  CHECK_THROWS_WITH(session.control({{"command", "pause"}}),
+                    Catch::Contains("the run has ended"));
+}
+
+TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs on",
+          "[live][threaded]") {
+  ex::Experiment exp(arch_path("m2.yaml"), run_of(100000));
+  live::LiveSession session;
+  session.attach(&exp);
+  Runner runner(exp);
+  wait_frame(session, [](const live::Frame& f) { return f.cycle > 1000; });
+
+  session.control({{"command", "pause"}});
+  const live::Frame held = wait_frame(session, [](const live::Frame& f) { return f.paused; });
+  std::this_thread::sleep_for(200ms);
+  CHECK(session.latest().cycle == held.cycle);
+  CHECK(exp.mind().context().cycle == held.cycle);  // the mind itself waits
+
+  session.control({{"command", "step"}});
+  live::Frame one = wait_frame(session, [&](const live::Frame& f) { return f.seq > held.seq; });
+  CHECK(one.paused);
+  CHECK(one.cycle == held.cycle + 1);
+  std::this_thread::sleep_for(100ms);
+  CHECK(session.latest().cycle == held.cycle + 1);
+
+  session.control({{"command", "step"}, {"cycles", 5}});
+  const live::Frame five = wait_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
+  CHECK(five.cycle == held.cycle + 6);
+
+  session.control({{"command", "step_episode"}});
+  const live::Frame ended =
+      wait_frame(session, [&](const live::Frame& f) { return f.seq > five.seq && f.paused; });
+  CHECK(ended.episodes_ended == five.episodes_ended + 1);
+  CHECK_FALSE(exp.protocol().in_episode());
+
+  session.control({{"command", "resume"}});
+  const live::Frame running =
+      wait_frame(session, [&](const live::Frame& f) { return f.cycle > ended.cycle + 10000; });
+  CHECK_FALSE(running.paused);
+  exp.request_stop();
+}
+
+TEST_CASE("speed slows the mind down to the cycles per second asked", "[live][threaded]") {
+  ex::Experiment exp(arch_path("m2.yaml"), run_of(100000));
+  live::LiveSession session;
+  session.set_speed(200);
+  session.attach(&exp);
+  const auto t0 = std::chrono::steady_clock::now();
+  Runner runner(exp);
+  std::this_thread::sleep_for(500ms);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cycles = static_cast<double>(session.latest().cycle);
+  CHECK(cycles < 200 * seconds + 60);  // paced (the first frame may lag a little)
+  CHECK(cycles > 20);
+  session.control({{"command", "speed"}, {"cycles_per_second", 0}});
+  wait_frame(session, [](const live::Frame& f) { return f.cycle > 20000; });
+  exp.request_stop();
+}
+
+TEST_CASE("bad controls are refused with what was expected", "[live]") {
+  ex::Experiment exp(arch_path("m2.yaml"), run_of(3));
+  live::LiveSession session;
+  session.attach(&exp);
+  CHECK_THROWS_WITH(session.control({{"command", "jump"}}),
+                    "unknown command 'jump': expected pause, resume, step, step_episode or speed");
+  CHECK_THROWS_WITH(session.control(nlohmann::json::array()), Catch::Contains("{\"command\""));
+  CHECK_THROWS_WITH(session.control({{"command", "step"}, {"cycles", 0}}),
+                    "step: \"cycles\" must be an integer >= 1");
+  CHECK_THROWS_WITH(session.control({{"command", "speed"}, {"cycles_per_second", -1}}),
+                    Catch::Contains("a number >= 0"));
+  CHECK_THROWS_WITH(session.control({{"command", "speed"}}), Catch::Contains("cycles_per_second"));
+  const auto reply = session.control({{"command", "pause"}});
+  CHECK(reply["paused"] == true);
+  session.resume();
+  exp.run();
+}
+
+TEST_CASE("watching a run does not change it", "[live][threaded]") {
+  ex::Experiment plain(arch_path("m2.yaml"), run_of(60));
+  plain.run();
+  ex::Experiment watched(arch_path("m2.yaml"), run_of(60));
+  live::LiveSession session(live::SessionOptions{1000, 1, false});
+  session.attach(&watched);
+  {
+    Runner runner(watched);
+    wait_frame(session, [](const live::Frame& f) { return f.cycle > 500; });
+    session.pause();
+    wait_frame(session, [](const live::Frame& f) { return f.paused; });
+    session.step(3);
+    session.step_episode();
+    session.resume();
+  }
+  const auto& a = dynamic_cast<ex::GridProtocol&>(plain.protocol());
+  const auto& b = dynamic_cast<ex::GridProtocol&>(watched.protocol());
+  CHECK(a.bindings().weights->value == b.bindings().weights->value);
+  REQUIRE(a.test_record().tests.size() == b.test_record().tests.size());
+  for (std::size_t i = 0; i < a.test_record().tests.size(); ++i)
+    CHECK(a.test_record().tests[i].steps == b.test_record().tests[i].steps);
+}

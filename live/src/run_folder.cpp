@@ -74,6 +74,8 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
   try {
     if (!info.contains("architecture")) throw std::runtime_error("run.json has no architecture");
     arch = rebuild(info);
+    // --record values are not in the architecture document: run.json lists the columns.
+    if (info.contains("record")) arch["recorded"] = info["record"];
   } catch (const std::exception& e) {
     arch = {{"name", info.value("experiment", std::string())},
             {"model", info.value("model", std::string())},

@@ -84,6 +84,28 @@ std::pair<unsigned, std::string> stream_once(std::uint16_t port, const std::stri
   return {101, frame};
 }
 
+/// The status of a bare WebSocket upgrade request (what a browser sends), read as HTTP.
+unsigned upgrade_status(std::uint16_t port, const std::string& target, const std::string& origin) {
+  net::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  http::request<http::empty_body> req{http::verb::get, target, 11};
+  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  req.set(http::field::upgrade, "websocket");
+  req.set(http::field::connection, "Upgrade");
+  req.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  req.set(http::field::sec_websocket_version, "13");
+  if (!origin.empty()) req.set(http::field::origin, origin);
+  http::write(stream, req);
+  beast::flat_buffer buffer;
+  http::response_parser<http::empty_body> parser;
+  parser.skip(true);  // headers only: a 101 has no body, a refusal's body is not needed
+  http::read_header(stream, buffer, parser);
+  beast::error_code ec;
+  stream.socket().shutdown(tcp::socket::shutdown_both, ec);
+  return parser.get().result_int();
+}
+
 std::string arch_path(const char* name) {
   return std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/" + name;
 }
@@ -135,8 +157,12 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     bool labelled = true;
     for (const auto& e : arch["edges"]) labelled = labelled && !e["label"].get<std::string>().empty();
     CHECK(labelled);
-    const auto state =
-        nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    // The frame published at attach() comes before the first episode (no world yet).
+    auto state = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    for (int i = 0; i < 500 && state["cycle"] == 0; ++i) {
+      std::this_thread::sleep_for(10ms);
+      state = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    }
     for (const char* key : {"phase", "episode", "cycle", "memories", "world", "codelets"})
       CHECK(state.contains(key));
     CHECK(state["world"]["needs"].size() == 2);
@@ -182,9 +208,11 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     CHECK(f["mode"] == "live");
     CHECK(stream_once(port, "/api/stream?token=secret42",
                       "http://127.0.0.1:" + std::to_string(port)).first == 101);
-    CHECK(stream_once(port, "/api/stream?token=secret42", "http://evil.example").first == 403);
-    CHECK(stream_once(port, "/api/stream?token=secret42", "http://127.0.0.1:1").first == 403);
-    CHECK(stream_once(port, "/api/stream", "").first == 401);
+    CHECK(upgrade_status(port, "/api/stream?token=secret42", "http://evil.example") == 403);
+    CHECK(upgrade_status(port, "/api/stream?token=secret42", "http://127.0.0.1:1") == 403);
+    CHECK(upgrade_status(port, "/api/stream", "") == 401);
+    CHECK(upgrade_status(port, "/api/elsewhere?token=secret42", "") == 404);
+    CHECK(upgrade_status(port, "/api/stream?token=secret42", "") == 101);
   }
   exp.request_stop();
   session.resume();

@@ -158,16 +158,22 @@ TEST_CASE("watching a run does not change it", "[live][threaded]") {
   ex::Experiment plain(arch_path("m2.yaml"), run_of(60));
   plain.run();
   ex::Experiment watched(arch_path("m2.yaml"), run_of(60));
-  live::LiveSession session(live::SessionOptions{1000, 1, false});
+  live::LiveSession session(live::SessionOptions{1000, 1, true});  // starts paused
   session.attach(&watched);
   {
     Runner runner(watched);
-    wait_frame(session, [](const live::Frame& f) { return f.cycle > 500; });
-    session.pause();
-    wait_frame(session, [](const live::Frame& f) { return f.paused; });
+    const live::Frame held = wait_frame(session, [](const live::Frame& f) { return f.paused; });
+    CHECK(held.cycle == 1);  // held after its first cycle
     session.step(3);
+    const live::Frame three =
+        wait_frame(session, [&](const live::Frame& f) { return f.seq > held.seq && f.paused; });
+    CHECK(three.cycle == 4);
     session.step_episode();
+    wait_frame(session, [&](const live::Frame& f) { return f.seq > three.seq && f.paused; });
+    session.set_speed(5000);
     session.resume();
+    std::this_thread::sleep_for(20ms);
+    session.set_speed(0);
   }
   const auto& a = dynamic_cast<ex::GridProtocol&>(plain.protocol());
   const auto& b = dynamic_cast<ex::GridProtocol&>(watched.protocol());

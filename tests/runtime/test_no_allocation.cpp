@@ -254,13 +254,14 @@ TEST_CASE("a run watched by the live page makes no heap allocation per cycle",
   }
   while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
   e.step(50);
-  session.set_speed(0);  // the slow path (a control is active): still no allocation
+  session.set_speed(1e9);  // every cycle on the slow path (paced, never late enough to sleep)
   {
     CountAllocations counter;
     for (int i = 0; i < 1000 && e.protocol().in_episode(); ++i) e.step();
     testing = counter.count();
   }
-  CHECK(session.published() > before + 10);
+  CHECK(session.published() > before + 2);  // frames were copied during the counted cycles
+  session.set_speed(0);
   CHECK(training == 0);
   CHECK(testing == 0);
   session.attach(nullptr);

@@ -3,7 +3,7 @@
 // it is sent (30 frames/s). Runs alternate (plain, live, plain, live, ...) so that a
 // machine's drift hits both; the medians are compared. docs/live.md quotes the result.
 //
-//   mindgraph_live_cost [ARCH [EPISODES [PAIRS]]]   (default architectures/m2.yaml 4000 5)
+//   mindgraph_live_cost [ARCH [EPISODES [PAIRS]]]   (default architectures/m2.yaml 1000 5)
 #include <utility>  // before Boost 1.74's asio/awaitable.hpp, which uses std::exchange
 
 #include <boost/asio.hpp>
@@ -71,8 +71,9 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   (void)mindgraph::codelets::builtin_codelet_count();
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each pair's line as it is measured
   const std::string arch = argc > 1 ? argv[1] : "architectures/m2.yaml";
-  const std::string episodes = argc > 2 ? argv[2] : "4000";
+  const std::string episodes = argc > 2 ? argv[2] : "1000";
   const int pairs = argc > 3 ? std::stoi(argv[3]) : 5;
   std::vector<double> plain, watched;
   long total_frames = 0;

@@ -3,8 +3,8 @@
 // --live-host, --live-token, --live-paused, --live-wait; and what they start: a
 // LiveSession attached to the run's experiment and a Server over it.
 #include <CLI/CLI.hpp>
-
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -54,15 +54,15 @@ inline void add_live_options(CLI::App& sub, LiveRequest& r) {
 inline std::uint16_t live_port(const LiveRequest& r) {
   if (r.port) return static_cast<std::uint16_t>(*r.port);
   if (r.live.empty()) return 0;
-  std::size_t used = 0;
   int port = -1;
-  try {
-    port = std::stoi(r.live, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != r.live.size() || port < 0 || port > 65535)
-    throw InputError(Diagnostic{{"--live", 0, 0, {}}, "--live '" + r.live + "' is not a port",
-                                "--live, --live 0 (a free port) or --live PORT (1..65535)", {}});
+  const char* end = r.live.data() + r.live.size();
+  const auto [stop, ec] = std::from_chars(r.live.data(), end, port);
+  const bool used = ec == std::errc() && stop == end;  // the whole text is a number
+  if (!used || port < 0 || port > 65535)
+    throw InputError(Diagnostic{{"--live", 0, 0, {}},
+                                "--live '" + r.live + "' is not a port",
+                                "--live, --live 0 (a free port) or --live PORT (1..65535)",
+                                {}});
   return static_cast<std::uint16_t>(port);
 }
 
@@ -77,8 +77,8 @@ inline std::unique_ptr<live::Server> serve(live::Source& source, const LiveReque
   try {
     server = std::make_unique<live::Server>(source, o);
   } catch (const std::runtime_error& e) {
-    throw InputError(Diagnostic{{flag, 0, 0, {}}, e.what(),
-                                "a free port (0 picks one) on an address of this machine", {}});
+    throw InputError(Diagnostic{
+        {flag, 0, 0, {}}, e.what(), "a free port (0 picks one) on an address of this machine", {}});
   }
   std::cerr << "live: " << server->url() << std::endl;
   return server;
@@ -103,7 +103,8 @@ struct LiveRun {
     const LiveRequest options = r;
     request.observe = [self, options, port](experiment::Experiment* exp) {
       self->session->attach(exp);
-      if (exp != nullptr && !self->server) self->server = serve(*self->session, options, port, "--live");
+      if (exp != nullptr && !self->server)
+        self->server = serve(*self->session, options, port, "--live");
     };
     return run;
   }

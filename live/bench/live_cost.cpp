@@ -4,13 +4,14 @@
 // machine's drift hits both; the medians are compared. docs/live.md quotes the result.
 //
 //   mindgraph_live_cost [ARCH [EPISODES [PAIRS]]]   (default architectures/m2.yaml 1000 5)
-#include <utility>  // before Boost 1.74's asio/awaitable.hpp, which uses std::exchange
-
+// clang-format off
+#include <utility>  // first: Boost 1.74's asio/awaitable.hpp uses std::exchange without it
+// clang-format on
+#include <algorithm>
+#include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -103,10 +104,11 @@ int main(int argc, char** argv) {
   }
   const double a = median(plain), b = median(watched);
   const double loss = 100.0 * (a - b) / a;
-  std::printf("%s, %s training episodes, %d pairs: median %.3f M steps/s without the live "
-              "page, %.3f M steps/s with a streaming client (%ld frames received): %.1f%% %s\n",
-              arch.c_str(), episodes.c_str(), pairs, a / 1e6, b / 1e6, total_frames,
-              loss >= 0 ? loss : -loss, loss >= 0 ? "slower" : "faster");
+  std::printf(
+      "%s, %s training episodes, %d pairs: median %.3f M steps/s without the live "
+      "page, %.3f M steps/s with a streaming client (%ld frames received): %.1f%% %s\n",
+      arch.c_str(), episodes.c_str(), pairs, a / 1e6, b / 1e6, total_frames,
+      loss >= 0 ? loss : -loss, loss >= 0 ? "slower" : "faster");
   std::printf("%s: the cost is %s the 5%% budget\n", loss <= 5.0 ? "PASS" : "FAIL",
               loss <= 5.0 ? "within" : "beyond");
   return loss <= 5.0 ? 0 : 1;

@@ -196,11 +196,18 @@
         mode: "view", phase: "test", episode: row[0], episodes_planned: view.tests.length, step: row[1],
         cycle: view.cycle, paused: view.paused, done: false, cycles_per_second: view.paused ? 0 : view.speed, memories,
         world: { x: row[2], y: row[3], energy: row[5], step: row[1], dead: row[5] <= 0, open: arch.world ? view.openAt(row[1]) : [] },
-        visits: null,
+        visits: view.trainVisits || null,  // the heat map: the run's training visits
       });
-      if (world && $("show-heat").checked && view.trainVisits && view.index === 0) { /* the test's own visits are drawn */ }
     },
-    openAt() { return []; },
+    // grid::is_open for each station at the trace's step (1-based: the step with index s-1).
+    openAt(step) {
+      const k = step - 1;
+      return arch.world.stations.map((st) => !(st.closed || []).some((w) => {
+        if (k < w.from) return false;
+        const since = k - w.from, offset = w.period > 0 ? since % w.period : since;
+        return offset < w.to - w.from;
+      }));
+    },
   };
 
   // --- start ----------------------------------------------------------------------------------

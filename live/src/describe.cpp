@@ -27,7 +27,8 @@ std::vector<ValueSlot> value_layout(const Mind& mind) {
       s.kind = ValueSlot::Kind::Bool;
     } else if (t == typeid(Vector)) {
       s.kind = ValueSlot::Kind::Vector;
-      s.size = static_cast<std::size_t>(static_cast<const MemoryOf<Vector>*>(m.get())->value.size());
+      s.size =
+          static_cast<std::size_t>(static_cast<const MemoryOf<Vector>*>(m.get())->value.size());
     } else {
       continue;  // matrices, the world state, percepts: described, not carried
     }
@@ -40,10 +41,14 @@ std::vector<ValueSlot> value_layout(const Mind& mind) {
 namespace {
 const char* kind_name(ValueSlot::Kind k) {
   switch (k) {
-    case ValueSlot::Kind::Double: return "double";
-    case ValueSlot::Kind::Int: return "int";
-    case ValueSlot::Kind::Bool: return "bool";
-    case ValueSlot::Kind::Vector: return "vector";
+    case ValueSlot::Kind::Double:
+      return "double";
+    case ValueSlot::Kind::Int:
+      return "int";
+    case ValueSlot::Kind::Bool:
+      return "bool";
+    case ValueSlot::Kind::Vector:
+      return "vector";
   }
   return "?";
 }
@@ -137,12 +142,15 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
     const CodeletNode& n = nodes[i];
     const std::string c = n.codelet->name();
     for (const auto& b : n.wiring.inputs)
-      edges.push_back({{"from", b.memory}, {"to", c}, {"label", b.port},
+      edges.push_back({{"from", b.memory},
+                       {"to", c},
+                       {"label", b.port},
                        {"kind", b.previous ? "previous" : "read"}});
     for (const auto& b : n.wiring.param_memories)
       edges.push_back({{"from", b.memory}, {"to", c}, {"label", b.port}, {"kind", "param"}});
     for (const auto& b : n.wiring.broadcast)
-      edges.push_back({{"from", b.memory}, {"to", c}, {"label", "broadcast"}, {"kind", "broadcast"}});
+      edges.push_back(
+          {{"from", b.memory}, {"to", c}, {"label", "broadcast"}, {"kind", "broadcast"}});
     for (const auto& b : n.wiring.outputs)
       edges.push_back({{"from", c}, {"to", b.memory}, {"label", b.port}, {"kind", "write"}});
   }
@@ -154,14 +162,24 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
     w["height"] = world->height;
     json needs = json::array();
     for (const auto& n : world->needs)
-      needs.push_back({{"name", n.name}, {"max", n.max}, {"min", n.min},
-                       {"homeostasis", n.homeostasis}});
+      needs.push_back(
+          {{"name", n.name}, {"max", n.max}, {"min", n.min}, {"homeostasis", n.homeostasis}});
     w["needs"] = std::move(needs);
     json stations = json::array();
-    for (const auto& s : world->stations)
-      stations.push_back({{"name", s.name}, {"x0", s.x0}, {"y0", s.y0}, {"width", s.width},
-                          {"height", s.height}, {"need", s.need}, {"pleasure", s.pleasure},
-                          {"recharge", s.recharge}, {"closable", !s.closed.empty()}});
+    for (const auto& s : world->stations) {
+      json closed = json::array();  // grid::is_open's windows, for a replay of a trace
+      for (const auto& c : s.closed)
+        closed.push_back({{"from", c.from}, {"to", c.to}, {"period", c.period}});
+      stations.push_back({{"name", s.name},
+                          {"x0", s.x0},
+                          {"y0", s.y0},
+                          {"width", s.width},
+                          {"height", s.height},
+                          {"need", s.need},
+                          {"pleasure", s.pleasure},
+                          {"recharge", s.recharge},
+                          {"closed", std::move(closed)}});
+    }
     w["stations"] = std::move(stations);
     j["world"] = std::move(w);
   } else {

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr std::array<std::string_view, 8> kFiles = {
-    "run.json",        "train.csv",        "train_visits.csv", "train_station_visits.csv",
-    "test.csv",        "test_trace.csv",   "train_record.csv", "test_record.csv"};
+    "run.json", "train.csv",      "train_visits.csv", "train_station_visits.csv",
+    "test.csv", "test_trace.csv", "train_record.csv", "test_record.csv"};
 
 /// The architecture of run.json ("architecture": the resolved document, extends and --set
 /// applied) built again: JSON is YAML, so it loads from a temporary file next to the
@@ -68,8 +68,10 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
                                 {}});
   const auto info = nlohmann::json::parse(in, nullptr, false);
   if (info.is_discarded() || !info.is_object())
-    throw InputError(Diagnostic{{run_json.string(), 0, 0, {}}, "run.json is not a JSON object",
-                                "the run.json of docs/outputs.md", {}});
+    throw InputError(Diagnostic{{run_json.string(), 0, 0, {}},
+                                "run.json is not a JSON object",
+                                "the run.json of docs/outputs.md",
+                                {}});
   nlohmann::ordered_json arch;
   try {
     if (!info.contains("architecture")) throw std::runtime_error("run.json has no architecture");

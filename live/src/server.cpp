@@ -1,6 +1,9 @@
 // The server: one io_context on one thread, asynchronous Beast sessions (the pattern of
 // Boost.Beast's advanced server example, without SSL). Everything runs on that thread; the
 // source is the only thing shared with the mind's thread.
+// clang-format off
+#include <utility>  // first: Boost 1.74's asio/awaitable.hpp uses std::exchange without it
+// clang-format on
 #include "mindgraph/live/server.hpp"
 
 #include <fmt/format.h>
@@ -64,8 +67,7 @@ std::string cookie_value(std::string_view cookies, std::string_view key) {
 bool same_secret(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
   return diff == 0;
 }
 
@@ -149,11 +151,13 @@ struct Server::Impl {
     path = path.substr(0, path.find('?'));
     try {
       if (req.method() == http::verb::get || req.method() == http::verb::head) {
-        if (path == "/api/architecture") return reply(req, http::status::ok, source.architecture_json());
+        if (path == "/api/architecture")
+          return reply(req, http::status::ok, source.architecture_json());
         if (path == "/api/state") return reply(req, http::status::ok, source.state_json());
         if (path == "/api/info")
-          return reply(req, http::status::ok,
-                       nlohmann::json{{"mode", source.mode()}, {"stream_fps", options.stream_fps}}.dump());
+          return reply(
+              req, http::status::ok,
+              nlohmann::json{{"mode", source.mode()}, {"stream_fps", options.stream_fps}}.dump());
         if (path.substr(0, 11) == "/api/files/") {
           if (auto text = source.file(path.substr(11)))
             return reply(req, http::status::ok, std::move(*text), "text/plain; charset=utf-8");
@@ -223,14 +227,13 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       if (ec || self->closed_) return;
       if (!self->server_.source.frame_since(self->seen_, self->out_)) return self->tick();
       self->ws_.text(true);
-      self->ws_.async_write(net::buffer(self->out_),
-                            [self](beast::error_code wec, std::size_t) {
-                              if (wec) {
-                                self->closed_ = true;
-                                return;
-                              }
-                              self->tick();
-                            });
+      self->ws_.async_write(net::buffer(self->out_), [self](beast::error_code wec, std::size_t) {
+        if (wec) {
+          self->closed_ = true;
+          return;
+        }
+        self->tick();
+      });
     });
   }
 
@@ -268,9 +271,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         return send(server_.reply(req_, http::status::unauthorized,
                                   Server::Impl::error_body("missing or wrong token")));
       if (!Server::Impl::origin_allowed(req_))
-        return send(server_.reply(
-            req_, http::status::forbidden,
-            Server::Impl::error_body("WebSocket from a foreign Origin refused")));
+        return send(
+            server_.reply(req_, http::status::forbidden,
+                          Server::Impl::error_body("WebSocket from a foreign Origin refused")));
       if (path != "/api/stream")
         return send(server_.reply(req_, http::status::not_found,
                                   Server::Impl::error_body("the stream is at /api/stream")));
@@ -303,7 +306,8 @@ void accept(Server::Impl& impl) {
   impl.acceptor.async_accept(net::make_strand(impl.ioc),
                              [&impl](beast::error_code ec, tcp::socket socket) {
                                if (ec == net::error::operation_aborted) return;
-                               if (!ec) std::make_shared<HttpSession>(std::move(socket), impl)->run();
+                               if (!ec)
+                                 std::make_shared<HttpSession>(std::move(socket), impl)->run();
                                accept(impl);
                              });
 }

@@ -89,8 +89,8 @@ void LiveSession::slow_path() {
   const double speed = speed_.load(std::memory_order_relaxed);
   if (speed > 0) {
     // Slowed down to watch: one cycle every 1/speed s (catching up at most one second).
-    next_cycle_due_ += std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(1.0 / speed));
+    next_cycle_due_ +=
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / speed));
     if (next_cycle_due_ + std::chrono::seconds(1) < now) next_cycle_due_ = now;
     if (next_cycle_due_ > now) {
       std::this_thread::sleep_until(next_cycle_due_);
@@ -221,9 +221,9 @@ void LiveSession::publish(bool wait) {
 // --- controls --------------------------------------------------------------------------------
 
 void LiveSession::update_active() {
-  active_.store(paused_.load(std::memory_order_relaxed) ||
-                    speed_.load(std::memory_order_relaxed) > 0,
-                std::memory_order_release);
+  active_.store(
+      paused_.load(std::memory_order_relaxed) || speed_.load(std::memory_order_relaxed) > 0,
+      std::memory_order_release);
 }
 
 void LiveSession::pause() {
@@ -308,17 +308,13 @@ nlohmann::json LiveSession::control(const nlohmann::json& request) {
     if (!request.contains("cycles_per_second") || !request["cycles_per_second"].is_number() ||
         !(request["cycles_per_second"].get<double>() >= 0) ||
         !std::isfinite(request["cycles_per_second"].get<double>()))
-      throw ControlError(
-          "speed: expected \"cycles_per_second\": a number >= 0 (0: full speed)");
+      throw ControlError("speed: expected \"cycles_per_second\": a number >= 0 (0: full speed)");
     set_speed(request["cycles_per_second"].get<double>());
   } else {
     throw ControlError("unknown command '" + command +
                        "': expected pause, resume, step, step_episode or speed");
   }
-  return {{"ok", true},
-          {"command", command},
-          {"paused", paused_.load()},
-          {"speed", speed_.load()}};
+  return {{"ok", true}, {"command", command}, {"paused", paused_.load()}, {"speed", speed_.load()}};
 }
 
 // --- frames, on the server's thread ------------------------------------------------------------
@@ -373,9 +369,14 @@ nlohmann::json LiveSession::frame_json(const Frame& f) const {
   if (f.has_world) {
     const grid::GridState& w = f.world;
     std::vector<double> needs(w.level.begin(), w.level.begin() + w.need_count);
-    j["world"] = {{"x", w.x},          {"y", w.y},       {"energy", w.energy()},
-                  {"needs", needs},    {"station", w.station}, {"dead", w.dead},
-                  {"step", w.step},    {"last_action", w.last_action},
+    j["world"] = {{"x", w.x},
+                  {"y", w.y},
+                  {"energy", w.energy()},
+                  {"needs", needs},
+                  {"station", w.station},
+                  {"dead", w.dead},
+                  {"step", w.step},
+                  {"last_action", w.last_action},
                   {"open", std::vector<bool>(f.open.begin(), f.open.end())}};
     j["visits"] = f.phase == experiment::Phase::Train ? json(f.visits) : json(nullptr);
   } else {
@@ -384,16 +385,15 @@ nlohmann::json LiveSession::frame_json(const Frame& f) const {
   }
   j["episodes_ended"] = f.episodes_ended;
   const auto& e = f.last_episode;
-  j["last_episode"] = f.episodes_ended == 0
-                          ? json(nullptr)
-                          : json{{"phase", experiment::phase_name(e.phase)},
-                                 {"episode", e.episode},
-                                 {"steps", e.steps},
-                                 {"reward", e.reward},
-                                 {"epsilon", e.epsilon},
-                                 {"mean_drive", e.mean_drive},
-                                 {"final_energy", e.final_energy},
-                                 {"died", e.died}};
+  j["last_episode"] = f.episodes_ended == 0 ? json(nullptr)
+                                            : json{{"phase", experiment::phase_name(e.phase)},
+                                                   {"episode", e.episode},
+                                                   {"steps", e.steps},
+                                                   {"reward", e.reward},
+                                                   {"epsilon", e.epsilon},
+                                                   {"mean_drive", e.mean_drive},
+                                                   {"final_energy", e.final_energy},
+                                                   {"died", e.died}};
   return j;
 }
 

@@ -2,8 +2,9 @@
 // token is required (query, Bearer header or the page's cookie), refusals say why, the
 // page and the JSON API are served, controls reach the session, the stream sends frames,
 // and a WebSocket with a foreign Origin is refused (403).
-#include <utility>  // before Boost 1.74's asio/awaitable.hpp, which uses std::exchange
-
+// clang-format off
+#include <utility>  // first: Boost 1.74's asio/awaitable.hpp uses std::exchange without it
+// clang-format on
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -138,8 +139,8 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     const Reply page = request(port, http::verb::get, "/?token=secret42");
     CHECK(page.status == 200);
     CHECK_THAT(page.body, Catch::Contains("<!doctype html>"));
-    CHECK_THAT(page.cookie, Catch::Contains("mindgraph_token=secret42") &&
-                                Catch::Contains("HttpOnly"));
+    CHECK_THAT(page.cookie,
+               Catch::Contains("mindgraph_token=secret42") && Catch::Contains("HttpOnly"));
     const Reply script =
         request(port, http::verb::get, "/app.js", {}, {}, "mindgraph_token=secret42");
     CHECK(script.status == 200);
@@ -147,18 +148,20 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     CHECK(request(port, http::verb::get, "/nothing", "secret42").status == 404);
   }
   SECTION("architecture and state") {
-    const auto arch = nlohmann::json::parse(request(port, http::verb::get, "/api/architecture",
-                                                    "secret42").body);
+    const auto arch =
+        nlohmann::json::parse(request(port, http::verb::get, "/api/architecture", "secret42").body);
     CHECK(arch["name"] == "TWO_DRIVES");
     CHECK(arch["world"]["needs"].size() == 2);
     CHECK(arch["roles"].size() > 3);
     CHECK(arch["run_order"].size() == arch["codelets"].size());
     CHECK(arch["edges"].size() > 10);
     bool labelled = true;
-    for (const auto& e : arch["edges"]) labelled = labelled && !e["label"].get<std::string>().empty();
+    for (const auto& e : arch["edges"])
+      labelled = labelled && !e["label"].get<std::string>().empty();
     CHECK(labelled);
     // The frame published at attach() comes before the first episode (no world yet).
-    auto state = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+    auto state =
+        nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
     for (int i = 0; i < 500 && state["cycle"] == 0; ++i) {
       std::this_thread::sleep_for(10ms);
       state = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
@@ -173,7 +176,8 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     CHECK(paused.status == 200);
     std::uint64_t cycle = 0;
     for (int i = 0; i < 500; ++i) {
-      const auto s = nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
+      const auto s =
+          nlohmann::json::parse(request(port, http::verb::get, "/api/state", "secret42").body);
       if (s["paused"] == true) {
         cycle = s["cycle"];
         break;
@@ -206,8 +210,9 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
     const auto f = nlohmann::json::parse(frame);
     CHECK(f.contains("cycle"));
     CHECK(f["mode"] == "live");
-    CHECK(stream_once(port, "/api/stream?token=secret42",
-                      "http://127.0.0.1:" + std::to_string(port)).first == 101);
+    CHECK(
+        stream_once(port, "/api/stream?token=secret42", "http://127.0.0.1:" + std::to_string(port))
+            .first == 101);
     CHECK(upgrade_status(port, "/api/stream?token=secret42", "http://evil.example") == 403);
     CHECK(upgrade_status(port, "/api/stream?token=secret42", "http://127.0.0.1:1") == 403);
     CHECK(upgrade_status(port, "/api/stream", "") == 401);

@@ -21,8 +21,10 @@ std::string arch_path(const char* name) {
 }
 ex::ExperimentOptions run_of(int episodes) {
   ex::ExperimentOptions o;
-  o.run_values = {{"episodes", std::to_string(episodes)}, {"max_steps", "400"},
-                  {"test_episodes", "3"}, {"test_max_steps", "400"}};
+  o.run_values = {{"episodes", std::to_string(episodes)},
+                  {"max_steps", "400"},
+                  {"test_episodes", "3"},
+                  {"test_max_steps", "400"}};
   return o;
 }
 
@@ -59,9 +61,7 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
   CHECK(first.has_world);
   CHECK(first.open.size() == 4);
   CHECK(first.visits.size() == 400);
-  {
-    Runner runner(exp);
-  }
+  { Runner runner(exp); }
   session.attach(nullptr);
   const live::Frame last = session.latest();
   CHECK(last.done);
@@ -76,8 +76,7 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
   CHECK(state["codelets"].size() == exp.mind().nodes().size());
   CHECK(state["last_episode"]["phase"] == "test");
   // A control after the run's end is refused.
-  CHECK_THROWS_WITH(session.control({{"command", "pause"}}),
-                    Catch::Contains("the run has ended"));
+  CHECK_THROWS_WITH(session.control({{"command", "pause"}}), Catch::Contains("the run has ended"));
 }
 
 TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs on",
@@ -102,7 +101,8 @@ TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs
   CHECK(session.latest().cycle == held.cycle + 1);
 
   session.control({{"command", "step"}, {"cycles", 5}});
-  const live::Frame five = wait_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
+  const live::Frame five =
+      wait_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
   CHECK(five.cycle == held.cycle + 6);
 
   session.control({{"command", "step_episode"}});

@@ -4,10 +4,9 @@
 // edges, the world's layout, the recorded values, and the layout of a frame's `values`.
 #include <cstddef>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace mindgraph {
 class Memory;

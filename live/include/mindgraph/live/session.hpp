@@ -36,7 +36,7 @@ class GridProtocol;
 namespace mindgraph::live {
 
 struct SessionOptions {
-  double max_fps = 30;          // frames published per second, at most
+  double max_fps = 30;             // frames published per second, at most
   std::int64_t check_every = 256;  // cycles between two clock reads when running free
   bool start_paused = false;
 };
@@ -45,22 +45,22 @@ struct SessionOptions {
 struct Frame {
   std::uint64_t seq = 0;
   experiment::Phase phase = experiment::Phase::Train;
-  std::int64_t episode = 0;           // episodes done in the phase
+  std::int64_t episode = 0;  // episodes done in the phase
   std::int64_t episodes_planned = 0;
-  std::int64_t step = 0;              // steps of the current episode
-  std::uint64_t cycle = 0;            // the mind's cycles so far
+  std::int64_t step = 0;    // steps of the current episode
+  std::uint64_t cycle = 0;  // the mind's cycles so far
   bool paused = false;
-  bool done = false;                  // the run has ended
-  double speed = 0;                   // cycles per second asked for (0: full speed)
-  double cycles_per_second = 0;       // measured
-  std::vector<double> values;         // the memories' values, in the layout of describe()
-  std::vector<std::uint64_t> runs;    // per codelet (nodes() order)
+  bool done = false;                // the run has ended
+  double speed = 0;                 // cycles per second asked for (0: full speed)
+  double cycles_per_second = 0;     // measured
+  std::vector<double> values;       // the memories' values, in the layout of describe()
+  std::vector<std::uint64_t> runs;  // per codelet (nodes() order)
   std::vector<double> activation;
   bool has_world = false;
   grid::GridState world{};
-  std::vector<std::uint8_t> open;     // per station: recharges now
-  std::vector<std::int64_t> visits;   // training visits per cell (x-major), empty in test
-  std::int64_t episodes_ended = 0;    // episodes ended since the session started
+  std::vector<std::uint8_t> open;    // per station: recharges now
+  std::vector<std::int64_t> visits;  // training visits per cell (x-major), empty in test
+  std::int64_t episodes_ended = 0;   // episodes ended since the session started
   experiment::EpisodeStats last_episode{};
 };
 
@@ -135,10 +135,10 @@ class LiveSession final : public Source {
   bool detached_ = false;  // under frame_mutex_
 
   // Controls.
-  std::atomic<bool> active_{false};   // any of the below: the cycle leaves the fast path
+  std::atomic<bool> active_{false};  // any of the below: the cycle leaves the fast path
   std::atomic<bool> paused_{false};
-  std::atomic<std::int64_t> step_budget_{0};   // cycles to run while paused
-  std::atomic<bool> step_episode_{false};      // run to the episode's end, then pause
+  std::atomic<std::int64_t> step_budget_{0};  // cycles to run while paused
+  std::atomic<bool> step_episode_{false};     // run to the episode's end, then pause
   std::atomic<double> speed_{0};
   std::mutex control_mutex_;
   std::condition_variable control_cv_;

@@ -2,12 +2,11 @@
 // What the live server serves: a running experiment (LiveSession) or a finished run folder
 // (RunFolder). The server calls these from its own thread; implementations are thread-safe.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace mindgraph::live {
 

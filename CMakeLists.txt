@@ -44,6 +44,7 @@ add_subdirectory(framework)
 add_subdirectory(worlds)
 add_subdirectory(codelets)
 add_subdirectory(experiment)
+add_subdirectory(live)
 add_subdirectory(cli)
 
 # The Python module (docs/python.md), for Debian's /usr/bin/python3 even when another

@@ -9,7 +9,11 @@ packages=(
   python3 python3-matplotlib python3-numpy python3-yaml python3-pytest graphviz
   slurm-wlm
   pybind11-dev python3-dev python3-nbclient python3-ipykernel python3-nbformat
+  chromium nodejs
 )
+# The live page's browser test (tests/live) needs npm too; a nodejs that brings its own
+# (NodeSource's) must not be replaced by Debian's npm package.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

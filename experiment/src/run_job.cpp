@@ -257,6 +257,14 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
 
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  // Told before `exp` goes (declared after it, destroyed before it), however the run ends.
+  struct Detach {
+    const std::function<void(Experiment*)>& observe;
+    ~Detach() {
+      if (observe) observe(nullptr);
+    }
+  } detach{req.observe};
+  if (req.observe) req.observe(&exp);
   if (req.on_episode) exp.on_episode_end(req.on_episode);
   const Architecture& arch = exp.architecture();
   GridProtocol& protocol = grid_protocol_of(exp);

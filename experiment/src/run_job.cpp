@@ -254,6 +254,14 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
     throw InputError(Diagnostic{{}, "no architecture file given", "mindgraph run ARCH", {}});
   Experiment exp(req.architecture, options_of(req));
   exp.stop_when(stop);
+  // Told before `exp` goes (declared after it, destroyed before it), however the run ends.
+  struct Detach {
+    const std::function<void(Experiment*)>& observe;
+    ~Detach() {
+      if (observe) observe(nullptr);
+    }
+  } detach{req.observe};
+  if (req.observe) req.observe(&exp);
   if (req.on_episode) exp.on_episode_end(req.on_episode);
   // Checked >= 0 against the protocol's manifest, with the other run: keys.
   const std::int64_t checkpoint_every = exp.run_config().integer("checkpoint_every");

@@ -13,6 +13,7 @@
 namespace mindgraph::experiment {
 
 struct EpisodeStats;
+class Experiment;
 
 struct RunRequest {
   std::string architecture;
@@ -37,6 +38,9 @@ struct RunRequest {
   /// boundary (it may set *stop). For front ends: Python's on_episode callback and its
   /// Ctrl-C check. Does not change what is written.
   std::function<void(const EpisodeStats&)> on_episode;
+  /// Called with the experiment once it is built, before anything runs (the live page
+  /// registers its observers), and with nullptr before the experiment is destroyed.
+  std::function<void(Experiment*)> observe;
 };
 
 struct RunSummary {

@@ -59,10 +59,8 @@ inline std::uint16_t live_port(const LiveRequest& r) {
   const auto [stop, ec] = std::from_chars(r.live.data(), end, port);
   const bool used = ec == std::errc() && stop == end;  // the whole text is a number
   if (!used || port < 0 || port > 65535)
-    throw InputError(Diagnostic{{"--live", 0, 0, {}},
-                                "--live '" + r.live + "' is not a port",
-                                "--live, --live 0 (a free port) or --live PORT (1..65535)",
-                                {}});
+    throw InputError(diagnostic_at("--live", "--live '" + r.live + "' is not a port",
+                                   "--live, --live 0 (a free port) or --live PORT (1..65535)"));
   return static_cast<std::uint16_t>(port);
 }
 
@@ -77,8 +75,8 @@ inline std::unique_ptr<live::Server> serve(live::Source& source, const LiveReque
   try {
     server = std::make_unique<live::Server>(source, o);
   } catch (const std::runtime_error& e) {
-    throw InputError(Diagnostic{
-        {flag, 0, 0, {}}, e.what(), "a free port (0 picks one) on an address of this machine", {}});
+    throw InputError(
+        diagnostic_at(flag, e.what(), "a free port (0 picks one) on an address of this machine"));
   }
   std::cerr << "live: " << server->url() << std::endl;
   return server;

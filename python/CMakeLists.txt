@@ -3,7 +3,11 @@
 # build/python/mindgraph (PYTHONPATH=build/python), installed under
 # <prefix>/lib/python3/dist-packages/mindgraph (Debian's layout for /usr/bin/python3).
 file(GLOB MINDGRAPH_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Link-time optimisation through CMake's IPO (-flto=auto, parallel) rather than pybind11's
+# own plain -flto, whose serial LTRANS step prints a warning at every link; Release only.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_mindgraph ${MINDGRAPH_PY_SOURCES})
+set_target_properties(_mindgraph PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
 target_link_libraries(_mindgraph PRIVATE mindgraph::experiment)
 set(MINDGRAPH_PY_DIR ${PROJECT_BINARY_DIR}/python/mindgraph)
 set(MINDGRAPH_PY_INSTALL_DIR lib/python3/dist-packages/mindgraph)

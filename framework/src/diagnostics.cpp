@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 namespace mindgraph {
 
@@ -21,6 +22,14 @@ std::string Diagnostic::str() const {
   if (!expected.empty()) out += "; expected " + expected;
   if (!hint.empty()) out += "; " + hint;
   return out;
+}
+
+Diagnostic diagnostic_at(std::string where, std::string message, std::string expected) {
+  Diagnostic d;
+  d.where.file = std::move(where);
+  d.message = std::move(message);
+  d.expected = std::move(expected);
+  return d;
 }
 
 namespace {

@@ -1,15 +1,16 @@
 #pragma once
 // Helpers of the loader tests: temporary architecture files, diagnostics queries, running
 // the built `mindgraph` program.
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/diagnostics.hpp"
@@ -24,6 +25,17 @@ inline std::string scratch_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+/// `text` with the first `what` replaced by `with`; std::logic_error when `what` is not in it.
+/// (Piece by piece: GCC 12 at -O3 gives a false -Wrestrict on std::string::replace here.)
+inline std::string replace_first(const std::string& text, const std::string& what,
+                                 const std::string& with) {
+  const auto at = text.find(what);
+  if (at == std::string::npos) throw std::logic_error("'" + what + "' is not in the text");
+  std::string out;
+  out.append(text, 0, at).append(with).append(text, at + what.size(), std::string::npos);
+  return out;
 }
 
 inline std::string write_file(const std::string& dir, const std::string& name,
@@ -61,8 +73,7 @@ inline const mindgraph::Diagnostic* find_problem(const std::vector<mindgraph::Di
                                                  const std::string& file, int line,
                                                  const std::vector<std::string>& words) {
   for (const auto& d : ds) {
-    if (fs::path(d.where.file).filename().string() != fs::path(file).filename().string())
-      continue;
+    if (fs::path(d.where.file).filename().string() != fs::path(file).filename().string()) continue;
     if (line >= 0 && d.where.line != line) continue;
     if (contains_all(d.str(), words)) return &d;
   }
@@ -97,8 +108,10 @@ inline CommandResult run_command(const std::string& command, const std::string& 
 inline std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }

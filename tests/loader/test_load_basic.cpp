@@ -101,7 +101,8 @@ TEST_CASE("loader: a good architecture loads with every key", "[loader]") {
   CHECK(mind->memory("b").get<double>() == 3.0);
   CHECK(mind->memory("sum").get<double>() == 0.25 * 2.0 + 3.0);
   CHECK(mind->memory("size").get<std::int64_t>() == 7);  // from the world section
-  CHECK(mind->memory("pool").get<double>() == 1.0);  // max policy; equal evaluations: the first member
+  CHECK(mind->memory("pool").get<double>() ==
+        1.0);  // max policy; equal evaluations: the first member
 
   // A second build (e.g. another seed) works on the same Architecture.
   auto again = mindgraph::build_mind(arch, 4);
@@ -162,8 +163,7 @@ codelets:
   for (auto* c : mind->order()) order.push_back(c->name());
   CHECK(order == std::vector<std::string>{"source", "first", "second"});
   // The same graph without `previous` is a cycle, reported at the first codelet's line.
-  std::string cyclic = text;
-  cyclic.replace(cyclic.find("{memory: y, previous: true}"), 27, "y");
+  const std::string cyclic = replace_first(text, "{memory: y, previous: true}", "y");
   const std::string bad = write_file(dir, "cycle.yaml", cyclic);
   const auto problems = mindgraph::validate_architecture(bad);
   INFO(all_text(problems));
@@ -229,8 +229,9 @@ codelets:
   REQUIRE(ds.size() == 1);  // not also "probe needs a service the mind does not provide"
   CHECK(find_problem(ds, file, 1, {"unknown key 'sise'", "did you mean 'size'"}));
   // Fixed, the world provides its service to the codelet.
-  const auto ok = write_file(dir, "ok.yaml", text.substr(0, text.find("sise")) + "size: 3}\n" +
-                                                 text.substr(text.find('\n') + 1));
+  const auto ok = write_file(
+      dir, "ok.yaml",
+      text.substr(0, text.find("sise")) + "size: 3}\n" + text.substr(text.find('\n') + 1));
   auto mind = mindgraph::build_mind(mindgraph::load_architecture(ok), 1);
   mind->step();
   CHECK(mind->memory("size").get<std::int64_t>() == 3);

@@ -27,6 +27,11 @@ struct Diagnostic {
   std::string str() const;
 };
 
+/// A diagnostic about a whole file or a command-line flag (no line or column). Built out of
+/// line: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced Diagnostic
+/// temporary thrown from inlined code, such as a CLI action's lambda.
+Diagnostic diagnostic_at(std::string where, std::string message, std::string expected = {});
+
 /// Thrown for bad user input; the CLI maps it to exit code 2.
 class InputError : public std::runtime_error {
  public:

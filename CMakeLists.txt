@@ -12,6 +12,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-ffp-contract=off -Wall -Wextra)
+# GCC 12's -Wrestrict misreads libstdc++'s own std::string code at -O2/-O3 ("a" +
+# std::to_string(n), replace(find(...), ...)): GCC bug 105651, fixed in GCC 13. Off there only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # The libraries are shared (plugins link them), and -fPIC code may not inline or call
 # directly its own exported functions unless told that nobody interposes them: without this
 # the cycle loop calls run_steps() through the PLT. Both GCC and clang take it.

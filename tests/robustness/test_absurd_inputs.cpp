@@ -12,8 +12,8 @@ namespace {
 struct Case {
   std::string what;
   std::vector<std::string> args;
-  std::string names;  // the message must contain this (the file)
-  std::string says;   // and this
+  std::string names;            // the message must contain this (the file)
+  std::string says;             // and this
 };
 
 void expect_rejected(const Case& c, const fs::path& root) {
@@ -42,8 +42,8 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
     return p.string();
   };
   const auto run = [&](const std::string& arch, std::vector<std::string> more = {}) {
-    std::vector<std::string> args{"run",        arch, "--quiet",     "--out", (root / "o").string(),
-                                  "--episodes", "3",  "--max-steps", "10"};
+    std::vector<std::string> args{"run", arch, "--quiet", "--out", (root / "o").string(),
+                                  "--episodes", "3", "--max-steps", "10"};
     args.insert(args.end(), more.begin(), more.end());
     return args;
   };
@@ -59,8 +59,8 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
   cases.push_back({"binary garbage", run(binary), binary, "error"});
   const auto huge = file("huge.yaml", "description: \"" + std::string(17u << 20, 'x') + "\"\n");
   cases.push_back({"a 17 MiB file", run(huge), huge, "too large"});
-  const auto flow = file("deep_flow.yaml", "description: " + std::string(100000, '[') +
-                                               std::string(100000, ']') + "\n");
+  const auto flow = file("deep_flow.yaml",
+                         "description: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
   cases.push_back({"flow nesting 100000 deep", run(flow), flow, "error"});
   std::string block = "description:\n";
   for (int i = 0; i < 300; ++i) block += std::string(static_cast<std::size_t>(i + 1), ' ') + "k:\n";
@@ -73,13 +73,10 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
   const auto chain = (root / "chain0.yaml").string();
   cases.push_back({"an extends chain of 100 files", run(chain), "chain", "extends chain longer"});
   // A diamond: every level lists the next level twice (2^20 reads without a cap).
-  // Names appended piece by piece: GCC 12 gives a false -Wrestrict on "d" + std::to_string(i).
-  const auto level = [](int i) {
-    return std::string("d").append(std::to_string(i)).append(".yaml");
-  };
   for (int i = 0; i < 20; ++i) {
-    const std::string next = level(i + 1);
-    file(level(i), i + 1 < 20 ? "extends: [" + next + ", " + next + "]\n" : m1_with(""));
+    const std::string next = "d" + std::to_string(i + 1) + ".yaml";
+    file("d" + std::to_string(i) + ".yaml",
+         i + 1 < 20 ? "extends: [" + next + ", " + next + "]\n" : m1_with(""));
   }
   const auto diamond = (root / "d0.yaml").string();
   cases.push_back({"an extends diamond of 2^20 reads", run(diamond), "d0.yaml", "more than"});
@@ -94,8 +91,7 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
   cases.push_back({"inf through --set", run(ok, {"--set", "codelets.learner.params.gamma=-.inf"}),
                    "--set", "gamma"});
   cases.push_back({"NaN episodes", run(ok, {"--set", "run.episodes=.nan"}), "--set", "episodes"});
-  const auto huge_world =
-      file("huge_world.yaml", m1_with("world: {size: [2000000000, 2000000000]}\n"));
+  const auto huge_world = file("huge_world.yaml", m1_with("world: {size: [2000000000, 2000000000]}\n"));
   cases.push_back({"a 2e9 x 2e9 grid", run(huge_world), huge_world, "world"});
   for (const auto& c : cases) expect_rejected(c, root);
 }
@@ -104,22 +100,22 @@ TEST_CASE("10^9 episodes: an estimate, then a refusal (exit 2) unless --force",
           "[robustness][limits][process]") {
   const auto root = scratch_dir("absurd_episodes");
   const std::string arch = source_path("architectures/experiments/exp01.yaml").string();
-  const auto r = run_mindgraph(
-      {"run", arch, "--episodes", "1000000000", "--out", (root / "o").string(), "--quiet"},
-      root / "out.log");
+  const auto r = run_mindgraph({"run", arch, "--episodes", "1000000000", "--out",
+                                (root / "o").string(), "--quiet"},
+                               root / "out.log");
   INFO(r.output);
   CHECK(r.code == 2);
   CHECK(r.output.find(arch) != std::string::npos);
   CHECK(r.output.find("too large") != std::string::npos);
-  CHECK(r.output.find("steps") != std::string::npos);    // the estimate: steps,
-  CHECK(r.output.find("on disk") != std::string::npos);  // disk,
-  CHECK(r.output.find("days") != std::string::npos);     // and time
+  CHECK(r.output.find("steps") != std::string::npos);   // the estimate: steps,
+  CHECK(r.output.find("on disk") != std::string::npos); // disk,
+  CHECK(r.output.find("days") != std::string::npos);    // and time
   CHECK(r.output.find("--force") != std::string::npos);
   CHECK_FALSE(fs::exists(root / "o" / "run.json"));  // nothing written
   // A sweep refuses the same way, before any run starts.
-  const auto s = run_mindgraph(
-      {"sweep", arch, "--seeds", "1,2", "--episodes", "1000000000", "--out", (root / "s").string()},
-      root / "sweep.log");
+  const auto s = run_mindgraph({"sweep", arch, "--seeds", "1,2", "--episodes", "1000000000",
+                                "--out", (root / "s").string()},
+                               root / "sweep.log");
   INFO(s.output);
   CHECK(s.code == 2);
   CHECK(s.output.find("too large") != std::string::npos);
@@ -145,34 +141,27 @@ TEST_CASE("absurd weight files are rejected with exit 2 naming the file",
       {"empty.csv", ""},
       {"four_lines.csv", row(50, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
       {"short_line.csv", row(50, "1") + row(49, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
-      {"not_numbers.csv",
-       row(50, "abc") + row(50, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
+      {"not_numbers.csv", row(50, "abc") + row(50, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
       {"nan.csv", row(50, "nan") + row(50, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
       {"inf.csv", row(50, "1e400") + row(50, "1") + row(50, "1") + row(50, "1") + row(50, "1")},
-      {"binary.csv", std::string("\x7f"
-                                 "ELF\x02\x01\x01\0\0\0",
-                                 10) +
-                         five},
+      {"binary.csv", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) + five},
   };
   for (const auto& [name, text] : files) {
     const auto path = weights(name, text);
-    expect_rejected({name,
-                     {"evaluate", arch, "--weights", path, "--out", (root / "o").string()},
-                     path,
-                     "weight"},
+    expect_rejected({name, {"evaluate", arch, "--weights", path, "--out", (root / "o").string()},
+                     path, "weight"},
                     root);
   }
   expect_rejected({"/dev/zero as weights",
                    {"evaluate", arch, "--weights", "/dev/zero", "--out", (root / "o").string()},
-                   "/dev/zero",
-                   "not a regular file"},
+                   "/dev/zero", "not a regular file"},
                   root);
   // The good file of the same shape is accepted (the cases above fail for their content).
   const auto good = weights("good.csv", five);
-  const auto r =
-      run_mindgraph({"evaluate", arch, "--weights", good, "--out", (root / "good").string(),
-                     "--test-episodes", "2", "--test-max-steps", "20"},
-                    root / "good.log");
+  const auto r = run_mindgraph({"evaluate", arch, "--weights", good, "--out",
+                                (root / "good").string(), "--test-episodes", "2",
+                                "--test-max-steps", "20"},
+                               root / "good.log");
   INFO(r.output);
   CHECK(r.code == 0);
 }

@@ -82,10 +82,8 @@ TEST_CASE("loader limits: bytes, nodes, aliases and depth name the limit hit",
   // Aliases: ten levels of ten aliases each (10^10 nodes when expanded), from a tiny file.
   std::string bomb = "name: bomb\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int level = 1; level <= 10; ++level) {
-    // Appended piece by piece: GCC 12 gives a false -Wrestrict on "a" + std::to_string(n).
-    const std::string prev = std::string("*a").append(std::to_string(level - 1));
-    bomb.append("a").append(std::to_string(level)).append(": &a");
-    bomb.append(std::to_string(level)).append(" [");
+    const std::string prev = "*a" + std::to_string(level - 1);
+    bomb += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
     for (int k = 0; k < 10; ++k) bomb += (k ? ", " : "") + prev;
     bomb += "]\n";
   }

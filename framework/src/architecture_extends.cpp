@@ -22,10 +22,10 @@ namespace {
 
 // Limits (robustness): a chain of parents this long is a generated or runaway file, and a
 // diamond of files that each list the same parents twice doubles the reads per level.
-constexpr std::size_t kMaxExtendsDepth = 32;   // files in one chain of parents
-constexpr std::size_t kMaxFileReads = 256;     // file reads for one architecture
-thread_local std::size_t file_reads = 0;       // reset by read_architecture()
-constexpr int kMaxMergeDepth = 64;             // as reading's nesting limit
+constexpr std::size_t kMaxExtendsDepth = 32;  // files in one chain of parents
+constexpr std::size_t kMaxFileReads = 256;    // file reads for one architecture
+thread_local std::size_t file_reads = 0;      // reset by read_architecture()
+constexpr int kMaxMergeDepth = 64;            // as reading's nesting limit
 
 /// A shallow copy of a mapping without some top-level keys.
 YAML::Node without_keys(const YAML::Node& map, const std::vector<std::string>& drop) {
@@ -54,10 +54,14 @@ std::unordered_map<std::string, YAML::Node> index_of(const YAML::Node& map) {
 
 class Merger {
  public:
-  Merger(const LocationMap& parent_locs, const LocationMap& child_locs, LocationMap& out,
-         Diagnostics& problems, const std::string& child_file, NodeArena& arena)
-      : parent_(parent_locs), child_(child_locs), out_(out), problems_(problems),
-        child_file_(child_file), arena_(arena) {}
+  // `out` starts as the parent's locations (merged in place), so no separate parent map.
+  Merger(const LocationMap& child_locs, LocationMap& out, Diagnostics& problems,
+         const std::string& child_file, NodeArena& arena)
+      : child_(child_locs),
+        out_(out),
+        problems_(problems),
+        child_file_(child_file),
+        arena_(arena) {}
 
   YAML::Node merge(const YAML::Node& p, const YAML::Node& c, const std::string& path,
                    int depth = 0) {
@@ -136,12 +140,12 @@ class Merger {
       if (it->second.IsNull()) {
         if (path == "codelets" || path == "memories") {
           const std::string kind = path == "codelets" ? "codelet" : "memory";
-          problems_.error(child_.key_of(cp, child_file_),
-                          "'" + key + ": null' removes " + kind + " '" + key +
-                              "', but no parent file declares it",
-                          "the name of a " + kind + " of a parent file",
-                          did_you_mean(key, parent_keys ? *parent_keys
-                                                        : *(parent_keys = keys_of(p))));
+          problems_.error(
+              child_.key_of(cp, child_file_),
+              "'" + key + ": null' removes " + kind + " '" + key +
+                  "', but no parent file declares it",
+              "the name of a " + kind + " of a parent file",
+              did_you_mean(key, parent_keys ? *parent_keys : *(parent_keys = keys_of(p))));
         }
         continue;  // removing what is not there: nothing to do
       }
@@ -159,7 +163,6 @@ class Merger {
            pt.Scalar() != ct.Scalar();
   }
 
-  const LocationMap& parent_;
   const LocationMap& child_;
   LocationMap& out_;
   Diagnostics& problems_;
@@ -174,7 +177,7 @@ FileDoc merge_docs(FileDoc parent, const FileDoc& child, const std::string& chil
   NodeArena arena;
   arena.join(parent.doc);
   arena.join(child.doc);
-  Merger merger(r.locations, child.locations, r.locations, problems, child_file, arena);
+  Merger merger(child.locations, r.locations, problems, child_file, arena);
   r.doc = merger.merge(parent.doc, child.doc, "");
   if (const auto root = child.locations.find("")) r.locations.set("", *root);
   r.ok = parent.ok && child.ok;
@@ -211,8 +214,8 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
   if (++file_reads > kMaxFileReads) {
     if (file_reads == kMaxFileReads + 1)
       problems.error(included_from,
-                     "extends reads more than " + std::to_string(kMaxFileReads) +
-                         " files for " + fs::path(chain.empty() ? path : chain.front()).filename().string() +
+                     "extends reads more than " + std::to_string(kMaxFileReads) + " files for " +
+                         fs::path(chain.empty() ? path : chain.front()).filename().string() +
                          " (a parent listed by many files is read once per listing)",
                      "fewer parents");
     return {};
@@ -313,8 +316,7 @@ std::optional<Architecture> read_architecture(const std::string& file,
   state->locations = std::move(resolved.locations);
   arch.state = state;
   const YAML::Node name = find_key(arch.document, "name");
-  arch.name = name.IsDefined() && name.IsScalar() ? name.Scalar()
-                                                  : fs::path(file).stem().string();
+  arch.name = name.IsDefined() && name.IsScalar() ? name.Scalar() : fs::path(file).stem().string();
   const YAML::Node model = find_key(arch.document, "model");
   arch.model = model.IsDefined() && model.IsScalar() ? model.Scalar() : std::string{};
   const YAML::Node run = find_key(arch.document, "run");

@@ -19,6 +19,7 @@
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -266,6 +267,11 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
   } detach{req.observe};
   if (req.observe) req.observe(&exp);
   if (req.on_episode) exp.on_episode_end(req.on_episode);
+  // Several agents in one world: their own folder layout (docs/multi-agent.md).
+  if (auto* agents = dynamic_cast<MultiAgentProtocol*>(&exp.protocol())) {
+    if (!req.out_dir.empty()) guard.hold(req.out_dir);
+    return run_multi_agent_folder(req, exp, *agents, stop);
+  }
   const Architecture& arch = exp.architecture();
   GridProtocol& protocol = grid_protocol_of(exp);
   const ProtocolSettings s = protocol.settings();

@@ -150,6 +150,7 @@ void check_world(const Architecture& arch, const ProtocolManifest& m, Diagnostic
 
 RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnostics& d) {
   RunConfig config;
+  config.architecture = &arch;
   const YAML::Node run = section_of(arch, "run");
   if (run && !run.IsNull() && !run.IsMap()) {
     d.error(arch.locate("run"), "run is " + shape_of(run), "a mapping (run: {episodes: 100, ...})");

@@ -85,7 +85,10 @@ void move(const GridWorldConfig& cfg, GridState& s, int action) {
 double recharge_for(const GridWorldConfig& cfg, const GridState& s, int need) {
   if (s.station < 0) return 0.0;
   const Station& st = cfg.stations[s.station];
-  return st.need == need && is_open(st, s.step) ? st.recharge : 0.0;
+  // A station held by other agents serves them, not us (docs/multi-agent.md). The shift
+  // is guarded: a world of more than 32 stations is never shared (the protocol refuses it).
+  const bool held = s.station < kMaxSharedStations && ((s.occupied >> s.station) & 1u) != 0;
+  return st.need == need && !held && is_open(st, s.step) ? st.recharge : 0.0;
 }
 
 // GridState holds at most kMaxNeeds levels; the YAML loader rejects larger worlds, this
@@ -105,6 +108,8 @@ void start(const GridWorldConfig& cfg, GridState& s, int x, int y) {
   s.step = 0;
   s.dead = false;
   s.last_action = -1;
+  s.occupied = 0;  // a shared world's protocol fills these after the start
+  s.others = 0;
 }
 
 }  // namespace

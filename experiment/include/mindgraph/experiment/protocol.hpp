@@ -72,6 +72,9 @@ struct RunConfig {
   std::string protocol;
   std::map<std::string, ParamValue, std::less<>> values;
   std::map<std::string, Memory*, std::less<>> bindings;
+  /// The architecture the section was read from (protocols that read more of the file than
+  /// `run:`, such as multi_agent's `agents:`); it outlives the protocol (the Experiment's).
+  const Architecture* architecture = nullptr;
 
   std::int64_t integer(std::string_view key) const;
   double number(std::string_view key) const;

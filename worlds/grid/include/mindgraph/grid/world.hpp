@@ -60,6 +60,11 @@ struct Need {
 };
 
 constexpr int kMaxNeeds = 4;
+/// Agents sharing one world (docs/multi-agent.md): at most this many, so that what an agent
+/// knows of the others fits in its fixed-size GridState.
+constexpr int kMaxAgents = 8;
+/// Stations a shared world can have: one bit each in GridState::occupied.
+constexpr int kMaxSharedStations = 32;
 
 struct GridWorldConfig {
   enum class Distance { Euclidean, Manhattan };
@@ -101,6 +106,13 @@ struct GridState {
   std::int64_t step = 0;  // steps done in this episode
   bool dead = false;      // set by apply_action: some need ended at or below its min
   int last_action = -1;   // the action executed by the last step (after a slip), -1 none
+  // Several agents in one world (docs/multi-agent.md); all 0 for a lone agent. Written by
+  // the multi-agent protocol before this agent's cycle, read by apply_action and the
+  // perception of other agents.
+  std::uint32_t occupied = 0;  // bit j: station j is held by others (no recharge for us)
+  int others = 0;              // the other living agents, their cells in other_x/other_y
+  std::array<std::int16_t, kMaxAgents - 1> other_x{};
+  std::array<std::int16_t, kMaxAgents - 1> other_y{};
   double energy() const { return level[0]; }
   friend bool operator==(const GridState&, const GridState&) = default;
 };
@@ -124,7 +136,8 @@ inline bool is_open(const Station& s, std::int64_t step) {
 ///  2. move, clamped at the border (a blocked move leaves the agent where it is);
 ///  3. every need: level -= decay (in place, never clamped at 0);
 ///  4. every need: level = min(max, level + recharge), the recharge being that of the
-///     station now occupied when it serves this need and is open at this step, else 0;
+///     station now occupied when it serves this need, is open at this step and is not held
+///     by another agent (bit `station` of s.occupied, shared worlds only), else 0;
 ///  5. dead = some need's level <= its min; step += 1.
 /// Visits are not counted here (the caller counts them). Allocation-free.
 /// Throws std::invalid_argument for an action outside 0..4.

@@ -1,0 +1,146 @@
+// The run folder of a multi-agent run (docs/outputs.md, "Several agents"): the
+// single-agent contract per agent under agents/<name>/, interactions.csv, run.json.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/experiment/run_outputs.hpp"
+#include "mindgraph/experiment/yaml_json.hpp"
+#include "mindgraph/grid/weights_io.hpp"
+
+namespace mindgraph::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+void make_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw OutputError("cannot create the output folder '" + dir.string() + "': " +
+                          (ec ? ec.message() : std::string("a file of that name exists")),
+                      dir.string(), ec ? ec.value() : EEXIST);
+}
+
+void write_interactions(const std::string& path, const MultiAgentProtocol& p) {
+  const auto& agents = p.agents();
+  const std::size_t n = agents.size();
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b), "phase,episode,station,contested_steps,encounters");
+  for (const Agent& a : agents) fmt::format_to(std::back_inserter(b), ",held_{}", a.spec.name);
+  for (const Agent& a : agents) fmt::format_to(std::back_inserter(b), ",denied_{}", a.spec.name);
+  b.push_back('\n');
+  for (const InteractionRow& r : p.interactions())
+    for (std::size_t j = 0; j < r.contested.size(); ++j) {
+      fmt::format_to(std::back_inserter(b), "{},{},{},{},{}", phase_name(r.phase), r.episode,
+                     p.world().stations[j].name, r.contested[j], r.encounters);
+      for (std::size_t i = 0; i < n; ++i)
+        fmt::format_to(std::back_inserter(b), ",{}", r.held[j * n + i]);
+      for (std::size_t i = 0; i < n; ++i)
+        fmt::format_to(std::back_inserter(b), ",{}", r.denied[j * n + i]);
+      b.push_back('\n');
+    }
+  write_file_atomically(path, std::string_view(b.data(), b.size()));
+}
+}  // namespace
+
+void write_multi_agent_outputs(const std::string& dir, const std::string& /*name*/,
+                               const MultiAgentProtocol& p, double /*wall_seconds*/) {
+  const fs::path out(dir);
+  for (const Agent& a : p.agents()) {
+    const fs::path d = out / "agents" / a.spec.name;
+    make_dir(d);
+    write_train_csv((d / "train.csv").string(), a.train);
+    write_train_visits_csv((d / "train_visits.csv").string(), a.train, *a.world);
+    write_train_station_visits_csv((d / "train_station_visits.csv").string(), a.train, *a.world);
+    write_test_csv((d / "test.csv").string(), a.test, *a.world);
+    grid::write_weights((d / "weights_last.csv").string(), a.b.weights->value);
+    grid::write_weights((d / "weights_best.csv").string(), a.train.best_weights);
+  }
+  write_interactions((out / "interactions.csv").string(), p);
+}
+
+RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp,
+                                  MultiAgentProtocol& p, const std::atomic<bool>* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Architecture& arch = exp.architecture();
+  if (!req.weights_file.empty() || !req.resume_dir.empty())
+    throw InputError(Diagnostic{arch.locate("run.protocol"),
+                                "protocol multi_agent has no evaluate and no --resume in this "
+                                "version",
+                                "mindgraph run FILE (training and test in one go)", {}});
+  const ProtocolSettings& s = p.settings();
+  RunSummary summary;
+  summary.name = arch.name;
+  summary.seed = s.seed;
+  summary.out_dir = req.out_dir.empty() ? default_out_dir(arch.name, s.seed) : req.out_dir;
+  const fs::path out(summary.out_dir);
+  make_dir(out);
+
+  nlohmann::ordered_json info;
+  info["mindgraph_version"] = MINDGRAPH_VERSION;
+  info["command"] = "run";
+  info["completed"] = false;
+  info["architecture_file"] = arch.file;
+  info["experiment"] = arch.name;
+  info["seed"] = s.seed;
+  info["protocol"] = {{"name", "multi_agent"},
+                      {"episodes", s.episodes},
+                      {"max_steps", s.max_steps},
+                      {"test_episodes", s.test_episodes},
+                      {"test_max_steps", s.test_max_steps}};
+  info["world"] = world_json(p.world());
+  auto capacity = nlohmann::ordered_json::object();
+  for (std::size_t j = 0; j < p.world().stations.size(); ++j)
+    capacity[p.world().stations[j].name] = p.rules().station_capacity[j];
+  info["station_capacity"] = capacity;
+  auto agents = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < p.agents().size(); ++i) {
+    const Agent& a = p.agents()[i];
+    agents.push_back({{"name", a.spec.name},
+                      {"architecture_file", a.arch.file},
+                      {"experiment", a.arch.name},
+                      {"model", a.arch.model},
+                      {"seed", agent_seed(s.seed, i, a.spec.seed_offset)},
+                      {"metabolism", a.world->needs.front().decay},
+                      {"homeostasis", a.world->needs.front().homeostasis},
+                      {"folder", "agents/" + a.spec.name}});
+  }
+  info["agents"] = agents;
+  info["architecture"] = yaml_to_json(arch.document);
+  write_json((out / "run.json").string(), info);
+
+  exp.stop_when(stop);
+  const bool done = exp.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const Agent& a : p.agents()) summary.train_steps += a.train.total_steps;
+  summary.wall_seconds = wall;
+  summary.train_seconds = wall;  // training and test: one clock for the whole run
+  summary.steps_per_second = wall > 0 ? static_cast<double>(summary.train_steps) / wall : 0.0;
+  summary.interrupted = !done;
+  summary.completed = done;
+  if (done) {
+    write_multi_agent_outputs(summary.out_dir, arch.name, p, wall);
+    const Agent& first = p.agents().front();
+    summary.tests = static_cast<int>(first.test.tests.size());
+    double drive = 0;
+    for (const auto& t : first.test.tests) {
+      if (t.steps == s.test_max_steps) ++summary.tests_survived;
+      drive += t.mean_drive;
+    }
+    summary.mean_test_drive = summary.tests > 0 ? drive / summary.tests : 0.0;
+    summary.episodes_done = static_cast<std::int64_t>(first.train.episodes.size());
+  }
+  info["completed"] = done;
+  info["wall_time_s"] = wall;
+  info["train_steps"] = summary.train_steps;
+  write_json((out / "run.json").string(), info);
+  return summary;
+}
+
+}  // namespace mindgraph::experiment

@@ -1,0 +1,443 @@
+// The protocol multi_agent (multi_agent.hpp, docs/multi-agent.md): several minds, one grid.
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
+#include "mindgraph/grid/perception.hpp"
+#include "mindgraph/grid/test_starts.hpp"
+
+namespace mindgraph::experiment {
+
+void resolve_station_capacity(const Architecture& arch, const grid::GridWorldConfig& world,
+                              InteractionRules& rules, Diagnostics& d);
+
+namespace {
+
+ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
+  ParamSpec k{};
+  k.name = std::move(name);
+  k.type = ParamType::Int;
+  k.default_value = ParamValue{def};
+  k.min = 0;
+  k.doc = std::move(doc);
+  return k;
+}
+
+/// The shared grid: what every agent's world must agree on (its needs are its own body).
+std::string grid_difference(const grid::GridWorldConfig& a, const grid::GridWorldConfig& b) {
+  if (a.width != b.width || a.height != b.height)
+    return fmt::format("a {}x{} grid, not {}x{}", b.width, b.height, a.width, a.height);
+  if (a.stations != b.stations) return "other stations (positions, recharge, closed windows)";
+  if (a.field_of_view != b.field_of_view) return "another field of view";
+  if (a.distance != b.distance) return "another distance";
+  if (a.slip_probability != b.slip_probability) return "another slip probability";
+  if (a.needs.size() != b.needs.size()) return "another number of needs";
+  return {};
+}
+
+}  // namespace
+
+const ProtocolManifest& multi_agent_manifest() {
+  static const ProtocolManifest m = [] {
+    ProtocolManifest p;
+    p.name = "multi_agent";
+    p.doc =
+        "Several agents in one grid world (docs/multi-agent.md): the agents listed under the "
+        "file's top-level `agents:` key, each a mind built from its own architecture, train "
+        "in the same episodes (random starts from each agent's own stream; an episode ends "
+        "when every agent is dead or at the step limit), then test together from fixed "
+        "starts. Agents act in index order within a step, share cells, and a station serves "
+        "at most `interaction.capacity` agents (default 1: the first there keeps it; the "
+        "others get no recharge). Writes run.json, interactions.csv and agents/<name>/ with "
+        "the single-agent files (docs/outputs.md). Roles are each agent's own `run: "
+        "bindings:`.";
+    p.add_key(count_key("episodes", 25000, "training episodes"))
+        .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
+        .add_key(count_key("test_episodes", 50,
+                           "test episodes (the 50 fixed starts, cycled, offset per agent)"))
+        .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
+        .add_key(count_key("seed", 42,
+                           "the run's seed: agent i's stream is seeded from it and i"));
+    return p;
+  }();
+  return m;
+}
+
+MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const RunConfig& config)
+    : s_(settings_from(config)) {
+  Diagnostics d;
+  MultiAgentSpec spec = read_multi_agent_spec(experiment, d);
+  d.throw_if_any();
+  rules_ = spec.rules;
+  agents_.reserve(spec.agents.size());
+  for (std::size_t i = 0; i < spec.agents.size(); ++i) {
+    AgentSpec& as = spec.agents[i];
+    Agent a;
+    try {
+      a.arch = load_architecture(as.file, as.set);
+      a.mind = build_mind(a.arch, agent_seed(s_.seed, i, as.seed_offset));
+      const RunConfig own = resolve_run_config(a.arch, *a.mind);
+      if (own.protocol != "grid_episodic")
+        throw InputError(Diagnostic{a.arch.locate("run.protocol"),
+                                    "agent '" + as.name + "' runs protocol '" + own.protocol +
+                                        "'",
+                                    "an agent architecture for grid_episodic (its roles are "
+                                    "the agent's)",
+                                    {}});
+      a.b = bindings_from(*a.mind, own);
+    } catch (const InputError& e) {
+      // Each problem names the agent's file; say which entry brought it in.
+      for (Diagnostic p : e.diagnostics()) {
+        p.message = "agent '" + as.name + "' (" + as.where.file + ":" +
+                    std::to_string(as.where.line) + "): " + p.message;
+        d.add(std::move(p));
+      }
+      continue;
+    }
+    a.world = a.mind->find_service<grid::GridWorldConfig>();
+    if (a.world == nullptr) {
+      d.error(as.where, "agent '" + as.name + "' has no grid world", "an architecture with world: {type: grid, ...}");
+      continue;
+    }
+    if (as.fixed_start && (as.start_x < 0 || as.start_x >= a.world->width || as.start_y < 0 ||
+                           as.start_y >= a.world->height))
+      d.error(experiment.locate("agents[" + std::to_string(i) + "].start"),
+              fmt::format("agent '{}' starts at ({}, {}), outside the {}x{} grid", as.name,
+                          as.start_x, as.start_y, a.world->width, a.world->height),
+              "a cell of the world");
+    if (as.test_offset < 0)
+      as.test_offset = static_cast<std::int64_t>(i * grid::kTestStarts.size() /
+                                                 spec.agents.size());
+    a.spec = as;
+    agents_.push_back(std::move(a));
+  }
+  d.throw_if_any();
+  const grid::GridWorldConfig& shared = *agents_.front().world;
+  for (std::size_t i = 1; i < agents_.size(); ++i) {
+    const std::string diff = grid_difference(shared, *agents_[i].world);
+    if (!diff.empty())
+      d.error(agents_[i].arch.locate("world"),
+              "agent '" + agents_[i].spec.name + "' has " + diff + " than agent '" +
+                  agents_.front().spec.name + "' (" + agents_.front().arch.file + ")",
+              "one grid for every agent: the same size and stations (only the needs, the "
+              "agent's body, may differ)");
+  }
+  if (shared.stations.size() > static_cast<std::size_t>(grid::kMaxSharedStations))
+    d.error(agents_.front().arch.locate("world.stations"),
+            fmt::format("a shared world of {} stations", shared.stations.size()),
+            fmt::format("at most {} stations", grid::kMaxSharedStations));
+  resolve_station_capacity(experiment, shared, rules_, d);
+  d.throw_if_any();
+  holders_.assign(shared.stations.size(), 0);
+}
+
+std::int64_t MultiAgentProtocol::episodes_done() const {
+  return phase_ == Phase::Done ? 0 : episode_;
+}
+
+std::int64_t MultiAgentProtocol::episodes_planned() const {
+  switch (phase_) {
+    case Phase::Train: return s_.episodes;
+    case Phase::Test: return s_.test_episodes;
+    case Phase::Done: return 0;
+  }
+  return 0;
+}
+
+void MultiAgentProtocol::skip_training() {
+  if (phase_ != Phase::Train) return;
+  if (in_episode_) throw std::logic_error("skip_training() in the middle of an episode");
+  phase_ = Phase::Test;
+  phase_started_ = false;
+  episode_ = 0;
+}
+
+void MultiAgentProtocol::begin_phase() {
+  const std::size_t n_stations = world().stations.size();
+  const std::size_t n = agents_.size();
+  const bool train = phase_ == Phase::Train;
+  const std::int64_t planned = train ? s_.episodes : s_.test_episodes;
+  for (Agent& a : agents_) {
+    CycleContext& ctx = a.mind->context();
+    a.mind->set_wall_clock(false);
+    ctx.learning = train;
+    ctx.exploring = train;
+    ctx.episodes_planned = planned;
+    if (train) {
+      a.train = TrainRecord{};
+      a.train.stations = n_stations;
+      a.train.cell_visits.assign(static_cast<std::size_t>(a.world->width) * a.world->height, 0);
+      a.train.best_weights = a.b.weights->value;
+      a.train.episodes.reserve(static_cast<std::size_t>(planned));
+      a.train.station_visits.assign(static_cast<std::size_t>(planned) * n_stations, 0);
+    } else {
+      a.test = TestRecord{};
+      a.test.tests.reserve(static_cast<std::size_t>(planned));
+    }
+  }
+  if (train) interactions_.clear();
+  interactions_.reserve(interactions_.size() + static_cast<std::size_t>(planned));
+  irow_.contested.assign(n_stations, 0);
+  irow_.held.assign(n_stations * n, 0);
+  irow_.denied.assign(n_stations * n, 0);
+  episode_ = 0;
+  phase_started_ = true;
+}
+
+void MultiAgentProtocol::begin_episode() {
+  t_ = 0;
+  const bool train = phase_ == Phase::Train;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = agents_[i];
+    grid::GridState& s = a.b.world->value;
+    a.mind->begin_episode();
+    if (a.spec.fixed_start) {
+      if (train) {
+        grid::reset(*a.world, s, a.mind->rng());  // the need levels (and the same draws)
+        const std::array<double, grid::kMaxNeeds> levels = s.level;  // place() clears s
+        grid::place(*a.world, s, a.spec.start_x, a.spec.start_y, levels);
+      } else {
+        grid::place_at_homeostasis(*a.world, s, a.spec.start_x, a.spec.start_y);
+      }
+    } else if (train) {
+      grid::reset(*a.world, s, a.mind->rng());
+    } else {
+      const auto k = static_cast<std::size_t>(episode_ + a.spec.test_offset) %
+                     grid::kTestStarts.size();
+      const auto [x, y] = grid::kTestStarts[k];
+      grid::place_at_homeostasis(*a.world, s, x, y);
+    }
+    a.alive = true;
+    a.steps = 0;
+    a.row = EpisodeRow{};
+    a.row.epsilon = a.b.epsilon ? a.b.epsilon->value : 0.0;
+    a.discount = 1.0;
+    a.drive_sum = 0;
+    a.held_station = -1;
+    if (!train) {
+      a.test_row = TestRow{};
+      a.test_row.test = static_cast<int>(episode_);
+      a.test_row.start_x = s.x;
+      a.test_row.start_y = s.y;
+      a.test_row.station_visits.assign(world().stations.size(), 0);
+    }
+  }
+  std::fill(holders_.begin(), holders_.end(), 0);
+  // The starts, in agent order: an agent starting in a station with a free place holds it.
+  for (std::size_t i = 0; i < agents_.size(); ++i) update_holding(i);
+  // Everyone's percepts of the start, the others included.
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = agents_[i];
+    show_others(i);
+    a.b.world->touch();
+    a.mind->settle(*a.b.world);
+  }
+  irow_.phase = phase_;
+  irow_.episode = episode_;
+  irow_.encounters = 0;
+  std::fill(irow_.contested.begin(), irow_.contested.end(), 0);
+  std::fill(irow_.held.begin(), irow_.held.end(), 0);
+  std::fill(irow_.denied.begin(), irow_.denied.end(), 0);
+  in_episode_ = true;
+}
+
+void MultiAgentProtocol::show_others(std::size_t i) {
+  grid::GridState& s = agents_[i].b.world->value;
+  s.others = 0;
+  s.occupied = 0;
+  for (std::size_t k = 0; k < agents_.size(); ++k) {
+    if (k == i || !agents_[k].alive) continue;
+    const grid::GridState& o = agents_[k].b.world->value;
+    s.other_x[static_cast<std::size_t>(s.others)] = static_cast<std::int16_t>(o.x);
+    s.other_y[static_cast<std::size_t>(s.others)] = static_cast<std::int16_t>(o.y);
+    ++s.others;
+  }
+  const int mine = agents_[i].held_station;
+  for (std::size_t j = 0; j < holders_.size(); ++j) {
+    const std::int64_t cap = rules_.station_capacity[j];
+    const int others = holders_[j] - (mine == static_cast<int>(j) ? 1 : 0);
+    if (cap > 0 && others >= cap) s.occupied |= 1u << j;
+  }
+}
+
+void MultiAgentProtocol::update_holding(std::size_t i) {
+  Agent& a = agents_[i];
+  const grid::GridState& s = a.b.world->value;
+  const int now = a.alive && !s.dead ? s.station : -1;
+  if (a.held_station >= 0 && a.held_station != now) {  // left it, or died
+    --holders_[static_cast<std::size_t>(a.held_station)];
+    a.held_station = -1;
+  }
+  if (now >= 0 && a.held_station != now) {
+    const std::int64_t cap = rules_.station_capacity[static_cast<std::size_t>(now)];
+    if (cap == 0 || holders_[static_cast<std::size_t>(now)] < cap) {
+      ++holders_[static_cast<std::size_t>(now)];
+      a.held_station = now;
+    }
+  }
+}
+
+bool MultiAgentProtocol::cycle() {
+  const bool train = phase_ == Phase::Train;
+  const std::size_t n = agents_.size();
+  bool any_alive = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    Agent& a = agents_[i];
+    if (!a.alive) continue;
+    show_others(i);
+    const grid::GridState& s = a.b.world->value;
+    a.mind->step();
+    ++a.steps;
+    if (s.station >= 0 && ((s.occupied >> s.station) & 1u) != 0)
+      ++irow_.denied[static_cast<std::size_t>(s.station) * n + i];
+    if (train) {
+      ++a.train.cell_visits[static_cast<std::size_t>(s.x * a.world->height + s.y)];
+      if (s.station >= 0)
+        ++a.train.station_visits[static_cast<std::size_t>(episode_) * a.train.stations +
+                                 static_cast<std::size_t>(s.station)];
+      const double r = a.b.reward->value;
+      a.row.reward += r;
+      a.row.discounted_reward += a.discount * r;
+      a.discount *= a.b.gamma;
+      if (a.b.reward_want) a.row.reward_want += a.b.reward_want->value;
+      if (a.b.reward_like) a.row.reward_like += a.b.reward_like->value;
+    } else {
+      if (s.station >= 0) ++a.test_row.station_visits[static_cast<std::size_t>(s.station)];
+      a.drive_sum += a.b.drive->value;
+      a.row.reward += a.b.reward->value;
+    }
+    if (s.dead) a.alive = false;  // leaves the world: frees its station, is no longer seen
+    update_holding(i);
+    const std::int64_t limit = train ? s_.max_steps : s_.test_max_steps;
+    any_alive = any_alive || (a.alive && a.steps < limit);
+  }
+  ++t_;
+  // What this step's end looks like: who holds which station, contests, encounters.
+  for (std::size_t i = 0; i < n; ++i)
+    if (agents_[i].held_station >= 0)
+      ++irow_.held[static_cast<std::size_t>(agents_[i].held_station) * n + i];
+  for (std::size_t j = 0; j < holders_.size(); ++j) {
+    int inside = 0;
+    for (const Agent& a : agents_)
+      if (a.alive && a.b.world->value.station == static_cast<int>(j)) ++inside;
+    const std::int64_t cap = rules_.station_capacity[j];
+    if (cap > 0 && inside > cap) ++irow_.contested[j];
+  }
+  bool met = false;
+  for (std::size_t i = 0; i < n && !met; ++i)
+    for (std::size_t k = i + 1; k < n && !met; ++k)
+      met = agents_[i].alive && agents_[k].alive &&
+            agents_[i].b.world->value.x == agents_[k].b.world->value.x &&
+            agents_[i].b.world->value.y == agents_[k].b.world->value.y;
+  if (met) ++irow_.encounters;
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->cycle) f(*agents_.front().mind);
+  return !any_alive;
+}
+
+void MultiAgentProtocol::end_episode() {
+  in_episode_ = false;
+  const bool train = phase_ == Phase::Train;
+  last_ = EpisodeStats{};
+  last_.phase = phase_;
+  last_.episode = episode_;
+  last_.steps = t_;
+  for (Agent& a : agents_) {
+    const grid::GridState& s = a.b.world->value;
+    a.mind->end_episode();
+    if (train) {
+      a.row.steps = a.steps;
+      a.row.died = s.dead;
+      if (!a.b.reward_want) a.row.reward_want = a.row.reward;
+      a.train.total_steps += a.steps;
+      a.train.episodes.push_back(a.row);
+      const double per_step =
+          a.steps > 0 ? a.row.reward / static_cast<double>(a.steps) : a.row.reward;
+      if (per_step > a.train.best_reward_per_step) {
+        a.train.best_reward_per_step = per_step;
+        a.train.best_weights = a.b.weights->value;
+      }
+    } else {
+      a.test_row.steps = a.steps;
+      a.test_row.mean_drive = a.steps > 0 ? a.drive_sum / static_cast<double>(a.steps) : 0.0;
+      a.test_row.final_energy = s.energy();
+      a.test.tests.push_back(a.test_row);
+    }
+    last_.reward += a.row.reward;
+    last_.died = last_.died || s.dead;
+  }
+  interactions_.push_back(irow_);
+  ++episode_;
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->episode) f(last_);
+  if (episode_ >= episodes_planned()) end_phase();
+}
+
+void MultiAgentProtocol::end_phase() {
+  const Phase ended = phase_;
+  phase_ = ended == Phase::Train ? Phase::Test : Phase::Done;
+  phase_started_ = false;
+  episode_ = 0;
+  if (observers_ != nullptr)
+    for (const auto& f : observers_->phase) f(ended);
+}
+
+bool MultiAgentProtocol::step() {
+  if (phase_ == Phase::Done) return false;
+  if (!in_episode_) {
+    if (!phase_started_) begin_phase();
+    if (episode_ >= episodes_planned()) {
+      end_phase();
+      return false;
+    }
+    begin_episode();
+  }
+  const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
+  if (t_ >= limit || cycle()) {
+    end_episode();
+    return true;
+  }
+  return false;
+}
+
+bool MultiAgentProtocol::run_episode() {
+  while (phase_ != Phase::Done) {
+    if (!in_episode_) {
+      if (!phase_started_) begin_phase();
+      if (episode_ >= episodes_planned()) {
+        end_phase();
+        continue;
+      }
+      begin_episode();
+    }
+    const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
+    if (t_ < limit)
+      while (!cycle()) {
+      }
+    end_episode();
+    return true;
+  }
+  return false;
+}
+
+void MultiAgentProtocol::save_state(std::ostream& /*out*/) const {
+  throw std::logic_error("protocol multi_agent has no checkpoints in this version");
+}
+
+void MultiAgentProtocol::load_state(std::istream& /*in*/) {
+  throw std::logic_error("protocol multi_agent has no checkpoints in this version");
+}
+
+namespace {
+const ProtocolRegistration registration{ProtocolType{
+    multi_agent_manifest(), false,
+    [](Mind& /*mind*/, const RunConfig& config) -> std::unique_ptr<Protocol> {
+      if (config.architecture == nullptr)
+        throw std::logic_error("protocol multi_agent: the run config names no architecture");
+      return std::make_unique<MultiAgentProtocol>(*config.architecture, config);
+    }}};
+}  // namespace
+
+}  // namespace mindgraph::experiment

@@ -149,6 +149,7 @@ std::int64_t MultiAgentProtocol::episodes_planned() const {
 void MultiAgentProtocol::skip_training() {
   if (phase_ != Phase::Train) return;
   if (in_episode_) throw std::logic_error("skip_training() in the middle of an episode");
+  if (phase_started_) interactions_.resize(phase_first_row_ + static_cast<std::size_t>(episode_));
   phase_ = Phase::Test;
   phase_started_ = false;
   episode_ = 0;
@@ -173,15 +174,25 @@ void MultiAgentProtocol::begin_phase() {
       a.train.episodes.reserve(static_cast<std::size_t>(planned));
       a.train.station_visits.assign(static_cast<std::size_t>(planned) * n_stations, 0);
     } else {
+      // Every row made now, so that an episode's end copies into one (no allocation);
+      // the rows not run are dropped at the phase's end.
       a.test = TestRecord{};
-      a.test.tests.reserve(static_cast<std::size_t>(planned));
+      TestRow blank;
+      blank.station_visits.assign(n_stations, 0);
+      a.test.tests.assign(static_cast<std::size_t>(planned), blank);
+      a.test_row = blank;
     }
   }
+  // The same for the interaction rows: made at the phase's start, filled in place.
   if (train) interactions_.clear();
-  interactions_.reserve(interactions_.size() + static_cast<std::size_t>(planned));
-  irow_.contested.assign(n_stations, 0);
-  irow_.held.assign(n_stations * n, 0);
-  irow_.denied.assign(n_stations * n, 0);
+  phase_first_row_ = interactions_.size();
+  InteractionRow blank;
+  blank.phase = phase_;
+  blank.contested.assign(n_stations, 0);
+  blank.held.assign(n_stations * n, 0);
+  blank.denied.assign(n_stations * n, 0);
+  interactions_.resize(interactions_.size() + static_cast<std::size_t>(planned), blank);
+  irow_ = blank;
   episode_ = 0;
   phase_started_ = true;
 }
@@ -217,11 +228,10 @@ void MultiAgentProtocol::begin_episode() {
     a.drive_sum = 0;
     a.held_station = -1;
     if (!train) {
-      a.test_row = TestRow{};
       a.test_row.test = static_cast<int>(episode_);
       a.test_row.start_x = s.x;
       a.test_row.start_y = s.y;
-      a.test_row.station_visits.assign(world().stations.size(), 0);
+      std::fill(a.test_row.station_visits.begin(), a.test_row.station_visits.end(), 0);
     }
   }
   std::fill(holders_.begin(), holders_.end(), 0);
@@ -363,12 +373,12 @@ void MultiAgentProtocol::end_episode() {
       a.test_row.steps = a.steps;
       a.test_row.mean_drive = a.steps > 0 ? a.drive_sum / static_cast<double>(a.steps) : 0.0;
       a.test_row.final_energy = s.energy();
-      a.test.tests.push_back(a.test_row);
+      a.test.tests[static_cast<std::size_t>(episode_)] = a.test_row;  // same sizes: a copy
     }
     last_.reward += a.row.reward;
     last_.died = last_.died || s.dead;
   }
-  interactions_.push_back(irow_);
+  interactions_[phase_first_row_ + static_cast<std::size_t>(episode_)] = irow_;  // in place
   ++episode_;
   if (observers_ != nullptr)
     for (const auto& f : observers_->episode) f(last_);
@@ -377,6 +387,10 @@ void MultiAgentProtocol::end_episode() {
 
 void MultiAgentProtocol::end_phase() {
   const Phase ended = phase_;
+  // Rows made for episodes that did not run (a phase ended early) are dropped.
+  interactions_.resize(phase_first_row_ + static_cast<std::size_t>(episode_));
+  if (ended == Phase::Test)
+    for (Agent& a : agents_) a.test.tests.resize(static_cast<std::size_t>(episode_));
   phase_ = ended == Phase::Train ? Phase::Test : Phase::Done;
   phase_started_ = false;
   episode_ = 0;

@@ -266,3 +266,31 @@ TEST_CASE("a run watched by the live page makes no heap allocation per cycle",
   CHECK(testing == 0);
   session.attach(nullptr);
 }
+
+TEST_CASE("two agents in one world make no heap allocation per step, training and testing",
+          "[alloc][multi_agent]") {
+  // The protocol's step: both minds' cycles, the others' cells and the held stations written
+  // into each agent's state, the holding and interaction counts (docs/multi-agent.md).
+  for (const char* file : {"architectures/multi_agent/two_m1_social.yaml",
+                           "architectures/multi_agent/fast_m1_vs_slow_m2.yaml"}) {
+    INFO(file);
+    mindgraph::experiment::ExperimentOptions o;
+    o.run_values = {{"episodes", "3"}, {"max_steps", "400"}, {"test_episodes", "2"},
+                    {"test_max_steps", "400"}};
+    mindgraph::experiment::Experiment e(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file, o);
+    e.run_episode();  // warm-up: every lazy first use
+    {
+      e.step();  // the next episode's start (allocates its rows), then only cycles
+      CountAllocations counter;
+      for (int i = 0; i < 300 && e.protocol().in_episode(); ++i) e.step();
+      CHECK(counter.count() == 0);
+    }
+    while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
+    {
+      e.step();
+      CountAllocations counter;
+      for (int i = 0; i < 300 && e.protocol().in_episode(); ++i) e.step();
+      CHECK(counter.count() == 0);
+    }
+  }
+}

@@ -90,7 +90,6 @@ struct Agent {
   double discount = 1;
   double drive_sum = 0;
   int held_station = -1;  // the station it holds (is served by), -1 none
-  std::int64_t arrival = 0;  // when it started holding it: (step, index) orders arrivals
 };
 
 class MultiAgentProtocol final : public Protocol {
@@ -118,6 +117,7 @@ class MultiAgentProtocol final : public Protocol {
   std::vector<Agent>& agents() { return agents_; }
   const InteractionRules& rules() const { return rules_; }
   const grid::GridWorldConfig& world() const { return *agents_.front().world; }
+  /// Per episode of both phases; during a phase, its rows not yet run are there, empty.
   const std::vector<InteractionRow>& interactions() const { return interactions_; }
 
  private:
@@ -143,6 +143,7 @@ class MultiAgentProtocol final : public Protocol {
   std::int64_t episode_ = 0;  // in the current phase
   std::vector<int> holders_;  // per station: agents holding it now
   std::vector<InteractionRow> interactions_;
+  std::size_t phase_first_row_ = 0;  // this phase's first row in interactions_
   InteractionRow irow_;
   const Observers* observers_ = nullptr;
   EpisodeStats last_;

@@ -13,7 +13,7 @@ import sys
 import time
 import traceback
 
-from . import findings, graphs, groups as groups_mod, page, tables, variants
+from . import findings, graphs, groups as groups_mod, multi_agent, page, tables, variants
 from .common import EXIT_INPUT, ReportError, write_text_atomic
 from .runs import CONTRACT_FILES, load_run
 
@@ -138,7 +138,8 @@ def read_all(args):
     opts = {"trace_test": args.trace_test, "record_tests": args.record_tests,
             "near_cells": spec["near_cells"] if spec else 2,
             "drive_ranges": findings.drive_ranges(spec)}
-    run_dirs = discover(args.paths)
+    # Multi-agent folders have their own figures (multi_agent.py, drawn by report()).
+    run_dirs = [d for d in discover(args.paths) if not multi_agent.is_multi_agent(d)]
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         raise ReportError(f"{args.out}: exists and is not a folder")
     pool = _pool(max(1, min(args.jobs, len(run_dirs))))
@@ -227,6 +228,11 @@ def write_all(args, st, t0):
 
 
 def report(args, t0):
+    several = [d for d in discover(args.paths) if multi_agent.is_multi_agent(d)]
+    if several:
+        ma_page = multi_agent.report(several, args.out, args.window, args.formats)
+        if len(several) == len(discover(args.paths)):
+            return ma_page
     st = read_all(args)
     for w in st["warnings"]:
         sys.stderr.write(f"warning: {w}\n")

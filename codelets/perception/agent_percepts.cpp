@@ -75,7 +75,8 @@ class AgentPercepts final : public Codelet {
     }
     const int n = distances_.stations();
     for (int j = 0; j < n && j < grid::kMaxSharedStations; ++j)
-      if (((s.occupied >> j) & 1u) != 0 && grid::sees(*world_cfg_, distances_.distance(s.x, s.y, j)))
+      if (((s.occupied >> j) & 1u) != 0 &&
+          grid::sees(*world_cfg_, distances_.distance(s.x, s.y, j)))
         b[kAgentStationBits + j] = 1;
     block_.commit();
   }

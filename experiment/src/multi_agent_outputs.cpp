@@ -22,8 +22,8 @@ void make_dir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw OutputError("cannot create the output folder '" + dir.string() + "': " +
-                          (ec ? ec.message() : std::string("a file of that name exists")),
+    throw OutputError("cannot create the output folder '" + dir.string() +
+                          "': " + (ec ? ec.message() : std::string("a file of that name exists")),
                       dir.string(), ec ? ec.value() : EEXIST);
 }
 
@@ -65,15 +65,16 @@ void write_multi_agent_outputs(const std::string& dir, const std::string& /*name
   write_interactions((out / "interactions.csv").string(), p);
 }
 
-RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp,
-                                  MultiAgentProtocol& p, const std::atomic<bool>* stop) {
+RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp, MultiAgentProtocol& p,
+                                  const std::atomic<bool>* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const Architecture& arch = exp.architecture();
   if (!req.weights_file.empty() || !req.resume_dir.empty())
     throw InputError(Diagnostic{arch.locate("run.protocol"),
                                 "protocol multi_agent has no evaluate and no --resume in this "
                                 "version",
-                                "mindgraph run FILE (training and test in one go)", {}});
+                                "mindgraph run FILE (training and test in one go)",
+                                {}});
   const ProtocolSettings& s = p.settings();
   RunSummary summary;
   summary.name = arch.name;

@@ -58,8 +58,7 @@ const ProtocolManifest& multi_agent_manifest() {
         .add_key(count_key("test_episodes", 50,
                            "test episodes (the 50 fixed starts, cycled, offset per agent)"))
         .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
-        .add_key(count_key("seed", 42,
-                           "the run's seed: agent i's stream is seeded from it and i"));
+        .add_key(count_key("seed", 42, "the run's seed: agent i's stream is seeded from it and i"));
     return p;
   }();
   return m;
@@ -81,8 +80,7 @@ MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const Run
       const RunConfig own = resolve_run_config(a.arch, *a.mind);
       if (own.protocol != "grid_episodic")
         throw InputError(Diagnostic{a.arch.locate("run.protocol"),
-                                    "agent '" + as.name + "' runs protocol '" + own.protocol +
-                                        "'",
+                                    "agent '" + as.name + "' runs protocol '" + own.protocol + "'",
                                     "an agent architecture for grid_episodic (its roles are "
                                     "the agent's)",
                                     {}});
@@ -98,7 +96,8 @@ MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const Run
     }
     a.world = a.mind->find_service<grid::GridWorldConfig>();
     if (a.world == nullptr) {
-      d.error(as.where, "agent '" + as.name + "' has no grid world", "an architecture with world: {type: grid, ...}");
+      d.error(as.where, "agent '" + as.name + "' has no grid world",
+              "an architecture with world: {type: grid, ...}");
       continue;
     }
     if (as.fixed_start && (as.start_x < 0 || as.start_x >= a.world->width || as.start_y < 0 ||
@@ -108,8 +107,7 @@ MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const Run
                           as.start_x, as.start_y, a.world->width, a.world->height),
               "a cell of the world");
     if (as.test_offset < 0)
-      as.test_offset = static_cast<std::int64_t>(i * grid::kTestStarts.size() /
-                                                 spec.agents.size());
+      as.test_offset = static_cast<std::int64_t>(i * grid::kTestStarts.size() / spec.agents.size());
     a.spec = as;
     agents_.push_back(std::move(a));
   }
@@ -139,9 +137,12 @@ std::int64_t MultiAgentProtocol::episodes_done() const {
 
 std::int64_t MultiAgentProtocol::episodes_planned() const {
   switch (phase_) {
-    case Phase::Train: return s_.episodes;
-    case Phase::Test: return s_.test_episodes;
-    case Phase::Done: return 0;
+    case Phase::Train:
+      return s_.episodes;
+    case Phase::Test:
+      return s_.test_episodes;
+    case Phase::Done:
+      return 0;
   }
   return 0;
 }
@@ -215,8 +216,8 @@ void MultiAgentProtocol::begin_episode() {
     } else if (train) {
       grid::reset(*a.world, s, a.mind->rng());
     } else {
-      const auto k = static_cast<std::size_t>(episode_ + a.spec.test_offset) %
-                     grid::kTestStarts.size();
+      const auto k =
+          static_cast<std::size_t>(episode_ + a.spec.test_offset) % grid::kTestStarts.size();
       const auto [x, y] = grid::kTestStarts[k];
       grid::place_at_homeostasis(*a.world, s, x, y);
     }

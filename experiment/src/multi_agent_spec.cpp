@@ -31,11 +31,10 @@ bool read_int(const YAML::Node& n, std::int64_t& out) {
   }
 }
 
-const std::set<std::string> kAgentKeys = {"name", "extends", "set", "seed_offset", "start",
-                                          "test_offset"};
+const std::set<std::string> kAgentKeys = {"name",        "extends", "set",
+                                          "seed_offset", "start",   "test_offset"};
 
-AgentSpec read_agent(const Architecture& arch, const YAML::Node& n, std::size_t i,
-                     Diagnostics& d) {
+AgentSpec read_agent(const Architecture& arch, const YAML::Node& n, std::size_t i, Diagnostics& d) {
   AgentSpec a;
   const std::string path = "agents[" + std::to_string(i) + "]";
   a.where = arch.locate(path);
@@ -80,8 +79,7 @@ AgentSpec read_agent(const Architecture& arch, const YAML::Node& n, std::size_t 
             "an integer added to the agent's derived seed");
   if (const YAML::Node off = n["test_offset"]; off) {
     if (!read_int(off, a.test_offset) || a.test_offset < 0)
-      d.error(arch.locate(path + ".test_offset"),
-              path + ".test_offset is not an integer >= 0",
+      d.error(arch.locate(path + ".test_offset"), path + ".test_offset is not an integer >= 0",
               "the index of the agent's first test start (0..49)");
   }
   if (const YAML::Node start = n["start"]; start) {
@@ -115,8 +113,7 @@ MultiAgentSpec read_multi_agent_spec(const Architecture& arch, Diagnostics& d) {
     return spec;
   }
   if (agents.size() > static_cast<std::size_t>(grid::kMaxAgents))
-    d.error(arch.locate("agents"),
-            "agents lists " + std::to_string(agents.size()) + " agents",
+    d.error(arch.locate("agents"), "agents lists " + std::to_string(agents.size()) + " agents",
             "at most " + std::to_string(grid::kMaxAgents) + " agents in one world");
   std::set<std::string> names;
   for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -135,8 +132,7 @@ MultiAgentSpec read_multi_agent_spec(const Architecture& arch, Diagnostics& d) {
       for (auto it = inter.begin(); it != inter.end(); ++it)
         if (it->first.Scalar() != "capacity" && it->first.Scalar() != "stations")
           d.error(arch.locate("interaction." + it->first.Scalar()),
-                  "unknown key '" + it->first.Scalar() + "' in interaction",
-                  "capacity, stations");
+                  "unknown key '" + it->first.Scalar() + "' in interaction", "capacity, stations");
       if (const YAML::Node c = inter["capacity"]; c)
         if (!read_int(c, spec.rules.capacity) || spec.rules.capacity < 0)
           d.error(arch.locate("interaction.capacity"),
@@ -194,8 +190,9 @@ const bool registered = [] {
   // Checked by building the protocol: the agents' files, their worlds against each other.
   // Without a mind (the file's own build failed) the entries alone are checked.
   register_architecture_section(
-      {"agents", "The agents of a multi-agent experiment (protocol multi_agent; "
-                 "docs/multi-agent.md)",
+      {"agents",
+       "The agents of a multi-agent experiment (protocol multi_agent; "
+       "docs/multi-agent.md)",
        [](const Architecture& arch, const Mind* /*mind*/, Diagnostics& d) {
          if (!section_of(arch, "agents")) return;  // a single-agent file
          Diagnostics own;
@@ -219,8 +216,9 @@ const bool registered = [] {
          }
        }});
   register_architecture_section(
-      {"interaction", "The interaction rules of a multi-agent experiment: station capacity "
-                      "(docs/multi-agent.md)",
+      {"interaction",
+       "The interaction rules of a multi-agent experiment: station capacity "
+       "(docs/multi-agent.md)",
        [](const Architecture&, const Mind*, Diagnostics&) {}});  // checked with agents:
   return true;
 }();

@@ -47,9 +47,10 @@ run: {protocol: grid_episodic}
 /// top-level keys (interaction: ...).
 inline std::string write_experiment(const std::filesystem::path& dir, const std::string& agents,
                                     const std::string& extra = {},
-                                    const std::string& run = "{protocol: multi_agent, "
-                                                             "episodes: 0, test_episodes: 1, "
-                                                             "test_max_steps: 20}") {
+                                    const std::string& run =
+                                        "{protocol: multi_agent, "
+                                        "episodes: 0, test_episodes: 1, "
+                                        "test_max_steps: 20}") {
   write_stand_agent(dir);
   const auto file = dir / "experiment.yaml";
   write_file(file, "name: HAND\nagents:\n" + agents + extra + "run: " + run + "\n");
@@ -64,8 +65,7 @@ inline void set_action(experiment::MultiAgentProtocol& p, std::size_t agent, std
   static_cast<MemoryOf<std::int64_t>&>(p.agents()[agent].mind->memory("action")).value = a;
 }
 
-inline const grid::GridState& state_of(const experiment::MultiAgentProtocol& p,
-                                       std::size_t agent) {
+inline const grid::GridState& state_of(const experiment::MultiAgentProtocol& p, std::size_t agent) {
   return p.agents()[agent].b.world->value;
 }
 

@@ -87,8 +87,8 @@ TEST_CASE("perception.agents: held stations count only when in view", "[multi_ag
 TEST_CASE("learning.concat_features: the block follows the base features, with its support",
           "[multi_agent]") {
   (void)codelets::builtin_codelet_count();
-  const Architecture arch = load_architecture(
-      std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/multi_agent/m1_social.yaml");
+  const Architecture arch = load_architecture(std::string(MINDGRAPH_SOURCE_DIR) +
+                                              "/architectures/multi_agent/m1_social.yaml");
   auto mind = build_mind(arch, 3);
   const auto& base = static_cast<MemoryOf<Vector>&>(mind->memory("base_features")).value;
   const auto& block = static_cast<MemoryOf<Vector>&>(mind->memory("agent_block")).value;
@@ -115,8 +115,7 @@ TEST_CASE("learning.concat_features: the block follows the base features, with i
   std::vector<int> nonzero;
   for (int i = 0; i < 60; ++i)
     if (all[i] != 0) nonzero.push_back(i);
-  CHECK(std::vector<int>(support.index.begin(), support.index.begin() + support.count) ==
-        nonzero);
+  CHECK(std::vector<int>(support.index.begin(), support.index.begin() + support.count) == nonzero);
   CHECK(nonzero.back() == 57);  // B's held bit: 50 + 6 + 1
 }
 

@@ -29,8 +29,8 @@ TEST_CASE("multi-agent: a station serves one agent; the first there keeps it", "
   test_phase(p);
   for (int i = 0; i < 4; ++i) p.step();
   // Both in B from the start: a (index 0) took it at the start, b waits, unserved.
-  CHECK(state_of(p, 0).energy() == 45);   // 30 + 5 x (4 - 1)
-  CHECK(state_of(p, 1).energy() == 25);   // 30 - 5 x 1: no recharge
+  CHECK(state_of(p, 0).energy() == 45);       // 30 + 5 x (4 - 1)
+  CHECK(state_of(p, 1).energy() == 25);       // 30 - 5 x 1: no recharge
   CHECK(state_of(p, 1).occupied == 1u << 1);  // it knows B is held
   CHECK(state_of(p, 0).occupied == 0);
   CHECK(p.agents()[0].held_station == 1);
@@ -72,9 +72,9 @@ TEST_CASE("multi-agent: capacity 2 and capacity 0 serve both", "[multi_agent]") 
 TEST_CASE("multi-agent: per-station capacity (B exclusive, the others shared)", "[multi_agent]") {
   const auto dir = ma_scratch("ma_capacity_station");
   // C: x 2..3, y 16..17 (recharge 3).
-  const std::string agents = kTwoOnB +
-                             std::string("  - {name: c, extends: stand.yaml, start: [2, 16]}\n"
-                                         "  - {name: d, extends: stand.yaml, start: [3, 16]}\n");
+  const std::string agents = kTwoOnB + std::string(
+                                           "  - {name: c, extends: stand.yaml, start: [2, 16]}\n"
+                                           "  - {name: d, extends: stand.yaml, start: [3, 16]}\n");
   experiment::Experiment e(
       write_experiment(dir, agents, "interaction: {capacity: 0, stations: {B: 1}}\n"));
   auto& p = agents_of(e);
@@ -86,13 +86,13 @@ TEST_CASE("multi-agent: per-station capacity (B exclusive, the others shared)", 
   CHECK(p.rules().station_capacity == std::vector<std::int64_t>{0, 1, 0, 0});
 }
 
-TEST_CASE("multi-agent: a tie goes to the agent that acts first (index order)",
-          "[multi_agent]") {
+TEST_CASE("multi-agent: a tie goes to the agent that acts first (index order)", "[multi_agent]") {
   const auto dir = ma_scratch("ma_tie");
   // Both one cell left of B (x 12), on two rows; both step Right into B at step 1.
-  experiment::Experiment e(write_experiment(
-      dir, "  - {name: a, extends: stand.yaml, start: [12, 4]}\n"
-           "  - {name: b, extends: stand.yaml, start: [12, 5]}\n"));
+  experiment::Experiment e(
+      write_experiment(dir,
+                       "  - {name: a, extends: stand.yaml, start: [12, 4]}\n"
+                       "  - {name: b, extends: stand.yaml, start: [12, 5]}\n"));
   auto& p = agents_of(e);
   p.skip_training();
   set_action(p, 0, grid::kRight);
@@ -102,9 +102,10 @@ TEST_CASE("multi-agent: a tie goes to the agent that acts first (index order)",
   CHECK(state_of(p, 1).energy() == 29);
   // Swapped in the file, the other one wins: the rule is the order, not the cell.
   const auto dir2 = ma_scratch("ma_tie_swapped");
-  experiment::Experiment e2(write_experiment(
-      dir2, "  - {name: b, extends: stand.yaml, start: [12, 5]}\n"
-            "  - {name: a, extends: stand.yaml, start: [12, 4]}\n"));
+  experiment::Experiment e2(
+      write_experiment(dir2,
+                       "  - {name: b, extends: stand.yaml, start: [12, 5]}\n"
+                       "  - {name: a, extends: stand.yaml, start: [12, 4]}\n"));
   auto& p2 = agents_of(e2);
   p2.skip_training();
   set_action(p2, 0, grid::kRight);
@@ -117,9 +118,9 @@ TEST_CASE("multi-agent: a tie goes to the agent that acts first (index order)",
 
 TEST_CASE("multi-agent: cells are shared, and a shared cell is an encounter", "[multi_agent]") {
   const auto dir = ma_scratch("ma_cells");
-  experiment::Experiment e(write_experiment(
-      dir, "  - {name: a, extends: stand.yaml, start: [8, 8]}\n"
-           "  - {name: b, extends: stand.yaml, start: [9, 8]}\n"));
+  experiment::Experiment e(write_experiment(dir,
+                                            "  - {name: a, extends: stand.yaml, start: [8, 8]}\n"
+                                            "  - {name: b, extends: stand.yaml, start: [9, 8]}\n"));
   auto& p = agents_of(e);
   p.skip_training();
   set_action(p, 1, grid::kLeft);  // b moves onto a's cell: nothing blocks it
@@ -136,8 +137,7 @@ TEST_CASE("multi-agent: cells are shared, and a shared cell is an encounter", "[
   CHECK(p.interactions().front().encounters == 20);  // every step of the 20
 }
 
-TEST_CASE("multi-agent: a dead agent leaves the world and frees its station",
-          "[multi_agent]") {
+TEST_CASE("multi-agent: a dead agent leaves the world and frees its station", "[multi_agent]") {
   const auto dir = ma_scratch("ma_death");
   // a holds B but burns 10 a step (+4 recharge): 30 -> 24 -> 18 -> 12 -> 6 -> 0, dead at
   // step 5, in its turn: b, acting after it in the same step, is served at once.

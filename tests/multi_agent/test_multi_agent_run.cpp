@@ -3,7 +3,6 @@
 // bytes, another seed other bytes; the agents' streams differ; bad agents: entries are
 // errors naming file:line.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,8 +34,8 @@ std::string read(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-const char* const kAgentFiles[] = {"train.csv",  "train_visits.csv", "train_station_visits.csv",
-                                   "test.csv",   "weights_last.csv", "weights_best.csv"};
+const char* const kAgentFiles[] = {"train.csv", "train_visits.csv", "train_station_visits.csv",
+                                   "test.csv",  "weights_last.csv", "weights_best.csv"};
 }  // namespace
 
 TEST_CASE("multi-agent run: per-agent outputs and the interaction file", "[multi_agent]") {
@@ -65,8 +64,7 @@ TEST_CASE("multi-agent run: per-agent outputs and the interaction file", "[multi
   CHECK(json.find("\"metabolism\": 0.1") != std::string::npos);
 }
 
-TEST_CASE("multi-agent run: same seed, same bytes; another seed, other bytes",
-          "[multi_agent]") {
+TEST_CASE("multi-agent run: same seed, same bytes; another seed, other bytes", "[multi_agent]") {
   const char* file = "architectures/multi_agent/two_m1_social.yaml";
   const auto one = ma_scratch("ma_det_one");
   const auto two = ma_scratch("ma_det_two");
@@ -87,8 +85,7 @@ TEST_CASE("multi-agent run: same seed, same bytes; another seed, other bytes",
   CHECK(experiment::agent_seed(42, 1, 5) == experiment::agent_seed(42, 1, 0) + 5);
 }
 
-TEST_CASE("multi-agent: bad agents: entries are errors naming the file and line",
-          "[multi_agent]") {
+TEST_CASE("multi-agent: bad agents: entries are errors naming the file and line", "[multi_agent]") {
   const auto dir = ma_scratch("ma_bad");
   const auto message = [&](const std::string& agents, const std::string& extra = {}) {
     const std::string file = write_experiment(dir, agents, extra);

@@ -32,8 +32,8 @@ const ProtocolManifest& multi_agent_manifest();
 
 /// One entry of `agents:`.
 struct AgentSpec {
-  std::string name;             // letters, digits, '.', '_', '-' (a folder name)
-  std::string file;             // its architecture (`extends:`, relative to the experiment)
+  std::string name;              // letters, digits, '.', '_', '-' (a folder name)
+  std::string file;              // its architecture (`extends:`, relative to the experiment)
   std::vector<std::string> set;  // `set:` overrides of its architecture ("path=value")
   std::int64_t seed_offset = 0;  // added to its derived seed
   bool fixed_start = false;      // `start: [x, y]`: every episode (train and test) starts there

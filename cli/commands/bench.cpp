@@ -11,8 +11,10 @@
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/data_files.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/fused_loop.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -21,6 +23,7 @@ using Clock = std::chrono::steady_clock;
 struct BenchOptions {
   std::string m1 = "architectures/experiments/exp04.yaml";
   std::string m2 = "architectures/experiments/exp10.yaml";
+  std::string agents = "architectures/multi_agent/two_m1_different.yaml";
   std::int64_t episodes = 2000;
   std::int64_t max_steps = 5000;
   int repetitions = 5;
@@ -77,10 +80,9 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
              experiment::resolve_bindings(*mind, arch).weights->value};
   if (breakdown) {
     for (const Codelet* codelet : mind->order()) {
-      const double timed = codelet->proc_count()
-                               ? static_cast<double>(codelet->proc_time_ns()) /
-                                     static_cast<double>(codelet->proc_count())
-                               : 0.0;
+      const double timed = codelet->proc_count() ? static_cast<double>(codelet->proc_time_ns()) /
+                                                       static_cast<double>(codelet->proc_count())
+                                                 : 0.0;
       (*breakdown)[codelet->name()] = {{"type", codelet->type_name()}, {"ns_per_cycle", timed}};
     }
   }
@@ -134,6 +136,60 @@ nlohmann::ordered_json bench_one(const std::string& file, const BenchOptions& o)
   return j;
 }
 
+/// Two agents in one world (docs/multi-agent.md): agent-cycles per second of the
+/// multi_agent protocol's training, against the same architecture alone (each agent's own
+/// file, composed) in the same repetition: the cost of sharing the world, per agent-cycle.
+nlohmann::ordered_json bench_agents(const std::string& file, const BenchOptions& o) {
+  std::vector<double> rate, alone_rate, ratio;
+  std::int64_t cycles = 0;
+  std::string agent_file;
+  for (int r = 0; r < o.repetitions; ++r) {
+    experiment::ExperimentOptions eo;
+    eo.seed = o.seed;
+    eo.run_values = {{"episodes", std::to_string(o.episodes)},
+                     {"max_steps", std::to_string(o.max_steps)},
+                     {"test_episodes", "0"}};
+    experiment::Experiment exp(experiment::find_data_file(file), eo);
+    auto& p = dynamic_cast<experiment::MultiAgentProtocol&>(exp.protocol());
+    const auto t0 = Clock::now();
+    exp.run_phase();
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    cycles = 0;
+    for (const auto& a : p.agents()) cycles += a.train.total_steps;
+    rate.push_back(static_cast<double>(cycles) / seconds);
+    agent_file = p.agents().front().arch.file;
+    const Composed alone = run_composed(load_architecture(agent_file), o, false, nullptr);
+    alone_rate.push_back(static_cast<double>(alone.steps) / alone.seconds);
+    ratio.push_back(alone_rate.back() / rate.back());
+  }
+  nlohmann::ordered_json j;
+  j["architecture"] = file;
+  j["agent_cycles"] = cycles;
+  j["agent_cycles_per_s"] = median(rate);
+  j["agent_cycles_min_max"] = {*std::min_element(rate.begin(), rate.end()),
+                               *std::max_element(rate.begin(), rate.end())};
+  j["alone_architecture"] = agent_file;
+  j["alone_cycles_per_s"] = median(alone_rate);
+  j["ratio"] = median(ratio);  // time per agent-cycle, shared world / alone, paired
+  j["repetitions"] = o.repetitions;
+  return j;
+}
+
+void print_agents(const nlohmann::ordered_json& j) {
+  fmt::print("two agents ({}): {} agent-cycles per repetition\n",
+             j["architecture"].get<std::string>(), j["agent_cycles"].get<std::int64_t>());
+  fmt::print("  shared    {:>8.2f} M agent-cycles/s  (min {:.2f}, max {:.2f})\n",
+             j["agent_cycles_per_s"].get<double>() / 1e6,
+             j["agent_cycles_min_max"][0].get<double>() / 1e6,
+             j["agent_cycles_min_max"][1].get<double>() / 1e6);
+  fmt::print("  alone     {:>8.2f} M cycles/s  ({})\n", j["alone_cycles_per_s"].get<double>() / 1e6,
+             j["alone_architecture"].get<std::string>());
+  fmt::print(
+      "  ratio     {:>8.3f} (time per agent-cycle, shared world / alone, median of {} "
+      "paired repetitions)\n",
+      j["ratio"].get<double>(), j["repetitions"].get<int>());
+}
+
 void print_text(const std::string& label, const nlohmann::ordered_json& j) {
   fmt::print("{} ({}): {} cycles per repetition\n", label, j["architecture"].get<std::string>(),
              j["cycles"].get<std::int64_t>());
@@ -144,46 +200,53 @@ void print_text(const std::string& label, const nlohmann::ordered_json& j) {
   fmt::print("  fused     {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
              j["fused_cycles_per_s"].get<double>() / 1e6, j["fused_min_max"][0].get<double>() / 1e6,
              j["fused_min_max"][1].get<double>() / 1e6);
-  fmt::print("  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
-             "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
-             j["ratio"].get<double>(), j["repetitions"].get<int>(),
-             j["ratio_min_max"][0].get<double>(), j["ratio_min_max"][1].get<double>(),
-             j["identical_results"].get<bool>() ? "yes" : "NO");
+  fmt::print(
+      "  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
+      "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
+      j["ratio"].get<double>(), j["repetitions"].get<int>(), j["ratio_min_max"][0].get<double>(),
+      j["ratio_min_max"][1].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
   fmt::print("  targets   >= {:.0f} M cycles/s and ratio <= {:.1f}: {}\n",
              kTargetCyclesPerSecond / 1e6, kTargetRatio,
              j["targets"]["met"].get<bool>() ? "met" : "NOT met");
-  fmt::print("  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
-             "call):\n",
-             j["clock_call_ns"].get<double>());
+  fmt::print(
+      "  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
+      "call):\n",
+      j["clock_call_ns"].get<double>());
   for (const auto& [name, c] : j["codelet_ns_per_cycle"].items())
     fmt::print("    {:<18} {:<26} {:>7.1f}\n", name, c["type"].get<std::string>(),
                c["ns_per_cycle"].get<double>());
 }
 
-const cli::CommandRegistration bench_command{70, [](CLI::App& app) {
-  auto* sub = app.add_subcommand(
-      "bench", "Cycles per second of the composed M1/M2 graphs vs a fused hand-written loop");
-  auto o = std::make_shared<BenchOptions>();
-  sub->add_option("--m1", o->m1, "M1 architecture (default: EXP04)");
-  sub->add_option("--m2", o->m2, "M2 architecture (default: EXP10)");
-  sub->add_option("--episodes", o->episodes, "training episodes per repetition")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->seed, "seed");
-  sub->add_flag("--json", o->json, "print one JSON object");
-  return cli::Action{sub, [o] {
-    nlohmann::ordered_json out;
-    out["m1"] = bench_one(o->m1, *o);
-    out["m2"] = bench_one(o->m2, *o);
-    if (o->json) {
-      std::cout << out.dump(2) << '\n';
-    } else {
-      print_text("M1", out["m1"]);
-      print_text("M2", out["m2"]);
-    }
-    return 0;
-  }};
-}};
+const cli::CommandRegistration bench_command{
+    70, [](CLI::App& app) {
+      auto* sub = app.add_subcommand(
+          "bench", "Cycles per second of the composed M1/M2 graphs vs a fused hand-written loop");
+      auto o = std::make_shared<BenchOptions>();
+      sub->add_option("--m1", o->m1, "M1 architecture (default: EXP04)");
+      sub->add_option("--m2", o->m2, "M2 architecture (default: EXP10)");
+      sub->add_option(
+          "--agents", o->agents,
+          "two-agent experiment (default: architectures/multi_agent/two_m1_different.yaml)");
+      sub->add_option("--episodes", o->episodes, "training episodes per repetition")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--seed", o->seed, "seed");
+      sub->add_flag("--json", o->json, "print one JSON object");
+      return cli::Action{sub, [o] {
+                           nlohmann::ordered_json out;
+                           out["m1"] = bench_one(o->m1, *o);
+                           out["m2"] = bench_one(o->m2, *o);
+                           out["two_agents"] = bench_agents(o->agents, *o);
+                           if (o->json) {
+                             std::cout << out.dump(2) << '\n';
+                           } else {
+                             print_text("M1", out["m1"]);
+                             print_text("M2", out["m2"]);
+                             print_agents(out["two_agents"]);
+                           }
+                           return 0;
+                         }};
+    }};
 
 }  // namespace

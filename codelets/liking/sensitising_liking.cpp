@@ -44,8 +44,10 @@ class SensitisingLiking final : public Codelet {
         .param_double("withdrawal", 0.5, "pleasure lost elsewhere per unit of (kappa - 1)", 0.0,
                       1e6)
         .param_double("recovery", 0.0, "fraction of (kappa - 1) lost per step away", 0.0, 1.0)
-        .param_double("scale", 1.0, "multiplies every station's pleasure L (as "
-                                    "liking.station_pleasure's scale)", 0.0, 1e6)
+        .param_double("scale", 1.0,
+                      "multiplies every station's pleasure L (as "
+                      "liking.station_pleasure's scale)",
+                      0.0, 1e6)
         .param_choice("reset", "never", {"episode", "never"},
                       "when kappa returns to 1: at each episode start, or never");
   }
@@ -73,12 +75,14 @@ class SensitisingLiking final : public Codelet {
       names.push_back(world.stations[j].name);
       if (world.stations[j].name == drug) drug_ = static_cast<int>(j);
     }
-    if (drug_ < 0) c.reject_param("drug", "the world has no station '" + drug + "'",
-                                  "the name of one of its stations: " + [&] {
-                                    std::string all;
-                                    for (const auto& s : names) all += (all.empty() ? "" : ", ") + s;
-                                    return all;
-                                  }());
+    if (drug_ < 0)
+      c.reject_param(
+          "drug", "the world has no station '" + drug + "'",
+          "the name of one of its stations: " + [&] {
+            std::string all;
+            for (const auto& s : names) all += (all.empty() ? "" : ", ") + s;
+            return all;
+          }());
   }
 
   void on_episode_begin() override {
@@ -89,8 +93,10 @@ class SensitisingLiking final : public Codelet {
     const int j = percept_->inside;
     const double liking = value(j);
     if (!context().settling) {  // episode start: perception only, no consumption yet
-      if (j == drug_) kappa_ += sensitisation_ * (kappa_max_ - kappa_);
-      else kappa_ = 1.0 + (kappa_ - 1.0) * (1.0 - recovery_);
+      if (j == drug_)
+        kappa_ += sensitisation_ * (kappa_max_ - kappa_);
+      else
+        kappa_ = 1.0 + (kappa_ - 1.0) * (1.0 - recovery_);
     }
     liking_.set(liking);
     if (kappa_out_.bound()) kappa_out_.set(kappa_);

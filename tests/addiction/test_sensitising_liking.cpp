@@ -3,7 +3,6 @@
 // sensitisation (withdrawal), recovery, the reset rule, kappa 1 = liking.station_pleasure,
 // and a drug the world does not have is an error naming the parameter.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 
@@ -50,13 +49,12 @@ struct Probe {
 };
 }  // namespace
 
-TEST_CASE("liking.sensitising: the drug's pleasure grows with use, saturating",
-          "[addiction]") {
+TEST_CASE("liking.sensitising: the drug's pleasure grows with use, saturating", "[addiction]") {
   // A (index 0, pleasure 3) is the drug.
   Probe p("{drug: A, sensitisation: 0.5, kappa_max: 3, withdrawal: 1}");
-  CHECK(p.at(0) == 3.0);    // kappa 1 before the first consumption
-  CHECK(*p.kappa == 2.0);   // 1 + 0.5 (3 - 1)
-  CHECK(p.at(0) == 6.0);    // 3 x 2
+  CHECK(p.at(0) == 3.0);   // kappa 1 before the first consumption
+  CHECK(*p.kappa == 2.0);  // 1 + 0.5 (3 - 1)
+  CHECK(p.at(0) == 6.0);   // 3 x 2
   CHECK(*p.kappa == 2.5);
   for (int i = 0; i < 60; ++i) p.at(0);
   CHECK(*p.kappa == Approx(3.0));
@@ -65,10 +63,10 @@ TEST_CASE("liking.sensitising: the drug's pleasure grows with use, saturating",
 
 TEST_CASE("liking.sensitising: withdrawal elsewhere, recovery when set", "[addiction]") {
   Probe p("{drug: A, sensitisation: 0.5, kappa_max: 3, withdrawal: 1, recovery: 0.5}");
-  p.at(0);                   // kappa 2
+  p.at(0);                      // kappa 2
   CHECK(p.at(2) == 4.0 - 1.0);  // C (pleasure 4) - 1 x (2 - 1); then kappa recovers to 1.5
   CHECK(*p.kappa == 1.5);
-  CHECK(p.at(-1) == -0.5);   // outside: 0 - 1 x 0.5
+  CHECK(p.at(-1) == -0.5);  // outside: 0 - 1 x 0.5
   CHECK(*p.kappa == 1.25);
 }
 
@@ -82,7 +80,7 @@ TEST_CASE("liking.sensitising: kappa 1 is the fixed liking; sensitisation lasts 
   lasting.at(0);
   lasting.mind->end_episode();
   lasting.mind->begin_episode();
-  CHECK(*lasting.kappa == 2.0);  // reset: never
+  CHECK(*lasting.kappa == 2.0);           // reset: never
   CHECK(lasting.at(-1) == Approx(-0.5));  // default withdrawal 0.5, recovery 0
   Probe per_episode("{drug: A, sensitisation: 0.5, kappa_max: 3, reset: episode}");
   per_episode.at(0);
@@ -91,8 +89,7 @@ TEST_CASE("liking.sensitising: kappa 1 is the fixed liking; sensitisation lasts 
   CHECK(per_episode.at(0) == 3.0);  // kappa back to 1
 }
 
-TEST_CASE("liking.sensitising: an unknown drug station is an error naming it",
-          "[addiction]") {
+TEST_CASE("liking.sensitising: an unknown drug station is an error naming it", "[addiction]") {
   CHECK_THROWS_WITH(Probe("{drug: Q}"), Catch::Contains("the world has no station 'Q'") &&
                                             Catch::Contains("A, B, C, D"));
 }

@@ -134,6 +134,11 @@ ExperimentOptions options_of(const RunRequest& req) {
 /// The run folder is the grid_episodic protocol's output contract (docs/outputs.md).
 GridProtocol& grid_protocol_of(Experiment& exp) {
   if (auto* p = dynamic_cast<GridProtocol*>(&exp.protocol())) return *p;
+  if (dynamic_cast<MultiAgentProtocol*>(&exp.protocol()) != nullptr)
+    throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
+                                "protocol 'multi_agent' runs with `mindgraph run` only in this "
+                                "version (no sweep, evaluate or run estimate)",
+                                "mindgraph run FILE [--seed N], once per seed", {}});
   throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
                               "protocol '" + exp.run_config().protocol +
                                   "' has no run folder writer in this version",

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "multi_agent_helpers.hpp"
 
@@ -122,4 +123,14 @@ TEST_CASE("multi-agent: bad agents: entries are errors naming the file and line"
   CHECK(message("  - {name: a, extends: stand.yaml}\n"
                 "  - {name: b, extends: stand.yaml, set: [\"world.metabolism=fast\"]}\n") ==
         "no error");
+}
+
+TEST_CASE("multi-agent: sweeps and evaluate are refused with an input error saying so",
+          "[multi_agent]") {
+  const auto out = ma_scratch("ma_refused");
+  auto req = short_run("architectures/multi_agent/two_m1_different.yaml", out);
+  CHECK_THROWS_WITH(experiment::estimate_request(req),
+                    Catch::Contains("runs with `mindgraph run` only"));
+  req.weights_file = (out / "w.csv").string();
+  CHECK_THROWS_WITH(experiment::execute_run(req), Catch::Contains("has no evaluate"));
 }

@@ -59,8 +59,8 @@ TEST_CASE("addiction cost: the drug station feeds nothing, so staying there drai
     CHECK(d.world->stations[0].name == "A");
     CHECK(d.world->stations[0].recharge == 0.0);
     CHECK(d.world->stations[0].pleasure == 1.0);
-    CHECK(d.world->stations[1].recharge == 4.0);  // B, the food, 3 empty cells right of A
-    CHECK(d.world->stations[1].x0 == d.world->stations[0].x0 + 5);
+    CHECK(d.world->stations[1].recharge == 4.0);  // B, the food, one empty cell right of A
+    CHECK(d.world->stations[1].x0 == d.world->stations[0].x0 + 3);
     CHECK(d.world->stations[1].y0 == d.world->stations[0].y0);
     d.start_in("A", 30);
     for (int k = 0; k < 10; ++k) d.stop();

@@ -12,8 +12,13 @@ stage() { echo "== [$((SECONDS - start)) s] $*"; }
 stage "packages"
 .ci/install-deps.sh
 
+# The release build goes through ccache so that the write-a-codelet tutorial's test, which
+# builds mindgraph again in a clean copy of the tree, finds its objects instead of compiling
+# them a second time (CCACHE_BASEDIR makes the paths relative).
+export CCACHE_DIR="${CCACHE_DIR:-$PWD/.ccache}" CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 stage "release build"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  >/dev/null
 cmake --build build -j "$jobs"
 stage "release tests (every CTest test: each Catch2 test case, report, tutorials, Slurm, install)"
 ctest --test-dir build --output-on-failure -j "$jobs"

@@ -3,7 +3,7 @@
 # Used by ./test.sh, ./reproduce.sh and .ci/run. Safe to run again.
 set -euo pipefail
 packages=(
-  cmake ninja-build g++ clang libclang-rt-14-dev
+  cmake ninja-build g++ clang libclang-rt-14-dev ccache
   libboost-dev libboost-graph-dev libeigen3-dev libyaml-cpp-dev
   catch2 libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-yaml python3-pytest graphviz

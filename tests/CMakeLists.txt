@@ -13,7 +13,14 @@ function(mindgraph_test_executable target)
   target_compile_definitions(${target} PRIVATE
     MINDGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MINDGRAPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # Catch2's single header (17,000 lines) is parsed once per target, not once per test file:
+  # much of a test file's compile time, in each of CI's three builds (docs/testing.md). Only
+  # headers that declare nothing in the global namespace a test could also declare.
+  # catch_main.cpp defines CATCH_CONFIG_MAIN before its include, so it stays out.
+  target_precompile_headers(${target} PRIVATE
+    <catch2/catch.hpp> <filesystem> <fstream> <sstream> <string> <vector>)
 endfunction()
+set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 
 # The files holding [threaded] test cases also make mindgraph_threaded_tests, which the

@@ -83,16 +83,24 @@ InputError in_use(const std::string& dir, const std::string& file, const LockOwn
   return InputError(std::move(d));
 }
 
+// Makes `dir`; true when this call made it. Another thread or process may make it at the same
+// moment, and libstdc++'s create_directories then fails with EEXIST: not an error when the
+// folder is there afterwards (it is then the other's to remove).
+bool make_dir(const std::string& dir) {
+  std::error_code ec;
+  const bool made = fs::create_directories(dir, ec);
+  if (ec && !fs::is_directory(dir))
+    throw fs::filesystem_error("cannot create directories", fs::path(dir), ec);
+  return made && !ec;
+}
+
 }  // namespace
 
 std::string LockOwner::describe() const { return "PID " + std::to_string(pid) + " on " + host; }
 
 RunLock::RunLock(const std::string& dir) : dir_(dir) {
   std::error_code ec;
-  if (!fs::exists(dir, ec)) {
-    fs::create_directories(dir);  // throws filesystem_error naming it
-    created_dir_ = true;
-  }
+  if (!fs::exists(dir, ec)) created_dir_ = make_dir(dir);  // filesystem_error names it
   const fs::path file = fs::path(dir) / kLockFile;
   key_ = fs::absolute(file).lexically_normal().string();
   const LockOwner self{static_cast<long>(getpid()), host_name()};
@@ -109,8 +117,7 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
       if (fd_ < 0 && errno == ENOENT) {
         // The folder went in the meantime: a holder that had created it removed it, empty,
         // when it released its lock. Make it again (it is this lock's to remove now).
-        fs::create_directories(dir);
-        created_dir_ = true;
+        if (make_dir(dir)) created_dir_ = true;
         continue;
       }
       if (fd_ < 0) io_error("cannot open the lock file", file.string());

@@ -19,6 +19,7 @@
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -137,6 +138,11 @@ ExperimentOptions options_of(const RunRequest& req) {
 /// The run folder is the grid_episodic protocol's output contract (docs/outputs.md).
 GridProtocol& grid_protocol_of(Experiment& exp) {
   if (auto* p = dynamic_cast<GridProtocol*>(&exp.protocol())) return *p;
+  if (dynamic_cast<MultiAgentProtocol*>(&exp.protocol()) != nullptr)
+    throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
+                                "protocol 'multi_agent' runs with `mindgraph run` only in this "
+                                "version (no sweep, evaluate or run estimate)",
+                                "mindgraph run FILE [--seed N], once per seed", {}});
   throw InputError(Diagnostic{exp.architecture().locate("run.protocol"),
                               "protocol '" + exp.run_config().protocol +
                                   "' has no run folder writer in this version",
@@ -263,6 +269,11 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
   } detach{req.observe};
   if (req.observe) req.observe(&exp);
   if (req.on_episode) exp.on_episode_end(req.on_episode);
+  // Several agents in one world: their own folder layout (docs/multi-agent.md).
+  if (auto* agents = dynamic_cast<MultiAgentProtocol*>(&exp.protocol())) {
+    if (!req.out_dir.empty()) guard.hold(req.out_dir);
+    return run_multi_agent_folder(req, exp, *agents, stop);
+  }
   // Checked >= 0 against the protocol's manifest, with the other run: keys.
   const std::int64_t checkpoint_every = exp.run_config().integer("checkpoint_every");
   const Architecture& arch = exp.architecture();

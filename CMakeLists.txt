@@ -12,10 +12,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-ffp-contract=off -Wall -Wextra)
-# GCC 12's -Wrestrict misreads libstdc++'s own std::string code at -O2/-O3 ("a" +
-# std::to_string(n), replace(find(...), ...)): GCC bug 105651, fixed in GCC 13. Off there only.
+# GCC 12's -Wrestrict and -Wstringop-overflow misread libstdc++'s own std::string code once
+# inlined at -O2/-O3 ("a" + std::to_string(n) + ..., replace(find(...), ...)): GCC bugs 105651
+# and 106199, fixed in GCC 13. Off there only (clang 14 and the ASan/UBSan stages still check).
+# The tests' unity build inlines more and meets -Warray-bounds too (tests/CMakeLists.txt).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow)
 endif()
 # The libraries are shared (plugins link them), and -fPIC code may not inline or call
 # directly its own exported functions unless told that nobody interposes them: without this

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a while
 # (docs/robustness.md, "Fuzzing"). Usage: .ci/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
-# Env: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_JOBS (parallel build jobs, default 2).
+# Env: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_JOBS (parallel build jobs, default 2),
+# FUZZ_NO_BUILD=1 (use the targets already built in FUZZ_BUILD_DIR: test.sh's ASan stage).
 # Exit 0 when no target found a crash, a hang (> 10 s on one input), a leak, an out-of-memory
 # (> 2 GiB) or a sanitizer report; else 1, with the reproducer under $FUZZ_BUILD_DIR/artifacts/
 # (add it to tests/fuzz/regression/ once fixed).
@@ -10,10 +11,19 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 build="${FUZZ_BUILD_DIR:-build-fuzz}"
 jobs="${FUZZ_JOBS:-2}"
-CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DMINDGRAPH_BUILD_FUZZERS=ON -DMINDGRAPH_SANITIZE=address,undefined \
-  -DMINDGRAPH_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j "$jobs" --target fuzz_architecture fuzz_weights fuzz_corpus
+if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
+  CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DMINDGRAPH_BUILD_FUZZERS=ON -DMINDGRAPH_SANITIZE=address,undefined \
+    -DMINDGRAPH_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$build" -j "$jobs" --target fuzz_architecture fuzz_weights fuzz_corpus
+fi
+for target in architecture weights; do
+  if [ ! -x "$build/bin/fuzz_$target" ]; then
+    echo "fuzz.sh: $build/bin/fuzz_$target is not built (FUZZ_NO_BUILD=1 needs a build with" \
+      "-DMINDGRAPH_BUILD_FUZZERS=ON, made with clang)" >&2
+    exit 2
+  fi
+done
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 mkdir -p "$build/artifacts" "$build/work/architecture" "$build/work/weights"

@@ -19,8 +19,21 @@ function(mindgraph_test_executable target)
   # catch_main.cpp defines CATCH_CONFIG_MAIN before its include, so it stays out.
   target_precompile_headers(${target} PRIVATE
     <catch2/catch.hpp> <filesystem> <fstream> <sstream> <string> <vector>)
+  # Unity build: the test files of one area compile as a few translation units, so the
+  # templates they share (Catch2's matchers, yaml-cpp, the framework's headers) are
+  # instantiated and optimised once per batch instead of once per file: the largest part of
+  # CI's build time (docs/testing.md). A test file keeps its helpers in an anonymous
+  # namespace under names of its own; one that cannot share sets SKIP_UNITY_BUILD_INCLUSION.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
+                                             UNITY_BUILD_BATCH_SIZE 8)
+  # ...where GCC 12 also misreads std::string's inlined copies as out of bounds (bugs 105329,
+  # 106199).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overread)
+  endif()
 endfunction()
-set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                                                SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 
 # The files holding [threaded] test cases also make mindgraph_threaded_tests, which the
@@ -45,10 +58,10 @@ foreach(area report plugins extensions sweep python live install)
     add_subdirectory(${area})
   endif()
 endforeach()
-# The robustness tests drive the built `mindgraph` program (kill -9 / resume, signals).
+# The robustness tests drive the built `mindgraph` program (kill -9 / resume, signals). The
+# threaded test cases do not, so the TSan stage does not build the CLI.
 if(TARGET mindgraph)
   add_dependencies(mindgraph_tests mindgraph)
-  add_dependencies(mindgraph_threaded_tests mindgraph)
 endif()
 if(MINDGRAPH_BUILD_FUZZERS)
   add_subdirectory(fuzz)

@@ -12,6 +12,7 @@
 // Top to bottom fits a portrait page: the cycle is a long chain, and left to right it
 // made a 4495 x 564 picture. svg and png are rendered by Graphviz's `dot` (a pipe to it);
 // dot is the DOT text itself.
+#include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,8 +25,6 @@
 #include <set>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
@@ -71,7 +70,9 @@ struct MemoryInfo {
   bool read = false;                 // by a codelet: current, previous-cycle or broadcast
 };
 
-std::string to_readable_dot(const Mind& mind, const Architecture& arch) {
+/// `heading` names the graph in its title (default: the architecture's name).
+std::string to_readable_dot(const Mind& mind, const Architecture& arch,
+                            const std::string& heading) {
   const auto& nodes = mind.nodes();
   const std::vector<std::size_t> order = run_order(nodes);
   std::vector<std::size_t> rank(nodes.size());
@@ -120,8 +121,10 @@ std::string to_readable_dot(const Mind& mind, const Architecture& arch) {
                        dot_string(fill));
   };
 
-  std::string out = fmt::format("digraph {} {{\n", dot_string(arch.name));
-  const std::string title = arch.name + (arch.model.empty() ? "" : " (" + arch.model + ")") +
+  std::string out =
+      fmt::format("digraph {} {{\n", dot_string(heading.empty() ? arch.name : heading));
+  const std::string title = (heading.empty() ? arch.name : heading) +
+                            (arch.model.empty() ? "" : " (" + arch.model + ")") +
                             ": codelets numbered in run order, clustered by group";
   const std::string legend =
       "edges: solid, read or written in the same cycle; dashed, reads the previous cycle's "
@@ -149,9 +152,10 @@ std::string to_readable_dot(const Mind& mind, const Architecture& arch) {
       std::string label = fmt::format("{}. {}\n{}", rank[i], c.name(), c.type_name());
       const auto& g = nodes[i].wiring.groups;
       for (std::size_t k = 1; k < g.size(); ++k) label += "\nalso in " + g[k];
-      out += indent + fmt::format("{} [label={}, shape=box, style=\"rounded,filled\", "
-                                  "fillcolor=\"#E8F1FA\"];\n",
-                                  codelet_id(c), dot_string(label));
+      out += indent + fmt::format(
+                          "{} [label={}, shape=box, style=\"rounded,filled\", "
+                          "fillcolor=\"#E8F1FA\"];\n",
+                          codelet_id(c), dot_string(label));
       // The memories this codelet alone writes sit with it.
       for (const auto& b : nodes[i].wiring.outputs) {
         const MemoryInfo& info = memories[b.memory];
@@ -170,9 +174,10 @@ std::string to_readable_dot(const Mind& mind, const Architecture& arch) {
     const std::string c = codelet_id(*n.codelet);
     for (const auto& b : n.wiring.inputs) {
       if (b.previous)
-        out += fmt::format("  {} -> {} [label={}, style=dashed, color=\"#D55E00\", "
-                           "fontcolor=\"#D55E00\", constraint=false];\n",
-                           memory_id(b.memory), c, dot_string(b.port + " (previous)"));
+        out += fmt::format(
+            "  {} -> {} [label={}, style=dashed, color=\"#D55E00\", "
+            "fontcolor=\"#D55E00\", constraint=false];\n",
+            memory_id(b.memory), c, dot_string(b.port + " (previous)"));
       else
         out += fmt::format("  {} -> {} [label={}];\n", memory_id(b.memory), c, dot_string(b.port));
     }
@@ -216,8 +221,10 @@ int render(const std::string& dot_text, const std::string& format, const std::st
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw InputError(Diagnostic{{}, "Graphviz's `dot` was not found on PATH",
-                                "apt-get install graphviz, or use --format dot", {}});
+    throw InputError(Diagnostic{{},
+                                "Graphviz's `dot` was not found on PATH",
+                                "apt-get install graphviz, or use --format dot",
+                                {}});
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("dot -T" + format + " failed");
   return 0;
@@ -231,44 +238,53 @@ std::string pick_format(const std::string& format, const std::string& out) {
   return "dot";
 }
 
-const cli::CommandRegistration graph_command{30, [](CLI::App& app) {
-  auto* sub = app.add_subcommand(
-      "graph", "Draw an architecture's codelets and memories (Graphviz: dot, svg or png)");
-  auto file = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto format = std::make_shared<std::string>();
-  auto sets = std::make_shared<std::vector<std::string>>();
-  auto plugins = std::make_shared<std::vector<std::string>>();
-  auto allow = std::make_shared<bool>(false);
-  sub->add_option("FILE", *file, "Architecture file (YAML)")->required();
-  sub->add_option("-o,--output", *out, "Write here (default: standard output)");
-  sub->add_option("--format", *format,
-                  "dot (the text), svg or png (rendered by Graphviz's dot); default: from the "
-                  "output's extension, else dot")
-      ->check(CLI::IsMember({"dot", "svg", "png"}));
-  sub->add_option("--set", *sets, "Override a value: path=value, value as YAML; repeatable")
-      ->allow_extra_args(false);
-  sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
-      ->allow_extra_args(false);
-  cli::add_allow_plugins(*sub, *allow);
-  return cli::Action{sub, [file, out, format, sets, plugins, allow] {
-    for (const auto& p : *plugins) load_plugin(p, {"--plugin", 0, 0, ""});
-    const Architecture arch = load_architecture(*file, *sets, cli::load_options(*allow));
-    const auto mind = build_mind(arch, 42);
-    const std::string dot = to_readable_dot(*mind, arch);
-    const std::string fmt_name = pick_format(*format, *out);
-    if (fmt_name != "dot") return render(dot, fmt_name, *out);
-    if (out->empty() || *out == "-") {
-      std::cout << dot;
-      return 0;
-    }
-    std::ofstream os(*out, std::ios::binary);
-    if (!os) throw InputError(Diagnostic{{*out, 0, 0, ""}, "cannot write the DOT file",
-                                         "a writable path", {}});
-    os << dot;
-    if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
-    return 0;
-  }};
-}};
+const cli::CommandRegistration graph_command{
+    30, [](CLI::App& app) {
+      auto* sub = app.add_subcommand(
+          "graph", "Draw an architecture's codelets and memories (Graphviz: dot, svg or png)");
+      auto file = std::make_shared<std::string>();
+      auto out = std::make_shared<std::string>();
+      auto format = std::make_shared<std::string>();
+      auto sets = std::make_shared<std::vector<std::string>>();
+      auto plugins = std::make_shared<std::vector<std::string>>();
+      auto allow = std::make_shared<bool>(false);
+      auto heading = std::make_shared<std::string>();
+      sub->add_option("FILE", *file, "Architecture file (YAML)")->required();
+      sub->add_option("-o,--output", *out, "Write here (default: standard output)");
+      sub->add_option("--format", *format,
+                      "dot (the text), svg or png (rendered by Graphviz's dot); default: from the "
+                      "output's extension, else dot")
+          ->check(CLI::IsMember({"dot", "svg", "png"}));
+      sub->add_option("--set", *sets, "Override a value: path=value, value as YAML; repeatable")
+          ->allow_extra_args(false);
+      sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
+          ->allow_extra_args(false);
+      // Any text, unlike the architecture's name, which must be a safe file name (the report
+      // titles a graph shared by several experiments "EXP01 to EXP05 (5 experiments)").
+      sub->add_option(
+          "--title", *heading,
+          "Name the graph in its title by this text (default: the architecture's name)");
+      cli::add_allow_plugins(*sub, *allow);
+      return cli::Action{
+          sub, [file, out, format, sets, plugins, allow, heading] {
+            for (const auto& p : *plugins) load_plugin(p, {"--plugin", 0, 0, ""});
+            const Architecture arch = load_architecture(*file, *sets, cli::load_options(*allow));
+            const auto mind = build_mind(arch, 42);
+            const std::string dot = to_readable_dot(*mind, arch, *heading);
+            const std::string fmt_name = pick_format(*format, *out);
+            if (fmt_name != "dot") return render(dot, fmt_name, *out);
+            if (out->empty() || *out == "-") {
+              std::cout << dot;
+              return 0;
+            }
+            std::ofstream os(*out, std::ios::binary);
+            if (!os)
+              throw InputError(
+                  Diagnostic{{*out, 0, 0, ""}, "cannot write the DOT file", "a writable path", {}});
+            os << dot;
+            if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
+            return 0;
+          }};
+    }};
 
 }  // namespace

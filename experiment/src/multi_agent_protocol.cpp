@@ -53,6 +53,7 @@ const ProtocolManifest& multi_agent_manifest() {
         "others get no recharge). Writes run.json, interactions.csv and agents/<name>/ with "
         "the single-agent files (docs/outputs.md). Roles are each agent's own `run: "
         "bindings:`.";
+    p.runs_file_mind = false;
     p.add_key(count_key("episodes", 25000, "training episodes"))
         .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
         .add_key(count_key("test_episodes", 50,

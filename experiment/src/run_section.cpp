@@ -62,8 +62,7 @@ void check_bindings(const Architecture& arch, const YAML::Node& run, const Proto
         const std::string role = it->first.Scalar();
         const std::string path = "run.bindings." + role;
         if (m.role(role) == nullptr) {
-          d.error(arch.locate(path),
-                  "protocol '" + m.name + "' has no role '" + role + "'",
+          d.error(arch.locate(path), "protocol '" + m.name + "' has no role '" + role + "'",
                   "one of " + join(m.role_names()) + " (mindgraph protocols " + m.name + ")",
                   did_you_mean(role, m.role_names()));
           continue;
@@ -92,8 +91,8 @@ void check_bindings(const Architecture& arch, const YAML::Node& run, const Proto
     const bool explicit_binding = it != named.end();
     const std::string memory = explicit_binding ? it->second : role.name;
     const std::string path = explicit_binding ? "run.bindings." + role.name : std::string("run");
-    const bool exists = std::find(memory_names.begin(), memory_names.end(), memory) !=
-                        memory_names.end();
+    const bool exists =
+        std::find(memory_names.begin(), memory_names.end(), memory) != memory_names.end();
     if (!exists) {
       // A memory declared in the file that the mind lacks failed to build: reported already.
       if (mind != nullptr && declared_in_file.count(memory)) continue;
@@ -115,9 +114,8 @@ void check_bindings(const Architecture& arch, const YAML::Node& run, const Proto
     Memory* mem = mind->find_memory(memory);
     if (mem->is_container() || mem->type().index != role.type) {
       d.error(arch.locate(explicit_binding ? path : "memories." + memory),
-              "memory '" + memory + "' bound to role '" + role.name + "' of protocol '" +
-                  m.name + "' holds " + mem->type().name +
-                  (mem->is_container() ? " (a container)" : ""),
+              "memory '" + memory + "' bound to role '" + role.name + "' of protocol '" + m.name +
+                  "' holds " + mem->type().name + (mem->is_container() ? " (a container)" : ""),
               "a plain memory of type " + role.type_name());
       continue;
     }
@@ -170,9 +168,9 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
   const ProtocolType* type = registry.find(config.protocol);
   if (type == nullptr) {
     d.error(arch.locate("run.protocol"), "unknown protocol '" + config.protocol + "'",
-            registry.names().empty() ? std::string("a registered protocol (none is registered)")
-                                     : "one of " + join(registry.names()) +
-                                           " (mindgraph protocols)",
+            registry.names().empty()
+                ? std::string("a registered protocol (none is registered)")
+                : "one of " + join(registry.names()) + " (mindgraph protocols)",
             did_you_mean(config.protocol, registry.names()));
     return config;
   }
@@ -206,8 +204,13 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
   check_world(arch, m, d);
   check_bindings(arch, run, m, mind, config, d);
   // A mind without codelets runs, and computes nothing: the protocol would write a run
-  // folder of zeros (an emptied codelets:, or every codelet removed with ~).
-  if (mind != nullptr && mind->nodes().empty())
+  // folder of zeros (an emptied codelets:, or every codelet removed with ~). Read from the
+  // file, not the mind: a mind whose build stopped at an earlier error has no codelets
+  // either, and that is not a second error.
+  const YAML::Node codelets = section_of(arch, "codelets");
+  const bool no_codelets =
+      !codelets || codelets.IsNull() || (codelets.IsMap() && codelets.size() == 0);
+  if (m.runs_file_mind && mind != nullptr && no_codelets)
     d.error(arch.locate("codelets"),
             "the architecture has no codelets, and protocol '" + m.name + "' runs it",
             "codelets: the agent's codelets (a file without them is a part: leave out run:)");
@@ -225,8 +228,9 @@ namespace {
 // validate's pass: the framework calls this for the `run:` section.
 const bool registered = [] {
   register_architecture_section(
-      {"run", "How the experiment runs: the protocol, its keys and its role bindings "
-              "(docs/protocols.md)",
+      {"run",
+       "How the experiment runs: the protocol, its keys and its role bindings "
+       "(docs/protocols.md)",
        [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
          // A file without run: is checked as a part (a parent to extend, a fixture), not as
          // an experiment: its roles are checked when it is run (Experiment).

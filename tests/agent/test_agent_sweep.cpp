@@ -19,8 +19,8 @@ const std::vector<std::string>& short_protocol() {
 
 Result sweep(const fs::path& out, const std::string& jobs) {
   std::vector<std::string> args = {"sweep",
-                                   source_path("architectures/experiments/exp02.yaml").string(),
-                                   source_path("architectures/experiments/exp08.yaml").string(),
+                                   mindgraph::robustness::source_path("architectures/experiments/exp02.yaml").string(),
+                                   mindgraph::robustness::source_path("architectures/experiments/exp08.yaml").string(),
                                    "--seeds",
                                    "42,11",
                                    "--jobs",
@@ -53,7 +53,7 @@ TEST_CASE("sweep: --jobs 1 and --jobs 2 give the files of runs made alone", "[ag
   }
   // The same run alone.
   std::vector<std::string> args = {"run",
-                                   source_path("architectures/experiments/exp08.yaml").string(),
+                                   mindgraph::robustness::source_path("architectures/experiments/exp08.yaml").string(),
                                    "--seed",
                                    "11",
                                    "--quiet",
@@ -80,7 +80,7 @@ TEST_CASE("sweep: --jobs 1 and --jobs 2 give the files of runs made alone", "[ag
 
 TEST_CASE("sweep: bad flags are exit 2 with a message", "[agent][sweep]") {
   const auto root = scratch_dir("sweep_flags");
-  const auto arch = source_path("architectures/experiments/exp02.yaml").string();
+  const auto arch = mindgraph::robustness::source_path("architectures/experiments/exp02.yaml").string();
   const auto bad_seeds =
       run_mindgraph({"sweep", arch, "--seeds", "42,x", "--out", root.string()}, root / "seeds.log");
   CHECK(bad_seeds.code == 2);

@@ -114,7 +114,8 @@ TEST_CASE("protocols: what validate rejects, the Experiment (run) rejects with t
     FAIL("no error");
   } catch (const mindgraph::InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("--episode") && Catch::Contains("did you mean 'episodes'"));
-    CHECK_THAT(e.what(), Catch::Contains("--max_steps") && Catch::Contains("found -1"));
+    // Named as the flag is typed (--max-steps), whatever the key's spelling in run_values.
+    CHECK_THAT(e.what(), Catch::Contains("--max-steps") && Catch::Contains("found -1"));
   }
 }
 

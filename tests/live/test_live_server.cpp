@@ -22,6 +22,8 @@
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
 
+#include "../agent/agent_helpers.hpp"
+
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
 namespace beast = boost::beast;
@@ -107,15 +109,12 @@ unsigned upgrade_status(std::uint16_t port, const std::string& target, const std
   return parser.get().result_int();
 }
 
-std::string arch_path(const char* name) {
-  return std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/" + name;
-}
 }  // namespace
 
 TEST_CASE("the live server needs the token, serves the page and the API", "[live][threaded]") {
   ex::ExperimentOptions o;
   o.run_values = {{"episodes", "100000"}, {"max_steps", "400"}};
-  ex::Experiment exp(arch_path("extensions/two_drives.yaml"), o);
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/extensions/two_drives.yaml"), o);
   live::LiveSession session;
   session.attach(&exp);
   live::Server server(session, {"127.0.0.1", 0, "secret42", 30});
@@ -227,7 +226,7 @@ TEST_CASE("the live server needs the token, serves the page and the API", "[live
 TEST_CASE("the server says which address it cannot use", "[live][threaded]") {
   ex::ExperimentOptions o;
   o.run_values = {{"episodes", "1"}};
-  ex::Experiment exp(arch_path("m2.yaml"), o);
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), o);
   live::LiveSession session;
   session.attach(&exp);
   live::Server first(session, {"127.0.0.1", 0, "t", 30});
@@ -245,7 +244,7 @@ TEST_CASE("a run folder is served for mindgraph view", "[live]") {
   fs::remove_all(dir);
   CHECK_THROWS_AS(live::RunFolder(dir.string()), mindgraph::InputError);
   ex::RunRequest r;
-  r.architecture = arch_path("extensions/m2_mood.yaml");
+  r.architecture = mindgraph::testing::source_path("architectures/extensions/m2_mood.yaml");
   r.episodes = 5;
   r.test_episodes = 2;
   r.test_max_steps = 50;

@@ -11,14 +11,13 @@
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/live/session.hpp"
 
+#include "../agent/agent_helpers.hpp"
+
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
 using namespace std::chrono_literals;
 
 namespace {
-std::string arch_path(const char* name) {
-  return std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/" + name;
-}
 ex::ExperimentOptions run_of(int episodes) {
   ex::ExperimentOptions o;
   o.run_values = {{"episodes", std::to_string(episodes)},
@@ -53,7 +52,7 @@ struct Runner {
 }  // namespace
 
 TEST_CASE("a live session publishes frames of the running mind", "[live][threaded]") {
-  ex::Experiment exp(arch_path("m2.yaml"), run_of(200));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(200));
   live::LiveSession session;
   session.attach(&exp);
   const live::Frame first = session.latest();
@@ -81,7 +80,7 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
 
 TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs on",
           "[live][threaded]") {
-  ex::Experiment exp(arch_path("m2.yaml"), run_of(100000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(100000));
   live::LiveSession session;
   session.attach(&exp);
   Runner runner(exp);
@@ -119,7 +118,7 @@ TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs
 }
 
 TEST_CASE("speed slows the mind down to the cycles per second asked", "[live][threaded]") {
-  ex::Experiment exp(arch_path("m2.yaml"), run_of(100000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(100000));
   live::LiveSession session;
   session.set_speed(200);
   session.attach(&exp);
@@ -137,7 +136,7 @@ TEST_CASE("speed slows the mind down to the cycles per second asked", "[live][th
 }
 
 TEST_CASE("bad controls are refused with what was expected", "[live]") {
-  ex::Experiment exp(arch_path("m2.yaml"), run_of(3));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(3));
   live::LiveSession session;
   session.attach(&exp);
   CHECK_THROWS_WITH(session.control({{"command", "jump"}}),
@@ -155,9 +154,9 @@ TEST_CASE("bad controls are refused with what was expected", "[live]") {
 }
 
 TEST_CASE("watching a run does not change it", "[live][threaded]") {
-  ex::Experiment plain(arch_path("m2.yaml"), run_of(60));
+  ex::Experiment plain(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(60));
   plain.run();
-  ex::Experiment watched(arch_path("m2.yaml"), run_of(60));
+  ex::Experiment watched(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(60));
   live::LiveSession session(live::SessionOptions{1000, 1, true});  // starts paused
   session.attach(&watched);
   {

@@ -70,7 +70,7 @@ TEST_CASE("numbers: doubles and list items are shown as written, at the item",
   INFO(all_text(ds));
   REQUIRE(ds.size() == 1);
   CHECK(find_problem(ds, file, 12, {"parameter 'weights'", "item 1", "[-10, 10]", "found 2.5e1"}));
-  CHECK(ds[0].where.column == 23);
+  CHECK(ds[0].where.column == 20);  // "      weights: [1, 2.5e1": 2.5e1 starts at column 20
   CHECK(ds[0].where.yaml_path == "codelets.add.params.weights[1]");
   file = write_file(dir, "c.yaml", with_params("      weights: [1, .nan]\n"));
   ds = mindgraph::validate_architecture(file);

@@ -17,7 +17,11 @@ inline ParamSpec test_count_key(const char* name, std::int64_t def) {
   return k;
 }
 
+// Registered once per process: the test program has it, and so has the types plugin that
+// the test program loads too (protocols are not staged during a plugin's dlopen, so a second
+// registration would throw from the plugin's static initialiser).
 inline const bool test_protocol_registered = [] {
+  if (experiment::ProtocolRegistry::global().find("test_episodic") != nullptr) return true;
   experiment::ProtocolManifest m;
   m.name = "test_episodic";
   m.doc = "The loader tests' protocol (checked, never run)";

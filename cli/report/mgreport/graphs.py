@@ -58,7 +58,7 @@ def _label(keys):
 def _graph(mindgraph, src, name, fmt_name, out):
     """Runs `mindgraph graph`; None, or the reason it failed."""
     try:
-        proc = subprocess.run([mindgraph, "graph", src, "--set", f"name={json.dumps(name)}",
+        proc = subprocess.run([mindgraph, "graph", src, "--title", name,
                                "--format", fmt_name, "-o", out],
                               capture_output=True, text=True, timeout=120)
     except (OSError, subprocess.TimeoutExpired) as e:

@@ -49,6 +49,9 @@ struct ProtocolManifest {
   std::string world;            // the world type the protocol drives ("" when none)
   std::vector<ParamSpec> keys;  // the `run:` keys besides protocol, bindings
   std::vector<RoleSpec> roles;
+  /// Whether the protocol runs the mind built from the file itself. multi_agent does not (it
+  /// builds one mind per `agents:` entry), so its file may have no codelets.
+  bool runs_file_mind = true;
 
   const ParamSpec* key(std::string_view name) const;
   const RoleSpec* role(std::string_view name) const;

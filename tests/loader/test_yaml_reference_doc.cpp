@@ -61,7 +61,9 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
     CHECK(it->second[2] == key.default_value);
     CHECK_FALSE(it->second[3].empty());
   }
-  for (const auto& [key, cells] : documented) {
+  for (const auto& entry : documented) {
+    // Not a structured binding: clang 14 cannot capture one in a lambda.
+    const std::string& key = entry.first;
     INFO("documented key " << key);
     CHECK((std::any_of(schema.begin(), schema.end(),
                        [&](const mindgraph::SchemaKey& k) { return k.path == key; }) ||

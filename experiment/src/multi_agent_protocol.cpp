@@ -7,6 +7,7 @@
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/test_starts.hpp"
+#include "count_key.hpp"
 
 namespace mindgraph::experiment {
 
@@ -14,16 +15,6 @@ void resolve_station_capacity(const Architecture& arch, const grid::GridWorldCon
                               InteractionRules& rules, Diagnostics& d);
 
 namespace {
-
-ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
-  ParamSpec k{};
-  k.name = std::move(name);
-  k.type = ParamType::Int;
-  k.default_value = ParamValue{def};
-  k.min = 0;
-  k.doc = std::move(doc);
-  return k;
-}
 
 /// The shared grid: what every agent's world must agree on (its needs are its own body).
 std::string grid_difference(const grid::GridWorldConfig& a, const grid::GridWorldConfig& b) {

@@ -5,19 +5,10 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "count_key.hpp"
 
 namespace mindgraph::experiment {
 namespace {
-
-ParamSpec count_key(std::string name, std::int64_t def, std::string doc) {
-  ParamSpec k{};
-  k.name = std::move(name);
-  k.type = ParamType::Int;
-  k.default_value = ParamValue{def};
-  k.min = 0;
-  k.doc = std::move(doc);
-  return k;
-}
 
 /// The learner's gamma: the `gamma` parameter (resolved, its default filled in) of the
 /// codelet that writes the weights. A learner without one discounts nothing (gamma 1):

@@ -10,6 +10,7 @@
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
+#include "episodic_driver.hpp"
 #include "mindgraph/grid/test_starts.hpp"
 
 namespace mindgraph::experiment {
@@ -283,43 +284,9 @@ void GridProtocol::end_phase() {
     for (const auto& f : observers_->phase) f(ended);
 }
 
-bool GridProtocol::step() {
-  if (phase_ == Phase::Done) return false;
-  if (!in_episode_) {
-    if (!phase_started_) begin_phase();
-    if (episodes_done() >= episodes_planned()) {  // an empty phase
-      end_phase();
-      return false;
-    }
-    begin_episode();
-  }
-  const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
-  if (t_ >= limit || cycle()) {
-    end_episode();
-    return true;
-  }
-  return false;
-}
+bool GridProtocol::step() { return EpisodicDriver::step(*this); }
 
-bool GridProtocol::run_episode() {
-  while (phase_ != Phase::Done) {
-    if (!in_episode_) {
-      if (!phase_started_) begin_phase();
-      if (episodes_done() >= episodes_planned()) {
-        end_phase();
-        continue;
-      }
-      begin_episode();
-    }
-    const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
-    if (t_ < limit)
-      while (!cycle()) {
-      }
-    end_episode();
-    return true;
-  }
-  return false;
-}
+bool GridProtocol::run_episode() { return EpisodicDriver::run_episode(*this); }
 
 void GridProtocol::save_state(std::ostream& out) const { write_train_record(out, train_); }
 

@@ -8,6 +8,7 @@
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/test_starts.hpp"
 #include "count_key.hpp"
+#include "episodic_driver.hpp"
 
 namespace mindgraph::experiment {
 
@@ -391,43 +392,9 @@ void MultiAgentProtocol::end_phase() {
     for (const auto& f : observers_->phase) f(ended);
 }
 
-bool MultiAgentProtocol::step() {
-  if (phase_ == Phase::Done) return false;
-  if (!in_episode_) {
-    if (!phase_started_) begin_phase();
-    if (episode_ >= episodes_planned()) {
-      end_phase();
-      return false;
-    }
-    begin_episode();
-  }
-  const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
-  if (t_ >= limit || cycle()) {
-    end_episode();
-    return true;
-  }
-  return false;
-}
+bool MultiAgentProtocol::step() { return EpisodicDriver::step(*this); }
 
-bool MultiAgentProtocol::run_episode() {
-  while (phase_ != Phase::Done) {
-    if (!in_episode_) {
-      if (!phase_started_) begin_phase();
-      if (episode_ >= episodes_planned()) {
-        end_phase();
-        continue;
-      }
-      begin_episode();
-    }
-    const std::int64_t limit = phase_ == Phase::Train ? s_.max_steps : s_.test_max_steps;
-    if (t_ < limit)
-      while (!cycle()) {
-      }
-    end_episode();
-    return true;
-  }
-  return false;
-}
+bool MultiAgentProtocol::run_episode() { return EpisodicDriver::run_episode(*this); }
 
 void MultiAgentProtocol::save_state(std::ostream& /*out*/) const {
   throw std::logic_error("protocol multi_agent has no checkpoints in this version");

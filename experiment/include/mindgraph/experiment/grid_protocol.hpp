@@ -121,6 +121,8 @@ struct TrainHooks {
   TrainRecord* resume_from = nullptr;
 };
 
+struct EpisodicDriver;  // the phase state machine of step() and run_episode()
+
 class GridProtocol final : public Protocol {
  public:
   GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings,
@@ -171,6 +173,7 @@ class GridProtocol final : public Protocol {
                   const std::atomic<bool>* stop = nullptr);
 
  private:
+  friend struct EpisodicDriver;
   void begin_phase();
   void begin_episode();
   /// One cycle and its bookkeeping; true when it ended the episode.

@@ -92,6 +92,8 @@ struct Agent {
   int held_station = -1;  // the station it holds (is served by), -1 none
 };
 
+struct EpisodicDriver;  // the phase state machine of step() and run_episode()
+
 class MultiAgentProtocol final : public Protocol {
  public:
   /// Builds every agent's mind. Bad input (agents, their files, worlds that differ):
@@ -121,6 +123,7 @@ class MultiAgentProtocol final : public Protocol {
   const std::vector<InteractionRow>& interactions() const { return interactions_; }
 
  private:
+  friend struct EpisodicDriver;
   void begin_phase();
   void begin_episode();
   /// One step of the world: every living agent's cycle, in index order. True when the

@@ -121,10 +121,9 @@ std::string to_readable_dot(const Mind& mind, const Architecture& arch,
                        dot_string(fill));
   };
 
-  std::string out =
-      fmt::format("digraph {} {{\n", dot_string(heading.empty() ? arch.name : heading));
-  const std::string title = (heading.empty() ? arch.name : heading) +
-                            (arch.model.empty() ? "" : " (" + arch.model + ")") +
+  const std::string& shown = heading.empty() ? arch.name : heading;
+  std::string out = fmt::format("digraph {} {{\n", dot_string(shown));
+  const std::string title = shown + (arch.model.empty() ? "" : " (" + arch.model + ")") +
                             ": codelets numbered in run order, clustered by group";
   const std::string legend =
       "edges: solid, read or written in the same cycle; dashed, reads the previous cycle's "
@@ -260,7 +259,7 @@ const cli::CommandRegistration graph_command{
       sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
           ->allow_extra_args(false);
       // Any text, unlike the architecture's name, which must be a safe file name (the report
-      // titles a graph shared by several experiments "EXP01 to EXP05 (5 experiments)").
+      // titles a graph shared by several experiments "FIRST to LAST (N experiments)").
       sub->add_option(
           "--title", *heading,
           "Name the graph in its title by this text (default: the architecture's name)");

@@ -85,9 +85,13 @@ def mean_std(values):
 
 
 def exp_title(d, seed=None):
-    """'EXP10 (M2, slow, different)' for a group or a run's meta, with the seed(s)."""
+    """'EXP10 (M2, slow, different)' for a group or a run's meta, with the seed(s); an
+    episodic group or run: 'CORRIDOR (M1, corridor world)'."""
     name = d.get("key", d.get("experiment"))
-    t = f"{name} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
+    if d.get("protocol") == "episodic":  # any world: its type, not the grid's parameters
+        t = f"{name} ({d['model']}, {d['world_type']} world)"
+    else:
+        t = f"{name} ({d['model']}, {d['metabolism_name']}, {d['world_name']})"
     if seed is not None:
         t += f", seed {seed}"
     return t

@@ -13,7 +13,8 @@ import sys
 import time
 import traceback
 
-from . import findings, graphs, groups as groups_mod, multi_agent, page, tables, variants
+from . import (episodic, findings, graphs, groups as groups_mod, multi_agent, page, tables,
+               variants)
 from .common import EXIT_INPUT, ReportError, write_text_atomic
 from .runs import CONTRACT_FILES, load_run
 
@@ -131,15 +132,13 @@ def _assign_out_ids(groups):
     return warnings
 
 
-def read_all(args):
-    """Steps 1 and 2: every run read and checked, grouped, the findings checked. Nothing
-    is written yet."""
+def read_all(args, run_dirs):
+    """Steps 1 and 2: every grid run read and checked, grouped, the findings checked.
+    Nothing is written yet."""
     spec, findings_note = findings.load()
     opts = {"trace_test": args.trace_test, "record_tests": args.record_tests,
             "near_cells": spec["near_cells"] if spec else 2,
             "drive_ranges": findings.drive_ranges(spec)}
-    # Multi-agent folders have their own figures (multi_agent.py, drawn by report()).
-    run_dirs = [d for d in discover(args.paths) if not multi_agent.is_multi_agent(d)]
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         raise ReportError(f"{args.out}: exists and is not a folder")
     pool = _pool(max(1, min(args.jobs, len(run_dirs))))
@@ -176,11 +175,15 @@ def draw_all(args, st, tmp):
                                         "set MINDGRAPH_BIN)"]
     tasks.GROUPS[:] = groups
     os.makedirs(out_root, exist_ok=True)
-    calls = [(tasks.summary, stem, out_root, args) for stem in SUMMARY_FIGURES]
+    # The summaries lay out the grid experiments: none when every run is episodic.
+    calls = [(tasks.summary, stem, out_root, args) for stem in SUMMARY_FIGURES] if groups else []
     calls += [(tasks.group, gi, out_root, args) for gi in range(len(groups))]
     if args.per_run:
         calls += [(tasks.run, gi, ri, out_root, args) for gi, g in enumerate(groups)
                   for ri in range(len(g["runs"]))]
+    tasks.EPISODIC[:] = st["episodic"]
+    calls += [(tasks.episodic_group, gi, out_root, args)
+              for gi in range(len(st["episodic"]))]
     calls += [(tasks.graph, p, out_root, mindgraph) for p in graph_plan]
     pool = _pool(max(1, min(args.jobs, len(calls))))
     try:
@@ -189,7 +192,7 @@ def draw_all(args, st, tmp):
         if pool is not None:
             pool.shutdown()
     st.update(produced={}, per_run_produced={}, summary_produced={}, graph_plan=graph_plan,
-              graph_errors=graph_errors)
+              graph_errors=graph_errors, episodic_produced={})
     for call, res in zip(calls, results):
         fn = call[0]
         if fn is tasks.summary:
@@ -198,6 +201,8 @@ def draw_all(args, st, tmp):
             st["produced"][res[0]] = res[1]
         elif fn is tasks.run:
             st["per_run_produced"][res[0]] = res[1]
+        elif fn is tasks.episodic_group:
+            st["episodic_produced"][res[0]] = res[1]
         else:
             stem, err = res
             p = next(p for p in graph_plan if p["stem"] == stem)
@@ -207,14 +212,16 @@ def draw_all(args, st, tmp):
 
 
 def write_all(args, st, t0):
-    """Step 4: the tables and the page."""
+    """Step 4: the tables and the page. The tables are the grid experiments': none
+    when every run is episodic."""
     out_root, groups = args.out, st["groups"]
-    write_text_atomic(os.path.join(out_root, "summary.csv"),
-                      tables.csv_text(tables.SUMMARY_COLS, tables.summary_rows(groups)))
-    write_text_atomic(os.path.join(out_root, "summary_runs.csv"),
-                      tables.csv_text(tables.RUN_COLS, tables.run_rows(groups)))
-    write_text_atomic(os.path.join(out_root, "findings.csv"),
-                      tables.csv_text(tables.FINDING_COLS, tables.finding_rows(groups)))
+    if groups:
+        write_text_atomic(os.path.join(out_root, "summary.csv"),
+                          tables.csv_text(tables.SUMMARY_COLS, tables.summary_rows(groups)))
+        write_text_atomic(os.path.join(out_root, "summary_runs.csv"),
+                          tables.csv_text(tables.RUN_COLS, tables.run_rows(groups)))
+        write_text_atomic(os.path.join(out_root, "findings.csv"),
+                          tables.csv_text(tables.FINDING_COLS, tables.finding_rows(groups)))
     index = os.path.join(out_root, "index.html")
     ctx = dict(st, out_root=out_root, args=args, formats=args.formats,
                elapsed=time.time() - t0)
@@ -228,12 +235,29 @@ def write_all(args, st, t0):
 
 
 def report(args, t0):
-    several = [d for d in discover(args.paths) if multi_agent.is_multi_agent(d)]
+    """Run folders by protocol: multi_agent (multi_agent.py, a page of its own), episodic
+    (episodic.py, a section of the page) and the grid's (the rest). The episodic and grid
+    runs are all read and checked before anything is written."""
+    dirs = discover(args.paths)
+    protocol = {d: episodic.protocol_name(d) for d in dirs}
+    several = [d for d in dirs if protocol[d] == "multi_agent"]
+    ep_dirs = [d for d in dirs if protocol[d] == episodic.PROTOCOL]
+    grid_dirs = [d for d in dirs if d not in several and d not in ep_dirs]
+    ep_groups = []
+    if ep_dirs:
+        if os.path.exists(args.out) and not os.path.isdir(args.out):
+            raise ReportError(f"{args.out}: exists and is not a folder")
+        ep_groups = episodic.read_all(ep_dirs, {"trace_test": args.trace_test,
+                                                "record_tests": args.record_tests})
+    st = (read_all(args, grid_dirs) if grid_dirs else
+          {"groups": [], "warnings": [], "findings_note": None, "identical": [],
+           "identical_notes": []})
     if several:
         ma_page = multi_agent.report(several, args.out, args.window, args.formats)
-        if len(several) == len(discover(args.paths)):
+        if not ep_dirs and not grid_dirs:
             return ma_page
-    st = read_all(args)
+    st["episodic"] = ep_groups
+    st["warnings"] += [w for g in ep_groups for w in g["warnings"]]
     for w in st["warnings"]:
         sys.stderr.write(f"warning: {w}\n")
     with graphs.temp_folder() as tmp:

@@ -319,23 +319,30 @@ def _graph_for(g, graph_plan):
 def build_html(ctx):
     """ctx: groups, out_root, args, formats, produced ({group id: {stem: reason}}),
     summary_produced, per_run_produced, warnings, identical, identical_notes,
-    findings_note, graph_plan, graph_errors, elapsed."""
-    groups, out_root, args, formats = ctx["groups"], ctx["out_root"], ctx["args"], ctx["formats"]
+    findings_note, graph_plan, graph_errors, elapsed; episodic (the episodic experiments'
+    groups, episodic.py) and episodic_produced ({group id: {stem: reason}})."""
+    groups, args = ctx["groups"], ctx["args"]
     parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
              '<meta name="viewport" content="width=device-width,initial-scale=1">',
              "<title>mindgraph report</title>", f"<style>{CSS}</style></head><body>"]
-    nruns = sum(len(g["runs"]) for g in groups)
+    ep_groups = ctx.get("episodic") or []
+    all_groups = groups + ep_groups
+    nruns = sum(len(g["runs"]) for g in all_groups)
     parts.append("<h1>mindgraph report</h1>")
-    parts.append(f'<p class="muted">{nruns} run(s) of {len(groups)} experiment(s); generated '
-                 f"{e(datetime.datetime.now().strftime('%Y-%m-%d %H:%M'))} by "
+    parts.append(f'<p class="muted">{nruns} run(s) of {len(all_groups)} experiment(s); '
+                 f"generated {e(datetime.datetime.now().strftime('%Y-%m-%d %H:%M'))} by "
                  f"mindgraph_report.py (training windows of {args.window} episodes; drive trace "
                  f"of test {args.trace_test}).</p>")
-    parts.append('<nav><a href="#findings">findings</a><a href="#summary">summary</a>'
-                 '<a href="#figures">summary figures</a><a href="#experiments">experiments</a>'
-                 '<a href="#graphs">architecture graphs</a><a href="summary.csv">summary.csv</a>'
-                 '<a href="summary_runs.csv">summary_runs.csv</a>'
-                 '<a href="findings.csv">findings.csv</a></nav>')
-    nincomplete = sum(len(g["incomplete"]) for g in groups)
+    nav = ('<a href="#findings">findings</a><a href="#summary">summary</a>'
+           '<a href="#figures">summary figures</a><a href="#experiments">experiments</a>'
+           if groups else "")
+    nav += '<a href="#episodic">any world (episodic)</a>' if ep_groups else ""
+    nav += '<a href="#graphs">architecture graphs</a>'
+    if groups:
+        nav += ('<a href="summary.csv">summary.csv</a><a href="summary_runs.csv">'
+                'summary_runs.csv</a><a href="findings.csv">findings.csv</a>')
+    parts.append(f"<nav>{nav}</nav>")
+    nincomplete = sum(len(g["incomplete"]) for g in all_groups)
     if nincomplete:
         parts.append(f'<div class="warn"><b>{nincomplete} run(s) are incomplete</b> '
                      '(run.json "completed": false): their numbers cover what was written '
@@ -344,7 +351,18 @@ def build_html(ctx):
         parts.append('<div class="warn"><b>Warnings</b><ul>' +
                      "".join(f"<li>{e(w)}</li>" for w in ctx["warnings"]) + "</ul></div>")
 
-    parts += _findings_overview(groups, ctx["findings_note"])
+    if groups:
+        parts += _grid_sections(ctx)
+    if ep_groups:
+        parts += _episodic_section(ctx)
+    parts += _graphs_section(ctx)
+    return "\n".join(parts) + "\n"
+
+
+def _grid_sections(ctx):
+    """The grid experiments (protocol grid_episodic): findings, summary, each experiment."""
+    groups, out_root, formats = ctx["groups"], ctx["out_root"], ctx["formats"]
+    parts = _findings_overview(groups, ctx["findings_note"])
 
     parts.append('<h2 id="summary">Summary</h2>')
     parts.append('<p class="muted">One row per experiment. With several seeds: mean ± std '
@@ -395,8 +413,77 @@ def build_html(ctx):
             if produced:
                 parts.append(f"<h4>Seed {r['meta']['seed']} alone</h4>")
                 parts += _figs(out_root, r["out_id"], produced, formats, GROUP_CAPTIONS)
+    return parts
 
-    parts.append('<h2 id="graphs">Architecture graphs</h2>')
+
+def _world_text(meta):
+    """'corridor (length 8, ...)': the world's type and its own keys (world.config)."""
+    cfg = {k: v for k, v in meta["world_config"].items() if k != "type"}
+    keys = ", ".join(f"{k} {json.dumps(v)}" for k, v in cfg.items())
+    return f"{meta['world_type']}" + (f" ({keys})" if keys else "")
+
+
+def _need_text(n):
+    bits = [f"{k} {n[k]:g}" for k in ("min", "max", "homeostasis") if n[k] is not None]
+    return n["name"] + (f" ({', '.join(bits)})" if bits else "")
+
+
+def _episodic_section(ctx):
+    """The episodic experiments (any world, episodic.py): the generic figures only."""
+    from .episodic import CAPTIONS, FIG_DIR, run_summary
+    out_root, formats = ctx["out_root"], ctx["formats"]
+    parts = ['<h2 id="episodic">Any world (protocol episodic)</h2>',
+             '<p class="muted">Runs of the protocol <code>episodic</code>, which drives any '
+             "world: the figures are the generic ones (training reward and steps, each "
+             "need's level, the share of steps in each place, the test phase per start, "
+             "the recorded memories). The grid's figures, summaries and the paper's "
+             "findings are not drawn for them. Several seeds: the mean of the seeds with "
+             "±1 std across seeds, each seed thin; one seed: ±1 std within each window."
+             "</p>"]
+    for g in ctx["episodic"]:
+        m0 = g["runs"][0]["meta"]
+        flag = ('<span class="flag">incomplete</span>' if g["incomplete"] else "")
+        parts.append(f'<h3 id="episodic-{e(g["id"])}">{e(g["key"])}: {e(m0["world_type"])} '
+                     f"world, {e(seeds_text(g))}{flag}</h3>")
+        parts.append(
+            f"<p>Figures from protocol <b>episodic</b> runs in the world "
+            f"<b>{e(_world_text(m0))}</b>: {m0['actions']} actions, needs "
+            f"{e('; '.join(_need_text(n) for n in g['needs']) or 'none')}, places "
+            f"{e(', '.join(g['places']) or 'none')}"
+            + (f", {m0['test_starts']} test starts" if m0["test_starts"] else "")
+            + f". Protocol: {m0['episodes']} episodes × ≤ {m0['max_steps']} steps; test "
+            f"{m0['test_episodes']} episodes × ≤ {m0['test_max_steps']} steps. Model "
+            f"{e(m0['model'])}, architecture file {e(m0['architecture_file'] or '–')}.</p>")
+        head = ["seed", "completed", "test survival", "mean test drive", "training time (s)",
+                "steps per second", "folder"]
+        rows = ["<table><tr>" + "".join(f"<th>{e(h)}</th>" for h in head) + "</tr>"]
+        for r in g["runs"]:
+            m, s = r["meta"], run_summary(r)
+            cls = "" if m["completed"] else ' class="incomplete"'
+            surv = "–" if s["tests"] is None else f"{s['survived']}/{s['tests']}"
+            rows.append(
+                f'<tr{cls}><td class="n">{m["seed"]}</td>'
+                f"<td>{'yes' if m['completed'] else 'no'}</td><td class=\"n\">{surv}</td>"
+                f'<td class="n">{fmt(s["drive"], "drive")}</td>'
+                f'<td class="n">{fmt(m["train_wall_time_s"] or m["wall_time_s"], "time")}</td>'
+                f'<td class="n">{fmt(m["steps_per_second"], "rate")}</td>'
+                f"<td><code>{e(os.path.abspath(r['dir']))}</code>"
+                + (f"<br>not written: {e(', '.join(r['missing']))}" if r["missing"] else "")
+                + "</td></tr>")
+        rows.append("</table>")
+        parts += rows
+        arch = m0["raw"].get("architecture")
+        if arch is not None:
+            parts.append("<details><summary>resolved architecture (run.json)</summary>"
+                         f"<pre>{e(json.dumps(arch, indent=2))}</pre></details>")
+        parts += _figs(out_root, f"{FIG_DIR}/{g['id']}", ctx["episodic_produced"][g["id"]],
+                       formats, CAPTIONS)
+    return parts
+
+
+def _graphs_section(ctx):
+    out_root = ctx["out_root"]
+    parts = ['<h2 id="graphs">Architecture graphs</h2>']
     parts.append('<p class="muted">Drawn by <code>mindgraph graph</code> from the resolved '
                  "architecture in run.json: codelets clustered by group and numbered in run "
                  "order, edges labelled with the codelet's port, previous-cycle reads dashed, "
@@ -413,4 +500,4 @@ def build_html(ctx):
     parts.append(f'<p class="muted">Report written in {ctx["elapsed"]:.1f} s. Figures: '
                  "Okabe-Ito colours, viridis heat maps, 150 dpi.</p>")
     parts.append("</body></html>")
-    return "\n".join(parts) + "\n"
+    return parts

@@ -4,11 +4,12 @@ read and find them in GROUPS (set by main.draw_all), so the tasks carry indices,
 data."""
 import os
 
-from . import (fig_maps, fig_records, fig_summary, fig_test, fig_training, graphs,
+from . import (episodic, fig_maps, fig_records, fig_summary, fig_test, fig_training, graphs,
                groups as groups_mod)
 from .style import save_fig
 
 GROUPS = []
+EPISODIC = []  # the episodic experiments (episodic.py), set by main.draw_all too
 
 
 def _group_figures(g, out_dir, args):
@@ -57,6 +58,12 @@ def run(gi, ri, out_root, args):
                   incomplete=[] if r["meta"]["completed"] else [r["meta"]["seed"]])
     single["stats"] = groups_mod.group_stats(single)
     return r["out_id"], _group_figures(single, os.path.join(out_root, r["out_id"]), args)
+
+
+def episodic_group(gi, out_root, args):
+    g = EPISODIC[gi]
+    return g["id"], episodic.group_figures(
+        g, os.path.join(out_root, episodic.FIG_DIR, g["id"]), args)
 
 
 def summary(stem, out_root, args):

@@ -1,6 +1,6 @@
 # Python tests of the report generator (cli/report/): the files it writes
-# (test_report.py), the checks of the paper's findings (test_findings.py) and the figure
-# set (test_figures.py). Self-contained: tests/CMakeLists.txt only needs
+# (test_report.py), the checks of the paper's findings (test_findings.py), the figure
+# set (test_figures.py) and the episodic protocol's folders, any world (test_episodic.py). Self-contained: tests/CMakeLists.txt only needs
 # `add_subdirectory(report)`. They run with Debian's interpreter, which has python3-numpy,
 # python3-matplotlib and python3-yaml (not a pyenv/venv python from PATH); they are
 # unittest files (pytest runs them too, where it is installed). Each takes seconds.
@@ -11,11 +11,12 @@ if(EXISTS /usr/bin/python3)
   set(report_env
     "MINDGRAPH_REPORT_SCRIPT=${MINDGRAPH_REPORT_DIR}/mindgraph_report.py"
     "MINDGRAPH_FAKE_RUN_SCRIPT=${MINDGRAPH_REPORT_DIR}/make_fake_run.py"
+    "MINDGRAPH_FAKE_EPISODIC_SCRIPT=${MINDGRAPH_REPORT_DIR}/make_fake_episodic_run.py"
     "MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mplconfig")
   if(TARGET mindgraph)  # the architecture graphs are drawn by the program
     list(APPEND report_env "MINDGRAPH_BIN=$<TARGET_FILE:mindgraph>")
   endif()
-  foreach(name files findings figures multi_agent)
+  foreach(name files findings figures multi_agent episodic)
     set(script ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
     if(name STREQUAL "files")
       set(script ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py)

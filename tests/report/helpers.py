@@ -3,7 +3,8 @@ report, checking PNGs and links.
 
 The scripts under test are found from, in order: $MINDGRAPH_REPORT_SCRIPT, the source
 tree (../../cli/report/mindgraph_report.py); make_fake_run.py next to it unless
-$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise. $MINDGRAPH_BIN (CTest sets it to the built
+$MINDGRAPH_FAKE_RUN_SCRIPT says otherwise, make_fake_episodic_run.py unless
+$MINDGRAPH_FAKE_EPISODIC_SCRIPT does. $MINDGRAPH_BIN (CTest sets it to the built
 program; else the source tree's build/bin/mindgraph, if any) draws architecture graphs. Exit status 77 (CTest: skipped)
 when numpy or matplotlib is missing: run with Debian's /usr/bin/python3.
 """
@@ -23,6 +24,8 @@ REPORT = os.path.abspath(os.environ.get("MINDGRAPH_REPORT_SCRIPT")
 REPORT_DIR = os.path.dirname(REPORT)
 FAKE = os.path.abspath(os.environ.get("MINDGRAPH_FAKE_RUN_SCRIPT")
                        or os.path.join(REPORT_DIR, "make_fake_run.py"))
+FAKE_EPISODIC = os.path.abspath(os.environ.get("MINDGRAPH_FAKE_EPISODIC_SCRIPT")
+                                or os.path.join(REPORT_DIR, "make_fake_episodic_run.py"))
 PYTHON = sys.executable or "/usr/bin/python3"
 SOURCE_ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 # The program that draws the architecture graphs: as the report would find it.
@@ -50,6 +53,12 @@ def make_run(folder, exp, model, metab, world, seed, *extra, episodes=EPISODES, 
     subprocess.run([PYTHON, FAKE, folder, exp, model, metab, world, str(seed), str(episodes),
                     str(tests), "--max-steps", str(MAX_STEPS), "--test-max-steps",
                     str(TEST_MAX_STEPS), *extra], check=True, capture_output=True, text=True)
+
+
+def make_episodic_run(folder, exp, seed, *extra, episodes=120, tests=10):
+    """A fake run folder of the protocol episodic (make_fake_episodic_run.py)."""
+    subprocess.run([PYTHON, FAKE_EPISODIC, folder, exp, str(seed), str(episodes), str(tests),
+                    *extra], check=True, capture_output=True, text=True)
 
 
 def run_report(*args):

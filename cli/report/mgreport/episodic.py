@@ -26,7 +26,7 @@ import numpy as np
 from . import recorded
 from .common import ReportError, mean_std, nat_key, safe_name
 from .csvread import read_csv
-from .runs import _need, _records
+from .runs import _lookup as runs_lookup, _need, _records
 
 PROTOCOL = "episodic"
 FIG_DIR = "episodic"
@@ -114,6 +114,8 @@ def load_run_json(run_dir):
         raise ReportError(f"{path}: key 'world.config' should be an object")
     m["world_config"] = config or {}
     wtype = m["world_config"].get("type")
+    if not (isinstance(wtype, str) and wtype):  # a world whose description omits its type:
+        wtype, _ = runs_lookup(raw, "architecture.world.type")  # the file's world section
     m["world_type"] = wtype if isinstance(wtype, str) and wtype else "unnamed"
     m["diverged"] = raw.get("diverged")
     for k in ("wall_time_s", "train_wall_time_s", "steps_per_second"):

@@ -168,7 +168,7 @@ def draw_all(args, st, tmp):
     out_root, groups = args.out, st["groups"]
     mindgraph = graphs.find_mindgraph(args.mindgraph)
     if mindgraph:
-        graph_plan, graph_errors = graphs.plan(groups, mindgraph, tmp)
+        graph_plan, graph_errors = graphs.plan(groups + st["episodic"], mindgraph, tmp)
     else:
         graph_plan, graph_errors = [], ["architecture graphs not drawn: the mindgraph "
                                         "program was not found (pass --mindgraph PATH or "

@@ -476,6 +476,10 @@ def _episodic_section(ctx):
         if arch is not None:
             parts.append("<details><summary>resolved architecture (run.json)</summary>"
                          f"<pre>{e(json.dumps(arch, indent=2))}</pre></details>")
+        p = _graph_for(g, ctx["graph_plan"])
+        if p is not None:
+            parts.append(f'<p class="muted">Architecture graph: <a href="#graph-{p["stem"]}">'
+                         f"{e(p['label'])}</a>.</p>")
         parts += _figs(out_root, f"{FIG_DIR}/{g['id']}", ctx["episodic_produced"][g["id"]],
                        formats, CAPTIONS)
     return parts
@@ -497,7 +501,8 @@ def _graphs_section(ctx):
             parts.append(f'<div id="graph-{p["stem"]}">' + fig_html(
                 out_root, f"{GRAPH_DIR}/{p['stem']}", f"Architecture of {p['label']}",
                 ["png", "svg", "dot"], img_fmt="png") + "</div>")
+    maps = ", viridis heat maps" if ctx["groups"] else ""
     parts.append(f'<p class="muted">Report written in {ctx["elapsed"]:.1f} s. Figures: '
-                 "Okabe-Ito colours, viridis heat maps, 150 dpi.</p>")
+                 f"Okabe-Ito colours{maps}, 150 dpi.</p>")
     parts.append("</body></html>")
     return parts

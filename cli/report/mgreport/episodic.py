@@ -533,11 +533,11 @@ def fig_place_share(g, window):
 
 def fig_test(g):
     import matplotlib.pyplot as plt
-    from .style import C_BAND, C_DRIVE, C_STEPS, SERIES_COLOURS
+    from .style import C_BAND, C_PER_STEP, C_STEPS, SERIES_COLOURS
     d = test_by_start(g["runs"])
     m0 = g["runs"][0]["meta"]
     panels = [("steps", "steps per test", C_STEPS), ("survived", "% of tests survived", C_BAND),
-              ("drive", "mean drive", C_DRIVE)]
+              ("drive", "mean drive", C_PER_STEP)]  # not the first need's colour
     panels += [(("levels", j), f"mean {need['name']}", SERIES_COLOURS[j % len(SERIES_COLOURS)])
                for j, need in enumerate(g["needs"])]
     ncol = 2
@@ -555,7 +555,8 @@ def fig_test(g):
         if key == "steps":
             ax.axhline(m0["test_max_steps"], color="0.4", lw=0.8, ls="--",
                        label=f"test_max_steps = {m0['test_max_steps']}")
-            ax.legend(loc="best", fontsize=7)
+            ax.set_ylim(0, m0["test_max_steps"] * 1.18)  # the legend above the line
+            ax.legend(loc="upper right", fontsize=7)
         if key == "survived":
             ax.set_ylim(0, 105)
         if isinstance(key, tuple):

@@ -1,7 +1,7 @@
 # Python tests of the report generator (cli/report/): the files it writes
 # (test_report.py), the checks of the paper's findings (test_findings.py), the figure
-# set (test_figures.py) and the episodic protocol's folders, any world (test_episodic.py). Self-contained: tests/CMakeLists.txt only needs
-# `add_subdirectory(report)`. They run with Debian's interpreter, which has python3-numpy,
+# set (test_figures.py) and the episodic protocol's folders, any world (test_episodic.py).
+# Self-contained: tests/CMakeLists.txt only needs `add_subdirectory(report)`. They run with Debian's interpreter, which has python3-numpy,
 # python3-matplotlib and python3-yaml (not a pyenv/venv python from PATH); they are
 # unittest files (pytest runs them too, where it is installed). Each takes seconds.
 get_filename_component(MINDGRAPH_REPORT_DIR

@@ -154,14 +154,17 @@ nlohmann::ordered_json bench_agents(const std::string& file, const BenchOptions&
                      {"max_steps", std::to_string(o.max_steps)},
                      {"test_episodes", "0"}};
     experiment::Experiment exp(experiment::find_data_file(file), eo);
-    auto& p = dynamic_cast<experiment::MultiAgentProtocol&>(exp.protocol());
     const auto t0 = Clock::now();
     exp.run_phase();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    cycles = 0;
-    for (const auto& a : p.agents()) cycles += a.train.total_steps;
+    cycles = exp.protocol().train_steps();  // agent-cycles
     rate.push_back(static_cast<double>(cycles) / seconds);
-    agent_file = p.agents().front().arch.file;
+    // The first agent's own file, composed alone.
+    Diagnostics problems;
+    const experiment::MultiAgentSpec spec =
+        experiment::read_multi_agent_spec(exp.architecture(), problems);
+    problems.throw_if_any();
+    agent_file = spec.agents.front().file;
     const Composed alone = run_composed(load_architecture(agent_file), o, false, nullptr);
     alone_rate.push_back(static_cast<double>(alone.steps) / alone.seconds);
     ratio.push_back(alone_rate.back() / rate.back());

@@ -11,9 +11,7 @@
 #include <sstream>
 #include <typeindex>
 
-#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/state_io.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
 
@@ -21,10 +19,14 @@ namespace mindgraph::experiment {
 namespace {
 namespace fs = std::filesystem;
 using state_io::get;
+using state_io::get_string;
 using state_io::put;
+using state_io::put_string;
 
 // Version 2 added the recorded training rows (train_record.csv) to the record.
-constexpr std::string_view kMagic = "mindgraph checkpoint 2\n";
+// Version 3: the protocol's state is its own bytes (Protocol::save_state), and memory values
+// are written by their type's codec (TypeInfo::save).
+constexpr std::string_view kMagic = "mindgraph checkpoint 3\n";
 // Anything longer is not a checkpoint this program wrote (and would not fit in memory).
 constexpr std::uint64_t kMaxSection = std::uint64_t{1} << 40;
 
@@ -43,20 +45,6 @@ constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ULL;
                               "a checkpoint written by this version of mindgraph for this run "
                               "(delete it to start the run again)",
                               {}});
-}
-
-void put_string(std::ostream& out, std::string_view s) {
-  put<std::uint64_t>(out, s.size());
-  out.write(s.data(), static_cast<std::streamsize>(s.size()));
-}
-
-std::string get_string(std::istream& in) {
-  const auto n = get<std::uint64_t>(in);
-  if (n > kMaxSection) throw std::runtime_error("a string of " + std::to_string(n) + " bytes");
-  std::string s(static_cast<std::size_t>(n), '\0');
-  if (n > 0 && !in.read(s.data(), static_cast<std::streamsize>(n)))
-    throw std::runtime_error("the file ends inside a string");
-  return s;
 }
 
 // A memory's or a codelet's saved state: name, type and its bytes (MemoryState, CodeletState).
@@ -102,74 +90,6 @@ std::vector<T> get_vector(std::istream& in) {
   return v;
 }
 
-template <class Derived>
-void get_resized(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
-  const auto rows = get<std::int64_t>(in);
-  const auto cols = get<std::int64_t>(in);
-  if (rows < 0 || cols < 0 ||
-      (rows > 0 &&
-       static_cast<std::uint64_t>(cols) > kMaxSection / 8 / static_cast<std::uint64_t>(rows)))
-    throw std::runtime_error(fmt::format("an array of {} x {}", rows, cols));
-  if (Derived::ColsAtCompileTime == 1 && cols != 1)
-    throw std::runtime_error("a matrix where a vector was expected");
-  m.resize(rows, cols);
-  if (m.size() > 0 &&
-      !in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(8 * m.size())))
-    throw std::runtime_error("the file ends inside an array");
-}
-
-// --- memory values, by C++ type -------------------------------------------------------
-struct ValueCodec {
-  std::function<void(std::ostream&, const Memory&)> save;
-  std::function<void(std::istream&, Memory&)> load;
-};
-
-template <class T>
-ValueCodec plain_codec() {
-  static_assert(std::is_trivially_copyable_v<T>);
-  return {[](std::ostream& out, const Memory& m) {
-            put(out, static_cast<const MemoryOf<T>&>(m).value);
-          },
-          [](std::istream& in, Memory& m) { get(in, static_cast<MemoryOf<T>&>(m).value); }};
-}
-
-const std::map<std::type_index, ValueCodec>& codecs() {
-  static const std::map<std::type_index, ValueCodec> table = [] {
-    std::map<std::type_index, ValueCodec> t;
-    t.emplace(typeid(bool), plain_codec<bool>());
-    t.emplace(typeid(std::int64_t), plain_codec<std::int64_t>());
-    t.emplace(typeid(double), plain_codec<double>());
-    t.emplace(typeid(grid::GridState), plain_codec<grid::GridState>());
-    t.emplace(typeid(codelets::GridPosition), plain_codec<codelets::GridPosition>());
-    t.emplace(typeid(codelets::StationDistances), plain_codec<codelets::StationDistances>());
-    t.emplace(typeid(codelets::StationPercept), plain_codec<codelets::StationPercept>());
-    t.emplace(typeid(codelets::FeatureSupport), plain_codec<codelets::FeatureSupport>());
-    t.emplace(typeid(std::string),
-              ValueCodec{[](std::ostream& out, const Memory& m) {
-                           put_string(out, static_cast<const MemoryOf<std::string>&>(m).value);
-                         },
-                         [](std::istream& in, Memory& m) {
-                           static_cast<MemoryOf<std::string>&>(m).value = get_string(in);
-                         }});
-    t.emplace(typeid(Vector), ValueCodec{[](std::ostream& out, const Memory& m) {
-                                           state_io::put_dense(
-                                               out, static_cast<const MemoryOf<Vector>&>(m).value);
-                                         },
-                                         [](std::istream& in, Memory& m) {
-                                           get_resized(in, static_cast<MemoryOf<Vector>&>(m).value);
-                                         }});
-    t.emplace(typeid(Matrix), ValueCodec{[](std::ostream& out, const Memory& m) {
-                                           state_io::put_dense(
-                                               out, static_cast<const MemoryOf<Matrix>&>(m).value);
-                                         },
-                                         [](std::istream& in, Memory& m) {
-                                           get_resized(in, static_cast<MemoryOf<Matrix>&>(m).value);
-                                         }});
-    return t;
-  }();
-  return table;
-}
-
 /// Every plain memory and container member, in creation order.
 std::vector<Memory*> all_objects(const Mind& mind) {
   std::vector<Memory*> out;
@@ -185,7 +105,9 @@ std::vector<Memory*> all_objects(const Mind& mind) {
 }
 
 // --- the record --------------------------------------------------------------------------
-void put_record(std::ostream& out, const TrainRecord& r) {
+void put_record(std::ostream& out, const TrainRecord& r,
+                const std::vector<std::int64_t>& recorded_episodes,
+                const std::vector<double>& recorded_values) {
   put<std::uint64_t>(out, r.episodes.size());
   for (const EpisodeRow& e : r.episodes) {
     put(out, e.steps);
@@ -203,8 +125,8 @@ void put_record(std::ostream& out, const TrainRecord& r) {
   put(out, r.wall_seconds);
   put(out, r.best_reward_per_step);
   state_io::put_dense(out, r.best_weights);
-  put_vector(out, r.recorded_episodes, r.recorded_episodes.size());
-  put_vector(out, r.recorded_values, r.recorded_values.size());
+  put_vector(out, recorded_episodes, recorded_episodes.size());
+  put_vector(out, recorded_values, recorded_values.size());
 }
 
 TrainRecord get_record(std::istream& in) {
@@ -231,7 +153,7 @@ TrainRecord get_record(std::istream& in) {
   get(in, r.total_steps);
   get(in, r.wall_seconds);
   get(in, r.best_reward_per_step);
-  get_resized(in, r.best_weights);
+  state_io::get_dense_resized(in, r.best_weights);
   r.recorded_episodes = get_vector<std::int64_t>(in);
   r.recorded_values = get_vector<double>(in);
   return r;
@@ -287,33 +209,63 @@ std::string payload_of(const Checkpoint& c) {
   put_states(out, c.memories);
   put_states(out, c.codelets);
   put_string(out, c.runtime);
-  put_record(out, c.train);
+  put_string(out, c.protocol_state);
   return std::move(out).str();
 }
 
 }  // namespace
 
-void write_train_record(std::ostream& out, const TrainRecord& record) { put_record(out, record); }
+void write_train_record(std::ostream& out, const TrainRecord& record) {
+  put_record(out, record, record.recorded_episodes, record.recorded_values);
+}
+
+void write_train_record(std::ostream& out, const TrainRecord& record,
+                        const std::vector<std::int64_t>& recorded_episodes,
+                        const std::vector<double>& recorded_values) {
+  if (record.station_visits.size() < record.episodes.size() * record.stations)
+    throw std::logic_error("the training record's station visits are shorter than its episodes");
+  put_record(out, record, recorded_episodes, recorded_values);
+}
 
 TrainRecord read_train_record(std::istream& in) { return get_record(in); }
+
+TrainRecord decode_train_record(const Checkpoint& checkpoint, const std::string& path) {
+  try {
+    std::istringstream in(checkpoint.protocol_state, std::ios::binary);
+    TrainRecord record = get_record(in);
+    if (in.peek() != std::char_traits<char>::eof())
+      throw std::runtime_error("bytes left over after the record");
+    if (static_cast<std::int64_t>(record.episodes.size()) != checkpoint.header.episodes_done)
+      throw std::runtime_error("the record does not hold episodes_done episodes");
+    return record;
+  } catch (const std::exception& e) {
+    bad_file(path, std::string("the checkpoint is damaged or truncated (") + e.what() + ")");
+  }
+}
 
 std::string checkpoint_path(const std::string& out_dir) {
   return (fs::path(out_dir) / kCheckpointFile).string();
 }
 
 Checkpoint capture_checkpoint(const CheckpointHeader& header, const Mind& mind,
-                              const TrainRecord& record) {
+                              std::string protocol_state) {
   Checkpoint c;
   c.header = header;
-  c.header.episodes_done = static_cast<std::int64_t>(record.episodes.size());
   c.rng = mind.rng().state();
   c.context = mind.context();
   for (const Memory* m : all_objects(mind)) {
-    auto it = codecs().find(m->type().index);
-    if (it == codecs().end()) continue;  // not serialisable: rebuilt by the architecture
+    const TypeInfo& type = m->type();
+    if (!type.checkpointable())
+      throw InputError(Diagnostic{
+          {},
+          "memory '" + m->name() + "' is of type '" + type.name +
+              "', which has no checkpoint codec (its registration gives no TypeInfo::save and "
+              "load), so this run cannot be checkpointed",
+          "a codec for the type (docs/robustness.md, \"Checkpoints\"), or --checkpoint-every 0",
+          {}});
     std::ostringstream out(std::ios::binary);
-    it->second.save(out, *m);
-    c.memories.push_back({m->name(), m->type().name, std::move(out).str()});
+    type.save(out, *m);
+    c.memories.push_back({m->name(), type.name, std::move(out).str()});
   }
   for (const auto& node : mind.nodes()) {
     std::ostringstream out(std::ios::binary);
@@ -325,21 +277,7 @@ Checkpoint capture_checkpoint(const CheckpointHeader& header, const Mind& mind,
     mind.save_runtime_state(out);
     c.runtime = std::move(out).str();
   }
-  // Only the episodes done: the record's station visits are allocated for the whole run.
-  c.train.stations = record.stations;
-  c.train.episodes = record.episodes;
-  c.train.cell_visits = record.cell_visits;
-  c.train.total_steps = record.total_steps;
-  c.train.wall_seconds = record.wall_seconds;
-  c.train.best_weights = record.best_weights;
-  c.train.best_reward_per_step = record.best_reward_per_step;
-  c.train.recorded_episodes = record.recorded_episodes;
-  c.train.recorded_values = record.recorded_values;
-  const std::size_t used = record.episodes.size() * record.stations;
-  if (record.station_visits.size() < used)
-    throw std::logic_error("the training record's station visits are shorter than its episodes");
-  c.train.station_visits.assign(record.station_visits.begin(),
-                                record.station_visits.begin() + static_cast<std::ptrdiff_t>(used));
+  c.protocol_state = std::move(protocol_state);
   return c;
 }
 
@@ -384,11 +322,9 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path) {
     c.memories = get_states<MemoryState>(p);
     c.codelets = get_states<CodeletState>(p);
     c.runtime = get_string(p);
-    c.train = get_record(p);
+    c.protocol_state = get_string(p);
     if (p.peek() != std::char_traits<char>::eof())
-      throw std::runtime_error("bytes left over after the record");
-    if (static_cast<std::int64_t>(c.train.episodes.size()) != c.header.episodes_done)
-      throw std::runtime_error("the record does not hold episodes_done episodes");
+      throw std::runtime_error("bytes left over after the protocol's state");
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -403,14 +339,16 @@ void restore_mind(const Checkpoint& c, const std::string& path, Mind& mind) {
   std::size_t restored = 0;
   try {
     for (Memory* m : all_objects(mind)) {
-      auto codec = codecs().find(m->type().index);
-      if (codec == codecs().end()) continue;
+      const TypeInfo& type = m->type();
+      if (!type.checkpointable())
+        bad_file(path, "memory '" + m->name() + "' is of type '" + type.name +
+                           "', which has no checkpoint codec");
       auto it = saved.find(m->name());
       if (it == saved.end() || it->second->type != m->type().name)
         bad_file(path, "the checkpoint has no value of type " + m->type().name + " for memory '" +
                            m->name() + "' (another architecture?)");
       std::istringstream in(it->second->bytes, std::ios::binary);
-      codec->second.load(in, *m);
+      type.load(in, *m);
       if (in.peek() != std::char_traits<char>::eof())
         bad_file(path, "the value of memory '" + m->name() + "' does not match its type");
       ++restored;

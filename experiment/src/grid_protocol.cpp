@@ -54,6 +54,13 @@ void GridProtocol::check_finite(std::int64_t episode) const {
     diverged(phase_, episode, "the episode's summed drive", drive_sum_, kWorldCause);
 }
 
+namespace {
+// The measures of an episode, in the order of EpisodeStats::values (train, then test):
+// the manifest's train_measures and test_measures (settings.cpp).
+enum TrainMeasure { kDiscounted, kWant, kLike, kEpsilon, kTrainMeasures };
+enum TestMeasure { kMeanDrive, kFinalEnergy, kTestMeasures };
+}  // namespace
+
 GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindings bindings,
                            ProtocolSettings settings)
     : mind_(mind), world_(world), b_(bindings), s_(settings) {}
@@ -137,6 +144,7 @@ void GridProtocol::begin_phase() {
     ctx.exploring = true;
     ctx.episodes_planned = s_.episodes;
     if (recorder_) recorder_->begin_train(s_.episodes);
+    last_.values.assign(kTrainMeasures, 0.0);
   } else {
     test_ = TestRecord{};
     test_.tests.reserve(static_cast<std::size_t>(s_.test_episodes));  // no growth per episode
@@ -145,7 +153,9 @@ void GridProtocol::begin_phase() {
     ctx.episodes_planned = s_.test_episodes;
     if (trace_) trace_->write("test,step,x,y,action,energy,drive,reward\n");
     if (recorder_) recorder_->begin_test();
+    last_.values.assign(kTestMeasures, 0.0);
   }
+  last_.measures = &episode_measures(phase_);
   phase_started_ = true;
 }
 
@@ -224,7 +234,6 @@ void GridProtocol::flush_trace() {
 void GridProtocol::end_episode() {
   const grid::GridState& state = b_.world->value;
   in_episode_ = false;
-  last_ = EpisodeStats{};
   last_.phase = phase_;
   last_.steps = t_;
   last_.died = state.dead;
@@ -246,10 +255,10 @@ void GridProtocol::end_episode() {
     train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
     if (recorder_) recorder_->end_train_episode(last_.episode);
     last_.reward = row_.reward;
-    last_.discounted_reward = row_.discounted_reward;
-    last_.reward_want = row_.reward_want;
-    last_.reward_like = row_.reward_like;
-    last_.epsilon = row_.epsilon;
+    last_.values[kDiscounted] = row_.discounted_reward;
+    last_.values[kWant] = row_.reward_want;
+    last_.values[kLike] = row_.reward_like;
+    last_.values[kEpsilon] = row_.epsilon;
   } else {
     test_row_.steps = t_;
     test_row_.mean_drive = t_ > 0 ? drive_sum_ / static_cast<double>(t_) : 0.0;
@@ -257,8 +266,8 @@ void GridProtocol::end_episode() {
     mind_.end_episode();
     last_.episode = test_row_.test;
     last_.reward = row_.reward;
-    last_.mean_drive = test_row_.mean_drive;
-    last_.final_energy = test_row_.final_energy;
+    last_.values[kMeanDrive] = test_row_.mean_drive;
+    last_.values[kFinalEnergy] = test_row_.final_energy;
     test_.tests.push_back(std::move(test_row_));
   }
   if (observers_ != nullptr)

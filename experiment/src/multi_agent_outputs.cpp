@@ -7,6 +7,7 @@
 
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/folder_run.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_job.hpp"
@@ -63,6 +64,11 @@ void write_multi_agent_outputs(const std::string& dir, const std::string& /*name
     grid::write_weights((d / "weights_best.csv").string(), a.train.best_weights);
   }
   write_interactions((out / "interactions.csv").string(), p);
+}
+
+RunSummary MultiAgentProtocol::run_folder(FolderRun& run) {
+  if (!run.request.out_dir.empty()) run.guard.hold(run.request.out_dir);
+  return run_multi_agent_folder(run.request, run.experiment, *this, run.stop);
 }
 
 RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp, MultiAgentProtocol& p,

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/test_starts.hpp"
@@ -57,8 +58,21 @@ const ProtocolManifest& multi_agent_manifest() {
   return m;
 }
 
+std::int64_t MultiAgentProtocol::train_steps() const {
+  std::int64_t steps = 0;
+  for (const Agent& a : agents_) steps += a.train.total_steps;
+  return steps;
+}
+
+RunEstimate MultiAgentProtocol::estimate(bool /*training*/, std::int64_t /*every*/) const {
+  throw InputError(Diagnostic{experiment_->locate("run.protocol"),
+                              "protocol 'multi_agent' runs with `mindgraph run` only in this "
+                              "version (no sweep, evaluate or run estimate)",
+                              "mindgraph run FILE [--seed N], once per seed", {}});
+}
+
 MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const RunConfig& config)
-    : s_(settings_from(config)) {
+    : experiment_(&experiment), s_(settings_from(config)) {
   Diagnostics d;
   MultiAgentSpec spec = read_multi_agent_spec(experiment, d);
   d.throw_if_any();
@@ -344,8 +358,9 @@ bool MultiAgentProtocol::cycle() {
 void MultiAgentProtocol::end_episode() {
   in_episode_ = false;
   const bool train = phase_ == Phase::Train;
-  last_ = EpisodeStats{};
   last_.phase = phase_;
+  last_.reward = 0;
+  last_.died = false;
   last_.episode = episode_;
   last_.steps = t_;
   for (Agent& a : agents_) {

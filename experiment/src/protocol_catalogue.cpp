@@ -59,6 +59,9 @@ std::string protocol_catalogue_text(const std::string& name) {
     for (const RoleSpec& r : m.roles)
       os << "    role " << r.name << ": " << r.type_name() << (r.required ? "" : " (optional)")
          << "  -- " << r.doc << "\n";
+    for (const Phase phase : {Phase::Train, Phase::Test})
+      for (const EpisodeMeasure& e : m.measures(phase))
+        os << "    measure (" << phase_name(phase) << ") " << e.name << "  -- " << e.doc << "\n";
   }
   return os.str();
 }
@@ -89,6 +92,12 @@ std::string protocol_catalogue_json(const std::string& name) {
     for (const RoleSpec& r : m.roles)
       j["roles"].push_back(
           {{"name", r.name}, {"type", r.type_name()}, {"required", r.required}, {"doc", r.doc}});
+    j["measures"] = nlohmann::ordered_json::object();
+    for (const Phase phase : {Phase::Train, Phase::Test}) {
+      auto& list = j["measures"][phase_name(phase)] = nlohmann::ordered_json::array();
+      for (const EpisodeMeasure& e : m.measures(phase))
+        list.push_back({{"name", e.name}, {"doc", e.doc}});
+    }
     all.push_back(j);
   }
   return all.dump(2) + "\n";
@@ -121,6 +130,14 @@ std::string protocol_catalogue_markdown() {
     for (const RoleSpec& r : m.roles)
       os << "| `" << r.name << "` | " << r.type_name() << " | " << (r.required ? "yes" : "no")
          << " | " << cell(r.doc) << " |\n";
+    if (!m.train_measures.empty() || !m.test_measures.empty()) {
+      os << "\nWhat each episode reports besides its steps, summed reward and death (Python's "
+            "`on_episode` stats, the live page's last episode):\n\n"
+         << "| phase | measure | meaning |\n|---|---|---|\n";
+      for (const Phase phase : {Phase::Train, Phase::Test})
+        for (const EpisodeMeasure& e : m.measures(phase))
+          os << "| " << phase_name(phase) << " | `" << e.name << "` | " << cell(e.doc) << " |\n";
+    }
   }
   return os.str();
 }

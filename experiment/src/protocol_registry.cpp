@@ -1,4 +1,5 @@
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "mindgraph/experiment/protocol.hpp"
@@ -12,6 +13,25 @@ const char* phase_name(Phase p) {
     case Phase::Done: return "done";
   }
   return "?";
+}
+
+std::optional<double> EpisodeStats::measure(std::string_view name) const {
+  if (measures == nullptr) return std::nullopt;
+  for (std::size_t i = 0; i < measures->size() && i < values.size(); ++i)
+    if ((*measures)[i].name == name) return values[i];
+  return std::nullopt;
+}
+
+nlohmann::ordered_json Protocol::describe_world() const { return nullptr; }
+
+const std::vector<EpisodeMeasure>& ProtocolManifest::measures(Phase phase) const {
+  static const std::vector<EpisodeMeasure> none;
+  switch (phase) {
+    case Phase::Train: return train_measures;
+    case Phase::Test: return test_measures;
+    case Phase::Done: return none;
+  }
+  return none;
 }
 
 const ParamSpec* ProtocolManifest::key(std::string_view n) const {

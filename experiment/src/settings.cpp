@@ -52,6 +52,14 @@ const ProtocolManifest& grid_episodic_manifest() {
         .add_role<Matrix>("weights",
                           "the learner's weights (weights_last.csv, weights_best.csv; "
                           "evaluate loads them here); its writer's gamma discounts the reward");
+    // In the order of grid_protocol.cpp's TrainMeasure and TestMeasure.
+    p.train_measures = {
+        {"discounted_reward", "the sum of gamma^t r_t over the episode (the learner's gamma)"},
+        {"reward_want", "the drive-reduction part of the reward, summed (M1: the reward)"},
+        {"reward_like", "M2: the liking part of the reward, summed (0 when unbound)"},
+        {"epsilon", "the exploration rate at the episode's start"}};
+    p.test_measures = {{"mean_drive", "the drive averaged over the test's steps"},
+                       {"final_energy", "need 0's level at the test's end"}};
     return p;
   }();
   return m;

@@ -16,11 +16,7 @@ namespace {
 // YAML conversions for the built-in types: initial values in architecture files.
 template <class T>
 void add_scalar(TypeRegistry& registry, const char* name) {
-  TypeInfo info{name, std::type_index(typeid(T)), {}, {}, {}};
-  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
-    return std::unique_ptr<Memory>(new MemoryOf<T>(std::move(memory_name), id,
-                                                   TypeRegistry::global().get<T>(), clock));
-  };
+  TypeInfo info = type_info_of<T>(name);
   info.from_yaml = [](Memory& m, const YAML::Node& node) {
     m.mutable_ref<T>() = node.as<T>();
     m.touch();
@@ -29,12 +25,37 @@ void add_scalar(TypeRegistry& registry, const char* name) {
   registry.add_info(std::move(info));
 }
 
-void add_vector(TypeRegistry& registry) {
-  TypeInfo info{"vector", std::type_index(typeid(Vector)), {}, {}, {}};
-  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
-    return std::unique_ptr<Memory>(new MemoryOf<Vector>(
-        std::move(memory_name), id, TypeRegistry::global().get<Vector>(), clock));
+// A checkpoint holds a vector or a matrix as state_io::put_dense writes it, read back into
+// the memory's own storage (resized: a memory's shape is set by the codelets at build).
+template <class T>
+void add_dense_codec(TypeInfo& info) {
+  info.save = [](std::ostream& out, const Memory& m) {
+    state_io::put_dense(out, static_cast<const MemoryOf<T>&>(m).value);
   };
+  info.load = [](std::istream& in, Memory& m) {
+    state_io::get_dense_resized(in, static_cast<MemoryOf<T>&>(m).value);
+  };
+}
+
+void add_string(TypeRegistry& registry) {
+  TypeInfo info = type_info_of<std::string>("string");
+  info.from_yaml = [](Memory& m, const YAML::Node& node) {
+    m.mutable_ref<std::string>() = node.as<std::string>();
+    m.touch();
+  };
+  info.to_yaml = [](const Memory& m) { return YAML::Node(m.get<std::string>()); };
+  info.save = [](std::ostream& out, const Memory& m) {
+    state_io::put_string(out, static_cast<const MemoryOf<std::string>&>(m).value);
+  };
+  info.load = [](std::istream& in, Memory& m) {
+    static_cast<MemoryOf<std::string>&>(m).value = state_io::get_string(in);
+  };
+  registry.add_info(std::move(info));
+}
+
+void add_vector(TypeRegistry& registry) {
+  TypeInfo info = type_info_of<Vector>("vector");
+  add_dense_codec<Vector>(info);
   info.from_yaml = [](Memory& m, const YAML::Node& node) {
     const auto values = node.as<std::vector<double>>();
     m.mutable_ref<Vector>() = Eigen::Map<const Vector>(values.data(), values.size());
@@ -48,11 +69,8 @@ void add_vector(TypeRegistry& registry) {
 }
 
 void add_matrix(TypeRegistry& registry) {
-  TypeInfo info{"matrix", std::type_index(typeid(Matrix)), {}, {}, {}};
-  info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
-    return std::unique_ptr<Memory>(new MemoryOf<Matrix>(
-        std::move(memory_name), id, TypeRegistry::global().get<Matrix>(), clock));
-  };
+  TypeInfo info = type_info_of<Matrix>("matrix");
+  add_dense_codec<Matrix>(info);
   info.from_yaml = [](Memory& m, const YAML::Node& node) {
     const auto rows = node.as<std::vector<std::vector<double>>>();
     Matrix& out = m.mutable_ref<Matrix>();
@@ -97,7 +115,7 @@ TypeRegistry& TypeRegistry::global() {
     add_scalar<bool>(*r, "bool");
     add_scalar<std::int64_t>(*r, "int");
     add_scalar<double>(*r, "double");
-    add_scalar<std::string>(*r, "string");
+    add_string(*r);
     add_vector(*r);
     add_matrix(*r);
     return r;

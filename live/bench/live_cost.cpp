@@ -38,8 +38,7 @@ double steps_per_second(ex::Experiment& e) {
   const auto t0 = std::chrono::steady_clock::now();
   e.run_phase();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto& p = dynamic_cast<const ex::GridProtocol&>(e.protocol());
-  return static_cast<double>(p.train_record().total_steps) / s;
+  return static_cast<double>(e.protocol().train_steps()) / s;
 }
 
 /// A WebSocket client reading frames until `stop`; counts them.

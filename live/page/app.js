@@ -220,8 +220,9 @@
       $("mode").textContent = mode === "live" ? "live" : "view of a finished run";
       document.title = "mindgraph " + mode + ": " + arch.name;
       if (arch.world) {
-        world = new MG.World($("world"), arch.world);
-        $("needs").textContent = arch.world.needs.map((n) => n.name).join(", ");
+        // The grid is drawn as a map; any other world (protocol episodic) shows its needs.
+        if (arch.world.stations) world = new MG.World($("world"), arch.world);
+        $("needs").textContent = (arch.world.needs || []).map((n) => n.name).join(", ");
       }
       if (arch.codelets && arch.codelets.length) graph = new MG.Graph($("graph"), arch);
       else if (arch.error) $("graph").textContent = arch.error;

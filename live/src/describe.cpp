@@ -4,8 +4,6 @@
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/experiment.hpp"
-#include "mindgraph/experiment/grid_protocol.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/memory.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/schedule.hpp"
@@ -55,7 +53,7 @@ const char* kind_name(ValueSlot::Kind k) {
 }  // namespace
 
 nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
-                                const grid::GridWorldConfig* world,
+                                const nlohmann::ordered_json& world,
                                 const std::vector<std::string>& recorded,
                                 const std::map<std::string, std::string>& bindings) {
   using json = nlohmann::ordered_json;
@@ -156,46 +154,17 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
   }
   j["edges"] = std::move(edges);
 
-  if (world != nullptr) {
-    json w;
-    w["width"] = world->width;
-    w["height"] = world->height;
-    json needs = json::array();
-    for (const auto& n : world->needs)
-      needs.push_back(
-          {{"name", n.name}, {"max", n.max}, {"min", n.min}, {"homeostasis", n.homeostasis}});
-    w["needs"] = std::move(needs);
-    json stations = json::array();
-    for (const auto& s : world->stations) {
-      json closed = json::array();  // grid::is_open's windows, for a replay of a trace
-      for (const auto& c : s.closed)
-        closed.push_back({{"from", c.from}, {"to", c.to}, {"period", c.period}});
-      stations.push_back({{"name", s.name},
-                          {"x0", s.x0},
-                          {"y0", s.y0},
-                          {"width", s.width},
-                          {"height", s.height},
-                          {"need", s.need},
-                          {"pleasure", s.pleasure},
-                          {"recharge", s.recharge},
-                          {"closed", std::move(closed)}});
-    }
-    w["stations"] = std::move(stations);
-    j["world"] = std::move(w);
-  } else {
-    j["world"] = nullptr;
-  }
+  j["world"] = world;
   j["recorded"] = recorded;
   j["bindings"] = bindings;
   return j;
 }
 
 nlohmann::ordered_json describe(const experiment::Experiment& exp) {
-  const auto* grid = dynamic_cast<const experiment::GridProtocol*>(&exp.protocol());
   std::map<std::string, std::string> bound;  // role -> memory
   for (const auto& [role, memory] : exp.run_config().bindings)
     if (memory != nullptr) bound[role] = memory->name();
-  return describe(exp.architecture(), exp.mind(), grid ? &grid->world() : nullptr,
+  return describe(exp.architecture(), exp.mind(), exp.protocol().describe_world(),
                   exp.recorder().test_columns(), bound);
 }
 

@@ -5,7 +5,6 @@
 #include <thread>
 
 #include "mindgraph/experiment/experiment.hpp"
-#include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/memory.hpp"
 #include "mindgraph/mind.hpp"
 
@@ -36,17 +35,20 @@ void LiveSession::attach(experiment::Experiment* exp) {
       detached_ = true;
     }
     exp_ = nullptr;
-    grid_ = nullptr;
     mind_ = nullptr;
-    world_ = nullptr;
-    world_config_ = nullptr;
     return;
   }
   exp_ = exp;
   mind_ = &exp->mind();
-  grid_ = dynamic_cast<experiment::GridProtocol*>(&exp->protocol());
   architecture_ = describe(*exp).dump();
   slots_ = value_layout(*mind_);
+  slot_names_.clear();
+  for (const ValueSlot& s : slots_) slot_names_.push_back(s.memory->name());
+  for (const experiment::Phase p : {experiment::Phase::Train, experiment::Phase::Test}) {
+    auto& names = measure_names_[static_cast<std::size_t>(p)];
+    names.clear();
+    for (const auto& m : exp->protocol().episode_measures(p)) names.push_back(m.name);
+  }
   codelet_names_.clear();
   for (const auto& n : mind_->nodes()) codelet_names_.push_back(n.codelet->name());
 
@@ -55,16 +57,15 @@ void LiveSession::attach(experiment::Experiment* exp) {
   back_.values.assign(values, 0.0);
   back_.runs.assign(mind_->nodes().size(), 0);
   back_.activation.assign(mind_->nodes().size(), 0.0);
-  if (grid_ != nullptr) {
-    world_config_ = &grid_->world();
-    world_ = &grid_->bindings().world->value;
-    back_.has_world = true;
-    back_.open.assign(world_config_->stations.size(), 1);
-    back_.visits.assign(static_cast<std::size_t>(world_config_->width * world_config_->height), 0);
-  }
+  back_.world = WorldCopy(exp->protocol().make_world_snapshot());
+  // Room for any phase's measures: copying an episode's values then never allocates.
+  constexpr std::size_t kMeasureRoom = 16;
+  back_.last_episode.values.reserve(kMeasureRoom);
+  last_episode_.values.reserve(kMeasureRoom);
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     front_ = back_;  // same sizes from now on: later copies do not allocate
+    front_.last_episode.values.reserve(kMeasureRoom);
     detached_ = false;
   }
   exp->on_cycle([this](const Mind&) { on_cycle(); });
@@ -194,14 +195,7 @@ void LiveSession::capture(bool holding) {
     f.runs[i] = nodes[i].codelet->run_count();
     f.activation[i] = nodes[i].codelet->activation();
   }
-  if (world_ != nullptr) {
-    f.world = *world_;
-    for (std::size_t s = 0; s < world_config_->stations.size(); ++s)
-      f.open[s] = grid::is_open(world_config_->stations[s], f.world.step) ? 1 : 0;
-    const auto& visits = grid_->train_record().cell_visits;
-    if (f.phase == experiment::Phase::Train && visits.size() == f.visits.size())
-      std::copy(visits.begin(), visits.end(), f.visits.begin());
-  }
+  if (f.world) f.world.get()->capture(f.phase);
   f.episodes_ended = episodes_ended_;
   f.last_episode = last_episode_;
 }
@@ -351,14 +345,17 @@ nlohmann::json LiveSession::frame_json(const Frame& f) const {
   j["speed"] = f.speed;
   j["cycles_per_second"] = f.cycles_per_second;
   json memories = json::object();
-  for (const ValueSlot& s : slots_) {
+  // Only the slots' offsets, sizes, kinds and the names copied at attach(): the memories
+  // themselves may be gone (the run ended).
+  for (std::size_t i = 0; i < slots_.size() && i < slot_names_.size(); ++i) {
+    const ValueSlot& s = slots_[i];
     if (s.offset + s.size > f.values.size()) break;
     if (s.kind == ValueSlot::Kind::Vector)
-      memories[s.memory->name()] =
+      memories[slot_names_[i]] =
           std::vector<double>(f.values.begin() + static_cast<std::ptrdiff_t>(s.offset),
                               f.values.begin() + static_cast<std::ptrdiff_t>(s.offset + s.size));
     else
-      memories[s.memory->name()] = f.values[s.offset];
+      memories[slot_names_[i]] = f.values[s.offset];
   }
   j["memories"] = std::move(memories);
   json codelets = json::array();
@@ -366,34 +363,29 @@ nlohmann::json LiveSession::frame_json(const Frame& f) const {
     codelets.push_back(
         {{"name", codelet_names_[i]}, {"runs", f.runs[i]}, {"activation", f.activation[i]}});
   j["codelets"] = std::move(codelets);
-  if (f.has_world) {
-    const grid::GridState& w = f.world;
-    std::vector<double> needs(w.level.begin(), w.level.begin() + w.need_count);
-    j["world"] = {{"x", w.x},
-                  {"y", w.y},
-                  {"energy", w.energy()},
-                  {"needs", needs},
-                  {"station", w.station},
-                  {"dead", w.dead},
-                  {"step", w.step},
-                  {"last_action", w.last_action},
-                  {"open", std::vector<bool>(f.open.begin(), f.open.end())}};
-    j["visits"] = f.phase == experiment::Phase::Train ? json(f.visits) : json(nullptr);
+  if (f.world) {
+    f.world.get()->to_json(j);
   } else {
     j["world"] = nullptr;
     j["visits"] = nullptr;
   }
   j["episodes_ended"] = f.episodes_ended;
   const auto& e = f.last_episode;
-  j["last_episode"] = f.episodes_ended == 0 ? json(nullptr)
-                                            : json{{"phase", experiment::phase_name(e.phase)},
-                                                   {"episode", e.episode},
-                                                   {"steps", e.steps},
-                                                   {"reward", e.reward},
-                                                   {"epsilon", e.epsilon},
-                                                   {"mean_drive", e.mean_drive},
-                                                   {"final_energy", e.final_energy},
-                                                   {"died", e.died}};
+  if (f.episodes_ended == 0) {
+    j["last_episode"] = nullptr;
+  } else {
+    json last = {{"phase", experiment::phase_name(e.phase)},
+                 {"episode", e.episode},
+                 {"steps", e.steps},
+                 {"reward", e.reward},
+                 {"died", e.died}};
+    // The protocol's own measures (names copied at attach(): the protocol may be gone).
+    const auto phase = static_cast<std::size_t>(e.phase);
+    if (phase < measure_names_.size())
+      for (std::size_t i = 0; i < measure_names_[phase].size() && i < e.values.size(); ++i)
+        last[measure_names_[phase][i]] = e.values[i];
+    j["last_episode"] = std::move(last);
+  }
   return j;
 }
 

@@ -29,13 +29,11 @@ py::dict stats_dict(const experiment::EpisodeStats& s) {
   d["episode"] = s.episode;
   d["steps"] = s.steps;
   d["reward"] = s.reward;
-  d["discounted_reward"] = s.discounted_reward;
-  d["reward_want"] = s.reward_want;
-  d["reward_like"] = s.reward_like;
-  d["epsilon"] = s.epsilon;
-  d["mean_drive"] = s.mean_drive;
-  d["final_energy"] = s.final_energy;
   d["died"] = s.died;
+  // The protocol's own measures, by the names it declares (Protocol::episode_measures).
+  if (s.measures != nullptr)
+    for (std::size_t i = 0; i < s.measures->size() && i < s.values.size(); ++i)
+      d[py::str((*s.measures)[i].name)] = s.values[i];
   return d;
 }
 

@@ -3,7 +3,8 @@
 # this file adds the tests that need more than one program:
 #  - extensions.plugin_example: installs this build into a temporary prefix, copies
 #    examples/plugin_codelet/ to a clean folder and runs its build_and_test.sh against the
-#    installed mindgraph (find_package(mindgraph)).
+#    installed mindgraph (find_package(mindgraph)); extensions.world_plugin_example the same
+#    for examples/plugin_world.
 #  - extensions.tutorial.<name>: extracts the ```sh tutorial blocks of docs/tutorials/<name>.md
 #    and runs them in a clean copy of the source tree (run_tutorial.sh).
 find_program(MINDGRAPH_BASH bash)
@@ -29,6 +30,13 @@ add_test(NAME extensions.plugin_example
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${MINDGRAPH_PLUGIN_EXAMPLE_ARGS})
 set_tests_properties(extensions.plugin_example PROPERTIES
   TIMEOUT 900 LABELS "extensions;install")
+# The world plugin (examples/plugin_world): a world from outside the tree through run,
+# --record, --resume, sweep and report.
+add_test(NAME extensions.world_plugin_example
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${MINDGRAPH_PLUGIN_EXAMPLE_ARGS})
+set_tests_properties(extensions.world_plugin_example PROPERTIES
+  TIMEOUT 900 LABELS "extensions;install" ENVIRONMENT "EXAMPLE=plugin_world")
 
 file(GLOB MINDGRAPH_TUTORIALS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/tutorials/*.md)
 foreach(tutorial ${MINDGRAPH_TUTORIALS})

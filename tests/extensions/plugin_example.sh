@@ -1,5 +1,6 @@
 #!/bin/sh
-# CTest extensions.plugin_example: the out-of-tree plugin example (examples/plugin_codelet)
+# CTest extensions.plugin_example (and .world_plugin_example): an out-of-tree plugin example
+# (examples/plugin_codelet, or examples/$EXAMPLE: plugin_world)
 # against an installed copy of this build, from a clean copy of its folder, built into a
 # separate build folder; then checks that the build wrote nothing into the source folder.
 # Same pattern as tests/install/check_find_package.sh (shared part:
@@ -12,7 +13,8 @@ source=$2
 shift 2
 
 . "$(dirname "$0")/../install/install_prefix.sh"
-install_prefix "$build" plugin-example
+example=${EXAMPLE:-plugin_codelet}
+install_prefix "$build" "$example"
 
 echo "== the installed plugin folder exists (the search path's last entry)"
 test -d "$tmp/prefix/lib/mindgraph/plugins" || test -d "$tmp/prefix/lib64/mindgraph/plugins" || {
@@ -20,19 +22,19 @@ test -d "$tmp/prefix/lib/mindgraph/plugins" || test -d "$tmp/prefix/lib64/mindgr
   exit 1
 }
 
-echo "== copy examples/plugin_codelet (without any build/ folder) to $tmp/plugin_codelet"
-mkdir -p "$tmp/plugin_codelet"
-tar -C "$source/examples/plugin_codelet" --exclude=./build -cf - . |
-  tar -C "$tmp/plugin_codelet" -xf -
+echo "== copy examples/$example (without any build/ folder) to $tmp/$example"
+mkdir -p "$tmp/$example"
+tar -C "$source/examples/$example" --exclude=./build -cf - . |
+  tar -C "$tmp/$example" -xf -
 # Older than everything the build could write: any file or folder newer than this in the
 # source copy afterwards was written there by the build.
 touch "$tmp/before-build"
 sleep 1
 
-echo "== BUILD_DIR=$tmp/build build_and_test.sh $tmp/prefix"
-BUILD_DIR="$tmp/build" "$tmp/plugin_codelet/build_and_test.sh" "$tmp/prefix" "$@"
+echo "== BUILD_DIR=$tmp/build $example/build_and_test.sh $tmp/prefix"
+BUILD_DIR="$tmp/build" "$tmp/$example/build_and_test.sh" "$tmp/prefix" "$@"
 
-written=$(find "$tmp/plugin_codelet" -newer "$tmp/before-build")
+written=$(find "$tmp/$example" -newer "$tmp/before-build")
 if [ -n "$written" ]; then
   echo "the build wrote into the example's source folder:" >&2
   echo "$written" >&2

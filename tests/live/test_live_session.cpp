@@ -57,9 +57,13 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
   session.attach(&exp);
   const live::Frame first = session.latest();
   CHECK(first.seq == 1);
-  CHECK(first.has_world);
-  CHECK(first.open.size() == 4);
-  CHECK(first.visits.size() == 400);
+  REQUIRE(first.world);  // the grid protocol's snapshot
+  {
+    nlohmann::json j;
+    first.world.get()->to_json(j);
+    CHECK(j["world"]["open"].size() == 4);
+    CHECK(j["visits"].size() == 400);
+  }
   { Runner runner(exp); }
   session.attach(nullptr);
   const live::Frame last = session.latest();

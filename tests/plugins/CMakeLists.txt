@@ -17,6 +17,11 @@ mindgraph_add_test_plugin(mindgraph_test_types types_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_static static_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_throwing throwing_plugin.cpp)
 mindgraph_add_test_plugin(mindgraph_test_plugin_old_abi old_abi_plugin.cpp)
+# The example world plugin (examples/plugin_world), built from the same source: the
+# episodic protocol's tests (tests/worlds) run it in-tree.
+mindgraph_add_test_plugin(mindgraph_test_corridor
+  ${PROJECT_SOURCE_DIR}/examples/plugin_world/src/corridor.cpp)
+set_target_properties(mindgraph_test_corridor PROPERTIES OUTPUT_NAME corridor)
 # Its test protocol registers with the experiment library the program has loaded.
 target_link_libraries(mindgraph_test_types PRIVATE mindgraph::experiment)
 
@@ -28,6 +33,7 @@ target_compile_definitions(mindgraph_tests PRIVATE
   MINDGRAPH_TEST_PLUGIN_STATIC="$<TARGET_FILE:mindgraph_test_plugin_static>"
   MINDGRAPH_TEST_PLUGIN_THROWING="$<TARGET_FILE:mindgraph_test_plugin_throwing>"
   MINDGRAPH_TEST_PLUGIN_OLD_ABI="$<TARGET_FILE:mindgraph_test_plugin_old_abi>"
+  MINDGRAPH_TEST_PLUGIN_CORRIDOR="$<TARGET_FILE:mindgraph_test_corridor>"
   MINDGRAPH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # The CLI tests run the built program.
 if(TARGET mindgraph)

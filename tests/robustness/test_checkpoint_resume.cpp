@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <sstream>
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/percepts.hpp"
@@ -79,7 +80,11 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
   experiment::TrainHooks hooks;
   hooks.checkpoint_every = 25;
   hooks.checkpoint = [&](const experiment::TrainRecord& r) {
-    taken.push_back(experiment::capture_checkpoint({}, *a.mind, r));
+    experiment::CheckpointHeader header;
+    header.episodes_done = static_cast<std::int64_t>(r.episodes.size());
+    std::ostringstream state(std::ios::binary);
+    experiment::write_train_record(state, r);
+    taken.push_back(experiment::capture_checkpoint(header, *a.mind, std::move(state).str()));
   };
   experiment::GridProtocol run_a(*a.mind, *a.world, a.bindings);
   const auto rec_a = run_a.train(s, {}, hooks);
@@ -88,11 +93,11 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
   const auto test_a = run_a.test(s);
   // At the start, at 25, 50, 75, 100, and at the end.
   REQUIRE(taken.size() == 6);
-  REQUIRE(taken.front().train.episodes.empty());
-  REQUIRE(taken.back().train.episodes.size() == 120);
+  REQUIRE(taken.front().header.episodes_done == 0);
+  REQUIRE(taken.back().header.episodes_done == 120);
 
   for (const std::size_t k : resume_at) {
-    INFO("resumed from the checkpoint after " << taken[k].train.episodes.size() << " episodes");
+    INFO("resumed from the checkpoint after " << taken[k].header.episodes_done << " episodes");
     const auto dir = scratch_dir("checkpoint_bits");
     const auto path = (dir / "checkpoint.bin").string();
     experiment::write_checkpoint(path, taken[k]);
@@ -101,8 +106,10 @@ void check_resume_is_exact(const std::string& file, const std::vector<std::size_
     Built b = build(file, s.seed);
     experiment::restore_mind(*loaded, path, *b.mind);
     experiment::GridProtocol run_b(*b.mind, *b.world, b.bindings);
+    experiment::TrainRecord record = experiment::decode_train_record(*loaded, path);
+    REQUIRE(static_cast<std::int64_t>(record.episodes.size()) == loaded->header.episodes_done);
     experiment::TrainHooks resume;
-    resume.resume_from = &loaded->train;
+    resume.resume_from = &record;
     const auto rec_b = run_b.train(s, {}, resume);
     require_same_record(rec_a, rec_b);
     REQUIRE(a.bindings.weights->value == b.bindings.weights->value);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "mindgraph/random.hpp"
+#include "mindgraph/state_io.hpp"
 #include "mindgraph/value_type.hpp"
 
 namespace mindgraph {
@@ -268,14 +269,24 @@ T& Memory::mutable_ref() {
   return static_cast<MemoryOf<T>*>(this)->value;
 }
 
-/// The registry entry of memory type T under `name` (no YAML conversions).
+/// The registry entry of memory type T under `name` (no YAML conversions). A trivially
+/// copyable T is checkpointed byte for byte (state_io::put); any other T has no checkpoint
+/// codec until the registering code gives one (TypeInfo::save/load).
 template <class T>
 TypeInfo type_info_of(std::string name) {
-  TypeInfo info{std::move(name), std::type_index(typeid(T)), {}, {}, {}};
+  TypeInfo info{std::move(name), std::type_index(typeid(T)), {}, {}, {}, {}, {}};
   info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
     const TypeInfo& self = TypeRegistry::global().get<T>();
     return std::unique_ptr<Memory>(new MemoryOf<T>(std::move(memory_name), id, self, clock));
   };
+  if constexpr (std::is_trivially_copyable_v<T>) {
+    info.save = [](std::ostream& out, const Memory& m) {
+      state_io::put(out, static_cast<const MemoryOf<T>&>(m).value);
+    };
+    info.load = [](std::istream& in, Memory& m) {
+      state_io::get(in, static_cast<MemoryOf<T>&>(m).value);
+    };
+  }
   return info;
 }
 

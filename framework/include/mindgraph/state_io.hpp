@@ -9,6 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 namespace mindgraph::state_io {
@@ -56,6 +57,43 @@ void get_dense(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
   const auto bytes = static_cast<std::streamsize>(sizeof(typename Derived::Scalar) * m.size());
   if (!in.read(reinterpret_cast<char*>(m.data()), bytes))
     throw std::runtime_error("codelet state ends early (an array is cut short)");
+}
+
+/// Anything longer is not state this program wrote (and would not fit in memory).
+inline constexpr std::uint64_t kMaxStateBytes = std::uint64_t{1} << 40;
+
+/// A string: its length, then its bytes.
+inline void put_string(std::ostream& out, std::string_view s) {
+  put<std::uint64_t>(out, s.size());
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+
+inline std::string get_string(std::istream& in) {
+  const auto n = get<std::uint64_t>(in);
+  if (n > kMaxStateBytes) throw std::runtime_error("a string of " + std::to_string(n) + " bytes");
+  std::string s(static_cast<std::size_t>(n), '\0');
+  if (n > 0 && !in.read(s.data(), static_cast<std::streamsize>(n)))
+    throw std::runtime_error("the data ends inside a string");
+  return s;
+}
+
+/// Reads what put_dense wrote into `m`, taking the saved shape (a memory's value, whose
+/// shape the checkpoint restores); a shape beyond kMaxStateBytes is an error.
+template <class Derived>
+void get_dense_resized(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
+  const auto rows = get<std::int64_t>(in);
+  const auto cols = get<std::int64_t>(in);
+  if (rows < 0 || cols < 0 ||
+      (rows > 0 &&
+       static_cast<std::uint64_t>(cols) > kMaxStateBytes / 8 / static_cast<std::uint64_t>(rows)))
+    throw std::runtime_error("an array of " + std::to_string(rows) + " x " +
+                             std::to_string(cols));
+  if (Derived::ColsAtCompileTime == 1 && cols != 1)
+    throw std::runtime_error("a matrix where a vector was expected");
+  m.resize(rows, cols);
+  const auto bytes = static_cast<std::streamsize>(sizeof(typename Derived::Scalar) * m.size());
+  if (m.size() > 0 && !in.read(reinterpret_cast<char*>(m.data()), bytes))
+    throw std::runtime_error("the data ends inside an array");
 }
 
 }  // namespace mindgraph::state_io

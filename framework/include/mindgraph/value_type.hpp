@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,6 +43,14 @@ struct TypeInfo {
   std::function<void(Memory&, const YAML::Node&)> from_yaml;
   /// Optional: the value as YAML (for run.json, traces).
   std::function<YAML::Node(const Memory&)> to_yaml;
+  /// The value's bytes in a checkpoint (docs/robustness.md) and back. Trivially copyable
+  /// types get a byte copy (type_info_of); others give their own, or a checkpoint of a mind
+  /// holding one is refused with an error naming the memory and its type (never skipped).
+  /// `load` reads exactly what `save` wrote and throws std::runtime_error on data that does
+  /// not fit.
+  std::function<void(std::ostream&, const Memory&)> save;
+  std::function<void(std::istream&, Memory&)> load;
+  bool checkpointable() const { return save && load; }
 };
 
 class TypeRegistry {

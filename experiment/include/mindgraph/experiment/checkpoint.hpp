@@ -5,7 +5,8 @@
 //    of a serialisable type (built-ins and the grid types: the weights among them), each
 //    codelet's own state (Codelet::save_state: epsilon_greedy's epsilon, ...) and the
 //    scheduler's bookkeeping (Mind::save_runtime_state: versions, container picks, ...);
-//  - the protocol: the TrainRecord so far (episode rows, visits, best weights, steps);
+//  - the protocol: its own records so far, as its bytes (the grid's TrainRecord: episode
+//    rows, visits, best weights, steps);
 //  - the run's identity: the architecture file, the --set values, the fully resolved
 //    architecture and the protocol settings (seed, episodes, ...), so that resuming with
 //    another architecture or other settings is an error rather than a silently mixed run.
@@ -13,7 +14,7 @@
 // it writes are byte for byte those of the uninterrupted run (except run.json's timings).
 //
 // File: "<run folder>/checkpoint.bin", written atomically (AtomicFile). Layout:
-//   line 1   "mindgraph checkpoint 2\n"
+//   line 1   "mindgraph checkpoint 3\n"
 //   u64      length of the header, then the header: JSON text (readable with `strings`)
 //   u64      length of the payload, then the payload (binary, this machine's layout)
 //   u64      FNV-1a 64 of header and payload: a damaged file is detected, not resumed
@@ -64,19 +65,30 @@ struct Checkpoint {
   std::vector<MemoryState> memories;
   std::vector<CodeletState> codelets;
   std::string runtime;  // Mind::save_runtime_state: versions, stamps, pick state, ...
-  TrainRecord train;
+  /// The protocol's records so far, in its own layout (the grid's: write_train_record).
+  std::string protocol_state;
 };
 
 /// The training record in the checkpoint's binary layout (GridProtocol::save_state).
 void write_train_record(std::ostream& out, const TrainRecord& record);
+/// The same with the recorder's training rows (train_record.csv) in place of the record's.
+void write_train_record(std::ostream& out, const TrainRecord& record,
+                        const std::vector<std::int64_t>& recorded_episodes,
+                        const std::vector<double>& recorded_values);
 /// Reads it back; a damaged record throws std::runtime_error.
 TrainRecord read_train_record(std::istream& in);
+struct Checkpoint;
+/// The grid's training record in a checkpoint's protocol state; a damaged one, or one that
+/// does not hold the header's episodes_done episodes, is an InputError naming `path`.
+TrainRecord decode_train_record(const Checkpoint& checkpoint, const std::string& path);
 
 std::string checkpoint_path(const std::string& out_dir);
 
-/// Captures the mind and the record now (call at an episode boundary).
+/// Captures the mind now, with the protocol's state (call at an episode boundary). Every
+/// memory is saved by its type's codec (TypeInfo::save); a memory of a type without one is
+/// an InputError naming it (a checkpoint never leaves a value out).
 Checkpoint capture_checkpoint(const CheckpointHeader& header, const Mind& mind,
-                              const TrainRecord& record);
+                              std::string protocol_state);
 
 /// Writes atomically: a reader sees the previous checkpoint or this one, never a mix.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);

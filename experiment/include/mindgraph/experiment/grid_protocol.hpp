@@ -25,13 +25,6 @@ namespace mindgraph::experiment {
 
 class AtomicFile;
 
-struct ProtocolSettings {
-  std::int64_t episodes = 25000;
-  std::int64_t max_steps = 5000;
-  std::int64_t test_episodes = 50;
-  std::int64_t test_max_steps = 8000;
-  std::uint64_t seed = 42;
-};
 
 /// The protocol's manifest: its `run:` keys and roles.
 const ProtocolManifest& grid_episodic_manifest();
@@ -142,9 +135,14 @@ class GridProtocol final : public Protocol {
   void set_recorder(Recorder* recorder) override { recorder_ = recorder; }
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
+  const ProtocolSettings& settings() const override { return s_; }
+  std::int64_t train_steps() const override { return train_.total_steps; }
+  RunSummary run_folder(FolderRun& run) override;  // grid_run_folder.cpp
+  RunEstimate estimate(bool training, std::int64_t checkpoint_every) const override;
+  nlohmann::ordered_json describe_world() const override;  // grid_live.cpp
+  std::unique_ptr<WorldSnapshot> make_world_snapshot() const override;
 
   // --- this protocol's own ----------------------------------------------------------------
-  const ProtocolSettings& settings() const { return s_; }
   const Bindings& bindings() const { return b_; }
   const grid::GridWorldConfig& world() const { return world_; }
   const TrainRecord& train_record() const { return train_; }

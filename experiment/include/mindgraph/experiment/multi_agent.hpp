@@ -114,7 +114,13 @@ class MultiAgentProtocol final : public Protocol {
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
 
-  const ProtocolSettings& settings() const { return s_; }
+  const ProtocolSettings& settings() const override { return s_; }
+  /// Agent-cycles of training so far.
+  std::int64_t train_steps() const override;
+  RunSummary run_folder(FolderRun& run) override;  // multi_agent_outputs.cpp
+  /// Refused: a multi-agent run has no estimate (and so no sweep) in this version.
+  RunEstimate estimate(bool training, std::int64_t checkpoint_every) const override;
+
   const std::vector<Agent>& agents() const { return agents_; }
   std::vector<Agent>& agents() { return agents_; }
   const InteractionRules& rules() const { return rules_; }
@@ -136,6 +142,7 @@ class MultiAgentProtocol final : public Protocol {
   /// After agent i's cycle: what it holds now (arrivals, departures, deaths).
   void update_holding(std::size_t i);
 
+  const Architecture* experiment_;  // the Experiment's: outlives the protocol
   std::vector<Agent> agents_;
   InteractionRules rules_;
   ProtocolSettings s_;

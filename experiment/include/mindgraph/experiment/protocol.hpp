@@ -12,10 +12,14 @@
 #include <functional>
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <typeindex>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/manifest.hpp"
@@ -33,6 +37,19 @@ class Mind;
 
 namespace mindgraph::experiment {
 
+/// What every episodic protocol is told by its `run:` keys (and a checkpoint records): the
+/// phases' sizes and the seed.
+struct ProtocolSettings {
+  std::int64_t episodes = 25000;
+  std::int64_t max_steps = 5000;
+  std::int64_t test_episodes = 50;
+  std::int64_t test_max_steps = 8000;
+  std::uint64_t seed = 42;
+};
+
+enum class Phase { Train, Test, Done };
+const char* phase_name(Phase p);
+
 /// A memory the protocol uses, bound in YAML by `run: bindings: {ROLE: MEMORY}` (default:
 /// the memory named as the role).
 struct RoleSpec {
@@ -41,6 +58,16 @@ struct RoleSpec {
   bool required = true;
   std::string doc;
   std::string type_name() const { return TypeRegistry::global().name_of(type); }
+};
+
+/// A quantity a protocol measures over each episode of a phase, besides the steps, the
+/// summed reward and death (which every episodic protocol has): the grid's M2 parts of the
+/// reward, the exploration rate, a test's mean drive. Declared by the protocol
+/// (Protocol::episode_measures), so the layers above (Python's dicts, the live page) show
+/// whatever a protocol measures without knowing it.
+struct EpisodeMeasure {
+  std::string name;
+  std::string doc;
 };
 
 struct ProtocolManifest {
@@ -52,6 +79,11 @@ struct ProtocolManifest {
   /// Whether the protocol runs the mind built from the file itself. multi_agent does not (it
   /// builds one mind per `agents:` entry), so its file may have no codelets.
   bool runs_file_mind = true;
+  /// What an episode of each phase reports besides its steps, reward and death
+  /// (EpisodeStats::values, in this order; Phase::Done has none).
+  std::vector<EpisodeMeasure> train_measures;
+  std::vector<EpisodeMeasure> test_measures;
+  const std::vector<EpisodeMeasure>& measures(Phase phase) const;
 
   const ParamSpec* key(std::string_view name) const;
   const RoleSpec* role(std::string_view name) const;
@@ -90,22 +122,22 @@ struct RunConfig {
   }
 };
 
-enum class Phase { Train, Test, Done };
-const char* phase_name(Phase p);
 
-/// What one finished episode measured. Fields a protocol does not measure stay 0.
+/// What one finished episode measured.
 struct EpisodeStats {
   Phase phase = Phase::Train;
   std::int64_t episode = 0;  // index within its phase
   std::int64_t steps = 0;
-  double reward = 0;             // sum over the episode's steps
-  double discounted_reward = 0;  // sum of gamma^t r_t
-  double reward_want = 0;        // M2's parts (reward_want = reward in M1)
-  double reward_like = 0;
-  double epsilon = 0;            // exploration rate at the episode's start
-  double mean_drive = 0;         // test episodes
-  double final_energy = 0;       // test episodes
+  double reward = 0;  // sum over the episode's steps
   bool died = false;
+  /// The protocol's measures of this phase (Protocol::episode_measures(phase)), and their
+  /// values in the same order. The protocol sizes `values` once per phase and fills it in
+  /// place, so an episode's end does not allocate.
+  const std::vector<EpisodeMeasure>* measures = nullptr;
+  std::vector<double> values;
+
+  /// The value of the named measure; nullopt when the protocol does not measure it.
+  std::optional<double> measure(std::string_view name) const;
 };
 
 /// Who is told what, by the protocol (the Experiment holds the lists). Called on the
@@ -117,6 +149,27 @@ struct Observers {
 };
 
 class Recorder;
+struct FolderRun;
+struct RunSummary;
+struct RunEstimate;
+
+/// What the live page shows of a protocol's world (the grid's agent, needs and stations),
+/// copied into frames that the live server owns: a frame never points into a mind, which
+/// may be gone when the page asks (after the run ended). Made by the protocol, twice (the
+/// frame being filled and the one being read), sized once: capture() and copy_from() do
+/// not allocate.
+class WorldSnapshot {
+ public:
+  virtual ~WorldSnapshot() = default;
+  /// Copies the world's state now (the mind's thread, between two cycles).
+  virtual void capture(Phase phase) = 0;
+  /// Becomes a copy of `other`, a snapshot made by the same protocol.
+  virtual void copy_from(const WorldSnapshot& other) = 0;
+  /// A new copy (allocates: the server's side only).
+  virtual std::unique_ptr<WorldSnapshot> clone() const = 0;
+  /// The frame's world entries (e.g. "world", "visits"), on the server's thread.
+  virtual void to_json(nlohmann::json& frame) const = 0;
+};
 
 /// A protocol bound to one mind: a state machine of phases and episodes that can be
 /// advanced by a cycle, by an episode or by a phase. Everything runs on the caller's thread.
@@ -150,6 +203,29 @@ class Protocol {
   /// The protocol's own records (what a checkpoint must keep to continue the run).
   virtual void save_state(std::ostream& out) const = 0;
   virtual void load_state(std::istream& in) = 0;
+
+  // --- what the layers above ask of any protocol (never by casting to one) --------------
+  /// The phases' sizes and the seed, as resolved from `run:`.
+  virtual const ProtocolSettings& settings() const = 0;
+  /// The measures an episode of `phase` reports (EpisodeStats::measures), in order: the
+  /// manifest's.
+  const std::vector<EpisodeMeasure>& episode_measures(Phase phase) const {
+    return manifest().measures(phase);
+  }
+  /// Cycles of training so far (summed over the minds when several share a world).
+  virtual std::int64_t train_steps() const = 0;
+  /// Runs the whole experiment into a run folder (docs/outputs.md): what `mindgraph run`,
+  /// `evaluate` and a sweep's job write. RunJob has taken the folder's lock and read the
+  /// checkpoint of a resume; the protocol writes its own files.
+  virtual RunSummary run_folder(FolderRun& run) = 0;
+  /// The cost of the whole run before it starts (estimate.hpp; `training` false for
+  /// `evaluate`). Throws InputError when the protocol cannot estimate (sweeps need it).
+  virtual RunEstimate estimate(bool training, std::int64_t checkpoint_every) const = 0;
+  /// The world as the live page and `describe` show it, null when the protocol has none
+  /// to show.
+  virtual nlohmann::ordered_json describe_world() const;
+  /// A snapshot of the world for the live page's frames (nullptr: none).
+  virtual std::unique_ptr<WorldSnapshot> make_world_snapshot() const { return nullptr; }
 };
 
 struct ProtocolType {

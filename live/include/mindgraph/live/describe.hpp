@@ -13,9 +13,6 @@ class Memory;
 class Mind;
 struct Architecture;
 }  // namespace mindgraph
-namespace mindgraph::grid {
-struct GridWorldConfig;
-}
 namespace mindgraph::experiment {
 class Experiment;
 }
@@ -32,9 +29,10 @@ struct ValueSlot {
 /// The memories a frame carries, in the mind's order.
 std::vector<ValueSlot> value_layout(const Mind& mind);
 
-/// The JSON of /api/architecture for a built mind (world: null when none).
+/// The JSON of /api/architecture for a built mind; `world` is the protocol's
+/// (Protocol::describe_world: null when none).
 nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
-                                const grid::GridWorldConfig* world,
+                                const nlohmann::ordered_json& world,
                                 const std::vector<std::string>& recorded,
                                 const std::map<std::string, std::string>& bindings);
 /// The same for an experiment (its protocol's world, bindings and recorder).

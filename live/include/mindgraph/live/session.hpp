@@ -10,6 +10,7 @@
 //    (never waits: when the server is reading, this frame is skipped);
 //  - controls arrive through atomics; pausing blocks the mind's thread between two cycles
 //    on a condition variable (only while paused or slowed down, never when running free).
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -19,7 +20,6 @@
 #include <vector>
 
 #include "mindgraph/experiment/protocol.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/live/describe.hpp"
 #include "mindgraph/live/source.hpp"
 
@@ -30,7 +30,6 @@ class Codelet;
 }  // namespace mindgraph
 namespace mindgraph::experiment {
 class Experiment;
-class GridProtocol;
 }  // namespace mindgraph::experiment
 
 namespace mindgraph::live {
@@ -39,6 +38,34 @@ struct SessionOptions {
   double max_fps = 30;             // frames published per second, at most
   std::int64_t check_every = 256;  // cycles between two clock reads when running free
   bool start_paused = false;
+};
+
+/// A frame's copy of the protocol's world (experiment::WorldSnapshot), copied with the
+/// frame: assigning to a frame that has one copies in place (no allocation).
+class WorldCopy {
+ public:
+  WorldCopy() = default;
+  explicit WorldCopy(std::unique_ptr<experiment::WorldSnapshot> s) : s_(std::move(s)) {}
+  WorldCopy(const WorldCopy& o) : s_(o.s_ ? o.s_->clone() : nullptr) {}
+  WorldCopy& operator=(const WorldCopy& o) {
+    if (this == &o) return *this;
+    if (!o.s_) {
+      s_.reset();
+    } else if (s_) {
+      s_->copy_from(*o.s_);
+    } else {
+      s_ = o.s_->clone();
+    }
+    return *this;
+  }
+  WorldCopy(WorldCopy&&) = default;
+  WorldCopy& operator=(WorldCopy&&) = default;
+  ~WorldCopy() = default;
+  experiment::WorldSnapshot* get() const { return s_.get(); }
+  explicit operator bool() const { return s_ != nullptr; }
+
+ private:
+  std::unique_ptr<experiment::WorldSnapshot> s_;
 };
 
 /// One published state. Sized once (attach()); copied without allocating.
@@ -56,10 +83,7 @@ struct Frame {
   std::vector<double> values;       // the memories' values, in the layout of describe()
   std::vector<std::uint64_t> runs;  // per codelet (nodes() order)
   std::vector<double> activation;
-  bool has_world = false;
-  grid::GridState world{};
-  std::vector<std::uint8_t> open;    // per station: recharges now
-  std::vector<std::int64_t> visits;  // training visits per cell (x-major), empty in test
+  WorldCopy world;                   // the protocol's world, when it shows one
   std::int64_t episodes_ended = 0;   // episodes ended since the session started
   experiment::EpisodeStats last_episode{};
 };
@@ -109,15 +133,16 @@ class LiveSession final : public Source {
 
   SessionOptions options_;
   experiment::Experiment* exp_ = nullptr;
-  experiment::GridProtocol* grid_ = nullptr;
   const Mind* mind_ = nullptr;
   std::string architecture_;  // built once by attach()
 
   // What a frame reads, resolved once.
   std::vector<ValueSlot> slots_;
+  // Names and kinds of the slots, kept apart from the memories: frames are formatted after
+  // the run's mind is gone too (--live-wait).
+  std::vector<std::string> slot_names_;
   std::vector<std::string> codelet_names_;
-  const grid::GridWorldConfig* world_config_ = nullptr;
-  const grid::GridState* world_ = nullptr;
+  std::array<std::vector<std::string>, 2> measure_names_;  // per phase (Train, Test)
 
   // Mind's thread only.
   Frame back_;

@@ -1,0 +1,55 @@
+// drive.world_need: Hull's drive D = level - homeostasis for a named need of any world that
+// implements the World interface (its WorldNeed's homeostasis), with the deficit as a second
+// output: the motivational model's drive off the grid.
+#include "mindgraph/codelets/drive/drive.hpp"
+#include "mindgraph/mind.hpp"
+#include "mindgraph/world.hpp"
+
+namespace mindgraph::codelets {
+
+class WorldNeedDrive final : public Codelet {
+ public:
+  static Manifest manifest() {
+    return Manifest("drive.world_need",
+                    "Drive D = level - homeostasis of a named need of the world (any world)",
+                    "drive")
+        .needs<World>("world (the World interface)")
+        .input<double>("level", "the need's level (sensing.need)")
+        .output<double>("drive", "the drive D")
+        .output<double>("deficit", "max(0, -D): how far the need is below homeostasis", false)
+        .param_string("need", std::string("energy"), "the need's name among the world's");
+  }
+  explicit WorldNeedDrive(const CodeletConfig& c)
+      : level_(c.input<double>("level")),
+        drive_(c.output<double>("drive")),
+        deficit_(c.output<double>("deficit")) {
+    const std::string name = c.param<std::string>("need");
+    std::string known;
+    bool found = false;
+    for (const WorldNeed& n : c.service<World>().needs()) {
+      if (n.name == name) {
+        homeostasis_ = n.homeostasis;
+        found = true;
+      }
+      known += (known.empty() ? "" : ", ") + n.name;
+    }
+    if (!found)
+      c.reject_param("need", "the world has no need '" + name + "'",
+                     known.empty() ? std::string("a world with needs")
+                                   : "one of the world's needs: " + known);
+  }
+  void proc() override {
+    const double d = motivation::drive(*level_, homeostasis_);
+    drive_.set(d);
+    if (deficit_.bound()) deficit_.set(d < 0.0 ? -d : 0.0);
+  }
+
+ private:
+  Input<double> level_;
+  Output<double> drive_;
+  Output<double> deficit_;
+  double homeostasis_ = 0;
+};
+MINDGRAPH_REGISTER_CODELET(WorldNeedDrive);
+
+}  // namespace mindgraph::codelets

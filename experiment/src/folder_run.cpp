@@ -1,0 +1,136 @@
+// The parts of a run folder that every protocol's writer shares (folder_run.hpp): its lock,
+// its identity (skip, continue or replace), the limits, the folder itself, the checkpoint
+// header, and the message of an output fault.
+#include "mindgraph/experiment/folder_run.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <filesystem>
+
+#include "mindgraph/architecture.hpp"
+#include "mindgraph/experiment/estimate.hpp"
+#include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_identity.hpp"
+
+namespace mindgraph::experiment {
+namespace fs = std::filesystem;
+
+void RunGuard::hold(const std::string& dir) {
+  if (lock) return;
+  try {
+    lock.emplace(dir);
+  } catch (const OutputError& e) {  // the folder cannot be written at all (exit 5)
+    throw OutputError(std::string(e.what()) +
+                          ". Nothing was written: run the command again once the problem "
+                          "is fixed",
+                      e.path(), e.error_number());
+  }
+  if (const auto& dead = lock->stale_owner())
+    fmt::print(stderr, "note: {} was locked by {}, which has ended; lock taken over\n", dir,
+               dead->describe());
+}
+
+void remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& outputs) {
+  for (const std::string& name : outputs) {
+    std::error_code ec;
+    fs::remove(fs::path(dir) / (name + ".tmp"), ec);
+  }
+}
+
+void remove_run_files(const std::string& dir, const std::vector<std::string>& outputs) {
+  for (const std::string& name : outputs) fs::remove(fs::path(dir) / name);
+}
+
+bool claim_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
+                      const RunIdentity& identity, RunSummary& summary) {
+  const RunRequest& req = run.request;
+  Experiment& exp = run.experiment;
+  const bool evaluating = !req.weights_file.empty();
+  // The folder holds nothing, this run (skip or continue it), or another configuration
+  // (refused unless --force; docs/sweeps.md).
+  run.guard.hold(summary.out_dir);
+  if (!req.expected_config_hash.empty() && identity.hash != req.expected_config_hash)
+    throw InputError(diagnostic_at(
+        req.architecture,
+        fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
+                    "architecture file or mindgraph changed since the sweep was planned)",
+                    summary.out_dir, req.expected_config_hash, identity.hash),
+        "the sweep planned again (run the same mindgraph sweep command)"));
+  const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
+  if (verdict == FolderVerdict::Skip) {
+    summary.completed = true;
+    summary.skipped = true;
+    return false;
+  }
+  if (verdict == FolderVerdict::Replace) remove_run_files(summary.out_dir, outputs);
+
+  // Limits: refuse absurd runs before anything is written.
+  const RunEstimate estimate =
+      exp.protocol().estimate(!evaluating, exp.run_config().integer("checkpoint_every"));
+  check_limits(estimate, req.architecture, summary.out_dir, req.force);
+  if (req.progress)
+    fmt::print(stderr, "{} seed {}: {}\n", exp.architecture().name,
+               exp.protocol().settings().seed, describe(estimate));
+  return true;
+}
+
+CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
+                                    const std::string& architecture_text, RunSummary& summary) {
+  const RunRequest& req = run.request;
+  Experiment& exp = run.experiment;
+  const bool evaluating = !req.weights_file.empty();
+  const fs::path out(summary.out_dir);
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+      throw OutputError("cannot create the output folder '" + out.string() + "': " +
+                            (ec ? ec.message() : std::string("a file of that name exists")),
+                        out.string(), ec ? ec.value() : EEXIST);
+  }
+  remove_stale_temporaries(summary.out_dir, outputs);
+  const std::string checkpoint_file = checkpoint_path(summary.out_dir);
+  if (!run.checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {
+    std::error_code ec;
+    if (fs::exists(checkpoint_file, ec))
+      fmt::print(stderr,
+                 "note: {} holds the checkpoint of an interrupted run; this run starts over "
+                 "(mindgraph run --resume {} would have continued it)\n",
+                 summary.out_dir, summary.out_dir);
+  }
+
+  CheckpointHeader header;
+  header.mindgraph_version = MINDGRAPH_VERSION;
+  header.architecture_file = req.architecture;
+  {
+    std::error_code ec;
+    header.architecture_path = fs::absolute(req.architecture, ec).lexically_normal().string();
+  }
+  header.overrides = req.overrides;
+  header.record = req.record;
+  header.architecture_json = architecture_text;
+  header.settings = exp.protocol().settings();
+  header.checkpoint_every = exp.run_config().integer("checkpoint_every");
+  if (run.checkpoint) {
+    restore_mind(*run.checkpoint, checkpoint_file, exp.mind());
+    summary.resumed = true;
+  }
+  return header;
+}
+
+OutputError with_resume_hint(const OutputError& e, bool evaluating, const std::string& out_dir,
+                             const std::string& checkpoint_file) {
+  std::error_code ec;
+  const bool resumable = !evaluating && fs::exists(checkpoint_file, ec);
+  return OutputError(
+      std::string(e.what()) + ". Nothing was left half-written in '" + out_dir + "'. " +
+          (resumable ? "Once the problem is fixed, mindgraph run --resume " + out_dir +
+                           " continues from its last checkpoint"
+                     : std::string("No checkpoint was written yet: run the command again once "
+                                   "the problem is fixed")),
+      e.path(), e.error_number());
+}
+
+}  // namespace mindgraph::experiment

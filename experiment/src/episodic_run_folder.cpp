@@ -264,16 +264,7 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
       fs::remove(checkpoint_file, ec);
     }
   } catch (const RunDiverged& e) {
-    nlohmann::ordered_json info = run_json(command, exp, *this, false);
-    info["config_hash"] = identity.hash;
-    info["config"] = identity.config;
-    info["diverged"] = {{"phase", e.phase()},
-                        {"episode", e.episode()},
-                        {"quantity", e.quantity()},
-                        {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
-                        {"message", e.what()}};
-    run.guard.info = info;
-    write_json((out / "run.json").string(), info);
+    record_divergence(run, run_json(command, exp, *this, false), identity, e, summary.out_dir);
     throw;
   } catch (const OutputError& e) {
     throw with_resume_hint(e, evaluating, summary.out_dir, checkpoint_file);

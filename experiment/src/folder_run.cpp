@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <cmath>
 #include <filesystem>
 
 #include "mindgraph/architecture.hpp"
@@ -13,6 +14,7 @@
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
+#include "mindgraph/experiment/run_outputs.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
@@ -118,6 +120,24 @@ CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::strin
     summary.resumed = true;
   }
   return header;
+}
+
+void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIdentity& identity,
+                       const RunDiverged& e, const std::string& out_dir) {
+  // The run's identity stays in its record: a sweep sees this configuration's folder (and
+  // reruns or reports it), not one "written by an older mindgraph".
+  info["config_hash"] = identity.hash;
+  info["config"] = identity.config;
+  info["diverged"] = {{"phase", e.phase()},
+                      {"episode", e.episode()},
+                      {"quantity", e.quantity()},
+                      {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
+                      {"message", e.what()}};
+  run.guard.info = info;  // execute_run adds the error to this record, keeping "diverged"
+  write_json((fs::path(out_dir) / "run.json").string(), info);
+  // A checkpoint would only resume into the same divergence.
+  std::error_code ec;
+  fs::remove(checkpoint_path(out_dir), ec);
 }
 
 OutputError with_resume_hint(const OutputError& e, bool evaluating, const std::string& out_dir,

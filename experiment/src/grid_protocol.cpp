@@ -42,16 +42,24 @@ constexpr const char* kWorldCause =
 // Non-finite values are looked for once per episode (a few hundred numbers), not per step:
 // once a weight is NaN every later Q-value, choice and weight is too, so the episode where
 // it shows is the one to name.
+// The world's numbers are looked at first: a drive or reward beyond a double's range makes
+// the weights NaN too, and its cause is the world (metabolism: 1e308), not the learning rate.
 void GridProtocol::check_finite(std::int64_t episode) const {
-  const auto& w = b_.weights->value;
-  for (Eigen::Index i = 0; i < w.size(); ++i)
-    if (!std::isfinite(w.data()[i])) diverged(phase_, episode, "a weight", w.data()[i], kLearningCause);
   const double drive = b_.drive->value;
   if (!std::isfinite(drive)) diverged(phase_, episode, "the drive", drive, kWorldCause);
   if (!std::isfinite(row_.reward))
     diverged(phase_, episode, "the episode's reward", row_.reward, kWorldCause);
   if (phase_ == Phase::Test && !std::isfinite(drive_sum_))
     diverged(phase_, episode, "the episode's summed drive", drive_sum_, kWorldCause);
+  // Finite but beyond any homeostatic scale (metabolism: 1e308 gives a reward of -1e308,
+  // whose TD update overflows the weights): the world, not the learning rate, is the cause.
+  constexpr double kAbsurd = 1e150;
+  const bool world_absurd = std::fabs(drive) > kAbsurd || std::fabs(row_.reward) > kAbsurd;
+  const auto& w = b_.weights->value;
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!std::isfinite(w.data()[i]))
+      diverged(phase_, episode, "a weight", w.data()[i],
+               world_absurd ? kWorldCause : kLearningCause);
 }
 
 namespace {

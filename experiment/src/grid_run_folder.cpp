@@ -236,13 +236,8 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
     // run.json says what happened; the training files are not written: their numbers are
     // meaningless past the divergence.
     nlohmann::ordered_json info = run_json(evaluating ? "evaluate" : "run", arch, s, world, false);
-    info["diverged"] = {{"phase", e.phase()},
-                        {"episode", e.episode()},
-                        {"quantity", e.quantity()},
-                        {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
-                        {"message", e.what()}};
-    guard.info = info;  // execute_run adds the error to this record, keeping "diverged"
-    write_json((out / "run.json").string(), info);
+    info["protocol"]["name"] = exp.run_config().protocol;
+    record_divergence(run, std::move(info), identity, e, summary.out_dir);
     throw;
   } catch (const OutputError& e) {
     throw with_resume_hint(e, evaluating, summary.out_dir, checkpoint_file);

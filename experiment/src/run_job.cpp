@@ -60,10 +60,18 @@ ExperimentOptions options_of(const RunRequest& req) {
 
 }  // namespace
 
+namespace {
+/// The protocol's checkpoint interval (0 for a protocol without checkpoints).
+std::int64_t checkpoint_every_of(const Experiment& exp) {
+  return exp.protocol().manifest().key("checkpoint_every") != nullptr
+             ? exp.run_config().integer("checkpoint_every")
+             : 0;
+}
+}  // namespace
+
 RunEstimate estimate_request(const RunRequest& req) {
   Experiment exp(req.architecture, options_of(req));
-  return exp.protocol().estimate(req.weights_file.empty(),
-                                 exp.run_config().integer("checkpoint_every"));
+  return exp.protocol().estimate(req.weights_file.empty(), checkpoint_every_of(exp));
 }
 
 RunPreview preview_request(const RunRequest& req) {
@@ -74,8 +82,7 @@ RunPreview preview_request(const RunRequest& req) {
   p.identity = make_identity(req.weights_file.empty() ? "run" : "evaluate",
                              yaml_to_json(exp.architecture().document), exp.run_config(),
                              req.record, req.weights_file);
-  p.estimate = exp.protocol().estimate(req.weights_file.empty(),
-                                       exp.run_config().integer("checkpoint_every"));
+  p.estimate = exp.protocol().estimate(req.weights_file.empty(), checkpoint_every_of(exp));
   return p;
 }
 

@@ -82,6 +82,32 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
   CHECK_THROWS_WITH(session.control({{"command", "pause"}}), Catch::Contains("the run has ended"));
 }
 
+TEST_CASE("a live session serves the last state after the run and its mind are gone",
+          "[live][threaded]") {
+  // --live-wait: the page asks for state, architecture and the stream after the run ended
+  // and the experiment (its mind, memories and protocol) was destroyed. A frame owns what
+  // it shows, so nothing reads freed memory (ASan checks this test).
+  live::LiveSession session;
+  {
+    ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(20));
+    session.attach(&exp);
+    { Runner runner(exp); }
+    session.attach(nullptr);
+  }
+  const nlohmann::json state = nlohmann::json::parse(session.state_json());
+  CHECK(state["done"] == true);
+  CHECK(state["memories"].contains("drive"));
+  CHECK(state["world"]["open"].size() == 4);
+  CHECK(state["last_episode"]["phase"] == "test");
+  CHECK(state["last_episode"].contains("mean_drive"));  // the protocol's measures, by name
+  const nlohmann::json arch = nlohmann::json::parse(session.architecture_json());
+  CHECK(arch["world"]["stations"].size() == 4);
+  std::uint64_t seen = 0;
+  std::string frame;
+  REQUIRE(session.frame_since(seen, frame));
+  CHECK(nlohmann::json::parse(frame)["done"] == true);
+}
+
 TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs on",
           "[live][threaded]") {
   ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(100000));

@@ -69,4 +69,30 @@ TEST_CASE("divergence: a world whose numbers overflow is stopped too",
   // never exit 0 with -inf summaries.
   CHECK((r.code == 2 || r.code == ex::kExitDiverged));
   CHECK(r.code != 0);
+  if (r.code == ex::kExitDiverged) {
+    // The world is named as the cause (the drive overflows first), not the learning rate.
+    CHECK(r.output.find("the world's numbers") != std::string::npos);
+    CHECK(r.output.find("learning rate") == std::string::npos);
+  }
+}
+
+TEST_CASE("divergence: a diverged folder keeps its identity and no checkpoint",
+          "[robustness][divergence]") {
+  const auto dir = scratch_dir("diverge_identity");
+  const auto out = dir / "run";
+  const std::vector<std::string> args = {
+      "run", source_path("architectures/experiments/exp04.yaml").string(), "--episodes", "400",
+      "--set", "codelets.learner.params.alpha=0.01", "--out", out.string(), "--quiet"};
+  const auto r = run_mindgraph(args, dir / "log.txt");
+  REQUIRE(r.code == ex::kExitDiverged);
+  const auto info = nlohmann::json::parse(read_text(out / "run.json"));
+  CHECK(info.contains("config_hash"));  // a sweep knows the folder as this configuration's
+  CHECK(info["config"]["protocol"] == "grid_episodic");
+  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));  // it would resume into the divergence
+  // The same command again is this configuration's folder: it runs (and diverges) again,
+  // rather than being refused as another configuration's.
+  const auto again = run_mindgraph(args, dir / "log2.txt");
+  INFO(again.output);
+  CHECK(again.code == ex::kExitDiverged);
+  CHECK(again.output.find("older mindgraph") == std::string::npos);
 }

@@ -129,12 +129,21 @@ TEST_CASE("episodic: a world without the World interface is an input error",
           "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_no_world");
   const fs::path file = dir / "grid_episodic.yaml";
-  std::ofstream(file) << "extends: " << mindgraph::testing::source_path("architectures/m1.yaml")
-                      << "\nrun: {protocol: episodic}\n";
+  std::ofstream(file) << "name: no_world_interface\n"
+                         "world: {type: grid, preset: same}\n"
+                         "memories:\n"
+                         "  world: {type: int, external: true}\n"
+                         "  drive: double\n"
+                         "  reward: double\n"
+                         "codelets:\n"
+                         "  reward: {type: reward.drive, inputs: {drive: drive}, outputs: {reward: "
+                         "reward}}\n"
+                         "run: {protocol: episodic}\n";
   try {
     ex::Experiment exp(file.string());
     FAIL("a grid architecture ran under the episodic protocol");
   } catch (const mindgraph::InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("grid_episodic.yaml:2:"));  // at world:
     CHECK_THAT(std::string(e.what()), Contains("implements the World interface"));
   }
 }
@@ -152,7 +161,7 @@ TEST_CASE("episodic: bad corridor keys name the file, line and column", "[worlds
     FAIL("a corridor with its food outside loaded");
   } catch (const mindgraph::InputError& e) {
     const std::string text = e.what();
-    CHECK_THAT(text, Contains("bad.yaml:4:"));
+    CHECK_THAT(text, Contains("bad.yaml:3:42"));  // world.food's value
     CHECK_THAT(text, Contains("food cell 12 is outside the corridor"));
     CHECK_THAT(text, Contains("unknown key world.lenght"));
   }

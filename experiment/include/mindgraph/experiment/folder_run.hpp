@@ -67,6 +67,13 @@ bool claim_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
 /// checkpoint here.
 CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
                                     const std::string& architecture_text, RunSummary& summary);
+class RunDiverged;
+/// A diverged run's record: run.json is `info` with the run's identity (config_hash, so
+/// that a sweep knows the folder) and the `diverged` object; the checkpoint is removed (it
+/// would resume into the same divergence). The training files are not written: their
+/// numbers are meaningless past the divergence.
+void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIdentity& identity,
+                       const RunDiverged& e, const std::string& out_dir);
 /// An output fault's message with how to go on (--resume when a checkpoint exists).
 OutputError with_resume_hint(const OutputError& e, bool evaluating, const std::string& out_dir,
                              const std::string& checkpoint_file);

@@ -81,6 +81,12 @@ class CodeletConfig {
   enum class ValueRole { Executes, Chooses };
   void declare_value_count(std::string_view port, std::int64_t count, ValueRole role,
                            std::string what) const;
+  /// The same for the bound input `port` (nothing when an optional port is unbound): for a
+  /// port declared in ports() (port_decl.hpp), whose name is written there only.
+  void declare_value_count(const Input<std::int64_t>& port, std::int64_t count, ValueRole role,
+                           std::string what) const {
+    if (port.bound()) value_counts_.push_back({&port.memory(), count, role, std::move(what)});
+  }
 
   // Filled by the Mind.
   std::map<std::string, Bound, std::less<>> ports_;

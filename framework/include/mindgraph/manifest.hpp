@@ -140,6 +140,14 @@ class Manifest {
   Manifest& needs(std::string name) {
     return add_service({typeid(S), std::move(name)});
   }
+  /// The ports a codelet declares once, in its `static constexpr auto ports()`
+  /// (port_decl.hpp): one PortSpec per declaration, in their order.
+  template <class Declared>
+    requires requires(const Declared& d, Manifest& m) { d.add_to(m); }
+  Manifest& ports(const Declared& declared) {
+    declared.add_to(*this);
+    return *this;
+  }
   Manifest& add_port(PortSpec spec);
   Manifest& add_param(ParamSpec spec);
   Manifest& add_service(ServiceSpec spec);

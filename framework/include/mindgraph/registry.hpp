@@ -5,7 +5,8 @@
 //   MINDGRAPH_REGISTER_CODELET(SurvivalDrive);
 //
 // where SurvivalDrive has `static Manifest manifest();` and a constructor taking
-// `const CodeletConfig&`. Plugins do not use static registration: they register their
+// `const CodeletConfig&` (its ports declared once, in `static constexpr auto ports()`:
+// port_decl.hpp). Plugins do not use static registration: they register their
 // types in their MINDGRAPH_PLUGIN function (plugin.hpp), which the loader calls.
 #include <functional>
 #include <map>
@@ -17,6 +18,7 @@
 #include "mindgraph/codelet.hpp"
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/manifest.hpp"
+#include "mindgraph/port_decl.hpp"
 
 namespace mindgraph {
 

@@ -25,21 +25,26 @@ namespace mindgraph::codelets {
 class EpsilonGreedy final : public Codelet {
  public:
   static constexpr int kMaxActions = 64;
+  static constexpr auto ports() {
+    return port_list(
+        input(&EpsilonGreedy::features_, "features", "f(s) (previous-cycle read)"),
+        input(&EpsilonGreedy::weights_, "weights", "the learner's weights (previous-cycle read)"),
+        input(&EpsilonGreedy::support_, "support",
+              "the non-zero entries of `features` (previous-cycle read, as "
+              "`features`); unbound: the selection finds them",
+              optional),
+        output(&EpsilonGreedy::action_, "action", "the chosen action"),
+        output(&EpsilonGreedy::q_out_, "q_values",
+               "Q(s, .) as this cycle's selection computed it (learning.linear_q "
+               "reads it for Q(s, a) instead of computing it again)",
+               optional),
+        output(&EpsilonGreedy::epsilon_, "epsilon", "the exploration rate of the current episode",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("action.epsilon_greedy",
                     "Epsilon-greedy action selection with linear epsilon decay", "action")
-        .input<Vector>("features", "f(s) (previous-cycle read)")
-        .input<Matrix>("weights", "the learner's weights (previous-cycle read)")
-        .input<FeatureSupport>("support",
-                               "the non-zero entries of `features` (previous-cycle read, as "
-                               "`features`); unbound: the selection finds them",
-                               false)
-        .output<std::int64_t>("action", "the chosen action")
-        .output<Vector>("q_values",
-                        "Q(s, .) as this cycle's selection computed it (learning.linear_q "
-                        "reads it for Q(s, a) instead of computing it again)",
-                        false)
-        .output<double>("epsilon", "the exploration rate of the current episode", false)
+        .ports(ports())
         .param_double("start", 1.0, "epsilon at the first episode", 0.0, 1.0)
         .param_double("floor", 0.01, "lowest epsilon", 0.0, 1.0)
         .param_double("epsilon_scale", 1.0,
@@ -54,16 +59,11 @@ class EpsilonGreedy final : public Codelet {
   }
 
   explicit EpsilonGreedy(const CodeletConfig& c)
-      : features_(c.input<Vector>("features")),
-        weights_(c.input<Matrix>("weights")),
-        support_(c.input<FeatureSupport>("support")),
-        action_(c.output<std::int64_t>("action")),
-        q_out_(c.output<Vector>("q_values")),
-        epsilon_(c.output<double>("epsilon")),
-        epsilon_value_(c.param<double>("start")),
+      : epsilon_value_(c.param<double>("start")),
         floor_(c.param<double>("floor")),
         decay_episodes_(c.param<int>("decay_episodes")),
         scale_(c.param_source("epsilon_scale")) {
+    bind_ports(*this, c);
     if (epsilon_.bound()) epsilon_.set(epsilon_value_);
   }
 

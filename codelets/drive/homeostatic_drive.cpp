@@ -14,14 +14,17 @@ namespace mindgraph::codelets {
 
 class HomeostaticDrive final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&HomeostaticDrive::level_, "level", "the need's level (battery sensor)"),
+                     output(&HomeostaticDrive::drive_, "drive", "the drive D"));
+  }
   static Manifest manifest() {
     return Manifest("drive.homeostatic",
                     "Drive D = level - homeostasis (the survival drive D1 = S_b - 30), the "
                     "homeostasis of the world's need",
                     "drive")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<double>("level", "the need's level (battery sensor)")
-        .output<double>("drive", "the drive D")
+        .ports(ports())
         .param_string("need", std::string(),
                       "the need's name in world.needs; empty: the first need (docs/model.md's "
                       "energy)")
@@ -30,8 +33,8 @@ class HomeostaticDrive final : public Codelet {
                                "(world.energy.homeostasis); a value given here must equal it, "
                                "else the architecture does not load");
   }
-  explicit HomeostaticDrive(const CodeletConfig& c)
-      : level_(c.input<double>("level")), drive_(c.output<double>("drive")) {
+  explicit HomeostaticDrive(const CodeletConfig& c) {
+    bind_ports(*this, c);
     const auto& world = c.service<grid::GridWorldConfig>();
     const std::string need_name = c.param<std::string>("need");
     int need = 0;

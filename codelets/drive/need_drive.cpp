@@ -12,21 +12,24 @@ namespace mindgraph::codelets {
 
 class NeedDrive final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&NeedDrive::level_, "level", "the need's level (sensing.battery with need: N)"),
+        output(&NeedDrive::drive_, "drive", "the drive D"),
+        output(&NeedDrive::deficit_, "deficit", "max(0, -D): how far the need is below homeostasis",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("drive.need",
                     "Drive D = level - homeostasis, the homeostasis of a named need of the "
                     "world",
                     "drive")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<double>("level", "the need's level (sensing.battery with need: N)")
-        .output<double>("drive", "the drive D")
-        .output<double>("deficit", "max(0, -D): how far the need is below homeostasis", false)
+        .ports(ports())
         .param_string("need", std::string("energy"), "the need's name in world.needs");
   }
-  explicit NeedDrive(const CodeletConfig& c)
-      : level_(c.input<double>("level")),
-        drive_(c.output<double>("drive")),
-        deficit_(c.output<double>("deficit")) {
+  explicit NeedDrive(const CodeletConfig& c) {
+    bind_ports(*this, c);
     const auto& world = c.service<grid::GridWorldConfig>();
     try {
       const int need = motivation::need_index(world, c.param<std::string>("need"));

@@ -21,35 +21,35 @@ namespace mindgraph::codelets {
 class Distress final : public Codelet {
  public:
   static constexpr int kMaxDrives = 4;
+  static constexpr auto ports() {
+    return port_list(input(&Distress::drives_, 0, "drive", "a drive D (energy)"),
+                     input(&Distress::drives_, 1, "drive2", "a second drive", optional),
+                     input(&Distress::drives_, 2, "drive3", "a third drive", optional),
+                     input(&Distress::drives_, 3, "drive4", "a fourth drive", optional),
+                     output(&Distress::distress_, "distress", "the distress level in [0, 1]"));
+  }
   static Manifest manifest() {
     return Manifest("emotion.distress",
                     "Distress in [0, 1]: rises from 0 at deficit onset to 1 at deficit "
                     "saturation of the most deprived drive (deficit = max(0, -D)), with "
                     "inertia rate",
                     "emotion")
-        .input<double>("drive", "a drive D (energy)")
-        .input<double>("drive2", "a second drive", false)
-        .input<double>("drive3", "a third drive", false)
-        .input<double>("drive4", "a fourth drive", false)
-        .output<double>("distress", "the distress level in [0, 1]")
+        .ports(ports())
         .param_doubles("onset", std::vector<double>{10.0},
                        "deficit at which distress starts; one value for every drive or one per "
                        "drive (port order)",
                        0.0)
         .param_doubles("saturation", std::vector<double>{25.0},
-                       "deficit at which distress is 1 (> onset); one value or one per drive",
-                       0.0)
+                       "deficit at which distress is 1 (> onset); one value or one per drive", 0.0)
         .param_double("rate", 1.0,
                       "per cycle, distress moves this fraction of the way to its target "
                       "(1: follows the drive at once; smaller: emotional inertia)",
                       0.0, 1.0);
   }
 
-  explicit Distress(const CodeletConfig& c)
-      : distress_(c.output<double>("distress")), rate_(c.param<double>("rate")) {
-    drives_[count_++] = c.input<double>("drive");
-    for (const char* port : {"drive2", "drive3", "drive4"})
-      if (c.bound(port)) drives_[count_++] = c.input<double>(port);
+  explicit Distress(const CodeletConfig& c) : rate_(c.param<double>("rate")) {
+    bind_ports(*this, c);
+    count_ = compact_bound(drives_);  // drive, then those of drive2..drive4 that are bound
     const auto onset = per_drive(c.param<std::vector<double>>("onset"), "onset");
     const auto saturation = per_drive(c.param<std::vector<double>>("saturation"), "saturation");
     for (int i = 0; i < count_; ++i) {

@@ -16,13 +16,18 @@ namespace mindgraph::codelets {
 
 class EmotionModulator final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&EmotionModulator::emotion_, "emotion",
+                           "the emotional state E (distress in [0, 1], mood in [-1, 1])"),
+                     output(&EmotionModulator::value_, "value",
+                            "the modulated value, for a parameter bound to this memory"));
+  }
   static Manifest manifest() {
     return Manifest("emotion.modulator",
                     "value = clamp(base (1 + gain E), min, max): an emotion E as the value of a "
                     "modulable parameter (a learning rate, an exploration scale, a reward weight)",
                     "emotion")
-        .input<double>("emotion", "the emotional state E (distress in [0, 1], mood in [-1, 1])")
-        .output<double>("value", "the modulated value, for a parameter bound to this memory")
+        .ports(ports())
         .param_double("base", 1.0, "the value at E = 0")
         .param_double("gain", 1.0, "relative change of the value per unit of emotion")
         .param_double("min", 0.0, "lowest value")
@@ -30,12 +35,11 @@ class EmotionModulator final : public Codelet {
   }
 
   explicit EmotionModulator(const CodeletConfig& c)
-      : emotion_(c.input<double>("emotion")),
-        value_(c.output<double>("value")),
-        base_(c.param<double>("base")),
+      : base_(c.param<double>("base")),
         gain_(c.param<double>("gain")),
         min_(c.param<double>("min")),
         max_(c.param<double>("max")) {
+    bind_ports(*this, c);
     if (!(min_ <= max_))
       throw std::invalid_argument("params.min (" + std::to_string(min_) +
                                   ") is greater than params.max (" + std::to_string(max_) + ")");

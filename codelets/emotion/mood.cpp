@@ -15,13 +15,17 @@ namespace mindgraph::codelets {
 
 class Mood final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&Mood::reward_, "reward", "the reward to integrate (usually previous: true)"),
+        output(&Mood::mood_, "mood", "the mood in [-1, 1]"));
+  }
   static Manifest manifest() {
     return Manifest("emotion.mood",
                     "Mood in [-1, 1]: tanh(m / scale), m an exponential moving average of the "
                     "reward (m <- (1 - rate) m + rate r)",
                     "emotion")
-        .input<double>("reward", "the reward to integrate (usually previous: true)")
-        .output<double>("mood", "the mood in [-1, 1]")
+        .ports(ports())
         .param_double("rate", 0.05, "weight of the newest reward (about 1/rate cycles of memory)",
                       0.0, 1.0)
         .param_double("scale", 5.0, "reward size that gives a mood of tanh(1) = 0.76", 1e-9)
@@ -32,13 +36,12 @@ class Mood final : public Codelet {
   }
 
   explicit Mood(const CodeletConfig& c)
-      : reward_(c.input<double>("reward")),
-        mood_(c.output<double>("mood")),
-        rate_(c.param<double>("rate")),
+      : rate_(c.param<double>("rate")),
         scale_(c.param<double>("scale")),
         initial_(c.param<double>("initial")),
         per_episode_(c.param<std::string>("reset") == "episode"),
         m_(initial_) {
+    bind_ports(*this, c);
     mood_.set(std::tanh(m_ / scale_));
   }
 

@@ -13,23 +13,26 @@ namespace mindgraph::codelets {
 
 class ConcatFeatures final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&ConcatFeatures::base_, "base", "the base features (e.g. learning.grid_features')"),
+        input(&ConcatFeatures::base_support_, "base_support", "the base features' support",
+              optional),
+        input(&ConcatFeatures::block_, "block",
+              "the extra features, appended (e.g. perception.agents')"),
+        output(&ConcatFeatures::features_, "features", "base then block"),
+        output(&ConcatFeatures::support_, "support", "the indices of the non-zero features",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("learning.concat_features",
                     "Features = the base features followed by a block (both vectors), with "
                     "the support of the whole (for the selection and the learner)",
                     "learning")
-        .input<Vector>("base", "the base features (e.g. learning.grid_features')")
-        .input<FeatureSupport>("base_support", "the base features' support", false)
-        .input<Vector>("block", "the extra features, appended (e.g. perception.agents')")
-        .output<Vector>("features", "base then block")
-        .output<FeatureSupport>("support", "the indices of the non-zero features", false);
+        .ports(ports());
   }
-  explicit ConcatFeatures(const CodeletConfig& c)
-      : base_(c.input<Vector>("base")),
-        base_support_(c.input<FeatureSupport>("base_support")),
-        block_(c.input<Vector>("block")),
-        features_(c.output<Vector>("features")),
-        support_(c.output<FeatureSupport>("support")) {
+  explicit ConcatFeatures(const CodeletConfig& c) {
+    bind_ports(*this, c);
     // The learner sizes its weights from this vector when it is built: the codelets
     // writing `base` and `block` must be declared (built) before this one.
     base_size_ = static_cast<int>(base_->size());

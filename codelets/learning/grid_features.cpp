@@ -16,23 +16,27 @@ namespace mindgraph::codelets {
 class GridFeatures final : public Codelet {
  public:
   static constexpr int kMaxDrives = 4;
+  static constexpr auto ports() {
+    return port_list(
+        input(&GridFeatures::drives_, 0, "drive", "the drive D1 (feature 1)"),
+        input(&GridFeatures::drives_, 1, "drive2", "a second drive (multi-drive agents)", optional),
+        input(&GridFeatures::drives_, 2, "drive3", "a third drive", optional),
+        input(&GridFeatures::drives_, 3, "drive4", "a fourth drive", optional),
+        input(&GridFeatures::percept_, "percept", "the station percepts"),
+        input(&GridFeatures::position_, "position", "the agent's cell"),
+        output(&GridFeatures::features_, "features", "the feature vector f(s)"),
+        output(&GridFeatures::support_, "support",
+               "the indices of the non-zero features (for the selection and "
+               "the learner, which then need not scan the vector)",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("learning.grid_features",
                     "State features: drives, MinDist, direction bits, See bits, one-hot Y, "
                     "one-hot X (selectable groups)",
                     "learning")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<double>("drive", "the drive D1 (feature 1)")
-        .input<double>("drive2", "a second drive (multi-drive agents)", false)
-        .input<double>("drive3", "a third drive", false)
-        .input<double>("drive4", "a fourth drive", false)
-        .input<StationPercept>("percept", "the station percepts")
-        .input<GridPosition>("position", "the agent's cell")
-        .output<Vector>("features", "the feature vector f(s)")
-        .output<FeatureSupport>("support",
-                                "the indices of the non-zero features (for the selection and "
-                                "the learner, which then need not scan the vector)",
-                                false)
+        .ports(ports())
         .param_choice("drive_mode", "signed", {"signed", "absolute", "off"},
                       "drive features: signed D (authors' code, default), |D| (paper's text), "
                       "or none")
@@ -44,17 +48,10 @@ class GridFeatures final : public Codelet {
   }
 
   explicit GridFeatures(const CodeletConfig& c)
-      : world_(&c.service<grid::GridWorldConfig>()),
-        percept_(c.input<StationPercept>("percept")),
-        position_(c.input<GridPosition>("position")),
-        features_(c.output<Vector>("features")),
-        support_(c.output<FeatureSupport>("support")),
-        layout_(learning::feature_layout(c)) {
-    if (layout_.drive) {
-      drives_[drive_count_++] = c.input<double>("drive");
-      for (const char* port : {"drive2", "drive3", "drive4"})
-        if (c.bound(port)) drives_[drive_count_++] = c.input<double>(port);
-    }
+      : world_(&c.service<grid::GridWorldConfig>()), layout_(learning::feature_layout(c)) {
+    bind_ports(*this, c);
+    // drive, then those of drive2..drive4 that are bound; none without drive features.
+    if (layout_.drive) drive_count_ = compact_bound(drives_);
     size_ = layout_.size(drive_count_, static_cast<int>(world_->stations.size()), world_->width,
                          world_->height);
     if (support_.bound() && size_ > FeatureSupport::kCapacity)

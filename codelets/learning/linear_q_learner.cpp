@@ -18,29 +18,35 @@ namespace mindgraph::codelets {
 
 class LinearQLearner final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&LinearQLearner::features_, "features", "f(s') of the state reached this cycle"),
+        input(&LinearQLearner::support_in_, "support",
+              "the non-zero entries of `features` (learning.grid_features' "
+              "`support`); unbound: the learner finds them",
+              optional),
+        input(&LinearQLearner::reward_, "reward", "the reward of this cycle's step"),
+        input(&LinearQLearner::action_, "action", "the action executed this cycle"),
+        input(&LinearQLearner::q_in_, "q_values",
+              "Q(s, .) from this cycle's selection (action.epsilon_greedy's "
+              "`q_values`, same features and weights): Q(s, a) is taken from it. "
+              "Used only when it was written this cycle, after the last update, "
+              "and the learner ran the cycle before; else (unbound, threaded mode) "
+              "the learner computes Q(s, a)",
+              optional),
+        input(&LinearQLearner::world_, "world",
+              "for terminal handling: the step was terminal when "
+              "the agent died",
+              optional),
+        output(&LinearQLearner::weights_, "weights",
+               "the weights, actions x features (updated in place)"),
+        output(&LinearQLearner::td_error_, "td_error", "the TD error of the last update",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("learning.linear_q",
                     "Q-learning with a linear function approximator (Eigen), TD(0)", "learning")
-        .input<Vector>("features", "f(s') of the state reached this cycle")
-        .input<FeatureSupport>("support",
-                               "the non-zero entries of `features` (learning.grid_features' "
-                               "`support`); unbound: the learner finds them",
-                               false)
-        .input<double>("reward", "the reward of this cycle's step")
-        .input<std::int64_t>("action", "the action executed this cycle")
-        .input<Vector>("q_values",
-                       "Q(s, .) from this cycle's selection (action.epsilon_greedy's "
-                       "`q_values`, same features and weights): Q(s, a) is taken from it. "
-                       "Used only when it was written this cycle, after the last update, "
-                       "and the learner ran the cycle before; else (unbound, threaded mode) "
-                       "the learner computes Q(s, a)",
-                       false)
-        .input<grid::GridState>("world",
-                                "for terminal handling: the step was terminal when "
-                                "the agent died",
-                                false)
-        .output<Matrix>("weights", "the weights, actions x features (updated in place)")
-        .output<double>("td_error", "the TD error of the last update", false)
+        .ports(ports())
         .param_double("alpha", 0.0001, "learning rate", 0.0, 1.0)
         .modulable()
         .param_double("gamma", 0.9, "discount factor", 0.0, 1.0)
@@ -53,18 +59,11 @@ class LinearQLearner final : public Codelet {
   }
 
   explicit LinearQLearner(const CodeletConfig& c)
-      : features_(c.input<Vector>("features")),
-        support_in_(c.input<FeatureSupport>("support")),
-        reward_(c.input<double>("reward")),
-        action_(c.input<std::int64_t>("action")),
-        q_in_(c.input<Vector>("q_values")),
-        world_(c.input<grid::GridState>("world")),
-        weights_(c.output<Matrix>("weights")),
-        td_error_(c.output<double>("td_error")),
-        alpha_(c.param_source("alpha")),
+      : alpha_(c.param_source("alpha")),
         gamma_(c.param<double>("gamma")),
         terminal_(c.param<std::string>("terminal") == "proper" ? learning::Terminal::Proper
                                                                : learning::Terminal::Bootstrap) {
+    bind_ports(*this, c);
     const auto n_features = features_->size();
     if (n_features == 0)
       throw std::invalid_argument(
@@ -72,7 +71,7 @@ class LinearQLearner final : public Codelet {
           "' is empty: declare the codelet that writes it before this learner");
     const int actions = c.param<int>("actions");
     // The selection picks among the weights' rows: the motor must execute as many actions.
-    c.declare_value_count("action", actions, CodeletConfig::ValueRole::Chooses,
+    c.declare_value_count(action_, actions, CodeletConfig::ValueRole::Chooses,
                           "learns " + std::to_string(actions) + " actions (params.actions)");
     Matrix& w = weights_.ref();
     w.resize(actions, n_features);

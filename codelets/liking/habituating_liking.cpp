@@ -26,6 +26,13 @@ namespace mindgraph::codelets {
 
 class HabituatingLiking final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&HabituatingLiking::percept_, "percept", "the station percepts"),
+        output(&HabituatingLiking::liking_, "liking", "the hedonic value L_j h_j (0 outside)"),
+        output(&HabituatingLiking::satiety_, "satiety",
+               "1 - h_j of the occupied station after the step (0 outside)", optional));
+  }
   static Manifest manifest() {
     return Manifest("liking.habituating",
                     "Liking with habituation and recovery: L_j h_j in station j, h_j falls by "
@@ -33,31 +40,25 @@ class HabituatingLiking final : public Codelet {
                     "h_j) per step away",
                     "liking")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<StationPercept>("percept", "the station percepts")
-        .output<double>("liking", "the hedonic value L_j h_j (0 outside)")
-        .output<double>("satiety", "1 - h_j of the occupied station after the step (0 outside)",
-                        false)
+        .ports(ports())
         .param_doubles("values", std::vector<double>{},
                        "base hedonic value L_j per station, in station order; [] = the world's "
                        "pleasure values")
-        .param_double("habituation", 0.01, "fraction of (h_j - floor) lost per step inside j",
-                      0.0, 1.0)
-        .param_double("recovery", 0.002, "fraction of (1 - h_j) regained per step away from j",
-                      0.0, 1.0)
-        .param_double("floor", 0.0, "lowest habituation factor (0: pleasure can vanish)", 0.0,
+        .param_double("habituation", 0.01, "fraction of (h_j - floor) lost per step inside j", 0.0,
                       1.0)
+        .param_double("recovery", 0.002, "fraction of (1 - h_j) regained per step away from j", 0.0,
+                      1.0)
+        .param_double("floor", 0.0, "lowest habituation factor (0: pleasure can vanish)", 0.0, 1.0)
         .param_choice("reset", "episode", {"episode", "never"},
                       "when every h_j returns to 1: at each episode start, or never");
   }
 
   explicit HabituatingLiking(const CodeletConfig& c)
-      : percept_(c.input<StationPercept>("percept")),
-        liking_(c.output<double>("liking")),
-        satiety_(c.output<double>("satiety")),
-        habituation_(c.param<double>("habituation")),
+      : habituation_(c.param<double>("habituation")),
         recovery_(c.param<double>("recovery")),
         floor_(c.param<double>("floor")),
         per_episode_(c.param<std::string>("reset") == "episode") {
+    bind_ports(*this, c);
     const auto& world = c.service<grid::GridWorldConfig>();
     const auto values = c.param<std::vector<double>>("values");
     const std::size_t n = world.stations.size();

@@ -26,6 +26,12 @@ namespace mindgraph::codelets {
 
 class SensitisingLiking final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&SensitisingLiking::percept_, "percept", "the station percepts"),
+                     output(&SensitisingLiking::liking_, "liking", "the hedonic value of the step"),
+                     output(&SensitisingLiking::kappa_out_, "kappa",
+                            "the sensitisation factor after the step", optional));
+  }
   static Manifest manifest() {
     return Manifest("liking.sensitising",
                     "Addiction: the drug station's pleasure L kappa grows with consumption "
@@ -33,9 +39,7 @@ class SensitisingLiking final : public Codelet {
                     "1) (withdrawal)",
                     "liking")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<StationPercept>("percept", "the station percepts")
-        .output<double>("liking", "the hedonic value of the step")
-        .output<double>("kappa", "the sensitisation factor after the step", false)
+        .ports(ports())
         .param_string("drug", std::nullopt, "the name of the addictive station")
         .param_double("sensitisation", 0.001,
                       "fraction of (kappa_max - kappa) gained per step in the drug station", 0.0,
@@ -53,14 +57,12 @@ class SensitisingLiking final : public Codelet {
   }
 
   explicit SensitisingLiking(const CodeletConfig& c)
-      : percept_(c.input<StationPercept>("percept")),
-        liking_(c.output<double>("liking")),
-        kappa_out_(c.output<double>("kappa")),
-        sensitisation_(c.param<double>("sensitisation")),
+      : sensitisation_(c.param<double>("sensitisation")),
         kappa_max_(c.param<double>("kappa_max")),
         withdrawal_(c.param<double>("withdrawal")),
         recovery_(c.param<double>("recovery")),
         per_episode_(c.param<std::string>("reset") == "episode") {
+    bind_ports(*this, c);
     const auto& world = c.service<grid::GridWorldConfig>();
     const std::string drug = c.param<std::string>("drug");
     const double scale = c.param<double>("scale");

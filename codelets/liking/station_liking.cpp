@@ -8,21 +8,23 @@ namespace mindgraph::codelets {
 
 class StationLiking final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&StationLiking::percept_, "percept", "the station percepts"),
+                     output(&StationLiking::liking_, "liking", "the hedonic value L_j"));
+  }
   static Manifest manifest() {
     return Manifest("liking.station_pleasure",
                     "Liking L_j: the pleasure of the station the agent is in (world's "
                     "pleasure values), 0 outside",
                     "liking")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<StationPercept>("percept", "the station percepts")
-        .output<double>("liking", "the hedonic value L_j")
+        .ports(ports())
         .param_double("scale", 1.0, "multiplies every pleasure value", 0.0);
   }
   explicit StationLiking(const CodeletConfig& c)
-      : world_(&c.service<grid::GridWorldConfig>()),
-        percept_(c.input<StationPercept>("percept")),
-        liking_(c.output<double>("liking")),
-        scale_(c.param<double>("scale")) {}
+      : world_(&c.service<grid::GridWorldConfig>()), scale_(c.param<double>("scale")) {
+    bind_ports(*this, c);
+  }
   void proc() override { liking_.set(motivation::liking(*world_, percept_->inside, scale_)); }
 
  private:

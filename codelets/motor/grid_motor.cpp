@@ -8,19 +8,21 @@ namespace mindgraph::codelets {
 
 class GridMotor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&GridMotor::action_, "action", "0 Stop, 1 Up, 2 Down, 3 Left, 4 Right"),
+        output(&GridMotor::world_, "world", "the grid world's state (updated in place)"));
+  }
   static Manifest manifest() {
     return Manifest("motor.grid", "Moves the agent: one step of the grid world", "motor")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<std::int64_t>("action", "0 Stop, 1 Up, 2 Down, 3 Left, 4 Right")
-        .output<grid::GridState>("world", "the grid world's state (updated in place)");
+        .ports(ports());
   }
-  explicit GridMotor(const CodeletConfig& c)
-      : world_cfg_(&c.service<grid::GridWorldConfig>()),
-        action_(c.input<std::int64_t>("action")),
-        world_(c.output<grid::GridState>("world")) {
+  explicit GridMotor(const CodeletConfig& c) : world_cfg_(&c.service<grid::GridWorldConfig>()) {
+    bind_ports(*this, c);
     // apply_action() takes 0 .. kActionCount-1 only: a learner with more actions is a
     // load-time error (CodeletConfig::declare_value_count), not a failure mid-run.
-    c.declare_value_count("action", grid::kActionCount, CodeletConfig::ValueRole::Executes,
+    c.declare_value_count(action_, grid::kActionCount, CodeletConfig::ValueRole::Executes,
                           "executes 5 actions (0 Stop, 1 Up, 2 Down, 3 Left, 4 Right)");
   }
   void proc() override {

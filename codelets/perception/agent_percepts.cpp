@@ -25,6 +25,12 @@ enum AgentBlock : int {
 
 class AgentPercepts final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&AgentPercepts::world_, "world", "the agent's world state (the others' cells in it)"),
+        output(&AgentPercepts::block_, "block",
+               "the feature block: 6 + one per station, each 0 or 1"));
+  }
   static Manifest manifest() {
     return Manifest("perception.agents",
                     "Other agents in a shared world, as a feature block: one seen within the "
@@ -32,14 +38,11 @@ class AgentPercepts final : public Codelet {
                     "Right), one on the same cell, then per station: seen and held by others",
                     "perception")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<grid::GridState>("world", "the agent's world state (the others' cells in it)")
-        .output<Vector>("block", "the feature block: 6 + one per station, each 0 or 1");
+        .ports(ports());
   }
   explicit AgentPercepts(const CodeletConfig& c)
-      : world_cfg_(&c.service<grid::GridWorldConfig>()),
-        distances_(*world_cfg_),
-        world_(c.input<grid::GridState>("world")),
-        block_(c.output<Vector>("block")) {
+      : world_cfg_(&c.service<grid::GridWorldConfig>()), distances_(*world_cfg_) {
+    bind_ports(*this, c);
     block_.ref() = Vector::Zero(kAgentStationBits + distances_.stations());
     block_.commit();
   }

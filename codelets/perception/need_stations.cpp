@@ -26,6 +26,17 @@ namespace mindgraph::codelets {
 class NeedStations final : public Codelet {
  public:
   static constexpr int kMaxDrives = grid::kMaxNeeds;
+  static constexpr auto ports() {
+    return port_list(
+        input(&NeedStations::position_, "position", "the agent's cell"),
+        input(&NeedStations::distances_, "distances", "distance to each station"),
+        input(&NeedStations::drives_, 0, "drive", "the drive of need 0 (energy)"),
+        input(&NeedStations::drives_, 1, "drive2", "the drive of need 1", optional),
+        input(&NeedStations::drives_, 2, "drive3", "the drive of need 2", optional),
+        input(&NeedStations::drives_, 3, "drive4", "the drive of need 3", optional),
+        output(&NeedStations::percept_, "percept", "the station percepts, attention applied"),
+        output(&NeedStations::attended_, "attended", "the index of the attended need", optional));
+  }
   static Manifest manifest() {
     return Manifest("perception.need_stations",
                     "Station percepts whose nearest station, MinDist and direction bits refer "
@@ -33,14 +44,7 @@ class NeedStations final : public Codelet {
                     "hysteresis): motivated attention",
                     "perception")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<GridPosition>("position", "the agent's cell")
-        .input<StationDistances>("distances", "distance to each station")
-        .input<double>("drive", "the drive of need 0 (energy)")
-        .input<double>("drive2", "the drive of need 1", false)
-        .input<double>("drive3", "the drive of need 2", false)
-        .input<double>("drive4", "the drive of need 3", false)
-        .output<StationPercept>("percept", "the station percepts, attention applied")
-        .output<std::int64_t>("attended", "the index of the attended need", false)
+        .ports(ports())
         .param_doubles("priority", std::vector<double>{},
                        "weight of each need's deficit, drive port order; [] = all 1", 0.0)
         .param_double("hysteresis", 2.0,
@@ -52,14 +56,9 @@ class NeedStations final : public Codelet {
   explicit NeedStations(const CodeletConfig& c)
       : world_(&c.service<grid::GridWorldConfig>()),
         stations_(*world_),
-        position_(c.input<GridPosition>("position")),
-        distances_(c.input<StationDistances>("distances")),
-        percept_(c.output<StationPercept>("percept")),
-        attended_(c.output<std::int64_t>("attended")),
         hysteresis_(c.param<double>("hysteresis")) {
-    drives_[count_++] = c.input<double>("drive");
-    for (const char* port : {"drive2", "drive3", "drive4"})
-      if (c.bound(port)) drives_[count_++] = c.input<double>(port);
+    bind_ports(*this, c);
+    count_ = compact_bound(drives_);  // drive, then those of drive2..drive4 that are bound
     if (count_ > static_cast<int>(world_->needs.size()))
       throw std::invalid_argument(std::to_string(count_) + " drives are bound but the world has " +
                                   std::to_string(world_->needs.size()) + " needs");

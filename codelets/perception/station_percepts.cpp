@@ -9,22 +9,23 @@ namespace mindgraph::codelets {
 
 class StationPercepts final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&StationPercepts::position_, "position", "the agent's cell"),
+                     input(&StationPercepts::distances_, "distances", "distance to each station"),
+                     output(&StationPercepts::percept_, "percept", "the station percepts"));
+  }
   static Manifest manifest() {
     return Manifest("perception.stations",
                     "Station percepts: inside which station, which are visible, the nearest "
                     "one, its distance and direction",
                     "perception")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<GridPosition>("position", "the agent's cell")
-        .input<StationDistances>("distances", "distance to each station")
-        .output<StationPercept>("percept", "the station percepts");
+        .ports(ports());
   }
   explicit StationPercepts(const CodeletConfig& c)
-      : world_(&c.service<grid::GridWorldConfig>()),
-        stations_(*world_),
-        position_(c.input<GridPosition>("position")),
-        distances_(c.input<StationDistances>("distances")),
-        percept_(c.output<StationPercept>("percept")) {}
+      : world_(&c.service<grid::GridWorldConfig>()), stations_(*world_) {
+    bind_ports(*this, c);
+  }
 
   void proc() override {
     const auto every_station = [](int) { return true; };

@@ -9,27 +9,27 @@ namespace mindgraph::codelets {
 
 class DrivePlusLikingReward final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&DrivePlusLikingReward::drive_, "drive", "the drive D1"),
+        input(&DrivePlusLikingReward::liking_, "liking", "the hedonic value L_j"),
+        output(&DrivePlusLikingReward::reward_, "reward", "R2"),
+        output(&DrivePlusLikingReward::want_, "want", "the wanting part R1", optional),
+        output(&DrivePlusLikingReward::like_, "like", "the liking part L_j", optional));
+  }
   static Manifest manifest() {
     return Manifest("reward.drive_plus_liking", "M2's reward R2 = R1(D) + L (wanting + liking)",
                     "reward")
-        .input<double>("drive", "the drive D1")
-        .input<double>("liking", "the hedonic value L_j")
-        .output<double>("reward", "R2")
-        .output<double>("want", "the wanting part R1", false)
-        .output<double>("like", "the liking part L_j", false)
+        .ports(ports())
         .param_double("want_weight", 1.0, "weight of the wanting part R1")
         .modulable()
         .param_double("like_weight", 1.0, "weight of the liking part L_j")
         .modulable();
   }
   explicit DrivePlusLikingReward(const CodeletConfig& c)
-      : drive_(c.input<double>("drive")),
-        liking_(c.input<double>("liking")),
-        reward_(c.output<double>("reward")),
-        want_(c.output<double>("want")),
-        like_(c.output<double>("like")),
-        want_weight_(c.param_source("want_weight")),
-        like_weight_(c.param_source("like_weight")) {}
+      : want_weight_(c.param_source("want_weight")), like_weight_(c.param_source("like_weight")) {
+    bind_ports(*this, c);
+  }
   void proc() override {
     const auto parts =
         motivation::r2_parts(*drive_, *liking_, want_weight_.get(), like_weight_.get());

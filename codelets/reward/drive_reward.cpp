@@ -8,16 +8,16 @@ namespace mindgraph::codelets {
 
 class DriveReward final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&DriveReward::drive_, "drive", "the drive D1"),
+                     output(&DriveReward::reward_, "reward", "R1"),
+                     output(&DriveReward::want_, "want", "the wanting part (= R1 here)", optional));
+  }
   static Manifest manifest() {
     return Manifest("reward.drive", "M1's reward R1(D): drive reduction only", "reward")
-        .input<double>("drive", "the drive D1")
-        .output<double>("reward", "R1")
-        .output<double>("want", "the wanting part (= R1 here)", false);
+        .ports(ports());
   }
-  explicit DriveReward(const CodeletConfig& c)
-      : drive_(c.input<double>("drive")),
-        reward_(c.output<double>("reward")),
-        want_(c.output<double>("want")) {}
+  explicit DriveReward(const CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override {
     const double r = motivation::r1(*drive_);
     reward_.set(r);

@@ -18,17 +18,23 @@ namespace mindgraph::codelets {
 
 class EmotionModulatedReward final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&EmotionModulatedReward::drive_, "drive", "the drive D1"),
+        input(&EmotionModulatedReward::emotion_, "emotion",
+              "the emotional state E (distress in [0, 1], mood in [-1, 1])"),
+        input(&EmotionModulatedReward::liking_, "liking", "the hedonic value L_j (M2); optional",
+              optional),
+        output(&EmotionModulatedReward::reward_, "reward", "R = want + like"),
+        output(&EmotionModulatedReward::want_, "want", "the modulated wanting part", optional),
+        output(&EmotionModulatedReward::like_, "like", "the modulated liking part", optional));
+  }
   static Manifest manifest() {
     return Manifest("reward.emotion_modulated",
                     "Reward R = max(0, 1 + want_gain E) R1(D) + max(0, 1 + like_gain E) L: an "
                     "emotion E modulates the reward of drive reduction (and of liking)",
                     "reward")
-        .input<double>("drive", "the drive D1")
-        .input<double>("emotion", "the emotional state E (distress in [0, 1], mood in [-1, 1])")
-        .input<double>("liking", "the hedonic value L_j (M2); optional", false)
-        .output<double>("reward", "R = want + like")
-        .output<double>("want", "the modulated wanting part", false)
-        .output<double>("like", "the modulated liking part", false)
+        .ports(ports())
         .param_double("want_gain", 2.0, "change of the weight of R1 per unit of emotion")
         .modulable()
         .param_double("like_gain", -1.0, "change of the weight of L per unit of emotion")
@@ -40,16 +46,12 @@ class EmotionModulatedReward final : public Codelet {
   }
 
   explicit EmotionModulatedReward(const CodeletConfig& c)
-      : drive_(c.input<double>("drive")),
-        emotion_(c.input<double>("emotion")),
-        liking_(c.input<double>("liking")),
-        reward_(c.output<double>("reward")),
-        want_(c.output<double>("want")),
-        like_(c.output<double>("like")),
-        want_gain_(c.param_source("want_gain")),
+      : want_gain_(c.param_source("want_gain")),
         like_gain_(c.param_source("like_gain")),
         want_weight_(c.param_source("want_weight")),
-        like_weight_(c.param_source("like_weight")) {}
+        like_weight_(c.param_source("like_weight")) {
+    bind_ports(*this, c);
+  }
 
   void proc() override {
     const double e = *emotion_;

@@ -31,6 +31,23 @@ namespace mindgraph::codelets {
 class MultiDriveReward final : public Codelet {
  public:
   static constexpr int kMaxDrives = 4;
+  static constexpr auto ports() {
+    return port_list(
+        input(&MultiDriveReward::drives_, 0, "drive", "the first drive D1 (energy)"),
+        input(&MultiDriveReward::drives_, 1, "drive2", "the second drive D2"),
+        input(&MultiDriveReward::drives_, 2, "drive3", "a third drive", optional),
+        input(&MultiDriveReward::drives_, 3, "drive4", "a fourth drive", optional),
+        input(&MultiDriveReward::liking_, "liking",
+              "a hedonic value added to the reward (M2-style), optional", optional),
+        output(&MultiDriveReward::reward_, "reward", "R = sum_i w_i R1(D_i) + L"),
+        output(&MultiDriveReward::want_, "want", "the drive part sum_i w_i R1(D_i)", optional),
+        output(&MultiDriveReward::like_, "like", "the liking part L (0 without a liking input)",
+               optional),
+        output(&MultiDriveReward::dominant_, "dominant",
+               "index of the most urgent drive (largest deficit / threshold "
+               "among the urgent ones), -1 when none is urgent",
+               optional));
+  }
   static Manifest manifest() {
     return Manifest("reward.multi_drive",
                     "Reward of several drives: sum_i w_i R1(D_i) (+ liking), w_i = priority_i, "
@@ -38,18 +55,7 @@ class MultiDriveReward final : public Codelet {
                     "(urgency: dominate, the other w_i = 0) when deficit_i = max(0, -D_i) >= "
                     "urgency_threshold_i",
                     "reward")
-        .input<double>("drive", "the first drive D1 (energy)")
-        .input<double>("drive2", "the second drive D2")
-        .input<double>("drive3", "a third drive", false)
-        .input<double>("drive4", "a fourth drive", false)
-        .input<double>("liking", "a hedonic value added to the reward (M2-style), optional", false)
-        .output<double>("reward", "R = sum_i w_i R1(D_i) + L")
-        .output<double>("want", "the drive part sum_i w_i R1(D_i)", false)
-        .output<double>("like", "the liking part L (0 without a liking input)", false)
-        .output<std::int64_t>("dominant",
-                              "index of the most urgent drive (largest deficit / threshold "
-                              "among the urgent ones), -1 when none is urgent",
-                              false)
+        .ports(ports())
         .param_doubles("priority", std::vector<double>{},
                        "priority (weight) of each drive, in port order; [] = all 1", 0.0)
         .param_doubles("urgency_threshold", std::vector<double>{},
@@ -70,19 +76,12 @@ class MultiDriveReward final : public Codelet {
   }
 
   explicit MultiDriveReward(const CodeletConfig& c)
-      : liking_(c.input<double>("liking")),
-        reward_(c.output<double>("reward")),
-        want_(c.output<double>("want")),
-        like_(c.output<double>("like")),
-        dominant_(c.output<std::int64_t>("dominant")),
-        dominate_(c.param<std::string>("urgency") == "dominate"),
+      : dominate_(c.param<std::string>("urgency") == "dominate"),
         boost_(c.param<double>("urgency_boost")),
         want_weight_(c.param_source("want_weight")),
         like_weight_(c.param_source("like_weight")) {
-    drives_[count_++] = c.input<double>("drive");
-    drives_[count_++] = c.input<double>("drive2");
-    for (const char* port : {"drive3", "drive4"})
-      if (c.bound(port)) drives_[count_++] = c.input<double>(port);
+    bind_ports(*this, c);
+    count_ = compact_bound(drives_);  // drive, drive2, then those of drive3, drive4 bound
     const auto priority = c.param<std::vector<double>>("priority");
     const auto threshold = c.param<std::vector<double>>("urgency_threshold");
     check_length("priority", priority.size());

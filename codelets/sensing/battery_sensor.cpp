@@ -6,17 +6,20 @@ namespace mindgraph::codelets {
 
 class BatterySensor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&BatterySensor::world_, "world", "the grid world's state"),
+        output(&BatterySensor::level_, "level", "the need's level (energy in [0, 50])"));
+  }
   static Manifest manifest() {
     return Manifest("sensing.battery", "Battery sensor S_b: the level of a need (energy)",
                     "sensing")
-        .input<grid::GridState>("world", "the grid world's state")
-        .output<double>("level", "the need's level (energy in [0, 50])")
+        .ports(ports())
         .param_int("need", 0, "index of the need to read (0: energy)", 0, grid::kMaxNeeds - 1);
   }
-  explicit BatterySensor(const CodeletConfig& c)
-      : world_(c.input<grid::GridState>("world")),
-        level_(c.output<double>("level")),
-        need_(c.param<int>("need")) {}
+  explicit BatterySensor(const CodeletConfig& c) : need_(c.param<int>("need")) {
+    bind_ports(*this, c);
+  }
   void proc() override { level_.set(world_->level[need_]); }
 
  private:

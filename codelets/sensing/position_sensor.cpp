@@ -7,13 +7,15 @@ namespace mindgraph::codelets {
 
 class PositionSensor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&PositionSensor::world_, "world", "the grid world's state"),
+                     output(&PositionSensor::position_, "position", "the agent's cell"));
+  }
   static Manifest manifest() {
     return Manifest("sensing.position", "Localisation sensor: the agent's cell (x, y)", "sensing")
-        .input<grid::GridState>("world", "the grid world's state")
-        .output<GridPosition>("position", "the agent's cell");
+        .ports(ports());
   }
-  explicit PositionSensor(const CodeletConfig& c)
-      : world_(c.input<grid::GridState>("world")), position_(c.output<GridPosition>("position")) {}
+  explicit PositionSensor(const CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override { position_.set(GridPosition{world_->x, world_->y}); }
 
  private:

@@ -10,18 +10,20 @@ namespace mindgraph::codelets {
 
 class StationDetector final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&StationDetector::position_, "position", "the agent's cell"),
+                     output(&StationDetector::distances_, "distances",
+                            "distance to each station, in station order"));
+  }
   static Manifest manifest() {
     return Manifest("sensing.station_detector",
                     "Distances from the agent's cell to every station (world's measure)", "sensing")
         .needs<grid::GridWorldConfig>("grid world")
-        .input<GridPosition>("position", "the agent's cell")
-        .output<StationDistances>("distances", "distance to each station, in station order");
+        .ports(ports());
   }
   explicit StationDetector(const CodeletConfig& c)
-      : world_(&c.service<grid::GridWorldConfig>()),
-        position_(c.input<GridPosition>("position")),
-        distances_(c.output<StationDistances>("distances")),
-        table_(*world_) {
+      : world_(&c.service<grid::GridWorldConfig>()), table_(*world_) {
+    bind_ports(*this, c);
     if (world_->stations.size() > static_cast<std::size_t>(kMaxStations))
       throw std::invalid_argument("the world has " + std::to_string(world_->stations.size()) +
                                   " stations; this codelet handles at most " +

@@ -11,16 +11,19 @@ struct PluginPoint {
 
 class Scale : public mindgraph::Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&Scale::in_, "in", "the value"),
+                     output(&Scale::out_, "out", "the scaled value"));
+  }
   static mindgraph::Manifest manifest() {
     mindgraph::Manifest m("test.plugin.scale", "out = factor * in (from a plugin)", "test");
-    m.input<double>("in", "the value");
-    m.output<double>("out", "the scaled value");
+    m.ports(ports());
     m.param_double("factor", 2.0, "the factor");
     return m;
   }
-  explicit Scale(const mindgraph::CodeletConfig& c)
-      : in_(c.input<double>("in")), out_(c.output<double>("out")),
-        factor_(c.param<double>("factor")) {}
+  explicit Scale(const mindgraph::CodeletConfig& c) : factor_(c.param<double>("factor")) {
+    bind_ports(*this, c);
+  }
   void proc() override { out_.set(factor_ * in_.get()); }
 
  private:
@@ -31,13 +34,15 @@ class Scale : public mindgraph::Codelet {
 
 class PointWriter : public mindgraph::Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(output(&PointWriter::point_, "point", "the point"));
+  }
   static mindgraph::Manifest manifest() {
     mindgraph::Manifest m("test.plugin.point_writer", "Writes a point", "test");
-    m.output<PluginPoint>("point", "the point");
+    m.ports(ports());
     return m;
   }
-  explicit PointWriter(const mindgraph::CodeletConfig& c)
-      : point_(c.output<PluginPoint>("point")) {}
+  explicit PointWriter(const mindgraph::CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override { point_.set(PluginPoint{1.0, 2.0}); }
 
  private:

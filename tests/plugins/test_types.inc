@@ -60,14 +60,16 @@ void install_test_world(Mind& mind, const YAML::Node& section, const std::string
 
 class Source : public Codelet {
  public:
+  static constexpr auto ports() { return port_list(output(&Source::out_, "out", "the constant")); }
   static Manifest manifest() {
     Manifest m("test.source", "Writes a constant every cycle", "test");
-    m.output<double>("out", "the constant");
+    m.ports(ports());
     m.param_double("value", 1.0, "the constant");
     return m;
   }
-  explicit Source(const CodeletConfig& c)
-      : out_(c.output<double>("out")), value_(c.param<double>("value")) {}
+  explicit Source(const CodeletConfig& c) : value_(c.param<double>("value")) {
+    bind_ports(*this, c);
+  }
   void proc() override { out_.set(value_); }
 
  private:
@@ -77,12 +79,13 @@ class Source : public Codelet {
 
 class Sink : public Codelet {
  public:
+  static constexpr auto ports() { return port_list(input(&Sink::in_, "in", "the value")); }
   static Manifest manifest() {
     Manifest m("test.sink", "Reads a double and remembers the last value", "test");
-    m.input<double>("in", "the value");
+    m.ports(ports());
     return m;
   }
-  explicit Sink(const CodeletConfig& c) : in_(c.input<double>("in")) {}
+  explicit Sink(const CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override { last = in_.get(); }
   double last = 0.0;
 
@@ -92,11 +95,13 @@ class Sink : public Codelet {
 
 class Add : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&Add::a_, "a", "first term"), input(&Add::b_, "b", "second term"),
+                     output(&Add::sum_, "sum", "the result"));
+  }
   static Manifest manifest() {
     Manifest m("test.add", "sum = alpha * a + b (+ count * weights[0] when given)", "test");
-    m.input<double>("a", "first term");
-    m.input<double>("b", "second term");
-    m.output<double>("sum", "the result");
+    m.ports(ports());
     m.param_double("alpha", 0.5, "weight of a", 0.0, 1.0).modulable();
     m.param_int("count", 1, "a count", 0, 100);
     m.param_choice("mode", "signed", {"signed", "absolute"}, "sign handling");
@@ -107,9 +112,7 @@ class Add : public Codelet {
     m.param_string("label", std::string("x"), "free text");
     return m;
   }
-  explicit Add(const CodeletConfig& c)
-      : a_(c.input<double>("a")), b_(c.input<double>("b")), sum_(c.output<double>("sum")),
-        alpha_(c.param_source("alpha")) {}
+  explicit Add(const CodeletConfig& c) : alpha_(c.param_source("alpha")) { bind_ports(*this, c); }
   void proc() override { sum_.set(alpha_.get() * a_.get() + b_.get()); }
 
  private:
@@ -120,14 +123,18 @@ class Add : public Codelet {
 
 class NeedsRate : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(output(&NeedsRate::out_, "out", "rate, every cycle"));
+  }
   static Manifest manifest() {
     Manifest m("test.needs_rate", "Has a required parameter", "test");
-    m.output<double>("out", "rate, every cycle");
+    m.ports(ports());
     m.param_double("rate", std::nullopt, "required rate", 0.0, 10.0);
     return m;
   }
-  explicit NeedsRate(const CodeletConfig& c)
-      : out_(c.output<double>("out")), rate_(c.param<double>("rate")) {}
+  explicit NeedsRate(const CodeletConfig& c) : rate_(c.param<double>("rate")) {
+    bind_ports(*this, c);
+  }
   void proc() override { out_.set(rate_); }
 
  private:
@@ -137,12 +144,13 @@ class NeedsRate : public Codelet {
 
 class VectorSink : public Codelet {
  public:
+  static constexpr auto ports() { return port_list(input(&VectorSink::in_, "in", "the vector")); }
   static Manifest manifest() {
     Manifest m("test.vector_sink", "Reads a vector", "test");
-    m.input<Vector>("in", "the vector");
+    m.ports(ports());
     return m;
   }
-  explicit VectorSink(const CodeletConfig& c) : in_(c.input<Vector>("in")) {}
+  explicit VectorSink(const CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override { size = in_.get().size(); }
   Eigen::Index size = 0;
 
@@ -152,26 +160,38 @@ class VectorSink : public Codelet {
 
 class Logger : public Codelet {
  public:
+  // Ports of type any: the members are the raw memories (nullptr when unbound).
+  static constexpr auto ports() {
+    return port_list(input(&Logger::any_, "any", "any memory", optional),
+                     input(&Logger::extra_, "extra", "another memory", optional));
+  }
   static Manifest manifest() {
     Manifest m("test.logger", "Reads anything (optional ports)", "test");
-    m.input<AnyType>("any", "any memory", false);
-    m.input<AnyType>("extra", "another memory", false);
+    m.ports(ports());
     return m;
   }
-  explicit Logger(const CodeletConfig&) {}
+  explicit Logger(const CodeletConfig& c) { bind_ports(*this, c); }
   void proc() override {}
+
+ private:
+  const Memory* any_ = nullptr;
+  const Memory* extra_ = nullptr;
 };
 
 class WorldProbe : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(output(&WorldProbe::size_, "size", "the world's size"));
+  }
   static Manifest manifest() {
     Manifest m("test.world_probe", "Writes the test world's size (needs test_world)", "test");
     m.needs<TestWorld>("test world");
-    m.output<std::int64_t>("size", "the world's size");
+    m.ports(ports());
     return m;
   }
-  explicit WorldProbe(const CodeletConfig& c)
-      : size_(c.output<std::int64_t>("size")), world_(&c.service<TestWorld>()) {}
+  explicit WorldProbe(const CodeletConfig& c) : world_(&c.service<TestWorld>()) {
+    bind_ports(*this, c);
+  }
   void proc() override { size_.set(world_->size); }
 
  private:

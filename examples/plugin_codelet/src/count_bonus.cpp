@@ -22,26 +22,29 @@ using mindgraph::codelets::GridPosition;
 
 class CountBonus final : public mindgraph::Codelet {
  public:
+  // Each port once: name, member (its type is the port's), doc. input(), output() and
+  // port_list() are mindgraph's, found from the member types (argument-dependent lookup).
+  static constexpr auto ports() {
+    return port_list(input(&CountBonus::position_, "position", "the agent's cell"),
+                     output(&CountBonus::bonus_, "bonus", "the curiosity bonus"),
+                     output(&CountBonus::visits_, "visits",
+                            "n(x, y) of the current cell before this step", mindgraph::optional));
+  }
   static mindgraph::Manifest manifest() {
     return mindgraph::Manifest("curiosity.count_bonus",
                                "Curiosity bonus beta / sqrt(1 + n(x, y)), n the visits of the "
                                "cell (example plugin)",
                                "reward")
         .needs<mindgraph::grid::GridWorldConfig>("grid world")  // its size, for the counts
-        .input<GridPosition>("position", "the agent's cell")
-        .output<double>("bonus", "the curiosity bonus")
-        .output<double>("visits", "n(x, y) of the current cell before this step", false)
+        .ports(ports())
         .param_double("beta", 0.5, "the bonus of a cell never visited", 0.0)
         .param_choice("reset", "never", {"never", "episode"},
                       "when the counts return to 0: never (the whole run) or at each episode");
   }
 
   explicit CountBonus(const mindgraph::CodeletConfig& c)
-      : position_(c.input<GridPosition>("position")),
-        bonus_(c.output<double>("bonus")),
-        visits_(c.output<double>("visits")),
-        beta_(c.param<double>("beta")),
-        per_episode_(c.param<std::string>("reset") == "episode") {
+      : beta_(c.param<double>("beta")), per_episode_(c.param<std::string>("reset") == "episode") {
+    bind_ports(*this, c);
     const auto& world = c.service<mindgraph::grid::GridWorldConfig>();
     height_ = world.height;
     counts_.assign(static_cast<std::size_t>(world.width * world.height), 0.0);

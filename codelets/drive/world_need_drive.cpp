@@ -9,20 +9,22 @@ namespace mindgraph::codelets {
 
 class WorldNeedDrive final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&WorldNeedDrive::level_, "level", "the need's level (sensing.need)"),
+                     output(&WorldNeedDrive::drive_, "drive", "the drive D"),
+                     output(&WorldNeedDrive::deficit_, "deficit",
+                            "max(0, -D): how far the need is below homeostasis", optional));
+  }
   static Manifest manifest() {
     return Manifest("drive.world_need",
                     "Drive D = level - homeostasis of a named need of the world (any world)",
                     "drive")
         .needs<World>("world (the World interface)")
-        .input<double>("level", "the need's level (sensing.need)")
-        .output<double>("drive", "the drive D")
-        .output<double>("deficit", "max(0, -D): how far the need is below homeostasis", false)
+        .ports(ports())
         .param_string("need", std::string("energy"), "the need's name among the world's");
   }
-  explicit WorldNeedDrive(const CodeletConfig& c)
-      : level_(c.input<double>("level")),
-        drive_(c.output<double>("drive")),
-        deficit_(c.output<double>("deficit")) {
+  explicit WorldNeedDrive(const CodeletConfig& c) {
+    bind_ports(*this, c);
     const std::string name = c.param<std::string>("need");
     std::string known;
     bool found = false;
@@ -34,9 +36,9 @@ class WorldNeedDrive final : public Codelet {
       known += (known.empty() ? "" : ", ") + n.name;
     }
     if (!found)
-      c.reject_param("need", "the world has no need '" + name + "'",
-                     known.empty() ? std::string("a world with needs")
-                                   : "one of the world's needs: " + known);
+      c.reject_param(
+          "need", "the world has no need '" + name + "'",
+          known.empty() ? std::string("a world with needs") : "one of the world's needs: " + known);
   }
   void proc() override {
     const double d = motivation::drive(*level_, homeostasis_);

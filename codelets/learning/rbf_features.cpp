@@ -3,8 +3,9 @@
 // `centers` Gaussian bumps per dimension; feature k is the product over dimensions of
 // exp(-((x_d - c_d) / (width * spacing_d))^2 / 2), so nearby states share features and the
 // learner generalises between them. With `bias`, a constant 1 comes last.
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "mindgraph/mind.hpp"
 
@@ -12,39 +13,39 @@ namespace mindgraph::codelets {
 
 class RbfFeatures final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&RbfFeatures::in_, "vector", "the values to encode (sensing.observation's)"),
+        output(&RbfFeatures::out_, "features", "centers^dimensions features (+1 with bias)"));
+  }
   static Manifest manifest() {
     return Manifest("learning.rbf_features",
                     "Radial-basis features over any vector (a grid of Gaussian bumps over "
                     "the box [low, high])",
                     "learning")
-        .input<Vector>("vector", "the values to encode (sensing.observation's)")
-        .output<Vector>("features", "centers^dimensions features (+1 with bias)")
+        .ports(ports())
         .param_doubles("low", std::nullopt, "the box's lower corner, one value per dimension")
         .param_doubles("high", std::nullopt, "the box's upper corner, one value per dimension")
-        .param_int("centers", 5, "bumps per dimension (evenly spaced, the ends included)", 2,
-                   64)
-        .param_double("width", 1.0, "a bump's standard deviation, in center spacings", 1e-3,
-                      100.0)
+        .param_int("centers", 5, "bumps per dimension (evenly spaced, the ends included)", 2, 64)
+        .param_double("width", 1.0, "a bump's standard deviation, in center spacings", 1e-3, 100.0)
         .param_bool("bias", true, "append a constant feature 1");
   }
-  explicit RbfFeatures(const CodeletConfig& c)
-      : in_(c.input<Vector>("vector")), out_(c.output<Vector>("features")) {
+  explicit RbfFeatures(const CodeletConfig& c) {
+    bind_ports(*this, c);
     low_ = c.param<std::vector<double>>("low");
     high_ = c.param<std::vector<double>>("high");
     const auto d = static_cast<std::size_t>(in_->size());
     if (low_.size() != d)
-      c.reject_param("low",
-                     fmt::format("{} values for a vector of {} entries", low_.size(), d),
+      c.reject_param("low", fmt::format("{} values for a vector of {} entries", low_.size(), d),
                      fmt::format("{} values (one per entry of '{}')", d, in_.memory().name()));
     if (high_.size() != d)
-      c.reject_param("high",
-                     fmt::format("{} values for a vector of {} entries", high_.size(), d),
+      c.reject_param("high", fmt::format("{} values for a vector of {} entries", high_.size(), d),
                      fmt::format("{} values (one per entry of '{}')", d, in_.memory().name()));
     for (std::size_t i = 0; i < d; ++i)
       if (!(high_[i] > low_[i]))
-        c.reject_param("high", fmt::format("high[{}] = {} is not above low[{}] = {}", i,
-                                           high_[i], i, low_[i]),
-                       "high above low in every dimension");
+        c.reject_param(
+            "high", fmt::format("high[{}] = {} is not above low[{}] = {}", i, high_[i], i, low_[i]),
+            "high above low in every dimension");
     centers_ = c.param<int>("centers");
     double count = 1;
     for (std::size_t i = 0; i < d; ++i) count *= centers_;
@@ -70,7 +71,9 @@ class RbfFeatures final : public Codelet {
       const double spacing = (high_[i] - low_[i]) / static_cast<double>(m - 1);
       const double sigma = width_ * spacing;
       for (std::size_t k = 0; k < m; ++k) {
-        const double z = (x[static_cast<Eigen::Index>(i)] - (low_[i] + spacing * static_cast<double>(k))) / sigma;
+        const double z =
+            (x[static_cast<Eigen::Index>(i)] - (low_[i] + spacing * static_cast<double>(k))) /
+            sigma;
         bumps_[i * m + k] = std::exp(-0.5 * z * z);
       }
     }

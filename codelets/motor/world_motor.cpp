@@ -8,21 +8,24 @@ namespace mindgraph::codelets {
 
 class WorldMotor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&WorldMotor::action_, "action", "the action, 0 .. the world's action count - 1"),
+        output(&WorldMotor::steps_, "world",
+               "the world's steps since its reset (declare it external: true; the protocol "
+               "sets it at each reset)"));
+  }
   static Manifest manifest() {
     return Manifest("motor.world", "Executes the action: one step of the world (any world)",
                     "motor")
         .needs<World>("world (the World interface)")
-        .input<std::int64_t>("action", "the action, 0 .. the world's action count - 1")
-        .output<std::int64_t>("world", "the world's steps since its reset (declare it "
-                                       "external: true; the protocol sets it at each reset)");
+        .ports(ports());
   }
-  explicit WorldMotor(const CodeletConfig& c)
-      : world_(&c.service<World>()),
-        action_(c.input<std::int64_t>("action")),
-        steps_(c.output<std::int64_t>("world")) {
+  explicit WorldMotor(const CodeletConfig& c) : world_(&c.service<World>()) {
+    bind_ports(*this, c);
     // A learner choosing among more actions than the world executes is a load-time error.
     const std::int64_t n = world_->action_count();
-    c.declare_value_count("action", n, CodeletConfig::ValueRole::Executes,
+    c.declare_value_count(action_, n, CodeletConfig::ValueRole::Executes,
                           "executes " + std::to_string(n) + " actions (the world's)");
   }
   void proc() override {

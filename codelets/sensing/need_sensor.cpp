@@ -7,18 +7,19 @@ namespace mindgraph::codelets {
 
 class NeedSensor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(
+        input(&NeedSensor::steps_, "world", "the world's step counter (motor.world's output)"),
+        output(&NeedSensor::level_, "level", "the need's level"));
+  }
   static Manifest manifest() {
-    return Manifest("sensing.need", "The level of a named need of the world (any world)",
-                    "sensing")
+    return Manifest("sensing.need", "The level of a named need of the world (any world)", "sensing")
         .needs<World>("world (the World interface)")
-        .input<std::int64_t>("world", "the world's step counter (motor.world's output)")
-        .output<double>("level", "the need's level")
+        .ports(ports())
         .param_string("need", std::string("energy"), "the need's name among the world's");
   }
-  explicit NeedSensor(const CodeletConfig& c)
-      : world_(&c.service<World>()),
-        steps_(c.input<std::int64_t>("world")),
-        level_(c.output<double>("level")) {
+  explicit NeedSensor(const CodeletConfig& c) : world_(&c.service<World>()) {
+    bind_ports(*this, c);
     const std::string name = c.param<std::string>("need");
     const auto& needs = world_->needs();
     std::string known;
@@ -27,9 +28,9 @@ class NeedSensor final : public Codelet {
       known += (i > 0 ? ", " : "") + needs[i].name;
     }
     if (index_ == needs.size())
-      c.reject_param("need", "the world has no need '" + name + "'",
-                     needs.empty() ? std::string("a world with needs")
-                                   : "one of the world's needs: " + known);
+      c.reject_param(
+          "need", "the world has no need '" + name + "'",
+          needs.empty() ? std::string("a world with needs") : "one of the world's needs: " + known);
   }
   void proc() override { level_.set(world_->need_levels()[index_]); }
 

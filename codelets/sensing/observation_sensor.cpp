@@ -7,18 +7,21 @@ namespace mindgraph::codelets {
 
 class ObservationSensor final : public Codelet {
  public:
+  static constexpr auto ports() {
+    return port_list(input(&ObservationSensor::steps_, "world",
+                           "the world's step counter (motor.world's output)"),
+                     output(&ObservationSensor::observation_, "observation",
+                            "the observation, observation_size() entries"));
+  }
   static Manifest manifest() {
     return Manifest("sensing.observation",
                     "The world's observation vector (any world with the World interface)",
                     "sensing")
         .needs<World>("world (the World interface)")
-        .input<std::int64_t>("world", "the world's step counter (motor.world's output)")
-        .output<Vector>("observation", "the observation, observation_size() entries");
+        .ports(ports());
   }
-  explicit ObservationSensor(const CodeletConfig& c)
-      : world_(&c.service<World>()),
-        steps_(c.input<std::int64_t>("world")),
-        observation_(c.output<Vector>("observation")) {
+  explicit ObservationSensor(const CodeletConfig& c) : world_(&c.service<World>()) {
+    bind_ports(*this, c);
     // Sized now, so that later codelets (features) see the observation's size at build.
     observation_.ref() = Vector::Zero(static_cast<Eigen::Index>(world_->observation_size()));
     observation_.commit();

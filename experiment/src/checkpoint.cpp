@@ -12,8 +12,8 @@
 #include <typeindex>
 
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/state_io.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/state_io.hpp"
 
 namespace mindgraph::experiment {
 namespace {

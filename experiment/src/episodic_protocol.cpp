@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "count_key.hpp"
+#include "episodic_driver.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
@@ -18,8 +20,6 @@
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/state_io.hpp"
-#include "count_key.hpp"
-#include "episodic_driver.hpp"
 
 namespace mindgraph::experiment {
 namespace {
@@ -32,10 +32,10 @@ std::int64_t now_ns() {
 double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
 
 // The fixed columns of each phase's table; the needs' and places' follow.
-constexpr const char* kTrainColumns[] = {"episode", "steps",   "reward",   "discounted_reward",
-                                         "epsilon", "died",    "truncated"};
-constexpr const char* kTestColumns[] = {"test",   "start",     "steps",     "reward",
-                                        "died",   "truncated", "mean_drive"};
+constexpr const char* kTrainColumns[] = {"episode", "steps", "reward",   "discounted_reward",
+                                         "epsilon", "died",  "truncated"};
+constexpr const char* kTestColumns[] = {"test", "start",     "steps",     "reward",
+                                        "died", "truncated", "mean_drive"};
 constexpr std::size_t kFixed = 7;  // both lists
 static_assert(std::size(kTrainColumns) == kFixed && std::size(kTestColumns) == kFixed);
 
@@ -133,18 +133,24 @@ EpisodicProtocol::EpisodicProtocol(Mind& mind, World& world, const RunConfig& co
 
 std::int64_t EpisodicProtocol::episodes_done() const {
   switch (phase_) {
-    case Phase::Train: return static_cast<std::int64_t>(train_.episodes.rows());
-    case Phase::Test: return static_cast<std::int64_t>(test_.rows());
-    case Phase::Done: return 0;
+    case Phase::Train:
+      return static_cast<std::int64_t>(train_.episodes.rows());
+    case Phase::Test:
+      return static_cast<std::int64_t>(test_.rows());
+    case Phase::Done:
+      return 0;
   }
   return 0;
 }
 
 std::int64_t EpisodicProtocol::episodes_planned() const {
   switch (phase_) {
-    case Phase::Train: return s_.episodes;
-    case Phase::Test: return s_.test_episodes;
-    case Phase::Done: return 0;
+    case Phase::Train:
+      return s_.episodes;
+    case Phase::Test:
+      return s_.test_episodes;
+    case Phase::Done:
+      return 0;
   }
   return 0;
 }
@@ -260,7 +266,8 @@ inline bool EpisodicProtocol::cycle() {
     if (trace_) {
       fmt::format_to(std::back_inserter(trace_buffer_), "{},{},{},{}", test_index_, t_,
                      action_ != nullptr ? action_->value : -1, reward);
-      for (const double level : levels) fmt::format_to(std::back_inserter(trace_buffer_), ",{}", level);
+      for (const double level : levels)
+        fmt::format_to(std::back_inserter(trace_buffer_), ",{}", level);
       fmt::format_to(std::back_inserter(trace_buffer_), ",{}\n", place);
       if (trace_buffer_.size() > (1 << 20)) flush_trace();
     }
@@ -296,8 +303,8 @@ void EpisodicProtocol::end_episode() {
   const auto levels = world_.need_levels();
   const std::size_t needs = need_sums_.size();
   const bool training = phase_ == Phase::Train;
-  const std::int64_t index = training ? static_cast<std::int64_t>(train_.episodes.rows())
-                                      : test_index_;
+  const std::int64_t index =
+      training ? static_cast<std::int64_t>(train_.episodes.rows()) : test_index_;
   check_finite(index);
   row_[0] = static_cast<double>(index);
   if (training) {  // episode, steps, reward, discounted_reward, epsilon, died, truncated
@@ -320,7 +327,8 @@ void EpisodicProtocol::end_episode() {
     row_[kFixed + i] = t_ > 0 ? need_sums_[i] / steps : 0.0;
     row_[kFixed + needs + i] = i < levels.size() ? levels[i] : 0.0;
   }
-  for (std::size_t p = 0; p < place_steps_.size(); ++p) row_[kFixed + 2 * needs + p] = place_steps_[p];
+  for (std::size_t p = 0; p < place_steps_.size(); ++p)
+    row_[kFixed + 2 * needs + p] = place_steps_[p];
   mind_.end_episode();
 
   last_.phase = phase_;
@@ -424,8 +432,8 @@ RunEstimate EpisodicProtocol::estimate(bool training, std::int64_t checkpoint_ev
       static_cast<double>(s_.test_episodes) * static_cast<double>(s_.test_max_steps);
   e.steps = train_steps + test_steps;
   e.seconds = e.steps / kEstimatedStepsPerSecond;
-  const double columns = static_cast<double>(kFixed + 2 * world_.needs().size() +
-                                             world_.places().size());
+  const double columns =
+      static_cast<double>(kFixed + 2 * world_.needs().size() + world_.places().size());
   const double weights = weights_ != nullptr ? static_cast<double>(weights_->value.size()) : 0.0;
   const double record = (training ? static_cast<double>(s_.episodes) : 0.0) * columns * 8;
   // A trace row: the step's numbers as text, ~16 bytes each.
@@ -455,8 +463,7 @@ namespace {
 // episode's step and death (copied: a frame outlives the run).
 class NeedsSnapshot final : public WorldSnapshot {
  public:
-  explicit NeedsSnapshot(const World& world)
-      : world_(&world), levels_(world.needs().size(), 0.0) {}
+  explicit NeedsSnapshot(const World& world) : world_(&world), levels_(world.needs().size(), 0.0) {}
   void capture(Phase /*phase*/) override {
     const auto levels = world_->need_levels();
     for (std::size_t i = 0; i < levels_.size() && i < levels.size(); ++i) levels_[i] = levels[i];
@@ -475,11 +482,12 @@ class NeedsSnapshot final : public WorldSnapshot {
     return std::make_unique<NeedsSnapshot>(*this);
   }
   void to_json(nlohmann::json& frame) const override {
-    frame["world"] = {{"needs", levels_},
-                      {"energy", levels_.empty() ? nlohmann::json(nullptr) : nlohmann::json(levels_[0])},
-                      {"place", place_},
-                      {"step", step_},
-                      {"dead", dead_}};
+    frame["world"] = {
+        {"needs", levels_},
+        {"energy", levels_.empty() ? nlohmann::json(nullptr) : nlohmann::json(levels_[0])},
+        {"place", place_},
+        {"step", step_},
+        {"dead", dead_}};
     frame["visits"] = nullptr;
   }
 

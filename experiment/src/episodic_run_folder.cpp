@@ -3,12 +3,12 @@
 // `weights` is bound, and the checkpoint. The shared steps (lock, identity, limits, the
 // folder, the checkpoint header) are folder_run.cpp's.
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <yaml-cpp/yaml.h>
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
@@ -31,9 +31,9 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string>& episodic_outputs() {
   static const std::vector<std::string> names = {
-      "run.json",         "train.csv",        "test.csv",         "test_trace.csv",
-      "train_record.csv", "test_record.csv",  "weights_last.csv", "weights_best.csv",
-      kCheckpointFile};
+      "run.json",         "train.csv",        "test.csv",
+      "test_trace.csv",   "train_record.csv", "test_record.csv",
+      "weights_last.csv", "weights_best.csv", kCheckpointFile};
   return names;
 }
 
@@ -102,8 +102,8 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
   const nlohmann::ordered_json architecture_json = yaml_to_json(arch.document);
   const std::string architecture_text = architecture_json.dump();
   if (run.checkpoint)
-    check_same_run(run.checkpoint->header, run.checkpoint_file, req.architecture,
-                   architecture_text, s);
+    check_same_run(run.checkpoint->header, run.checkpoint_file, req.architecture, architecture_text,
+                   s);
   if (evaluating) {
     if (weights_ == nullptr)
       throw InputError(Diagnostic{arch.locate("run"),
@@ -113,8 +113,8 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
                                   "weights",
                                   {}});
     Matrix& w = weights_->value;
-    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()),
-                           static_cast<int>(w.cols()), {});
+    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()),
+                           {});
     weights_->touch();
   }
 

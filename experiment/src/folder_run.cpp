@@ -73,8 +73,8 @@ bool claim_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
       exp.protocol().estimate(!evaluating, exp.run_config().integer("checkpoint_every"));
   check_limits(estimate, req.architecture, summary.out_dir, req.force);
   if (req.progress)
-    fmt::print(stderr, "{} seed {}: {}\n", exp.architecture().name,
-               exp.protocol().settings().seed, describe(estimate));
+    fmt::print(stderr, "{} seed {}: {}\n", exp.architecture().name, exp.protocol().settings().seed,
+               describe(estimate));
   return true;
 }
 
@@ -88,8 +88,8 @@ CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::strin
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out))
-      throw OutputError("cannot create the output folder '" + out.string() + "': " +
-                            (ec ? ec.message() : std::string("a file of that name exists")),
+      throw OutputError("cannot create the output folder '" + out.string() +
+                            "': " + (ec ? ec.message() : std::string("a file of that name exists")),
                         out.string(), ec ? ec.value() : EEXIST);
   }
   remove_stale_temporaries(summary.out_dir, outputs);
@@ -131,7 +131,9 @@ void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIde
   info["diverged"] = {{"phase", e.phase()},
                       {"episode", e.episode()},
                       {"quantity", e.quantity()},
-                      {"value", std::isnan(e.value()) ? "nan" : e.value() > 0 ? "inf" : "-inf"},
+                      {"value", std::isnan(e.value()) ? "nan"
+                                : e.value() > 0       ? "inf"
+                                                      : "-inf"},
                       {"message", e.what()}};
   run.guard.info = info;  // execute_run adds the error to this record, keeping "diverged"
   write_json((fs::path(out_dir) / "run.json").string(), info);

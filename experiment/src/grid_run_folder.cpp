@@ -103,8 +103,8 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
   Recorder& recorder = exp.recorder();
   if (evaluating) {
     Matrix& w = b.weights->value;
-    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()),
-                           static_cast<int>(w.cols()), feature_layout_text(*mind, world, b));
+    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()),
+                           feature_layout_text(*mind, world, b));
     b.weights->touch();
   }
 
@@ -121,117 +121,120 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
   if (!claim_run_folder(run, grid_outputs(), identity, summary)) return summary;
 
   try {
-  CheckpointHeader header =
-      prepare_run_folder(run, grid_outputs(), architecture_text, summary);
-  const double wall_before = checkpoint ? checkpoint->header.wall_seconds : 0.0;
+    CheckpointHeader header = prepare_run_folder(run, grid_outputs(), architecture_text, summary);
+    const double wall_before = checkpoint ? checkpoint->header.wall_seconds : 0.0;
 
-  const std::string command = evaluating ? "evaluate" : "run";
-  auto info = run_json(command, arch, s, world, false);
-  info["protocol"]["name"] = exp.run_config().protocol;
-  if (!recorder.empty()) info["record"] = recorder.test_columns();
-  info["config_hash"] = identity.hash;
-  info["config"] = identity.config;
-  write_json((out / "run.json").string(), info);
-  guard.run_json = (out / "run.json").string();
-  guard.info = info;
+    const std::string command = evaluating ? "evaluate" : "run";
+    auto info = run_json(command, arch, s, world, false);
+    info["protocol"]["name"] = exp.run_config().protocol;
+    if (!recorder.empty()) info["record"] = recorder.test_columns();
+    info["config_hash"] = identity.hash;
+    info["config"] = identity.config;
+    write_json((out / "run.json").string(), info);
+    guard.run_json = (out / "run.json").string();
+    guard.info = info;
 
-  TrainRecord train;
-  if (!evaluating) {
-    Progress bar("train", req.progress);
-    TrainHooks hooks;
-    hooks.stop = stop;
-    hooks.checkpoint_every = checkpoint_every;
-    if (checkpoint_every > 0) {
-      hooks.checkpoint = [&](const TrainRecord& record) {
-        header.wall_seconds = wall_before + elapsed();
-        header.episodes_done = static_cast<std::int64_t>(record.episodes.size());
-        std::ostringstream state(std::ios::binary);
-        write_train_record(state, record, recorder.train_episodes(), recorder.train_values());
-        write_checkpoint(checkpoint_file,
-                         capture_checkpoint(header, *mind, std::move(state).str()));
-      };
-    }
-    TrainRecord resumed;
-    if (checkpoint) {
-      resumed = decode_train_record(*checkpoint, checkpoint_file);
-      hooks.resume_from = &resumed;
-      try {
-        recorder.restore_train(resumed.recorded_episodes, resumed.recorded_values);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(Diagnostic{{checkpoint_file, 0, 0, {}},
-                                    std::string("the checkpoint does not fit this run: ") +
-                                        e.what(),
-                                    "a checkpoint of this run (delete it to start again)", {}});
+    TrainRecord train;
+    if (!evaluating) {
+      Progress bar("train", req.progress);
+      TrainHooks hooks;
+      hooks.stop = stop;
+      hooks.checkpoint_every = checkpoint_every;
+      if (checkpoint_every > 0) {
+        hooks.checkpoint = [&](const TrainRecord& record) {
+          header.wall_seconds = wall_before + elapsed();
+          header.episodes_done = static_cast<std::int64_t>(record.episodes.size());
+          std::ostringstream state(std::ios::binary);
+          write_train_record(state, record, recorder.train_episodes(), recorder.train_values());
+          write_checkpoint(checkpoint_file,
+                           capture_checkpoint(header, *mind, std::move(state).str()));
+        };
       }
+      TrainRecord resumed;
+      if (checkpoint) {
+        resumed = decode_train_record(*checkpoint, checkpoint_file);
+        hooks.resume_from = &resumed;
+        try {
+          recorder.restore_train(resumed.recorded_episodes, resumed.recorded_values);
+        } catch (const std::invalid_argument& e) {
+          throw InputError(
+              Diagnostic{{checkpoint_file, 0, 0, {}},
+                         std::string("the checkpoint does not fit this run: ") + e.what(),
+                         "a checkpoint of this run (delete it to start again)",
+                         {}});
+        }
+      }
+      try {
+        train = protocol.train(
+            s,
+            [&](std::int64_t done, std::int64_t total, std::int64_t steps) {
+              bar.update(done, total, steps);
+            },
+            hooks);
+      } catch (const std::invalid_argument& e) {
+        if (!checkpoint) throw;
+        throw InputError(
+            Diagnostic{{checkpoint_file, 0, 0, {}},
+                       std::string("the checkpoint does not fit this run: ") + e.what(),
+                       "a checkpoint of this run (delete it to start again)",
+                       {}});
+      }
+      bar.finish();
+      write_train_csv((out / "train.csv").string(), train);
+      write_train_visits_csv((out / "train_visits.csv").string(), train, world);
+      write_train_station_visits_csv((out / "train_station_visits.csv").string(), train, world);
+      if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
+      grid::write_weights((out / "weights_last.csv").string(), b.weights->value);
+      grid::write_weights((out / "weights_best.csv").string(), train.best_weights);
     }
-    try {
-      train = protocol.train(
-          s,
-          [&](std::int64_t done, std::int64_t total, std::int64_t steps) {
-            bar.update(done, total, steps);
-          },
-          hooks);
-    } catch (const std::invalid_argument& e) {
-      if (!checkpoint) throw;
-      throw InputError(Diagnostic{{checkpoint_file, 0, 0, {}},
-                                  std::string("the checkpoint does not fit this run: ") + e.what(),
-                                  "a checkpoint of this run (delete it to start again)", {}});
+    TestRecord test;
+    if (!train.interrupted) {
+      AtomicFile trace((out / "test_trace.csv").string());
+      std::optional<AtomicFile> record_file;
+      if (!recorder.empty()) {
+        record_file.emplace((out / "test_record.csv").string());
+        recorder.set_test_sink(&*record_file);
+      }
+      test = protocol.test(s, &trace, stop);
+      recorder.flush_test();
+      recorder.set_test_sink(nullptr);
+      if (!test.interrupted) {
+        trace.commit();
+        if (record_file) record_file->commit();
+        write_test_csv((out / "test.csv").string(), test, world);
+      }  // else the temporaries are removed: no test file of a partial test phase
     }
-    bar.finish();
-    write_train_csv((out / "train.csv").string(), train);
-    write_train_visits_csv((out / "train_visits.csv").string(), train, world);
-    write_train_station_visits_csv((out / "train_station_visits.csv").string(), train, world);
-    if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
-    grid::write_weights((out / "weights_last.csv").string(), b.weights->value);
-    grid::write_weights((out / "weights_best.csv").string(), train.best_weights);
-  }
-  TestRecord test;
-  if (!train.interrupted) {
-    AtomicFile trace((out / "test_trace.csv").string());
-    std::optional<AtomicFile> record_file;
-    if (!recorder.empty()) {
-      record_file.emplace((out / "test_record.csv").string());
-      recorder.set_test_sink(&*record_file);
-    }
-    test = protocol.test(s, &trace, stop);
-    recorder.flush_test();
-    recorder.set_test_sink(nullptr);
-    if (!test.interrupted) {
-      trace.commit();
-      if (record_file) record_file->commit();
-      write_test_csv((out / "test.csv").string(), test, world);
-    }  // else the temporaries are removed: no test file of a partial test phase
-  }
 
-  summary.train_steps = train.total_steps;
-  summary.train_seconds = train.wall_seconds;
-  summary.steps_per_second =
-      train.wall_seconds > 0 ? static_cast<double>(train.total_steps) / train.wall_seconds : 0.0;
-  summary.tests = static_cast<int>(test.tests.size());
-  double drive_sum = 0;
-  for (const auto& t : test.tests) {
-    if (t.steps == s.test_max_steps) ++summary.tests_survived;
-    drive_sum += t.mean_drive;
-  }
-  summary.mean_test_drive = test.tests.empty() ? 0.0 : drive_sum / static_cast<double>(test.tests.size());
-  summary.interrupted = train.interrupted || test.interrupted;
-  summary.completed = !summary.interrupted;
-  summary.episodes_done = static_cast<std::int64_t>(train.episodes.size());
-  summary.wall_seconds = wall_before + elapsed();
+    summary.train_steps = train.total_steps;
+    summary.train_seconds = train.wall_seconds;
+    summary.steps_per_second =
+        train.wall_seconds > 0 ? static_cast<double>(train.total_steps) / train.wall_seconds : 0.0;
+    summary.tests = static_cast<int>(test.tests.size());
+    double drive_sum = 0;
+    for (const auto& t : test.tests) {
+      if (t.steps == s.test_max_steps) ++summary.tests_survived;
+      drive_sum += t.mean_drive;
+    }
+    summary.mean_test_drive =
+        test.tests.empty() ? 0.0 : drive_sum / static_cast<double>(test.tests.size());
+    summary.interrupted = train.interrupted || test.interrupted;
+    summary.completed = !summary.interrupted;
+    summary.episodes_done = static_cast<std::int64_t>(train.episodes.size());
+    summary.wall_seconds = wall_before + elapsed();
 
-  info["completed"] = summary.completed;
-  info["wall_time_s"] = summary.wall_seconds;
-  info["train_wall_time_s"] = train.wall_seconds;
-  info["test_wall_time_s"] = test.wall_seconds;
-  info["train_steps"] = train.total_steps;
-  info["steps_per_second"] = summary.steps_per_second;
-  if (evaluating) info["weights_file"] = req.weights_file;
-  write_json((out / "run.json").string(), info);
-  if (summary.completed && !evaluating) {
-    // The run's files hold everything now: the checkpoint would only be a stale copy.
-    std::error_code ec;
-    fs::remove(checkpoint_file, ec);
-  }
+    info["completed"] = summary.completed;
+    info["wall_time_s"] = summary.wall_seconds;
+    info["train_wall_time_s"] = train.wall_seconds;
+    info["test_wall_time_s"] = test.wall_seconds;
+    info["train_steps"] = train.total_steps;
+    info["steps_per_second"] = summary.steps_per_second;
+    if (evaluating) info["weights_file"] = req.weights_file;
+    write_json((out / "run.json").string(), info);
+    if (summary.completed && !evaluating) {
+      // The run's files hold everything now: the checkpoint would only be a stale copy.
+      std::error_code ec;
+      fs::remove(checkpoint_file, ec);
+    }
   } catch (const RunDiverged& e) {
     // run.json says what happened; the training files are not written: their numbers are
     // meaningless past the divergence.

@@ -108,14 +108,17 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
   std::string checkpoint_file;
   if (!req.resume_dir.empty()) {
     if (evaluating)
-      throw InputError(Diagnostic{{"--resume", 0, 0, {}}, "evaluate has nothing to resume",
-                                  "mindgraph run ... --resume DIR", {}});
+      throw InputError(Diagnostic{{"--resume", 0, 0, {}},
+                                  "evaluate has nothing to resume",
+                                  "mindgraph run ... --resume DIR",
+                                  {}});
     if (!req.out_dir.empty() &&
         fs::path(req.out_dir).lexically_normal() != fs::path(req.resume_dir).lexically_normal())
-      throw InputError(Diagnostic{{"--out", 0, 0, {}},
-                                  "--out '" + req.out_dir + "' and --resume '" + req.resume_dir +
-                                      "' name two folders",
-                                  "--resume DIR alone (the run continues in DIR)", {}});
+      throw InputError(Diagnostic{
+          {"--out", 0, 0, {}},
+          "--out '" + req.out_dir + "' and --resume '" + req.resume_dir + "' name two folders",
+          "--resume DIR alone (the run continues in DIR)",
+          {}});
     req.out_dir = req.resume_dir;
     checkpoint_file = checkpoint_path(req.out_dir);
     if (run_completed(req.out_dir)) {
@@ -137,8 +140,8 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
       const CheckpointHeader& h = checkpoint->header;
       if (req.architecture.empty()) {
         std::error_code ec;
-        req.architecture = fs::exists(h.architecture_file, ec) ? h.architecture_file
-                                                               : h.architecture_path;
+        req.architecture =
+            fs::exists(h.architecture_file, ec) ? h.architecture_file : h.architecture_path;
       }
       if (req.overrides.empty()) req.overrides = h.overrides;
       // The recorded columns are part of the training rows the checkpoint keeps.
@@ -147,7 +150,8 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
         throw InputError(Diagnostic{{"--record", 0, 0, {}},
                                     "--record '" + req.record + "' differs from the run's ('" +
                                         h.record + "') in " + checkpoint_file,
-                                    "--resume DIR without --record, or the same values", {}});
+                                    "--resume DIR without --record, or the same values",
+                                    {}});
       if (!req.seed) req.seed = h.settings.seed;
       if (!req.episodes) req.episodes = h.settings.episodes;
       if (!req.max_steps) req.max_steps = h.settings.max_steps;

@@ -10,8 +10,8 @@ const std::vector<std::string>& World::places() const {
 }
 
 void World::reset_to_test_start(std::size_t index) {
-  throw std::logic_error("this world has no test starts (asked for start " +
-                         std::to_string(index) + ")");
+  throw std::logic_error("this world has no test starts (asked for start " + std::to_string(index) +
+                         ")");
 }
 
 }  // namespace mindgraph

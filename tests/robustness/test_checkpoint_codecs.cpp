@@ -3,7 +3,6 @@
 // codec is written by it, and a type without one makes the checkpoint refuse, naming the
 // memory and its type (it used to be left out silently).
 #include <catch2/catch.hpp>
-
 #include <map>
 #include <sstream>
 #include <string>
@@ -33,7 +32,7 @@ const TypeInfo& plain_pose_type() {
   return t;
 }
 const TypeInfo& counts_type() {
-  static const TypeInfo& t = [] () -> const TypeInfo& {
+  static const TypeInfo& t = []() -> const TypeInfo& {
     TypeInfo info = type_info_of<Counts>("test_codec_counts");
     info.save = [](std::ostream& out, const Memory& m) {
       const auto& c = static_cast<const MemoryOf<Counts>&>(m).value;
@@ -102,9 +101,10 @@ TEST_CASE("checkpoint codecs: built-in types round-trip bit for bit", "[checkpoi
   CHECK(b.memory("m").get<Matrix>() == m0);
 }
 
-TEST_CASE("checkpoint codecs: a trivially copyable type is a byte copy; a type's own codec "
-          "is used",
-          "[checkpoint][codec]") {
+TEST_CASE(
+    "checkpoint codecs: a trivially copyable type is a byte copy; a type's own codec "
+    "is used",
+    "[checkpoint][codec]") {
   Mind a, b;
   a.create_memory("pose", plain_pose_type());
   a.memory("pose").set(PlainPose{1.5, -2, 3});

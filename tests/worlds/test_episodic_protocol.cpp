@@ -3,9 +3,8 @@
 // domain-general codelets. The same run machinery as the grid's: the run folder, the same
 // bytes for the same seed, a resume that ends byte for byte as the uninterrupted run, and
 // clear errors when the world offers no World interface.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -25,7 +24,8 @@ namespace {
 /// by path: the tests consent with allow_plugins).
 std::string corridor_file(const fs::path& dir, const std::string& extra = {}) {
   const fs::path file = dir / "corridor.yaml";
-  std::ofstream(file) << "extends: " << mindgraph::testing::source_path("architectures/generic/m1_vector.yaml")
+  std::ofstream(file) << "extends: "
+                      << mindgraph::testing::source_path("architectures/generic/m1_vector.yaml")
                       << "\nname: corridor_test\nplugins: [" << MINDGRAPH_TEST_PLUGIN_CORRIDOR
                       << "]\nworld: {type: corridor, length: 8, food: 7, decay: 1, recharge: 3}\n"
                       << extra;
@@ -49,7 +49,8 @@ const char* const kFiles[] = {"train.csv", "test.csv", "test_trace.csv", "weight
                               "weights_best.csv"};
 }  // namespace
 
-TEST_CASE("episodic: a plugin world trains and tests through the run folder", "[worlds][episodic]") {
+TEST_CASE("episodic: a plugin world trains and tests through the run folder",
+          "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_folder");
   const auto summary = ex::execute_run(request(corridor_file(dir), dir / "out"));
   CHECK(summary.completed);
@@ -125,8 +126,7 @@ TEST_CASE("episodic: same seed, same bytes; a resumed run ends as the uninterrup
   }
 }
 
-TEST_CASE("episodic: a world without the World interface is an input error",
-          "[worlds][episodic]") {
+TEST_CASE("episodic: a world without the World interface is an input error", "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_no_world");
   const fs::path file = dir / "grid_episodic.yaml";
   std::ofstream(file) << "name: no_world_interface\n"
@@ -151,7 +151,8 @@ TEST_CASE("episodic: a world without the World interface is an input error",
 TEST_CASE("episodic: bad corridor keys name the file, line and column", "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_bad_world");
   const fs::path file = dir / "bad.yaml";
-  std::ofstream(file) << "extends: " << mindgraph::testing::source_path("architectures/generic/m1_vector.yaml")
+  std::ofstream(file) << "extends: "
+                      << mindgraph::testing::source_path("architectures/generic/m1_vector.yaml")
                       << "\nplugins: [" << MINDGRAPH_TEST_PLUGIN_CORRIDOR
                       << "]\nworld: {type: corridor, length: 8, food: 12, lenght: 3}\n";
   ex::ExperimentOptions o;

@@ -15,25 +15,24 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <stdexcept>
-#include <string>
-#include <vector>
-
 #include <mindgraph/diagnostics.hpp>
 #include <mindgraph/mind.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/world.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace corridor {
 
 struct Config {
-  int length = 10;        // cells 0 .. length-1
-  int food = 9;           // the food patch's cell
-  double max = 20;        // energy in [0, max]
+  int length = 10;  // cells 0 .. length-1
+  int food = 9;     // the food patch's cell
+  double max = 20;  // energy in [0, max]
   double homeostasis = 12;
-  double decay = 1;       // per step
-  double recharge = 3;    // per step that ends on the food
-  int initial_min = 5;    // reset draws an integer energy in [initial_min, initial_max]
+  double decay = 1;     // per step
+  double recharge = 3;  // per step that ends on the food
+  int initial_min = 5;  // reset draws an integer energy in [initial_min, initial_max]
   int initial_max = 20;
 };
 
@@ -123,8 +122,8 @@ Config parse(const YAML::Node& section, const std::string& file) {
       out = v;
     } catch (const std::exception&) {
       problems.error(at(n, file, std::string("world.") + key),
-                     std::string("world.") + key + " is not a number in [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]",
+                     std::string("world.") + key + " is not a number in [" + std::to_string(lo) +
+                         ", " + std::to_string(hi) + "]",
                      "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     }
   };
@@ -163,10 +162,10 @@ Config parse(const YAML::Node& section, const std::string& file) {
                        std::to_string(c.length - 1) + ")",
                    "a cell below world.length");
   if (c.homeostasis > c.max)
-    problems.error(at(section, file, "world.homeostasis"),
-                   "homeostasis " + std::to_string(c.homeostasis) + " is above max " +
-                       std::to_string(c.max),
-                   "homeostasis <= max");
+    problems.error(
+        at(section, file, "world.homeostasis"),
+        "homeostasis " + std::to_string(c.homeostasis) + " is above max " + std::to_string(c.max),
+        "homeostasis <= max");
   if (c.initial_min > c.initial_max || c.initial_max > c.max)
     problems.error(at(section, file, "world.initial_max"),
                    "the initial energy range [" + std::to_string(c.initial_min) + ", " +

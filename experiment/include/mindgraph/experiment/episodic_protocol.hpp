@@ -106,10 +106,10 @@ class EpisodicProtocol final : public Protocol {
   ProtocolSettings s_;
   MemoryOf<std::int64_t>* world_steps_ = nullptr;  // the `world` role
   const MemoryOf<double>* reward_ = nullptr;
-  const MemoryOf<double>* epsilon_ = nullptr;   // optional
-  const MemoryOf<double>* drive_ = nullptr;     // optional
+  const MemoryOf<double>* epsilon_ = nullptr;       // optional
+  const MemoryOf<double>* drive_ = nullptr;         // optional
   const MemoryOf<std::int64_t>* action_ = nullptr;  // optional
-  MemoryOf<Matrix>* weights_ = nullptr;         // optional
+  MemoryOf<Matrix>* weights_ = nullptr;             // optional
   double gamma_ = 1.0;
   const Observers* observers_ = nullptr;
   Recorder* recorder_ = nullptr;

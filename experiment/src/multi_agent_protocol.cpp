@@ -1,6 +1,8 @@
 // The protocol multi_agent (multi_agent.hpp, docs/multi-agent.md): several minds, one grid.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include "mindgraph/codelets/percepts.hpp"
@@ -16,6 +18,42 @@ void resolve_station_capacity(const Architecture& arch, const grid::GridWorldCon
                               InteractionRules& rules, Diagnostics& d);
 
 namespace {
+namespace fs = std::filesystem;
+
+// The experiment files whose agents are being built on this thread, outermost first.
+// Loading an agent's file checks its own `agents:` (if it has one) by building that
+// protocol too, so an agent that extends the file that lists it, or two experiment files
+// whose agents extend each other, would recurse until the stack overflows. Plain `extends:`
+// cycles are caught by the loader (architecture_extends.cpp), but an agent's `extends` is a
+// separate load_architecture() with a chain of its own: this stack spans those loads.
+thread_local std::vector<std::string> expanding;
+// Without a cycle the nesting ends with the files, but each level loads and builds its
+// agents twice (load and build check agents:): a bound keeps a chain of distinct files from
+// doubling the work per level. (An agent with agents: of its own is refused anyway: an
+// agent runs grid_episodic.)
+constexpr std::size_t kMaxAgentNesting = 8;
+
+std::string file_id(const std::string& path) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? fs::absolute(path).lexically_normal().string() : canonical.string();
+}
+
+struct Expanding {
+  explicit Expanding(std::string id) { expanding.push_back(std::move(id)); }
+  ~Expanding() { expanding.pop_back(); }
+  Expanding(const Expanding&) = delete;
+  Expanding& operator=(const Expanding&) = delete;
+};
+
+/// "exp.yaml -> b.yaml -> exp.yaml" when `id` is being built (the whole chain from the
+/// outermost file, which may lead into the cycle), else empty.
+std::string cycle_to(const std::string& id) {
+  if (std::find(expanding.begin(), expanding.end(), id) == expanding.end()) return {};
+  std::string cycle;
+  for (const std::string& file : expanding) cycle += fs::path(file).filename().string() + " -> ";
+  return cycle + fs::path(id).filename().string();
+}
 
 /// The shared grid: what every agent's world must agree on (its needs are its own body).
 std::string grid_difference(const grid::GridWorldConfig& a, const grid::GridWorldConfig& b) {
@@ -64,8 +102,26 @@ MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const Run
   d.throw_if_any();
   rules_ = spec.rules;
   agents_.reserve(spec.agents.size());
+  const Expanding guard(file_id(experiment.file));
   for (std::size_t i = 0; i < spec.agents.size(); ++i) {
     AgentSpec& as = spec.agents[i];
+    if (const std::string cycle = cycle_to(file_id(as.file)); !cycle.empty()) {
+      d.error(experiment.locate("agents[" + std::to_string(i) + "].extends"),
+              "extends cycle through agents: agent '" + as.name + "' extends '" +
+                  fs::path(as.file).filename().string() +
+                  "', which lists it (or leads back to it): " + cycle,
+              "an agent architecture (a single-agent file, run by grid_episodic) that does not "
+              "lead back to the experiment file");
+      continue;
+    }
+    if (expanding.size() >= kMaxAgentNesting) {
+      d.error(experiment.locate("agents[" + std::to_string(i) + "].extends"),
+              "agents nested more than " + std::to_string(kMaxAgentNesting) +
+                  " experiment files deep (from " +
+                  fs::path(expanding.front()).filename().string() + ")",
+              "an agent architecture (a single-agent file, run by grid_episodic)");
+      continue;
+    }
     Agent a;
     try {
       a.arch = load_architecture(as.file, as.set);

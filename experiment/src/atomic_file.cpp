@@ -1,5 +1,7 @@
 #include "mindgraph/experiment/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,8 +19,27 @@ namespace {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_path_(path_ + ".tmp") {
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) fail("create", temp_path_);
+  // A new file, never one found at the temporary name: O_EXCL | O_NOFOLLOW, so that a
+  // symbolic link (or a hard link) planted as "<name>.tmp" in a shared folder is not
+  // followed and its target not overwritten. A name left there (a run killed while
+  // writing, or planted) is unlinked first: unlink removes the name, never a link's target.
+  // The final rename() replaces whatever is at the final name itself, links included.
+  int fd = -1;
+  for (int attempt = 0; fd < 0; ++attempt) {
+    fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0) break;
+    if (errno != EEXIST || attempt == 2) fail("create", temp_path_);
+    if (::unlink(temp_path_.c_str()) != 0 && errno != ENOENT)
+      fail("remove the leftover", temp_path_);
+  }
+  file_ = ::fdopen(fd, "wb");
+  if (file_ == nullptr) {
+    const int error = errno;
+    ::close(fd);
+    std::remove(temp_path_.c_str());
+    errno = error;
+    fail("create", temp_path_);
+  }
 }
 
 AtomicFile::~AtomicFile() {

@@ -74,13 +74,56 @@ void io_error(const std::string& what, const std::string& path) {
 }
 
 InputError in_use(const std::string& dir, const std::string& file, const LockOwner& owner) {
+  const bool sweep = fs::path(file).filename() == kSweepLockFile;
   Diagnostic d;
   d.where.file = file;
-  d.message = "'" + dir + "' is in use by " + owner.describe();
-  d.expected =
-      "another --out, or wait until that run ends (a dead writer's lock is taken over by the "
-      "next run)";
+  d.message = "'" + dir + "' is in use by " + (sweep ? "the sweep of " : "") + owner.describe();
+  d.expected = sweep ? "another --out, or wait until that sweep ends (a dead sweep's lock is "
+                       "taken over by the next one)"
+                     : "another --out, or wait until that run ends (a dead writer's lock is "
+                       "taken over by the next run)";
   return InputError(std::move(d));
+}
+
+/// A lock file that is not a plain file of its own: exit 2, naming it and what to do. A lock
+/// opened through a planted symbolic link (or a hard link to another file) would write the
+/// writer's PID over the link's target; a FIFO would block.
+InputError not_a_lock_file(const std::string& file, const std::string& what) {
+  Diagnostic d;
+  d.where.file = file;
+  d.message = "the lock file is " + what + ", which a lock never follows or writes";
+  d.expected = "a regular lock file, or none: remove '" + file +
+               "' (a lock file holds only a PID and a host) and run again";
+  return InputError(std::move(d));
+}
+
+/// Opens the lock file without following a symbolic link; refuses anything but a regular
+/// file with one name.
+int open_lock_file(const std::string& file, int flags) {
+  const int fd = ::open(file.c_str(), flags | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == ELOOP) {
+    std::error_code ec;
+    const fs::path target = fs::read_symlink(file, ec);
+    throw not_a_lock_file(
+        file, ec ? std::string("a symbolic link") : "a symbolic link to '" + target.string() + "'");
+  }
+  if (fd < 0) return fd;
+  struct stat st {};
+  if (fstat(fd, &st) != 0) {
+    const int error = errno;
+    ::close(fd);
+    errno = error;
+    return -1;
+  }
+  if (!S_ISREG(st.st_mode) || st.st_nlink > 1) {
+    ::close(fd);
+    throw not_a_lock_file(file, S_ISREG(st.st_mode)
+                                    ? "a file with " + std::to_string(st.st_nlink) +
+                                          " hard links (another name shares its content)"
+                                    : std::string("not a regular file (a FIFO, a device, a "
+                                                  "socket or a folder)"));
+  }
+  return fd;
 }
 
 // Makes `dir`; true when this call made it. Another thread or process may make it at the same
@@ -98,10 +141,11 @@ bool make_dir(const std::string& dir) {
 
 std::string LockOwner::describe() const { return "PID " + std::to_string(pid) + " on " + host; }
 
-RunLock::RunLock(const std::string& dir) : dir_(dir) {
+RunLock::RunLock(const std::string& dir, std::string file_name)
+    : dir_(dir), file_name_(std::move(file_name)) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) created_dir_ = make_dir(dir);  // filesystem_error names it
-  const fs::path file = fs::path(dir) / kLockFile;
+  const fs::path file = fs::path(dir) / file_name_;
   key_ = fs::absolute(file).lexically_normal().string();
   const LockOwner self{static_cast<long>(getpid()), host_name()};
   {
@@ -113,7 +157,7 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
   }
   try {
     for (;;) {
-      fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      fd_ = open_lock_file(file.string(), O_RDWR | O_CREAT);
       if (fd_ < 0 && errno == ENOENT) {
         // The folder went in the meantime: a holder that had created it removed it, empty,
         // when it released its lock. Make it again (it is this lock's to remove now).
@@ -155,6 +199,7 @@ RunLock::RunLock(const std::string& dir) : dir_(dir) {
 
 RunLock::RunLock(RunLock&& other) noexcept
     : dir_(std::move(other.dir_)),
+      file_name_(std::move(other.file_name_)),
       key_(std::move(other.key_)),
       fd_(other.fd_),
       created_dir_(other.created_dir_),
@@ -168,7 +213,7 @@ RunLock::~RunLock() {
   // Unlink while still holding the lock, then close (which releases it): a writer waiting
   // on the old file notices it is gone (the inode check above).
   std::error_code ec;
-  fs::remove(fs::path(dir_) / kLockFile, ec);
+  fs::remove(fs::path(dir_) / file_name_, ec);
   ::close(fd_);
   {
     std::lock_guard guard(table_mutex());
@@ -179,8 +224,15 @@ RunLock::~RunLock() {
 
 std::optional<LockOwner> lock_owner(const std::string& dir) {
   const fs::path file = fs::path(dir) / kLockFile;
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  // Not through a symbolic link, not blocking on a FIFO: such a file is nobody's lock (the
+  // writer that comes refuses it, naming it).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return std::nullopt;  // no lock file: nobody writes there
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return std::nullopt;
+  }
   std::optional<LockOwner> owner;
   if (flock(fd, LOCK_SH | LOCK_NB) != 0) {
     owner = parse_owner(read_fd(fd)).value_or(LockOwner{0, "an unknown host"});

@@ -16,6 +16,10 @@
 namespace mindgraph::experiment {
 
 inline constexpr const char* kLockFile = "run.lock";
+/// The lock of a sweep folder (OUT/sweep.lock): held by `mindgraph sweep` while it writes
+/// sweep.json and runs (or submits) the sweep, so that two sweeps into one OUT never share
+/// its index; the second is refused with exit 2, as a second writer of a run folder is.
+inline constexpr const char* kSweepLockFile = "sweep.lock";
 
 struct LockOwner {
   long pid = 0;
@@ -25,9 +29,12 @@ struct LockOwner {
 
 class RunLock {
  public:
-  /// Creates `dir` when needed and locks it. Held by a live writer: InputError "'DIR' is in
-  /// use by PID N on HOST". I/O errors: std::runtime_error naming the lock file.
-  explicit RunLock(const std::string& dir);
+  /// Creates `dir` when needed and locks it (through `dir/file_name`). Held by a live
+  /// writer: InputError "'DIR' is in use by PID N on HOST". A lock file that is a symbolic
+  /// link, a FIFO or another non-regular file, or a file with more than one hard link, is
+  /// never followed or written: InputError naming it. I/O errors: OutputError naming the
+  /// lock file.
+  explicit RunLock(const std::string& dir, std::string file_name = kLockFile);
   ~RunLock();
   RunLock(RunLock&& other) noexcept;
   RunLock& operator=(RunLock&&) = delete;
@@ -40,6 +47,7 @@ class RunLock {
 
  private:
   std::string dir_;
+  std::string file_name_;
   std::string key_;  // the lock file's absolute path: the in-process table's key
   int fd_ = -1;
   bool created_dir_ = false;  // removed again on release when nothing was written into it

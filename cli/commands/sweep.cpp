@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/slurm.hpp"
 #include "mindgraph/experiment/sweep_plan.hpp"
 #include "mindgraph/experiment/sweep_runner.hpp"
@@ -78,6 +79,17 @@ int plan_and_run(const SweepOptions& o) {
     std::cout << "dry run: nothing written, nothing " << (o.slurm ? "submitted" : "run") << '\n';
     return 0;
   }
+  // The script is checked before anything is written (a path sbatch cannot take, say).
+  if (o.slurm && !pending.empty()) (void)experiment::slurm_script(plan, pending, slurm);
+  // One sweep at a time per OUT: sweep.json is written, and the runs run (or are submitted),
+  // under OUT's sweep lock. Two sweeps started together into one OUT would otherwise share
+  // sweep.json.tmp (one failing with exit 5 on the rename) and split the runs between
+  // them; now the second is refused with exit 2, naming the first.
+  const experiment::RunLock sweep_lock(o.out, experiment::kSweepLockFile);
+  if (const auto& stale = sweep_lock.stale_owner())
+    std::cerr << fmt::format("note: {} was locked by the sweep of {}, which has ended; lock "
+                             "taken over\n",
+                             o.out, stale->describe());
   experiment::write_sweep_index(plan);
   if (!o.slurm) return experiment::run_sweep(plan, o.jobs, std::cout, std::cerr);
   if (pending.empty()) {

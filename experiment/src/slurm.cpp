@@ -39,6 +39,31 @@ void check_line(const std::string& flag, const std::string& value) {
     throw flag_error(flag, "'" + value + "' holds a line break", "one line");
 }
 
+/// A path as one argument of an `#SBATCH` line. sbatch splits those lines at blank space
+/// outside double quotes and takes a backslash as an escape (src/sbatch/opt.c), so the
+/// path goes in double quotes with `"` escaped; `%` doubled, as `--output` expands `%A`,
+/// `%a` (and `%%` is a literal '%'). A backslash cannot be carried: sbatch turns off the
+/// `%A_%a` expansion for a file name that holds one, and every task would write one log.
+std::string sbatch_path(const std::string& flag, const std::string& path,
+                        const std::string& pattern) {
+  if (path.find_first_of("\n\r") != std::string::npos)
+    throw flag_error(flag, "'" + path + "' holds a line break, which an #SBATCH line cannot carry",
+                     "an --out folder whose absolute path is one line");
+  if (path.find('\\') != std::string::npos)
+    throw flag_error(flag,
+                     "'" + path +
+                         "' holds a backslash, which an #SBATCH --output line cannot carry "
+                         "(sbatch would then not expand %A_%a in the log names)",
+                     "an --out folder whose absolute path has no backslash");
+  std::string quoted = "\"";
+  for (const char c : path) {
+    if (c == '"') quoted += '\\';
+    quoted += c;
+    if (c == '%') quoted += '%';
+  }
+  return quoted + pattern + "\"";
+}
+
 fs::path slurm_dir(const std::string& out) {
   return fs::absolute(out).lexically_normal() / "slurm";
 }
@@ -121,7 +146,8 @@ std::string slurm_script(const SweepPlan& plan, const std::vector<std::size_t>& 
   s += "#SBATCH --job-name=mindgraph-" + name + "\n";
   s += "#SBATCH --array=" + slurm_array_spec(indices, o.max_parallel) + "\n";
   s += fmt::format("#SBATCH --cpus-per-task={}\n", o.cpus_per_task);
-  s += "#SBATCH --output=" + (out / "slurm" / "logs" / "%A_%a.log").string() + "\n";
+  s += "#SBATCH --output=" + sbatch_path("--out", (out / "slurm" / "logs").string(), "/%A_%a.log") +
+       "\n";
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time.empty()) s += "#SBATCH --time=" + o.time + "\n";
   for (const auto& arg : o.sbatch_args) s += "#SBATCH " + arg + "\n";
@@ -150,7 +176,9 @@ SlurmSubmission submit_to_slurm(const SweepPlan& plan, const std::vector<std::si
     throw flag_error("sbatch",
                      fmt::format("sbatch refused the job (exit {}): {}", result.exit_code,
                                  result.err.empty() ? result.out : result.err),
-                     "options the cluster accepts (--partition, --time, --sbatch-arg)");
+                     "options the cluster accepts (--partition, --time, --sbatch-arg); the "
+                     "script sbatch read is " +
+                         s.script_file);
   s.job_id = result.out.substr(0, result.out.find_first_of(";\n"));
   if (s.job_id.empty() || s.job_id.find_first_not_of("0123456789") != std::string::npos)
     throw std::runtime_error("sbatch --parsable printed '" + result.out + "', not a job id");

@@ -8,7 +8,8 @@
 #      scancel; --status shows it interrupted; the same command resubmits only that run,
 #      which continues from its checkpoint;
 #   3. every CSV of every run equals the local sweep's byte for byte (and run.json without
-#      its timings); --status --json counts 8 complete, 0 failed.
+#      its timings); --status --json counts 8 complete, 0 failed;
+#   4. a sweep into an --out with a space and a '%' goes through sbatch, its logs there.
 # A missing Slurm is a failure, not a skip: .ci/install-deps.sh installs slurm-wlm.
 # Usage: slurm_cluster.sh MINDGRAPH SOURCE_DIR
 set -euo pipefail
@@ -212,4 +213,19 @@ case "$out" in
   *"all 8 runs complete"*) ;;
   *) fail "a complete sweep should submit nothing: $out" ;;
 esac
+
+# 4. An --out with a space and a '%': the #SBATCH --output line is quoted (sbatch cut an
+# unquoted one at the space and refused the script), and the logs land in that folder.
+spaced="$tmp/with space 100%/sweep"
+out=$("$mindgraph" sweep "$arch/exp01.yaml" --seeds 42 --episodes 20 --max-steps 200 \
+  --test-episodes 1 --test-max-steps 200 --out "$spaced" --slurm \
+  --sbatch-arg=--job-name=mindgraph-sweep-test 2>&1) || fail "submitting into '$spaced' failed: $out"
+echo "$out"
+job=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["jobs"][-1]["job_id"])' \
+  "$spaced/slurm/jobs.json")
+wait_until 240 "job $job to end" queue_empty
+[ -f "$spaced/slurm/logs/${job}_0.log" ] ||
+  fail "no log at '$spaced/slurm/logs/${job}_0.log': $(find "$tmp/with space 100%" | head -20)"
+got=$("$mindgraph" sweep --status "$spaced" --json | counts)
+[ "$got" = "1 1 0 0 complete" ] || fail "--status of the sweep into '$spaced': '$got'"
 echo "slurm sweep test passed in $((SECONDS - t0)) s"

@@ -37,8 +37,8 @@ TEST_CASE("slurm: the script and --dry-run", "[sweep][slurm]") {
   CHECK(contains(r.output, "#SBATCH --time=1:00:00\n"));
   CHECK(contains(r.output, "#SBATCH --cpus-per-task=1\n"));
   CHECK(contains(r.output, "#SBATCH --qos=low\n"));
-  CHECK(contains(r.output, "#SBATCH --output=" + fs::absolute(out).lexically_normal().string() +
-                               "/slurm/logs/%A_%a.log\n"));
+  CHECK(contains(r.output, "#SBATCH --output=\"" + fs::absolute(out).lexically_normal().string() +
+                               "/slurm/logs/%A_%a.log\"\n"));
   CHECK(contains(r.output, "' sweep --task \"$SLURM_ARRAY_TASK_ID\" --plan-hash "));
   CHECK(contains(r.output, "dry run: nothing written, nothing submitted"));
   CHECK_FALSE(fs::exists(out));
@@ -52,6 +52,34 @@ TEST_CASE("slurm: the script and --dry-run", "[sweep][slurm]") {
       mg({"sweep", arch("exp01"), "--out", out.string(), "--partition", "p"}, root / "orphan.log");
   CHECK(orphan.code == 2);
   CHECK(contains(orphan.output, "--partition requires --slurm"));
+}
+
+TEST_CASE("slurm: an --out with spaces, quotes and % is quoted for sbatch", "[sweep][slurm]") {
+  // sbatch splits #SBATCH lines at blanks outside double quotes: an unquoted path with a
+  // space was cut there, and sbatch's refusal was blamed on --partition/--time.
+  const auto root = scratch_dir("slurm_space");
+  const auto out = root / "my \"runs\" 100%" / "sweep";
+  const auto r =
+      mg({"sweep", arch("exp01"), "--seeds", "42", "--out", out.string(), "--slurm", "--dry-run"},
+         root / "dry.log");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const std::string abs = fs::absolute(root).lexically_normal().string();
+  CHECK(contains(r.output, "#SBATCH --output=\"" + abs +
+                               "/my \\\"runs\\\" 100%%/sweep/slurm/logs/%A_%a.log\"\n"));
+  // The task's command line is quoted for bash.
+  CHECK(contains(r.output, "--plan-hash "));
+  CHECK(contains(r.output, " '" + abs + "/my \"runs\" 100%/sweep'\n"));
+
+  // A backslash cannot be carried (sbatch would not expand %A_%a): refused before sbatch.
+  const auto back = root / "a\\b" / "sweep";
+  const auto bad =
+      mg({"sweep", arch("exp01"), "--seeds", "42", "--out", back.string(), "--slurm", "--dry-run"},
+         root / "back.log");
+  CHECK(bad.code == 2);
+  CHECK(contains(bad.output, "--out: error: '" + abs +
+                                 "/a\\b/sweep/slurm/logs' holds a backslash, which an #SBATCH "
+                                 "--output line cannot carry"));
 }
 
 TEST_CASE("slurm: without sbatch on PATH, --slurm is exit 2 and submits nothing",

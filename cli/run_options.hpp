@@ -1,10 +1,13 @@
 #pragma once
 // The flags `run` and `sweep` share (one definition, so they cannot drift apart).
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/run_flags.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "plugin_options.hpp"
 
@@ -20,8 +23,28 @@ inline std::string run_key_help(const std::string& what, const char* key) {
   return what + " (default: the file's run." + key + ", else " + def + ")";
 }
 
+/// --seed as written, range-checked (exit 2 naming the value): CLI11's own conversion to
+/// an unsigned integer would wrap "-1" into 18446744073709551615.
+inline CLI::Option* add_seed_option(CLI::App& sub, std::function<void(std::uint64_t)> set,
+                                    const std::string& help) {
+  return sub
+      .add_option_function<std::string>(
+          "--seed",
+          [set = std::move(set)](const std::string& text) {
+            const auto seed = experiment::parse_seed_text(text);
+            if (!seed)
+              throw CLI::ValidationError(
+                  "--seed", "'" + text + "' is not a seed; expected " + experiment::kSeedExpected);
+            set(*seed);
+          },
+          help)
+      ->type_name("SEED");
+}
+
 inline void add_run_options(CLI::App& sub, mindgraph::experiment::RunRequest& r) {
-  sub.add_option("--seed", r.seed, run_key_help("seed of the run's random stream", "seed"));
+  add_seed_option(
+      sub, [&r](std::uint64_t seed) { r.seed = seed; },
+      run_key_help("seed of the run's random stream", "seed"));
   sub.add_option("--episodes", r.episodes, run_key_help("training episodes", "episodes"))
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--max-steps", r.max_steps,

@@ -16,6 +16,7 @@
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "plugin_options.hpp"
+#include "run_options.hpp"
 
 namespace {
 using namespace mindgraph;
@@ -232,7 +233,7 @@ const cli::CommandRegistration bench_command{70, [](CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", o->seed, "seed");
+  cli::add_seed_option(*sub, [o](std::uint64_t seed) { o->seed = seed; }, "seed (default 42)");
   sub->add_flag("--json", o->json, "print one JSON object");
   cli::add_allow_plugins(*sub, o->allow_plugins);
   return cli::Action{sub, [o] {

@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "live_options.hpp"
 #include "mindgraph/experiment/interrupt.hpp"
+#include "mindgraph/experiment/run_flags.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "plugin_options.hpp"
 #include "run_options.hpp"
@@ -40,6 +41,7 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   auto live = std::make_shared<cli::LiveRequest>();
   cli::add_live_options(*sub, *live);
   return cli::Action{sub, [sub, request, live] {
+    experiment::refuse_set_and_flag(*request);
     const auto live_run = cli::LiveRun::start(*sub, *live, *request);
     const auto summary = experiment::execute_run(*request);
     std::cout << experiment::summary_line(summary) << '\n';

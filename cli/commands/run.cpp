@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/interrupt.hpp"
+#include "mindgraph/experiment/run_flags.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "live_options.hpp"
 #include "run_options.hpp"
@@ -41,6 +42,7 @@ const cli::CommandRegistration run_command{30, [](CLI::App& app) {
       d.expected = "mindgraph run ARCH [options], or mindgraph run --resume DIR";
       throw InputError(std::move(d));
     }
+    experiment::refuse_set_and_flag(*request);
     request->progress = !*quiet;
     // SIGINT/SIGTERM: stop at the next episode boundary, checkpoint, write what is done.
     const std::atomic<bool>& stop = experiment::install_interrupt_handlers();

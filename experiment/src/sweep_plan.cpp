@@ -13,6 +13,7 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/run_flags.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/run_preview.hpp"
 #include "mindgraph/experiment/stable_hash.hpp"
@@ -150,17 +151,14 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    std::uint64_t v = 0;
-    try {
-      v = std::stoull(item, &used);
-    } catch (const std::exception&) {
-      used = 0;  // not a number: reported below
-    }
-    if (used == 0 || used != item.size() || item.front() == '-')
-      throw InputError(flag_error("--seeds", "seed '" + item + "' is not a whole number",
-                                  "a comma-separated list of whole numbers, e.g. 42,11,37"));
-    seeds.push_back(v);
+    // As written, range-checked: stoull would wrap "-1" (and 2^64 is out of range, not
+    // "not a number").
+    const auto v = parse_seed_text(item);
+    if (!v)
+      throw InputError(flag_error("--seeds", "seed '" + item + "' is not a seed",
+                                  std::string("a comma-separated list of seeds, each ") +
+                                      kSeedExpected + ", e.g. 42,11,37"));
+    seeds.push_back(*v);
   }
   if (seeds.empty())
     throw InputError(flag_error("--seeds", "no seeds given", "e.g. --seeds 42,11"));
@@ -217,6 +215,36 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     }
   }
   {
+    // A flag sets its run: key over any --set or --grid value: the pair is refused, as the
+    // values would be ignored (every "variant" the same run). A sweep's runs always get a
+    // seed from --seeds.
+    RunRequest flags = spec.base;
+    flags.seed = 0;
+    const auto refuse_flag = [&](const char* source, const std::string& key,
+                                 const std::string& given) {
+      const std::string flag = flag_setting(flags, key, "--seeds");
+      if (flag.empty()) return;
+      if (flag == "--seeds")
+        throw InputError(flag_error(
+            source,
+            fmt::format("{} {} sets the runs' seed, which --seeds sets for every run of a "
+                        "sweep (the {} value would be ignored)",
+                        source, given, source),
+            "the seeds in --seeds (e.g. --seeds 1,2), not " + std::string(source) + " " + key));
+      throw InputError(flag_error(
+          source,
+          fmt::format("{} {} and {} set the same setting, {} (the flag would win: the {} "
+                      "value would be ignored)",
+                      source, given, flag, key, source),
+          fmt::format("one of them: {} {} without {}, or {} alone", source, key, flag, flag)));
+    };
+    for (const auto& text : spec.base.overrides)
+      refuse_flag("--set", text.substr(0, text.find('=')), text);
+    for (const auto& axis : spec.grid) {
+      std::string given = axis.key + "=";
+      for (std::size_t i = 0; i < axis.values.size(); ++i) given += (i ? "," : "") + axis.values[i];
+      refuse_flag("--grid", axis.key, given);
+    }
     std::set<std::string> keys;
     for (const auto& text : spec.base.overrides) keys.insert(text.substr(0, text.find('=')));
     std::set<std::string> grid_keys;

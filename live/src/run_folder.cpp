@@ -1,11 +1,15 @@
 #include "mindgraph/live/run_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "mindgraph/architecture.hpp"
@@ -20,6 +24,37 @@ namespace {
 constexpr std::array<std::string_view, 8> kFiles = {
     "run.json", "train.csv",      "train_visits.csv", "train_station_visits.csv",
     "test.csv", "test_trace.csv", "train_record.csv", "test_record.csv"};
+
+/// The bytes of a run file, only when it is a regular file of the folder itself: not
+/// through a symbolic link (a link to /etc/passwd planted in a shared run folder would be
+/// served to the page), never blocking on a FIFO or reading a device. Nothing otherwise.
+std::optional<std::string> read_run_file(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return std::nullopt;
+  }
+  std::string bytes;
+  bytes.reserve(static_cast<std::size_t>(st.st_size));
+  char buffer[1 << 16];
+  for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) != 0;) {
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      return std::nullopt;
+    }
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return bytes;
+}
+
+bool is_run_file(const fs::path& path) {
+  std::error_code ec;
+  return fs::symlink_status(path, ec).type() == fs::file_type::regular;
+}
 
 /// The architecture of run.json ("architecture": the resolved document, extends and --set
 /// applied) built again: JSON is YAML, so it loads from a temporary file next to the
@@ -59,14 +94,21 @@ nlohmann::ordered_json rebuild(const nlohmann::json& info) {
 
 RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
   const fs::path run_json = fs::path(dir) / "run.json";
-  std::ifstream in(run_json);
-  if (!in)
-    throw InputError(Diagnostic{{run_json.string(), 0, 0, {}},
-                                "no run.json in '" + dir + "'",
-                                "a run folder written by mindgraph run or evaluate "
-                                "(docs/outputs.md)",
-                                {}});
-  const auto info = nlohmann::json::parse(in, nullptr, false);
+  std::error_code ec;
+  const auto type = fs::symlink_status(run_json, ec).type();
+  const auto text = read_run_file(run_json);
+  if (!text)
+    throw InputError(Diagnostic{
+        {run_json.string(), 0, 0, {}},
+        type == fs::file_type::not_found ? "no run.json in '" + dir + "'"
+        : type == fs::file_type::symlink ? "run.json is a symbolic link, which view never follows"
+        : type == fs::file_type::regular ? "run.json cannot be read"
+                                         : "run.json is not a regular file (a FIFO, "
+                                           "a device or a folder)",
+        "a run folder written by mindgraph run or evaluate (docs/outputs.md), whose files are "
+        "regular files",
+        {}});
+  const auto info = nlohmann::json::parse(*text, nullptr, false);
   if (info.is_discarded() || !info.is_object())
     throw InputError(Diagnostic{{run_json.string(), 0, 0, {}},
                                 "run.json is not a JSON object",
@@ -103,8 +145,7 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
                           {"steps_per_second", info.value("steps_per_second", 0.0)}};
   nlohmann::json files = nlohmann::json::array();
   for (std::string_view f : kFiles) {
-    std::error_code ec;
-    if (fs::is_regular_file(fs::path(dir) / f, ec)) files.push_back(f);
+    if (is_run_file(fs::path(dir) / f)) files.push_back(f);
   }
   state["files"] = files;
   state_ = state.dump();
@@ -120,11 +161,7 @@ std::optional<std::string> RunFolder::file(std::string_view name) const {
   bool known = false;
   for (std::string_view f : kFiles) known = known || f == name;
   if (!known) return std::nullopt;  // nothing outside the output contract, no paths
-  std::ifstream in(fs::path(dir_) / std::string(name), std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_run_file(fs::path(dir_) / std::string(name));
 }
 
 }  // namespace mindgraph::live

@@ -12,13 +12,14 @@ import json
 import os
 import shutil
 import statistics
+import subprocess
 import unittest
 import xml.etree.ElementTree as ET
 import re
 from urllib.parse import unquote
 
-from helpers import (EPISODES, MINDGRAPH, TESTS, LinkParser, TempRoot, assert_png_ok, load_meta,
-                     make_run, read_rows, run_report, write_rows)
+from helpers import (EPISODES, MINDGRAPH, PYTHON, REPORT, TESTS, LinkParser, TempRoot,
+                     assert_png_ok, load_meta, make_run, read_rows, run_report, write_rows)
 
 import numpy  # noqa: E402 (after helpers: it exits 77 without numpy)
 
@@ -305,6 +306,43 @@ class ReportTest(unittest.TestCase):
             f.writelines(lines)
         proc = run_report(d, "--out", os.path.join(self.tmp, "out_bad_value"))
         self.assert_fails(proc, p, "line 7", "mean_drive")
+
+    def test_nan_and_inf_are_refused_naming_line_and_column(self):
+        # numpy reads 'nan' and 'inf' as numbers: a count (steps) or a measure holding one
+        # was reported with exit 0 before.
+        for name, column, value in (("steps_nan", 1, "nan"), ("drive_inf", 4, "inf"),
+                                    ("drive_neg_inf", 4, "-Infinity")):
+            with self.subTest(name):
+                d = self.copy_run("single/exp06", name)
+                p = os.path.join(d, "test.csv")
+                with open(p) as f:
+                    lines = f.readlines()
+                header = lines[0].strip().split(",")
+                fields = lines[3].rstrip("\n").split(",")
+                fields[column] = value
+                lines[3] = ",".join(fields) + "\n"
+                with open(p, "w") as f:
+                    f.writelines(lines)
+                proc = run_report(d, "--out", os.path.join(self.tmp, "out_" + name))
+                self.assert_fails(proc, f"{p}: line 4: column {column + 1} ({header[column]}): "
+                                  f"not a finite number: '{value}'")
+
+    def test_fifo_run_file_is_refused_not_waited_on(self):
+        # A FIFO in place of a run file blocked the report for ever (open waits for a writer).
+        for name in ("train.csv", "run.json"):
+            with self.subTest(name):
+                d = self.copy_run("single/exp06", "fifo_" + name.replace(".", "_"))
+                p = os.path.join(d, name)
+                os.remove(p)
+                os.mkfifo(p)
+                try:
+                    proc = subprocess.run(
+                        [PYTHON, REPORT, d, "--out",
+                         os.path.join(self.tmp, "out_fifo_" + name)],
+                        capture_output=True, text=True, timeout=60)
+                except subprocess.TimeoutExpired:
+                    self.fail(f"report waited on the FIFO {p}")
+                self.assert_fails(proc, p, "not a regular file")
 
     def test_missing_run_json_names_path(self):
         d = self.copy_run("single/exp06", "no_run_json")

@@ -1,7 +1,9 @@
 """Small helpers shared by the modules: the input error, atomic writes, number text."""
+import errno
 import math
 import os
 import re
+import stat
 
 EXIT_INPUT = 2
 
@@ -10,13 +12,37 @@ class ReportError(Exception):
     """An input problem: reported as one line, exit status 2."""
 
 
+class NotRegularFile(OSError):
+    """A run file that is a FIFO, a device, a socket or a folder: never read (a FIFO would
+    block the report for ever, a device never end)."""
+
+
+def open_regular(path, mode="rb", **kwargs):
+    """open(path, mode) for reading, only when path is a regular file (a symbolic link to
+    one is followed): the open does not block on a FIFO, and anything but a regular file
+    raises NotRegularFile, an OSError whose strerror says what it is."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise NotRegularFile(errno.EINVAL, "not a regular file (a FIFO, a device, a "
+                                 "socket or a folder)", path)
+        return os.fdopen(fd, mode, **kwargs)
+    except BaseException:
+        os.close(fd)
+        raise
+
+
 def write_text_atomic(path, text):
     """Writes under a temporary name in the same folder, then renames: a file under its
     final name is never half written."""
     tmp = os.path.join(os.path.dirname(path) or ".",
                        f".{os.path.basename(path)}.tmp{os.getpid()}")
     try:
-        with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+        # A new file, never one found at the name (a planted link is not written through).
+        if os.path.lexists(tmp):
+            os.remove(tmp)
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o644)
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
         os.replace(tmp, path)
     except BaseException:

@@ -10,12 +10,12 @@ import warnings
 
 import numpy as np
 
-from .common import ReportError
+from .common import ReportError, open_regular
 
 
 def _read_bytes(path):
     try:
-        with open(path, "rb") as f:
+        with open_regular(path, "rb") as f:
             data = f.read()
     except FileNotFoundError:
         raise ReportError(f"{path}: file missing") from None
@@ -79,6 +79,16 @@ def parse_body(path, body, columns):
         warnings.simplefilter("ignore")
         flat = np.fromstring(body.replace(b"\n", b","), dtype=np.float64, sep=",")
     if flat.size == nrows * ncols:
+        # numpy reads 'nan', 'inf' and '-inf' as numbers; no column of the contract may hold
+        # one (a count, a step, a measure): a damaged or hand-edited file, named by line.
+        bad = np.flatnonzero(~np.isfinite(flat))
+        if bad.size:
+            row, col = divmod(int(bad[0]), ncols)
+            field = body[starts[row]:ends[row]].split(b",")[col]
+            raise ReportError(
+                f"{path}: line {row + 2}: column {col + 1} ({columns[col]}): not a finite "
+                f"number: '{field.decode('utf-8', 'replace').strip()[:60]}', expected a "
+                f"number (NaN and infinity are not values of a run file)")
         return flat.reshape(nrows, ncols)
     for i, line in enumerate(body.split(b"\n")):
         for j, field in enumerate(line.split(b",")):

@@ -15,16 +15,17 @@ naming it.
 """
 import csv
 import json
+import math
 import os
 
-from .common import ReportError, write_text_atomic
+from .common import ReportError, open_regular, write_text_atomic
 
 FIGURES = ("stations_training", "test_shares", "conflicts", "training")
 
 
 def is_multi_agent(run_dir):
     try:
-        with open(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
+        with open_regular(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
             meta = json.load(f)
     except (OSError, ValueError):
         return False
@@ -34,7 +35,7 @@ def is_multi_agent(run_dir):
 
 def _rows(path):
     try:
-        with open(path, newline="", encoding="utf-8") as f:
+        with open_regular(path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         raise ReportError(f"{path}: cannot read ({e.strerror})") from None
@@ -43,16 +44,24 @@ def _rows(path):
 
 def _num(path, row, key):
     try:
-        return float(row[key])
+        v = float(row[key])
     except (KeyError, TypeError, ValueError):
         raise ReportError(f"{path}: column '{key}' missing or not a number") from None
+    if not math.isfinite(v):
+        raise ReportError(f"{path}: column '{key}': not a finite number: '{row[key]}', "
+                          f"expected a number (NaN and infinity are not values of a run "
+                          f"file)")
+    return v
 
 
 def load(run_dir):
     """The run's agents, stations and interaction rows, checked."""
     path = os.path.join(run_dir, "run.json")
-    with open(path, encoding="utf-8") as f:
-        meta = json.load(f)
+    try:
+        with open_regular(path, encoding="utf-8") as f:
+            meta = json.load(f)
+    except OSError as e:
+        raise ReportError(f"{path}: cannot read ({e.strerror})") from None
     if not meta.get("completed"):
         raise ReportError(f"{path}: the run is not complete")
     agents = [a["name"] for a in meta.get("agents", [])]

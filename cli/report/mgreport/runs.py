@@ -12,7 +12,7 @@ import zlib
 import numpy as np
 
 from . import measures
-from .common import ReportError, safe_name
+from .common import ReportError, open_regular, safe_name
 from .csvread import read_csv, read_csv_prefixed
 
 TRAIN_COLS = ["episode", "steps", "reward", "discounted_reward", "reward_want",
@@ -62,7 +62,7 @@ def _need(obj, dotted, path, kind, required=True):
 def load_run_json(run_dir):
     path = os.path.join(run_dir, "run.json")
     try:
-        with open(path, "r", encoding="utf-8") as f:
+        with open_regular(path, "r", encoding="utf-8") as f:
             raw = json.load(f)
     except FileNotFoundError:
         raise ReportError(f"{path}: file missing") from None

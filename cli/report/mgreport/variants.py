@@ -31,6 +31,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .common import open_regular  # noqa: E402
+
 INDEX = "sweep.json"
 INDEX_FORMAT = "mindgraph sweep 1"
 FIG_DIR = "variants"
@@ -45,7 +47,7 @@ class VariantError(Exception):
 def load_index(sweep_dir):
     path = os.path.join(sweep_dir, INDEX)
     try:
-        with open(path, encoding="utf-8") as f:
+        with open_regular(path, encoding="utf-8") as f:
             index = json.load(f)
     except OSError as e:
         raise VariantError(f"{path}: cannot read: {e.strerror}") from None
@@ -66,7 +68,7 @@ def load_index(sweep_dir):
 def _run_measures(run_dir, config_hash):
     """(survival share, mean test drive) of a complete run of this config; else (None, why)."""
     try:
-        with open(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
+        with open_regular(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
             meta = json.load(f)
     except (OSError, json.JSONDecodeError):
         return None, "no readable run.json"
@@ -76,12 +78,14 @@ def _run_measures(run_dir, config_hash):
         return None, "not complete"
     max_steps = (meta.get("protocol") or {}).get("test_max_steps")
     try:
-        with open(os.path.join(run_dir, "test.csv"), newline="", encoding="utf-8") as f:
+        with open_regular(os.path.join(run_dir, "test.csv"), newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
         steps = [int(r["steps"]) for r in rows]
         drives = [float(r["mean_drive"]) for r in rows]
     except (OSError, KeyError, ValueError):
         return None, "no readable test.csv"
+    if not all(math.isfinite(d) for d in drives):
+        return None, "test.csv holds a mean_drive that is not a finite number"
     if not rows:
         return None, "no test episodes"
     survival = sum(1 for s in steps if s == max_steps) / len(steps)

@@ -34,6 +34,13 @@ function(mindgraph_test_executable target)
 endfunction()
 set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                                                 SKIP_UNITY_BUILD_INCLUSION ON)
+# The fault-class tests of hardening round three compile on their own: added to the batches,
+# they would shift every later file into another batch, where file-scope `using namespace`
+# of one test meets another's helpers of the same name.
+set_source_files_properties(
+  multi_agent/test_multi_agent_extends_cycle.cpp live/test_view_run_files.cpp
+  sweep/test_lock_links.cpp sweep/test_sweep_concurrent.cpp sweep/test_sweep_flag_conflicts.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 
 # The files holding [threaded] test cases also make mindgraph_threaded_tests, which the

@@ -90,7 +90,10 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
   const auto ok = file("ok.yaml", m1_with("name: OK\n"));
   cases.push_back({"inf through --set", run(ok, {"--set", "codelets.learner.params.gamma=-.inf"}),
                    "--set", "gamma"});
-  cases.push_back({"NaN episodes", run(ok, {"--set", "run.episodes=.nan"}), "--set", "episodes"});
+  // (run.test_episodes: run() gives --episodes, and a --set on a key a flag sets is refused
+  // before its value is read.)
+  cases.push_back(
+      {"NaN episodes", run(ok, {"--set", "run.test_episodes=.nan"}), "--set", "test_episodes"});
   const auto huge_world = file("huge_world.yaml", m1_with("world: {size: [2000000000, 2000000000]}\n"));
   cases.push_back({"a 2e9 x 2e9 grid", run(huge_world), huge_world, "world"});
   for (const auto& c : cases) expect_rejected(c, root);

@@ -69,7 +69,9 @@ def load_run_json(run_dir):
     except json.JSONDecodeError as e:
         raise ReportError(f"{path}: line {e.lineno}, column {e.colno}: malformed JSON "
                           f"({e.msg})") from None
-    except (OSError, UnicodeDecodeError) as e:
+    except OSError as e:
+        raise ReportError(f"{path}: cannot read ({e.strerror or e})") from None
+    except UnicodeDecodeError as e:
         raise ReportError(f"{path}: cannot read ({e})") from None
     if not isinstance(raw, dict):
         raise ReportError(f"{path}: the top level should be a JSON object")

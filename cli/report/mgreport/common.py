@@ -17,7 +17,7 @@ class NotRegularFile(OSError):
     block the report for ever, a device never end)."""
 
 
-def open_regular(path, mode="rb", **kwargs):
+def open_regular(path, mode="r", **kwargs):
     """open(path, mode) for reading, only when path is a regular file (a symbolic link to
     one is followed): the open does not block on a FIFO, and anything but a regular file
     raises NotRegularFile, an OSError whose strerror says what it is."""

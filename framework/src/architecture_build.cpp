@@ -1,8 +1,9 @@
 // Building a Mind from a checked plan, and the loader's public entry points.
 #include <set>
 
-#include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
+#include "mindgraph/architecture_sections.hpp"
+#include "mindgraph/world_manifest.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph {
@@ -17,8 +18,8 @@ void relocate(Diagnostic& d, const Architecture& arch) {
   const auto l = arch.state->locations.find(d.where.yaml_path);
   if (!l) return;
   const bool same_file = d.where.file == l->primary.file;
-  const bool same_line = d.where.line > 0 &&
-                         (d.where.line == l->key.line || d.where.line == l->value.line);
+  const bool same_line =
+      d.where.line > 0 && (d.where.line == l->key.line || d.where.line == l->value.line);
   if (same_file && same_line) return;
   const std::string path = d.where.yaml_path;
   d.where = l->primary;
@@ -42,17 +43,29 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
   if (plan.has_world && plan.world_type != nullptr) {
     const std::size_t before = problems.size();
     const SourceLocation where = arch.locate("world");
-    const std::string file =
-        where.file.empty() || where.file == "--set" ? arch.file : where.file;
+    const std::string file = where.file.empty() || where.file == "--set" ? arch.file : where.file;
     const std::string who = "world (type " + plan.world_type->name + "): ";
+    // The manifest's check first (every problem of the section), then the type's own
+    // install() on the checked values, which adds what only it can see: one pass, one
+    // list, in file order.
+    Diagnostics found;
     try {
-      plan.world_type->install(*mind, plan.world, file);
+      const WorldType& type = *plan.world_type;
+      const WorldRecord values = type.manifest
+                                     ? check_world_section(*type.manifest, plan.world, file, found)
+                                     : WorldRecord{};
+      if (type.install) type.install(*mind, WorldSection{plan.world, file, values, found});
     } catch (const InputError& e) {
-      add_all(problems, e, &arch);
+      for (const Diagnostic& d : e.diagnostics()) found.add(d);
     } catch (const YAML::Exception& e) {
       problems.error(where, who + e.what());
     } catch (const std::exception& e) {
       problems.error(where, who + e.what());
+    }
+    try {
+      throw_in_file_order(found);
+    } catch (const InputError& e) {
+      add_all(problems, e, &arch);
     }
     world_failed = problems.size() != before;
   }

@@ -183,12 +183,16 @@ TEST_CASE("grid: world: overlapping stations and duplicate names", "[grid]") {
 }
 
 TEST_CASE("grid: world: negative and zero sizes", "[grid]") {
-  REQUIRE_THAT(error("world:\n  size: [0, 20]\n", 2, "world.size"),
-               Contains("0 x 20") && Contains("positive"));
-  REQUIRE_THAT(error("world:\n  width: -3\n", 2, "world.width"), Contains("positive"));
+  // Each bad side at its own item, with the range the manifest declares.
+  REQUIRE_THAT(error("world:\n  size: [0, 20]\n", 2, "world.size[0]"),
+               Contains("found 0") && Contains("an integer in [1, 4096]"));
+  REQUIRE_THAT(error("world:\n  size: [20, 5000]\n", 2, "world.size[1]"),
+               Contains("found 5000") && Contains("an integer in [1, 4096]"));
+  REQUIRE_THAT(error("world:\n  width: -3\n", 2, "world.width"),
+               Contains("found -3") && Contains("an integer in [1, 4096]"));
   REQUIRE_THAT(error("world:\n  stations:\n    - {corner: [1, 1], size: [2, 0]}\n", 3,
-                     "world.stations[0].size"),
-               Contains("found [2, 0]") && Contains("positive"));
+                     "world.stations[0].size[1]"),
+               Contains("found 0") && Contains("an integer >= 1"));
   REQUIRE_THAT(error("world:\n  size: [20]\n", 2, "world.size"), Contains("1 items"));
   REQUIRE_THAT(error("world:\n  size: [20, 20]\n  width: 10\n", 2, "world.size"),
                Contains("both size and width/height"));
@@ -226,7 +230,9 @@ TEST_CASE("grid: world: metabolism is a known name or a positive number", "[grid
   REQUIRE_THAT(error("world:\n  metabolism: slo\n", 2, "world.metabolism"),
                Contains("found 'slo'") && Contains("did you mean 'slow'?") &&
                    Contains("slow (0.1), regular (1), fast (3) or a positive number"));
-  REQUIRE_THAT(error("world:\n  metabolism: -1\n", 2, "world.metabolism"), Contains("'-1'"));
+  REQUIRE_THAT(
+      error("world:\n  metabolism: -1\n", 2, "world.metabolism"),
+      Contains("found -1") && Contains("slow (0.1), regular (1), fast (3) or a positive number"));
   error("world:\n  metabolism: 0\n", 2, "world.metabolism");
   error("world:\n  metabolism: .inf\n", 2, "world.metabolism");
 }
@@ -317,7 +323,7 @@ TEST_CASE("grid: world: all the problems of one file are reported together", "[g
   REQUIRE(paths == std::vector<std::string>{"world.colour", "world.distance", "world.metabolism",
                                             "world.pleasure", "world.slip_probability",
                                             "world.stations[1].corner", "world.stations[1].name",
-                                            "world.stations[2].size"});
+                                            "world.stations[2].size[1]"});
   try {
     parse("world:\n  metabolism: slo\n  distance: cosine\n");
     FAIL("no error");

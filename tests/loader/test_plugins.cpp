@@ -281,8 +281,8 @@ TEST_CASE("plugins: a file that is not a library is an error", "[loader][plugins
 TEST_CASE("plugins: register_types adds all or nothing", "[loader][plugins]") {
   CHECK_THROWS_WITH(mindgraph::register_types(
                         [](mindgraph::Registry& r) {
-                          r.add_world_type({"test_world_2", "", {}, {}});
-                          r.add_world_type({"test_world", "", {}, {}});
+                          r.add_world_type({"test_world_2", "", {}, {}, {}});
+                          r.add_world_type({"test_world", "", {}, {}, {}});
                         },
                         "a test"),
                     Catch::Contains("a test registers names that exist already: world type "

@@ -14,6 +14,7 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/plugin_registry.hpp"
+#include "mindgraph/world_manifest.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph::test_types {
@@ -25,38 +26,24 @@ struct TestWorld {
   std::string label;
 };
 
-SourceLocation at(const std::string& file, const YAML::Node& n, const std::string& path) {
-  const YAML::Mark m = n.Mark();
-  return {file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, path};
+/// Its keys, checked by the framework before install_test_world reads them.
+std::shared_ptr<const WorldManifest> test_world_manifest() {
+  auto m = std::make_shared<WorldManifest>();
+  m->name = "test_world";
+  m->doc = "A world for the loader tests.";
+  m->keys = {WorldKey::integer("size", "the world's size").at_least(1).def(std::int64_t{10}),
+             WorldKey::string("label", "free text").def(std::string())};
+  m->services = {WorldService{typeid(TestWorld), "test world", "TestWorld", "the world"}};
+  return m;
 }
 
-void install_test_world(Mind& mind, const YAML::Node& section, const std::string& file) {
-  Diagnostics problems;
+void install_test_world(Mind& mind, const WorldSection& section) {
+  if (!section.problems.empty()) return;
   auto world = std::make_shared<TestWorld>();
-  for (auto it = section.begin(); it != section.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = "world." + key;
-    if (key == "type") continue;
-    if (key == "size") {
-      try {
-        world->size = it->second.as<std::int64_t>();
-        if (world->size < 1) throw YAML::Exception(it->second.Mark(), "negative");
-      } catch (const YAML::Exception&) {
-        problems.error(at(file, it->second, path), "world size is not a positive integer",
-                       "an integer >= 1");
-      }
-    } else if (key == "label") {
-      if (it->second.IsScalar()) world->label = it->second.Scalar();
-      else problems.error(at(file, it->second, path), "label is not a string", "a string");
-    } else {
-      problems.error(at(file, it->first, path), "unknown key '" + key + "' in world",
-                     "one of type, size, label", did_you_mean(key, {"type", "size", "label"}));
-    }
-  }
-  problems.throw_if_any();
+  world->size = *section.values.integer("size");
+  world->label = *section.values.text("label");
   mind.provide(world);
 }
-
 
 class Source : public Codelet {
  public:
@@ -108,7 +95,9 @@ class Add : public Codelet {
     return m;
   }
   explicit Add(const CodeletConfig& c)
-      : a_(c.input<double>("a")), b_(c.input<double>("b")), sum_(c.output<double>("sum")),
+      : a_(c.input<double>("a")),
+        b_(c.input<double>("b")),
+        sum_(c.output<double>("sum")),
         alpha_(c.param_source("alpha")) {}
   void proc() override { sum_.set(alpha_.get() * a_.get() + b_.get()); }
 
@@ -188,7 +177,8 @@ void register_test_types(Registry& r) {
                                  n["label"] = w->label;
                                }
                                return n;
-                             }});
+                             },
+                             test_world_manifest()});
   r.add_codelet<Source>();
   r.add_codelet<Sink>();
   r.add_codelet<Add>();

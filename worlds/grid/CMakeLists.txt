@@ -6,6 +6,7 @@
 add_library(mindgraph_grid SHARED
   src/world.cpp
   src/world_yaml.cpp
+  src/world_doc.cpp
   src/weights_io.cpp
   src/world_type.cpp)
 add_library(mindgraph::grid ALIAS mindgraph_grid)

@@ -1,35 +1,29 @@
+// The grid world's `world:` section: its manifest (the keys, their types, defaults, ranges
+// and docs, which the framework checks a section against) and the building of a
+// GridWorldConfig from the checked values, with the rules a schema cannot say: the keys'
+// order of application, the defaults that follow other keys (a need's initial range, the
+// world's name), and the checks across keys (stations inside the grid, on disjoint cells,
+// with distinct names, serving a need the world has).
 #include "mindgraph/grid/world_yaml.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
-
-#include "yaml_read.hpp"
 
 namespace mindgraph::grid {
 
 namespace {
 
-using detail::child;
-using detail::item;
-
-const std::vector<std::string> kWorldKeys = {
-    "type",       "name",     "size",          "width",    "height",
-    "metabolism", "energy",   "needs",         "preset",   "stations",
-    "recharge",   "pleasure", "field_of_view", "distance", "slip_probability"};
-const std::vector<std::string> kNeedKeys = {"name",        "max",   "min",
-                                            "homeostasis", "decay", "initial"};
-const std::vector<std::string> kEnergyKeys = {"max", "min", "homeostasis", "initial"};
-const std::vector<std::string> kStationKeys = {"name",     "corner", "size",  "recharge",
-                                               "pleasure", "need",   "closed"};
-const std::vector<std::string> kWindowKeys = {"from", "to", "period"};
-const std::vector<std::string> kMetabolismNames = {"slow", "regular", "fast"};
-const std::vector<std::string> kPresetNames = {"same", "different"};
-const std::vector<std::string> kDistanceNames = {"euclidean", "manhattan"};
-
 std::string num(double v) { return fmt::format("{}", v); }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 // The name of a decay rate: a known metabolism when it is exactly that rate, else "custom".
 std::string decay_name_of(double rate) {
@@ -39,187 +33,328 @@ std::string decay_name_of(double rate) {
   return "custom";
 }
 
-// Where a station came from, for the messages of the checks across stations. Locations,
-// not YAML::Node handles: assigning to a Node rebinds the user's tree, not the handle.
+std::vector<NamedNumber> metabolism_names() {
+  std::vector<NamedNumber> out;
+  for (const Metabolism m : {Metabolism::Slow, Metabolism::Regular, Metabolism::Fast})
+    out.push_back({std::string(metabolism_name(m)), metabolism_rate(m)});
+  return out;
+}
+
+// Limit (robustness): cells are counted per run and one-hot features grow with the sides;
+// past this a file is a typo, not a world (and width * height would overflow).
+constexpr int kMaxSide = 4096;
+
+WorldKey decay_key(std::string name, std::string doc) {
+  return std::move(WorldKey::number(std::move(name), std::move(doc))
+                       .above(0)
+                       .named(metabolism_names())
+                       .def(metabolism_rate(Metabolism::Regular)));
+}
+
+WorldKey initial_key(std::string default_doc) {
+  return std::move(
+      WorldKey::integers("initial",
+                         "`[lo, hi]`: reset draws an integer level uniformly in it; within "
+                         "[min, max]")
+          .count(2)
+          .shape("[lo, hi]")
+          .expect("[lo, hi], 2 integers with min <= lo <= hi <= max")
+          .def_doc(std::move(default_doc)));
+}
+
+WorldManifest make_manifest() {
+  WorldManifest m;
+  m.name = "grid";
+  m.doc = grid_world_doc();
+  m.notes = grid_world_notes();
+  const std::string side = fmt::format("{}", kMaxSide);
+  m.keys = {
+      WorldKey::string("name",
+                       "the world's name in run.json (`world_name`). When absent: `same` or "
+                       "`different` if the stations are the model's four with one of its "
+                       "recharge sets (whatever their pleasure), else `custom`")
+          .def_doc("inferred"),
+      WorldKey::integers("size",
+                         "`[width, height]`. `width:` and `height:` are the long form; not "
+                         "both forms at once")
+          .count(2)
+          .range(1, kMaxSide)
+          .shape("[width, height]")
+          .def(std::vector<std::int64_t>{20, 20}),
+      WorldKey::integer("width", "the grid's width (cells along x)")
+          .range(1, kMaxSide)
+          .def(std::int64_t{20}),
+      WorldKey::integer("height", "the grid's height (cells along y)")
+          .range(1, kMaxSide)
+          .def(std::int64_t{20}),
+      decay_key("metabolism",
+                "the decay per step of the first need (energy): `slow` 0.1, `regular` 1, "
+                "`fast` 3, or a positive number (a number equal to one of those rates gets "
+                "its name)"),
+      WorldKey::record(
+          "energy", "the first need's `{max, min, homeostasis, initial}`",
+          {WorldKey::number("max", "the first need's max").def_doc("the first need's"),
+           WorldKey::number("min", "the first need's min").def_doc("the first need's"),
+           WorldKey::number("homeostasis", "the first need's homeostasis")
+               .def_doc("the first need's"),
+           initial_key("the first need's; `[min, max]` rounded inward when min or max is "
+                       "given here")})
+          .def_doc("see `needs`"),
+      WorldKey::records(
+          "needs", "need",
+          "the physiological needs; the first is the model's energy (`metabolism:` and "
+          "`energy:` refer to it); the drive features (D1, D2, ...) follow their order",
+          {WorldKey::string("name", "unique; stations name the need they serve")
+               .safe()
+               .def_doc("`energy` for the first, `need2`.. after"),
+           WorldKey::number("max", "the level is capped here after a recharge").def(50.0),
+           WorldKey::number("min", "the agent dies when the level is <= min").def(0.0),
+           WorldKey::number("homeostasis", "the drive is level - homeostasis; within [min, max]")
+               .def(30.0),
+           decay_key("decay", "the decay per step: a metabolism name or a positive number"),
+           initial_key("`[min, max]` rounded inward")})
+          .count(1, kMaxNeeds)
+          .def_doc("one need, `energy`"),
+      WorldKey::choice("preset", {"same", "different"},
+                       "the model's stations: `same` (every station recharges 3) or "
+                       "`different` (A 1, B 4, C 3, D 2)")
+          .def(std::string("same")),
+      WorldKey::records(
+          "stations", "station",
+          "your own list of stations; it replaces the preset's, so a file extending one "
+          "with `preset:` can still list its own",
+          {WorldKey::string("name", "unique; names the `See` features and the visit columns")
+               .safe()
+               .def_doc("`A`, `B`, ... by position"),
+           WorldKey::integers("corner",
+                              "**`[x0, y0]`, x first**: the lowest cell of the block. (The "
+                              "paper writes corners as (y0, x0): its A (2, 4) is `corner: [4, "
+                              "2]`.)")
+               .count(2)
+               .shape("[x0, y0]")
+               .expect("[x0, y0], the lowest cell, x first (the paper writes (y0, x0))")
+               .require(),
+           WorldKey::integers("size",
+                              "`[width, height]`; the block is x0..x0+width-1, "
+                              "y0..y0+height-1")
+               .count(2)
+               .at_least(1)
+               .shape("[width, height]")
+               .def(std::vector<std::int64_t>{2, 2}),
+           WorldKey::number("recharge", "added to the served need on each step that ends inside")
+               .at_least(0)
+               .def(0.0),
+           WorldKey::number("pleasure", "the hedonic value L_j (M2), whatever the need").def(0.0),
+           WorldKey::string("need", "the need it recharges: a need's name or index")
+               .expect("a need's name or index")
+               .def_doc("the first need"),
+           WorldKey::records(
+               "closed", "closed window",
+               "windows of steps in which it gives no recharge (Closed windows, below)",
+               {WorldKey::integer("from",
+                                  "the first closed step (0-based, since the "
+                                  "episode's start)")
+                    .at_least(0)
+                    .require(),
+                WorldKey::integer("to", "the first open step after it (> from)")
+                    .expect("an integer step > from")
+                    .require(),
+                WorldKey::integer("period",
+                                  "0: once; else the window repeats every `period` steps "
+                                  "(>= to - from)")
+                    .at_least(0)
+                    .def(std::int64_t{0})})
+               .def_doc("none (always open)")})
+          .count(1, std::numeric_limits<std::size_t>::max())
+          .def_doc("the preset's"),
+      WorldKey::numbers("recharge",
+                        "one number per station, in station order; applied over the preset "
+                        "or the list")
+          .at_least(0)
+          .expect("a list of numbers >= 0, one per station in station order")
+          .def_doc("the stations'"),
+      WorldKey::numbers("pleasure",
+                        "one number per station, in station order (M2's hedonic value L_j; "
+                        "may be negative)")
+          .expect("a list of numbers, one per station in station order")
+          .def_doc("the stations'"),
+      WorldKey::number("field_of_view", "a station is seen when its distance is <= this")
+          .at_least(0)
+          .def(6.0),
+      WorldKey::choice("distance", {"euclidean", "manhattan"},
+                       "how distances to stations are measured (Perception, below)")
+          .def(std::string("euclidean")),
+      WorldKey::number("slip_probability",
+                       "the chance that an action is replaced by another one (One step, below)")
+          .range(0, 1)
+          .expect("a probability in [0, 1]")
+          .def(0.0),
+  };
+  m.services = {WorldService{typeid(GridWorldConfig), "grid world",
+                             "mindgraph::grid::GridWorldConfig",
+                             "the resolved world (size, needs, stations, perception settings), "
+                             "which the sensing and motor codelets read"}};
+  return m;
+}
+
+// A value that was written and passed the checks.
+const WorldValue* valid(const WorldRecord& r, std::string_view key) {
+  const WorldValue& v = r.at(key);
+  return v.given && v.ok ? &v : nullptr;
+}
+
+// Every written value of the record passed its checks (unknown keys aside).
+bool values_ok(const WorldRecord& r) {
+  if (!r.is_map) return false;
+  for (const auto& [name, v] : r.values)
+    if (v.given && !v.ok) return false;
+  return true;
+}
+
+// Where a station came from, for the messages of the checks across stations.
 struct Origin {
   SourceLocation where;  // its corner, or the preset / world node for the reference stations
   SourceLocation name;   // its `name:` value when given, else `where`
   bool ok;               // read without errors: worth checking against the grid and others
 };
 
-class WorldParser {
+class WorldBuilder {
  public:
-  explicit WorldParser(const std::string& file) : r_(file, diagnostics_) {}
+  explicit WorldBuilder(Diagnostics& diagnostics) : diagnostics_(diagnostics) {}
 
-  GridWorldConfig parse(const YAML::Node& w) {
+  GridWorldConfig build(const WorldRecord& w) {
     cfg_ = reference_world(Metabolism::Regular, WorldKind::Same);
-    if (!w.IsDefined() || w.IsNull()) return cfg_;
-    if (!r_.expect_map(w, "world")) diagnostics_.throw_if_any();
-    r_.check_keys(w, "world", kWorldKeys);
-    read_type(w);
+    if (!w.is_map) return cfg_;
     read_size(w);
     read_needs(w);
     read_stations(w);
-    read_station_values(w, "recharge", &Station::recharge, true);
-    read_station_values(w, "pleasure", &Station::pleasure, false);
+    read_station_values(w, "recharge", &Station::recharge);
+    read_station_values(w, "pleasure", &Station::pleasure);
     read_perception(w);
     check_stations();
-    detail::throw_in_file_order(diagnostics_);
     return cfg_;
   }
 
  private:
-  // The world registry dispatches on `type`; this reader only sees (and accepts) "grid".
-  void read_type(const YAML::Node& w) {
-    const YAML::Node t = w["type"];
-    if (t.IsDefined() && !(t.IsScalar() && t.Scalar() == "grid")) {
-      r_.error(t, "world.type", "found " + detail::describe(t), "grid (this is the grid world)");
-    }
+  void error(const SourceLocation& where, std::string message, std::string expected) {
+    diagnostics_.error(where, std::move(message), std::move(expected));
   }
 
   // --- grid size -------------------------------------------------------------------------
-  void read_size(const YAML::Node& w) {
-    const YAML::Node size = w["size"];
-    if (size.IsDefined()) {
-      if (w["width"].IsDefined() || w["height"].IsDefined()) {
-        r_.error(size, "world.size", "both size and width/height given", "one of them");
+  void read_size(const WorldRecord& w) {
+    const WorldValue& size = w.at("size");
+    if (size.given) {
+      if (w.given("width") || w.given("height"))
+        error(size.where, "both size and width/height given", "one of them");
+      size_ok_ = size.ok;
+      if (size.ok) {
+        const auto wh = *w.integers("size");
+        cfg_.width = static_cast<int>(wh[0]);
+        cfg_.height = static_cast<int>(wh[1]);
       }
-      const auto wh = r_.int_pair(size, "world.size", "[width, height], positive integers");
-      if (wh) set_dimension(size, "world.size", wh->first, wh->second);
-      size_ok_ = size_ok_ && wh.has_value();
       return;
     }
     for (const char* key : {"width", "height"}) {
-      const YAML::Node n = w[key];
-      if (!n.IsDefined()) continue;
-      const auto v = r_.integer(n, child("world", key), "a positive integer");
-      size_ok_ = size_ok_ && v.has_value();
-      if (!v) continue;
-      set_dimension(n, child("world", key), key[0] == 'w' ? *v : cfg_.width,
-                    key[0] == 'h' ? *v : cfg_.height);
+      const WorldValue& v = w.at(key);
+      if (!v.given) continue;
+      size_ok_ = size_ok_ && v.ok;
+      if (!v.ok) continue;
+      (key[0] == 'w' ? cfg_.width : cfg_.height) = static_cast<int>(*w.integer(key));
     }
-  }
-
-  void set_dimension(const YAML::Node& n, const std::string& path, int width, int height) {
-    if (width < 1 || height < 1) {
-      r_.error(n, path, fmt::format("found a {} x {} grid", width, height),
-               "a positive width and height");
-      size_ok_ = false;
-      return;
-    }
-    // Limit (robustness): cells are counted per run and one-hot features grow with the
-    // sides; past this a file is a typo, not a world (and width * height would overflow).
-    constexpr int kMaxSide = 4096;
-    if (width > kMaxSide || height > kMaxSide) {
-      r_.error(n, path, fmt::format("found a {} x {} grid", width, height),
-               fmt::format("at most {} cells a side", kMaxSide));
-      size_ok_ = false;
-      return;
-    }
-    cfg_.width = width;
-    cfg_.height = height;
   }
 
   // --- needs -----------------------------------------------------------------------------
-  void read_needs(const YAML::Node& w) {
-    const YAML::Node list = w["needs"];
-    if (list.IsDefined() && r_.expect_list(list, "world.needs", "a list of needs")) {
-      if (list.size() == 0 || list.size() > static_cast<std::size_t>(kMaxNeeds)) {
-        r_.error(list, "world.needs", fmt::format("found {} needs", list.size()),
-                 fmt::format("1 to {} needs", kMaxNeeds));
-      } else {
-        cfg_.needs.assign(list.size(), Need{});
-        for (std::size_t i = 0; i < list.size(); ++i) {
-          if (i > 0) cfg_.needs[i].name = fmt::format("need{}", i + 1);
-          read_need(list[i], item("world.needs", i), cfg_.needs[i], kNeedKeys);
-        }
-        check_need_names(list);
+  void read_needs(const WorldRecord& w) {
+    const WorldValue& list = w.at("needs");
+    // A list of the wrong length (reported by the check) leaves the default need.
+    if (list.given && !list.records.empty() &&
+        list.records.size() <= static_cast<std::size_t>(kMaxNeeds)) {
+      cfg_.needs.assign(list.records.size(), Need{});
+      for (std::size_t i = 0; i < list.records.size(); ++i) {
+        if (i > 0) cfg_.needs[i].name = fmt::format("need{}", i + 1);
+        read_need(list.records[i], cfg_.needs[i]);
       }
+      check_need_names(list.records);
     }
-    if (w["energy"].IsDefined()) read_need(w["energy"], "world.energy", cfg_.needs[0], kEnergyKeys);
-    const YAML::Node m = w["metabolism"];
-    if (m.IsDefined()) {
-      if (const auto rate = read_decay(m, "world.metabolism")) set_decay(cfg_.needs[0], *rate);
-    }
+    if (w.given("energy") && !w.records("energy").empty())
+      read_need(w.records("energy").front(), cfg_.needs[0]);
+    if (valid(w, "metabolism")) set_decay(cfg_.needs[0], *w.number("metabolism"));
   }
 
-  void read_need(const YAML::Node& n, const std::string& path, Need& need,
-                 const std::vector<std::string>& keys) {
-    if (!r_.expect_map(n, path)) return;
-    r_.check_keys(n, path, keys);
-    if (n["name"].IsDefined()) {
-      if (const auto s = r_.safe_name(n["name"], child(path, "name"), "need name")) need.name = *s;
-    }
-    read_number(n, path, "max", need.max);
-    read_number(n, path, "min", need.min);
-    read_number(n, path, "homeostasis", need.homeostasis);
-    if (n["decay"].IsDefined()) {
-      if (const auto rate = read_decay(n["decay"], child(path, "decay"))) set_decay(need, *rate);
-    }
-    read_initial(n, path, need);
-    check_need(n, path, need);
+  void read_need(const WorldRecord& n, Need& need) {
+    if (!n.is_map) return;
+    const bool has_name = std::any_of(n.values.begin(), n.values.end(),
+                                      [](const auto& kv) { return kv.first == "name"; });
+    if (has_name && valid(n, "name")) need.name = *n.text("name");
+    if (valid(n, "max")) need.max = *n.number("max");
+    if (valid(n, "min")) need.min = *n.number("min");
+    if (valid(n, "homeostasis")) need.homeostasis = *n.number("homeostasis");
+    const bool has_decay = std::any_of(n.values.begin(), n.values.end(),
+                                       [](const auto& kv) { return kv.first == "decay"; });
+    if (has_decay && valid(n, "decay")) set_decay(need, *n.number("decay"));
+    read_initial(n, need);
+    check_need(n, need);
   }
 
-  void read_initial(const YAML::Node& n, const std::string& path, Need& need) {
-    const YAML::Node init = n["initial"];
-    if (!init.IsDefined()) {
+  void read_initial(const WorldRecord& n, Need& need) {
+    const WorldValue& init = n.at("initial");
+    if (!init.given) {
       // docs/model.md draws 0..50 for a need of range [0, 50]: the default is the need's range,
       // which follows a range given here (else an earlier `needs:` entry's initial stays).
-      if (!n["min"].IsDefined() && !n["max"].IsDefined()) return;
+      if (!n.given("min") && !n.given("max")) return;
       // The initial level is an integer drawn from [min, max]: a range beyond an int's
       // would be an out-of-range conversion (undefined behaviour), so it is an error.
       const double lo = std::ceil(need.min), hi = std::floor(need.max);
       if (!(lo >= -1e9 && hi <= 1e9)) {
-        r_.error(n, path,
-                 "found min " + written(n, "min", need.min) + ", max " +
-                     written(n, "max", need.max) +
-                     ": the initial level is drawn as an integer in [min, max], and this range "
-                     "goes beyond +-1e9",
-                 "initial: [lo, hi] with integers within +-1e9, or a smaller range");
+        error(n.where,
+              "found min " + written(n, "min", need.min) + ", max " + written(n, "max", need.max) +
+                  ": the initial level is drawn as an integer in [min, max], and this range "
+                  "goes beyond +-1e9",
+              "initial: [lo, hi] with integers within +-1e9, or a smaller range");
         return;
       }
       need.initial_min = static_cast<int>(lo);
       need.initial_max = static_cast<int>(hi);
       return;
     }
-    const std::string p = child(path, "initial");
-    const auto lohi = r_.int_pair(init, p, "[lo, hi], integers with min <= lo <= hi <= max");
-    if (!lohi) return;
-    if (lohi->first > lohi->second || lohi->first < need.min || lohi->second > need.max) {
-      r_.error(init, p, fmt::format("found [{}, {}]", lohi->first, lohi->second),
-               fmt::format("integers lo <= hi within the need's range [{}, {}]", num(need.min),
-                           num(need.max)));
+    if (!init.ok) return;
+    const auto lohi = *n.integers("initial");
+    if (lohi[0] > lohi[1] || lohi[0] < need.min || lohi[1] > need.max) {
+      error(init.where, fmt::format("found [{}, {}]", lohi[0], lohi[1]),
+            fmt::format("integers lo <= hi within the need's range [{}, {}]", num(need.min),
+                        num(need.max)));
       return;
     }
-    need.initial_min = lohi->first;
-    need.initial_max = lohi->second;
+    need.initial_min = static_cast<int>(lohi[0]);
+    need.initial_max = static_cast<int>(lohi[1]);
   }
 
   /// A need's value for a message: as written in the need's mapping, else (a default or an
   /// earlier entry's) formatted.
-  static std::string written(const YAML::Node& n, const char* key, double v) {
-    const YAML::Node given = n.IsMap() ? n[key] : YAML::Node();
-    return given.IsDefined() && given.IsScalar() ? given.Scalar() : num(v);
+  static std::string written(const WorldRecord& n, const char* key, double v) {
+    const WorldValue& given = n.at(key);
+    return given.given && !given.text.empty() ? given.text : num(v);
   }
 
-  void check_need(const YAML::Node& n, const std::string& path, const Need& need) {
+  void check_need(const WorldRecord& n, const Need& need) {
     if (!(need.max > need.min)) {
-      r_.error(n, path,
-               fmt::format("found max {} <= min {}", written(n, "max", need.max),
-                           written(n, "min", need.min)),
-               "max > min");
+      error(n.where,
+            fmt::format("found max {} <= min {}", written(n, "max", need.max),
+                        written(n, "min", need.min)),
+            "max > min");
     } else if (need.homeostasis < need.min || need.homeostasis > need.max) {
-      r_.error(n, path, fmt::format("found homeostasis {}", written(n, "homeostasis", need.homeostasis)),
-               fmt::format("a level within [min, max] = [{}, {}]", num(need.min), num(need.max)));
+      error(n.where,
+            fmt::format("found homeostasis {}", written(n, "homeostasis", need.homeostasis)),
+            fmt::format("a level within [min, max] = [{}, {}]", num(need.min), num(need.max)));
     }
   }
 
-  void check_need_names(const YAML::Node& list) {
+  void check_need_names(const std::vector<WorldRecord>& list) {
     for (std::size_t i = 0; i < cfg_.needs.size(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (cfg_.needs[i].name == cfg_.needs[j].name) {
-          r_.error(
-              list[i], item("world.needs", i),
+          error(
+              list[i].where,
               fmt::format("duplicate need name '{}' (also world.needs[{}])", cfg_.needs[i].name, j),
               "a name per need");
         }
@@ -227,256 +362,120 @@ class WorldParser {
     }
   }
 
-  // A decay: a metabolism name or a positive number.
-  std::optional<double> read_decay(const YAML::Node& n, const std::string& path) {
-    const std::string expected = "slow (0.1), regular (1), fast (3) or a positive number";
-    if (n.IsScalar()) {
-      for (const Metabolism m : {Metabolism::Slow, Metabolism::Regular, Metabolism::Fast}) {
-        if (n.Scalar() == metabolism_name(m)) return metabolism_rate(m);
-      }
-      double v = 0;
-      bool is_number = false;
-      try {
-        v = n.as<double>();
-        is_number = true;
-      } catch (const YAML::Exception&) {
-      }
-      if (is_number && std::isfinite(v) && v > 0) return v;
-      r_.error(n, path, "found " + detail::describe(n), expected,
-               is_number ? std::string{} : did_you_mean(n.Scalar(), kMetabolismNames));
-      return std::nullopt;
-    }
-    r_.error(n, path, "found " + detail::describe(n), expected);
-    return std::nullopt;
-  }
-
   static void set_decay(Need& need, double rate) {
     need.decay = rate;
     need.decay_name = decay_name_of(rate);
   }
 
-  void read_number(const YAML::Node& map, const std::string& path, const char* key, double& out) {
-    const YAML::Node n = map[key];
-    if (!n.IsDefined()) return;
-    if (const auto v = r_.number(n, child(path, key))) out = *v;
-  }
-
   // --- stations --------------------------------------------------------------------------
-  void read_stations(const YAML::Node& w) {
-    const YAML::Node preset = w["preset"];
-    const YAML::Node list = w["stations"];
+  void read_stations(const WorldRecord& w) {
     // A station list replaces the preset's stations, so that a file extending one with a
     // preset (m1.yaml has `preset: same`) can list its own.
-    if (list.IsDefined()) {
-      read_station_list(list);
+    if (w.given("stations")) {
+      cfg_.stations.clear();
+      origins_.clear();
+      for (const WorldRecord& s : w.records("stations")) read_station(s);
       return;
     }
-    WorldKind kind = WorldKind::Same;
-    if (preset.IsDefined()) {
-      const std::string v = preset.IsScalar() ? preset.Scalar() : std::string{};
-      if (v == "different") {
-        kind = WorldKind::Different;
-      } else if (v != "same") {
-        r_.error(preset, "world.preset", "found " + detail::describe(preset), "same or different",
-                 did_you_mean(v, kPresetNames));
-      }
-    }
+    const WorldValue& preset = w.at("preset");
+    const WorldKind kind = valid(w, "preset") && *w.text("preset") == "different"
+                               ? WorldKind::Different
+                               : WorldKind::Same;
     cfg_.stations = reference_stations(kind);
-    const SourceLocation where =
-        preset.IsDefined() ? r_.at(preset, "world.preset") : r_.at(w, "world");
+    const SourceLocation where = preset.given ? preset.where : w.where;
     origins_.assign(cfg_.stations.size(), Origin{where, where, true});
   }
 
-  void read_station_list(const YAML::Node& list) {
-    cfg_.stations.clear();
-    origins_.clear();
-    if (!r_.expect_list(list, "world.stations", "a list of stations")) return;
-    if (list.size() == 0) {
-      r_.error(list, "world.stations", "found no stations", "at least one station");
-      return;
-    }
-    for (std::size_t i = 0; i < list.size(); ++i) read_station(list[i], item("world.stations", i));
-  }
-
-  void read_station(const YAML::Node& n, const std::string& path) {
+  void read_station(const WorldRecord& n) {
     const std::size_t index = cfg_.stations.size();
     Station s;
     s.name =
         index < 26 ? std::string(1, static_cast<char>('A' + index)) : fmt::format("S{}", index);
     cfg_.stations.push_back(s);
-    origins_.push_back(Origin{r_.at(n, path), r_.at(n, path), false});
-    if (!r_.expect_map(n, path)) return;
-    r_.check_keys(n, path, kStationKeys);
+    origins_.push_back(Origin{n.where, n.where, false});
+    if (!n.is_map) return;
     const std::size_t errors = diagnostics_.size();
     Station& st = cfg_.stations.back();
-    if (n["name"].IsDefined()) {
-      if (const auto v = r_.safe_name(n["name"], child(path, "name"), "station name")) st.name = *v;
+    if (valid(n, "name")) st.name = *n.text("name");
+    if (valid(n, "corner")) {
+      const auto xy = *n.integers("corner");
+      st.x0 = static_cast<int>(xy[0]);
+      st.y0 = static_cast<int>(xy[1]);
     }
-    read_corner(n, path, st);
-    read_block_size(n, path, st);
-    if (n["recharge"].IsDefined())
-      read_recharge(n["recharge"], child(path, "recharge"), st.recharge);
-    read_number(n, path, "pleasure", st.pleasure);
-    if (n["need"].IsDefined()) read_station_need(n["need"], child(path, "need"), st);
-    if (n["closed"].IsDefined()) read_closed(n["closed"], child(path, "closed"), st);
+    if (valid(n, "size")) {
+      const auto wh = *n.integers("size");
+      st.width = static_cast<int>(wh[0]);
+      st.height = static_cast<int>(wh[1]);
+    }
+    if (valid(n, "recharge")) st.recharge = *n.number("recharge");
+    if (valid(n, "pleasure")) st.pleasure = *n.number("pleasure");
+    if (valid(n, "need")) read_station_need(n.at("need"), st);
+    for (const WorldRecord& win : n.records("closed")) read_window(win, st);
     Origin& o = origins_.back();
-    if (n["corner"].IsDefined()) o.where = o.name = r_.at(n["corner"], child(path, "corner"));
-    if (n["name"].IsDefined()) o.name = r_.at(n["name"], child(path, "name"));
-    o.ok = diagnostics_.size() == errors;
+    if (n.given("corner")) o.where = o.name = n.at("corner").where;
+    if (n.given("name")) o.name = n.at("name").where;
+    o.ok = values_ok(n) && diagnostics_.size() == errors;
   }
 
-  void read_corner(const YAML::Node& n, const std::string& path, Station& st) {
-    const YAML::Node c = n["corner"];
-    if (!c.IsDefined()) {
-      r_.error(n, path, "station '" + st.name + "' has no corner",
-               "corner: [x0, y0], its lowest cell, x first");
-      return;
-    }
-    const auto xy = r_.int_pair(c, child(path, "corner"),
-                                "[x0, y0], the lowest cell, x first (the paper writes (y0, x0))");
-    if (xy) st.x0 = xy->first, st.y0 = xy->second;
-  }
-
-  void read_block_size(const YAML::Node& n, const std::string& path, Station& st) {
-    const YAML::Node sz = n["size"];
-    if (!sz.IsDefined()) return;
-    const std::string p = child(path, "size");
-    const auto wh = r_.int_pair(sz, p, "[width, height], positive integers");
-    if (!wh) return;
-    if (wh->first < 1 || wh->second < 1) {
-      r_.error(sz, p, fmt::format("found [{}, {}]", wh->first, wh->second),
-               "[width, height], positive integers");
-      return;
-    }
-    st.width = wh->first, st.height = wh->second;
-  }
-
-  void read_recharge(const YAML::Node& n, const std::string& path, double& out) {
-    const auto v = r_.number(n, path, "a finite number >= 0");
-    if (!v) return;
-    if (*v < 0) {
-      r_.error(n, path, "found " + num(*v), "a finite number >= 0");
-      return;
-    }
-    out = *v;
-  }
-
-  void read_station_need(const YAML::Node& n, const std::string& path, Station& st) {
+  void read_station_need(const WorldValue& v, Station& st) {
     std::vector<std::string> names;
     for (const Need& need : cfg_.needs) names.push_back(need.name);
-    const std::string have = fmt::format("the world's needs: {} (index 0..{})",
-                                         detail::YamlReader::join(names), names.size() - 1);
-    if (!n.IsScalar()) {
-      r_.error(n, path, "found " + detail::describe(n), "a need name or index; " + have);
-      return;
-    }
+    const std::string have =
+        fmt::format("the world's needs: {} (index 0..{})", join(names), names.size() - 1);
+    const std::string& given = v.text;
     for (std::size_t i = 0; i < names.size(); ++i) {
-      if (n.Scalar() == names[i] || n.Scalar() == std::to_string(i)) {
+      if (given == names[i] || given == std::to_string(i)) {
         st.need = static_cast<int>(i);
         return;
       }
     }
-    r_.error(n, path, "unknown need '" + n.Scalar() + "'", have, did_you_mean(n.Scalar(), names));
+    diagnostics_.error(v.where, "unknown need '" + given + "'", have, did_you_mean(given, names));
   }
 
-  void read_closed(const YAML::Node& list, const std::string& path, Station& st) {
-    if (!r_.expect_list(list, path, "a list of {from, to, period}")) return;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const YAML::Node n = list[i];
-      const std::string p = item(path, i);
-      if (!r_.expect_map(n, p)) continue;
-      r_.check_keys(n, p, kWindowKeys);
-      ClosedWindow win;
-      if (!read_window(n, p, win)) continue;
-      st.closed.push_back(win);
+  void read_window(const WorldRecord& n, Station& st) {
+    if (!values_ok(n) || !n.integer("from") || !n.integer("to")) return;
+    const std::int64_t from = *n.integer("from"), to = *n.integer("to");
+    const std::int64_t period = *n.integer("period");
+    if (to <= from || (period > 0 && period < to - from)) {
+      error(n.where, fmt::format("found from {}, to {}, period {}", from, to, period),
+            "0 <= from < to, and period 0 (once) or period >= to - from");
+      return;
     }
-  }
-
-  bool read_window(const YAML::Node& n, const std::string& p, ClosedWindow& win) {
-    std::optional<int> from, to, period = 0;
-    if (!n["from"].IsDefined() || !n["to"].IsDefined()) {
-      r_.error(n, p, "a closed window needs from and to",
-               "{from: <step>, to: <step>, period: <steps>}");
-      return false;
-    }
-    from = r_.integer(n["from"], child(p, "from"), "an integer step >= 0");
-    to = r_.integer(n["to"], child(p, "to"), "an integer step > from");
-    if (n["period"].IsDefined())
-      period = r_.integer(n["period"], child(p, "period"), "an integer >= 0");
-    if (!from || !to || !period) return false;
-    if (*from < 0 || *to <= *from || *period < 0 || (*period > 0 && *period < *to - *from)) {
-      r_.error(n, p, fmt::format("found from {}, to {}, period {}", *from, *to, *period),
-               "0 <= from < to, and period 0 (once) or period >= to - from");
-      return false;
-    }
-    win = ClosedWindow{*from, *to, *period};
-    return true;
+    st.closed.push_back(ClosedWindow{from, to, period});
   }
 
   // The shorthands `recharge: [..]` and `pleasure: [..]`: one value per station, in order.
-  void read_station_values(const YAML::Node& w, const char* key, double Station::*field,
-                           bool non_negative) {
-    const YAML::Node list = w[key];
-    if (!list.IsDefined()) return;
-    const std::string path = child("world", key);
-    const std::string expected =
-        fmt::format("{} numbers, one per station ({})", cfg_.stations.size(), station_names());
-    if (!r_.expect_list(list, path, expected)) return;
-    if (list.size() != cfg_.stations.size()) {
-      r_.error(list, path, fmt::format("found {} values", list.size()), expected);
+  void read_station_values(const WorldRecord& w, const char* key, double Station::*field) {
+    const WorldValue& v = w.at(key);
+    if (!v.given || !v.is_list) return;
+    if (v.items != cfg_.stations.size()) {
+      error(v.where, fmt::format("found {} values", v.items),
+            fmt::format("{} numbers, one per station ({})", cfg_.stations.size(), station_names()));
       return;
     }
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      double v = cfg_.stations[i].*field;
-      if (non_negative) {
-        read_recharge(list[i], item(path, i), v);
-      } else if (const auto x = r_.number(list[i], item(path, i))) {
-        v = *x;
-      }
-      cfg_.stations[i].*field = v;
-    }
+    if (!v.ok) return;
+    const auto values = *w.numbers(key);
+    for (std::size_t i = 0; i < values.size(); ++i) cfg_.stations[i].*field = values[i];
   }
 
   std::string station_names() const {
     std::vector<std::string> names;
     for (const Station& s : cfg_.stations) names.push_back(s.name);
-    return detail::YamlReader::join(names);
+    return join(names);
   }
 
   // --- perception and the rest -----------------------------------------------------------
-  void read_perception(const YAML::Node& w) {
-    if (w["field_of_view"].IsDefined()) {
-      const auto v = r_.number(w["field_of_view"], "world.field_of_view", "a finite number >= 0");
-      if (v && *v >= 0) cfg_.field_of_view = *v;
-      if (v && *v < 0)
-        r_.error(w["field_of_view"], "world.field_of_view", "found " + num(*v),
-                 "a finite number >= 0");
+  void read_perception(const WorldRecord& w) {
+    if (valid(w, "field_of_view")) cfg_.field_of_view = *w.number("field_of_view");
+    if (valid(w, "distance")) {
+      cfg_.distance = *w.text("distance") == "manhattan" ? GridWorldConfig::Distance::Manhattan
+                                                         : GridWorldConfig::Distance::Euclidean;
     }
-    if (w["distance"].IsDefined()) read_distance(w["distance"]);
-    if (w["slip_probability"].IsDefined()) {
-      const YAML::Node n = w["slip_probability"];
-      const auto v = r_.number(n, "world.slip_probability", "a probability in [0, 1]");
-      if (v && *v >= 0 && *v <= 1) cfg_.slip_probability = *v;
-      if (v && (*v < 0 || *v > 1)) {
-        r_.error(n, "world.slip_probability", "found " + num(*v), "a probability in [0, 1]");
-      }
-    }
-    if (w["name"].IsDefined()) {
-      if (const auto v = r_.string(w["name"], "world.name")) cfg_.world_name = *v;
+    if (valid(w, "slip_probability")) cfg_.slip_probability = *w.number("slip_probability");
+    if (w.given("name")) {
+      if (valid(w, "name")) cfg_.world_name = *w.text("name");
     } else {
       cfg_.world_name = infer_world_name();
-    }
-  }
-
-  void read_distance(const YAML::Node& n) {
-    const std::string v = n.IsScalar() ? n.Scalar() : std::string{};
-    if (v == "euclidean") {
-      cfg_.distance = GridWorldConfig::Distance::Euclidean;
-    } else if (v == "manhattan") {
-      cfg_.distance = GridWorldConfig::Distance::Manhattan;
-    } else {
-      r_.error(n, "world.distance", "found " + detail::describe(n), "euclidean or manhattan",
-               did_you_mean(v, kDistanceNames));
     }
   }
 
@@ -514,19 +513,18 @@ class WorldParser {
     if (s.x0 >= 0 && s.y0 >= 0 && s.x0 + s.width <= cfg_.width && s.y0 + s.height <= cfg_.height) {
       return;
     }
-    diagnostics_.error(
-        origins_[i].where,
-        fmt::format("station '{}' at corner [{}, {}] with size [{}, {}] covers {}, outside "
-                    "the {} x {} grid",
-                    s.name, s.x0, s.y0, s.width, s.height, cells(s), cfg_.width, cfg_.height),
-        fmt::format("cells within x 0..{}, y 0..{}", cfg_.width - 1, cfg_.height - 1));
+    error(origins_[i].where,
+          fmt::format("station '{}' at corner [{}, {}] with size [{}, {}] covers {}, outside "
+                      "the {} x {} grid",
+                      s.name, s.x0, s.y0, s.width, s.height, cells(s), cfg_.width, cfg_.height),
+          fmt::format("cells within x 0..{}, y 0..{}", cfg_.width - 1, cfg_.height - 1));
   }
 
   void check_pair(std::size_t j, std::size_t i) {
     const Station& a = cfg_.stations[j];
     const Station& b = cfg_.stations[i];
     if (a.name == b.name) {
-      diagnostics_.error(
+      error(
           origins_[i].name,
           fmt::format("duplicate station name '{}' (also {})", b.name, origins_[j].name.yaml_path),
           "a name per station");
@@ -534,15 +532,14 @@ class WorldParser {
     const bool overlap = a.x0 < b.x0 + b.width && b.x0 < a.x0 + a.width && a.y0 < b.y0 + b.height &&
                          b.y0 < a.y0 + a.height;
     if (overlap) {
-      diagnostics_.error(origins_[i].where,
-                         fmt::format("station '{}' ({}) overlaps station '{}' ({}, {})", b.name,
-                                     cells(b), a.name, cells(a), origins_[j].where.yaml_path),
-                         "stations on disjoint cells");
+      error(origins_[i].where,
+            fmt::format("station '{}' ({}) overlaps station '{}' ({}, {})", b.name, cells(b),
+                        a.name, cells(a), origins_[j].where.yaml_path),
+            "stations on disjoint cells");
     }
   }
 
-  Diagnostics diagnostics_;
-  detail::YamlReader r_;
+  Diagnostics& diagnostics_;
   GridWorldConfig cfg_;
   bool size_ok_ = true;
   std::vector<Origin> origins_;  // one per station of cfg_.stations
@@ -593,8 +590,22 @@ YAML::Node station_yaml(const Station& s, const GridWorldConfig& cfg) {
 
 }  // namespace
 
+const WorldManifest& grid_world_manifest() {
+  static const WorldManifest manifest = make_manifest();
+  return manifest;
+}
+
+GridWorldConfig build_grid_world(const WorldRecord& checked, Diagnostics& problems) {
+  return WorldBuilder(problems).build(checked);
+}
+
 GridWorldConfig parse_grid_world(const YAML::Node& world, const std::string& file_name) {
-  return WorldParser(file_name).parse(world);
+  Diagnostics problems;
+  const WorldRecord checked =
+      check_world_section(grid_world_manifest(), world, file_name, problems);
+  GridWorldConfig cfg = build_grid_world(checked, problems);
+  throw_in_file_order(problems);
+  return cfg;
 }
 
 YAML::Node to_yaml(const GridWorldConfig& cfg) {

@@ -35,7 +35,8 @@ const std::vector<SchemaKey>& architecture_schema() {
        "with --allow-plugins also library paths, relative to the file that lists them. "
        "Concatenated through extends."},
       {"world", "mapping", "none (no world)",
-       "The environment; passed whole to the world type, which checks its other keys."},
+       "The environment: `type` and the world type's keys, checked against its manifest "
+       "(`mindgraph worlds`, docs/worlds.md)."},
       {"world.type", "string", "required", "Registered world type, e.g. grid (docs/worlds.md)."},
       {"memories", "mapping", "{}", "Memory declarations, in declaration order."},
       {"memories.<name>", "type name or mapping", "",

@@ -34,6 +34,12 @@ function(mindgraph_test_executable target)
 endfunction()
 set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                                                 SKIP_UNITY_BUILD_INCLUSION ON)
+# The world-manifest tests compile on their own: joining the batches would move every later
+# file into another batch, where the helpers of the same name that some files keep in
+# their anonymous namespaces (build, scratch_dir, Case) would meet. They can join once the
+# batches are reshuffled with those helpers renamed.
+set_source_files_properties(grid/test_world_manifest.cpp grid/test_grid_world_golden.cpp
+                            grid/test_worlds_command.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 
 # The files holding [threaded] test cases also make mindgraph_threaded_tests, which the

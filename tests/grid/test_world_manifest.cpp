@@ -139,9 +139,10 @@ TEST_CASE("world manifest: unknown keys get a did-you-mean, at every level",
                  "world.obstacles[0].radus"),
              Contains("arena.yaml:3:24") && Contains("did you mean 'radius'?") &&
                  Contains("one of centre, radius"));
-  CHECK_THAT(one("world:\n  resources:\n    - {name: a, at: [0, 0], refills: [{evry: 3}]}\n", 3,
-                 "world.resources[0].refills[0].evry"),
-             Contains("did you mean 'every'?"));
+  CHECK_THAT(
+      one("world:\n  resources:\n    - {name: a, at: [0, 0], refills: [{every: 2, evry: 3}]}\n", 3,
+          "world.resources[0].refills[0].evry"),
+      Contains("did you mean 'every'?"));
   CHECK_THAT(one("world:\n  start: {att: [1, 1]}\n", 2, "world.start.att"),
              Contains("did you mean 'at'?"));
 }

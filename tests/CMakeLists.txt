@@ -34,12 +34,17 @@ function(mindgraph_test_executable target)
 endfunction()
 set_source_files_properties(catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                                                 SKIP_UNITY_BUILD_INCLUSION ON)
-# The fault-class tests of hardening round three compile on their own: added to the batches,
-# they would shift every later file into another batch, where file-scope `using namespace`
-# of one test meets another's helpers of the same name.
+# Test files added after the unity batches were settled compile on their own: joining the
+# batches would move every later file into another batch, where file-scope `using
+# namespace` of one test and the helpers of the same name that some files keep in their
+# anonymous namespaces (build, scratch_dir, Case) would meet. They can join once the batches
+# are reshuffled with those helpers renamed.
 set_source_files_properties(
   multi_agent/test_multi_agent_extends_cycle.cpp live/test_view_run_files.cpp
   sweep/test_lock_links.cpp sweep/test_sweep_concurrent.cpp sweep/test_sweep_flag_conflicts.cpp
+  grid/test_world_manifest.cpp grid/test_grid_world_golden.cpp grid/test_worlds_command.cpp
+  runtime/test_port_declarations.cpp robustness/test_checkpoint_codecs.cpp
+  worlds/test_episodic_protocol.cpp worlds/test_provided_world.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

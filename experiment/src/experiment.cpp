@@ -7,6 +7,7 @@
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/provided_world.hpp"
 
 namespace mindgraph::experiment {
 namespace {
@@ -72,7 +73,7 @@ void Experiment::build(ExperimentOptions options) {
   } else if (auto it = early.values.find("seed"); it != early.values.end()) {
     seed_ = static_cast<std::uint64_t>(std::get<std::int64_t>(it->second));
   }
-  mind_ = build_mind(arch_, seed_);
+  mind_ = build_mind(arch_, seed_, options.world);
   config_ = check_run_section(arch_, mind_.get(), problems);
   apply_run_values(options.run_values, config_, problems);
   config_.values["seed"] = static_cast<std::int64_t>(seed_);

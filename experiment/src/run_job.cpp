@@ -45,6 +45,7 @@ ExperimentOptions options_of(const RunRequest& req) {
   o.seed = req.seed;
   o.record = req.record;
   o.load = LoadOptions{PluginPolicy::from_environment(req.allow_plugins)};
+  o.world = req.world;
   const auto flag = [&](const char* key, const std::optional<std::int64_t>& v) {
     if (v) o.run_values.emplace_back(key, std::to_string(*v));
   };

@@ -3,6 +3,8 @@
 
 #include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
+#include "mindgraph/provided_world.hpp"
+#include "mindgraph/world.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph {
@@ -35,10 +37,23 @@ void add_all(Diagnostics& problems, const InputError& e, const Architecture* arc
 }  // namespace
 
 std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch,
-                                      std::uint64_t seed, Diagnostics& problems) {
+                                      std::uint64_t seed, Diagnostics& problems,
+                                      std::shared_ptr<World> world) {
   auto mind = std::make_unique<Mind>(seed);
 
   bool world_failed = false;
+  // A world the program provides comes first: the `external` world type's install and the
+  // codelets find it as the service, as they find a world a world type installs.
+  if (world) {
+    mind->provide<World>(std::move(world));
+    if (plan.has_world && plan.world_type != nullptr && plan.world_type->name != "external") {
+      problems.error(arch.locate("world.type"),
+                     "a world was provided by the program (mg.GymWorld), and the file's world "
+                     "is of type '" + plan.world_type->name + "'",
+                     "no world: section, or world: {type: external}");
+      return mind;
+    }
+  }
   if (plan.has_world && plan.world_type != nullptr) {
     const std::size_t before = problems.size();
     const SourceLocation where = arch.locate("world");
@@ -128,12 +143,17 @@ Architecture load_architecture(const std::string& file, const std::vector<std::s
 }
 
 std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
+  return build_mind(arch, seed, nullptr);
+}
+
+std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
+                                 std::shared_ptr<World> world) {
   HintBudget hints;
   Diagnostics problems;
   const bool plugins_ok = detail::load_listed_plugins(arch, problems);
   const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
-  auto mind = detail::build_from_plan(plan, arch, seed, problems);
+  auto mind = detail::build_from_plan(plan, arch, seed, problems, std::move(world));
   if (problems.empty()) check_architecture_sections(arch, mind.get(), problems);
   if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
   return mind;

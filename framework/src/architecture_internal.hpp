@@ -22,6 +22,7 @@
 
 namespace mindgraph {
 struct WorldType;
+class World;
 }
 
 namespace mindgraph::detail {
@@ -228,8 +229,11 @@ bool load_listed_plugins(const Architecture& arch, Diagnostics& problems);
 /// Phase 3: checks the document against the schema and the manifests.
 Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_failed = false);
 /// Phase 4: builds what the plan holds; skips what failed before.
+/// `world`, when not null, is provided to the Mind before anything else (build_mind's
+/// program-provided world, provided_world.hpp).
 std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch,
-                                      std::uint64_t seed, Diagnostics& problems);
+                                      std::uint64_t seed, Diagnostics& problems,
+                                      std::shared_ptr<World> world = nullptr);
 /// Every diagnostic, ordered: command line first, then by file (in reading order), line,
 /// column; exact duplicates dropped.
 std::vector<Diagnostic> ordered(const std::vector<Diagnostic>& items,

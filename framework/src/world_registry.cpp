@@ -1,13 +1,59 @@
 #include "mindgraph/world_registry.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <stdexcept>
 
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/mind.hpp"
+#include "mindgraph/world.hpp"
 #include "registration_stage.hpp"
 
 namespace mindgraph {
 
+namespace {
+
+/// `world: {type: external}`: the world a program provides through build_mind(arch, seed,
+/// world) (Python's mg.GymWorld). It parses nothing; without a provided world the file
+/// cannot be built, and says so at its world.type.
+WorldType external_world_type() {
+  return WorldType{
+      "external",
+      "A world provided by the program (Python's mg.GymWorld, docs/python.md \"Worlds from "
+      "Python\")",
+      [](Mind& mind, const YAML::Node& section, const std::string& file) {
+        const YAML::Node type = section["type"];
+        const YAML::Mark m = type ? type.Mark() : section.Mark();
+        Diagnostics problems;
+        for (const auto& kv : section)
+          if (kv.first.IsScalar() && kv.first.Scalar() != "type") {
+            const YAML::Mark k = kv.first.Mark();
+            problems.error({file, k.line + 1, k.column + 1, "world." + kv.first.Scalar()},
+                           "unknown key world." + kv.first.Scalar() +
+                               " (an external world has no options: the program sets it up)",
+                           "world: {type: external}");
+          }
+        if (mind.find_service<World>() == nullptr)
+          problems.error({file, m.line + 1, m.column + 1, "world.type"},
+                         "world type 'external': no world was provided by the program",
+                         "a program that provides one (Python: mg.Experiment(arch, "
+                         "world=mg.GymWorld(env, ...))), or a world type of the tree or a "
+                         "plugin");
+        problems.throw_if_any();
+      },
+      [](const Mind&) { return YAML::Node(); }};
+}
+
+}  // namespace
+
 WorldRegistry& WorldRegistry::global() {
-  static WorldRegistry* registry = new WorldRegistry();
+  static WorldRegistry* registry = [] {
+    auto* r = new WorldRegistry();
+    WorldType external = external_world_type();
+    const std::string name = external.name;
+    r->types_.emplace(name, std::move(external));
+    return r;
+  }();
   return *registry;
 }
 

@@ -6,15 +6,17 @@
     mg.Experiment(arch, seed=42).run(episodes=200, out="results/py", on_episode=print)
     env = mg.GridEnv(arch, seed=0); obs, info = env.reset()
     venv = mg.GridVectorEnv(arch, num_envs=1024, seed=0)
+    world = mg.GymWorld(env, needs=[{"name": "energy", "min": 0, "max": 20, "homeostasis": 12}])
+    mg.Experiment(mg.load("architectures/generic/m1_vector.yaml"), seed=1, world=world).run(out="results/gym")
 """
 from . import _mindgraph
-from ._mindgraph import Architecture, Experiment, InputError, Mind, __version__
+from ._mindgraph import Architecture, Experiment, GymWorld, InputError, Mind, __version__
 from .codelet import Codelet, Manifest, register_codelet, codelet_types
 from .env import GridEnv, GridVectorEnv
 from . import spaces
 
 __all__ = [
-    "Architecture", "Codelet", "Experiment", "GridEnv", "GridVectorEnv", "InputError",
+    "Architecture", "Codelet", "Experiment", "GridEnv", "GymWorld", "GridVectorEnv", "InputError",
     "Manifest", "Mind", "codelet_types", "load", "register_codelet", "spaces", "__version__",
 ]
 

@@ -21,6 +21,7 @@ struct PyExperiment {
   PyArchitecture arch;
   std::optional<std::uint64_t> seed;
   std::string record;
+  py::object world;  // an mg.GymWorld, or None (the file's world)
 };
 
 py::dict stats_dict(const experiment::EpisodeStats& s) {
@@ -76,6 +77,7 @@ py::dict run(const PyExperiment& e, std::optional<std::int64_t> episodes,
   req.resume_dir = resume.value_or("");
   req.progress = progress;
   req.force = force;
+  req.world = world_of(e.world);
 
   std::atomic<bool> stop{false};
   std::optional<py::error_already_set> pending;  // destroyed below, with the GIL held
@@ -116,11 +118,16 @@ void bind_experiment(py::module_& m) {
       m, "Experiment",
       "An architecture's protocol (its run: section): training, then test, written to a run "
       "folder exactly as `mindgraph run` writes it.")
-      .def(py::init(
-               [](const PyArchitecture& a, std::optional<std::uint64_t> seed, std::string record) {
-                 return PyExperiment{a, seed, std::move(record)};
-               }),
-           py::arg("architecture"), py::arg("seed") = py::none(), py::arg("record") = "")
+      .def(py::init([](const PyArchitecture& a, std::optional<std::uint64_t> seed,
+                       std::string record, py::object world) {
+             (void)world_of(world);  // a wrong type is an error here, not at run()
+             return PyExperiment{a, seed, std::move(record), std::move(world)};
+           }),
+           py::arg("architecture"), py::arg("seed") = py::none(), py::arg("record") = "",
+           py::arg("world") = py::none(),
+           "world: an mg.GymWorld the architecture lives in (its file has no world: section "
+           "or world: {type: external}); None: the file's world.")
+      .def_property_readonly("world", [](const PyExperiment& e) { return e.world; })
       .def_property_readonly("architecture", [](const PyExperiment& e) { return e.arch; })
       .def("run", &run, py::kw_only(), py::arg("episodes") = py::none(),
            py::arg("max_steps") = py::none(), py::arg("test_episodes") = py::none(),

@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "convert.hpp"
 #include "handles.hpp"
 #include "mindgraph/codelets/percepts.hpp"
@@ -18,9 +20,27 @@ PyArchitecture load(const std::string& file, const std::vector<std::string>& ove
   // world's keys are only checked when it is built): the report `mindgraph validate` and
   // `run` print.
   std::vector<Diagnostic> problems = validate_architecture(file, overrides);
-  if (!problems.empty()) throw InputError(std::move(problems));
   PyArchitecture a;
-  a.arch = std::make_shared<const Architecture>(load_architecture(file, overrides));
+  if (!problems.empty()) {
+    // A file for a world the program provides (no `world:` section, or `world: {type:
+    // external}`; mg.GymWorld) cannot be built without it: its file is checked here, its
+    // build when mg.Experiment(..., world=...) builds it with the world (same report).
+    std::optional<Architecture> arch;
+    try {
+      arch.emplace(load_architecture(file, overrides));
+    } catch (const InputError&) {
+      throw InputError(std::move(problems));
+    }
+    const YAML::Node world = arch->document["world"];
+    const bool external =
+        !world || world.IsNull() ||
+        (world.IsMap() && world["type"] && world["type"].IsScalar() &&
+         world["type"].Scalar() == "external");
+    if (!external) throw InputError(std::move(problems));
+    a.arch = std::make_shared<const Architecture>(std::move(*arch));
+  } else {
+    a.arch = std::make_shared<const Architecture>(load_architecture(file, overrides));
+  }
   a.file = file;
   a.overrides = overrides;
   return a;

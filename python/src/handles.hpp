@@ -11,6 +11,10 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/mind.hpp"
 
+namespace mindgraph {
+class World;
+}
+
 namespace mindgraph::python {
 
 namespace py = pybind11;
@@ -29,5 +33,8 @@ struct PyMind {
 /// Loads with the built-in codelets registered. InputError propagates (translated to
 /// mg.InputError by the module).
 PyArchitecture load(const std::string& file, const std::vector<std::string>& overrides);
+
+/// The World of an mg.GymWorld (py_world.cpp); null for None; TypeError for anything else.
+std::shared_ptr<World> world_of(const py::object& o);
 
 }  // namespace mindgraph::python

@@ -11,6 +11,7 @@ void bind_mind(py::module_& m);
 void bind_experiment(py::module_& m);
 void bind_codelet(py::module_& m);
 void bind_env(py::module_& m);
+void bind_world(py::module_& m);
 }  // namespace mindgraph::python
 
 PYBIND11_MODULE(_mindgraph, m) {
@@ -18,6 +19,7 @@ PYBIND11_MODULE(_mindgraph, m) {
   // The same file:line:col report the CLI prints (InputError::what()).
   py::register_exception<mindgraph::InputError>(m, "InputError", PyExc_ValueError);
   m.attr("__version__") = MINDGRAPH_VERSION;
+  mindgraph::python::bind_world(m);  // before Experiment, whose world= takes it
   mindgraph::python::bind_mind(m);
   mindgraph::python::bind_experiment(m);
   mindgraph::python::bind_codelet(m);

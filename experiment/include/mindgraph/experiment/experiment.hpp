@@ -27,6 +27,10 @@
 #include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 
+namespace mindgraph {
+class World;
+}
+
 namespace mindgraph::experiment {
 
 struct ExperimentOptions {
@@ -37,6 +41,10 @@ struct ExperimentOptions {
   std::vector<std::pair<std::string, std::string>> run_values;
   std::string record;  // --record: comma-separated values, added to the file's record:
   LoadOptions load;    // which plugins the file may load (default: none; --allow-plugins)
+  /// A world the program provides (Python's mg.GymWorld): given to the mind before its
+  /// codelets are built (build_mind(arch, seed, world)); the file then has no `world:`
+  /// section or `world: {type: external}`. Null: the file's world.
+  std::shared_ptr<World> world;
 };
 
 class Experiment {

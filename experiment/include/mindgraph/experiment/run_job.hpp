@@ -6,9 +6,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace mindgraph {
+class World;
+}
 
 namespace mindgraph::experiment {
 
@@ -41,6 +46,9 @@ struct RunRequest {
   /// Called with the experiment once it is built, before anything runs (the live page
   /// registers its observers), and with nullptr before the experiment is destroyed.
   std::function<void(Experiment*)> observe;
+  /// A world the program provides (ExperimentOptions::world; Python's mg.GymWorld). Null:
+  /// the file's world.
+  std::shared_ptr<World> world;
 };
 
 struct RunSummary {

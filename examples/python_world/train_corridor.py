@@ -36,7 +36,7 @@ def main():
     print(summary["summary"])
     with open(pathlib.Path(a.out) / "test.csv") as f:
         rows = list(csv.DictReader(f))
-    print(f"{len(rows)} test episodes (one per test seed):")
+    print(f"{len(rows)} test episodes (test seeds 0 .. 9):")
     for r in rows:
         print("  " + ", ".join(f"{k}={v}" for k, v in r.items()))
 

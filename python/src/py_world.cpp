@@ -99,13 +99,16 @@ class PyWorld final : public World {
     }
     levels_.assign(needs_.size(), 0.0);
     for (const WorldNeed& w : needs_) need_keys_.push_back(py::str(w.name));
+    step_ = env_.attr("step");
+    reset_ = env_.attr("reset");
   }
 
   ~PyWorld() override {
     // The last owner may be a mind destroyed on the run loop's thread without the GIL.
     py::gil_scoped_acquire gil;
     need_keys_.clear();
-    env_ = py::object();
+    keys_.needs = keys_.place = keys_.died = py::object();
+    step_ = reset_ = env_ = py::object();
   }
 
   const std::string& name() const { return name_; }
@@ -136,7 +139,7 @@ class PyWorld final : public World {
                               ")");
     py::gil_scoped_acquire gil;
     try {
-      const py::object out = env_.attr("step")(action);
+      const py::object out = step_(action);
       const py::tuple t = out.cast<py::tuple>();
       if (t.size() != 5)
         throw std::runtime_error(name_ + ".step(" + std::to_string(action) + ") returned " +
@@ -170,7 +173,7 @@ class PyWorld final : public World {
   void reset_with(std::int64_t seed) {
     py::gil_scoped_acquire gil;
     try {
-      const py::object out = env_.attr("reset")(py::arg("seed") = seed);
+      const py::object out = reset_(py::arg("seed") = seed);
       const py::tuple t = out.cast<py::tuple>();
       if (t.size() != 2)
         throw std::runtime_error(name_ + ".reset(seed=" + std::to_string(seed) + ") returned " +
@@ -214,8 +217,8 @@ class PyWorld final : public World {
                                ", expected a dict");
     const py::dict info = py::reinterpret_borrow<py::dict>(info_object);
     if (!needs_.empty()) {
-      if (info.contains("needs")) {
-        const py::sequence s = info["needs"].cast<py::sequence>();
+      if (info.contains(keys_.needs)) {
+        const py::sequence s = py::object(info[keys_.needs]).cast<py::sequence>();
         if (py::len(s) != needs_.size())
           throw std::runtime_error(name_ + "." + call + ": info[\"needs\"] has " +
                                    std::to_string(py::len(s)) + " levels, needs= has " +
@@ -233,8 +236,8 @@ class PyWorld final : public World {
       }
     }
     place_ = -1;
-    if (info.contains("place")) {
-      const py::object p = info["place"];
+    if (info.contains(keys_.place)) {
+      const py::object p = info[keys_.place];
       if (py::isinstance<py::str>(p)) {
         const auto name = p.cast<std::string>();
         for (std::size_t i = 0; i < places_.size(); ++i)
@@ -251,8 +254,8 @@ class PyWorld final : public World {
         place_ = static_cast<int>(i);
       }
     }
-    if (info.contains("died")) {
-      died_ = info["died"].cast<bool>();
+    if (info.contains(keys_.died)) {
+      died_ = info[keys_.died].cast<bool>();
     } else {
       died_ = false;
       if (terminated_)
@@ -262,6 +265,10 @@ class PyWorld final : public World {
   }
 
   py::object env_;
+  py::object step_, reset_;  // the bound methods, looked up once
+  struct Keys {
+    py::object needs = py::str("needs"), place = py::str("place"), died = py::str("died");
+  } keys_;  // made once: no string made per step
   std::string name_;
   std::int64_t actions_ = 0;
   std::size_t size_ = 0;

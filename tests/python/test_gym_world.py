@@ -177,3 +177,12 @@ def test_world_type_external(tmp_path):
     with pytest.raises(mg.InputError) as e:
         mg.Experiment(mg.load(str(f)), seed=3).run(episodes=2, out=str(tmp_path / "none"))
     assert "ext.yaml:3" in str(e.value) and "no world was provided by the program" in str(e.value)
+
+
+def test_record_through_a_python_world(tmp_path):
+    s = mg.Experiment(mg.load(M1_VECTOR), seed=1, world=_world(), record="drive,level").run(
+        episodes=20, max_steps=50, test_episodes=1, out=str(tmp_path / "r"))
+    assert s["completed"]
+    rows = (tmp_path / "r" / "train_record.csv").read_text().splitlines()
+    assert rows[0] == "episode,drive_mean,level_mean" and len(rows) == 21
+    assert (tmp_path / "r" / "test_record.csv").exists()

@@ -80,7 +80,7 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::f
 using namespace mindgraph;
 
 namespace {
-void build(Mind& mind) {
+void build_cycle_mind(Mind& mind) {
   const TypeInfo& dbl = TypeRegistry::global().get<double>();
   mind.create_memory<double>("m0", 1.0);
   for (int i = 0; i < 16; ++i) {
@@ -116,7 +116,7 @@ TEST_CASE("the allocation counter sees allocations (self-test)", "[alloc]") {
 
 TEST_CASE("step() makes no heap allocation", "[alloc]") {
   Mind mind(3);
-  build(mind);
+  build_cycle_mind(mind);
   mind.step();  // prepares: the run order, publish-subscribe bookkeeping
   SECTION("default settings (wall clock on)") {
     CountAllocations counter;
@@ -141,7 +141,7 @@ TEST_CASE("step() makes no heap allocation", "[alloc]") {
 
 TEST_CASE("observers that are connected do not make step() allocate either", "[alloc]") {
   Mind mind(3);
-  build(mind);
+  build_cycle_mind(mind);
   std::uint64_t events = 0;
   mind.observers().on_cycle_begin([&](const Mind&, std::uint64_t) { ++events; });
   mind.observers().on_cycle_end([&](const Mind&, std::uint64_t) { ++events; });

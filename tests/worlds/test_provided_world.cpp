@@ -24,7 +24,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 /// A corridor of 6 cells with the food at the end, energy decaying by 1 and refilled by 3.
-class Line final : public mindgraph::World {
+class ProvidedLine final : public mindgraph::World {
  public:
   std::int64_t action_count() const override { return 3; }
   std::size_t observation_size() const override { return 2; }
@@ -62,11 +62,11 @@ class Line final : public mindgraph::World {
   mindgraph::Vector obs_ = mindgraph::Vector::Zero(2);
 };
 
-std::string m1_vector() {
+std::string provided_m1_vector() {
   return mindgraph::testing::source_path("architectures/generic/m1_vector.yaml");
 }
 
-ex::RunRequest request(const std::string& file, const fs::path& out) {
+ex::RunRequest provided_request(const std::string& file, const fs::path& out) {
   ex::RunRequest r;
   r.architecture = file;
   r.episodes = 40;
@@ -74,7 +74,7 @@ ex::RunRequest request(const std::string& file, const fs::path& out) {
   r.test_episodes = 2;
   r.test_max_steps = 100;
   r.out_dir = out.string();
-  r.world = std::make_shared<Line>();
+  r.world = std::make_shared<ProvidedLine>();
   return r;
 }
 
@@ -83,38 +83,39 @@ ex::RunRequest request(const std::string& file, const fs::path& out) {
 TEST_CASE("provided world: a world-less file trains on the program's world",
           "[worlds][provided_world]") {
   const auto dir = mindgraph::testing::scratch_dir("provided_world");
-  const auto a = ex::execute_run(request(m1_vector(), dir / "a"));
-  const auto b = ex::execute_run(request(m1_vector(), dir / "b"));
+  const auto a = ex::execute_run(provided_request(provided_m1_vector(), dir / "a"));
+  const auto b = ex::execute_run(provided_request(provided_m1_vector(), dir / "b"));
   CHECK(a.completed);
   CHECK(a.train_steps > 0);
   for (const char* name : {"train.csv", "test.csv", "test_trace.csv"})
     CHECK(mindgraph::testing::read_text(dir / "a" / name) ==
           mindgraph::testing::read_text(dir / "b" / name));
   // Without a world the same file cannot be built: the codelets say what they need.
-  CHECK_THROWS_WITH(ex::Experiment(m1_vector()), Contains("needs a world"));
+  CHECK_THROWS_WITH(ex::Experiment(provided_m1_vector()), Contains("needs a world"));
 }
 
 TEST_CASE("provided world: world type external", "[worlds][provided_world]") {
   const auto dir = mindgraph::testing::scratch_dir("provided_world_external");
   const fs::path file = dir / "ext.yaml";
-  std::ofstream(file) << "extends: " << m1_vector() << "\nname: ext\nworld: {type: external}\n";
-  CHECK(ex::execute_run(request(file.string(), dir / "run")).completed);
+  std::ofstream(file) << "extends: " << provided_m1_vector()
+                      << "\nname: ext\nworld: {type: external}\n";
+  CHECK(ex::execute_run(provided_request(file.string(), dir / "run")).completed);
   // Run without one: an error at the file's world.type.
-  ex::RunRequest none = request(file.string(), dir / "none");
+  ex::RunRequest none = provided_request(file.string(), dir / "none");
   none.world = nullptr;
   CHECK_THROWS_WITH(ex::execute_run(none),
                     Contains("ext.yaml:3") && Contains("no world was provided by the program"));
   std::ofstream(dir / "ext_keys.yaml")
-      << "extends: " << m1_vector() << "\nname: ext\nworld: {type: external, length: 3}\n";
+      << "extends: " << provided_m1_vector() << "\nname: ext\nworld: {type: external, length: 3}\n";
   ex::ExperimentOptions with_world;
-  with_world.world = std::make_shared<Line>();
+  with_world.world = std::make_shared<ProvidedLine>();
   CHECK_THROWS_WITH(ex::Experiment((dir / "ext_keys.yaml").string(), with_world),
                     Contains("unknown key world.length"));
 }
 
 TEST_CASE("provided world: a file with its own world refuses one", "[worlds][provided_world]") {
   ex::ExperimentOptions o;
-  o.world = std::make_shared<Line>();
+  o.world = std::make_shared<ProvidedLine>();
   CHECK_THROWS_WITH(
       ex::Experiment(mindgraph::testing::source_path("architectures/experiments/exp06.yaml"), o),
       Contains("a world was provided by the program") && Contains("type 'grid'"));

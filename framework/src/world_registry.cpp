@@ -1,13 +1,60 @@
 #include "mindgraph/world_registry.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <stdexcept>
 
+#include "mindgraph/diagnostics.hpp"
+#include "mindgraph/mind.hpp"
+#include "mindgraph/world.hpp"
+#include "mindgraph/world_manifest.hpp"
 #include "registration_stage.hpp"
 
 namespace mindgraph {
 
+namespace {
+
+/// `world: {type: external}`: the world a program provides through build_mind(arch, seed,
+/// world) (Python's mg.GymWorld). It parses nothing; without a provided world the file
+/// cannot be built, and says so at its world.type.
+WorldType external_world_type() {
+  auto manifest = std::make_shared<WorldManifest>();
+  manifest->name = "external";
+  manifest->doc =
+      "A world provided by the program rather than declared by the file (Python's "
+      "mg.GymWorld, docs/python.md \"Worlds from Python\"). It has no keys: the program sets "
+      "it up.";
+  manifest->services.push_back(
+      {typeid(World), "world (the World interface)", "mindgraph::World", "the provided world"});
+  return WorldType{
+      "external",
+      "A world provided by the program (Python's mg.GymWorld, docs/python.md \"Worlds from "
+      "Python\")",
+      [](Mind& mind, const WorldSection& section) {
+        // Unknown keys are the manifest check's; a missing world is this type's to report.
+        if (mind.find_service<World>() == nullptr) {
+          const YAML::Node type = section.node["type"];
+          const YAML::Mark m = type ? type.Mark() : section.node.Mark();
+          section.problems.error({section.file, m.line + 1, m.column + 1, "world.type"},
+                                 "world type 'external': no world was provided by the program",
+                                 "a program that provides one (Python: mg.Experiment(arch, "
+                                 "world=mg.GymWorld(env, ...))), or a world type of the tree or "
+                                 "a plugin");
+        }
+      },
+      [](const Mind&) { return YAML::Node(); }, std::move(manifest)};
+}
+
+}  // namespace
+
 WorldRegistry& WorldRegistry::global() {
-  static WorldRegistry* registry = new WorldRegistry();
+  static WorldRegistry* registry = [] {
+    auto* r = new WorldRegistry();
+    WorldType external = external_world_type();
+    const std::string name = external.name;
+    r->types_.emplace(name, std::move(external));
+    return r;
+  }();
   return *registry;
 }
 

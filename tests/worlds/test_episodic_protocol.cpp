@@ -164,6 +164,7 @@ TEST_CASE("episodic: bad corridor keys name the file, line and column", "[worlds
     const std::string text = e.what();
     CHECK_THAT(text, Contains("bad.yaml:3:42"));  // world.food's value
     CHECK_THAT(text, Contains("food cell 12 is outside the corridor"));
-    CHECK_THAT(text, Contains("unknown key world.lenght"));
+    CHECK_THAT(text, Contains("lenght"));  // the manifest's check: unknown key, did you mean
+    CHECK_THAT(text, Contains("length"));
   }
 }

@@ -19,6 +19,8 @@
 #include <mindgraph/mind.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/world.hpp>
+#include <mindgraph/world_manifest.hpp>
+#include <mindgraph/world_registry.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -102,76 +104,66 @@ class Corridor final : public mindgraph::World {
   mindgraph::Vector observation_;
 };
 
-// --- the `world:` section ---------------------------------------------------------------
+// --- the `world:` section: keys declared in a manifest, which mindgraph checks (types,
+// ranges, unknown keys with did-you-mean, file:line:col) before install() runs; install()
+// adds the rules between keys.
 
-mindgraph::SourceLocation at(const YAML::Node& node, const std::string& file,
-                             const std::string& path) {
-  const YAML::Mark m = node.Mark();
-  return {file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, path};
+std::shared_ptr<const mindgraph::WorldManifest> manifest() {
+  using mindgraph::WorldKey;
+  auto m = std::make_shared<mindgraph::WorldManifest>();
+  m->name = "corridor";
+  m->doc =
+      "A corridor of `length` cells with one food patch and one need, `energy`, that decays "
+      "by `decay` per step and refills by `recharge` per step on the food; death at 0. "
+      "Actions: 0 stay, 1 left, 2 right; the observation is the cell and the energy, both "
+      "scaled to [0, 1]; tests start once from every cell at homeostasis. The example world "
+      "plugin (examples/plugin_world).";
+  m->keys = {
+      WorldKey::integer("length", "cells of the corridor").range(2, 1000).def(std::int64_t{10}),
+      WorldKey::integer("food", "the food patch's cell").at_least(0).def_doc("length - 1"),
+      WorldKey::number("max", "the energy's maximum").above(0).def(20.0),
+      WorldKey::number("homeostasis", "the energy's homeostatic level").at_least(0).def(12.0),
+      WorldKey::number("decay", "energy lost per step (the metabolism)").at_least(0).def(1.0),
+      WorldKey::number("recharge", "energy gained per step on the food").at_least(0).def(3.0),
+      WorldKey::integer("initial_min", "lowest energy a training episode starts with")
+          .at_least(0)
+          .def(std::int64_t{5}),
+      WorldKey::integer("initial_max", "highest energy a training episode starts with")
+          .at_least(0)
+          .def(std::int64_t{20})};
+  m->services.push_back({typeid(mindgraph::World), "world (the World interface)",
+                         "mindgraph::World", "the corridor"});
+  return m;
 }
 
-Config parse(const YAML::Node& section, const std::string& file) {
+/// The checked values as a Config; the rules between keys are reported at their values.
+Config build(const mindgraph::WorldSection& section) {
+  const mindgraph::WorldRecord& v = section.values;
   Config c;
-  mindgraph::Diagnostics problems;
-  const auto number = [&](const char* key, double& out, double lo, double hi) {
-    const YAML::Node n = section[key];
-    if (!n) return;
-    try {
-      const double v = n.as<double>();
-      if (!(v >= lo && v <= hi)) throw std::range_error("out of range");
-      out = v;
-    } catch (const std::exception&) {
-      problems.error(at(n, file, std::string("world.") + key),
-                     std::string("world.") + key + " is not a number in [" + std::to_string(lo) +
-                         ", " + std::to_string(hi) + "]",
-                     "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-  };
-  const auto integer = [&](const char* key, int& out, int lo, int hi) {
-    double v = out;
-    number(key, v, lo, hi);
-    if (v != std::floor(v))
-      problems.error(at(section[key], file, std::string("world.") + key),
-                     std::string("world.") + key + " is not a whole number", "an integer");
-    out = static_cast<int>(v);
-  };
-  static const std::array<std::string, 9> known = {"type",     "length",      "food",
-                                                   "max",      "homeostasis", "decay",
-                                                   "recharge", "initial_min", "initial_max"};
-  for (const auto& kv : section) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      problems.error(at(kv.first, file, "world." + key), "unknown key world." + key,
-                     "one of type, length, food, max, homeostasis, decay, recharge, "
-                     "initial_min, initial_max");
-  }
-  integer("length", c.length, 2, 1000);
-  c.food = c.length - 1;
-  integer("food", c.food, 0, 999);
-  number("max", c.max, 1e-9, 1e9);
-  c.homeostasis = std::min(c.homeostasis, c.max);
-  number("homeostasis", c.homeostasis, 0, 1e9);
-  number("decay", c.decay, 0, 1e9);
-  number("recharge", c.recharge, 0, 1e9);
-  c.initial_max = static_cast<int>(std::min<double>(c.initial_max, c.max));
-  integer("initial_min", c.initial_min, 0, 1000000000);
-  integer("initial_max", c.initial_max, 0, 1000000000);
-  if (section["food"] && c.food >= c.length)
-    problems.error(at(section["food"], file, "world.food"),
-                   "the food cell " + std::to_string(c.food) + " is outside the corridor (0 .. " +
-                       std::to_string(c.length - 1) + ")",
-                   "a cell below world.length");
+  c.length = static_cast<int>(v.integer("length").value_or(c.length));
+  c.food = static_cast<int>(v.integer("food").value_or(c.length - 1));
+  c.max = v.number("max").value_or(c.max);
+  c.homeostasis = v.number("homeostasis").value_or(c.homeostasis);
+  c.decay = v.number("decay").value_or(c.decay);
+  c.recharge = v.number("recharge").value_or(c.recharge);
+  c.initial_min = static_cast<int>(v.integer("initial_min").value_or(c.initial_min));
+  c.initial_max = static_cast<int>(v.integer("initial_max").value_or(c.initial_max));
+  if (c.food >= c.length)
+    section.problems.error(v.at("food").where,
+                           "the food cell " + std::to_string(c.food) +
+                               " is outside the corridor (0 .. " + std::to_string(c.length - 1) +
+                               ")",
+                           "a cell below world.length");
   if (c.homeostasis > c.max)
-    problems.error(
-        at(section, file, "world.homeostasis"),
+    section.problems.error(
+        v.at("homeostasis").where,
         "homeostasis " + std::to_string(c.homeostasis) + " is above max " + std::to_string(c.max),
         "homeostasis <= max");
   if (c.initial_min > c.initial_max || c.initial_max > c.max)
-    problems.error(at(section, file, "world.initial_max"),
-                   "the initial energy range [" + std::to_string(c.initial_min) + ", " +
-                       std::to_string(c.initial_max) + "] is empty or above max",
-                   "initial_min <= initial_max <= max");
-  problems.throw_if_any();
+    section.problems.error(v.at("initial_max").where,
+                           "the initial energy range [" + std::to_string(c.initial_min) + ", " +
+                               std::to_string(c.initial_max) + "] is empty or above max",
+                           "initial_min <= initial_max <= max");
   return c;
 }
 
@@ -196,13 +188,15 @@ MINDGRAPH_PLUGIN(registry) {
       "corridor",
       "A corridor with one food patch and one need (energy): the example world plugin "
       "(examples/plugin_world)",
-      [](mindgraph::Mind& mind, const YAML::Node& section, const std::string& file) {
-        auto world = std::make_shared<corridor::Corridor>(corridor::parse(section, file));
-        mind.provide<mindgraph::World>(world);
+      [](mindgraph::Mind& mind, const mindgraph::WorldSection& section) {
+        const corridor::Config config = corridor::build(section);
+        if (section.problems.empty())  // no world when any key is wrong
+          mind.provide<mindgraph::World>(std::make_shared<corridor::Corridor>(config));
       },
       [](const mindgraph::Mind& mind) {
         const auto* world = mind.find_service<mindgraph::World>();
         const auto* corridor = dynamic_cast<const corridor::Corridor*>(world);
         return corridor != nullptr ? corridor::describe(corridor->config()) : YAML::Node();
-      }});
+      },
+      corridor::manifest()});
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "mindgraph/codelet.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -96,6 +97,19 @@ int main(int argc, char** argv) {
   } catch (const mindgraph::experiment::OutputError& e) {
     std::cerr << "mindgraph: " << e.what() << '\n';
     return mindgraph::experiment::kExitOutputError;
+  } catch (const mindgraph::CodeletError& e) {
+    // A codelet refusing its input (an index out of range from a memory): bad input, exit 2,
+    // with the codelet and the cycle; anything else a codelet throws is a bug (exit 1).
+    try {
+      std::rethrow_if_nested(e);
+    } catch (const mindgraph::InputError& input) {
+      std::cerr << "mindgraph: " << e.what() << '\n' << input.what() << '\n';
+      return 2;
+    } catch (...) {
+    }
+    std::cerr << "mindgraph: internal error: ";
+    print_nested(e, 0);
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "mindgraph: internal error: ";
     print_nested(e, 0);

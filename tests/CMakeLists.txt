@@ -44,7 +44,7 @@ set_source_files_properties(
   sweep/test_lock_links.cpp sweep/test_sweep_concurrent.cpp sweep/test_sweep_flag_conflicts.cpp
   grid/test_world_manifest.cpp grid/test_grid_world_golden.cpp grid/test_worlds_command.cpp
   runtime/test_port_declarations.cpp robustness/test_checkpoint_codecs.cpp
-  worlds/test_episodic_protocol.cpp worlds/test_provided_world.cpp
+  worlds/test_episodic_protocol.cpp worlds/test_provided_world.cpp robustness/test_action_range.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -16,6 +16,7 @@
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/registry.hpp"
+#include "mindgraph/world.hpp"
 #include "mindgraph/world_manifest.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -288,7 +289,7 @@ std::string catalogue_markdown() {
         "(`mindgraph codelets`). `mindgraph worlds` prints this catalogue (`--json` for "
         "tools).\n\nWorld types:";
   for (const WorldType* t : types) os << " `" << t->name << "`";
-  os << ".\n";
+  os << ".\n\n" << mindgraph::world_interface_doc();
   for (const WorldType* t : types) {
     os << "\n## `" << t->name << "`\n\n";
     if (!t->manifest) {

@@ -11,6 +11,7 @@
 #include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
 
@@ -127,7 +128,18 @@ class LinearQLearner final : public Codelet {
     }
     if (primed_ && !context().settling && context().learning) {
       Matrix& w = weights_.ref();
-      const int a = static_cast<int>(*action_);
+      const std::int64_t action = *action_;
+      // The action indexes the weights' rows: a value from a memory the selection does not
+      // write (an `initial: 99`) is an input error naming it, never a write out of bounds.
+      if (action < 0 || action >= w.rows()) [[unlikely]]
+        throw InputError(diagnostic_at(
+            "codelet '" + name() + "'",
+            "input 'action' (memory '" + action_.memory().name() + "') is " +
+                std::to_string(action) + ", outside the weights' rows 0 .. " +
+                std::to_string(w.rows() - 1),
+            "the action of the selection that reads these weights (action.epsilon_greedy's), "
+            "or a memory whose values stay in 0 .. " + std::to_string(w.rows() - 1)));
+      const int a = static_cast<int>(action);
       const double q_sa = selection_q_fresh() && a < q_in_->size()
                               ? (*q_in_)[a]  // the same sums in the same order: the same bits
                               : learning::q_value(w, a, previous_.data(), support_);

@@ -69,8 +69,7 @@ TEST_CASE("addiction cost: the drug station feeds nothing, so staying there drai
   }
 }
 
-TEST_CASE(
-    "addiction cost: the sensitised agent's drug grows and B's pleasure falls; the "
+TEST_CASE("addiction cost: the sensitised agent's drug grows and B's pleasure falls, the "
     "control's stay fixed",
     "[addiction]") {
   Driven drug("architectures/extensions/m2_addiction_cost.yaml");

@@ -3,6 +3,7 @@
 // sensitisation (withdrawal), recovery, the reset rule, kappa 1 = liking.station_pleasure,
 // and a drug the world does not have is an error naming the parameter.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -22,7 +23,9 @@ struct Probe {
   const double* kappa = nullptr;
   explicit Probe(const std::string& params) {
     (void)codelets::builtin_codelet_count();
-    const auto dir = fs::path(MINDGRAPH_BINARY_DIR) / "test-scratch" / "sensitising";
+    // A folder per process: ctest runs the test cases in parallel, each writing probe.yaml.
+    const auto dir = fs::path(MINDGRAPH_BINARY_DIR) / "test-scratch" /
+                     ("sensitising_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::ofstream(dir / "probe.yaml") << "name: PROBE\n"
                                          "world: {type: grid, preset: different}\n"
@@ -70,7 +73,7 @@ TEST_CASE("liking.sensitising: withdrawal elsewhere, recovery when set", "[addic
   CHECK(*p.kappa == 1.25);
 }
 
-TEST_CASE("liking.sensitising: kappa 1 is the fixed liking; sensitisation lasts by default",
+TEST_CASE("liking.sensitising: kappa 1 is the fixed liking, sensitisation lasts by default",
           "[addiction]") {
   Probe fixed("{drug: A, sensitisation: 0, withdrawal: 1}");
   CHECK(fixed.at(1) == 2.0);  // B's pleasure, as liking.station_pleasure

@@ -88,7 +88,7 @@ TEST_CASE("steps in train.csv add up to the visits and the trace", "[agent]") {
   CHECK(visits == steps);
 }
 
-TEST_CASE("the same seed gives the same bytes; another seed does not", "[agent][determinism]") {
+TEST_CASE("the same seed gives the same bytes, another seed does not", "[agent][determinism]") {
   const auto a = testing::scratch_dir("det_a"), b = testing::scratch_dir("det_b"),
              c = testing::scratch_dir("det_c");
   experiment::execute_run(short_run("architectures/experiments/exp07.yaml", a));

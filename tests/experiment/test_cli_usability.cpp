@@ -45,7 +45,7 @@ TEST_CASE("cli: an unknown command is named and the commands are listed", "[cli]
   CHECK(run_command(cli() + " validate " + m1(), dir).exit_code == 0);
 }
 
-TEST_CASE("cli: codelets TYPE prints that manifest only; an unknown type is an error",
+TEST_CASE("cli: codelets TYPE prints that manifest only, an unknown type is an error",
           "[cli][usability]") {
   const std::string dir = scratch_dir("cli_codelets_one");
   const CommandResult one = run_command(cli() + " codelets learning.linear_q", dir);

@@ -345,7 +345,7 @@ TEST_CASE("extensions: slips change the path, deterministically per seed", "[ext
   for (const auto& [x, y, action] : none) CHECK(x == 0);
 }
 
-TEST_CASE("extensions: slippery runs repeat per seed; the test phase differs by seed only by slips",
+TEST_CASE("extensions: slippery runs repeat per seed, the test phase differs by seed only by slips",
           "[extensions]") {
   const auto file = testing::source_path("architectures/extensions/slippery.yaml");
   const auto a = testing::scratch_dir("slip_a"), b = testing::scratch_dir("slip_b");
@@ -399,7 +399,7 @@ TEST_CASE("extensions: a 30 x 30 world runs with 70 features", "[extensions]") {
   CHECK(std::count(line.begin(), line.end(), ',') == 69);
 }
 
-TEST_CASE("extensions: two drives: water stations serve water only; the reward combines both",
+TEST_CASE("extensions: two drives: water stations serve water only, the reward combines both",
           "[extensions]") {
   Manual m("architectures/extensions/two_drives.yaml");
   REQUIRE(m.world->needs.size() == 2);

@@ -111,9 +111,13 @@ memories:
   CHECK(mind->memory("k").get<double>() == 4.0);
 }
 
-TEST_CASE("extends: several parents merge in order; a chain of three", "[loader][extends]") {
+TEST_CASE("extends: several parents merge in order, a chain of three", "[loader][extends]") {
   const std::string dir = scratch_dir("extends_chain");
-  write_file(dir, "a.yaml", "model: A\nmemories: {m1: double}\nrun: {protocol: test_episodic, episodes: 1, seed: 1}\n");
+  // A file that names a protocol runs a mind: it needs a codelet (the loader refuses one
+  // without, docs/yaml-reference.md).
+  write_file(dir, "a.yaml",
+             "model: A\nmemories: {m1: double}\ncodelets: {src: {type: test.source, outputs: "
+             "{out: m1}}}\nrun: {protocol: test_episodic, episodes: 1, seed: 1}\n");
   write_file(dir, "b.yaml", "model: B\nmemories: {m2: double}\nrun: {protocol: test_episodic, episodes: 2}\n");
   write_file(dir, "sub/c.yaml", "extends: [../a.yaml, ../b.yaml]\nmemories: {m3: double}\n");
   const std::string d = write_file(dir, "d.yaml", "extends: sub/c.yaml\nname: D\n");

@@ -128,7 +128,7 @@ TEST_CASE("loader: locate names the line and column of each value", "[loader]") 
   CHECK(arch.locate("no.such.path").file == file);
 }
 
-TEST_CASE("loader: name defaults to the file stem; absent sections are fine", "[loader]") {
+TEST_CASE("loader: name defaults to the file stem, absent sections are fine", "[loader]") {
   const std::string dir = scratch_dir("minimal");
   const std::string file = write_file(dir, "exp99.yaml", "memories: {x: double}\n");
   const auto arch = mindgraph::load_architecture(file);

@@ -80,7 +80,7 @@ codelets:
   CHECK(mind->codelet_group("first").size() == 1);
 }
 
-TEST_CASE("overrides: nested world paths are created; values are YAML", "[loader][set]") {
+TEST_CASE("overrides: nested world paths are created, values are YAML", "[loader][set]") {
   const std::string dir = scratch_dir("set_world");
   const std::string file = write_file(dir, "w.yaml", "world: {type: test_world}\n");
   const auto arch = mindgraph::load_architecture(file, {"world.label=a b", "world.size=0x10"});

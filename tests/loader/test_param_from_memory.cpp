@@ -51,7 +51,7 @@ TEST_CASE("a parameter bound to a memory reads the memory each cycle", "[loader]
   CHECK(std::find(node.reads.begin(), node.reads.end(), &rate) != node.reads.end());
 }
 
-TEST_CASE("a memory value outside the parameter's range is clamped; NaN fails the cycle",
+TEST_CASE("a memory value outside the parameter's range is clamped, NaN fails the cycle",
           "[loader][params]") {
   const std::string dir = scratch_dir("param_clamp");
   auto mind =
@@ -281,7 +281,7 @@ TEST_CASE("programs bind parameters with Wiring::param_from, checked by the Mind
              Contains("parameter 'alpha' reads unknown memory 'rte'"));
 }
 
-TEST_CASE("manifests mark modulable parameters; only numbers can be", "[loader][params]") {
+TEST_CASE("manifests mark modulable parameters, only numbers can be", "[loader][params]") {
   using namespace mindgraph;
   Manifest m("t.x", "doc");
   m.param_double("rate", 0.1, "a rate", 0.0, 1.0).modulable().param_int("n", 1, "a count");

@@ -81,7 +81,7 @@ TEST_CASE("plugins: without consent nothing is loaded, and the entry says how to
   CHECK_FALSE(loaded(MINDGRAPH_TEST_PLUGIN_THROWING));
 }
 
-TEST_CASE("plugins: a name is found in the search path; a name not there is an error",
+TEST_CASE("plugins: a name is found in the search path, a name not there is an error",
           "[loader][plugins][security]") {
   const std::string dir = scratch_dir("plugins_names");
   const std::string file = write_file(dir, "a.yaml", R"(name: named

@@ -22,7 +22,7 @@ void test_phase(experiment::MultiAgentProtocol& p) {
 }
 }  // namespace
 
-TEST_CASE("multi-agent: a station serves one agent; the first there keeps it", "[multi_agent]") {
+TEST_CASE("multi-agent: a station serves one agent, the first there keeps it", "[multi_agent]") {
   const auto dir = ma_scratch("ma_capacity_one");
   experiment::Experiment e(write_experiment(dir, kTwoOnB));
   auto& p = agents_of(e);

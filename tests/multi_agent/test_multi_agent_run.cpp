@@ -65,7 +65,7 @@ TEST_CASE("multi-agent run: per-agent outputs and the interaction file", "[multi
   CHECK(json.find("\"metabolism\": 0.1") != std::string::npos);
 }
 
-TEST_CASE("multi-agent run: same seed, same bytes; another seed, other bytes", "[multi_agent]") {
+TEST_CASE("multi-agent run: same seed, same bytes, another seed, other bytes", "[multi_agent]") {
   const char* file = "architectures/multi_agent/two_m1_social.yaml";
   const auto one = ma_scratch("ma_det_one");
   const auto two = ma_scratch("ma_det_two");

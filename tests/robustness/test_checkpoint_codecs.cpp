@@ -101,8 +101,7 @@ TEST_CASE("checkpoint codecs: built-in types round-trip bit for bit", "[checkpoi
   CHECK(b.memory("m").get<Matrix>() == m0);
 }
 
-TEST_CASE(
-    "checkpoint codecs: a trivially copyable type is a byte copy; a type's own codec "
+TEST_CASE("checkpoint codecs: a trivially copyable type is a byte copy, a type's own codec "
     "is used",
     "[checkpoint][codec]") {
   Mind a, b;

@@ -34,7 +34,7 @@ std::size_t lines(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("SIGINT: checkpoint, outputs so far, completed false, exit 130; --resume finishes "
+TEST_CASE("SIGINT: checkpoint, outputs so far, completed false, exit 130, --resume finishes "
           "with the uninterrupted files",
           "[robustness][signals][process]") {
   REQUIRE(fs::exists(mindgraph_binary()));
@@ -105,7 +105,7 @@ TEST_CASE("SIGTERM: the same clean stop, exit 143", "[robustness][signals][proce
   CHECK(fs::exists(dir / "checkpoint.bin"));
 }
 
-TEST_CASE("SIGINT stops a sweep; running it again continues from the checkpoints",
+TEST_CASE("SIGINT stops a sweep, running it again continues from the checkpoints",
           "[robustness][signals][process]") {
   const auto root = scratch_dir("signals_sweep");
   const std::string a = source_path("architectures/experiments/exp02.yaml").string();

@@ -68,7 +68,7 @@ TEST_CASE("memory changed reports every write, with the memory", "[observers]") 
   CHECK(changes.size() == 2);
 }
 
-TEST_CASE("several observers of one kind all fire; disconnecting one leaves the others",
+TEST_CASE("several observers of one kind all fire, disconnecting one leaves the others",
           "[observers]") {
   Mind mind;
   mind.create_memory<double>("x");

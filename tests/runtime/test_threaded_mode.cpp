@@ -68,7 +68,7 @@ bool eventually(Pred pred, std::chrono::milliseconds limit = 5000ms) {
 }
 }  // namespace
 
-TEST_CASE("start() runs every codelet on its own thread; stop() joins them", "[threaded]") {
+TEST_CASE("start() runs every codelet on its own thread, stop() joins them", "[threaded]") {
   Mind mind;
   mind.create_memory<double>("count");
   mind.create_memory<double>("copy");

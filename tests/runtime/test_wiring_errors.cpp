@@ -72,7 +72,7 @@ TEST_CASE("unknown memories get a hint", "[wiring]") {
                     Contains("unknown memory 'batery'") && Contains("did you mean 'battery'"));
 }
 
-TEST_CASE("a plain memory has one writer; a container has many", "[wiring]") {
+TEST_CASE("a plain memory has one writer, a container has many", "[wiring]") {
   Mind mind;
   mind.create_memory<double>("x");
   mind.create_container("votes", TypeRegistry::global().get<double>());

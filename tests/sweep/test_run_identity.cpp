@@ -52,7 +52,7 @@ std::string refusal(const fs::path& dir, const experiment::RunIdentity& id) {
 
 }  // namespace
 
-TEST_CASE("identity: the hash covers settings, record, command; not checkpoint_every",
+TEST_CASE("identity: the hash covers settings, record, command, not checkpoint_every",
           "[sweep][identity]") {
   const auto a = identity(30);
   CHECK(a.hash.size() == 16);

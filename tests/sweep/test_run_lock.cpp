@@ -134,7 +134,7 @@ TEST_CASE("lock: processes racing for one folder, one at a time", "[sweep][lock]
   CHECK_FALSE(fs::exists(dir / "run.lock"));
 }
 
-TEST_CASE("lock: two programs into one --out; a killed writer's folder is taken over",
+TEST_CASE("lock: two programs into one --out, a killed writer's folder is taken over",
           "[sweep][lock]") {
   const auto root = scratch_dir("lock_programs");
   const auto out = root / "run";

@@ -97,7 +97,7 @@ TEST_CASE("episodic: learning is visible in the corridor", "[worlds][episodic]")
   CHECK(last > 1.5 * first);
 }
 
-TEST_CASE("episodic: same seed, same bytes; a resumed run ends as the uninterrupted one",
+TEST_CASE("episodic: same seed, same bytes, and a resumed run ends as the uninterrupted one",
           "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_bytes");
   const std::string file = corridor_file(dir);
@@ -133,7 +133,7 @@ TEST_CASE("episodic: a world without the World interface is an input error", "[w
                          "world: {type: grid, preset: same}\n"
                          "memories:\n"
                          "  world: {type: int, external: true}\n"
-                         "  drive: double\n"
+                         "  drive: {type: double, initial: -1}\n"
                          "  reward: double\n"
                          "codelets:\n"
                          "  reward: {type: reward.drive, inputs: {drive: drive}, outputs: {reward: "

@@ -110,7 +110,7 @@ TEST_CASE("provided world: world type external", "[worlds][provided_world]") {
   ex::ExperimentOptions with_world;
   with_world.world = std::make_shared<ProvidedLine>();
   CHECK_THROWS_WITH(ex::Experiment((dir / "ext_keys.yaml").string(), with_world),
-                    Contains("unknown key world.length"));
+                    Contains("unknown key 'length'"));
 }
 
 TEST_CASE("provided world: a file with its own world refuses one", "[worlds][provided_world]") {

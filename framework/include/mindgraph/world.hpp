@@ -80,4 +80,7 @@ class World {
   virtual void load_state(std::istream& /*in*/) {}
 };
 
+/// Markdown: the World interface for the world catalogue (docs/worlds.md, "Any world").
+const char* world_interface_doc();
+
 }  // namespace mindgraph

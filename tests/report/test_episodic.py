@@ -212,8 +212,9 @@ class EpisodicReport(unittest.TestCase):
             f[1] = "nan"
             lines[4] = ",".join(f)
         self.rewrite(path, edit)
-        self.assert_input_error(run, f"{path}: line 5: column 2 (steps): expected a whole "
-                                "number >= 0, got 'nan'")
+        # Every run CSV refuses NaN first, with the file, line and column (csvread.py).
+        self.assert_input_error(run, f"{path}: line 5: column 2 (steps): not a finite "
+                                "number: 'nan'")
 
     def test_fraction_in_place_count(self):
         run = self.copy_run("fraction")

@@ -24,7 +24,7 @@ import os
 import numpy as np
 
 from . import recorded
-from .common import ReportError, mean_std, nat_key, safe_name
+from .common import ReportError, mean_std, nat_key, open_regular, safe_name
 from .csvread import read_csv
 from .runs import _lookup as runs_lookup, _need, _records
 
@@ -51,7 +51,7 @@ CAPTIONS = {
 def protocol_name(run_dir):
     """run.json's protocol.name, or None when it cannot be read (load_run says why)."""
     try:
-        with open(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
+        with open_regular(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
             meta = json.load(f)
     except (OSError, ValueError):
         return None
@@ -74,10 +74,12 @@ def _column_name(path, key, name):
 def load_run_json(run_dir):
     path = os.path.join(run_dir, "run.json")
     try:
-        with open(path, "r", encoding="utf-8") as f:
+        with open_regular(path, "r", encoding="utf-8") as f:
             raw = json.load(f)
     except FileNotFoundError:
         raise ReportError(f"{path}: file missing") from None
+    except OSError as e:  # a FIFO, a device, a folder: never waited on
+        raise ReportError(f"{path}: {e.strerror}") from None
     except json.JSONDecodeError as e:
         raise ReportError(f"{path}: line {e.lineno}, column {e.colno}: malformed JSON "
                           f"({e.msg})") from None

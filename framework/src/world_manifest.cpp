@@ -16,6 +16,14 @@
 
 namespace mindgraph {
 
+WorldValue::WorldValue() = default;
+WorldValue::WorldValue(const WorldValue&) = default;
+WorldValue::WorldValue(WorldValue&&) noexcept = default;
+WorldValue& WorldValue::operator=(const WorldValue&) = default;
+WorldValue& WorldValue::operator=(WorldValue&&) noexcept = default;
+WorldValue::~WorldValue() = default;
+
+
 std::string_view world_key_type_name(WorldKeyType t) {
   switch (t) {
     case WorldKeyType::Bool:

@@ -146,6 +146,16 @@ struct WorldValue {
   std::size_t items = 0;             // and had this many items
   std::optional<ParamValue> value;   // scalars and number lists; a default when not given
   std::vector<WorldRecord> records;  // Record: one; RecordList: one per item
+
+  // Out of line (world_manifest.cpp), where WorldRecord is complete: WorldValue and
+  // WorldRecord hold each other in vectors, and clang instantiates an inline (C++20
+  // constexpr) destructor while WorldRecord is still incomplete.
+  WorldValue();
+  WorldValue(const WorldValue&);
+  WorldValue(WorldValue&&) noexcept;
+  WorldValue& operator=(const WorldValue&);
+  WorldValue& operator=(WorldValue&&) noexcept;
+  ~WorldValue();
 };
 
 /// A checked mapping: every declared key, given or not, in the manifest's order.

@@ -7,20 +7,11 @@
 
 #include "command.hpp"
 #include "mindgraph/codelet.hpp"
-#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::cli {
-
-std::vector<RegisteredCommand>& registered_commands() {
-  static std::vector<RegisteredCommand> commands;
-  return commands;
-}
-
-CommandRegistration::CommandRegistration(int order, CommandSetup setup) {
-  registered_commands().push_back({order, std::move(setup)});
-}
 
 namespace {
 void print_nested(const std::exception& e, int depth) {
@@ -61,16 +52,16 @@ bool refused_unknown_command(const CLI::App& app, int argc, char** argv, std::os
 
 int main(int argc, char** argv) {
   using namespace mindgraph::cli;
-  // Loads the built-in codelet library (its types register when it loads).
-  (void)mindgraph::codelets::builtin_codelet_count();
+  // Every type an architecture file can name, in use for the whole program.
+  mindgraph::experiment::StandardRegistry registry;
   CLI::App app{"mindgraph: cognitive architectures from YAML, run deterministically"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mindgraph ") + MINDGRAPH_VERSION);
-  auto commands = registered_commands();
-  std::stable_sort(commands.begin(), commands.end(),
-                   [](const auto& a, const auto& b) { return a.order < b.order; });
   std::vector<Action> actions;
-  for (const auto& c : commands) actions.push_back(c.setup(app));
+  for (auto* add : {add_validate_command, add_graph_command, add_run_command, add_codelets_command,
+                    add_evaluate_command, add_protocols_command, add_view_command,
+                    add_worlds_command, add_sweep_command, add_report_command, add_bench_command})
+    actions.push_back(add(app));
   if (refused_unknown_command(app, argc, argv, std::cerr)) return 2;
   try {
     app.parse(argc, argv);

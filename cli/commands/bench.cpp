@@ -83,10 +83,9 @@ Composed run_composed(const Architecture& arch, const BenchOptions& o, bool prof
              experiment::resolve_bindings(*mind, arch).weights->value};
   if (breakdown) {
     for (const Codelet* codelet : mind->order()) {
-      const double timed = codelet->proc_count()
-                               ? static_cast<double>(codelet->proc_time_ns()) /
-                                     static_cast<double>(codelet->proc_count())
-                               : 0.0;
+      const double timed = codelet->proc_count() ? static_cast<double>(codelet->proc_time_ns()) /
+                                                       static_cast<double>(codelet->proc_count())
+                                                 : 0.0;
       (*breakdown)[codelet->name()] = {{"type", codelet->type_name()}, {"ns_per_cycle", timed}};
     }
   }
@@ -208,51 +207,58 @@ void print_text(const std::string& label, const nlohmann::ordered_json& j) {
   fmt::print("  fused     {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
              j["fused_cycles_per_s"].get<double>() / 1e6, j["fused_min_max"][0].get<double>() / 1e6,
              j["fused_min_max"][1].get<double>() / 1e6);
-  fmt::print("  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
-             "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
-             j["ratio"].get<double>(), j["repetitions"].get<int>(),
-             j["ratio_min_max"][0].get<double>(), j["ratio_min_max"][1].get<double>(),
-             j["identical_results"].get<bool>() ? "yes" : "NO");
+  fmt::print(
+      "  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
+      "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
+      j["ratio"].get<double>(), j["repetitions"].get<int>(), j["ratio_min_max"][0].get<double>(),
+      j["ratio_min_max"][1].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
   fmt::print("  targets   >= {:.0f} M cycles/s and ratio <= {:.1f}: {}\n",
              kTargetCyclesPerSecond / 1e6, kTargetRatio,
              j["targets"]["met"].get<bool>() ? "met" : "NOT met");
-  fmt::print("  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
-             "call):\n",
-             j["clock_call_ns"].get<double>());
+  fmt::print(
+      "  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
+      "call):\n",
+      j["clock_call_ns"].get<double>());
   for (const auto& [name, c] : j["codelet_ns_per_cycle"].items())
     fmt::print("    {:<18} {:<26} {:>7.1f}\n", name, c["type"].get<std::string>(),
                c["ns_per_cycle"].get<double>());
 }
 
-const cli::CommandRegistration bench_command{70, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup bench_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "bench", "Cycles per second of the composed M1/M2 graphs vs a fused hand-written loop");
   auto o = std::make_shared<BenchOptions>();
   sub->add_option("--m1", o->m1, "M1 architecture (default: EXP04)");
   sub->add_option("--m2", o->m2, "M2 architecture (default: EXP10)");
-  sub->add_option("--agents", o->agents,
-                  "two-agent experiment (default: architectures/multi_agent/two_m1_different.yaml)");
+  sub->add_option(
+      "--agents", o->agents,
+      "two-agent experiment (default: architectures/multi_agent/two_m1_different.yaml)");
   sub->add_option("--episodes", o->episodes, "training episodes per repetition")
       ->check(CLI::PositiveNumber);
   sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
       ->check(CLI::PositiveNumber);
-  cli::add_seed_option(*sub, [o](std::uint64_t seed) { o->seed = seed; }, "seed (default 42)");
+  cli::add_seed_option(
+      *sub, [o](std::uint64_t seed) { o->seed = seed; }, "seed (default 42)");
   sub->add_flag("--json", o->json, "print one JSON object");
   cli::add_allow_plugins(*sub, o->allow_plugins);
   return cli::Action{sub, [o] {
-    nlohmann::ordered_json out;
-    out["m1"] = bench_one(o->m1, *o);
-    out["m2"] = bench_one(o->m2, *o);
-    out["two_agents"] = bench_agents(o->agents, *o);
-    if (o->json) {
-      std::cout << out.dump(2) << '\n';
-    } else {
-      print_text("M1", out["m1"]);
-      print_text("M2", out["m2"]);
-      print_agents(out["two_agents"]);
-    }
-    return 0;
-  }};
-}};
+                       nlohmann::ordered_json out;
+                       out["m1"] = bench_one(o->m1, *o);
+                       out["m2"] = bench_one(o->m2, *o);
+                       out["two_agents"] = bench_agents(o->agents, *o);
+                       if (o->json) {
+                         std::cout << out.dump(2) << '\n';
+                       } else {
+                         print_text("M1", out["m1"]);
+                         print_text("M2", out["m2"]);
+                         print_agents(out["two_agents"]);
+                       }
+                       return 0;
+                     }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_bench_command(CLI::App& app) {
+  return bench_command(app);
+}

@@ -2,14 +2,13 @@
 // codelet type's manifest: type, role, doc, ports (direction, memory type, required, doc),
 // parameters (type, default, range, choices, doc). --markdown writes the codelet catalogue
 // (docs/codelets.md is generated from it); --json is for tools.
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,18 +41,24 @@ std::string range_text(const ParamSpec& p) {
   }
   const bool lo = std::isfinite(p.min), hi = std::isfinite(p.max);
   std::ostringstream os;
-  if (lo && hi) os << "[" << p.min << ", " << p.max << "]";
-  else if (lo) os << ">= " << p.min;
-  else if (hi) os << "<= " << p.max;
+  if (lo && hi)
+    os << "[" << p.min << ", " << p.max << "]";
+  else if (lo)
+    os << ">= " << p.min;
+  else if (hi)
+    os << "<= " << p.max;
   return os.str();
 }
 
 std::string cell(std::string s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -74,17 +79,17 @@ std::string needs_text(const Manifest& m) {
 std::vector<std::string> g_only;
 
 std::vector<const CodeletType*> sorted_types() {
-  auto all = mindgraph::CodeletRegistry::global().all();
+  auto all = mindgraph::CodeletRegistry::current().all();
   if (!g_only.empty()) {
     std::vector<std::string> known;
     for (const CodeletType* t : all) known.push_back(t->manifest.type_name());
     for (const auto& name : g_only)
       if (std::find(known.begin(), known.end(), name) == known.end())
-        throw mindgraph::InputError(mindgraph::Diagnostic{
-            {"codelets", 0, 0, ""},
-            "no codelet type '" + name + "'",
-            "a registered type (mindgraph codelets lists them)",
-            mindgraph::did_you_mean(name, known)});
+        throw mindgraph::InputError(
+            mindgraph::Diagnostic{{"codelets", 0, 0, ""},
+                                  "no codelet type '" + name + "'",
+                                  "a registered type (mindgraph codelets lists them)",
+                                  mindgraph::did_you_mean(name, known)});
     std::erase_if(all, [](const CodeletType* t) {
       return std::find(g_only.begin(), g_only.end(), t->manifest.type_name()) == g_only.end();
     });
@@ -100,14 +105,17 @@ std::string as_json() {
   nlohmann::json out = nlohmann::json::array();
   for (const CodeletType* t : sorted_types()) {
     const Manifest& m = t->manifest;
-    nlohmann::json j{{"type", m.type_name()}, {"role", m.role()}, {"doc", m.doc()},
-                     {"origin", t->origin}};
+    nlohmann::json j{
+        {"type", m.type_name()}, {"role", m.role()}, {"doc", m.doc()}, {"origin", t->origin}};
     j["needs"] = nlohmann::json::array();
     for (const auto& n : m.services()) j["needs"].push_back(n.name);
     j["ports"] = nlohmann::json::array();
     for (const PortSpec& p : m.ports())
-      j["ports"].push_back({{"name", p.name}, {"direction", direction_name(p.direction)},
-                            {"type", p.type_name()}, {"required", p.required}, {"doc", p.doc}});
+      j["ports"].push_back({{"name", p.name},
+                            {"direction", direction_name(p.direction)},
+                            {"type", p.type_name()},
+                            {"required", p.required},
+                            {"doc", p.doc}});
     j["params"] = nlohmann::json::array();
     for (const ParamSpec& p : m.params()) {
       nlohmann::json pj{{"name", p.name},
@@ -143,8 +151,7 @@ std::string as_markdown() {
       role = m.role();
       os << "\n## " << (role.empty() ? std::string("other") : role) << "\n";
     }
-    os << "\n### `" << m.type_name() << "`\n\n" << (m.doc().empty() ? "(no doc)" : m.doc())
-       << "\n";
+    os << "\n### `" << m.type_name() << "`\n\n" << (m.doc().empty() ? "(no doc)" : m.doc()) << "\n";
     if (t->origin != "builtin") os << "\nFrom plugin `" << t->origin << "`.\n";
     if (!m.services().empty()) os << "\nNeeds: " << needs_text(m) << ".\n";
     if (!m.ports().empty()) {
@@ -189,7 +196,7 @@ std::string as_text() {
   return os.str();
 }
 
-const mindgraph::cli::CommandRegistration codelets_command{40, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup codelets_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "codelets", "List every codelet type with its manifest (or only the TYPEs named)");
   auto json = std::make_shared<bool>(false);
@@ -198,26 +205,32 @@ const mindgraph::cli::CommandRegistration codelets_command{40, [](CLI::App& app)
   auto plugins = std::make_shared<std::vector<std::string>>();
   sub->add_option("TYPE", g_only, "Show only these codelet types, e.g. learning.linear_q");
   auto* j = sub->add_flag("--json", *json, "JSON: one object per type, for tools");
-  auto* md = sub->add_flag("--markdown", *markdown,
-                           "Markdown: the codelet catalogue (docs/codelets.md)");
+  auto* md =
+      sub->add_flag("--markdown", *markdown, "Markdown: the codelet catalogue (docs/codelets.md)");
   j->excludes(md);
   sub->add_option("-o,--output", *out, "Write here (default: standard output)");
   sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
       ->allow_extra_args(false);
-  return mindgraph::cli::Action{sub, [json, markdown, out, plugins] {
-    for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
-    const std::string text = *json ? as_json() : *markdown ? as_markdown() : as_text();
-    if (out->empty() || *out == "-") {
-      std::cout << text;
-      return 0;
-    }
-    std::ofstream os(*out, std::ios::binary);
-    if (!os) throw mindgraph::InputError(mindgraph::Diagnostic{
-        {*out, 0, 0, ""}, "cannot write the output file", "a writable path", {}});
-    os << text;
-    if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
-    return 0;
-  }};
-}};
+  return mindgraph::cli::Action{
+      sub, [json, markdown, out, plugins] {
+        for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
+        const std::string text = *json ? as_json() : *markdown ? as_markdown() : as_text();
+        if (out->empty() || *out == "-") {
+          std::cout << text;
+          return 0;
+        }
+        std::ofstream os(*out, std::ios::binary);
+        if (!os)
+          throw mindgraph::InputError(mindgraph::Diagnostic{
+              {*out, 0, 0, ""}, "cannot write the output file", "a writable path", {}});
+        os << text;
+        if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
+        return 0;
+      }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_codelets_command(CLI::App& app) {
+  return codelets_command(app);
+}

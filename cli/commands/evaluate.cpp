@@ -14,7 +14,7 @@
 namespace {
 using namespace mindgraph;
 
-const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup evaluate_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "evaluate", "Test given weights (authors' format) with docs/model.md's test phase");
   auto request = std::make_shared<experiment::RunRequest>();
@@ -41,13 +41,18 @@ const cli::CommandRegistration evaluate_command{40, [](CLI::App& app) {
   auto live = std::make_shared<cli::LiveRequest>();
   cli::add_live_options(*sub, *live);
   return cli::Action{sub, [sub, request, live] {
-    experiment::refuse_set_and_flag(*request);
-    const auto live_run = cli::LiveRun::start(*sub, *live, *request);
-    const auto summary = experiment::execute_run(*request);
-    std::cout << experiment::summary_line(summary) << '\n';
-    if (live_run) live_run->linger(*live, experiment::install_interrupt_handlers());
-    return 0;
-  }};
-}};
+                       experiment::refuse_set_and_flag(*request);
+                       const auto live_run = cli::LiveRun::start(*sub, *live, *request);
+                       const auto summary = experiment::execute_run(*request);
+                       std::cout << experiment::summary_line(summary) << '\n';
+                       if (live_run)
+                         live_run->linger(*live, experiment::install_interrupt_handlers());
+                       return 0;
+                     }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_evaluate_command(CLI::App& app) {
+  return evaluate_command(app);
+}

@@ -237,53 +237,55 @@ std::string pick_format(const std::string& format, const std::string& out) {
   return "dot";
 }
 
-const cli::CommandRegistration graph_command{
-    30, [](CLI::App& app) {
-      auto* sub = app.add_subcommand(
-          "graph", "Draw an architecture's codelets and memories (Graphviz: dot, svg or png)");
-      auto file = std::make_shared<std::string>();
-      auto out = std::make_shared<std::string>();
-      auto format = std::make_shared<std::string>();
-      auto sets = std::make_shared<std::vector<std::string>>();
-      auto plugins = std::make_shared<std::vector<std::string>>();
-      auto allow = std::make_shared<bool>(false);
-      auto heading = std::make_shared<std::string>();
-      sub->add_option("FILE", *file, "Architecture file (YAML)")->required();
-      sub->add_option("-o,--output", *out, "Write here (default: standard output)");
-      sub->add_option("--format", *format,
-                      "dot (the text), svg or png (rendered by Graphviz's dot); default: from the "
-                      "output's extension, else dot")
-          ->check(CLI::IsMember({"dot", "svg", "png"}));
-      sub->add_option("--set", *sets, "Override a value: path=value, value as YAML; repeatable")
-          ->allow_extra_args(false);
-      sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
-          ->allow_extra_args(false);
-      // Any text, unlike the architecture's name, which must be a safe file name (the report
-      // titles a graph shared by several experiments "FIRST to LAST (N experiments)").
-      sub->add_option(
-          "--title", *heading,
-          "Name the graph in its title by this text (default: the architecture's name)");
-      cli::add_allow_plugins(*sub, *allow);
-      return cli::Action{
-          sub, [file, out, format, sets, plugins, allow, heading] {
-            for (const auto& p : *plugins) load_plugin(p, {"--plugin", 0, 0, ""});
-            const Architecture arch = load_architecture(*file, *sets, cli::load_options(*allow));
-            const auto mind = build_mind(arch, 42);
-            const std::string dot = to_readable_dot(*mind, arch, *heading);
-            const std::string fmt_name = pick_format(*format, *out);
-            if (fmt_name != "dot") return render(dot, fmt_name, *out);
-            if (out->empty() || *out == "-") {
-              std::cout << dot;
-              return 0;
-            }
-            std::ofstream os(*out, std::ios::binary);
-            if (!os)
-              throw InputError(
-                  Diagnostic{{*out, 0, 0, ""}, "cannot write the DOT file", "a writable path", {}});
-            os << dot;
-            if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
-            return 0;
-          }};
-    }};
+const mindgraph::cli::CommandSetup graph_command = [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "graph", "Draw an architecture's codelets and memories (Graphviz: dot, svg or png)");
+  auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  auto allow = std::make_shared<bool>(false);
+  auto heading = std::make_shared<std::string>();
+  sub->add_option("FILE", *file, "Architecture file (YAML)")->required();
+  sub->add_option("-o,--output", *out, "Write here (default: standard output)");
+  sub->add_option("--format", *format,
+                  "dot (the text), svg or png (rendered by Graphviz's dot); default: from the "
+                  "output's extension, else dot")
+      ->check(CLI::IsMember({"dot", "svg", "png"}));
+  sub->add_option("--set", *sets, "Override a value: path=value, value as YAML; repeatable")
+      ->allow_extra_args(false);
+  sub->add_option("--plugin", *plugins, "Load this plugin library first (repeatable)")
+      ->allow_extra_args(false);
+  // Any text, unlike the architecture's name, which must be a safe file name (the report
+  // titles a graph shared by several experiments "FIRST to LAST (N experiments)").
+  sub->add_option("--title", *heading,
+                  "Name the graph in its title by this text (default: the architecture's name)");
+  cli::add_allow_plugins(*sub, *allow);
+  return cli::Action{sub, [file, out, format, sets, plugins, allow, heading] {
+                       for (const auto& p : *plugins) load_plugin(p, {"--plugin", 0, 0, ""});
+                       const Architecture arch =
+                           load_architecture(*file, *sets, cli::load_options(*allow));
+                       const auto mind = build_mind(arch, 42);
+                       const std::string dot = to_readable_dot(*mind, arch, *heading);
+                       const std::string fmt_name = pick_format(*format, *out);
+                       if (fmt_name != "dot") return render(dot, fmt_name, *out);
+                       if (out->empty() || *out == "-") {
+                         std::cout << dot;
+                         return 0;
+                       }
+                       std::ofstream os(*out, std::ios::binary);
+                       if (!os)
+                         throw InputError(Diagnostic{
+                             {*out, 0, 0, ""}, "cannot write the DOT file", "a writable path", {}});
+                       os << dot;
+                       if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
+                       return 0;
+                     }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_graph_command(CLI::App& app) {
+  return graph_command(app);
+}

@@ -11,7 +11,7 @@
 
 namespace {
 
-const mindgraph::cli::CommandRegistration protocols_command{45, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup protocols_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand("protocols", "List the run protocols: their run: keys and roles");
   auto name = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
@@ -24,28 +24,35 @@ const mindgraph::cli::CommandRegistration protocols_command{45, [](CLI::App& app
   j->excludes(md);
   sub->add_option("-o,--output", *out, "Write here (default: standard output)");
   return mindgraph::cli::Action{sub, [name, json, markdown, out] {
-    namespace ex = mindgraph::experiment;
-    const std::string text = *json       ? ex::protocol_catalogue_json(*name)
-                             : *markdown ? ex::protocol_catalogue_markdown()
-                                         : ex::protocol_catalogue_text(*name);
-    if (out->empty() || *out == "-") {
-      std::cout << text;
-      return 0;
-    }
-    std::ofstream os(*out, std::ios::binary);
-    if (!os) {
-      // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
-      // Diagnostic temporary thrown from this lambda.
-      mindgraph::Diagnostic d;
-      d.where.file = *out;
-      d.message = "cannot write the output file";
-      d.expected = "a writable path";
-      throw mindgraph::InputError(std::move(d));
-    }
-    os << text;
-    if (!os.flush()) throw std::runtime_error("writing " + *out + " failed");
-    return 0;
-  }};
-}};
+                                  namespace ex = mindgraph::experiment;
+                                  const std::string text =
+                                      *json       ? ex::protocol_catalogue_json(*name)
+                                      : *markdown ? ex::protocol_catalogue_markdown()
+                                                  : ex::protocol_catalogue_text(*name);
+                                  if (out->empty() || *out == "-") {
+                                    std::cout << text;
+                                    return 0;
+                                  }
+                                  std::ofstream os(*out, std::ios::binary);
+                                  if (!os) {
+                                    // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a
+                                    // false positive) on a braced Diagnostic temporary thrown from
+                                    // this lambda.
+                                    mindgraph::Diagnostic d;
+                                    d.where.file = *out;
+                                    d.message = "cannot write the output file";
+                                    d.expected = "a writable path";
+                                    throw mindgraph::InputError(std::move(d));
+                                  }
+                                  os << text;
+                                  if (!os.flush())
+                                    throw std::runtime_error("writing " + *out + " failed");
+                                  return 0;
+                                }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_protocols_command(CLI::App& app) {
+  return protocols_command(app);
+}

@@ -55,10 +55,9 @@ int run_python(const std::vector<std::string>& args) {
   return 1;
 }
 
-const cli::CommandRegistration report_command{60, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup report_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "report",
-      "The paper's figures and findings per experiment, and a summary page (index.html)");
+      "report", "The paper's figures and findings per experiment, and a summary page (index.html)");
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("report");
   auto window = std::make_shared<int>(100);
@@ -82,21 +81,26 @@ const cli::CommandRegistration report_command{60, [](CLI::App& app) {
   sub->add_option("--record-tests", *record_tests,
                   "test episodes drawn from test_record.csv, comma-separated (default: first 3)");
   sub->add_flag("--per-run", *per_run, "also draw each run's own figures");
-  return cli::Action{sub, [=] {
-    std::vector<std::string> args{kPython, report_script()};
-    args.insert(args.end(), dirs->begin(), dirs->end());
-    for (const std::string& a : {std::string("--out"), *out, std::string("--window"),
-                                 std::to_string(*window), std::string("--trace-test"),
-                                 std::to_string(*trace_test), std::string("--formats"), *formats,
-                                 std::string("--heatmap-scale"), *heatmap_scale})
-      args.push_back(a);
-    if (!record_tests->empty()) args.insert(args.end(), {"--record-tests", *record_tests});
-    if (*per_run) args.push_back("--per-run");
-    std::error_code ec;
-    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) args.insert(args.end(), {"--mindgraph", self.string()});
-    return run_python(args);
-  }};
-}};
+  return cli::Action{
+      sub, [=] {
+        std::vector<std::string> args{kPython, report_script()};
+        args.insert(args.end(), dirs->begin(), dirs->end());
+        for (const std::string& a :
+             {std::string("--out"), *out, std::string("--window"), std::to_string(*window),
+              std::string("--trace-test"), std::to_string(*trace_test), std::string("--formats"),
+              *formats, std::string("--heatmap-scale"), *heatmap_scale})
+          args.push_back(a);
+        if (!record_tests->empty()) args.insert(args.end(), {"--record-tests", *record_tests});
+        if (*per_run) args.push_back("--per-run");
+        std::error_code ec;
+        const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+        if (!ec) args.insert(args.end(), {"--mindgraph", self.string()});
+        return run_python(args);
+      }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_report_command(CLI::App& app) {
+  return report_command(app);
+}

@@ -87,9 +87,10 @@ int plan_and_run(const SweepOptions& o) {
   // them; now the second is refused with exit 2, naming the first.
   const experiment::RunLock sweep_lock(o.out, experiment::kSweepLockFile);
   if (const auto& stale = sweep_lock.stale_owner())
-    std::cerr << fmt::format("note: {} was locked by the sweep of {}, which has ended; lock "
-                             "taken over\n",
-                             o.out, stale->describe());
+    std::cerr << fmt::format(
+        "note: {} was locked by the sweep of {}, which has ended; lock "
+        "taken over\n",
+        o.out, stale->describe());
   experiment::write_sweep_index(plan);
   if (!o.slurm) return experiment::run_sweep(plan, o.jobs, std::cout, std::cerr);
   if (pending.empty()) {
@@ -106,10 +107,11 @@ int plan_and_run(const SweepOptions& o) {
   return 0;
 }
 
-const cli::CommandRegistration sweep_command{50, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup sweep_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
-      "sweep", "Run every architecture x grid variant x seed, locally on a pool of workers or as "
-               "a Slurm job array (resumable; docs/sweeps.md)");
+      "sweep",
+      "Run every architecture x grid variant x seed, locally on a pool of workers or as "
+      "a Slurm job array (resumable; docs/sweeps.md)");
   auto o = std::make_shared<SweepOptions>();
   sub->add_option("ARCH", o->positional,
                   "architecture files (with --task or --status: the sweep folder)");
@@ -144,8 +146,8 @@ const cli::CommandRegistration sweep_command{50, [](CLI::App& app) {
       ->needs(slurm);
   sub->add_flag("--dry-run", o->dry_run,
                 "print the plan (and with --slurm the script); write, run and submit nothing");
-  auto* task = sub->add_option("--task", o->task,
-                               "run I of OUT/sweep.json, as a Slurm array task does");
+  auto* task =
+      sub->add_option("--task", o->task, "run I of OUT/sweep.json, as a Slurm array task does");
   sub->add_option("--plan-hash", o->plan_hash, "with --task: refuse unless sweep.json is this plan")
       ->needs(task);
   auto* status = sub->add_flag("--status", o->status,
@@ -155,20 +157,27 @@ const cli::CommandRegistration sweep_command{50, [](CLI::App& app) {
   task->excludes(status);
   slurm->excludes(task)->excludes(status);
   return cli::Action{sub, [o] {
-    if (o->status) {
-      const auto s = experiment::sweep_status(sweep_folder(*o, "--status"));
-      if (o->json) std::cout << experiment::status_json(s).dump(2) << '\n';
-      else std::cout << experiment::status_text(s);
-      return 0;
-    }
-    if (o->task)
-      return experiment::run_sweep_task(sweep_folder(*o, "--task"), *o->task, o->plan_hash,
-                                        std::cout, std::cerr);
-    if (o->positional.empty())
-      throw usage("ARCH", "no architecture file given",
-                  "mindgraph sweep ARCH... [options], --task I OUT or --status OUT");
-    return plan_and_run(*o);
-  }};
-}};
+                       if (o->status) {
+                         const auto s = experiment::sweep_status(sweep_folder(*o, "--status"));
+                         if (o->json)
+                           std::cout << experiment::status_json(s).dump(2) << '\n';
+                         else
+                           std::cout << experiment::status_text(s);
+                         return 0;
+                       }
+                       if (o->task)
+                         return experiment::run_sweep_task(sweep_folder(*o, "--task"), *o->task,
+                                                           o->plan_hash, std::cout, std::cerr);
+                       if (o->positional.empty())
+                         throw usage(
+                             "ARCH", "no architecture file given",
+                             "mindgraph sweep ARCH... [options], --task I OUT or --status OUT");
+                       return plan_and_run(*o);
+                     }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_sweep_command(CLI::App& app) {
+  return sweep_command(app);
+}

@@ -1,6 +1,6 @@
-// `mindgraph validate FILE... [--set path=value]... [--plugin LIB]... [--allow-plugins]`: loads and builds
-// each architecture file and reports every problem (file:line:col, YAML path, what was
-// found and expected). Prints "FILE: ok" per good file; exit 2 when any file is bad.
+// `mindgraph validate FILE... [--set path=value]... [--plugin LIB]... [--allow-plugins]`: loads and
+// builds each architecture file and reports every problem (file:line:col, YAML path, what was found
+// and expected). Prints "FILE: ok" per good file; exit 2 when any file is bad.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,7 +13,7 @@
 
 namespace {
 
-const mindgraph::cli::CommandRegistration validate_command{20, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup validate_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "validate",
       "Check architecture files: resolve extends and --set, check every key against the "
@@ -28,28 +28,33 @@ const mindgraph::cli::CommandRegistration validate_command{20, [](CLI::App& app)
                   "(world.recharge=[1,2,3,4], codelets.learner.params.alpha=0.001, "
                   "world.stations[0].recharge=2); repeatable, applied to every FILE")
       ->allow_extra_args(false);
-  sub->add_option("--plugin", *plugins,
-                  "Load this plugin library before checking (repeatable)")
+  sub->add_option("--plugin", *plugins, "Load this plugin library before checking (repeatable)")
       ->allow_extra_args(false);
   mindgraph::cli::add_allow_plugins(*sub, *allow);
   return mindgraph::cli::Action{sub, [files, sets, plugins, allow] {
-    for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
-    int bad = 0;
-    for (const auto& file : *files) {
-      const auto problems =
-          mindgraph::validate_architecture(file, *sets, mindgraph::cli::load_options(*allow));
-      if (problems.empty()) {
-        std::cout << file << ": ok\n";
-        continue;
-      }
-      ++bad;
-      for (const auto& d : problems) std::cerr << d.str() << '\n';
-      std::cerr << file << ": " << problems.size()
-                << (problems.size() == 1 ? " problem\n" : " problems\n");
-    }
-    std::cout.flush();
-    return bad == 0 ? 0 : 2;
-  }};
-}};
+                                  for (const auto& p : *plugins)
+                                    mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
+                                  int bad = 0;
+                                  for (const auto& file : *files) {
+                                    const auto problems = mindgraph::validate_architecture(
+                                        file, *sets, mindgraph::cli::load_options(*allow));
+                                    if (problems.empty()) {
+                                      std::cout << file << ": ok\n";
+                                      continue;
+                                    }
+                                    ++bad;
+                                    for (const auto& d : problems) std::cerr << d.str() << '\n';
+                                    std::cerr
+                                        << file << ": " << problems.size()
+                                        << (problems.size() == 1 ? " problem\n" : " problems\n");
+                                  }
+                                  std::cout.flush();
+                                  return bad == 0 ? 0 : 2;
+                                }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_validate_command(CLI::App& app) {
+  return validate_command(app);
+}

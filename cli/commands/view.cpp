@@ -14,7 +14,7 @@
 namespace {
 using namespace mindgraph;
 
-const cli::CommandRegistration view_command{45, [](CLI::App& app) {
+const mindgraph::cli::CommandSetup view_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
       "view", "Serve the live page over a finished run folder (replay, curves; docs/live.md)");
   auto dir = std::make_shared<std::string>();
@@ -26,14 +26,18 @@ const cli::CommandRegistration view_command{45, [](CLI::App& app) {
   sub->add_option("--port", *port, "port (default 0: a free one)")->check(CLI::Range(0, 65535));
   cli::add_server_options(*sub, *live, "");
   return cli::Action{sub, [dir, port, live] {
-    live::RunFolder folder(*dir);
-    const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
-    auto server = cli::serve(folder, *live, static_cast<std::uint16_t>(*port), "--port");
-    std::cerr << "view: serving " << *dir << " until Ctrl-C" << std::endl;
-    while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    server->stop();
-    return 0;
-  }};
-}};
+                       live::RunFolder folder(*dir);
+                       const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
+                       auto server =
+                           cli::serve(folder, *live, static_cast<std::uint16_t>(*port), "--port");
+                       std::cerr << "view: serving " << *dir << " until Ctrl-C" << std::endl;
+                       while (!stop.load())
+                         std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                       server->stop();
+                       return 0;
+                     }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_view_command(CLI::App& app) { return view_command(app); }

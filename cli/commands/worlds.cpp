@@ -28,7 +28,7 @@ using mindgraph::WorldManifest;
 using mindgraph::WorldType;
 
 std::vector<const WorldType*> selected(const std::string& name) {
-  const auto& registry = mindgraph::WorldRegistry::global();
+  const auto& registry = mindgraph::WorldRegistry::current();
   std::vector<const WorldType*> out;
   if (!name.empty()) {
     const WorldType* t = registry.find(name);
@@ -54,7 +54,7 @@ std::vector<const WorldType*> selected(const std::string& name) {
 // The codelet types whose manifests need the service of that C++ type.
 std::vector<std::string> users_of(std::type_index type) {
   std::vector<std::string> out;
-  const auto& codelets = mindgraph::CodeletRegistry::global();
+  const auto& codelets = mindgraph::CodeletRegistry::current();
   for (const auto& n : codelets.names()) {
     const mindgraph::CodeletType* c = codelets.find(n);
     if (c != nullptr && c->manifest.service(type) != nullptr) out.push_back(n);
@@ -317,41 +317,44 @@ std::string catalogue_markdown() {
   return os.str();
 }
 
-const mindgraph::cli::CommandRegistration worlds_command{
-    47, [](CLI::App& app) {
-      auto* sub = app.add_subcommand(
-          "worlds", "List the world types: the keys of their world: section and their services");
-      auto name = std::make_shared<std::string>();
-      auto json = std::make_shared<bool>(false);
-      auto markdown = std::make_shared<bool>(false);
-      auto out = std::make_shared<std::string>();
-      sub->add_option("TYPE", *name, "only this world type");
-      auto* j = sub->add_flag("--json", *json, "JSON: one object per world type, for tools");
-      auto* md =
-          sub->add_flag("--markdown", *markdown, "Markdown: the world catalogue (docs/worlds.md)");
-      j->excludes(md);
-      sub->add_option("-o,--output", *out, "Write here (default: standard output)");
-      return mindgraph::cli::Action{sub, [name, json, markdown, out] {
-                                      const std::string text = *json       ? catalogue_json(*name)
-                                                               : *markdown ? catalogue_markdown()
-                                                                           : catalogue_text(*name);
-                                      if (out->empty() || *out == "-") {
-                                        std::cout << text;
-                                        return 0;
-                                      }
-                                      std::ofstream os(*out, std::ios::binary);
-                                      if (!os) {
-                                        mindgraph::Diagnostic d;
-                                        d.where.file = *out;
-                                        d.message = "cannot write the output file";
-                                        d.expected = "a writable path";
-                                        throw mindgraph::InputError(std::move(d));
-                                      }
-                                      os << text;
-                                      if (!os.flush())
-                                        throw std::runtime_error("writing " + *out + " failed");
-                                      return 0;
-                                    }};
-    }};
+const mindgraph::cli::CommandSetup worlds_command = [](CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "worlds", "List the world types: the keys of their world: section and their services");
+  auto name = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto markdown = std::make_shared<bool>(false);
+  auto out = std::make_shared<std::string>();
+  sub->add_option("TYPE", *name, "only this world type");
+  auto* j = sub->add_flag("--json", *json, "JSON: one object per world type, for tools");
+  auto* md =
+      sub->add_flag("--markdown", *markdown, "Markdown: the world catalogue (docs/worlds.md)");
+  j->excludes(md);
+  sub->add_option("-o,--output", *out, "Write here (default: standard output)");
+  return mindgraph::cli::Action{sub, [name, json, markdown, out] {
+                                  const std::string text = *json       ? catalogue_json(*name)
+                                                           : *markdown ? catalogue_markdown()
+                                                                       : catalogue_text(*name);
+                                  if (out->empty() || *out == "-") {
+                                    std::cout << text;
+                                    return 0;
+                                  }
+                                  std::ofstream os(*out, std::ios::binary);
+                                  if (!os) {
+                                    mindgraph::Diagnostic d;
+                                    d.where.file = *out;
+                                    d.message = "cannot write the output file";
+                                    d.expected = "a writable path";
+                                    throw mindgraph::InputError(std::move(d));
+                                  }
+                                  os << text;
+                                  if (!os.flush())
+                                    throw std::runtime_error("writing " + *out + " failed");
+                                  return 0;
+                                }};
+};
 
 }  // namespace
+
+mindgraph::cli::Action mindgraph::cli::add_worlds_command(CLI::App& app) {
+  return worlds_command(app);
+}

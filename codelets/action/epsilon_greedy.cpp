@@ -18,6 +18,7 @@
 #include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -122,6 +123,6 @@ class EpsilonGreedy final : public Codelet {
   ParamSource scale_;
   std::array<double, kMaxActions> q_{};
 };
-MINDGRAPH_REGISTER_CODELET(EpsilonGreedy);
+void add_epsilon_greedy(Registry& registry) { registry.add_codelet<EpsilonGreedy>(); }
 
 }  // namespace mindgraph::codelets

@@ -9,6 +9,7 @@
 
 #include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -59,6 +60,6 @@ class HomeostaticDrive final : public Codelet {
   Output<double> drive_;
   double homeostasis_ = 0;
 };
-MINDGRAPH_REGISTER_CODELET(HomeostaticDrive);
+void add_homeostatic_drive(Registry& registry) { registry.add_codelet<HomeostaticDrive>(); }
 
 }  // namespace mindgraph::codelets

@@ -7,6 +7,7 @@
 
 #include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -50,6 +51,6 @@ class NeedDrive final : public Codelet {
   Output<double> deficit_;
   double homeostasis_ = 30.0;
 };
-MINDGRAPH_REGISTER_CODELET(NeedDrive);
+void add_need_drive(Registry& registry) { registry.add_codelet<NeedDrive>(); }
 
 }  // namespace mindgraph::codelets

@@ -3,6 +3,7 @@
 // output: the motivational model's drive off the grid.
 #include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world.hpp"
 
 namespace mindgraph::codelets {
@@ -52,6 +53,6 @@ class WorldNeedDrive final : public Codelet {
   Output<double> deficit_;
   double homeostasis_ = 0;
 };
-MINDGRAPH_REGISTER_CODELET(WorldNeedDrive);
+void add_world_need_drive(Registry& registry) { registry.add_codelet<WorldNeedDrive>(); }
 
 }  // namespace mindgraph::codelets

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -88,10 +89,9 @@ class Distress final : public Codelet {
   std::vector<double> per_drive(std::vector<double> v, const char* name) const {
     if (v.size() == 1) v.assign(static_cast<std::size_t>(count_), v.front());
     if (v.size() != static_cast<std::size_t>(count_))
-      throw std::invalid_argument(std::string("params.") + name + " has " +
-                                  std::to_string(v.size()) + " values for " +
-                                  std::to_string(count_) +
-                                  " bound drives: give one value, or one per drive");
+      throw std::invalid_argument(
+          std::string("params.") + name + " has " + std::to_string(v.size()) + " values for " +
+          std::to_string(count_) + " bound drives: give one value, or one per drive");
     return v;
   }
 
@@ -103,6 +103,6 @@ class Distress final : public Codelet {
   std::array<double, kMaxDrives> span_{};
   double level_ = 0.0;
 };
-MINDGRAPH_REGISTER_CODELET(Distress);
+void add_distress(Registry& registry) { registry.add_codelet<Distress>(); }
 
 }  // namespace mindgraph::codelets

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -56,6 +57,6 @@ class EmotionModulator final : public Codelet {
   double min_;
   double max_;
 };
-MINDGRAPH_REGISTER_CODELET(EmotionModulator);
+void add_modulator(Registry& registry) { registry.add_codelet<EmotionModulator>(); }
 
 }  // namespace mindgraph::codelets

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -77,6 +78,6 @@ class Mood final : public Codelet {
   double m_;
   bool fresh_ = true;
 };
-MINDGRAPH_REGISTER_CODELET(Mood);
+void add_mood(Registry& registry) { registry.add_codelet<Mood>(); }
 
 }  // namespace mindgraph::codelets

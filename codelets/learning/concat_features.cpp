@@ -8,6 +8,7 @@
 
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -87,6 +88,6 @@ class ConcatFeatures final : public Codelet {
   int base_size_ = 0;
   int block_size_ = 0;
 };
-MINDGRAPH_REGISTER_CODELET(ConcatFeatures);
+void add_concat_features(Registry& registry) { registry.add_codelet<ConcatFeatures>(); }
 
 }  // namespace mindgraph::codelets

@@ -10,6 +10,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -105,6 +106,6 @@ class GridFeatures final : public Codelet {
   int* support_index_ = nullptr;
   learning::HotCells hot_;  // where the last write put the one-hot 1s
 };
-MINDGRAPH_REGISTER_CODELET(GridFeatures);
+void add_grid_features(Registry& registry) { registry.add_codelet<GridFeatures>(); }
 
 }  // namespace mindgraph::codelets

@@ -10,9 +10,10 @@
 
 #include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -138,7 +139,8 @@ class LinearQLearner final : public Codelet {
                 std::to_string(action) + ", outside the weights' rows 0 .. " +
                 std::to_string(w.rows() - 1),
             "the action of the selection that reads these weights (action.epsilon_greedy's), "
-            "or a memory whose values stay in 0 .. " + std::to_string(w.rows() - 1)));
+            "or a memory whose values stay in 0 .. " +
+                std::to_string(w.rows() - 1)));
       const int a = static_cast<int>(action);
       const double q_sa = selection_q_fresh() && a < q_in_->size()
                               ? (*q_in_)[a]  // the same sums in the same order: the same bits
@@ -178,6 +180,6 @@ class LinearQLearner final : public Codelet {
   bool primed_ = false;
   std::uint64_t last_cycle_ = ~std::uint64_t{0};  // cycle of the last run (none: never)
 };
-MINDGRAPH_REGISTER_CODELET(LinearQLearner);
+void add_linear_q_learner(Registry& registry) { registry.add_codelet<LinearQLearner>(); }
 
 }  // namespace mindgraph::codelets

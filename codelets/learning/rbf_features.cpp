@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -101,6 +102,6 @@ class RbfFeatures final : public Codelet {
   bool bias_ = true;
   std::vector<double> bumps_;  // dimensions x centers, sized once
 };
-MINDGRAPH_REGISTER_CODELET(RbfFeatures);
+void add_rbf_features(Registry& registry) { registry.add_codelet<RbfFeatures>(); }
 
 }  // namespace mindgraph::codelets

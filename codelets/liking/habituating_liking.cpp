@@ -20,6 +20,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -90,8 +91,10 @@ class HabituatingLiking final : public Codelet {
     }
     const double liking = j >= 0 ? base_[j] * h_[j] : 0.0;
     for (int k = 0; k < count_; ++k) {
-      if (k == j) h_[k] -= habituation_ * (h_[k] - floor_);
-      else h_[k] += recovery_ * (1.0 - h_[k]);
+      if (k == j)
+        h_[k] -= habituation_ * (h_[k] - floor_);
+      else
+        h_[k] += recovery_ * (1.0 - h_[k]);
     }
     liking_.set(liking);
     if (satiety_.bound()) satiety_.set(j >= 0 ? 1.0 - h_[j] : 0.0);
@@ -114,6 +117,6 @@ class HabituatingLiking final : public Codelet {
   std::array<double, kMaxStations> base_{};
   std::array<double, kMaxStations> h_{};
 };
-MINDGRAPH_REGISTER_CODELET(HabituatingLiking);
+void add_habituating_liking(Registry& registry) { registry.add_codelet<HabituatingLiking>(); }
 
 }  // namespace mindgraph::codelets

@@ -20,6 +20,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -127,6 +128,6 @@ class SensitisingLiking final : public Codelet {
   double kappa_ = 1.0;
   std::array<double, kMaxStations> base_{};
 };
-MINDGRAPH_REGISTER_CODELET(SensitisingLiking);
+void add_sensitising_liking(Registry& registry) { registry.add_codelet<SensitisingLiking>(); }
 
 }  // namespace mindgraph::codelets

@@ -3,6 +3,7 @@
 #include "mindgraph/codelets/liking/liking.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -33,6 +34,6 @@ class StationLiking final : public Codelet {
   Output<double> liking_;
   double scale_;
 };
-MINDGRAPH_REGISTER_CODELET(StationLiking);
+void add_station_liking(Registry& registry) { registry.add_codelet<StationLiking>(); }
 
 }  // namespace mindgraph::codelets

@@ -3,6 +3,7 @@
 // output memory, updated in place. Slips (if the world has them) draw from the run's stream.
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -36,6 +37,6 @@ class GridMotor final : public Codelet {
   Input<std::int64_t> action_;
   Output<grid::GridState> world_;
 };
-MINDGRAPH_REGISTER_CODELET(GridMotor);
+void add_grid_motor(Registry& registry) { registry.add_codelet<GridMotor>(); }
 
 }  // namespace mindgraph::codelets

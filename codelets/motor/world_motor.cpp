@@ -2,6 +2,7 @@
 // (mindgraph/world.hpp), which then advances one step; its output is the world's step
 // counter, which the world's sensors read (so that they run after the world changed).
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world.hpp"
 
 namespace mindgraph::codelets {
@@ -38,6 +39,6 @@ class WorldMotor final : public Codelet {
   Input<std::int64_t> action_;
   Output<std::int64_t> steps_;
 };
-MINDGRAPH_REGISTER_CODELET(WorldMotor);
+void add_world_motor(Registry& registry) { registry.add_codelet<WorldMotor>(); }
 
 }  // namespace mindgraph::codelets

@@ -9,6 +9,7 @@
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -90,6 +91,6 @@ class AgentPercepts final : public Codelet {
   Input<grid::GridState> world_;
   Output<Vector> block_;
 };
-MINDGRAPH_REGISTER_CODELET(AgentPercepts);
+void add_agent_percepts(Registry& registry) { registry.add_codelet<AgentPercepts>(); }
 
 }  // namespace mindgraph::codelets

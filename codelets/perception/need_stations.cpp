@@ -19,6 +19,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::codelets {
@@ -108,6 +109,6 @@ class NeedStations final : public Codelet {
   std::array<double, kMaxDrives> priority_{};
   int current_ = 0;
 };
-MINDGRAPH_REGISTER_CODELET(NeedStations);
+void add_need_stations(Registry& registry) { registry.add_codelet<NeedStations>(); }
 
 }  // namespace mindgraph::codelets

@@ -4,6 +4,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -41,6 +42,6 @@ class StationPercepts final : public Codelet {
   Input<StationDistances> distances_;
   Output<StationPercept> percept_;
 };
-MINDGRAPH_REGISTER_CODELET(StationPercepts);
+void add_station_percepts(Registry& registry) { registry.add_codelet<StationPercepts>(); }
 
 }  // namespace mindgraph::codelets

@@ -4,6 +4,7 @@
 // emotion) can reweigh wanting against liking; weights 1 (the defaults) are M2 bit for bit.
 #include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -49,6 +50,8 @@ class DrivePlusLikingReward final : public Codelet {
   ParamSource want_weight_;
   ParamSource like_weight_;
 };
-MINDGRAPH_REGISTER_CODELET(DrivePlusLikingReward);
+void add_drive_plus_liking_reward(Registry& registry) {
+  registry.add_codelet<DrivePlusLikingReward>();
+}
 
 }  // namespace mindgraph::codelets

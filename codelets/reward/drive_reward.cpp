@@ -3,6 +3,7 @@
 // keep the parts of M2's reward apart.
 #include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -29,6 +30,6 @@ class DriveReward final : public Codelet {
   Output<double> reward_;
   Output<double> want_;
 };
-MINDGRAPH_REGISTER_CODELET(DriveReward);
+void add_drive_reward(Registry& registry) { registry.add_codelet<DriveReward>(); }
 
 }  // namespace mindgraph::codelets

@@ -13,6 +13,7 @@
 
 #include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -55,8 +56,8 @@ class EmotionModulatedReward final : public Codelet {
 
   void proc() override {
     const double e = *emotion_;
-    const double want = want_weight_.get() *
-                        (std::max(0.0, 1.0 + want_gain_.get() * e) * motivation::r1(*drive_));
+    const double want =
+        want_weight_.get() * (std::max(0.0, 1.0 + want_gain_.get() * e) * motivation::r1(*drive_));
     const double like = liking_.bound() ? like_weight_.get() *
                                               (std::max(0.0, 1.0 + like_gain_.get() * e) * *liking_)
                                         : 0.0;
@@ -77,6 +78,8 @@ class EmotionModulatedReward final : public Codelet {
   ParamSource want_weight_;
   ParamSource like_weight_;
 };
-MINDGRAPH_REGISTER_CODELET(EmotionModulatedReward);
+void add_emotion_modulated_reward(Registry& registry) {
+  registry.add_codelet<EmotionModulatedReward>();
+}
 
 }  // namespace mindgraph::codelets

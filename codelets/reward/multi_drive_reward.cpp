@@ -25,6 +25,7 @@
 
 #include "mindgraph/codelets/reward/reward.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -118,8 +119,10 @@ class MultiDriveReward final : public Codelet {
     for (int i = 0; i < count_; ++i) {
       double w = priority_[i];
       if (any_urgent) {
-        if (urgent[i]) w = dominate_ ? w : w * boost_;
-        else if (dominate_) w = 0.0;
+        if (urgent[i])
+          w = dominate_ ? w : w * boost_;
+        else if (dominate_)
+          w = 0.0;
       }
       want += w * r[i];
     }
@@ -156,6 +159,6 @@ class MultiDriveReward final : public Codelet {
   std::array<double, kMaxDrives> threshold_{};
   std::array<bool, kMaxDrives> has_threshold_{};
 };
-MINDGRAPH_REGISTER_CODELET(MultiDriveReward);
+void add_multi_drive_reward(Registry& registry) { registry.add_codelet<MultiDriveReward>(); }
 
 }  // namespace mindgraph::codelets

@@ -1,6 +1,7 @@
 // sensing.battery: the battery sensor S_b, the level of one need of the grid world.
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -27,6 +28,6 @@ class BatterySensor final : public Codelet {
   Output<double> level_;
   int need_;
 };
-MINDGRAPH_REGISTER_CODELET(BatterySensor);
+void add_battery_sensor(Registry& registry) { registry.add_codelet<BatterySensor>(); }
 
 }  // namespace mindgraph::codelets

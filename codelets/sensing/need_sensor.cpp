@@ -1,6 +1,7 @@
 // sensing.need: the level of one of the world's needs, by name (any world that implements
 // the World interface), after each step and each reset.
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world.hpp"
 
 namespace mindgraph::codelets {
@@ -40,6 +41,6 @@ class NeedSensor final : public Codelet {
   Output<double> level_;
   std::size_t index_ = ~std::size_t{0};
 };
-MINDGRAPH_REGISTER_CODELET(NeedSensor);
+void add_need_sensor(Registry& registry) { registry.add_codelet<NeedSensor>(); }
 
 }  // namespace mindgraph::codelets

@@ -1,6 +1,7 @@
 // sensing.observation: the world's observation vector (any world that implements the World
 // interface), copied into a vector memory after each step and each reset. Sized once.
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world.hpp"
 
 namespace mindgraph::codelets {
@@ -41,6 +42,6 @@ class ObservationSensor final : public Codelet {
   Input<std::int64_t> steps_;
   Output<Vector> observation_;
 };
-MINDGRAPH_REGISTER_CODELET(ObservationSensor);
+void add_observation_sensor(Registry& registry) { registry.add_codelet<ObservationSensor>(); }
 
 }  // namespace mindgraph::codelets

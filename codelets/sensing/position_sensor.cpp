@@ -2,6 +2,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -22,6 +23,6 @@ class PositionSensor final : public Codelet {
   Input<grid::GridState> world_;
   Output<GridPosition> position_;
 };
-MINDGRAPH_REGISTER_CODELET(PositionSensor);
+void add_position_sensor(Registry& registry) { registry.add_codelet<PositionSensor>(); }
 
 }  // namespace mindgraph::codelets

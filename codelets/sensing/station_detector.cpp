@@ -5,6 +5,7 @@
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::codelets {
 
@@ -43,6 +44,6 @@ class StationDetector final : public Codelet {
   Output<StationDistances> distances_;
   grid::DistanceTable table_;  // the distances of every cell, computed once
 };
-MINDGRAPH_REGISTER_CODELET(StationDetector);
+void add_station_detector(Registry& registry) { registry.add_codelet<StationDetector>(); }
 
 }  // namespace mindgraph::codelets

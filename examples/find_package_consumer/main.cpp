@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 using namespace mindgraph;
 
@@ -52,21 +53,26 @@ class Thermostat final : public Codelet {
 };
 
 int main() {
+  // The program's registry: the framework's memory types (double, bool, ...).
+  Registry registry;
+  register_builtins(registry);
+  RegistryScope in_use(registry);
   Mind mind(42);
   mind.create_memory<double>("temperature");
   mind.create_memory<bool>("heater", false);
-  mind.add<Thermometer>("thermometer", Wiring{}.in("heater", "heater", /*previous=*/true)
-                                            .out("temperature", "temperature"));
+  mind.add<Thermometer>(
+      "thermometer",
+      Wiring{}.in("heater", "heater", /*previous=*/true).out("temperature", "temperature"));
   mind.add<Thermostat>("thermostat",
                        Wiring{}.in("temperature", "temperature").out("heater", "heater"));
   int heating = 0;
-  mind.observers().on_cycle_end([&](const Mind& m, std::uint64_t) {
-    heating += m.memory("heater").get<bool>() ? 1 : 0;
-  });
+  mind.observers().on_cycle_end(
+      [&](const Mind& m, std::uint64_t) { heating += m.memory("heater").get<bool>() ? 1 : 0; });
   mind.run(20);
-  std::printf("mindgraph %s consumer: after %llu cycles the room is at %.1f degrees; "
-              "the heater was on in %d cycles\n",
-              MINDGRAPH_VERSION, static_cast<unsigned long long>(mind.context().cycle),
-              mind.memory("temperature").get<double>(), heating);
+  std::printf(
+      "mindgraph %s consumer: after %llu cycles the room is at %.1f degrees; "
+      "the heater was on in %d cycles\n",
+      MINDGRAPH_VERSION, static_cast<unsigned long long>(mind.context().cycle),
+      mind.memory("temperature").get<double>(), heating);
   return mind.memory("temperature").get<double>() > 18.0 ? 0 : 1;
 }

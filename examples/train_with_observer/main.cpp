@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string episodes = argc > 2 ? argv[2] : "200";
+  StandardRegistry registry;  // every type the tree's architectures name
   try {
     ExperimentOptions options;
     options.run_values = {{"episodes", episodes}, {"test_episodes", "10"}};

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "builtin_parts.hpp"
 #include "count_key.hpp"
 #include "episodic_driver.hpp"
 #include "mindgraph/architecture.hpp"
@@ -499,24 +500,27 @@ class NeedsSnapshot final : public WorldSnapshot {
   bool dead_ = false;
 };
 
-const ProtocolRegistration episodic_registration{ProtocolType{
-    episodic_manifest(), false,
-    [](Mind& mind, const RunConfig& config) -> std::unique_ptr<Protocol> {
-      World* world = mind.find_service<World>();
-      if (world == nullptr) {
-        SourceLocation where;
-        if (config.architecture != nullptr) where = config.architecture->locate("world");
-        throw InputError(Diagnostic{where,
-                                    "protocol 'episodic' drives a world that implements the "
-                                    "World interface, and this file's world provides none",
-                                    "world: {type: T} of a world type that offers the World "
-                                    "service (`mindgraph worlds`), or run.protocol: "
-                                    "grid_episodic for the grid",
-                                    {}});
-      }
-      return std::make_unique<EpisodicProtocol>(mind, *world, config);
-    }}};
 }  // namespace
+
+ProtocolType episodic_protocol_type() {
+  return ProtocolType{
+      episodic_manifest(), false,
+      [](Mind& mind, const RunConfig& config) -> std::unique_ptr<Protocol> {
+        World* world = mind.find_service<World>();
+        if (world == nullptr) {
+          SourceLocation where;
+          if (config.architecture != nullptr) where = config.architecture->locate("world");
+          throw InputError(Diagnostic{where,
+                                      "protocol 'episodic' drives a world that implements the "
+                                      "World interface, and this file's world provides none",
+                                      "world: {type: T} of a world type that offers the World "
+                                      "service (`mindgraph worlds`), or run.protocol: "
+                                      "grid_episodic for the grid",
+                                      {}});
+        }
+        return std::make_unique<EpisodicProtocol>(mind, *world, config);
+      }};
+}
 
 std::unique_ptr<WorldSnapshot> EpisodicProtocol::make_world_snapshot() const {
   return std::make_unique<NeedsSnapshot>(world_);

@@ -78,7 +78,7 @@ nlohmann::ordered_json run_json(const std::string& command, const Experiment& ex
   nlohmann::ordered_json world = p.describe_world();
   const YAML::Node section = section_of(arch, "world");
   if (section && section.IsMap() && section["type"] && section["type"].IsScalar())
-    if (const WorldType* type = WorldRegistry::global().find(section["type"].Scalar()))
+    if (const WorldType* type = WorldRegistry::current().find(section["type"].Scalar()))
       if (type->describe) world["config"] = yaml_to_json(type->describe(exp.mind()));
   j["world"] = std::move(world);
   j["architecture"] = yaml_to_json(arch.document);

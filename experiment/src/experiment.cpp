@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "mindgraph/architecture_sections.hpp"
-#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/provided_world.hpp"
 
@@ -16,7 +15,7 @@ namespace {
 /// like the file's own values; problems name the flag.
 void apply_run_values(const std::vector<std::pair<std::string, std::string>>& values,
                       RunConfig& config, Diagnostics& problems) {
-  const ProtocolType* type = ProtocolRegistry::global().find(config.protocol);
+  const ProtocolType* type = ProtocolRegistry::current().find(config.protocol);
   if (type == nullptr) return;  // reported by the section check
   for (const auto& [key, text] : values) {
     std::string flag = "--" + key;  // the command line's spelling: --max-steps
@@ -48,8 +47,7 @@ void apply_run_values(const std::vector<std::pair<std::string, std::string>>& va
 }  // namespace
 
 Experiment::Experiment(const std::string& architecture_file, ExperimentOptions options)
-    : arch_(((void)codelets::builtin_codelet_count(),
-             load_architecture(architecture_file, options.overrides, options.load))) {
+    : arch_(load_architecture(architecture_file, options.overrides, options.load)) {
   build(std::move(options));
 }
 
@@ -61,7 +59,6 @@ Experiment::Experiment(Architecture architecture, ExperimentOptions options)
 Experiment::~Experiment() = default;
 
 void Experiment::build(ExperimentOptions options) {
-  (void)codelets::builtin_codelet_count();  // the built-in codelet types are registered
   // The seed is a run key: read it (and every other key) before the mind exists, then
   // resolve the roles against the built mind with the same check validate runs.
   Diagnostics problems;
@@ -82,7 +79,7 @@ void Experiment::build(ExperimentOptions options) {
   problems.throw_if_any();
   recorder_ = Recorder(*mind_, std::move(spec), problems);
   problems.throw_if_any();
-  protocol_ = ProtocolRegistry::global().find(config_.protocol)->make(*mind_, config_);
+  protocol_ = ProtocolRegistry::current().find(config_.protocol)->make(*mind_, config_);
   protocol_->set_observers(&observers_);
   if (!recorder_.empty()) protocol_->set_recorder(&recorder_);
 }

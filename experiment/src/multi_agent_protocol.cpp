@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "builtin_parts.hpp"
+#include "count_key.hpp"
+#include "episodic_driver.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/test_starts.hpp"
-#include "count_key.hpp"
-#include "episodic_driver.hpp"
 
 namespace mindgraph::experiment {
 
@@ -106,7 +107,8 @@ RunEstimate MultiAgentProtocol::estimate(bool /*training*/, std::int64_t /*every
   throw InputError(Diagnostic{experiment_->locate("run.protocol"),
                               "protocol 'multi_agent' runs with `mindgraph run` only in this "
                               "version (no sweep, evaluate or run estimate)",
-                              "mindgraph run FILE [--seed N], once per seed", {}});
+                              "mindgraph run FILE [--seed N], once per seed",
+                              {}});
 }
 
 MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const RunConfig& config)
@@ -475,14 +477,14 @@ void MultiAgentProtocol::load_state(std::istream& /*in*/) {
   throw std::logic_error("protocol multi_agent has no checkpoints in this version");
 }
 
-namespace {
-const ProtocolRegistration registration{ProtocolType{
-    multi_agent_manifest(), false,
-    [](Mind& /*mind*/, const RunConfig& config) -> std::unique_ptr<Protocol> {
-      if (config.architecture == nullptr)
-        throw std::logic_error("protocol multi_agent: the run config names no architecture");
-      return std::make_unique<MultiAgentProtocol>(*config.architecture, config);
-    }}};
-}  // namespace
+ProtocolType multi_agent_protocol_type() {
+  return ProtocolType{
+      multi_agent_manifest(), false,
+      [](Mind& /*mind*/, const RunConfig& config) -> std::unique_ptr<Protocol> {
+        if (config.architecture == nullptr)
+          throw std::logic_error("protocol multi_agent: the run config names no architecture");
+        return std::make_unique<MultiAgentProtocol>(*config.architecture, config);
+      }};
+}
 
 }  // namespace mindgraph::experiment

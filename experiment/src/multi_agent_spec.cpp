@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "builtin_parts.hpp"
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/grid/test_starts.hpp"
@@ -185,43 +186,40 @@ std::uint64_t agent_seed(std::uint64_t run_seed, std::size_t index, std::int64_t
   return z + static_cast<std::uint64_t>(offset);
 }
 
-namespace {
-const bool registered = [] {
+std::vector<ArchitectureSection> multi_agent_sections() {
+  std::vector<ArchitectureSection> out;
   // Checked by building the protocol: the agents' files, their worlds against each other.
   // Without a mind (the file's own build failed) the entries alone are checked.
-  register_architecture_section(
-      {"agents",
-       "The agents of a multi-agent experiment (protocol multi_agent; "
-       "docs/multi-agent.md)",
-       [](const Architecture& arch, const Mind* /*mind*/, Diagnostics& d) {
-         if (!section_of(arch, "agents")) return;  // a single-agent file
-         Diagnostics own;
-         read_multi_agent_spec(arch, own);
-         const bool entries_ok = own.items().empty();
-         for (const auto& p : own.items()) d.add(p);
-         if (!entries_ok) return;
-         try {
-           Diagnostics run;
-           RunConfig config = check_run_section(arch, nullptr, run);
-           if (!run.items().empty() || config.protocol != "multi_agent") {
-             if (config.protocol != "multi_agent" && run.items().empty())
-               d.error(arch.locate("run.protocol"),
-                       "a file with agents: runs protocol '" + config.protocol + "'",
-                       "run: {protocol: multi_agent}");
-             return;  // run:'s own problems are reported by its section
-           }
-           MultiAgentProtocol probe(arch, config);
-         } catch (const InputError& e) {
-           for (const auto& p : e.diagnostics()) d.add(p);
-         }
-       }});
-  register_architecture_section(
-      {"interaction",
-       "The interaction rules of a multi-agent experiment: station capacity "
-       "(docs/multi-agent.md)",
-       [](const Architecture&, const Mind*, Diagnostics&) {}});  // checked with agents:
-  return true;
-}();
-}  // namespace
+  out.push_back({"agents",
+                 "The agents of a multi-agent experiment (protocol multi_agent; "
+                 "docs/multi-agent.md)",
+                 [](const Architecture& arch, const Mind* /*mind*/, Diagnostics& d) {
+                   if (!section_of(arch, "agents")) return;  // a single-agent file
+                   Diagnostics own;
+                   read_multi_agent_spec(arch, own);
+                   const bool entries_ok = own.items().empty();
+                   for (const auto& p : own.items()) d.add(p);
+                   if (!entries_ok) return;
+                   try {
+                     Diagnostics run;
+                     RunConfig config = check_run_section(arch, nullptr, run);
+                     if (!run.items().empty() || config.protocol != "multi_agent") {
+                       if (config.protocol != "multi_agent" && run.items().empty())
+                         d.error(arch.locate("run.protocol"),
+                                 "a file with agents: runs protocol '" + config.protocol + "'",
+                                 "run: {protocol: multi_agent}");
+                       return;  // run:'s own problems are reported by its section
+                     }
+                     MultiAgentProtocol probe(arch, config);
+                   } catch (const InputError& e) {
+                     for (const auto& p : e.diagnostics()) d.add(p);
+                   }
+                 }});
+  out.push_back({"interaction",
+                 "The interaction rules of a multi-agent experiment: station capacity "
+                 "(docs/multi-agent.md)",
+                 [](const Architecture&, const Mind*, Diagnostics&) {}});  // checked with agents:
+  return out;
+}
 
 }  // namespace mindgraph::experiment

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "mindgraph/experiment/protocol.hpp"
 
@@ -8,9 +10,12 @@ namespace mindgraph::experiment {
 
 const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::Train: return "train";
-    case Phase::Test: return "test";
-    case Phase::Done: return "done";
+    case Phase::Train:
+      return "train";
+    case Phase::Test:
+      return "test";
+    case Phase::Done:
+      return "done";
   }
   return "?";
 }
@@ -27,9 +32,12 @@ nlohmann::ordered_json Protocol::describe_world() const { return nullptr; }
 const std::vector<EpisodeMeasure>& ProtocolManifest::measures(Phase phase) const {
   static const std::vector<EpisodeMeasure> none;
   switch (phase) {
-    case Phase::Train: return train_measures;
-    case Phase::Test: return test_measures;
-    case Phase::Done: return none;
+    case Phase::Train:
+      return train_measures;
+    case Phase::Test:
+      return test_measures;
+    case Phase::Done:
+      return none;
   }
   return none;
 }
@@ -73,22 +81,8 @@ double RunConfig::number(std::string_view key) const {
   throw std::logic_error("run key '" + std::string(key) + "' is not a number");
 }
 
-namespace {
-// Registration happens from static initialisers; lookups may come from several threads
-// (a sweep's workers), so the table is guarded.
-std::mutex& registry_mutex() {
-  static std::mutex m;
-  return m;
-}
-}  // namespace
-
-ProtocolRegistry& ProtocolRegistry::global() {
-  static ProtocolRegistry registry;
-  return registry;
-}
-
 void ProtocolRegistry::add(ProtocolType type) {
-  std::lock_guard lock(registry_mutex());
+  std::lock_guard lock(mutex_);
   for (const auto& t : types_) {
     if (t.manifest.name == type.manifest.name)
       throw std::logic_error("protocol '" + type.manifest.name + "' registered twice");
@@ -100,21 +94,59 @@ void ProtocolRegistry::add(ProtocolType type) {
 }
 
 const ProtocolType* ProtocolRegistry::find(std::string_view name) const {
-  std::lock_guard lock(registry_mutex());
+  std::lock_guard lock(mutex_);
   for (const auto& t : types_)
     if (t.manifest.name == name) return &t;  // entries are never removed: stable
   return nullptr;
 }
 
 std::vector<std::string> ProtocolRegistry::names() const {
-  std::lock_guard lock(registry_mutex());
+  std::lock_guard lock(mutex_);
   std::vector<std::string> out;
   for (const auto& t : types_) out.push_back(t.manifest.name);
   return out;
 }
 
+std::vector<std::string> ProtocolRegistry::entry_names() const {
+  std::vector<std::string> out;
+  for (const auto& name : names()) out.push_back("protocol '" + name + "'");
+  return out;
+}
+
+std::vector<std::string> ProtocolRegistry::conflicts(const RegistryExtension& incoming) const {
+  const auto& other = static_cast<const ProtocolRegistry&>(incoming);
+  std::vector<std::string> out;
+  std::scoped_lock lock(mutex_, other.mutex_);
+  bool has_default = false;
+  for (const auto& t : types_) has_default = has_default || t.is_default;
+  std::vector<std::string> seen;
+  for (const auto& t : other.types_) {
+    const std::string& name = t.manifest.name;
+    bool exists = false;
+    for (const auto& mine : types_) exists = exists || mine.manifest.name == name;
+    if (exists)
+      out.push_back("protocol '" + name + "' (registered already)");
+    else if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      out.push_back("protocol '" + name + "' (twice)");
+    else if (t.is_default && has_default)
+      out.push_back("protocol '" + name + "' (registered as the default, which exists)");
+    seen.push_back(name);
+  }
+  return out;
+}
+
+void ProtocolRegistry::merge(RegistryExtension& incoming) {
+  auto& other = static_cast<ProtocolRegistry&>(incoming);
+  std::deque<ProtocolType> moved;
+  {
+    std::lock_guard lock(other.mutex_);
+    moved = std::exchange(other.types_, {});
+  }
+  for (auto& t : moved) add(std::move(t));
+}
+
 std::string ProtocolRegistry::default_name() const {
-  std::lock_guard lock(registry_mutex());
+  std::lock_guard lock(mutex_);
   for (const auto& t : types_)
     if (t.is_default) return t.manifest.name;
   return types_.empty() ? std::string{} : types_.front().manifest.name;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 
+#include "builtin_parts.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
@@ -19,9 +20,11 @@ namespace {
 constexpr std::size_t kFlushBytes = 1 << 20;
 
 const std::vector<std::pair<const char*, Aggregate>>& aggregate_names() {
-  static const std::vector<std::pair<const char*, Aggregate>> names = {
-      {"mean", Aggregate::Mean}, {"min", Aggregate::Min}, {"max", Aggregate::Max},
-      {"last", Aggregate::Last}, {"sum", Aggregate::Sum}};
+  static const std::vector<std::pair<const char*, Aggregate>> names = {{"mean", Aggregate::Mean},
+                                                                       {"min", Aggregate::Min},
+                                                                       {"max", Aggregate::Max},
+                                                                       {"last", Aggregate::Last},
+                                                                       {"sum", Aggregate::Sum}};
   return names;
 }
 
@@ -126,7 +129,8 @@ std::int64_t read_stride(const Architecture& arch, const YAML::Node& section, co
 void add_items(const Architecture& arch, const YAML::Node& list, const std::string& path,
                RecordSpec& spec, Diagnostics& problems) {
   if (!list.IsSequence()) {
-    problems.error(arch.locate(path), path + " is not a list", "a list of values: " + std::string(kSyntax));
+    problems.error(arch.locate(path), path + " is not a list",
+                   "a list of values: " + std::string(kSyntax));
     return;
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -187,9 +191,12 @@ void add_record_values(RecordSpec& spec, const std::string& values, Diagnostics&
 
 double Recorder::Column::read() const {
   switch (kind) {
-    case Kind::Double: return *static_cast<const double*>(value);
-    case Kind::Int: return static_cast<double>(*static_cast<const std::int64_t*>(value));
-    case Kind::Bool: return *static_cast<const bool*>(value) ? 1.0 : 0.0;
+    case Kind::Double:
+      return *static_cast<const double*>(value);
+    case Kind::Int:
+      return static_cast<double>(*static_cast<const std::int64_t*>(value));
+    case Kind::Bool:
+      return *static_cast<const bool*>(value) ? 1.0 : 0.0;
     case Kind::Element: {
       const auto& v = *static_cast<const Vector*>(value);
       return element < v.size() ? v[element] : std::numeric_limits<double>::quiet_NaN();
@@ -201,11 +208,16 @@ double Recorder::Column::read() const {
 double Recorder::Column::aggregate(Aggregate a) const {
   if (count == 0) return std::numeric_limits<double>::quiet_NaN();
   switch (a) {
-    case Aggregate::Mean: return sum / static_cast<double>(count);
-    case Aggregate::Min: return min;
-    case Aggregate::Max: return max;
-    case Aggregate::Last: return last;
-    case Aggregate::Sum: return sum;
+    case Aggregate::Mean:
+      return sum / static_cast<double>(count);
+    case Aggregate::Min:
+      return min;
+    case Aggregate::Max:
+      return max;
+    case Aggregate::Last:
+      return last;
+    case Aggregate::Sum:
+      return sum;
   }
   return 0;
 }
@@ -218,14 +230,16 @@ Recorder::Recorder(const Mind& mind, RecordSpec spec, Diagnostics& problems)
   for (const RecordItem& item : spec_.items) {
     const Memory* m = mind.find_memory(item.memory);
     if (m == nullptr) {
-      problems.error(item.where, "record value '" + item.text + "': no memory '" + item.memory + "'",
+      problems.error(item.where,
+                     "record value '" + item.text + "': no memory '" + item.memory + "'",
                      "a memory of the architecture", did_you_mean(item.memory, names));
       continue;
     }
     if (m->is_container()) {
-      problems.error(item.where, "record value '" + item.text + "': memory '" + item.memory +
-                                     "' is a container",
-                     "a plain memory of type double, int, bool or vector");
+      problems.error(
+          item.where,
+          "record value '" + item.text + "': memory '" + item.memory + "' is a container",
+          "a plain memory of type double, int, bool or vector");
       continue;
     }
     const std::type_index t = m->type().index;
@@ -235,8 +249,9 @@ Recorder::Recorder(const Mind& mind, RecordSpec spec, Diagnostics& problems)
     c.aggregates = item.aggregates;
     if (t == typeid(double) || t == typeid(std::int64_t) || t == typeid(bool)) {
       if (item.element >= 0) {
-        problems.error(item.where, "record value '" + item.text + "': memory '" + item.memory +
-                                       "' holds " + m->type().name + ", not a vector",
+        problems.error(item.where,
+                       "record value '" + item.text + "': memory '" + item.memory + "' holds " +
+                           m->type().name + ", not a vector",
                        item.memory + " without [i]");
         continue;
       }
@@ -278,16 +293,17 @@ Recorder::Recorder(const Mind& mind, RecordSpec spec, Diagnostics& problems)
         }
       }
     } else {
-      problems.error(item.where, "record value '" + item.text + "': memory '" + item.memory +
-                                     "' holds " + m->type().name,
-                     "a memory of type double, int, bool or vector");
+      problems.error(
+          item.where,
+          "record value '" + item.text + "': memory '" + item.memory + "' holds " + m->type().name,
+          "a memory of type double, int, bool or vector");
       continue;
     }
     for (Column& col : made) {
       const std::string name = column_name(item.memory, col.element);
       if (!seen.insert(name).second) {
-        problems.error(item.where, "record value '" + item.text + "': column '" + name +
-                                       "' is recorded twice",
+        problems.error(item.where,
+                       "record value '" + item.text + "': column '" + name + "' is recorded twice",
                        "each value once (aggregates: " + item.memory + ":mean+max)");
         continue;
       }
@@ -383,17 +399,13 @@ Recorder make_recorder(const Architecture& arch, const Mind& mind, const std::st
   return recorder;
 }
 
-namespace {
 // validate's pass: the framework calls this for the `record:` section.
-const bool registered = [] {
-  register_architecture_section(
-      {"record", "Memories to record per test step and per training episode (docs/outputs.md)",
-       [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
-         RecordSpec spec = record_spec_from(arch, d);
-         if (mind != nullptr && !spec.empty()) Recorder(*mind, std::move(spec), d);
-       }});
-  return true;
-}();
-}  // namespace
+ArchitectureSection record_section() {
+  return {"record", "Memories to record per test step and per training episode (docs/outputs.md)",
+          [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
+            RecordSpec spec = record_spec_from(arch, d);
+            if (mind != nullptr && !spec.empty()) Recorder(*mind, std::move(spec), d);
+          }};
+}
 
 }  // namespace mindgraph::experiment

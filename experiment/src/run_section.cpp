@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "builtin_parts.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/protocol.hpp"
@@ -137,7 +138,7 @@ void check_world(const Architecture& arch, const ProtocolManifest& m, Diagnostic
   }
   // A missing or unknown type is the world section's own error.
   if (type && type.IsScalar() && type.Scalar() != m.world &&
-      WorldRegistry::global().find(type.Scalar()) != nullptr)
+      WorldRegistry::current().find(type.Scalar()) != nullptr)
     d.error(arch.locate("world.type"),
             "protocol '" + m.name + "' drives a " + m.world + " world, this one is '" +
                 type.Scalar() + "'",
@@ -154,7 +155,7 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
     d.error(arch.locate("run"), "run is " + shape_of(run), "a mapping (run: {episodes: 100, ...})");
     return config;
   }
-  const ProtocolRegistry& registry = ProtocolRegistry::global();
+  const ProtocolRegistry& registry = ProtocolRegistry::current();
   config.protocol = registry.default_name();
   const YAML::Node protocol = run ? run[kProtocolKey] : YAML::Node();
   if (protocol && !protocol.IsNull()) {
@@ -224,21 +225,17 @@ RunConfig resolve_run_config(const Architecture& arch, Mind& mind) {
   return config;
 }
 
-namespace {
 // validate's pass: the framework calls this for the `run:` section.
-const bool registered = [] {
-  register_architecture_section(
-      {"run",
-       "How the experiment runs: the protocol, its keys and its role bindings "
-       "(docs/protocols.md)",
-       [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
-         // A file without run: is checked as a part (a parent to extend, a fixture), not as
-         // an experiment: its roles are checked when it is run (Experiment).
-         const YAML::Node run = section_of(arch, "run");
-         if (run && !run.IsNull()) check_run_section(arch, mind, d);
-       }});
-  return true;
-}();
-}  // namespace
+ArchitectureSection run_section() {
+  return {"run",
+          "How the experiment runs: the protocol, its keys and its role bindings "
+          "(docs/protocols.md)",
+          [](const Architecture& arch, const Mind* mind, Diagnostics& d) {
+            // A file without run: is checked as a part (a parent to extend, a fixture), not as
+            // an experiment: its roles are checked when it is run (Experiment).
+            const YAML::Node run = section_of(arch, "run");
+            if (run && !run.IsNull()) check_run_section(arch, mind, d);
+          }};
+}
 
 }  // namespace mindgraph::experiment

@@ -2,10 +2,11 @@
 // the typed views of a resolved `run:` section (settings, bindings).
 #include <yaml-cpp/yaml.h>
 
+#include "builtin_parts.hpp"
+#include "count_key.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
-#include "count_key.hpp"
 
 namespace mindgraph::experiment {
 namespace {
@@ -34,15 +35,16 @@ const ProtocolManifest& grid_episodic_manifest() {
     p.world = "grid";
     p.add_key(count_key("episodes", 25000, "training episodes"))
         .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
-        .add_key(count_key("test_episodes", 50,
-                           "test episodes (the 50 fixed starts, cycled beyond 50)"))
+        .add_key(
+            count_key("test_episodes", 50, "test episodes (the 50 fixed starts, cycled beyond 50)"))
         .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
         .add_key(count_key("seed", 42, "seed of the run's random stream"))
         .add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
                            "training episodes between two checkpoints (0: none; "
                            "docs/robustness.md)"));
-    p.add_role<grid::GridState>("world", "the grid world's state: reset by the protocol at "
-                                         "each episode's start (declare it external: true)")
+    p.add_role<grid::GridState>("world",
+                                "the grid world's state: reset by the protocol at "
+                                "each episode's start (declare it external: true)")
         .add_role<double>("reward", "the reward of each step (summed per episode)")
         .add_role<double>("reward_want", "M2: the drive-reduction part of the reward", false)
         .add_role<double>("reward_like", "M2: the liking part of the reward", false)
@@ -100,16 +102,16 @@ Bindings resolve_bindings(Mind& mind, const Architecture& arch) {
   return bindings_from(mind, resolve_run_config(arch, mind));
 }
 
-namespace {
-const ProtocolRegistration grid_episodic_registration{ProtocolType{
-    grid_episodic_manifest(), true,
-    [](Mind& mind, const RunConfig& config) -> std::unique_ptr<Protocol> {
-      const auto* world = mind.find_service<grid::GridWorldConfig>();
-      if (world == nullptr)
-        throw std::logic_error("protocol grid_episodic: the mind has no grid world");
-      return std::make_unique<GridProtocol>(mind, *world, bindings_from(mind, config),
-                                            settings_from(config));
-    }}};
-}  // namespace
+ProtocolType grid_episodic_protocol_type() {
+  return ProtocolType{
+      grid_episodic_manifest(), true,
+      [](Mind& mind, const RunConfig& config) -> std::unique_ptr<Protocol> {
+        const auto* world = mind.find_service<grid::GridWorldConfig>();
+        if (world == nullptr)
+          throw std::logic_error("protocol grid_episodic: the mind has no grid world");
+        return std::make_unique<GridProtocol>(mind, *world, bindings_from(mind, config),
+                                              settings_from(config));
+      }};
+}
 
 }  // namespace mindgraph::experiment

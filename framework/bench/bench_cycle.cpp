@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 // --- counting allocator ----------------------------------------------------------------
 namespace {
@@ -54,7 +55,8 @@ class AddOne final : public Codelet {
         .input<double>("in", "x")
         .output<double>("out", "x + 1");
   }
-  explicit AddOne(const CodeletConfig& c) : in_(c.input<double>("in")), out_(c.output<double>("out")) {}
+  explicit AddOne(const CodeletConfig& c)
+      : in_(c.input<double>("in")), out_(c.output<double>("out")) {}
   void proc() override { out_.set(*in_ + 1.0); }
 
  private:
@@ -102,11 +104,11 @@ void run_chain(benchmark::State& state, bool wall_clock, Observed observed) {
   benchmark::DoNotOptimize(events);
   const auto& last = mind->memory(numbered("m", n));
   if (last.get<double>() != static_cast<double>(n)) state.SkipWithError("wrong result");
-  state.counters["per_codelet"] = benchmark::Counter(
-      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                  benchmark::Counter::kInvert);
-  state.counters["allocs/cycle"] = benchmark::Counter(static_cast<double>(g_allocations),
-                                                      benchmark::Counter::kAvgIterations);
+  state.counters["per_codelet"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+  state.counters["allocs/cycle"] =
+      benchmark::Counter(static_cast<double>(g_allocations), benchmark::Counter::kAvgIterations);
 }
 
 void BM_Chain(benchmark::State& s) { run_chain(s, true, Observed::None); }
@@ -143,9 +145,9 @@ void BM_Baseline_VirtualChain(benchmark::State& state) {
   for (auto _ : state)
     for (auto& s : steps) s->run();
   benchmark::DoNotOptimize(values.data());
-  state.counters["per_codelet"] = benchmark::Counter(
-      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                  benchmark::Counter::kInvert);
+  state.counters["per_codelet"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 
 #define MINDGRAPH_CHAIN_ARGS ->Arg(1)->Arg(4)->Arg(16)->Arg(64)
@@ -156,4 +158,14 @@ BENCHMARK(BM_Chain_AllObservers) MINDGRAPH_CHAIN_ARGS;
 BENCHMARK(BM_Baseline_VirtualChain) MINDGRAPH_CHAIN_ARGS;
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // The framework's memory types (double), in use for the benchmarks' minds.
+  mindgraph::Registry registry;
+  mindgraph::register_builtins(registry);
+  mindgraph::RegistryScope in_use(registry);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -13,9 +13,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,7 +24,7 @@
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelet_config.hpp"
-#include "mindgraph/registry.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -47,7 +47,6 @@ class Copy final : public mindgraph::Codelet {
   mindgraph::Input<double> in_;
   mindgraph::Output<double> out_;
 };
-MINDGRAPH_REGISTER_CODELET(Copy);
 
 constexpr std::size_t kSixteenMiB = std::size_t{16} << 20;
 
@@ -55,7 +54,8 @@ constexpr std::size_t kSixteenMiB = std::size_t{16} << 20;
 std::string memories(std::size_t n) {
   std::ostringstream out;
   out << "name: bench\nmemories:\n";
-  for (std::size_t i = 0; i < n; ++i) out << "  m" << i << ": {type: double, initial: " << i << "}\n";
+  for (std::size_t i = 0; i < n; ++i)
+    out << "  m" << i << ": {type: double, initial: " << i << "}\n";
   return out.str();
 }
 
@@ -145,8 +145,7 @@ int run_case(const std::string& name, const std::string& dir) {
   std::string first = problems.empty() ? std::string("ok") : problems.front().str();
   if (first.size() > 150) first = first.substr(0, 147) + "...";
   std::printf("%-18s %9.2f MB %8.3f s %8.3f s  %zu problem(s): %s\n", name.c_str(),
-              static_cast<double>(text.size()) / 1e6, seconds, cpu, problems.size(),
-              first.c_str());
+              static_cast<double>(text.size()) / 1e6, seconds, cpu, problems.size(), first.c_str());
   std::fflush(stdout);
   return 0;
 }
@@ -154,13 +153,19 @@ int run_case(const std::string& name, const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The framework's types and the benchmark's one codelet.
+  mindgraph::Registry registry;
+  mindgraph::register_builtins(registry);
+  registry.add_codelet<Copy>();
+  mindgraph::RegistryScope in_use(registry);
   std::vector<std::string> cases;
   for (int i = 1; i < argc; ++i) cases.emplace_back(argv[i]);
   if (argc == 3 && std::string(argv[1]) == "--child") return run_case(argv[2], ".");
   if (cases.empty())
-    cases = {"memories:1000", "memories:4000", "memories:20000", "chain:20000", "flat_list",
+    cases = {"memories:1000", "memories:4000", "memories:20000", "chain:20000",     "flat_list",
              "long_keys",     "big_scalar",    "deep",           "many_small_maps", "too_large"};
-  const fs::path dir = fs::temp_directory_path() / ("mindgraph_bench_loader." + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("mindgraph_bench_loader." + std::to_string(getpid()));
   fs::create_directories(dir);
   std::printf("%-18s %12s %10s %10s  %s\n", "case", "input", "wall", "CPU",
               "result (peak RSS below)");

@@ -73,8 +73,7 @@ const std::vector<SchemaKey>& architecture_schema() {
       {"codelets.<name>.inputs", "mapping", "{}", "Input ports: port -> memory."},
       {"codelets.<name>.inputs.<port>", "memory name or mapping", "",
        "The memory the port reads (current cycle)."},
-      {"codelets.<name>.inputs.<port>.memory", "string", "required",
-       "The memory the port reads."},
+      {"codelets.<name>.inputs.<port>.memory", "string", "required", "The memory the port reads."},
       {"codelets.<name>.inputs.<port>.previous", "bool", "false",
        "Read the previous cycle's value: the codelet runs before the memory's writer (the "
        "way to close a feedback loop)."},
@@ -90,8 +89,7 @@ const std::vector<SchemaKey>& architecture_schema() {
       {"codelets.<name>.enabled", "bool", "true", "A disabled codelet never runs."},
       {"codelets.<name>.run_mode", "cycle or on_change", "cycle",
        "on_change: publish-subscribe, runs only when an input changed."},
-      {"codelets.<name>.time_step_ms", "number > 0", "1",
-       "Threaded mode: pause between two runs."},
+      {"codelets.<name>.time_step_ms", "number > 0", "1", "Threaded mode: pause between two runs."},
   };
   return schema;
 }
@@ -239,19 +237,26 @@ Converted convert_param(const YAML::Node& n, const ParamSpec& spec) {
   switch (spec.type) {
     case ParamType::Bool:
       if (!n.IsScalar()) return shape_error("a bool");
-      if (auto b = to_bool(n)) r.value = *b;
-      else r.value = n.Scalar();  // check() names what was found
+      if (auto b = to_bool(n))
+        r.value = *b;
+      else
+        r.value = n.Scalar();  // check() names what was found
       return r;
     case ParamType::Int:
       if (!n.IsScalar()) return shape_error("an " + spec.expectation());
-      if (auto i = to_int(n)) r.value = *i;
-      else if (auto d = to_double(n)) r.value = *d;
-      else r.value = n.Scalar();
+      if (auto i = to_int(n))
+        r.value = *i;
+      else if (auto d = to_double(n))
+        r.value = *d;
+      else
+        r.value = n.Scalar();
       return r;
     case ParamType::Double:
       if (!n.IsScalar()) return shape_error("a " + spec.expectation());
-      if (auto d = to_double(n)) r.value = *d;
-      else r.value = n.Scalar();
+      if (auto d = to_double(n))
+        r.value = *d;
+      else
+        r.value = n.Scalar();
       return r;
     case ParamType::String:
       if (!n.IsScalar()) return shape_error("a " + spec.expectation());
@@ -307,8 +312,7 @@ Converted convert_param(const YAML::Node& n, const ParamSpec& spec) {
 
 /// `why` (a ParamSpec::check() text, "expected ..., found X") with X the value as written
 /// in the file: the scalar's text (1e30, 99999999999999999999), not its conversion.
-std::string found_as_written(const std::string& why, const ParamValue& value,
-                             const YAML::Node& n) {
+std::string found_as_written(const std::string& why, const ParamValue& value, const YAML::Node& n) {
   const auto at = why.rfind(", found ");
   if (at == std::string::npos || !n.IsScalar()) return why;
   const bool text = std::holds_alternative<std::string>(value);
@@ -346,15 +350,20 @@ ParamValue placeholder(const ParamSpec& spec) {
     return v;
   };
   switch (spec.type) {
-    case ParamType::Bool: return false;
+    case ParamType::Bool:
+      return false;
     case ParamType::Int:  // within int64 (a manifest's bound may be any double)
       return static_cast<std::int64_t>(std::clamp(std::ceil(in_range(0.0)), -9.2e18, 9.2e18));
-    case ParamType::Double: return in_range(0.0);
+    case ParamType::Double:
+      return in_range(0.0);
     case ParamType::String:
       return spec.choices.empty() ? std::string{} : spec.choices.front();
-    case ParamType::DoubleList: return std::vector<double>{};
-    case ParamType::IntList: return std::vector<std::int64_t>{};
-    case ParamType::StringList: return std::vector<std::string>{};
+    case ParamType::DoubleList:
+      return std::vector<double>{};
+    case ParamType::IntList:
+      return std::vector<std::int64_t>{};
+    case ParamType::StringList:
+      return std::vector<std::string>{};
   }
   return false;
 }
@@ -429,20 +438,19 @@ class Checker {
     auto v = to_int(n);
     if (!v) {
       // A whole number written as 1e4 or 100.0 is fine.
-      if (auto d = to_double(n); d && std::isfinite(*d) && std::floor(*d) == *d &&
-                                 std::fabs(*d) < 9e15)
+      if (auto d = to_double(n);
+          d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 9e15)
         v = static_cast<std::int64_t>(*d);
     }
     if (!v || *v < min) {
-      error(value_at(path), what + " is " + describe(n),
-            "an integer >= " + std::to_string(min));
+      error(value_at(path), what + " is " + describe(n), "an integer >= " + std::to_string(min));
       return std::nullopt;
     }
     return v;
   }
   std::optional<double> number_at(const YAML::Node& n, const std::string& path,
-                                  const std::string& what, double lo, double hi,
-                                  bool lo_exclusive, const std::string& expected) {
+                                  const std::string& what, double lo, double hi, bool lo_exclusive,
+                                  const std::string& expected) {
     auto d = to_double(n);
     if (!d || !std::isfinite(*d) || (lo_exclusive ? *d <= lo : *d < lo) || *d > hi) {
       error(value_at(path), what + " is " + describe(n), expected);
@@ -477,8 +485,8 @@ class Checker {
     const std::string why = safe_name_problem(arch_.name);
     if (why.empty()) return;
     if (n.IsDefined())
-      error(value_at("name"), "name " + quoted_name(arch_.name) + " " + why +
-                                  " (it names the run's results folder)",
+      error(value_at("name"),
+            "name " + quoted_name(arch_.name) + " " + why + " (it names the run's results folder)",
             std::string("a name of ") + kSafeNameRule);
     else
       error({arch_.file, 0, 0, ""},
@@ -497,7 +505,7 @@ class Checker {
     }
     // The framework knows no world type by name: the file says which one it uses.
     const YAML::Node t = find_key(w, "type");
-    const auto names = WorldRegistry::global().names();
+    const auto names = WorldRegistry::current().names();
     const std::string choices = names.empty()
                                     ? std::string("a registered world type (none is registered)")
                                     : "one of " + join(names);
@@ -507,7 +515,7 @@ class Checker {
     }
     auto type = string_at(t, "world.type", "world type");
     if (!type) return;
-    const WorldType* wt = WorldRegistry::global().find(*type);
+    const WorldType* wt = WorldRegistry::current().find(*type);
     if (wt == nullptr) {
       error(value_at("world.type"), "unknown world type '" + *type + "'", choices,
             did_you_mean(*type, names));
@@ -527,7 +535,7 @@ class Checker {
     }
     plan_.memories.reserve(ms.size());
     for (auto it = ms.begin(); it != ms.end(); ++it) {
-      if (!it->first.IsScalar()) continue;  // reported when the file was read
+      if (!it->first.IsScalar()) continue;                    // reported when the file was read
       if (memory_index_.count(it->first.Scalar())) continue;  // a duplicate key: reported
       MemoryPlan m;
       m.name = it->first.Scalar();
@@ -554,7 +562,8 @@ class Checker {
       type_node.reset(find_key(decl, "type"));
       type_path = m.path + ".type";
       if (!type_node.IsDefined()) {
-        error(key_at(m.path), who + " has no type", "type: one of " + join(TypeRegistry::global().names()));
+        error(key_at(m.path), who + " has no type",
+              "type: one of " + join(TypeRegistry::current().names()));
         m.ok = false;
       }
     } else {
@@ -565,9 +574,9 @@ class Checker {
     }
     if (type_node.IsDefined()) {
       if (auto name = string_at(type_node, type_path, who + ": type")) {
-        m.type = TypeRegistry::global().find(*name);
+        m.type = TypeRegistry::current().find(*name);
         if (m.type == nullptr) {
-          const auto names = TypeRegistry::global().names();
+          const auto names = TypeRegistry::current().names();
           error(value_at(type_path), who + ": unknown memory type '" + *name + "'",
                 "one of " + join(names), did_you_mean(*name, names));
           m.ok = false;
@@ -613,9 +622,10 @@ class Checker {
     }
     if (m.type == nullptr) return;
     if (!m.type->from_yaml) {
-      error(key_at(ip),
-            who + ": memory type '" + m.type->name + "' has no YAML conversion, so no initial value",
-            "no initial (or a type registered with a from_yaml conversion)");
+      error(
+          key_at(ip),
+          who + ": memory type '" + m.type->name + "' has no YAML conversion, so no initial value",
+          "no initial (or a type registered with a from_yaml conversion)");
       return;
     }
     // Convert into a scratch memory now, so that a bad value is a load-time error.
@@ -668,10 +678,10 @@ class Checker {
     }
     if (!decl.IsMap()) {
       std::string hint;
-      if (decl.IsScalar() && CodeletRegistry::global().find(decl.Scalar()))
+      if (decl.IsScalar() && CodeletRegistry::current().find(decl.Scalar()))
         hint = "write it as " + c.name + ": {type: " + decl.Scalar() + ", ...}";
-      error(at(c.path), who + " is declared as " + describe(decl),
-            "a mapping with at least a type", hint);
+      error(at(c.path), who + " is declared as " + describe(decl), "a mapping with at least a type",
+            hint);
       c.buildable = false;
       return;
     }
@@ -683,13 +693,13 @@ class Checker {
       c.buildable = false;
     } else if (auto name = string_at(type, c.path + ".type", who + ": type")) {
       c.type_name = *name;
-      c.type = CodeletRegistry::global().find(*name);
+      c.type = CodeletRegistry::current().find(*name);
       if (c.type == nullptr) {
         error(value_at(c.path + ".type"),
               who + ": unknown codelet type '" + *name + "'" +
                   (plugins_failed_ ? " (a plugin listed under plugins: did not load)" : ""),
               "a registered codelet type (`mindgraph codelets` lists them)",
-              did_you_mean(*name, CodeletRegistry::global().names()));
+              did_you_mean(*name, CodeletRegistry::current().names()));
         c.buildable = false;
       } else {
         who += " (type " + *name + ")";
@@ -721,8 +731,8 @@ class Checker {
 
     const YAML::Node threshold = find_key(decl, "threshold");
     if (threshold.IsDefined())
-      if (auto t = number_at(threshold, c.path + ".threshold", who + ": threshold", 0.0, 1.0,
-                             false, "a number in [0, 1]"))
+      if (auto t = number_at(threshold, c.path + ".threshold", who + ": threshold", 0.0, 1.0, false,
+                             "a number in [0, 1]"))
         c.wiring.threshold = *t;
     const YAML::Node enabled = find_key(decl, "enabled");
     if (enabled.IsDefined())
@@ -730,8 +740,10 @@ class Checker {
     const YAML::Node mode = find_key(decl, "run_mode");
     if (mode.IsDefined()) {
       if (auto s = string_at(mode, c.path + ".run_mode", who + ": run_mode")) {
-        if (*s == "cycle") c.wiring.run_mode = RunMode::Cycle;
-        else if (*s == "on_change") c.wiring.run_mode = RunMode::OnChange;
+        if (*s == "cycle")
+          c.wiring.run_mode = RunMode::Cycle;
+        else if (*s == "on_change")
+          c.wiring.run_mode = RunMode::OnChange;
         else
           error(value_at(c.path + ".run_mode"), who + ": unknown run_mode '" + *s + "'",
                 "cycle or on_change", did_you_mean(*s, {"cycle", "on_change"}));
@@ -875,8 +887,8 @@ class Checker {
           c.buildable = false;
         continue;
       }
-      error(value_at(path), who + ": " + (inputs ? "input '" : "output '") + port + "' is " +
-                                describe(v),
+      error(value_at(path),
+            who + ": " + (inputs ? "input '" : "output '") + port + "' is " + describe(v),
             inputs ? "a memory name or {memory: NAME, previous: true}" : "a memory name");
       c.buildable = false;
     }

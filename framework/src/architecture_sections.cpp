@@ -1,40 +1,43 @@
 #include "mindgraph/architecture_sections.hpp"
 
-#include <mutex>
 #include <stdexcept>
+#include <utility>
+
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph {
-namespace {
-// Sections register from the static initialisers of the libraries above (once each); a
-// mutex because a plugin could register one while another thread validates.
-std::mutex& sections_mutex() {
-  static std::mutex m;
-  return m;
-}
-std::vector<ArchitectureSection>& sections() {
-  static std::vector<ArchitectureSection> s;
-  return s;
-}
-}  // namespace
 
-void register_architecture_section(ArchitectureSection section) {
-  std::lock_guard lock(sections_mutex());
-  for (const auto& s : sections())
+void SectionRegistry::add(ArchitectureSection section) {
+  std::lock_guard lock(mutex_);
+  for (const auto& s : sections_)
     if (s.key == section.key)
       throw std::logic_error("architecture section '" + section.key + "' registered twice");
-  sections().push_back(std::move(section));
+  sections_.push_back(std::move(section));
+}
+
+std::vector<ArchitectureSection> SectionRegistry::all() const {
+  std::lock_guard lock(mutex_);
+  return sections_;
+}
+
+bool SectionRegistry::contains(const std::string& key) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& s : sections_)
+    if (s.key == key) return true;
+  return false;
+}
+
+std::vector<ArchitectureSection> SectionRegistry::take_all() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(sections_, {});
 }
 
 std::vector<ArchitectureSection> architecture_sections() {
-  std::lock_guard lock(sections_mutex());
-  return sections();
+  return Registry::current().sections().all();
 }
 
 bool is_architecture_section(const std::string& key) {
-  std::lock_guard lock(sections_mutex());
-  for (const auto& s : sections())
-    if (s.key == key) return true;
-  return false;
+  return Registry::current().sections().contains(key);
 }
 
 void check_architecture_sections(const Architecture& arch, const Mind* mind,

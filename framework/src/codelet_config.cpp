@@ -23,7 +23,7 @@ Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDir
   if (type && spec->type != *type && spec->type != std::type_index(typeid(AnyType)))
     throw std::logic_error("codelet '" + name_ + "': port '" + spec->name + "' is declared " +
                            spec->type_name() + " but read as " +
-                           TypeRegistry::global().name_of(*type));
+                           TypeRegistry::current().name_of(*type));
   auto it = ports_.find(port);
   if (it == ports_.end()) {
     if (spec->required)
@@ -33,13 +33,13 @@ Memory* CodeletConfig::find_checked(std::string_view port, std::optional<PortDir
   }
   if (type && it->second.memory->type().index != *type)
     throw TypeMismatch("codelet '" + name_ + "': port '" + spec->name + "' reads as " +
-                       TypeRegistry::global().name_of(*type) + " but memory '" +
+                       TypeRegistry::current().name_of(*type) + " but memory '" +
                        it->second.memory->name() + "' holds " + it->second.memory->type().name);
   return it->second.memory;
 }
 
-void CodeletConfig::declare_value_count(std::string_view port, std::int64_t count,
-                                        ValueRole role, std::string what) const {
+void CodeletConfig::declare_value_count(std::string_view port, std::int64_t count, ValueRole role,
+                                        std::string what) const {
   if (const Memory* m = find_checked(port, {}, std::type_index(typeid(std::int64_t))))
     value_counts_.push_back({m, count, role, std::move(what)});
 }

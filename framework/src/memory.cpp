@@ -51,11 +51,11 @@ void Memory::set_parent(MemoryContainer* parent) {
 }
 
 void Memory::throw_type_mismatch(std::type_index requested, const char* access) const {
-  const auto& registry = TypeRegistry::global();
+  const auto& registry = TypeRegistry::current();
   if (kind_ == Kind::Container && std::string_view(access) == "write")
-    throw TypeMismatch("write of memory '" + name_ + "' as type '" +
-                       registry.name_of(requested) + "': it is a container of type '" +
-                       type_->name + "'; write to one of its members");
+    throw TypeMismatch("write of memory '" + name_ + "' as type '" + registry.name_of(requested) +
+                       "': it is a container of type '" + type_->name +
+                       "'; write to one of its members");
   throw TypeMismatch(std::string(access) + " of memory '" + name_ + "' as type '" +
                      registry.name_of(requested) + "', but it holds type '" + type_->name + "'");
 }
@@ -69,7 +69,7 @@ void Memory::throw_container_write() const {
 
 namespace mindgraph::detail {
 void check_port_type(const Memory& memory, std::type_index port_type, bool output) {
-  const auto& registry = TypeRegistry::global();
+  const auto& registry = TypeRegistry::current();
   if (output && memory.is_container())
     throw TypeMismatch("output port bound to container '" + memory.name() +
                        "': bind it to the writer's own member (MemoryContainer::add_member)");

@@ -100,12 +100,12 @@ Codelet& Mind::codelet(std::string_view name) const {
 }
 
 Codelet& Mind::add_codelet(const std::string& name, const std::string& type, const Wiring& wiring) {
-  const CodeletType* t = CodeletRegistry::global().find(type);
+  const CodeletType* t = CodeletRegistry::current().find(type);
   if (t == nullptr)
     throw InputError(Diagnostic{wiring.where,
                                 "unknown codelet type '" + type + "'",
                                 {},
-                                did_you_mean(type, CodeletRegistry::global().names())});
+                                did_you_mean(type, CodeletRegistry::current().names())});
   return add_codelet(name, *t, wiring);
 }
 
@@ -272,8 +272,7 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
   }
   for (const auto& b : wiring.param_memories) bind_param_memory(b);
   for (const auto& spec : manifest.params()) {
-    if (config.params_.count(spec.name) || config.param_memories_.count(spec.name) ||
-        spec.optional)
+    if (config.params_.count(spec.name) || config.param_memories_.count(spec.name) || spec.optional)
       continue;
     if (spec.default_value)
       config.params_[spec.name] = *spec.default_value;
@@ -331,13 +330,12 @@ Codelet& Mind::install(const std::string& name, const std::string& type_name,
     undo_members();
     const std::string& other = executes ? known.chooser : known.executor;
     const std::string& other_what = executes ? known.chooser_what : known.executor_what;
-    throw InputError(Diagnostic{
-        wiring.where,
-        self + " " + v.what + ", but " + other + ", which uses memory '" + v.memory->name() +
-            "' too, " + other_what,
-        "no more values to choose among than are executed (here at most " +
-            std::to_string(executes ? v.count : known.executes) + ")",
-        {}});
+    throw InputError(Diagnostic{wiring.where,
+                                self + " " + v.what + ", but " + other + ", which uses memory '" +
+                                    v.memory->name() + "' too, " + other_what,
+                                "no more values to choose among than are executed (here at most " +
+                                    std::to_string(executes ? v.count : known.executes) + ")",
+                                {}});
   }
   for (const auto& v : config.value_counts_) {
     ValueCounts& known = value_counts_[v.memory];

@@ -2,23 +2,15 @@
 
 #include <stdexcept>
 
-#include "registration_stage.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph {
 
-CodeletRegistry& CodeletRegistry::global() {
-  static CodeletRegistry* registry = new CodeletRegistry();
-  return *registry;
-}
+CodeletRegistry& CodeletRegistry::current() { return Registry::current().codelets(); }
 
-// noinline: the return address must be the registering code's (registration_stage.hpp).
-__attribute__((noinline)) void CodeletRegistry::add(CodeletType type) {
-  if (detail::RegistrationStage* stage = detail::static_stage()) {
-    stage->codelets.push_back({std::move(type), __builtin_return_address(0)});
-    return;
-  }
+void CodeletRegistry::add(CodeletType type) {
   std::lock_guard lock(mutex_);
-  if (type.origin.empty()) type.origin = origin_;
+  if (type.origin.empty()) type.origin = "builtin";
   const std::string name = type.manifest.type_name();
   if (auto it = types_.find(name); it != types_.end())
     throw std::logic_error("codelet type '" + name + "' is registered twice: by " +
@@ -46,9 +38,12 @@ std::vector<const CodeletType*> CodeletRegistry::all() const {
   return out;
 }
 
-void CodeletRegistry::set_origin(std::string origin) {
+std::vector<std::unique_ptr<CodeletType>> CodeletRegistry::take_all() {
   std::lock_guard lock(mutex_);
-  origin_ = std::move(origin);
+  std::vector<std::unique_ptr<CodeletType>> out;
+  for (auto& [name, type] : types_) out.push_back(std::move(type));
+  types_.clear();
+  return out;
 }
 
 }  // namespace mindgraph

@@ -1,14 +1,14 @@
 #include "mindgraph/value_type.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cxxabi.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
 #include <stdexcept>
 
+#include "builtin_types.hpp"
 #include "mindgraph/memory.hpp"
-#include "registration_stage.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace mindgraph {
 namespace {
@@ -107,30 +107,19 @@ std::string demangle(const char* mangled) {
 
 }  // namespace
 
-TypeRegistry& TypeRegistry::global() {
-  // Function-local static: built-ins exist before any other static initialiser asks.
-  static TypeRegistry* registry = [] {
-    detail::StageSuspension direct;  // the built-ins are never a plugin's
-    auto* r = new TypeRegistry();
-    add_scalar<bool>(*r, "bool");
-    add_scalar<std::int64_t>(*r, "int");
-    add_scalar<double>(*r, "double");
-    add_string(*r);
-    add_vector(*r);
-    add_matrix(*r);
-    return r;
-  }();
-  return *registry;
+TypeRegistry& TypeRegistry::current() { return Registry::current().memory_types(); }
+
+void detail::register_builtin_memory_types(TypeRegistry& registry) {
+  add_scalar<bool>(registry, "bool");
+  add_scalar<std::int64_t>(registry, "int");
+  add_scalar<double>(registry, "double");
+  add_string(registry);
+  add_vector(registry);
+  add_matrix(registry);
 }
 
-// noinline: the return address must be the registering code's (registration_stage.hpp).
-__attribute__((noinline)) const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
-  auto owned = std::make_unique<TypeInfo>(std::move(info));
-  if (detail::RegistrationStage* stage = detail::static_stage()) {
-    stage->types.push_back({std::move(owned), __builtin_return_address(0)});
-    return *stage->types.back().info;
-  }
-  return insert(std::move(owned));
+const TypeInfo& TypeRegistry::add_info(TypeInfo info) {
+  return insert(std::make_unique<TypeInfo>(std::move(info)));
 }
 
 const TypeInfo& TypeRegistry::insert(std::unique_ptr<TypeInfo> owned) {
@@ -161,14 +150,24 @@ const TypeInfo* TypeRegistry::find(std::type_index index) const {
 
 const TypeInfo& TypeRegistry::get(std::type_index index) const {
   if (const TypeInfo* info = find(index)) return *info;
-  throw std::logic_error("C++ type " + demangle(index.name()) +
-                         " is not a registered memory type (use MINDGRAPH_REGISTER_TYPE)");
+  throw std::logic_error(
+      "C++ type " + demangle(index.name()) +
+      " is not a registered memory type (register it: Registry::add_memory_type<T>(name))");
 }
 
 std::string TypeRegistry::name_of(std::type_index index) const {
   if (index == std::type_index(typeid(AnyType))) return "any";
   if (const TypeInfo* info = find(index)) return info->name;
   return demangle(index.name());
+}
+
+std::vector<std::unique_ptr<TypeInfo>> TypeRegistry::take_all() {
+  std::lock_guard lock(mutex_);
+  std::vector<std::unique_ptr<TypeInfo>> out;
+  for (auto& [name, info] : by_name_) out.push_back(std::move(info));
+  by_name_.clear();
+  by_index_.clear();
+  return out;
 }
 
 std::vector<std::string> TypeRegistry::names() const {

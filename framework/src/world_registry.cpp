@@ -4,20 +4,19 @@
 
 #include <stdexcept>
 
+#include "builtin_types.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world.hpp"
 #include "mindgraph/world_manifest.hpp"
-#include "registration_stage.hpp"
 
 namespace mindgraph {
-
-namespace {
 
 /// `world: {type: external}`: the world a program provides through build_mind(arch, seed,
 /// world) (Python's mg.GymWorld). It parses nothing; without a provided world the file
 /// cannot be built, and says so at its world.type.
-WorldType external_world_type() {
+WorldType detail::external_world_type() {
   auto manifest = std::make_shared<WorldManifest>();
   manifest->name = "external";
   manifest->doc =
@@ -45,29 +44,21 @@ WorldType external_world_type() {
       [](const Mind&) { return YAML::Node(); }, std::move(manifest)};
 }
 
-}  // namespace
+WorldRegistry& WorldRegistry::current() { return Registry::current().worlds(); }
 
-WorldRegistry& WorldRegistry::global() {
-  static WorldRegistry* registry = [] {
-    auto* r = new WorldRegistry();
-    WorldType external = external_world_type();
-    const std::string name = external.name;
-    r->types_.emplace(name, std::move(external));
-    return r;
-  }();
-  return *registry;
-}
-
-// noinline: the return address must be the registering code's (registration_stage.hpp).
-__attribute__((noinline)) void WorldRegistry::add(WorldType type) {
-  if (detail::RegistrationStage* stage = detail::static_stage()) {
-    stage->worlds.push_back({std::move(type), __builtin_return_address(0)});
-    return;
-  }
+void WorldRegistry::add(WorldType type) {
   std::lock_guard lock(mutex_);
   const std::string name = type.name;
   if (!types_.emplace(name, std::move(type)).second)
     throw std::logic_error("world type '" + name + "' is registered twice");
+}
+
+std::vector<WorldType> WorldRegistry::take_all() {
+  std::lock_guard lock(mutex_);
+  std::vector<WorldType> out;
+  for (auto& [name, type] : types_) out.push_back(std::move(type));
+  types_.clear();
+  return out;
 }
 
 const WorldType* WorldRegistry::find(std::string_view name) const {

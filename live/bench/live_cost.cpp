@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/live/server.hpp"
@@ -70,7 +70,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  (void)mindgraph::codelets::builtin_codelet_count();
+  mindgraph::experiment::StandardRegistry registry;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each pair's line as it is measured
   const std::string arch = argc > 1 ? argv[1] : "architectures/m2.yaml";
   const std::string episodes = argc > 2 ? argv[2] : "1000";

@@ -71,8 +71,8 @@ std::uint64_t CodeletBase::cycle() const { return owner ? owner->cycle() : 0; }
 
 std::type_index type_of(const std::string& name) {
   if (name == "any") return typeid(AnyType);
-  if (const TypeInfo* t = TypeRegistry::global().find(name)) return t->index;
-  const std::string hint = did_you_mean(name, TypeRegistry::global().names());
+  if (const TypeInfo* t = TypeRegistry::current().find(name)) return t->index;
+  const std::string hint = did_you_mean(name, TypeRegistry::current().names());
   throw py::value_error("unknown memory type '" + name + "'" + (hint.empty() ? "" : "; " + hint));
 }
 
@@ -141,7 +141,7 @@ void register_codelet(py::object cls, const std::string& type_name, const std::s
                    },
                    "python"};
   try {
-    CodeletRegistry::global().add(std::move(type));
+    CodeletRegistry::current().add(std::move(type));
   } catch (const std::logic_error& e) {
     throw py::value_error(e.what());
   }
@@ -175,7 +175,7 @@ void bind_codelet(py::module_& m) {
       .def_readonly("name", &CodeletBase::name)
       .def_property_readonly("cycle", &CodeletBase::cycle);
   m.def("_register_codelet", &register_codelet);
-  m.def("_codelet_types", [] { return CodeletRegistry::global().names(); });
+  m.def("_codelet_types", [] { return CodeletRegistry::current().names(); });
 }
 
 }  // namespace mindgraph::python

@@ -7,7 +7,6 @@
 
 #include "convert.hpp"
 #include "handles.hpp"
-#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/grid/world.hpp"
@@ -15,7 +14,6 @@
 namespace mindgraph::python {
 
 PyArchitecture load(const std::string& file, const std::vector<std::string>& overrides) {
-  (void)codelets::builtin_codelet_count();  // the built-in codelet types are registered
   // validate_architecture is load + build in one pass that reports every problem (the
   // world's keys are only checked when it is built): the report `mindgraph validate` and
   // `run` print.
@@ -32,10 +30,9 @@ PyArchitecture load(const std::string& file, const std::vector<std::string>& ove
       throw InputError(std::move(problems));
     }
     const YAML::Node world = arch->document["world"];
-    const bool external =
-        !world || world.IsNull() ||
-        (world.IsMap() && world["type"] && world["type"].IsScalar() &&
-         world["type"].Scalar() == "external");
+    const bool external = !world || world.IsNull() ||
+                          (world.IsMap() && world["type"] && world["type"].IsScalar() &&
+                           world["type"].Scalar() == "external");
     if (!external) throw InputError(std::move(problems));
     a.arch = std::make_shared<const Architecture>(std::move(*arch));
   } else {

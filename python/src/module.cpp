@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 
 namespace py = pybind11;
 
@@ -15,6 +16,11 @@ void bind_world(py::module_& m);
 }  // namespace mindgraph::python
 
 PYBIND11_MODULE(_mindgraph, m) {
+  // The module's registry: the standard library's types (as the CLI's), in use while the
+  // interpreter lives. Never freed: Python objects (minds, experiments) destroyed at the
+  // interpreter's exit still point into it.
+  static auto* registry = new mindgraph::experiment::StandardRegistry();
+  (void)registry;
   m.doc() = "mindgraph's C++ core (docs/python.md); use the package `mindgraph`.";
   // The same file:line:col report the CLI prints (InputError::what()).
   py::register_exception<mindgraph::InputError>(m, "InputError", PyExc_ValueError);

@@ -2,8 +2,9 @@
 // (sensitisation, saturating at kappa_max), every other place loses pleasure with the
 // sensitisation (withdrawal), recovery, the reset rule, kappa 1 = liking.station_pleasure,
 // and a drug the world does not have is an error naming the parameter.
-#include <catch2/catch.hpp>
 #include <unistd.h>
+
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
@@ -22,7 +23,6 @@ struct Probe {
   const double* liking = nullptr;
   const double* kappa = nullptr;
   explicit Probe(const std::string& params) {
-    (void)codelets::builtin_codelet_count();
     // A folder per process: ctest runs the test cases in parallel, each writing probe.yaml.
     const auto dir = fs::path(MINDGRAPH_BINARY_DIR) / "test-scratch" /
                      ("sensitising_" + std::to_string(::getpid()));

@@ -26,7 +26,6 @@ struct Agent {
 
   explicit Agent(const std::string& file, const std::vector<std::string>& overrides = {})
       : arch(load_architecture(source_path(file), overrides)), mind(build_mind(arch, 7)) {
-    (void)codelets::builtin_codelet_count();
     b = experiment::resolve_bindings(*mind, arch);
     CycleContext& ctx = mind->context();
     ctx.learning = ctx.exploring = true;

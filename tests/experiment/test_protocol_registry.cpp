@@ -22,13 +22,13 @@ std::string child(const std::string& body) {
 
 TEST_CASE("protocols: grid_episodic is registered, the default, with its keys and roles",
           "[experiment][protocol]") {
-  const auto& registry = ex::ProtocolRegistry::global();
+  const auto& registry = ex::ProtocolRegistry::current();
   REQUIRE(registry.find("grid_episodic") != nullptr);
   CHECK(registry.default_name() == "grid_episodic");
   const ex::ProtocolManifest& m = registry.find("grid_episodic")->manifest;
   CHECK(m.world == "grid");
-  for (const char* key : {"episodes", "max_steps", "test_episodes", "test_max_steps", "seed",
-                          "checkpoint_every"})
+  for (const char* key :
+       {"episodes", "max_steps", "test_episodes", "test_max_steps", "seed", "checkpoint_every"})
     CHECK(m.key(key) != nullptr);
   REQUIRE(m.role("weights") != nullptr);
   CHECK(m.role("weights")->type_name() == "matrix");
@@ -38,9 +38,10 @@ TEST_CASE("protocols: grid_episodic is registered, the default, with its keys an
   CHECK(mindgraph::is_architecture_section("record"));
 }
 
-TEST_CASE("protocols: validate rejects unknown protocols, keys and roles, unbound roles and "
-          "wrong role types, all in one pass",
-          "[experiment][protocol]") {
+TEST_CASE(
+    "protocols: validate rejects unknown protocols, keys and roles, unbound roles and "
+    "wrong role types, all in one pass",
+    "[experiment][protocol]") {
   const std::string dir = scratch_dir("protocol_validate");
   SECTION("unknown protocol, with did-you-mean") {
     const std::string text = child("run: {protocol: grid_episodc}\n");
@@ -67,9 +68,9 @@ TEST_CASE("protocols: validate rejects unknown protocols, keys and roles, unboun
     CHECK(find_problem(ds, file, line_of(text, "max_steps"), {"run.max_steps", "found -3"}));
     CHECK(find_problem(ds, file, line_of(text, "rewrd"),
                        {"protocol 'grid_episodic' has no role 'rewrd'", "did you mean 'reward'"}));
-    CHECK(find_problem(ds, file, line_of(text, "drive: action"),
-                       {"memory 'action' bound to role 'drive'", "holds int",
-                        "a plain memory of type double"}));
+    CHECK(find_problem(
+        ds, file, line_of(text, "drive: action"),
+        {"memory 'action' bound to role 'drive'", "holds int", "a plain memory of type double"}));
     CHECK(find_problem(ds, file, line_of(text, "wieghts"),
                        {"names unknown memory 'wieghts'", "did you mean 'weights'"}));
   }
@@ -89,9 +90,7 @@ TEST_CASE("protocols: validate rejects unknown protocols, keys and roles, unboun
     const auto ds = mindgraph::validate_architecture(file);
     CHECK(find_problem(ds, file, -1, {"drives a grid world", "declares none"}));
   }
-  SECTION("the good file passes") {
-    CHECK(mindgraph::validate_architecture(m1_path()).empty());
-  }
+  SECTION("the good file passes") { CHECK(mindgraph::validate_architecture(m1_path()).empty()); }
 }
 
 TEST_CASE("protocols: what validate rejects, the Experiment (run) rejects with the same words",
@@ -113,7 +112,8 @@ TEST_CASE("protocols: what validate rejects, the Experiment (run) rejects with t
     ex::Experiment exp(m1_path(), flags);
     FAIL("no error");
   } catch (const mindgraph::InputError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("--episode") && Catch::Contains("did you mean 'episodes'"));
+    CHECK_THAT(e.what(),
+               Catch::Contains("--episode") && Catch::Contains("did you mean 'episodes'"));
     // Named as the flag is typed (--max-steps), whatever the key's spelling in run_values.
     CHECK_THAT(e.what(), Catch::Contains("--max-steps") && Catch::Contains("found -1"));
   }
@@ -135,9 +135,9 @@ TEST_CASE("protocols: the CLI validates with exit 2 and lists the protocols",
   const auto file = write_file(dir, "banana.yaml", text);
   auto r = run_command(quote(MINDGRAPH_CLI) + " validate " + quote(file), dir);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("banana.yaml:" + std::to_string(line_of(text, "banana")) +
-                                    ":") &&
-                        Catch::Contains("unknown protocol 'banana'"));
+  CHECK_THAT(r.err,
+             Catch::Contains("banana.yaml:" + std::to_string(line_of(text, "banana")) + ":") &&
+                 Catch::Contains("unknown protocol 'banana'"));
   r = run_command(quote(MINDGRAPH_CLI) + " run " + quote(file) + " --episodes 1", dir);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("unknown protocol 'banana'"));

@@ -7,14 +7,14 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
-#include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 
 namespace {
 std::filesystem::path g_dir;
 }
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  (void)mindgraph::codelets::builtin_codelet_count();
+  static mindgraph::experiment::StandardRegistry registry;  // the CLI's types
   const auto scratch = std::filesystem::temp_directory_path() /
                        ("mindgraph-fuzz-arch-" + std::to_string(::getpid()));
   g_dir = mindgraph::fuzz::scratch_architectures(MINDGRAPH_SOURCE_DIR, scratch);
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // An uncaught FuzzViolation aborts: libFuzzer reports it with the input.
-  mindgraph::fuzz::architecture_one(
-      std::string_view(reinterpret_cast<const char*>(data), size), g_dir);
+  mindgraph::fuzz::architecture_one(std::string_view(reinterpret_cast<const char*>(data), size),
+                                    g_dir);
   return 0;
 }

@@ -7,19 +7,20 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 
 namespace {
 std::filesystem::path g_file;
 }
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  static mindgraph::experiment::StandardRegistry registry;  // the CLI's types
   g_file = std::filesystem::temp_directory_path() /
            ("mindgraph-fuzz-weights-" + std::to_string(::getpid()) + ".csv");
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  mindgraph::fuzz::weights_one(std::string_view(reinterpret_cast<const char*>(data), size),
-                               g_file);
+  mindgraph::fuzz::weights_one(std::string_view(reinterpret_cast<const char*>(data), size), g_file);
   return 0;
 }

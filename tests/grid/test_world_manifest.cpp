@@ -247,7 +247,7 @@ TEST_CASE("world manifest: every problem of a section at once, each at its place
 }
 
 TEST_CASE("world manifest: the grid world type carries its manifest", "[grid][world_manifest]") {
-  const WorldType* grid = WorldRegistry::global().find("grid");
+  const WorldType* grid = WorldRegistry::current().find("grid");
   REQUIRE(grid != nullptr);
   REQUIRE(grid->manifest != nullptr);
   const WorldManifest& m = *grid->manifest;

@@ -17,7 +17,7 @@ TEST_CASE("needs: the grid codelets declare the grid world", "[loader][needs]") 
        {"motor.grid", "sensing.station_detector", "perception.stations", "drive.homeostatic",
         "drive.need", "learning.grid_features", "liking.station_pleasure"}) {
     INFO(type);
-    const CodeletType* t = CodeletRegistry::global().find(type);
+    const CodeletType* t = CodeletRegistry::current().find(type);
     REQUIRE(t != nullptr);
     REQUIRE(t->manifest.services().size() == 1);
     CHECK(t->manifest.services()[0].name == "grid world");

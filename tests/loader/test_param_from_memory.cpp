@@ -292,7 +292,7 @@ TEST_CASE("manifests mark modulable parameters, only numbers can be", "[loader][
   CHECK_THROWS_WITH(Manifest("t.y", "doc").modulable(), Contains("before any parameter"));
   // The built-in parameters the issue names are modulable.
   const auto modulable = [](const char* type, const char* param) {
-    const CodeletType* t = CodeletRegistry::global().find(type);
+    const CodeletType* t = CodeletRegistry::current().find(type);
     return t != nullptr && t->manifest.param(param) != nullptr &&
            t->manifest.param(param)->modulable;
   };

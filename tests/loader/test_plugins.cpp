@@ -39,10 +39,10 @@ TEST_CASE("plugins: without consent nothing is loaded, and the entry says how to
           "[loader][plugins][security]") {
   const std::string dir = scratch_dir("plugins_consent");
   // A path, and a name that is in the search path: the path is refused, so neither loads.
-  const std::string file = write_file(dir, "a.yaml",
-                                      std::string("name: consent\nplugins:\n  - ") +
-                                          MINDGRAPH_TEST_PLUGIN_STATIC +
-                                          "\n  - mindgraph_test_plugin\n");
+  const std::string file =
+      write_file(dir, "a.yaml",
+                 std::string("name: consent\nplugins:\n  - ") + MINDGRAPH_TEST_PLUGIN_STATIC +
+                     "\n  - mindgraph_test_plugin\n");
   for (const auto& options : {mindgraph::LoadOptions{}, search_test_plugins()}) {
     const auto ds = mindgraph::validate_architecture(file, {}, options);
     INFO(all_text(ds));
@@ -60,8 +60,8 @@ TEST_CASE("plugins: without consent nothing is loaded, and the entry says how to
   }
   CHECK_FALSE(loaded(MINDGRAPH_TEST_PLUGIN_STATIC));
   CHECK_FALSE(loaded(MINDGRAPH_TEST_PLUGIN_GOOD));
-  CHECK(mindgraph::CodeletRegistry::global().find("test.plugin.scale") == nullptr);
-  CHECK(mindgraph::CodeletRegistry::global().find("test.static.proper") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.plugin.scale") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.static.proper") == nullptr);
 
   // Through extends: the entry is reported in the parent that lists it.
   const std::string parent = write_file(
@@ -131,15 +131,16 @@ TEST_CASE("plugins: a good plugin registers its types, once", "[loader][plugins]
   const mindgraph::PluginInfo& info = mindgraph::load_plugin(path);
   CHECK(info.name == "mindgraph_test_plugin");
   CHECK(info.path == fs::canonical(path).string());
-  const auto* type = mindgraph::CodeletRegistry::global().find("test.plugin.scale");
+  const auto* type = mindgraph::CodeletRegistry::current().find("test.plugin.scale");
   REQUIRE(type != nullptr);
   CHECK(type->origin == info.path);
-  CHECK(mindgraph::TypeRegistry::global().find("test_plugin_point") != nullptr);
+  CHECK(mindgraph::TypeRegistry::current().find("test_plugin_point") != nullptr);
   // Types registered by the program itself keep their origin.
-  CHECK(mindgraph::CodeletRegistry::global().find("test.source")->origin == "builtin");
+  CHECK(mindgraph::CodeletRegistry::current().find("test.source")->origin == "builtin");
   // Again, and under another spelling of the same path: no error, same result.
   const fs::path p(path);
-  const std::string other = (p.parent_path() / ".." / p.parent_path().filename() / p.filename()).string();
+  const std::string other =
+      (p.parent_path() / ".." / p.parent_path().filename() / p.filename()).string();
   CHECK(&mindgraph::load_plugin(other) == &info);
   CHECK(&mindgraph::load_plugin(path) == &info);
   CHECK(loaded(path));
@@ -194,13 +195,11 @@ TEST_CASE("plugins: a library without the entry symbol is refused", "[loader][pl
   for (int attempt = 0; attempt < 2; ++attempt) {
     const auto ds = mindgraph::validate_architecture(file, {}, allow_all());
     INFO(all_text(ds));
-    // Its static registration is seen first: that alone refuses it, naming the type.
     CHECK(find_problem(ds, file, 1,
-                       {"registers codelet type 'test.noentry.codelet' from static initialisers",
-                        "MINDGRAPH_PLUGIN(registry)"}));
+                       {"has no entry symbol mindgraph_register()", "MINDGRAPH_PLUGIN(registry)"}));
   }
   // Its type never reached the registry.
-  CHECK(mindgraph::CodeletRegistry::global().find("test.noentry.codelet") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.noentry.codelet") == nullptr);
 }
 
 TEST_CASE("plugins: registration from a static initialiser is refused, naming the type",
@@ -214,25 +213,26 @@ TEST_CASE("plugins: registration from a static initialiser is refused, naming th
     const std::string text = e.what();
     CHECK(text.find("codelet type 'test.static.codelet' from static initialisers") !=
           std::string::npos);
-    CHECK(text.find("MINDGRAPH_REGISTER_CODELET") != std::string::npos);
+    CHECK(text.find("MINDGRAPH_PLUGIN(registry)") != std::string::npos);
   }
   // Neither its static type nor the one of its entry point is registered.
-  CHECK(mindgraph::CodeletRegistry::global().find("test.static.codelet") == nullptr);
-  CHECK(mindgraph::CodeletRegistry::global().find("test.static.proper") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.static.codelet") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.static.proper") == nullptr);
 }
 
 TEST_CASE("plugins: a duplicate type name is an InputError naming plugin and type",
           "[loader][plugins]") {
   const std::string dir = scratch_dir("plugins_duplicate");
-  const std::string file = write_file(
-      dir, "a.yaml", std::string("name: dup\nplugins:\n  - ") + MINDGRAPH_TEST_PLUGIN_DUPLICATE + "\n");
+  const std::string file =
+      write_file(dir, "a.yaml",
+                 std::string("name: dup\nplugins:\n  - ") + MINDGRAPH_TEST_PLUGIN_DUPLICATE + "\n");
   const auto ds = mindgraph::validate_architecture(file, {}, allow_all());
   INFO(all_text(ds));
   CHECK(find_problem(ds, file, 3,
                      {"libmindgraph_test_plugin_duplicate.so", "registers names that exist already",
                       "codelet type 'test.source' (registered by builtin)"}));
   // All or nothing: the plugin's other, new type is not registered either.
-  CHECK(mindgraph::CodeletRegistry::global().find("test.duplicate.newcomer") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.duplicate.newcomer") == nullptr);
   try {
     mindgraph::load_plugin(MINDGRAPH_TEST_PLUGIN_TYPES, {"x.yaml", 4, 5, "plugins[0]"});
     FAIL("expected an InputError");
@@ -244,7 +244,7 @@ TEST_CASE("plugins: a duplicate type name is an InputError naming plugin and typ
     CHECK(text.find("world type 'test_world'") != std::string::npos);
   }
   // The registry is unchanged and the program goes on.
-  CHECK(mindgraph::CodeletRegistry::global().find("test.source")->origin == "builtin");
+  CHECK(mindgraph::CodeletRegistry::current().find("test.source")->origin == "builtin");
 }
 
 TEST_CASE("plugins: a registration function that throws, another plugin interface",
@@ -257,7 +257,7 @@ TEST_CASE("plugins: a registration function that throws, another plugin interfac
     CHECK(text.find("failed while registering its types") != std::string::npos);
     CHECK(text.find("the plugin's configuration file is missing") != std::string::npos);
   }
-  CHECK(mindgraph::CodeletRegistry::global().find("test.throwing.early") == nullptr);
+  CHECK(mindgraph::CodeletRegistry::current().find("test.throwing.early") == nullptr);
   try {
     mindgraph::load_plugin(MINDGRAPH_TEST_PLUGIN_OLD_ABI);  // its function would abort()
     FAIL("expected an InputError");
@@ -278,14 +278,13 @@ TEST_CASE("plugins: a file that is not a library is an error", "[loader][plugins
   CHECK(find_problem(ds, file, 1, {"cannot load plugin", "libfake.so"}));
 }
 
-TEST_CASE("plugins: register_types adds all or nothing", "[loader][plugins]") {
-  CHECK_THROWS_WITH(mindgraph::register_types(
-                        [](mindgraph::Registry& r) {
-                          r.add_world_type({"test_world_2", "", {}, {}, {}});
-                          r.add_world_type({"test_world", "", {}, {}, {}});
-                        },
-                        "a test"),
+TEST_CASE("plugins: a registry merged into the one in use adds all or nothing",
+          "[loader][plugins]") {
+  mindgraph::Registry incoming;
+  incoming.add_world_type({"test_world_2", "", {}, {}, {}});
+  incoming.add_world_type({"test_world", "", {}, {}, {}});
+  CHECK_THROWS_WITH(mindgraph::Registry::current().merge(incoming, "a test"),
                     Catch::Contains("a test registers names that exist already: world type "
                                     "'test_world'"));
-  CHECK(mindgraph::WorldRegistry::global().find("test_world_2") == nullptr);
+  CHECK(mindgraph::WorldRegistry::current().find("test_world_2") == nullptr);
 }

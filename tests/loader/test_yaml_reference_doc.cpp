@@ -1,13 +1,13 @@
 // docs/yaml-reference.md documents every key the loader accepts: its key table must list
 // exactly the loader's schema (architecture_schema()), with the same type and default.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <map>
 
 #include "loader_helpers.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/architecture_sections.hpp"
+#include "mindgraph/experiment/builtins.hpp"
 
 using namespace loader_test;
 
@@ -43,7 +43,10 @@ TEST_CASE("docs: yaml-reference.md lists every key the loader accepts", "[loader
     CHECK(documented.emplace(key, cells).second);
   }
   const auto& schema = mindgraph::architecture_schema();
-  // The sections of the layers above (run:, record:) are documented as `section` rows.
+  // The sections of the layers above (run:, record:) are documented as `section` rows:
+  // those of the standard library, as the CLI registers them (the test program's registry
+  // holds the loader tests' own section too).
+  mindgraph::experiment::StandardRegistry standard;
   const auto sections = mindgraph::architecture_sections();
   CHECK(documented.size() == schema.size() + sections.size());
   for (const auto& section : sections) {
@@ -114,10 +117,10 @@ record: {values: [a, "s:min+max"], stride: 1, test_stride: 1}
   INFO(all_text(ds));
   CHECK(ds.empty());
   // An unknown key is refused at every level the loader checks.
-  for (const std::string& at : {std::string(""), std::string("memories.a."),
-                                std::string("codelets.x."), std::string("codelets.x.inputs.a."),
-                                std::string("codelets.x.params.alpha."), std::string("run."),
-                                std::string("record.")}) {
+  for (const std::string& at :
+       {std::string(""), std::string("memories.a."), std::string("codelets.x."),
+        std::string("codelets.x.inputs.a."), std::string("codelets.x.params.alpha."),
+        std::string("run."), std::string("record.")}) {
     INFO("level '" << at << "'");
     const auto bad = mindgraph::validate_architecture(file, {at + "bogus_key=1"});
     CHECK(find_problem(bad, "--set", 0, {"unknown key 'bogus_key'"}));

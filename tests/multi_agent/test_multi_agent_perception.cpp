@@ -18,7 +18,6 @@ struct Probe {
   MemoryOf<grid::GridState>* world = nullptr;
   const Vector* block = nullptr;
   explicit Probe(const std::filesystem::path& dir) {
-    (void)codelets::builtin_codelet_count();
     write_file(dir / "probe.yaml", R"(name: PROBE
 world: {type: grid, preset: different, metabolism: regular, field_of_view: 6}
 memories:
@@ -86,7 +85,6 @@ TEST_CASE("perception.agents: held stations count only when in view", "[multi_ag
 
 TEST_CASE("learning.concat_features: the block follows the base features, with its support",
           "[multi_agent]") {
-  (void)codelets::builtin_codelet_count();
   const Architecture arch = load_architecture(std::string(MINDGRAPH_SOURCE_DIR) +
                                               "/architectures/multi_agent/m1_social.yaml");
   auto mind = build_mind(arch, 3);
@@ -121,7 +119,6 @@ TEST_CASE("learning.concat_features: the block follows the base features, with i
 
 TEST_CASE("learning.concat_features: built before its inputs exist is an error naming why",
           "[multi_agent]") {
-  (void)codelets::builtin_codelet_count();
   const auto dir = ma_scratch("ma_concat_order");
   write_file(dir / "bad.yaml", R"(name: BAD
 memories:

@@ -1,5 +1,5 @@
-// A plugin without MINDGRAPH_PLUGIN (it registers the old way, from a static initialiser):
-// the loader must refuse it, and its type must not reach the registry.
+// A library without MINDGRAPH_PLUGIN (a codelet class and nothing that registers it): the
+// loader must refuse it, and its type must not reach the registry.
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/registry.hpp"
 
@@ -12,5 +12,4 @@ class NoEntry : public mindgraph::Codelet {
   explicit NoEntry(const mindgraph::CodeletConfig&) {}
   void proc() override {}
 };
-MINDGRAPH_REGISTER_CODELET(NoEntry);
 }  // namespace

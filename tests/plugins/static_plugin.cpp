@@ -1,5 +1,6 @@
 // A plugin with the entry point that still registers a type from a static initialiser
-// (MINDGRAPH_REGISTER_CODELET): refused, naming the type, and nothing of it registered.
+// (into the registry in use while its library opens): refused, naming the type, and
+// nothing of it registered.
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/plugin.hpp"
 
@@ -12,7 +13,10 @@ class Static : public mindgraph::Codelet {
   explicit Static(const mindgraph::CodeletConfig&) {}
   void proc() override {}
 };
-MINDGRAPH_REGISTER_CODELET(Static);
+const bool static_registration = [] {
+  mindgraph::Registry::current().add_codelet<Static>();
+  return true;
+}();
 
 class Proper : public mindgraph::Codelet {
  public:

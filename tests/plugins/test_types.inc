@@ -1,6 +1,6 @@
 // Codelet types and a world type for the loader tests, all named "test.*" / "test_world",
 // and register_test_types(), which registers them. Compiled twice: into mindgraph_tests
-// (tests/loader/test_fixture_types.cpp registers them at start-up) and into the plugin
+// (tests/catch_main.cpp registers them in the test program's registry) and into the plugin
 // mindgraph_test_types (types_plugin.cpp: its MINDGRAPH_PLUGIN function), which the tests
 // pass to the built `mindgraph validate --plugin ...` so that the CLI sees the same types
 // as the tests. Everything has internal linkage: when the test program loads that plugin
@@ -10,10 +10,11 @@
 #include <memory>
 #include <string>
 
+#include "mindgraph/architecture.hpp"
 #include "mindgraph/codelet_config.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
-#include "mindgraph/plugin_registry.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/world_manifest.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -204,6 +205,15 @@ void register_test_types(Registry& r) {
   r.add_codelet<VectorSink>();
   r.add_codelet<Logger>();
   r.add_codelet<WorldProbe>();
+  experiment::ProtocolRegistry::in(r).add(test_protocol_type());
+  // A top-level section a plugin owns: `test_notes:` must be a mapping.
+  r.add_section({"test_notes", "The loader tests' own section (a mapping)",
+                 [](const Architecture& arch, const Mind*, Diagnostics& problems) {
+                   const YAML::Node notes = arch.document["test_notes"];
+                   if (notes && !notes.IsMap())
+                     problems.error(arch.locate("test_notes"), "test_notes is not a mapping",
+                                    "test_notes: {key: value, ...}");
+                 }});
 }
 
 }  // namespace

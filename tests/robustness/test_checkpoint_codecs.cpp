@@ -28,7 +28,7 @@ struct Opaque {  // not trivially copyable, no codec
 };
 
 const TypeInfo& plain_pose_type() {
-  static const TypeInfo& t = TypeRegistry::global().add<PlainPose>("test_codec_pose");
+  static const TypeInfo& t = TypeRegistry::current().add<PlainPose>("test_codec_pose");
   return t;
 }
 const TypeInfo& counts_type() {
@@ -51,12 +51,12 @@ const TypeInfo& counts_type() {
         c.by_name[k] = state_io::get<int>(in);
       }
     };
-    return TypeRegistry::global().add_info(std::move(info));
+    return TypeRegistry::current().add_info(std::move(info));
   }();
   return t;
 }
 const TypeInfo& opaque_type() {
-  static const TypeInfo& t = TypeRegistry::global().add<Opaque>("test_codec_opaque");
+  static const TypeInfo& t = TypeRegistry::current().add<Opaque>("test_codec_opaque");
   return t;
 }
 
@@ -101,7 +101,8 @@ TEST_CASE("checkpoint codecs: built-in types round-trip bit for bit", "[checkpoi
   CHECK(b.memory("m").get<Matrix>() == m0);
 }
 
-TEST_CASE("checkpoint codecs: a trivially copyable type is a byte copy, a type's own codec "
+TEST_CASE(
+    "checkpoint codecs: a trivially copyable type is a byte copy, a type's own codec "
     "is used",
     "[checkpoint][codec]") {
   Mind a, b;

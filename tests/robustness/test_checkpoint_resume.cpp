@@ -4,7 +4,6 @@
 // program: killed at random moments and resumed until done, its files are byte-identical
 // to those of the uninterrupted run (run.json: all keys but the timings).
 #include <catch2/catch.hpp>
-
 #include <random>
 #include <sstream>
 
@@ -30,7 +29,6 @@ struct Built {
 };
 
 Built build(const std::string& file, std::uint64_t seed) {
-  (void)codelets::builtin_codelet_count();
   Built b;
   b.arch = load_architecture(source_path(file).string());
   b.mind = build_mind(b.arch, seed);
@@ -217,17 +215,31 @@ TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][ch
   CHECK(again.already_complete);
 }
 
-TEST_CASE("kill -9 at random moments, then --resume: files byte-identical to an "
-          "uninterrupted run",
-          "[robustness][checkpoint][process]") {
+TEST_CASE(
+    "kill -9 at random moments, then --resume: files byte-identical to an "
+    "uninterrupted run",
+    "[robustness][checkpoint][process]") {
   REQUIRE(fs::exists(mindgraph_binary()));
   const auto root = scratch_dir("kill_resume");
   const std::string arch = source_path("architectures/experiments/exp10.yaml").string();
   const auto args = [&](const fs::path& dir) {
-    return std::vector<std::string>{"run", arch, "--episodes", "200", "--max-steps", "300",
-                                    "--test-episodes", "50", "--test-max-steps", "300",
-                                    "--seed", "11", "--checkpoint-every", "10", "--quiet",
-                                    "--resume", dir.string()};
+    return std::vector<std::string>{"run",
+                                    arch,
+                                    "--episodes",
+                                    "200",
+                                    "--max-steps",
+                                    "300",
+                                    "--test-episodes",
+                                    "50",
+                                    "--test-max-steps",
+                                    "300",
+                                    "--seed",
+                                    "11",
+                                    "--checkpoint-every",
+                                    "10",
+                                    "--quiet",
+                                    "--resume",
+                                    dir.string()};
   };
   const auto reference = root / "reference";
   const auto t0 = std::chrono::steady_clock::now();

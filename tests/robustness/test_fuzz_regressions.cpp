@@ -10,9 +10,7 @@
 using namespace mindgraph;
 using namespace mindgraph::robustness;
 
-TEST_CASE("fuzz regression inputs are handled cleanly by both entry points",
-          "[robustness][fuzz]") {
-  (void)codelets::builtin_codelet_count();
+TEST_CASE("fuzz regression inputs are handled cleanly by both entry points", "[robustness][fuzz]") {
   const auto scratch = scratch_dir("fuzz_regressions");
   const auto archs = fuzz::scratch_architectures(MINDGRAPH_SOURCE_DIR, scratch / "arch");
   std::vector<fs::path> inputs;

@@ -7,8 +7,23 @@
 #include <vector>
 
 #include "mindgraph/mind.hpp"
+#include "mindgraph/program_registry.hpp"
 
 namespace rt {
+
+/// A registry of its own for a test case: the framework's built-ins and what `add`
+/// registers (the test's own types), in use while the object lives.
+class OwnRegistry {
+ public:
+  template <class Add>
+  explicit OwnRegistry(Add add)
+      : in_use_((mindgraph::register_builtins(registry_), add(registry_), registry_)) {}
+  mindgraph::Registry& registry() { return registry_; }
+
+ private:
+  mindgraph::Registry registry_;
+  mindgraph::RegistryScope in_use_;
+};
 using namespace mindgraph;
 
 /// "prefix<i>" (append, not operator+: GCC 12 warns falsely on "x" + std::string, PR105651).
@@ -30,7 +45,9 @@ class AddDelta final : public Codelet {
         .param_double("delta", 1.0, "what is added");
   }
   explicit AddDelta(const CodeletConfig& c)
-      : in_(c.input<double>("in")), out_(c.output<double>("out")), delta_(c.param<double>("delta")) {}
+      : in_(c.input<double>("in")),
+        out_(c.output<double>("out")),
+        delta_(c.param<double>("delta")) {}
   void proc() override { out_.set(*in_ + delta_); }
 
  private:
@@ -115,7 +132,9 @@ class Thrower final : public Codelet {
         .param_bool("by_run", false, "count runs instead of cycles (threaded mode)");
   }
   explicit Thrower(const CodeletConfig& c)
-      : at_(c.param<int>("at")), non_std_(c.param<bool>("non_std")), by_run_(c.param<bool>("by_run")) {}
+      : at_(c.param<int>("at")),
+        non_std_(c.param<bool>("non_std")),
+        by_run_(c.param<bool>("by_run")) {}
   void proc() override {
     const std::uint64_t now = by_run_ ? runs_++ : context().cycle;
     if (now != static_cast<std::uint64_t>(at_)) return;

@@ -1,9 +1,8 @@
 // Memory containers and CST's read policies: MAX (default), MIN, RANDOM_FLAT,
 // RANDOM_PROPORTIONAL, their STABLE variants, ITERATE. Every random pick comes from the
 // seeded stream, so a seed fixes the picks.
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <vector>
 
 #include "mindgraph/mind.hpp"
@@ -19,9 +18,10 @@ struct Box {
   Rng rng;
   MemoryContainer c;
   Box(ReadPolicy policy, const std::vector<double>& evaluations, std::uint64_t seed = 7)
-      : rng(seed), c("box", 0, TypeRegistry::global().get<double>(), &clock, policy, &rng) {
+      : rng(seed), c("box", 0, TypeRegistry::current().get<double>(), &clock, policy, &rng) {
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
-      Memory& m = c.add_member(rt::numbered("w", static_cast<int>(i)), static_cast<std::uint32_t>(i + 1));
+      Memory& m =
+          c.add_member(rt::numbered("w", static_cast<int>(i)), static_cast<std::uint32_t>(i + 1));
       m.set(static_cast<double>(i));
       m.set_evaluation(evaluations[i]);
     }
@@ -114,7 +114,8 @@ TEST_CASE("RANDOM_FLAT draws uniformly from the seeded stream", "[container]") {
   Box box(ReadPolicy::RandomFlat, {0.0, 5.0, -1.0}, 11);
   // Exactly the stream's draws: member = uniform_int(0, size - 1) of Rng(seed).
   Rng expected(11);
-  for (int k = 0; k < 100; ++k) REQUIRE(box.read() == static_cast<std::size_t>(expected.uniform_int(0, 2)));
+  for (int k = 0; k < 100; ++k)
+    REQUIRE(box.read() == static_cast<std::size_t>(expected.uniform_int(0, 2)));
   CHECK(box.rng == expected);
   const auto f = frequencies(box, 30000, false);
   for (int i = 0; i < 3; ++i) CHECK(f[i] == Approx(1.0 / 3).margin(0.02));
@@ -212,7 +213,7 @@ TEST_CASE("member writes notify the container", "[container]") {
 TEST_CASE("container errors are clear", "[container]") {
   Clock clock;
   Rng rng;
-  const TypeInfo& dbl = TypeRegistry::global().get<double>();
+  const TypeInfo& dbl = TypeRegistry::current().get<double>();
   MemoryContainer empty("empty", 0, dbl, &clock, ReadPolicy::Max, &rng);
   CHECK_THROWS_WITH(empty.read<double>(), Contains("'empty'") && Contains("no members"));
   CHECK_THROWS_AS(MemoryContainer("r", 1, dbl, &clock, ReadPolicy::RandomFlat, nullptr),
@@ -226,7 +227,7 @@ TEST_CASE("container errors are clear", "[container]") {
 TEST_CASE("in a Mind, writers get members and picks come from the Mind's seed", "[container]") {
   const auto run = [](std::uint64_t seed) {
     Mind mind(seed);
-    auto& box = mind.create_container("box", TypeRegistry::global().get<double>(),
+    auto& box = mind.create_container("box", TypeRegistry::current().get<double>(),
                                       ReadPolicy::RandomProportional);
     mind.create_memory<double>("out");
     mind.add<rt::Counter>("low", Wiring{}.out("out", "box").param("eval", 0.25));

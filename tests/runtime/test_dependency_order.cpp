@@ -46,17 +46,16 @@ TEST_CASE("codelets the graph leaves unordered keep their declaration order", "[
   m.mind.add<rt::Logger>("y", Wiring{});
   m.mind.add<rt::Logger>("write_b", Wiring{}.out("out", "b"));
   m.mind.add<rt::Logger>("x", Wiring{}.out("out", "a"));
-  CHECK(names(m.mind.order()) ==
-        std::vector<std::string>{"z", "y", "write_b", "read_b", "x"});
+  CHECK(names(m.mind.order()) == std::vector<std::string>{"z", "y", "write_b", "read_b", "x"});
 }
 
-TEST_CASE("a previous-cycle read runs before the writer and sees last cycle's value",
-          "[order]") {
+TEST_CASE("a previous-cycle read runs before the writer and sees last cycle's value", "[order]") {
   Mind mind;
   mind.create_memory<double>("count");
   mind.create_memory<double>("lagged");
   mind.add<rt::Counter>("counter", Wiring{}.out("out", "count"));
-  mind.add<rt::AddDelta>("lag", Wiring{}.in("in", "count", true).out("out", "lagged").param("delta", 0.0));
+  mind.add<rt::AddDelta>("lag",
+                         Wiring{}.in("in", "count", true).out("out", "lagged").param("delta", 0.0));
   CHECK(names(mind.order()) == std::vector<std::string>{"lag", "counter"});
   for (int cycle = 1; cycle <= 5; ++cycle) {
     mind.step();
@@ -108,7 +107,7 @@ TEST_CASE("a loop without a previous-cycle read is an error naming its codelets"
 
 TEST_CASE("a container's readers run after all of its writers", "[order]") {
   LoggedMind m;
-  m.mind.create_container("votes", TypeRegistry::global().get<double>());
+  m.mind.create_container("votes", TypeRegistry::current().get<double>());
   m.mind.add<rt::Logger>("tally", Wiring{}.in("in", "votes"));
   m.mind.add<rt::Logger>("voter_a", Wiring{}.out("out", "votes"));
   m.mind.add<rt::Logger>("voter_b", Wiring{}.out("out", "votes"));

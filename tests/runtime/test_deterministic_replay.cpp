@@ -2,7 +2,6 @@
 // same bits, run after run (random codelets, random container policies, feedback loops,
 // publish-subscribe codelets included).
 #include <catch2/catch.hpp>
-
 #include <cstring>
 
 #include "mindgraph/mind.hpp"
@@ -12,14 +11,13 @@ using namespace mindgraph;
 
 namespace {
 void build(Mind& mind) {
-  const TypeInfo& dbl = TypeRegistry::global().get<double>();
+  const TypeInfo& dbl = TypeRegistry::current().get<double>();
   mind.create_memory<double>("noise");
   mind.create_memory<double>("loop");
   mind.create_memory<double>("sum");
-  const ReadPolicy policies[] = {ReadPolicy::RandomFlat, ReadPolicy::RandomProportional,
-                                 ReadPolicy::RandomFlatStable,
-                                 ReadPolicy::RandomProportionalStable, ReadPolicy::MaxStable,
-                                 ReadPolicy::Iterate};
+  const ReadPolicy policies[] = {ReadPolicy::RandomFlat,       ReadPolicy::RandomProportional,
+                                 ReadPolicy::RandomFlatStable, ReadPolicy::RandomProportionalStable,
+                                 ReadPolicy::MaxStable,        ReadPolicy::Iterate};
   int k = 0;
   for (ReadPolicy p : policies) {
     const std::string box = rt::numbered("box", k);
@@ -29,7 +27,8 @@ void build(Mind& mind) {
     for (int w = 0; w < 3; ++w)
       mind.add<rt::RandomSource>(rt::numbered(box + "_w", w),
                                  Wiring{}.in("in", "loop", true).out("out", box));
-    mind.add<rt::Sum>(rt::joined(box, "_read"), Wiring{}.in("a", box).in("b", "noise").out("out", out));
+    mind.add<rt::Sum>(rt::joined(box, "_read"),
+                      Wiring{}.in("a", box).in("b", "noise").out("out", out));
     ++k;
   }
   mind.add<rt::RandomSource>("noise_source", Wiring{}.out("out", "noise"));

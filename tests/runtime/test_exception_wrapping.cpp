@@ -119,12 +119,12 @@ TEST_CASE("an observer's exception is the observer's, not wrapped as the codelet
 TEST_CASE("a codelet that fails to construct is an input error and leaves no trace",
           "[exceptions]") {
   Mind mind;
-  auto& box = mind.create_container("box", TypeRegistry::global().get<double>());
+  auto& box = mind.create_container("box", TypeRegistry::current().get<double>());
   Wiring w = Wiring{}.out("out", "box");
   w.where = SourceLocation{"a.yaml", 4, 5, "codelets.bad"};
-  CHECK_THROWS_WITH(mind.add<BadConstructor>("bad", w),
-                    Contains("a.yaml:4:5") && Contains("codelet 'bad'") &&
-                        Contains("no world service"));
+  CHECK_THROWS_WITH(mind.add<BadConstructor>("bad", w), Contains("a.yaml:4:5") &&
+                                                            Contains("codelet 'bad'") &&
+                                                            Contains("no world service"));
   CHECK(box.size() == 0);  // its container member was taken back
   CHECK(mind.find_codelet("bad") == nullptr);
   CHECK(mind.nodes().empty());

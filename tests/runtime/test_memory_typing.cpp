@@ -1,7 +1,6 @@
 // Typed memory objects: declared types, typed reads and writes, clear wrong-type errors,
 // evaluation, timestamps (cycle and wall time), versions, the change signal.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "mindgraph/mind.hpp"
@@ -16,11 +15,15 @@ struct Pose {
   double x = 0, y = 0;
   int heading = 0;
 };
-MINDGRAPH_REGISTER_TYPE(Pose, "test_pose");
+/// The file's own registry: the built-ins and test_pose.
+rt::OwnRegistry pose_registry() {
+  return rt::OwnRegistry([](Registry& r) { r.add_memory_type<Pose>("test_pose"); });
+}
 struct NeverRegistered {};
 }  // namespace
 
 TEST_CASE("memories hold values of their declared type", "[memory]") {
+  auto registry = pose_registry();
   Mind mind;
   auto& b = mind.create_memory<bool>("b", true);
   auto& i = mind.create_memory<std::int64_t>("i", 7);
@@ -55,19 +58,20 @@ TEST_CASE("memories hold values of their declared type", "[memory]") {
 }
 
 TEST_CASE("a wrong-type access names the memory and both types", "[memory]") {
+  auto registry = pose_registry();
   Mind mind;
   auto& d = mind.create_memory<double>("drive", 1.0);
   auto& p = mind.create_memory<Pose>("pose");
 
-  CHECK_THROWS_MATCHES(d.get<std::int64_t>(), TypeMismatch,
-                       Catch::Matchers::Message(
-                           "read of memory 'drive' as type 'int', but it holds type 'double'"));
+  CHECK_THROWS_MATCHES(
+      d.get<std::int64_t>(), TypeMismatch,
+      Catch::Matchers::Message("read of memory 'drive' as type 'int', but it holds type 'double'"));
   CHECK_THROWS_MATCHES(d.set(std::string("x")), TypeMismatch,
                        Catch::Matchers::Message(
                            "write of memory 'drive' as type 'string', but it holds type 'double'"));
   CHECK_THROWS_AS(d.mutable_ref<bool>(), TypeMismatch);
-  CHECK_THROWS_WITH(p.get<double>(), Contains("'pose'") && Contains("'double'") &&
-                                         Contains("'test_pose'"));
+  CHECK_THROWS_WITH(p.get<double>(),
+                    Contains("'pose'") && Contains("'double'") && Contains("'test_pose'"));
   // An unregistered C++ type is named readably, not as a mangled name.
   CHECK_THROWS_WITH(d.get<NeverRegistered>(), Contains("NeverRegistered") && Contains("'drive'"));
   // A failed write leaves the memory untouched.
@@ -78,9 +82,9 @@ TEST_CASE("a wrong-type access names the memory and both types", "[memory]") {
 TEST_CASE("ports check their type once, when bound", "[memory]") {
   Mind mind;
   auto& d = mind.create_memory<double>("d", 2.0);
-  auto& c = mind.create_container("c", TypeRegistry::global().get<double>());
-  CHECK_THROWS_WITH(Input<std::int64_t>(&d), Contains("'d'") && Contains("'int'") &&
-                                                 Contains("'double'"));
+  auto& c = mind.create_container("c", TypeRegistry::current().get<double>());
+  CHECK_THROWS_WITH(Input<std::int64_t>(&d),
+                    Contains("'d'") && Contains("'int'") && Contains("'double'"));
   CHECK_THROWS_AS(Output<bool>(&d), TypeMismatch);
   CHECK_THROWS_WITH(Output<double>(&c), Contains("container 'c'"));
   Input<double> in(&d);
@@ -129,7 +133,7 @@ TEST_CASE("evaluation is part of the memory and a write", "[memory]") {
   d.set_evaluation(0.8);
   CHECK(d.evaluation() == 0.8);
   CHECK(d.version() == 1);
-  auto& c = mind.create_container("c", TypeRegistry::global().get<double>());
+  auto& c = mind.create_container("c", TypeRegistry::current().get<double>());
   CHECK_THROWS_WITH(c.set_evaluation(1.0), Contains("container"));
 }
 
@@ -155,11 +159,13 @@ TEST_CASE("the change signal fires on writes, only while connected", "[memory]")
 }
 
 TEST_CASE("the type registry refuses duplicates and names unknown types", "[memory]") {
-  auto& registry = TypeRegistry::global();
+  auto own = pose_registry();
+  auto& registry = TypeRegistry::current();
+  CHECK(&registry == &own.registry().memory_types());
   CHECK(registry.find("double") != nullptr);
   CHECK(registry.find<Pose>() != nullptr);
   CHECK(registry.name_of(typeid(AnyType)) == "any");
   CHECK_THROWS_WITH(registry.add<Pose>("test_pose_again"), Contains("registered twice"));
   CHECK_THROWS_WITH(registry.add<NeverRegistered>("double"), Contains("'double'"));
-  CHECK_THROWS_WITH(registry.get<NeverRegistered>(), Contains("MINDGRAPH_REGISTER_TYPE"));
+  CHECK_THROWS_WITH(registry.get<NeverRegistered>(), Contains("add_memory_type"));
 }

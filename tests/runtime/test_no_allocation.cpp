@@ -14,11 +14,11 @@
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/world.hpp"
-#include "mindgraph/mind.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/grid/world.hpp"
 #include "mindgraph/live/session.hpp"
+#include "mindgraph/mind.hpp"
 #include "runtime_helpers.hpp"
 
 namespace {
@@ -81,7 +81,7 @@ using namespace mindgraph;
 
 namespace {
 void build_cycle_mind(Mind& mind) {
-  const TypeInfo& dbl = TypeRegistry::global().get<double>();
+  const TypeInfo& dbl = TypeRegistry::current().get<double>();
   mind.create_memory<double>("m0", 1.0);
   for (int i = 0; i < 16; ++i) {
     mind.create_memory<double>(rt::numbered("m", i + 1));
@@ -160,7 +160,6 @@ namespace {
 /// warm-up episode; each death starts a new episode as the run protocol does (reset the
 /// world, settle), so episode starts are counted too.
 std::size_t allocations_in_cycles(const std::string& file, bool training, int cycles) {
-  (void)codelets::builtin_codelet_count();
   const Architecture arch = load_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file);
   auto mind = build_mind(arch, 42);
   const experiment::Bindings b = experiment::resolve_bindings(*mind, arch);
@@ -196,8 +195,7 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
        {"architectures/experiments/exp04.yaml", "architectures/experiments/exp10.yaml",
         "architectures/published/exp01.yaml", "architectures/extensions/m2_mood.yaml",
         "architectures/extensions/m2_habituation.yaml", "architectures/extensions/two_drives.yaml",
-        "architectures/extensions/slippery.yaml",
-        "architectures/extensions/closed_stations.yaml",
+        "architectures/extensions/slippery.yaml", "architectures/extensions/closed_stations.yaml",
         "architectures/extensions/m2_distress_learning.yaml"}) {  // alpha fed by a memory
     INFO(file);
     CHECK(allocations_in_cycles(file, true, 5000) == 0);
@@ -208,8 +206,8 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
 TEST_CASE("recording memories makes no heap allocation per cycle, training and testing",
           "[alloc][record]") {
   mindgraph::experiment::ExperimentOptions o;
-  o.run_values = {{"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"},
-                  {"test_max_steps", "1500"}};
+  o.run_values = {
+      {"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"}, {"test_max_steps", "1500"}};
   o.record = "drive:mean+min+max+last+sum,mood,features[3],action:max";
   mindgraph::experiment::Experiment e(
       std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/extensions/m2_mood.yaml", o);
@@ -232,13 +230,12 @@ TEST_CASE("recording memories makes no heap allocation per cycle, training and t
   CHECK(testing == 0);
 }
 
-TEST_CASE("a run watched by the live page makes no heap allocation per cycle",
-          "[alloc][live]") {
+TEST_CASE("a run watched by the live page makes no heap allocation per cycle", "[alloc][live]") {
   // Frames as often as possible (every cycle is checked, up to 100000 frames/s), so that
   // the copy into the double buffer runs many times inside the counted cycles.
   mindgraph::experiment::ExperimentOptions o;
-  o.run_values = {{"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"},
-                  {"test_max_steps", "1500"}};
+  o.run_values = {
+      {"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"}, {"test_max_steps", "1500"}};
   mindgraph::experiment::Experiment e(
       std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/extensions/two_drives.yaml", o);
   mindgraph::live::LiveSession session(mindgraph::live::SessionOptions{100000, 1, false});
@@ -275,8 +272,8 @@ TEST_CASE("two agents in one world make no heap allocation per step, training an
                            "architectures/multi_agent/fast_m1_vs_slow_m2.yaml"}) {
     INFO(file);
     mindgraph::experiment::ExperimentOptions o;
-    o.run_values = {{"episodes", "3"}, {"max_steps", "400"}, {"test_episodes", "2"},
-                    {"test_max_steps", "400"}};
+    o.run_values = {
+        {"episodes", "3"}, {"max_steps", "400"}, {"test_episodes", "2"}, {"test_max_steps", "400"}};
     mindgraph::experiment::Experiment e(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file, o);
     e.run_episode();  // warm-up: every lazy first use
     {

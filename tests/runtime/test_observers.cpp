@@ -18,12 +18,11 @@ TEST_CASE("cycle begin and end frame every cycle", "[observers]") {
     events.push_back("begin " + std::to_string(cycle));
   });
   mind.observers().on_codelet_ran([&](const Codelet& c) { events.push_back("ran " + c.name()); });
-  mind.observers().on_cycle_end([&](const Mind&, std::uint64_t cycle) {
-    events.push_back("end " + std::to_string(cycle));
-  });
+  mind.observers().on_cycle_end(
+      [&](const Mind&, std::uint64_t cycle) { events.push_back("end " + std::to_string(cycle)); });
   mind.run(2);
-  CHECK(events == std::vector<std::string>{"begin 0", "ran c", "end 0", "begin 1", "ran c",
-                                           "end 1"});
+  CHECK(events ==
+        std::vector<std::string>{"begin 0", "ran c", "end 0", "begin 1", "ran c", "end 1"});
 }
 
 TEST_CASE("codelet ran reports runs, not skipped codelets", "[observers]") {
@@ -54,11 +53,10 @@ TEST_CASE("memory changed reports every write, with the memory", "[observers]") 
   mind.create_memory<double>("out");
   mind.add<rt::AddDelta>("add", Wiring{}.in("in", "in").out("out", "out"));
   std::vector<std::pair<std::string, double>> changes;
-  auto connection = mind.observers().on_memory_changed([&](const Memory& m) {
-    changes.emplace_back(m.name(), m.get<double>());
-  });
+  auto connection = mind.observers().on_memory_changed(
+      [&](const Memory& m) { changes.emplace_back(m.name(), m.get<double>()); });
   // A memory created after the observer connected is reported as well.
-  mind.create_container("box", TypeRegistry::global().get<double>());
+  mind.create_container("box", TypeRegistry::current().get<double>());
   mind.add<rt::Counter>("voter", Wiring{}.out("out", "box"));
   mind.step();
   // The member's write is reported as a change of its container.
@@ -96,7 +94,8 @@ TEST_CASE("episode observers and hooks", "[observers]") {
   auto& e = mind.add<Episodic>("e", Wiring{});
   std::vector<std::int64_t> episodes;
   mind.observers().on_episode_begin([&](const Mind&, std::int64_t ep) { episodes.push_back(ep); });
-  mind.observers().on_episode_end([&](const Mind&, std::int64_t ep) { episodes.push_back(-ep - 10); });
+  mind.observers().on_episode_end(
+      [&](const Mind&, std::int64_t ep) { episodes.push_back(-ep - 10); });
   CHECK(mind.context().episode == -1);
   mind.begin_episode();
   mind.run(3);

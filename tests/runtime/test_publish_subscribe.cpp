@@ -34,14 +34,14 @@ TEST_CASE("an OnChange codelet runs only when an input changed", "[pubsub]") {
   CHECK(c.run_count() == 3);
 }
 
-TEST_CASE("an OnChange codelet follows a writer that runs every cycle, or sometimes",
-          "[pubsub]") {
+TEST_CASE("an OnChange codelet follows a writer that runs every cycle, or sometimes", "[pubsub]") {
   Mind mind;
   mind.create_memory<double>("gate");
   mind.create_memory<double>("count");
   mind.create_memory<double>("seen");
   auto& source = mind.add<rt::Counter>("source", Wiring{}.out("out", "count"));
-  auto& lazy = mind.add<rt::AddDelta>("lazy", on_change(Wiring{}.in("in", "count").out("out", "seen")));
+  auto& lazy =
+      mind.add<rt::AddDelta>("lazy", on_change(Wiring{}.in("in", "count").out("out", "seen")));
   mind.run(4);
   CHECK(lazy.run_count() == 4);
   source.set_enabled(false);
@@ -65,12 +65,14 @@ TEST_CASE("its own writes to what it reads do not wake it", "[pubsub]") {
 
 TEST_CASE("previous-cycle and container inputs wake it too", "[pubsub]") {
   Mind mind;
-  mind.create_container("box", TypeRegistry::global().get<double>());
+  mind.create_container("box", TypeRegistry::current().get<double>());
   mind.create_memory<double>("fb");
   mind.create_memory<double>("out");
   auto& voter = mind.add<rt::Counter>("voter", Wiring{}.out("out", "box"));
-  auto& reader = mind.add<rt::AddDelta>("reader", on_change(Wiring{}.in("in", "box").out("out", "out")));
-  auto& late = mind.add<rt::AddDelta>("late", on_change(Wiring{}.in("in", "out", true).out("out", "fb")));
+  auto& reader =
+      mind.add<rt::AddDelta>("reader", on_change(Wiring{}.in("in", "box").out("out", "out")));
+  auto& late =
+      mind.add<rt::AddDelta>("late", on_change(Wiring{}.in("in", "out", true).out("out", "fb")));
   mind.run(3);
   CHECK(reader.run_count() == 3);  // a member's write changes the container
   CHECK(late.run_count() == 3);    // saw cycle t-1's write in cycle t (and the first chance)

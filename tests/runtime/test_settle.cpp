@@ -19,7 +19,8 @@ struct Setup {
     mind.add<rt::Logger>("perceive", Wiring{}.in("in", "world").out("out", "percept"));
     mind.add<rt::Logger>("features", Wiring{}.in("in", "percept").out("out", "feature"));
     mind.add<rt::Logger>("unrelated", Wiring{}.out("out", "other"));
-    mind.add<rt::Logger>("act", Wiring{}.in("in", "feature").in("in2", "other").out("out", "action"));
+    mind.add<rt::Logger>("act",
+                         Wiring{}.in("in", "feature").in("in2", "other").out("out", "action"));
     mind.add<rt::Logger>("feedback", Wiring{}.in("in", "feature", true).out("out", "fb"));
   }
 };
@@ -63,7 +64,7 @@ TEST_CASE("codelets see that they are settling", "[settle]") {
 
 TEST_CASE("settling a container member runs its readers, not its writer", "[settle]") {
   Mind mind;
-  auto& box = mind.create_container("box", TypeRegistry::global().get<double>());
+  auto& box = mind.create_container("box", TypeRegistry::current().get<double>());
   mind.create_memory<double>("out");
   auto& writer = mind.add<rt::Counter>("writer", Wiring{}.out("out", "box"));
   auto& reader = mind.add<rt::AddDelta>("reader", Wiring{}.in("in", "box").out("out", "out"));

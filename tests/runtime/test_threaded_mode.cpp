@@ -3,7 +3,6 @@
 // codelet's exception reported by stop(). Tagged [threaded]: CI runs these under TSan
 // (mindgraph_tests "[threaded]" in a MINDGRAPH_SANITIZE=thread build).
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <thread>
 
@@ -18,7 +17,6 @@ namespace {
 struct Pair {
   std::int64_t a = 0, b = 0;  // the writer keeps a == b; a torn read would see a != b
 };
-MINDGRAPH_REGISTER_TYPE(Pair, "test_pair");
 
 class PairWriter final : public Codelet {
  public:
@@ -73,7 +71,8 @@ TEST_CASE("start() runs every codelet on its own thread, stop() joins them", "[t
   mind.create_memory<double>("count");
   mind.create_memory<double>("copy");
   auto& counter = mind.add<rt::Counter>("counter", every(200us, Wiring{}.out("out", "count")));
-  auto& copy = mind.add<rt::AddDelta>("copy", every(500us, Wiring{}.in("in", "count").out("out", "copy")));
+  auto& copy =
+      mind.add<rt::AddDelta>("copy", every(500us, Wiring{}.in("in", "count").out("out", "copy")));
   CHECK_FALSE(mind.running());
   mind.start();
   CHECK(mind.running());
@@ -114,6 +113,7 @@ TEST_CASE("start and stop, again and again", "[threaded]") {
 }
 
 TEST_CASE("memories are shared safely: a run holds its memories' locks", "[threaded]") {
+  rt::OwnRegistry registry([](Registry& r) { r.add_memory_type<Pair>("test_pair"); });
   Mind mind;
   mind.create_memory<Pair>("pair");
   mind.create_memory<double>("torn1");
@@ -133,11 +133,12 @@ TEST_CASE("memories are shared safely: a run holds its memories' locks", "[threa
 
 TEST_CASE("containers with writers on several threads", "[threaded]") {
   Mind mind;
-  mind.create_container("box", TypeRegistry::global().get<double>(), ReadPolicy::RandomFlat);
+  mind.create_container("box", TypeRegistry::current().get<double>(), ReadPolicy::RandomFlat);
   mind.create_memory<double>("out");
   for (int w = 0; w < 3; ++w)
     mind.add<rt::RandomSource>(rt::numbered("w", w), every(50us, Wiring{}.out("out", "box")));
-  auto& reader = mind.add<rt::AddDelta>("reader", every(50us, Wiring{}.in("in", "box").out("out", "out")));
+  auto& reader =
+      mind.add<rt::AddDelta>("reader", every(50us, Wiring{}.in("in", "box").out("out", "out")));
   mind.start();
   CHECK(eventually([&] { return reader.run_count() > 200; }));
   mind.stop();

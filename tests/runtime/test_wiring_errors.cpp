@@ -14,7 +14,9 @@ namespace {
 class Registered final : public Codelet {
  public:
   static Manifest manifest() {
-    return Manifest("test.registered_add", "out = in + 1").input<double>("in", "").output<double>("out", "");
+    return Manifest("test.registered_add", "out = in + 1")
+        .input<double>("in", "")
+        .output<double>("out", "");
   }
   explicit Registered(const CodeletConfig& c)
       : in_(c.input<double>("in")), out_(c.output<double>("out")) {}
@@ -24,10 +26,10 @@ class Registered final : public Codelet {
   Input<double> in_;
   Output<double> out_;
 };
-MINDGRAPH_REGISTER_CODELET(Registered);
 }  // namespace
 
 TEST_CASE("registered codelet types are created by name", "[wiring]") {
+  rt::OwnRegistry registry([](Registry& r) { r.add_codelet<Registered>(); });
   Mind mind;
   mind.create_memory<double>("a", 1.0);
   mind.create_memory<double>("b");
@@ -35,9 +37,10 @@ TEST_CASE("registered codelet types are created by name", "[wiring]") {
   CHECK(c.type_name() == "test.registered_add");
   mind.step();
   CHECK(mind.memory("b").get<double>() == 2.0);
-  CHECK_THROWS_WITH(mind.add_codelet("x", "test.registerd_add", Wiring{}),
-                    Contains("unknown codelet type") && Contains("did you mean 'test.registered_add'"));
-  CHECK_THROWS_AS(CodeletRegistry::global().add(CodeletType{Registered::manifest(), {}, {}}),
+  CHECK_THROWS_WITH(
+      mind.add_codelet("x", "test.registerd_add", Wiring{}),
+      Contains("unknown codelet type") && Contains("did you mean 'test.registered_add'"));
+  CHECK_THROWS_AS(CodeletRegistry::current().add(CodeletType{Registered::manifest(), {}, {}}),
                   std::logic_error);
 }
 
@@ -45,7 +48,11 @@ TEST_CASE("every wiring problem of a codelet is reported at once", "[wiring]") {
   Mind mind;
   mind.create_memory<double>("drive");
   mind.create_memory<std::int64_t>("count");
-  Wiring w = Wiring{}.in("inn", "drive").out("out", "count").param("delta", std::string("x")).param("gain", 2.0);
+  Wiring w = Wiring{}
+                 .in("inn", "drive")
+                 .out("out", "count")
+                 .param("delta", std::string("x"))
+                 .param("gain", 2.0);
   w.where = SourceLocation{"m1.yaml", 7, 3, "codelets.add"};
   try {
     mind.add<rt::AddDelta>("add", w);
@@ -75,7 +82,7 @@ TEST_CASE("unknown memories get a hint", "[wiring]") {
 TEST_CASE("a plain memory has one writer, a container has many", "[wiring]") {
   Mind mind;
   mind.create_memory<double>("x");
-  mind.create_container("votes", TypeRegistry::global().get<double>());
+  mind.create_container("votes", TypeRegistry::current().get<double>());
   mind.add<rt::Counter>("first", Wiring{}.out("out", "x"));
   CHECK_THROWS_WITH(mind.add<rt::Counter>("second", Wiring{}.out("out", "x")),
                     Contains("already written by codelet 'first'") && Contains("container"));

@@ -6,14 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <string>
-
 #include <mindgraph/architecture.hpp>
-#include <mindgraph/codelets/percepts.hpp>
+#include <mindgraph/experiment/builtins.hpp>
 #include <mindgraph/experiment/protocol.hpp>
 #include <mindgraph/grid/world.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/registry.hpp>
+#include <string>
 
 namespace {
 int failures = 0;
@@ -29,10 +28,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    // Makes sure the builtin codelet library is loaded (and so registered) in this program.
-    check(mindgraph::codelets::builtin_codelet_count() > 0, "builtin codelet types registered");
-    // And the experiment library, which checks the file's run: section.
-    check(mindgraph::experiment::ProtocolRegistry::global().find("grid_episodic") != nullptr,
+    // The program's registry: the standard library (built-in codelets, the grid, the
+    // experiment library, which checks the file's run: section), in use from here on.
+    mindgraph::experiment::StandardRegistry registry;
+    check(mindgraph::CodeletRegistry::current().find("learning.linear_q") != nullptr,
+          "builtin codelet types registered");
+    check(mindgraph::experiment::ProtocolRegistry::current().find("grid_episodic") != nullptr,
           "the run protocols registered");
 
     // The default options refuse every plugin: the command line's policy finds named
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     check(refused, "without a plugin policy the plugin is refused");
     const mindgraph::Architecture arch = mindgraph::load_architecture(
         argv[1], {}, mindgraph::LoadOptions{mindgraph::PluginPolicy::from_environment()});
-    const auto* type = mindgraph::CodeletRegistry::global().find("curiosity.count_bonus");
+    const auto* type = mindgraph::CodeletRegistry::current().find("curiosity.count_bonus");
     check(type != nullptr, "the plugin registered curiosity.count_bonus");
     if (type == nullptr) return 1;
     check(type->origin.find("libcuriosity.so") != std::string::npos,
@@ -74,8 +75,8 @@ int main(int argc, char** argv) {
       const double expected = beta / std::sqrt(1.0 + n);
       follows = follows && std::fabs(mind->memory("bonus").get<double>() - expected) < 1e-12;
       const double r1 = mind->memory("reward_want").get<double>();
-      follows = follows &&
-                std::fabs(mind->memory("reward").get<double>() - (r1 + expected)) < 1e-12;
+      follows =
+          follows && std::fabs(mind->memory("reward").get<double>() - (r1 + expected)) < 1e-12;
     }
     check(follows, "bonus = beta / sqrt(1 + n) and reward = R1 + bonus over 10 steps in a cell");
   } catch (const std::exception& e) {

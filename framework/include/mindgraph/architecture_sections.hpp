@@ -1,11 +1,13 @@
 #pragma once
 // Top-level sections of an architecture file that a layer above the framework owns and
 // checks: the experiment library registers `run:` (checked against the manifest of the
-// protocol it names) and `record:`. The framework knows no protocol: it lets a registered
+// protocol it names) and `record:` in its register_builtins(Registry&); a plugin can add
+// its own (Registry::add_section). The framework knows no protocol: it lets a registered
 // section through the schema, lets `--set` create keys under it, and calls its check from
 // validate_architecture() with the built mind, so that `validate` reports a section's
 // problems in the same pass, with file:line:col, as everything else.
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -29,18 +31,30 @@ struct ArchitectureSection {
   std::function<void(const Architecture& arch, const Mind* mind, Diagnostics& problems)> check;
 };
 
-/// Registers a section (a second section with the same key throws std::logic_error).
-void register_architecture_section(ArchitectureSection section);
+/// The sections of a Registry (program_registry.hpp), in registration order.
+class SectionRegistry {
+ public:
+  SectionRegistry() = default;
+  /// A second section with the same key throws std::logic_error.
+  void add(ArchitectureSection section);
+  std::vector<ArchitectureSection> all() const;
+  bool contains(const std::string& key) const;
+  /// Removes and returns every section.
+  std::vector<ArchitectureSection> take_all();
 
-/// The registered sections, in registration order.
+ private:
+  mutable std::mutex mutex_;
+  std::vector<ArchitectureSection> sections_;
+};
+
+/// The sections of the registry in use, in registration order.
 std::vector<ArchitectureSection> architecture_sections();
 
 /// True when `key` is the key of a registered section.
 bool is_architecture_section(const std::string& key);
 
 /// Runs every registered section's check (validate_architecture() does this).
-void check_architecture_sections(const Architecture& arch, const Mind* mind,
-                                 Diagnostics& problems);
+void check_architecture_sections(const Architecture& arch, const Mind* mind, Diagnostics& problems);
 
 /// Converts a YAML value to the type `spec` declares and checks it (type, range, choices,
 /// NaN and infinities), as codelet parameters are checked. Returns an error text

@@ -24,7 +24,7 @@ struct PortSpec {
   bool required = true;
   std::string doc;
   /// Registered name of the type ("double", "vector", ..., or "any").
-  std::string type_name() const { return TypeRegistry::global().name_of(type); }
+  std::string type_name() const { return TypeRegistry::current().name_of(type); }
 };
 
 enum class ParamType { Bool, Int, Double, String, DoubleList, IntList, StringList };
@@ -39,7 +39,7 @@ std::string param_value_str(const ParamValue& v);
 struct ParamSpec {
   std::string name;
   ParamType type;
-  std::optional<ParamValue> default_value;  // none: required, unless `optional`
+  std::optional<ParamValue> default_value;                // none: required, unless `optional`
   double min = -std::numeric_limits<double>::infinity();  // inclusive, numbers and lists
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  // non-empty: a String must be one of these
@@ -116,8 +116,7 @@ class Manifest {
   Manifest& param_string(std::string name, std::optional<std::string> def, std::string doc);
   Manifest& param_choice(std::string name, std::string def, std::vector<std::string> choices,
                          std::string doc);
-  Manifest& param_doubles(std::string name, std::optional<std::vector<double>> def,
-                          std::string doc,
+  Manifest& param_doubles(std::string name, std::optional<std::vector<double>> def, std::string doc,
                           double min = -std::numeric_limits<double>::infinity(),
                           double max = std::numeric_limits<double>::infinity());
   Manifest& param_ints(std::string name, std::optional<std::vector<std::int64_t>> def,
@@ -143,7 +142,7 @@ class Manifest {
   /// The ports a codelet declares once, in its `static constexpr auto ports()`
   /// (port_decl.hpp): one PortSpec per declaration, in their order.
   template <class Declared>
-    requires requires(const Declared& d, Manifest& m) { d.add_to(m); }
+  requires requires(const Declared& d, Manifest& m) { d.add_to(m); }
   Manifest& ports(const Declared& declared) {
     declared.add_to(*this);
     return *this;

@@ -29,8 +29,8 @@ namespace mindgraph {
 /// The Mind's notion of "now", shared by all its memories: writes copy it (two loads),
 /// no clock call per write.
 struct Clock {
-  std::uint64_t cycle = 0;  // logical time: the cycle being run
-  std::int64_t wall_ns = 0; // wall time (steady clock) at the start of that cycle
+  std::uint64_t cycle = 0;   // logical time: the cycle being run
+  std::int64_t wall_ns = 0;  // wall time (steady clock) at the start of that cycle
 };
 
 class Memory;
@@ -276,7 +276,7 @@ template <class T>
 TypeInfo type_info_of(std::string name) {
   TypeInfo info{std::move(name), std::type_index(typeid(T)), {}, {}, {}, {}, {}};
   info.make_memory = [](std::string memory_name, std::uint32_t id, const Clock* clock) {
-    const TypeInfo& self = TypeRegistry::global().get<T>();
+    const TypeInfo& self = TypeRegistry::current().get<T>();
     return std::unique_ptr<Memory>(new MemoryOf<T>(std::move(memory_name), id, self, clock));
   };
   if constexpr (std::is_trivially_copyable_v<T>) {
@@ -299,7 +299,3 @@ const TypeInfo& TypeRegistry::add(std::string name) {
 
 #define MINDGRAPH_CONCAT_INNER(a, b) a##b
 #define MINDGRAPH_CONCAT(a, b) MINDGRAPH_CONCAT_INNER(a, b)
-/// Registers a user type under a YAML name, e.g. MINDGRAPH_REGISTER_TYPE(GridState, "grid_state").
-#define MINDGRAPH_REGISTER_TYPE(Type, name)                                   \
-  static const ::mindgraph::TypeInfo& MINDGRAPH_CONCAT(mindgraph_type_, __LINE__) = \
-      ::mindgraph::TypeRegistry::global().add<Type>(name)

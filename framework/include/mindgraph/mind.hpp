@@ -87,7 +87,7 @@ class Mind {
   Memory& create_memory(const std::string& name, const TypeInfo& type);
   template <class T>
   MemoryOf<T>& create_memory(const std::string& name, T initial = T{}) {
-    auto& m = static_cast<MemoryOf<T>&>(create_memory(name, TypeRegistry::global().get<T>()));
+    auto& m = static_cast<MemoryOf<T>&>(create_memory(name, TypeRegistry::current().get<T>()));
     m.value = std::move(initial);
     return m;
   }

@@ -1,7 +1,8 @@
 #pragma once
-// Plugins: shared libraries that add codelet types (and memory or world types). A plugin
-// exports one function, which the loader calls with a Registry (BehaviorTree.CPP's
-// BT_REGISTER_NODES style):
+// Plugins: shared libraries that add codelet types, memory types, world types, sections
+// and the tables of the layers above (the experiment library's protocols). A plugin
+// exports one function, which the loader calls with a Registry (program_registry.hpp) to
+// fill (BehaviorTree.CPP's BT_REGISTER_NODES style):
 //
 //   // curiosity.cpp, built as libcuriosity.so (a MODULE linked to mindgraph::framework)
 //   #include <mindgraph/plugin.hpp>
@@ -9,13 +10,15 @@
 //   MINDGRAPH_PLUGIN(registry) {
 //     registry.add_codelet<CountBonus>();
 //     registry.add_memory_type<Visits>("visits");
+//     registry.add_world_type(corridor_world_type());
+//     mindgraph::experiment::ProtocolRegistry::in(registry).add(my_protocol_type());
 //   }
 //
-// Nothing is registered from static initialisers: MINDGRAPH_REGISTER_CODELET and
-// MINDGRAPH_REGISTER_TYPE in a plugin's own code make the loader refuse it (it names them).
-// What the function registers is checked as a whole when it returns: a name that exists
-// already is an InputError naming the plugin and the type, and then none of the plugin's
-// types is added.
+// What the function registers is checked as a whole when it returns and added to the
+// registry in use (Registry::merge): a name that exists already is an InputError naming
+// the plugin and the type, and then nothing of the plugin is added. Nothing may be
+// registered from a plugin's static initialisers (into Registry::current() while the
+// library opens): the loader refuses such a plugin, naming what it registered.
 //
 // A plugin is native code: it runs with the user's permissions. An architecture file's
 // `plugins:` list loads one only with the user's consent (PluginPolicy): a plugin *named*
@@ -29,11 +32,11 @@
 #include <vector>
 
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/plugin_registry.hpp"
+#include "mindgraph/program_registry.hpp"
 
 /// The version of the plugin interface (the Registry and the entry symbols). A plugin
 /// built for another version is refused: rebuild it against this mindgraph.
-#define MINDGRAPH_PLUGIN_ABI 3
+#define MINDGRAPH_PLUGIN_ABI 4
 
 /// Defines the plugin's entry points; the block that follows is the registration function:
 /// MINDGRAPH_PLUGIN(registry) { registry.add_codelet<MyCodelet>(); }
@@ -82,15 +85,16 @@ bool is_plugin_path(std::string_view entry);
 std::string find_plugin(std::string_view name, const std::vector<std::string>& search_path);
 
 /// Loads the plugin at `path` (relative paths: to the current directory; the architecture
-/// loader resolves them against the listing file first) and registers what its
-/// MINDGRAPH_PLUGIN function registers. Calling this is consent: it does not consult a
-/// policy. Loading the same file again (same canonical path) returns the first result, or
-/// repeats its error. Throws InputError at `where`: missing file, not a loadable library,
-/// no entry symbol, another plugin interface version, registration from static
-/// initialisers, a registration function that throws, a type name that exists already.
+/// loader resolves them against the listing file first) and adds what its
+/// MINDGRAPH_PLUGIN function registers to the registry in use. Calling this is consent: it
+/// does not consult a policy. Loading the same file into the same registry again (same
+/// canonical path) returns the first result, or repeats its error. Throws InputError at `where`:
+/// missing file, not a loadable library, no entry symbol, another plugin interface version,
+/// registration from static initialisers, a registration function that throws, a type name that
+/// exists already.
 const PluginInfo& load_plugin(const std::string& path, const SourceLocation& where = {});
 
-/// Plugins loaded successfully so far, in load order.
+/// Plugins loaded successfully into the registry in use so far, in load order.
 std::vector<PluginInfo> loaded_plugins();
 
 }  // namespace mindgraph

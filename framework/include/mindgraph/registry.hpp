@@ -1,13 +1,14 @@
 #pragma once
-// The registry of codelet types. In the program and its libraries, registering a type is
-// one line next to its class:
+// The table of codelet types, one of the tables of a program's Registry
+// (program_registry.hpp). A codelet class is registered by the library that defines it, in
+// its register_builtins(Registry&) function, or by a plugin in its MINDGRAPH_PLUGIN
+// function:
 //
-//   MINDGRAPH_REGISTER_CODELET(SurvivalDrive);
+//   registry.add_codelet<SurvivalDrive>();
 //
 // where SurvivalDrive has `static Manifest manifest();` and a constructor taking
 // `const CodeletConfig&` (its ports declared once, in `static constexpr auto ports()`:
-// port_decl.hpp). Plugins do not use static registration: they register their
-// types in their MINDGRAPH_PLUGIN function (plugin.hpp), which the loader calls.
+// port_decl.hpp).
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,24 +31,22 @@ struct CodeletType {
 
 class CodeletRegistry {
  public:
-  static CodeletRegistry& global();
+  CodeletRegistry() = default;
+  /// The table of the registry in use (Registry::current()).
+  static CodeletRegistry& current();
 
-  /// Throws std::logic_error on a duplicate type name (naming both origins). While a
-  /// plugin's library is being opened, the type is held back for the plugin loader instead
-  /// (plugin.cpp: a plugin may not register from static initialisers).
+  /// Throws std::logic_error on a duplicate type name (naming both origins).
   void add(CodeletType type);
   const CodeletType* find(std::string_view type_name) const;
   std::vector<std::string> names() const;
   std::vector<const CodeletType*> all() const;
 
-  /// Origin recorded for types added from now on (set while a plugin loads).
-  void set_origin(std::string origin);
+  /// Removes and returns every type (Registry::merge moves a plugin's types with it).
+  std::vector<std::unique_ptr<CodeletType>> take_all();
 
  private:
-  CodeletRegistry() = default;
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<CodeletType>, std::less<>> types_;
-  std::string origin_ = "builtin";
 };
 
 /// The registry entry of codelet class C (its manifest and a factory).
@@ -62,13 +61,4 @@ CodeletType codelet_type_of() {
                      {}};
 }
 
-template <class C>
-struct CodeletRegistrar {
-  CodeletRegistrar() { CodeletRegistry::global().add(codelet_type_of<C>()); }
-};
-
 }  // namespace mindgraph
-
-#define MINDGRAPH_REGISTER_CODELET(Class)                                        \
-  static const ::mindgraph::CodeletRegistrar<Class> MINDGRAPH_CONCAT(           \
-      mindgraph_codelet_registrar_, __LINE__) {}

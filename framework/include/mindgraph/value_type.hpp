@@ -2,7 +2,8 @@
 // The declared types of memory values. Each type has a name used in YAML and in error
 // messages ("double", "vector", "grid_state", ...). Built-ins: bool, int (int64), double,
 // string, vector (Eigen column vector of doubles), matrix (row-major Eigen matrix of
-// doubles). Users register their own structs with MINDGRAPH_REGISTER_TYPE.
+// doubles), registered by the framework's register_builtins(Registry&). Libraries and plugins
+// register their own structs with Registry::add_memory_type<T>(name) (program_registry.hpp).
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -26,9 +27,6 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 
 class Memory;
 struct Clock;
-namespace detail {
-struct RegistrationStage;
-}
 
 /// Marker for ports that accept a memory of any type (recorders, loggers).
 struct AnyType {};
@@ -55,8 +53,9 @@ struct TypeInfo {
 
 class TypeRegistry {
  public:
-  /// The process-wide registry, with the built-in types already registered.
-  static TypeRegistry& global();
+  TypeRegistry() = default;
+  /// The table of the registry in use (Registry::current()).
+  static TypeRegistry& current();
 
   template <class T>
   const TypeInfo& add(std::string name);
@@ -77,15 +76,15 @@ class TypeRegistry {
   std::string name_of(std::type_index index) const;
   std::vector<std::string> names() const;
 
-  /// Low-level: adds a fully built TypeInfo (duplicates of name or C++ type throw). While a
-  /// plugin's library is being opened, the type is held back for the plugin loader instead
-  /// (a plugin may not register from static initialisers).
+  /// Low-level: adds a fully built TypeInfo (duplicates of name or C++ type throw
+  /// std::logic_error).
   const TypeInfo& add_info(TypeInfo info);
+  /// Adds a TypeInfo keeping its address (Registry::merge moves a plugin's types with it).
+  const TypeInfo& insert(std::unique_ptr<TypeInfo> info);
+  /// Removes and returns every type.
+  std::vector<std::unique_ptr<TypeInfo>> take_all();
 
  private:
-  friend struct detail::RegistrationStage;  // commits a plugin's types (plugin.cpp)
-  TypeRegistry() = default;
-  const TypeInfo& insert(std::unique_ptr<TypeInfo> info);
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<TypeInfo>, std::less<>> by_name_;
   std::map<std::type_index, const TypeInfo*> by_index_;

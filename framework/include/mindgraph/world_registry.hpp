@@ -47,13 +47,16 @@ struct WorldType {
 
 class WorldRegistry {
  public:
-  static WorldRegistry& global();
+  WorldRegistry() = default;
+  /// The table of the registry in use (Registry::current()).
+  static WorldRegistry& current();
   void add(WorldType type);  // duplicate names throw std::logic_error
   const WorldType* find(std::string_view name) const;
   std::vector<std::string> names() const;
+  /// Removes and returns every type (Registry::merge moves a plugin's types with it).
+  std::vector<WorldType> take_all();
 
  private:
-  WorldRegistry() = default;
   mutable std::mutex mutex_;
   std::map<std::string, WorldType, std::less<>> types_;
 };

@@ -89,8 +89,4 @@ inline learning::SupportView checked_support(const FeatureSupport& s, long n) {
   return {s.index.data(), s.count};
 }
 
-/// Number of codelet types this library registered (calling it also makes sure the
-/// shared library is loaded by programs that link it).
-int builtin_codelet_count();
-
 }  // namespace mindgraph::codelets

@@ -12,18 +12,19 @@
 #include <functional>
 #include <iosfwd>
 #include <map>
-#include <optional>
 #include <memory>
+#include <mutex>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <typeindex>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/manifest.hpp"
 #include "mindgraph/memory.hpp"
+#include "mindgraph/program_registry.hpp"
 #include "mindgraph/value_type.hpp"
 
 namespace YAML {
@@ -57,7 +58,7 @@ struct RoleSpec {
   std::type_index type;
   bool required = true;
   std::string doc;
-  std::string type_name() const { return TypeRegistry::global().name_of(type); }
+  std::string type_name() const { return TypeRegistry::current().name_of(type); }
 };
 
 /// A quantity a protocol measures over each episode of a phase, besides the steps, the
@@ -122,7 +123,6 @@ struct RunConfig {
   }
 };
 
-
 /// What one finished episode measured.
 struct EpisodeStats {
   Phase phase = Phase::Train;
@@ -143,7 +143,7 @@ struct EpisodeStats {
 /// Who is told what, by the protocol (the Experiment holds the lists). Called on the
 /// thread that runs the protocol; an observer may call Experiment::request_stop().
 struct Observers {
-  std::vector<std::function<void(const Mind&)>> cycle;  // after every cycle of an episode
+  std::vector<std::function<void(const Mind&)>> cycle;            // after every cycle of an episode
   std::vector<std::function<void(const EpisodeStats&)>> episode;  // at an episode's end
   std::vector<std::function<void(Phase)>> phase;  // at a phase's end (Train, then Test)
 };
@@ -234,26 +234,30 @@ struct ProtocolType {
   std::function<std::unique_ptr<Protocol>(Mind& mind, const RunConfig& config)> make;
 };
 
-class ProtocolRegistry {
+/// The protocol types of a Registry (program_registry.hpp), kept there as an extension
+/// table: the experiment library's register_builtins adds its own, a plugin adds its
+/// protocols with ProtocolRegistry::in(registry).add(...).
+class ProtocolRegistry : public RegistryExtension {
  public:
-  static ProtocolRegistry& global();
-  /// Duplicate names throw std::logic_error.
+  ProtocolRegistry() = default;
+  /// The protocols of `registry`.
+  static ProtocolRegistry& in(Registry& registry) { return registry.extension<ProtocolRegistry>(); }
+  /// The protocols of the registry in use (Registry::current()).
+  static ProtocolRegistry& current() { return in(Registry::current()); }
+  /// Duplicate names (or a second default) throw std::logic_error.
   void add(ProtocolType type);
   const ProtocolType* find(std::string_view name) const;
   std::vector<std::string> names() const;
   /// The protocol of a file whose `run:` names none (the one registered as the default).
   std::string default_name() const;
 
- private:
-  ProtocolRegistry() = default;
-  std::deque<ProtocolType> types_;  // a deque: pointers from find() stay valid
-};
+  std::vector<std::string> entry_names() const override;  // "protocol 'x'"
+  std::vector<std::string> conflicts(const RegistryExtension& incoming) const override;
+  void merge(RegistryExtension& incoming) override;
 
-/// Registers a protocol type from a static initialiser of its source file.
-struct ProtocolRegistration {
-  explicit ProtocolRegistration(ProtocolType type) {
-    ProtocolRegistry::global().add(std::move(type));
-  }
+ private:
+  mutable std::mutex mutex_;
+  std::deque<ProtocolType> types_;  // a deque: pointers from find() stay valid
 };
 
 /// Checks the `run:` section of `arch` against the manifest of the protocol it names, in

@@ -10,6 +10,7 @@
 #include "mindgraph/experiment/folder_run.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
@@ -19,14 +20,7 @@ namespace mindgraph::experiment {
 namespace fs = std::filesystem;
 
 namespace {
-void make_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw OutputError("cannot create the output folder '" + dir.string() +
-                          "': " + (ec ? ec.message() : std::string("a file of that name exists")),
-                      dir.string(), ec ? ec.value() : EEXIST);
-}
+void make_dir(const fs::path& dir) { make_output_folder(dir.string()); }
 
 void write_interactions(const std::string& path, const MultiAgentProtocol& p) {
   const auto& agents = p.agents();
@@ -50,6 +44,11 @@ void write_interactions(const std::string& path, const MultiAgentProtocol& p) {
 }
 }  // namespace
 
+/// The files of each agent's folder, agents/<name>/ (docs/outputs.md).
+const std::vector<std::string> kAgentFiles = {
+    "train.csv", "train_visits.csv", "train_station_visits.csv",
+    "test.csv",  "weights_last.csv", "weights_best.csv"};
+
 void write_multi_agent_outputs(const std::string& dir, const std::string& /*name*/,
                                const MultiAgentProtocol& p, double /*wall_seconds*/) {
   const fs::path out(dir);
@@ -67,12 +66,11 @@ void write_multi_agent_outputs(const std::string& dir, const std::string& /*name
 }
 
 RunSummary MultiAgentProtocol::run_folder(FolderRun& run) {
-  if (!run.request.out_dir.empty()) run.guard.hold(run.request.out_dir);
-  return run_multi_agent_folder(run.request, run.experiment, *this, run.stop);
-}
-
-RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp, MultiAgentProtocol& p,
-                                  const std::atomic<bool>* stop) {
+  const RunRequest& req = run.request;
+  Experiment& exp = run.experiment;
+  MultiAgentProtocol& p = *this;
+  const std::atomic<bool>* stop = run.stop;
+  if (!req.out_dir.empty()) run.guard.hold(req.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   const Architecture& arch = exp.architecture();
   if (!req.weights_file.empty() || !req.resume_dir.empty())
@@ -120,10 +118,35 @@ RunSummary run_multi_agent_folder(const RunRequest& req, Experiment& exp, MultiA
   }
   info["agents"] = agents;
   info["architecture"] = yaml_to_json(arch.document);
+  // The run's identity: the experiment file and every agent's resolved architecture (an
+  // agent's file is a load of its own, which the experiment's document only names).
+  nlohmann::ordered_json resolved;
+  resolved["experiment"] = info["architecture"];
+  resolved["agents"] = nlohmann::ordered_json::array();
+  for (const Agent& a : p.agents()) resolved["agents"].push_back(yaml_to_json(a.arch.document));
+  const RunIdentity identity = make_identity("run", resolved, exp.run_config(), req.record, "");
+  info["config_hash"] = identity.hash;
+  info["config"] = identity.config;
   write_json((out / "run.json").string(), info);
+  run.guard.run_json = (out / "run.json").string();
+  run.guard.info = info;
 
   exp.stop_when(stop);
-  const bool done = exp.run();
+  bool done = false;
+  try {
+    done = exp.run();
+  } catch (const RunDiverged& e) {
+    // As a single-agent run (folder_run.cpp): run.json keeps the identity and says which
+    // agent diverged where; no agent's files are written (their numbers are meaningless).
+    info["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    record_divergence(run, std::move(info), identity, e, summary.out_dir);
+    // Nor may an earlier run's files in this folder pass for this run's results.
+    remove_run_files(summary.out_dir, {"interactions.csv"});
+    for (const Agent& a : p.agents())
+      remove_run_files((out / "agents" / a.spec.name).string(), kAgentFiles);
+    throw;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const Agent& a : p.agents()) summary.train_steps += a.train.total_steps;
   summary.wall_seconds = wall;

@@ -2,16 +2,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
+#include "count_key.hpp"
+#include "episodic_driver.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/grid/perception.hpp"
 #include "mindgraph/grid/test_starts.hpp"
-#include "count_key.hpp"
-#include "episodic_driver.hpp"
 
 namespace mindgraph::experiment {
 
@@ -68,6 +70,44 @@ std::string grid_difference(const grid::GridWorldConfig& a, const grid::GridWorl
   return {};
 }
 
+// As the single-agent protocols do (grid_protocol.cpp), each agent's numbers are looked
+// at once per episode, the world's first: a drive or reward beyond a double's range makes
+// the weights NaN too, and its cause is the agent's world (metabolism: 1e308).
+constexpr const char* kLearningCause =
+    "the TD updates grew without bound: a learning rate (the learner's alpha) too large for "
+    "this architecture's features is the usual cause (the paper's alpha is 0.0001)";
+constexpr const char* kWorldCause =
+    "a value beyond a double's range: the world's numbers (metabolism, homeostasis, energy "
+    "bounds, recharge) or a reward weight are the usual cause";
+
+[[noreturn]] void agent_diverged(Phase phase, std::int64_t episode, const Agent& a,
+                                 const std::string& quantity, double value, const char* cause) {
+  throw RunDiverged(
+      fmt::format("the run diverged in {} episode {}: agent '{}' ({}): {} is {} ({}). The "
+                  "numbers are meaningless from here, so the run stops (incomplete) and no "
+                  "agent's files are written; running it again would diverge at the same "
+                  "episode",
+                  phase_name(phase), episode, a.spec.name, a.arch.file, quantity, value, cause),
+      phase_name(phase), episode, "agent '" + a.spec.name + "': " + quantity, value);
+}
+
+/// Agent `a`'s numbers at the end of an episode: finite, or RunDiverged naming the agent.
+void check_agent_finite(Phase phase, std::int64_t episode, const Agent& a) {
+  const double drive = a.b.drive->value;
+  if (!std::isfinite(drive)) agent_diverged(phase, episode, a, "the drive", drive, kWorldCause);
+  if (!std::isfinite(a.row.reward))
+    agent_diverged(phase, episode, a, "the episode's reward", a.row.reward, kWorldCause);
+  if (phase == Phase::Test && !std::isfinite(a.drive_sum))
+    agent_diverged(phase, episode, a, "the episode's summed drive", a.drive_sum, kWorldCause);
+  constexpr double kAbsurd = 1e150;
+  const bool world_absurd = std::fabs(drive) > kAbsurd || std::fabs(a.row.reward) > kAbsurd;
+  const auto& w = a.b.weights->value;
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!std::isfinite(w.data()[i]))
+      agent_diverged(phase, episode, a, "a weight", w.data()[i],
+                     world_absurd ? kWorldCause : kLearningCause);
+}
+
 }  // namespace
 
 const ProtocolManifest& multi_agent_manifest() {
@@ -106,7 +146,8 @@ RunEstimate MultiAgentProtocol::estimate(bool /*training*/, std::int64_t /*every
   throw InputError(Diagnostic{experiment_->locate("run.protocol"),
                               "protocol 'multi_agent' runs with `mindgraph run` only in this "
                               "version (no sweep, evaluate or run estimate)",
-                              "mindgraph run FILE [--seed N], once per seed", {}});
+                              "mindgraph run FILE [--seed N], once per seed",
+                              {}});
 }
 
 MultiAgentProtocol::MultiAgentProtocol(const Architecture& experiment, const RunConfig& config)
@@ -419,6 +460,7 @@ void MultiAgentProtocol::end_episode() {
   last_.died = false;
   last_.episode = episode_;
   last_.steps = t_;
+  for (const Agent& a : agents_) check_agent_finite(phase_, episode_, a);
   for (Agent& a : agents_) {
     const grid::GridState& s = a.b.world->value;
     a.mind->end_episode();

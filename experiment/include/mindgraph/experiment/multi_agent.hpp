@@ -117,6 +117,11 @@ class MultiAgentProtocol final : public Protocol {
   const ProtocolSettings& settings() const override { return s_; }
   /// Agent-cycles of training so far.
   std::int64_t train_steps() const override;
+  /// `mindgraph run` of a multi-agent experiment (run_job.cpp hands it over): runs the
+  /// experiment (training, then test; stopped at an episode boundary when *run.stop becomes
+  /// true) and writes its folder; run.json has the run's config_hash. An agent whose
+  /// numbers diverge stops the run with RunDiverged (exit 4) naming the agent, recorded in
+  /// run.json. No checkpoints, resume or evaluate in this version: InputError.
   RunSummary run_folder(FolderRun& run) override;  // multi_agent_outputs.cpp
   /// Refused: a multi-agent run has no estimate (and so no sweep) in this version.
   RunEstimate estimate(bool training, std::int64_t checkpoint_every) const override;
@@ -170,9 +175,4 @@ namespace mindgraph::experiment {
 struct RunRequest;
 struct RunSummary;
 class Experiment;
-/// `mindgraph run` of a multi-agent experiment (run_job.cpp hands it over): runs `exp`
-/// (training, then test; stopped at an episode boundary when *stop becomes true) and
-/// writes its folder. No checkpoints, resume or evaluate in this version: InputError.
-RunSummary run_multi_agent_folder(const RunRequest& request, Experiment& exp,
-                                  MultiAgentProtocol& protocol, const std::atomic<bool>* stop);
 }  // namespace mindgraph::experiment

@@ -1,6 +1,7 @@
 // mindgraph: the command-line program. Subcommands live in commands/, one file each.
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -110,6 +111,14 @@ int main(int argc, char** argv) {
     std::cerr << "mindgraph: internal error: ";
     print_nested(e, 0);
     return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An I/O fault the command did not turn into an OutputError itself: still an output or
+    // I/O fault (exit 5, docs/robustness.md), never "internal error".
+    std::cerr << "mindgraph: " << e.what()
+              << ". A file-system fault, not a bug: check that path (a folder of --out that is "
+                 "a file, a read-only or pseudo file system, permissions, free space) and run "
+                 "the command again\n";
+    return mindgraph::experiment::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "mindgraph: internal error: ";
     print_nested(e, 0);

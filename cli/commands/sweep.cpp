@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "command.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/slurm.hpp"
@@ -85,12 +87,29 @@ int plan_and_run(const SweepOptions& o) {
   // under OUT's sweep lock. Two sweeps started together into one OUT would otherwise share
   // sweep.json.tmp (one failing with exit 5 on the rename) and split the runs between
   // them; now the second is refused with exit 2, naming the first.
-  const experiment::RunLock sweep_lock(o.out, experiment::kSweepLockFile);
-  if (const auto& stale = sweep_lock.stale_owner())
+  // A sweep folder that cannot be made or written (a part of --out is a file, /proc, a
+  // read-only file system) is an output fault (exit 5) before any run starts.
+  const auto before_any_run = [&](const experiment::OutputError& e) {
+    return experiment::OutputError(std::string(e.what()) +
+                                       ". No run was started: give --out a folder that can be "
+                                       "created and written, and run the command again",
+                                   e.path(), e.error_number());
+  };
+  std::optional<experiment::RunLock> sweep_lock;
+  try {
+    sweep_lock.emplace(o.out, experiment::kSweepLockFile);
+  } catch (const experiment::OutputError& e) {
+    throw before_any_run(e);
+  }
+  if (const auto& stale = sweep_lock->stale_owner())
     std::cerr << fmt::format("note: {} was locked by the sweep of {}, which has ended; lock "
                              "taken over\n",
                              o.out, stale->describe());
-  experiment::write_sweep_index(plan);
+  try {
+    experiment::write_sweep_index(plan);
+  } catch (const experiment::OutputError& e) {
+    throw before_any_run(e);
+  }
   if (!o.slurm) return experiment::run_sweep(plan, o.jobs, std::cout, std::cerr);
   if (pending.empty()) {
     std::cout << fmt::format("sweep: all {} runs complete in {}; nothing to submit\n",

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "mindgraph/experiment/run_errors.hpp"
@@ -76,6 +77,30 @@ void write_file_atomically(const std::string& path, std::string_view text) {
   AtomicFile file(path);
   file.write(text);
   file.commit();
+}
+
+bool make_output_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return false;
+  const bool made = fs::create_directories(dir, ec);
+  if (!ec || fs::is_directory(dir)) return made && !ec;
+  // Which part of the path is at fault: its nearest existing ancestor.
+  std::error_code absolute_ec;
+  fs::path at = fs::absolute(fs::path(dir), absolute_ec).lexically_normal();
+  for (std::error_code e2; !fs::exists(at, e2) && at.has_parent_path() && at != at.parent_path();)
+    at = at.parent_path();
+  std::error_code e3;
+  const int error_number = ec.value();
+  std::string cause = ec.message();
+  if (fs::exists(at, e3) && !fs::is_directory(at, e3))
+    cause += " ('" + at.string() + "' is a file, not a folder)";
+  else if (error_number == ENOENT || error_number == EPERM || error_number == EROFS ||
+           error_number == EACCES)
+    cause += " ('" + at.string() +
+             "' does not take new folders: read-only, a pseudo file "
+             "system such as /proc or /sys, or no permission)";
+  throw OutputError("cannot create the output folder '" + dir + "': " + cause, dir, error_number);
 }
 
 }  // namespace mindgraph::experiment

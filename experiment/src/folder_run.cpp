@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "mindgraph/architecture.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -84,14 +85,7 @@ CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::strin
   Experiment& exp = run.experiment;
   const bool evaluating = !req.weights_file.empty();
   const fs::path out(summary.out_dir);
-  {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-      throw OutputError("cannot create the output folder '" + out.string() +
-                            "': " + (ec ? ec.message() : std::string("a file of that name exists")),
-                        out.string(), ec ? ec.value() : EEXIST);
-  }
+  make_output_folder(out.string());
   remove_stale_temporaries(summary.out_dir, outputs);
   const std::string checkpoint_file = checkpoint_path(summary.out_dir);
   if (!run.checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {

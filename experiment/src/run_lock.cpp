@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 
 namespace mindgraph::experiment {
@@ -129,13 +130,7 @@ int open_lock_file(const std::string& file, int flags) {
 // Makes `dir`; true when this call made it. Another thread or process may make it at the same
 // moment, and libstdc++'s create_directories then fails with EEXIST: not an error when the
 // folder is there afterwards (it is then the other's to remove).
-bool make_dir(const std::string& dir) {
-  std::error_code ec;
-  const bool made = fs::create_directories(dir, ec);
-  if (ec && !fs::is_directory(dir))
-    throw fs::filesystem_error("cannot create directories", fs::path(dir), ec);
-  return made && !ec;
-}
+bool make_dir(const std::string& dir) { return make_output_folder(dir); }
 
 }  // namespace
 
@@ -144,7 +139,7 @@ std::string LockOwner::describe() const { return "PID " + std::to_string(pid) + 
 RunLock::RunLock(const std::string& dir, std::string file_name)
     : dir_(dir), file_name_(std::move(file_name)) {
   std::error_code ec;
-  if (!fs::exists(dir, ec)) created_dir_ = make_dir(dir);  // filesystem_error names it
+  if (!fs::exists(dir, ec)) created_dir_ = make_dir(dir);  // OutputError names it
   const fs::path file = fs::path(dir) / file_name_;
   key_ = fs::absolute(file).lexically_normal().string();
   const LockOwner self{static_cast<long>(getpid()), host_name()};

@@ -163,7 +163,7 @@ SlurmSubmission submit_to_slurm(const SweepPlan& plan, const std::vector<std::si
                                 const SlurmOptions& options) {
   const std::string script = slurm_script(plan, indices, options);
   const fs::path dir = slurm_dir(plan.out);
-  fs::create_directories(dir / "logs");
+  make_output_folder((dir / "logs").string());
   SlurmSubmission s;
   s.script_file = (dir / "sweep.sbatch").string();
   write_file_atomically(s.script_file, script);

@@ -457,7 +457,7 @@ nlohmann::ordered_json sweep_index(const SweepPlan& plan) {
 }
 
 void write_sweep_index(const SweepPlan& plan) {
-  fs::create_directories(plan.out);
+  make_output_folder(plan.out);
   write_file_atomically((fs::path(plan.out) / kSweepIndexFile).string(),
                         sweep_index(plan).dump(2) + "\n");
 }

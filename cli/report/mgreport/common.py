@@ -6,10 +6,47 @@ import re
 import stat
 
 EXIT_INPUT = 2
+EXIT_OUTPUT = 5
 
 
 class ReportError(Exception):
     """An input problem: reported as one line, exit status 2."""
+
+
+class OutputFault(Exception):
+    """The report cannot be written (a folder that cannot be made, a read-only or pseudo
+    file system, a full disk): reported as one line with the path, exit status 5, as
+    mindgraph's own output faults (docs/robustness.md)."""
+
+
+def output_fault(path, err, written_nothing=True):
+    """The OutputFault of OSError `err` met writing `path`, saying how to go on."""
+    cause = err.strerror or str(err)
+    at = os.path.abspath(path)
+    while not os.path.lexists(at) and os.path.dirname(at) != at:
+        at = os.path.dirname(at)
+    if os.path.lexists(at) and not os.path.isdir(at):
+        cause += f" ('{at}' is a file, not a folder)"
+    elif err.errno in (errno.ENOENT, errno.EPERM, errno.EROFS, errno.EACCES):
+        cause += (f" ('{at}' cannot be written: read-only, a pseudo file system such as "
+                  "/proc or /sys, or no permission)")
+    then = ("Nothing was written" if written_nothing else
+            "No file was left half-written (each is renamed into place whole)")
+    return OutputFault(f"cannot write the report in '{path}': {cause}. {then}: give --out a "
+                       "folder that can be created and written, and run the command again")
+
+
+def make_output_folder(path):
+    """Makes the report folder and checks that a file can be written in it, before any
+    figure is drawn: OutputFault otherwise."""
+    try:
+        os.makedirs(path, exist_ok=True)
+        probe = os.path.join(path, f".mgreport-probe.{os.getpid()}")
+        fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o600)
+        os.close(fd)
+        os.remove(probe)
+    except OSError as e:
+        raise output_fault(path, e) from None
 
 
 class NotRegularFile(OSError):

@@ -15,7 +15,8 @@ import traceback
 
 from . import (episodic, findings, graphs, groups as groups_mod, multi_agent, page, tables,
                variants)
-from .common import EXIT_INPUT, ReportError, write_text_atomic
+from .common import (EXIT_INPUT, EXIT_OUTPUT, OutputFault, ReportError, make_output_folder,
+                     output_fault, write_text_atomic)
 from .runs import CONTRACT_FILES, load_run
 
 def discover(paths):
@@ -252,6 +253,7 @@ def report(args, t0):
     st = (read_all(args, grid_dirs) if grid_dirs else
           {"groups": [], "warnings": [], "findings_note": None, "identical": [],
            "identical_notes": []})
+    make_output_folder(args.out)  # every input read: an output fault before any figure
     if several:
         ma_page = multi_agent.report(several, args.out, args.window, args.formats)
         if not ep_dirs and not grid_dirs:
@@ -275,6 +277,13 @@ def main(argv=None):
     except ReportError as e:
         sys.stderr.write(f"mindgraph report: error: {e}\n")
         return EXIT_INPUT
+    except OutputFault as e:
+        sys.stderr.write(f"mindgraph report: error: {e}\n")
+        return EXIT_OUTPUT
+    except OSError as e:  # the inputs' faults are ReportErrors: this one is writing's
+        fault = output_fault(e.filename or args.out, e, written_nothing=False)
+        sys.stderr.write(f"mindgraph report: error: {fault}\n")
+        return EXIT_OUTPUT
     except KeyboardInterrupt:
         sys.stderr.write("mindgraph report: interrupted\n")
         return 130

@@ -30,4 +30,11 @@ class AtomicFile {
 /// Writes `text` to `path` atomically (AtomicFile in one call).
 void write_file_atomically(const std::string& path, std::string_view text);
 
+/// Makes the output folder `dir` and its parents (nothing when it is a folder already);
+/// true when this call made `dir`. A folder that cannot be made (a part of the path is a
+/// file, a read-only or pseudo file system such as /proc or /sys, no permission) throws
+/// OutputError (exit 5) naming `dir`, the cause and the part of the path at fault. Another
+/// writer making it at the same moment is no error.
+bool make_output_folder(const std::string& dir);
+
 }  // namespace mindgraph::experiment

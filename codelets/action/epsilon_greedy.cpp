@@ -17,8 +17,10 @@
 #include "mindgraph/codelets/learning/exploration.hpp"
 #include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
+#include "mindgraph/wiring.hpp"
 
 namespace mindgraph::codelets {
 
@@ -65,6 +67,27 @@ class EpsilonGreedy final : public Codelet {
         scale_(c.param_source("epsilon_scale")) {
     bind_ports(*this, c);
     if (epsilon_.bound()) epsilon_.set(epsilon_value_);
+    // Weights already sized by their learner (declared before this codelet) must fit the
+    // features: another size is an input error at load, not a failure in cycle 0. (A
+    // learner declared after this codelet checks the same from its side.)
+    const Matrix& w = *weights_;
+    const Eigen::Index n_features = features_->size();
+    if (w.cols() > 0 && n_features > 0 && w.cols() != n_features) {
+      Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
+      d.where = c.wiring_ != nullptr ? c.wiring_->where : SourceLocation{};
+      if (c.wiring_ != nullptr)
+        for (const PortBinding& b : c.wiring_->inputs)
+          if (b.port == "features" && !b.where.file.empty()) d.where = b.where;
+      d.message = "codelet '" + c.name() +
+                  "' (action.epsilon_greedy): input `features` is memory '" +
+                  features_.memory().name() + "' of " + std::to_string(n_features) +
+                  " entries, but its `weights` ('" + weights_.memory().name() + "') are " +
+                  std::to_string(w.rows()) + " x " + std::to_string(w.cols()) +
+                  " (the learner's features have " + std::to_string(w.cols()) + " entries)";
+      d.expected = "the features vector of " + std::to_string(w.cols()) +
+                   " entries the weights' learner reads";
+      throw InputError(std::move(d));
+    }
   }
 
   void proc() override {

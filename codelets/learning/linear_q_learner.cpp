@@ -6,14 +6,16 @@
 // Cycle contract: in a cycle this codelet sees the action chosen and executed in the cycle,
 // the reward of its outcome and the features of the new state s'; it keeps f(s) from the
 // previous cycle itself. During Mind::settle() (episode start) it only records f(s0).
+#include <algorithm>
 #include <stdexcept>
 
 #include "mindgraph/codelets/learning/linear_q.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/state_io.hpp"
+#include "mindgraph/wiring.hpp"
 
 namespace mindgraph::codelets {
 
@@ -70,6 +72,7 @@ class LinearQLearner final : public Codelet {
       throw std::invalid_argument(
           "the features memory '" + features_.memory().name() +
           "' is empty: declare the codelet that writes it before this learner");
+    check_feature_sizes(c, n_features);
     const int actions = c.param<int>("actions");
     // The selection picks among the weights' rows: the motor must execute as many actions.
     c.declare_value_count(action_, actions, CodeletConfig::ValueRole::Chooses,
@@ -91,6 +94,54 @@ class LinearQLearner final : public Codelet {
   }
 
   void on_episode_begin() override { primed_ = false; }
+
+  /// The codelets this learner works with, already built, must agree on the number of
+  /// features: the writer of `support` and of `q_values`, and every codelet reading this
+  /// learner's weights, each has a `features` input of its own (learning.grid_features'
+  /// output, the selection's input). A vector of another size there (a memory with
+  /// `initial: [1, 2, 3]` wired to `features`) is an input error when the file is loaded,
+  /// at this learner's `features` wiring, never a failure in the middle of a run.
+  void check_feature_sizes(const CodeletConfig& c, Eigen::Index n_features) const {
+    const Mind& mind = c.mind();
+    const Memory* own = &features_.memory();
+    const auto where = [&]() -> SourceLocation {
+      if (c.wiring_ != nullptr)
+        for (const PortBinding& b : c.wiring_->inputs)
+          if (b.port == "features" && !b.where.file.empty()) return b.where;
+      return c.wiring_ != nullptr ? c.wiring_->where : SourceLocation{};
+    }();
+    const auto check = [&](const CodeletNode& other, const std::string& relation) {
+      const Memory* theirs = other.port("features");
+      if (theirs == nullptr || theirs == own) return;
+      const auto* v = dynamic_cast<const MemoryOf<Vector>*>(theirs);
+      if (v == nullptr || v->value.size() == n_features || v->value.size() == 0) return;
+      Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
+      d.where = where;
+      d.message = "codelet '" + c.name() + "' (learning.linear_q): input `features` is memory '" +
+                  own->name() + "' of " + std::to_string(n_features) + " entries, but codelet '" +
+                  other.codelet->name() + "' (" + other.codelet->type_name() + "), " + relation +
+                  ", has features '" + theirs->name() + "' of " + std::to_string(v->value.size()) +
+                  " entries";
+      d.expected = "a features vector of " + std::to_string(v->value.size()) +
+                   " entries: the same memory as codelet '" + other.codelet->name() +
+                   "' (`features: " + theirs->name() + "`), or that codelet rewired too";
+      throw InputError(std::move(d));
+    };
+    if (support_in_.bound())
+      if (const CodeletNode* w = mind.writer_of(support_in_.memory()))
+        check(*w, "which writes its `support` ('" + support_in_.memory().name() + "')");
+    if (q_in_.bound())
+      if (const CodeletNode* w = mind.writer_of(q_in_.memory()))
+        check(*w, "which writes its `q_values` ('" + q_in_.memory().name() + "')");
+    const Memory* weights = &weights_.memory();
+    for (const CodeletNode& node : mind.nodes()) {
+      const bool reads =
+          std::find(node.reads.begin(), node.reads.end(), weights) != node.reads.end() ||
+          std::find(node.previous_reads.begin(), node.previous_reads.end(), weights) !=
+              node.previous_reads.end();
+      if (reads) check(node, "which reads its weights ('" + weights->name() + "')");
+    }
+  }
 
   // The selection's Q(s, .) is this learner's Q(s, .) when the selection ran this cycle
   // with the weights as this learner left them, on the features this learner kept last
@@ -138,7 +189,8 @@ class LinearQLearner final : public Codelet {
                 std::to_string(action) + ", outside the weights' rows 0 .. " +
                 std::to_string(w.rows() - 1),
             "the action of the selection that reads these weights (action.epsilon_greedy's), "
-            "or a memory whose values stay in 0 .. " + std::to_string(w.rows() - 1)));
+            "or a memory whose values stay in 0 .. " +
+                std::to_string(w.rows() - 1)));
       const int a = static_cast<int>(action);
       const double q_sa = selection_q_fresh() && a < q_in_->size()
                               ? (*q_in_)[a]  // the same sums in the same order: the same bits

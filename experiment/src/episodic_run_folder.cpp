@@ -124,8 +124,9 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
   summary.out_dir = req.out_dir.empty() ? default_out_dir(arch.name, s.seed) : req.out_dir;
   const fs::path out(summary.out_dir);
   const std::string checkpoint_file = checkpoint_path(summary.out_dir);
-  const RunIdentity identity = make_identity(evaluating ? "evaluate" : "run", architecture_json,
-                                             exp.run_config(), req.record, req.weights_file);
+  const RunIdentity identity =
+      make_identity(evaluating ? "evaluate" : "run", architecture_json, exp.run_config(),
+                    req.record, req.weights_file, arch.plugin_files);
   if (!claim_run_folder(run, episodic_outputs(), identity, summary)) return summary;
 
   Recorder& recorder = exp.recorder();
@@ -136,8 +137,7 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
     const double wall_before = run.checkpoint ? run.checkpoint->header.wall_seconds : 0.0;
     auto info = run_json(command, exp, *this, false);
     if (!recorder.empty()) info["record"] = recorder.test_columns();
-    info["config_hash"] = identity.hash;
-    info["config"] = identity.config;
+    add_identity(info, identity);
     write_json((out / "run.json").string(), info);
     run.guard.run_json = (out / "run.json").string();
     run.guard.info = info;

@@ -58,7 +58,8 @@ bool claim_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
     throw InputError(diagnostic_at(
         req.architecture,
         fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
-                    "architecture file or mindgraph changed since the sweep was planned)",
+                    "architecture file, a plugin's library or mindgraph changed since the "
+                    "sweep was planned)",
                     summary.out_dir, req.expected_config_hash, identity.hash),
         "the sweep planned again (run the same mindgraph sweep command)"));
   const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
@@ -120,8 +121,7 @@ void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIde
                        const RunDiverged& e, const std::string& out_dir) {
   // The run's identity stays in its record: a sweep sees this configuration's folder (and
   // reruns or reports it), not one "written by an older mindgraph".
-  info["config_hash"] = identity.hash;
-  info["config"] = identity.config;
+  add_identity(info, identity);
   info["diverged"] = {{"phase", e.phase()},
                       {"episode", e.episode()},
                       {"quantity", e.quantity()},

@@ -116,8 +116,9 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
   if (checkpoint_file.empty()) checkpoint_file = checkpoint_path(summary.out_dir);
 
   // --- the folder: nothing, this run (skip or continue it), or another configuration.
-  const RunIdentity identity = make_identity(evaluating ? "evaluate" : "run", architecture_json,
-                                             exp.run_config(), req.record, req.weights_file);
+  const RunIdentity identity =
+      make_identity(evaluating ? "evaluate" : "run", architecture_json, exp.run_config(),
+                    req.record, req.weights_file, arch.plugin_files);
   if (!claim_run_folder(run, grid_outputs(), identity, summary)) return summary;
 
   try {
@@ -128,8 +129,7 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
     auto info = run_json(command, arch, s, world, false);
     info["protocol"]["name"] = exp.run_config().protocol;
     if (!recorder.empty()) info["record"] = recorder.test_columns();
-    info["config_hash"] = identity.hash;
-    info["config"] = identity.config;
+    add_identity(info, identity);
     write_json((out / "run.json").string(), info);
     guard.run_json = (out / "run.json").string();
     guard.info = info;

@@ -2,6 +2,7 @@
 // single-agent contract per agent under agents/<name>/, interactions.csv, run.json.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -124,9 +125,14 @@ RunSummary MultiAgentProtocol::run_folder(FolderRun& run) {
   resolved["experiment"] = info["architecture"];
   resolved["agents"] = nlohmann::ordered_json::array();
   for (const Agent& a : p.agents()) resolved["agents"].push_back(yaml_to_json(a.arch.document));
-  const RunIdentity identity = make_identity("run", resolved, exp.run_config(), req.record, "");
-  info["config_hash"] = identity.hash;
-  info["config"] = identity.config;
+  std::vector<std::string> plugin_files = arch.plugin_files;  // the agents' too, once each
+  for (const Agent& a : p.agents())
+    for (const std::string& f : a.arch.plugin_files)
+      if (std::find(plugin_files.begin(), plugin_files.end(), f) == plugin_files.end())
+        plugin_files.push_back(f);
+  const RunIdentity identity =
+      make_identity("run", resolved, exp.run_config(), req.record, "", plugin_files);
+  add_identity(info, identity);
   write_json((out / "run.json").string(), info);
   run.guard.run_json = (out / "run.json").string();
   run.guard.info = info;

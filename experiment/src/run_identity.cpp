@@ -5,11 +5,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <mutex>
 #include <variant>
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/experiment/stable_hash.hpp"
+#include "mindgraph/plugin.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
@@ -79,9 +82,79 @@ std::string short_value(const nlohmann::ordered_json& v) {
 
 }  // namespace
 
+namespace {
+/// The digest of a library's bytes now (not cached).
+std::string digest_now(const std::string& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec) || ec) return "unreadable";
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in.eof() && in.fail()) return "unreadable";
+  return hex_digest(fnv1a64(bytes));
+}
+
+std::string canonical_text(const std::string& file) {
+  std::error_code ec;
+  const fs::path c = fs::canonical(file, ec);
+  return ec ? fs::absolute(file, ec).lexically_normal().string() : c.string();
+}
+
+/// The plugin's name as the loader knows it (libcuriosity.so -> curiosity).
+std::string plugin_name(const std::string& canonical) {
+  for (const PluginInfo& p : loaded_plugins())
+    if (p.path == canonical) return p.name;
+  std::string stem = fs::path(canonical).stem().string();
+  if (stem.rfind("lib", 0) == 0 && stem.size() > 3) stem = stem.substr(3);
+  return stem;
+}
+}  // namespace
+
+std::string plugin_digest(const std::string& file) {
+  // A library is loaded once per process: its code is what the file held then, whatever
+  // the file holds later (a rebuild during a sweep). The first digest stands for it.
+  static std::mutex mutex;
+  static std::map<std::string, std::string> digests;
+  const std::string key = canonical_text(file);
+  std::lock_guard lock(mutex);
+  if (const auto it = digests.find(key); it != digests.end()) return it->second;
+  return digests.emplace(key, digest_now(key)).first->second;
+}
+
+void add_identity(nlohmann::ordered_json& info, const RunIdentity& identity) {
+  info["config_hash"] = identity.hash;
+  info["config"] = identity.config;
+  if (!identity.plugin_files.empty()) info["plugin_files"] = identity.plugin_files;
+}
+
+std::string changed_plugins(const nlohmann::json& info) {
+  const auto config = info.find("config");
+  const auto files = info.find("plugin_files");
+  if (config == info.end() || !config->is_object() || files == info.end() || !files->is_object())
+    return {};
+  const auto plugins = config->find("plugins");
+  if (plugins == config->end() || !plugins->is_array()) return {};
+  std::string out;
+  for (const auto& p : *plugins) {
+    if (!p.is_object()) continue;
+    const std::string name = p.value("name", std::string{});
+    const std::string then = p.value("digest", std::string{});
+    const auto file = files->find(name);
+    if (file == files->end() || !file->is_string()) continue;
+    const std::string now = digest_now(file->get<std::string>());
+    if (now == then) continue;
+    if (!out.empty()) out += "; ";
+    out += fmt::format(
+        "plugin '{}' ({}) has other code now (digest {} in the run, {} now): "
+        "it was rebuilt since the run",
+        name, file->get<std::string>(), then, now);
+  }
+  return out;
+}
+
 RunIdentity make_identity(const std::string& command, const nlohmann::ordered_json& architecture,
                           const RunConfig& run, const std::string& record,
-                          const std::string& weights_file) {
+                          const std::string& weights_file,
+                          const std::vector<std::string>& plugin_files) {
   RunIdentity id;
   id.config["mindgraph"] = version_major_minor(MINDGRAPH_VERSION);
   id.config["command"] = command;
@@ -92,6 +165,16 @@ RunIdentity make_identity(const std::string& command, const nlohmann::ordered_js
   id.config["run"] = std::move(values);
   id.config["record"] = record;
   if (!weights_file.empty()) id.config["weights"] = file_digest(weights_file);
+  if (!plugin_files.empty()) {
+    auto plugins = nlohmann::ordered_json::array();
+    for (const std::string& file : plugin_files) {
+      const std::string canonical = canonical_text(file);
+      const std::string name = plugin_name(canonical);
+      plugins.push_back({{"name", name}, {"digest", plugin_digest(canonical)}});
+      id.plugin_files[name] = canonical;
+    }
+    id.config["plugins"] = std::move(plugins);
+  }
   id.architecture = architecture;
   id.hash = hex_digest(fnv1a64(identity_object(id.config, id.architecture).dump()));
   return id;
@@ -163,6 +246,23 @@ FolderVerdict check_folder(const std::string& dir, const RunIdentity& identity, 
                   "another --out, or --force to replace the training run");
   std::string differences =
       identity_differences(there, identity_object(identity.config, identity.architecture));
+  // A plugin rebuilt with other code: said in words (the digests alone say little).
+  const auto plugin_digests = [](const nlohmann::ordered_json& config) {
+    std::map<std::string, std::string> out;
+    if (const auto p = config.find("plugins"); p != config.end() && p->is_array())
+      for (const auto& e : *p)
+        if (e.is_object()) out[e.value("name", std::string{})] = e.value("digest", std::string{});
+    return out;
+  };
+  const auto was = plugin_digests(there["config"]);
+  for (const auto& [name, digest] : plugin_digests(identity.config))
+    if (const auto it = was.find(name); it != was.end() && it->second != digest)
+      differences = fmt::format(
+                        "plugin '{}' has other code (its library's digest is {} there, "
+                        "{} here: it was rebuilt since that run, whose results are of "
+                        "the old code); ",
+                        name, it->second, digest) +
+                    differences;
   if (differences.empty()) differences = "(the hash differs; the recorded settings do not say why)";
   return refuse(fmt::format("'{}' holds {} run of another configuration (config_hash {} "
                             "there, {} here): {}",

@@ -82,7 +82,7 @@ RunPreview preview_request(const RunRequest& req) {
   p.seed = exp.protocol().settings().seed;
   p.identity = make_identity(req.weights_file.empty() ? "run" : "evaluate",
                              yaml_to_json(exp.architecture().document), exp.run_config(),
-                             req.record, req.weights_file);
+                             req.record, req.weights_file, exp.architecture().plugin_files);
   p.estimate = exp.protocol().estimate(req.weights_file.empty(), checkpoint_every_of(exp));
   return p;
 }

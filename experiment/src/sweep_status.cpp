@@ -7,6 +7,7 @@
 #include <set>
 
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/sweep_plan.hpp"
 
@@ -54,6 +55,11 @@ RunStatusLine folder_state(const PlannedRun& run) {
     line.state = RunState::Failed;
     line.detail = fmt::format("the folder holds another configuration (config_hash {}, planned {})",
                               hash.empty() ? "none" : hash, run.config_hash);
+  } else if (const std::string changed = changed_plugins(info); !changed.empty()) {
+    // The folder is this plan's, but its plugin's code is not what a run would load now:
+    // running the sweep again refuses the folder (another config_hash; --force reruns it).
+    line.state = RunState::Failed;
+    line.detail = changed + "; mindgraph sweep refuses the folder now (--force reruns it)";
   } else if (info.contains("error")) {
     line.state = RunState::Failed;
     const std::string error = info.value("error", std::string{});

@@ -8,11 +8,14 @@
 // applied), the protocol and every resolved `run:` key (seed, episodes, max_steps, ...)
 // except checkpoint_every (checkpoints do not change results), the --record values, the
 // command (run or evaluate), the bytes of evaluate's weights file, and the mindgraph
-// version's major.minor (a patch release gives the same results; a minor one may not).
+// version's major.minor (a patch release gives the same results; a minor one may not), and
+// the code of every plugin the architecture loads: each one's name and the digest of its
+// library file (a plugin rebuilt with other code is another configuration).
 // Not covered: file paths (moving a repository changes nothing), timings, --jobs.
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace mindgraph::experiment {
 
@@ -25,6 +28,9 @@ struct RunIdentity {
   nlohmann::ordered_json architecture;
   /// FNV-1a 64 of config and architecture as compact JSON text, 16 hex digits.
   std::string hash;
+  /// Not part of the hash: the path of each plugin's library (name -> file), run.json's
+  /// "plugin_files", so that `sweep --status` can tell a library rebuilt since the run.
+  nlohmann::ordered_json plugin_files = nlohmann::ordered_json::object();
 };
 
 /// "0.1" of "0.1.0": the part of the version that is part of a run's identity.
@@ -32,9 +38,26 @@ std::string version_major_minor(const std::string& version);
 
 /// `command`: "run" or "evaluate"; `weights_file`: evaluate's (empty for run). A weights
 /// file that cannot be read is left to the run to report (its hash is then of nothing).
+/// `plugin_files`: the libraries the architecture loads (Architecture::plugin_files); with
+/// none, the identity (and its hash) is what it was before plugins were covered.
 RunIdentity make_identity(const std::string& command, const nlohmann::ordered_json& architecture,
                           const RunConfig& run, const std::string& record,
-                          const std::string& weights_file);
+                          const std::string& weights_file,
+                          const std::vector<std::string>& plugin_files = {});
+
+/// The digest of a plugin library's bytes (16 hex digits), computed once per file and
+/// process (the first time it is asked, just after the library was loaded: the code this
+/// process runs). "unreadable" when the file cannot be read.
+std::string plugin_digest(const std::string& file);
+
+/// The identity's part of run.json: config_hash, config and, when plugins are loaded,
+/// plugin_files.
+void add_identity(nlohmann::ordered_json& info, const RunIdentity& identity);
+
+/// A plugin of a run folder's run.json whose library has other code now: "plugin 'x'
+/// (LIB) has other code now (digest A in the run, B now): it was rebuilt since the run";
+/// empty when every plugin is as it was (or run.json names none). `info` is run.json.
+std::string changed_plugins(const nlohmann::json& info);
 
 /// What a run may do in its folder, given what is there.
 enum class FolderVerdict {

@@ -84,8 +84,13 @@ std::string random_token() {
 struct Server::Impl {
   Source& source;
   ServerOptions options;
+  // Open connections (sessions alive). Declared before ioc, so that it outlives the
+  // sessions that ioc's pending handlers still own when it is destroyed.
+  std::size_t open_connections = 0;
+  std::size_t refused_connections = 0;  // closed at once, beyond the limit
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
+  net::steady_timer accept_pause{ioc};
   std::uint16_t port = 0;
   std::thread thread;
 
@@ -192,10 +197,31 @@ struct Server::Impl {
 
 namespace {
 
+/// One open connection counted against ServerOptions::max_connections, for as long as its
+/// session lives (moved from the HTTP session to the WebSocket one it becomes).
+class ConnectionSlot {
+ public:
+  explicit ConnectionSlot(Server::Impl& server) : server_(&server) { ++server_->open_connections; }
+  ConnectionSlot(ConnectionSlot&& other) noexcept
+      : server_(std::exchange(other.server_, nullptr)) {}
+  ConnectionSlot& operator=(ConnectionSlot&&) = delete;
+  ConnectionSlot(const ConnectionSlot&) = delete;
+  ConnectionSlot& operator=(const ConnectionSlot&) = delete;
+  ~ConnectionSlot() {
+    if (server_ != nullptr) --server_->open_connections;
+  }
+
+ private:
+  Server::Impl* server_;
+};
+
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(tcp::socket&& socket, Server::Impl& server)
-      : ws_(std::move(socket)), timer_(ws_.get_executor()), server_(server) {}
+  WsSession(tcp::socket&& socket, Server::Impl& server, ConnectionSlot slot)
+      : ws_(std::move(socket)),
+        timer_(ws_.get_executor()),
+        server_(server),
+        slot_(std::move(slot)) {}
 
   void run(Request req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
@@ -240,6 +266,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   websocket::stream<beast::tcp_stream> ws_;
   net::steady_timer timer_;
   Server::Impl& server_;
+  ConnectionSlot slot_;
   beast::flat_buffer in_;
   std::string out_;
   std::uint64_t seen_ = 0;
@@ -249,7 +276,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket&& socket, Server::Impl& server)
-      : stream_(std::move(socket)), server_(server) {}
+      : stream_(std::move(socket)), server_(server), slot_(server) {}
   void run() { read(); }
 
  private:
@@ -278,7 +305,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         return send(server_.reply(req_, http::status::not_found,
                                   Server::Impl::error_body("the stream is at /api/stream")));
       stream_.expires_never();
-      std::make_shared<WsSession>(stream_.release_socket(), server_)->run(std::move(req_));
+      std::make_shared<WsSession>(stream_.release_socket(), server_, std::move(slot_))
+          ->run(std::move(req_));
       return;
     }
     send(server_.handle(req_));
@@ -298,16 +326,49 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   beast::tcp_stream stream_;
   Server::Impl& server_;
+  ConnectionSlot slot_;
   beast::flat_buffer buffer_;
   Request req_;
 };
+
+/// A connection beyond the limit: a 503 written without waiting (into the new socket's
+/// empty send buffer; whatever does not fit is dropped), then closed. Never read from, so it
+/// costs the server nothing after this call.
+void refuse(tcp::socket& socket, std::size_t limit) {
+  const std::string body =
+      Server::Impl::error_body("too many open connections to the live page (at most " +
+                               std::to_string(limit) + "): close some and try again");
+  const std::string busy = fmt::format(
+      "HTTP/1.1 503 Service Unavailable\r\nServer: mindgraph-live\r\nContent-Type: "
+      "application/json\r\nConnection: close\r\nContent-Length: {}\r\n\r\n{}",
+      body.size(), body);
+  beast::error_code ec;
+  socket.non_blocking(true, ec);
+  if (!ec) socket.write_some(net::buffer(busy), ec);
+  socket.shutdown(tcp::socket::shutdown_both, ec);
+  socket.close(ec);
+}
 
 void accept(Server::Impl& impl) {
   impl.acceptor.async_accept(net::make_strand(impl.ioc),
                              [&impl](beast::error_code ec, tcp::socket socket) {
                                if (ec == net::error::operation_aborted) return;
-                               if (!ec)
+                               if (ec) {
+                                 // Out of file descriptors (EMFILE, ENFILE) or memory: accepting
+                                 // again at once would spin on the same error. Wait a little; the
+                                 // run goes on meanwhile.
+                                 impl.accept_pause.expires_after(std::chrono::milliseconds(50));
+                                 impl.accept_pause.async_wait([&impl](beast::error_code wait_ec) {
+                                   if (!wait_ec) accept(impl);
+                                 });
+                                 return;
+                               }
+                               if (impl.open_connections >= impl.options.max_connections) {
+                                 ++impl.refused_connections;
+                                 refuse(socket, impl.options.max_connections);
+                               } else {
                                  std::make_shared<HttpSession>(std::move(socket), impl)->run();
+                               }
                                accept(impl);
                              });
 }
@@ -319,6 +380,7 @@ Server::Server(Source& source, ServerOptions options)
   Impl& s = *impl_;
   if (s.options.token.empty()) s.options.token = random_token();
   if (!(s.options.stream_fps > 0)) s.options.stream_fps = 30;
+  if (s.options.max_connections == 0) s.options.max_connections = kDefaultMaxConnections;
   beast::error_code ec;
   const auto address = net::ip::make_address(s.options.host, ec);
   if (ec)

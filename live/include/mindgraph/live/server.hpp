@@ -4,7 +4,9 @@
 //
 // Security: binds 127.0.0.1 unless told otherwise; every request carries the token (query
 // `token`, `Authorization: Bearer TOKEN`, or the cookie the page gets on its first load);
-// a WebSocket upgrade whose Origin is not the server's own is refused (403).
+// a WebSocket upgrade whose Origin is not the server's own is refused (403); at most
+// ServerOptions::max_connections connections are open at once (more are closed at once).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,11 +15,18 @@
 
 namespace mindgraph::live {
 
+/// Connections the server holds open at once, by default (docs/live.md, "Security").
+inline constexpr std::size_t kDefaultMaxConnections = 64;
+
 struct ServerOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 0;  // 0: a free port
   std::string token;       // empty: a random one (std::random_device)
   double stream_fps = 30;  // frames sent per second to each WebSocket client, at most
+  /// Open connections (HTTP and WebSocket, authorised or not) at most; one beyond is
+  /// answered 503 and closed at once, so that no number of connections can use up the
+  /// process's file descriptors (the run's outputs need them). 0: the default.
+  std::size_t max_connections = kDefaultMaxConnections;
 };
 
 /// 32 hex digits from std::random_device.

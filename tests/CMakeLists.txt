@@ -47,6 +47,7 @@ set_source_files_properties(
   worlds/test_episodic_protocol.cpp worlds/test_provided_world.cpp robustness/test_action_range.cpp
   multi_agent/test_multi_agent_divergence.cpp robustness/test_output_fault_paths.cpp
   loader/test_feature_sizes.cpp sweep/test_plugin_identity.cpp live/test_live_connection_limit.cpp
+  robustness/test_out_links.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -20,8 +20,31 @@
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
 
+void refuse_linked_run_folder(const std::string& dir) {
+  // The folder's own name: "out/run/" and "out/run" alike (a trailing separator would make
+  // the status below follow the link).
+  fs::path p(dir);
+  while (!p.empty() && p.filename().empty() && p.has_parent_path() && p != p.parent_path())
+    p = p.parent_path();
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) return;
+  fs::path target = fs::read_symlink(p, ec);
+  if (!ec && target.is_relative()) target = (p.parent_path() / target).lexically_normal();
+  Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
+  d.where.file = dir;
+  d.message = "the run folder '" + dir + "' is a symbolic link" +
+              (ec ? std::string() : " to '" + target.string() + "'") +
+              ", which a run never follows: its files, lock and checkpoint would be written "
+              "in the link's target, wherever it points";
+  d.expected = ec ? std::string("--out naming a folder (or a name that does not exist yet)")
+                  : "--out naming the folder itself (--out " + target.string() +
+                        "), or another --out; remove the link if it was not yours";
+  throw InputError(std::move(d));
+}
+
 void RunGuard::hold(const std::string& dir) {
   if (lock) return;
+  refuse_linked_run_folder(dir);
   try {
     lock.emplace(dir);
   } catch (const OutputError& e) {  // the folder cannot be written at all (exit 5)

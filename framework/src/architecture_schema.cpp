@@ -930,7 +930,9 @@ Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_fai
 std::string read_param_value(const YAML::Node& node, const ParamSpec& spec, ParamValue& out) {
   detail::Converted c = detail::convert_param(node, spec);
   if (!c.value) return c.why;
-  std::string why = spec.check(*c.value);
+  // The value as written in the file (1e23, not its conversion 1e+23), as for parameters.
+  std::string sub_path;
+  std::string why = detail::check_as_written(spec, *c.value, node, sub_path);
   if (why.empty()) out = std::move(*c.value);
   return why;
 }

@@ -530,7 +530,8 @@ class Checker {
     }
     const bool below = k.min_exclusive ? !(*x > k.min) : *x < k.min;
     if (below || *x > k.max) {
-      error(n, path, "found " + num(*x), expected);
+      // The value as written (1e23, 2e0), not its conversion (1e+23, 2).
+      error(n, path, "found " + (n.IsScalar() ? n.Scalar() : num(*x)), expected);
       return std::nullopt;
     }
     return x;

@@ -27,9 +27,15 @@ struct RunGuard {
   std::optional<RunLock> lock;
   std::string run_json;
   nlohmann::ordered_json info;
-  /// Takes the folder's lock (once); a folder that cannot be written is an OutputError.
+  /// Takes the folder's lock (once); a folder that cannot be written is an OutputError, a
+  /// folder that is a symbolic link an InputError (refuse_linked_run_folder).
   void hold(const std::string& dir);
 };
+
+/// A run folder (`--out`, `--resume`) that is itself a symbolic link is refused, exit 2
+/// naming the link and its target: a run never writes through a link (docs/robustness.md,
+/// "Links"). The folders above it may be links (a results folder on a scratch disk).
+void refuse_linked_run_folder(const std::string& dir);
 
 struct FolderRun {
   const RunRequest& request;

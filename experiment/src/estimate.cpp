@@ -79,7 +79,9 @@ void check_limits(const RunEstimate& e, const std::string& architecture_file,
     std::filesystem::path p = std::filesystem::absolute(out_dir.empty() ? "." : out_dir, ec);
     while (!p.empty() && !std::filesystem::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
     const auto space = std::filesystem::space(p, ec);
-    if (!ec && static_cast<double>(space.available) < e.disk_bytes)
+    // A file system of no capacity (/proc, /sys) holds no run at all: that is an output
+    // fault, reported with its path when the folder is made (exit 5), not "too large".
+    if (!ec && space.capacity > 0 && static_cast<double>(space.available) < e.disk_bytes)
       why = fmt::format("it writes ~{} but {} has {} free", bytes_text(e.disk_bytes), p.string(),
                         bytes_text(static_cast<double>(space.available)));
   }

@@ -388,7 +388,8 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     fs::path existing = fs::absolute(spec.out, ec);
     while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
     const auto space = fs::space(existing, ec);
-    if (!ec && static_cast<double>(space.available) < plan.total.disk_bytes)
+    // No capacity (/proc, /sys): an output fault when the folder is made (exit 5).
+    if (!ec && space.capacity > 0 && static_cast<double>(space.available) < plan.total.disk_bytes)
       throw InputError(
           flag_error(spec.out,
                      fmt::format("the sweep writes ~{:.1f} GiB but '{}' has {:.1f} GiB free",

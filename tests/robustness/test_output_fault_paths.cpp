@@ -109,6 +109,10 @@ TEST_CASE("output fault paths: sweep --out onto a file or under one is exit 5, n
   check_fault(sweep(under), dir / "l2.txt", under, "('" + onto + "' is a file, not a folder)",
               next);
   CHECK(rb::read_text(dir / "afile") == "a file\n");
+  // /proc: an output fault, not a run "too large" for a file system of no capacity.
+  const std::string pseudo = "/proc/mindgraph-test/sweep";
+  check_fault(sweep(pseudo), dir / "l3.txt", pseudo, "cannot create the output folder", next);
+  CHECK_FALSE(rb::read_text(dir / "l3.txt").find("too large") != std::string::npos);
 }
 
 TEST_CASE("output fault paths: report --out that cannot be written is exit 5, no traceback",

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "mindgraph/architecture.hpp"
+#include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -19,8 +20,31 @@
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
 
+void refuse_linked_run_folder(const std::string& dir) {
+  // The folder's own name: "out/run/" and "out/run" alike (a trailing separator would make
+  // the status below follow the link).
+  fs::path p(dir);
+  while (!p.empty() && p.filename().empty() && p.has_parent_path() && p != p.parent_path())
+    p = p.parent_path();
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) return;
+  fs::path target = fs::read_symlink(p, ec);
+  if (!ec && target.is_relative()) target = (p.parent_path() / target).lexically_normal();
+  Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
+  d.where.file = dir;
+  d.message = "the run folder '" + dir + "' is a symbolic link" +
+              (ec ? std::string() : " to '" + target.string() + "'") +
+              ", which a run never follows: its files, lock and checkpoint would be written "
+              "in the link's target, wherever it points";
+  d.expected = ec ? std::string("--out naming a folder (or a name that does not exist yet)")
+                  : "--out naming the folder itself (--out " + target.string() +
+                        "), or another --out; remove the link if it was not yours";
+  throw InputError(std::move(d));
+}
+
 void RunGuard::hold(const std::string& dir) {
   if (lock) return;
+  refuse_linked_run_folder(dir);
   try {
     lock.emplace(dir);
   } catch (const OutputError& e) {  // the folder cannot be written at all (exit 5)
@@ -57,7 +81,8 @@ bool claim_run_folder(FolderRun& run, const std::vector<std::string>& outputs,
     throw InputError(diagnostic_at(
         req.architecture,
         fmt::format("the run planned for '{}' with config_hash {} has config_hash {} now (the "
-                    "architecture file or mindgraph changed since the sweep was planned)",
+                    "architecture file, a plugin's library or mindgraph changed since the "
+                    "sweep was planned)",
                     summary.out_dir, req.expected_config_hash, identity.hash),
         "the sweep planned again (run the same mindgraph sweep command)"));
   const FolderVerdict verdict = check_folder(summary.out_dir, identity, req.force);
@@ -84,14 +109,7 @@ CheckpointHeader prepare_run_folder(FolderRun& run, const std::vector<std::strin
   Experiment& exp = run.experiment;
   const bool evaluating = !req.weights_file.empty();
   const fs::path out(summary.out_dir);
-  {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-      throw OutputError("cannot create the output folder '" + out.string() +
-                            "': " + (ec ? ec.message() : std::string("a file of that name exists")),
-                        out.string(), ec ? ec.value() : EEXIST);
-  }
+  make_output_folder(out.string());
   remove_stale_temporaries(summary.out_dir, outputs);
   const std::string checkpoint_file = checkpoint_path(summary.out_dir);
   if (!run.checkpoint && !evaluating && req.resume_dir.empty() && req.progress) {
@@ -126,8 +144,7 @@ void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIde
                        const RunDiverged& e, const std::string& out_dir) {
   // The run's identity stays in its record: a sweep sees this configuration's folder (and
   // reruns or reports it), not one "written by an older mindgraph".
-  info["config_hash"] = identity.hash;
-  info["config"] = identity.config;
+  add_identity(info, identity);
   info["diverged"] = {{"phase", e.phase()},
                       {"episode", e.episode()},
                       {"quantity", e.quantity()},

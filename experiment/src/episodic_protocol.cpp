@@ -48,13 +48,6 @@ std::vector<std::string> columns_of(const char* const (&fixed)[kFixed], const Wo
   return c;
 }
 
-/// The learner's gamma: the `gamma` parameter of the codelet writing the weights (1: none).
-double learner_gamma(const Mind& mind, const Memory* weights) {
-  const CodeletNode* learner = weights != nullptr ? mind.writer_of(*weights) : nullptr;
-  if (learner == nullptr || !learner->has_param("gamma")) return 1.0;
-  return learner->param<double>("gamma");
-}
-
 [[noreturn]] void diverged(Phase phase, std::int64_t episode, const std::string& quantity,
                            double value) {
   throw RunDiverged(
@@ -144,17 +137,7 @@ std::int64_t EpisodicProtocol::episodes_done() const {
   return 0;
 }
 
-std::int64_t EpisodicProtocol::episodes_planned() const {
-  switch (phase_) {
-    case Phase::Train:
-      return s_.episodes;
-    case Phase::Test:
-      return s_.test_episodes;
-    case Phase::Done:
-      return 0;
-  }
-  return 0;
-}
+std::int64_t EpisodicProtocol::episodes_planned() const { return planned_episodes(s_, phase_); }
 
 void EpisodicProtocol::resume_training(EpisodicTrainRecord record) {
   const auto columns = columns_of(kTrainColumns, world_);

@@ -82,14 +82,7 @@ std::int64_t GridProtocol::episodes_done() const {
   return 0;
 }
 
-std::int64_t GridProtocol::episodes_planned() const {
-  switch (phase_) {
-    case Phase::Train: return s_.episodes;
-    case Phase::Test: return s_.test_episodes;
-    case Phase::Done: return 0;
-  }
-  return 0;
-}
+std::int64_t GridProtocol::episodes_planned() const { return planned_episodes(s_, phase_); }
 
 void GridProtocol::restart(const ProtocolSettings& settings, Phase phase) {
   s_ = settings;

@@ -240,17 +240,7 @@ std::int64_t MultiAgentProtocol::episodes_done() const {
   return phase_ == Phase::Done ? 0 : episode_;
 }
 
-std::int64_t MultiAgentProtocol::episodes_planned() const {
-  switch (phase_) {
-    case Phase::Train:
-      return s_.episodes;
-    case Phase::Test:
-      return s_.test_episodes;
-    case Phase::Done:
-      return 0;
-  }
-  return 0;
-}
+std::int64_t MultiAgentProtocol::episodes_planned() const { return planned_episodes(s_, phase_); }
 
 void MultiAgentProtocol::skip_training() {
   if (phase_ != Phase::Train) return;

@@ -20,6 +20,15 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
+std::int64_t planned_episodes(const ProtocolSettings& settings, Phase phase) {
+  switch (phase) {
+    case Phase::Train: return settings.episodes;
+    case Phase::Test: return settings.test_episodes;
+    case Phase::Done: return 0;
+  }
+  return 0;
+}
+
 std::optional<double> EpisodeStats::measure(std::string_view name) const {
   if (measures == nullptr) return std::nullopt;
   for (std::size_t i = 0; i < measures->size() && i < values.size(); ++i)

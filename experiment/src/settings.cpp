@@ -9,18 +9,12 @@
 #include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::experiment {
-namespace {
 
-/// The learner's gamma: the `gamma` parameter (resolved, its default filled in) of the
-/// codelet that writes the weights. A learner without one discounts nothing (gamma 1):
-/// the discounted reward is then the plain sum.
 double learner_gamma(const Mind& mind, const Memory* weights) {
   const CodeletNode* learner = weights != nullptr ? mind.writer_of(*weights) : nullptr;
   if (learner == nullptr || !learner->has_param("gamma")) return 1.0;
   return learner->param<double>("gamma");
 }
-
-}  // namespace
 
 const ProtocolManifest& grid_episodic_manifest() {
   static const ProtocolManifest m = [] {

@@ -51,6 +51,15 @@ struct ProtocolSettings {
 enum class Phase { Train, Test, Done };
 const char* phase_name(Phase p);
 
+/// The episodes `settings` plans for `phase` (0 once done): what every protocol's
+/// episodes_planned() answers.
+std::int64_t planned_episodes(const ProtocolSettings& settings, Phase phase);
+
+/// The learner's gamma: the `gamma` parameter (resolved, its default filled in) of the
+/// codelet that writes `weights`. A learner without one discounts nothing (gamma 1): the
+/// discounted reward is then the plain sum.
+double learner_gamma(const Mind& mind, const Memory* weights);
+
 /// A memory the protocol uses, bound in YAML by `run: bindings: {ROLE: MEMORY}` (default:
 /// the memory named as the role).
 struct RoleSpec {

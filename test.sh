@@ -36,7 +36,7 @@ if [ "${1:-}" != "--quick" ]; then
     -DMINDGRAPH_SANITIZE=address,undefined -DMINDGRAPH_BUILD_FUZZERS=ON \
     -DMINDGRAPH_BUILD_BENCHMARKS=OFF -DMINDGRAPH_WERROR=ON >/dev/null
   cmake --build build-asan -j "$jobs" --target mindgraph_tests mindgraph fuzz_architecture \
-    fuzz_weights fuzz_corpus
+    fuzz_weights fuzz_checkpoint fuzz_corpus
   stage "asan+ubsan tests"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit

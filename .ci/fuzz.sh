@@ -15,9 +15,9 @@ if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DMINDGRAPH_BUILD_FUZZERS=ON -DMINDGRAPH_SANITIZE=address,undefined \
     -DMINDGRAPH_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build "$build" -j "$jobs" --target fuzz_architecture fuzz_weights fuzz_corpus
+  cmake --build "$build" -j "$jobs" --target fuzz_architecture fuzz_weights fuzz_checkpoint fuzz_corpus
 fi
-for target in architecture weights; do
+for target in architecture weights checkpoint; do
   if [ ! -x "$build/bin/fuzz_$target" ]; then
     echo "fuzz.sh: $build/bin/fuzz_$target is not built (FUZZ_NO_BUILD=1 needs a build with" \
       "-DMINDGRAPH_BUILD_FUZZERS=ON, made with clang)" >&2
@@ -26,16 +26,20 @@ for target in architecture weights; do
 done
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-mkdir -p "$build/artifacts" "$build/work/architecture" "$build/work/weights"
+mkdir -p "$build/artifacts" "$build/work/architecture" "$build/work/weights" \
+  "$build/work/checkpoint"
 status=0
-for target in architecture weights; do
+for target in architecture weights checkpoint; do
   dict=()
   [ -f "tests/fuzz/$target.dict" ] && dict=(-dict="tests/fuzz/$target.dict")
   echo "fuzz_$target: ${seconds} s"
   # The first folder collects what the run finds; the others seed it. Regression folders
   # may not exist (git keeps no empty folder): only those that do are passed.
-  corpora=("$build/work/$target" "$build/tests/fuzz/seeds/$target")
-  for d in tests/fuzz/regression/architecture tests/fuzz/regression/weights; do
+  # (fuzz_checkpoint makes its seed into the first folder at start-up.)
+  corpora=("$build/work/$target")
+  [ -d "$build/tests/fuzz/seeds/$target" ] && corpora+=("$build/tests/fuzz/seeds/$target")
+  for d in tests/fuzz/regression/architecture tests/fuzz/regression/weights \
+      tests/fuzz/regression/checkpoint; do
     [ -d "$d" ] && corpora+=("$d")
   done
   if ! "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 \

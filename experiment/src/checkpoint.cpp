@@ -292,6 +292,24 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   write_file_atomically(path, std::move(out).str());
 }
 
+std::string reseal_checkpoint(std::string_view file_bytes) {
+  if (file_bytes.substr(0, kMagic.size()) != kMagic) return std::string(file_bytes);
+  std::istringstream in(std::string(file_bytes.substr(kMagic.size())), std::ios::binary);
+  try {
+    const std::string header = get_string(in);
+    const std::string payload = get_string(in);
+    (void)get<std::uint64_t>(in);
+    std::ostringstream out(std::ios::binary);
+    out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
+    put_string(out, header);
+    put_string(out, payload);
+    put(out, fnv1a(fnv1a(kFnvBasis, header), payload));
+    return std::move(out).str();
+  } catch (const std::runtime_error&) {
+    return std::string(file_bytes);  // the envelope itself is damaged: nothing to reseal
+  }
+}
+
 std::optional<Checkpoint> read_checkpoint(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;

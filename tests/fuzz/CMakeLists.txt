@@ -17,7 +17,7 @@ foreach(lib mindgraph_framework mindgraph_grid mindgraph_codelets mindgraph_expe
   endif()
 endforeach()
 
-foreach(name fuzz_architecture fuzz_weights)
+foreach(name fuzz_architecture fuzz_weights fuzz_checkpoint)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)

@@ -12,6 +12,10 @@
 //    message naming the codelet) may come out.
 //  - weight file bytes: grid::read_weights() returns weights of the asked shape or throws
 //    InputError, for several expected shapes.
+//  - checkpoint file bytes (as written, and resealed so that the checksum holds):
+//    read_checkpoint() returns a checkpoint or throws InputError naming the file; one that
+//    reads is restored into a fresh mind of the architecture and its training record is
+//    decoded, each throwing nothing but InputError naming the file.
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -25,6 +29,8 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/grid/world.hpp"
+#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::fuzz {
@@ -147,6 +153,73 @@ inline void weights_one(std::string_view bytes, const std::filesystem::path& fil
       throw;
     } catch (const std::exception& e) {
       throw FuzzViolation(std::string("read_weights threw a non-InputError: ") + e.what());
+    }
+  }
+}
+
+/// A checkpoint file's bytes for `arch_file` after `episodes` short training episodes (the
+/// checkpoint fuzzer's seed, made from the project's own architecture rather than kept as
+/// a binary file).
+inline std::string checkpoint_seed(const std::string& arch_file, int episodes,
+                                   const std::filesystem::path& scratch_file) {
+  experiment::ExperimentOptions options;
+  options.run_values = {{"episodes", std::to_string(episodes + 1)}, {"max_steps", "40"}};
+  experiment::Experiment exp(arch_file, options);
+  for (int i = 0; i < episodes; ++i) exp.run_episode();
+  experiment::CheckpointHeader header;
+  header.architecture_file = arch_file;
+  header.settings = exp.protocol().settings();
+  header.episodes_done = episodes;
+  std::ostringstream state(std::ios::binary);
+  exp.protocol().save_state(state);
+  experiment::write_checkpoint(scratch_file.string(),
+                               experiment::capture_checkpoint(header, exp.mind(), state.str()));
+  std::ifstream in(scratch_file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+namespace detail {
+inline void read_restore_decode(const std::string& file, const Architecture& arch) {
+  const auto named = [&](const InputError& e) {
+    for (const auto& d : e.diagnostics())
+      if (d.where.file != file)
+        throw FuzzViolation("a checkpoint diagnostic does not name the file: " + d.str());
+  };
+  std::optional<experiment::Checkpoint> c;
+  try {
+    c = experiment::read_checkpoint(file);
+  } catch (const InputError& e) {
+    named(e);
+    return;
+  }
+  if (!c) throw FuzzViolation("read_checkpoint found no file it was given");
+  try {
+    const auto mind = build_mind(arch, 42);
+    experiment::restore_mind(*c, file, *mind);
+  } catch (const InputError& e) {
+    named(e);
+  }
+  try {
+    (void)experiment::decode_train_record(*c, file);
+  } catch (const InputError& e) {
+    named(e);
+  }
+}
+}  // namespace detail
+
+/// `file`: a scratch path the input is written to; `arch`: the architecture the seed was
+/// made from.
+inline void checkpoint_one(std::string_view bytes, const std::filesystem::path& file,
+                           const Architecture& arch) {
+  for (const std::string& variant : {std::string(bytes), experiment::reseal_checkpoint(bytes)}) {
+    write_bytes(file, variant);
+    try {
+      detail::read_restore_decode(file.string(), arch);
+    } catch (const FuzzViolation&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw FuzzViolation(std::string("the checkpoint reader threw a non-InputError: ") +
+                          e.what());
     }
   }
 }

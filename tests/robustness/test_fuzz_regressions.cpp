@@ -1,6 +1,7 @@
 // Every input in tests/fuzz/regression/ (inputs that once crashed, hung or tripped a
-// sanitizer in a fuzzer, fixed since) replayed through both fuzzed entry points: the
-// architecture loader (with a short run of what loads) and the weight-file parser.
+// sanitizer in a fuzzer, fixed since) replayed through the fuzzed entry points: the
+// architecture loader (with a short run of what loads), the weight-file parser and, for
+// regression/checkpoint/, the checkpoint reader.
 #include <catch2/catch.hpp>
 
 #include "../fuzz/fuzz_entry.hpp"
@@ -29,4 +30,17 @@ TEST_CASE("fuzz regression inputs are handled cleanly by both entry points", "[r
     REQUIRE_NOTHROW(fuzz::architecture_one(bytes, archs));
     REQUIRE_NOTHROW(fuzz::weights_one(bytes, scratch / "weights.csv"));
   }
+}
+
+TEST_CASE("fuzz regression checkpoints are handled cleanly by the checkpoint reader",
+          "[robustness][fuzz]") {
+  const auto scratch = scratch_dir("fuzz_regressions_checkpoint");
+  const Architecture arch = load_architecture(source_path("architectures/m1.yaml").string());
+  std::size_t inputs = 0;
+  for (const auto& entry : fs::directory_iterator(source_path("tests/fuzz/regression/checkpoint"))) {
+    INFO(entry.path().string());
+    REQUIRE_NOTHROW(fuzz::checkpoint_one(read_text(entry.path()), scratch / "input.ckpt", arch));
+    ++inputs;
+  }
+  CHECK(inputs > 0);
 }

@@ -62,6 +62,19 @@ void get_dense(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
 /// Anything longer is not state this program wrote (and would not fit in memory).
 inline constexpr std::uint64_t kMaxStateBytes = std::uint64_t{1} << 40;
 
+/// The bytes left in `in` from here (the largest value when the stream cannot tell): a
+/// length read from damaged data is checked against it before anything is allocated (the
+/// checkpoint fuzzer found an 8 GiB allocation from a 12 KB file).
+inline std::uint64_t bytes_left(std::istream& in) {
+  const auto here = in.tellg();
+  if (here < 0) return kMaxStateBytes;
+  in.seekg(0, std::ios::end);
+  const auto end = in.tellg();
+  in.seekg(here);
+  if (end < here) return 0;
+  return static_cast<std::uint64_t>(end - here);
+}
+
 /// A string: its length, then its bytes.
 inline void put_string(std::ostream& out, std::string_view s) {
   put<std::uint64_t>(out, s.size());
@@ -71,6 +84,9 @@ inline void put_string(std::ostream& out, std::string_view s) {
 inline std::string get_string(std::istream& in) {
   const auto n = get<std::uint64_t>(in);
   if (n > kMaxStateBytes) throw std::runtime_error("a string of " + std::to_string(n) + " bytes");
+  if (const auto left = bytes_left(in); n > left)
+    throw std::runtime_error("a string of " + std::to_string(n) + " bytes where " +
+                             std::to_string(left) + " are left");
   std::string s(static_cast<std::size_t>(n), '\0');
   if (n > 0 && !in.read(s.data(), static_cast<std::streamsize>(n)))
     throw std::runtime_error("the data ends inside a string");
@@ -90,6 +106,12 @@ void get_dense_resized(std::istream& in, Eigen::PlainObjectBase<Derived>& m) {
                              std::to_string(cols));
   if (Derived::ColsAtCompileTime == 1 && cols != 1)
     throw std::runtime_error("a matrix where a vector was expected");
+  if (const auto left = bytes_left(in);
+      static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols) >
+          left / sizeof(typename Derived::Scalar))
+    throw std::runtime_error("an array of " + std::to_string(rows) + " x " +
+                             std::to_string(cols) + " where " + std::to_string(left) +
+                             " bytes are left");
   m.resize(rows, cols);
   const auto bytes = static_cast<std::streamsize>(sizeof(typename Derived::Scalar) * m.size());
   if (m.size() > 0 && !in.read(reinterpret_cast<char*>(m.data()), bytes))

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mindgraph/mind.hpp"
@@ -96,6 +97,12 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 /// Reads `path`; nothing when it does not exist. A damaged, truncated or foreign file is an
 /// InputError naming it.
 std::optional<Checkpoint> read_checkpoint(const std::string& path);
+
+/// For the fuzzer and the damaged-checkpoint tests: `file_bytes` (a checkpoint file's
+/// contents) with its checksum recomputed, so that a damaged header or payload reaches the
+/// decoding behind the checksum; unchanged when the envelope (magic, two sections, sum)
+/// does not parse.
+std::string reseal_checkpoint(std::string_view file_bytes);
 
 /// Puts the checkpoint's state into a mind freshly built from the same architecture and
 /// seed. Memories or codelets that do not match (names, types, shapes) are an InputError

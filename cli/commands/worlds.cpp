@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "catalogue_command.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/registry.hpp"
 #include "mindgraph/world.hpp"
@@ -317,44 +317,12 @@ std::string catalogue_markdown() {
   return os.str();
 }
 
-const mindgraph::cli::CommandSetup worlds_command = [](CLI::App& app) {
-  auto* sub = app.add_subcommand(
-      "worlds", "List the world types: the keys of their world: section and their services");
-  auto name = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
-  auto markdown = std::make_shared<bool>(false);
-  auto out = std::make_shared<std::string>();
-  sub->add_option("TYPE", *name, "only this world type");
-  auto* j = sub->add_flag("--json", *json, "JSON: one object per world type, for tools");
-  auto* md =
-      sub->add_flag("--markdown", *markdown, "Markdown: the world catalogue (docs/worlds.md)");
-  j->excludes(md);
-  sub->add_option("-o,--output", *out, "Write here (default: standard output)");
-  return mindgraph::cli::Action{sub, [name, json, markdown, out] {
-                                  const std::string text = *json       ? catalogue_json(*name)
-                                                           : *markdown ? catalogue_markdown()
-                                                                       : catalogue_text(*name);
-                                  if (out->empty() || *out == "-") {
-                                    std::cout << text;
-                                    return 0;
-                                  }
-                                  std::ofstream os(*out, std::ios::binary);
-                                  if (!os) {
-                                    mindgraph::Diagnostic d;
-                                    d.where.file = *out;
-                                    d.message = "cannot write the output file";
-                                    d.expected = "a writable path";
-                                    throw mindgraph::InputError(std::move(d));
-                                  }
-                                  os << text;
-                                  if (!os.flush())
-                                    throw std::runtime_error("writing " + *out + " failed");
-                                  return 0;
-                                }};
-};
-
 }  // namespace
 
 mindgraph::cli::Action mindgraph::cli::add_worlds_command(CLI::App& app) {
-  return worlds_command(app);
+  return add_catalogue_command(
+      app, {"worlds", "List the world types: the keys of their world: section and their services",
+            "TYPE", "only this world type", "JSON: one object per world type, for tools",
+            "Markdown: the world catalogue (docs/worlds.md)", catalogue_text, catalogue_json,
+            catalogue_markdown});
 }

@@ -22,13 +22,6 @@ std::int64_t now_ns() {
 }
 double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
 
-constexpr const char* kLearningCause =
-    "the TD updates grew without bound: a learning rate (the learner's alpha) too large for "
-    "this architecture's features is the usual cause (the paper's alpha is 0.0001)";
-constexpr const char* kWorldCause =
-    "a value beyond a double's range: the world's numbers (metabolism, homeostasis, energy "
-    "bounds, recharge) or a reward weight are the usual cause";
-
 [[noreturn]] void diverged(Phase phase, std::int64_t episode, const std::string& quantity,
                            double value, const char* cause) {
   throw RunDiverged(fmt::format("the run diverged in {} episode {}: {} is {} ({}). The numbers "

@@ -74,13 +74,6 @@ std::string grid_difference(const grid::GridWorldConfig& a, const grid::GridWorl
 // As the single-agent protocols do (grid_protocol.cpp), each agent's numbers are looked
 // at once per episode, the world's first: a drive or reward beyond a double's range makes
 // the weights NaN too, and its cause is the agent's world (metabolism: 1e308).
-constexpr const char* kLearningCause =
-    "the TD updates grew without bound: a learning rate (the learner's alpha) too large for "
-    "this architecture's features is the usual cause (the paper's alpha is 0.0001)";
-constexpr const char* kWorldCause =
-    "a value beyond a double's range: the world's numbers (metabolism, homeostasis, energy "
-    "bounds, recharge) or a reward weight are the usual cause";
-
 [[noreturn]] void agent_diverged(Phase phase, std::int64_t episode, const Agent& a,
                                  const std::string& quantity, double value, const char* cause) {
   throw RunDiverged(

@@ -15,6 +15,15 @@ namespace mindgraph::experiment {
 inline constexpr int kExitDiverged = 4;
 inline constexpr int kExitOutputError = 5;
 
+/// The causes a divergence message names, one per kind of value that went out of range:
+/// the weights (learning) or the world's own numbers. Shared by every protocol that checks.
+inline constexpr const char* kLearningCause =
+    "the TD updates grew without bound: a learning rate (the learner's alpha) too large for "
+    "this architecture's features is the usual cause (the paper's alpha is 0.0001)";
+inline constexpr const char* kWorldCause =
+    "a value beyond a double's range: the world's numbers (metabolism, homeostasis, energy "
+    "bounds, recharge) or a reward weight are the usual cause";
+
 class RunDiverged : public std::runtime_error {
  public:
   RunDiverged(std::string what, std::string phase, std::int64_t episode, std::string quantity,

@@ -27,8 +27,6 @@ using state_io::put_string;
 // Version 3: the protocol's state is its own bytes (Protocol::save_state), and memory values
 // are written by their type's codec (TypeInfo::save).
 constexpr std::string_view kMagic = "mindgraph checkpoint 3\n";
-// Anything longer is not a checkpoint this program wrote (and would not fit in memory).
-constexpr std::uint64_t kMaxSection = std::uint64_t{1} << 40;
 
 std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
   for (const char c : bytes) {
@@ -81,9 +79,8 @@ void put_vector(std::ostream& out, const std::vector<T>& v, std::size_t count) {
 
 template <class T>
 std::vector<T> get_vector(std::istream& in) {
-  const auto n = get<std::uint64_t>(in);
-  if (n > kMaxSection / sizeof(T)) throw std::runtime_error("an array of " + std::to_string(n));
-  std::vector<T> v(static_cast<std::size_t>(n));
+  const auto n = state_io::checked_count(in, get<std::uint64_t>(in), sizeof(T), "an array");
+  std::vector<T> v(n);
   if (n > 0 &&
       !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
     throw std::runtime_error("the file ends inside an array");
@@ -131,9 +128,9 @@ void put_record(std::ostream& out, const TrainRecord& r,
 
 TrainRecord get_record(std::istream& in) {
   TrainRecord r;
-  const auto n = get<std::uint64_t>(in);
-  if (n > kMaxSection / 49) throw std::runtime_error("too many episodes");
-  r.episodes.resize(static_cast<std::size_t>(n));
+  // An episode row is 49 bytes on disk (six 8-byte numbers and the died flag).
+  const auto n = state_io::checked_count(in, get<std::uint64_t>(in), 49, "a table of episodes");
+  r.episodes.resize(n);
   for (EpisodeRow& e : r.episodes) {
     get(in, e.steps);
     get(in, e.reward);

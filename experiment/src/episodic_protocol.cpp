@@ -385,9 +385,8 @@ void EpisodicProtocol::save_state(std::ostream& out) const {
 void EpisodicProtocol::load_state(std::istream& in) {
   using namespace state_io;
   EpisodicTrainRecord r;
-  const auto limit = [](std::uint64_t n, std::size_t size) {
-    if (n > kMaxStateBytes / size) throw std::runtime_error("a list of " + std::to_string(n));
-    return static_cast<std::size_t>(n);
+  const auto limit = [&in](std::uint64_t n, std::size_t size) {
+    return checked_count(in, n, size);
   };
   r.episodes.columns.resize(limit(get<std::uint64_t>(in), 8));
   for (std::string& c : r.episodes.columns) c = get_string(in);

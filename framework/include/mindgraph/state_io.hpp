@@ -75,6 +75,16 @@ inline std::uint64_t bytes_left(std::istream& in) {
   return static_cast<std::uint64_t>(end - here);
 }
 
+/// `n` elements of `element_bytes` each, read from damaged data, as a size: an error when
+/// they cannot fit in what is left of `in` (checked before anything is allocated).
+inline std::size_t checked_count(std::istream& in, std::uint64_t n, std::size_t element_bytes,
+                                 std::string_view what = "a list") {
+  if (const auto left = bytes_left(in); n > left / element_bytes)
+    throw std::runtime_error(std::string(what) + " of " + std::to_string(n) + " where " +
+                             std::to_string(left) + " bytes are left");
+  return static_cast<std::size_t>(n);
+}
+
 /// A string: its length, then its bytes.
 inline void put_string(std::ostream& out, std::string_view s) {
   put<std::uint64_t>(out, s.size());

@@ -40,6 +40,13 @@ if [ "${1:-}" != "--quick" ]; then
   stage "asan+ubsan tests"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
+  # The fault-injection suite ([fault] test cases: the real program against kills, full
+  # disks, FIFOs and links in run folders, connection floods, damaged input; each checks the
+  # exit code, the message and that nothing was lost or half-written), under the sanitizers.
+  # docs/robustness.md, "Fault classes", lists the classes and the promise for each.
+  stage "fault injection (asan+ubsan)"
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -L fault
   # A short libFuzzer run of the architecture loader and the weight-file parser, seeded with
   # the project's architectures and the malformed corpus; any crash, hang, leak or sanitizer
   # report fails (docs/robustness.md).

@@ -13,6 +13,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/state_io.hpp"
 
 namespace mindgraph::experiment {
@@ -308,9 +309,12 @@ std::string reseal_checkpoint(std::string_view file_bytes) {
 }
 
 std::optional<Checkpoint> read_checkpoint(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  if (!fs::is_regular_file(path, ec)) bad_file(path, "the checkpoint is not a regular file");
+  // Looked at without following a link: a checkpoint planted as a link in a shared folder
+  // is not read (nor a FIFO waited on).
+  const RunFileKind kind = run_file_kind(path);
+  if (kind == RunFileKind::Missing) return std::nullopt;
+  if (kind != RunFileKind::Regular)
+    bad_file(path, "the checkpoint is " + not_readable_reason(kind));
   std::ifstream in(path, std::ios::binary);
   if (!in) bad_file(path, "cannot read the checkpoint");
   std::string magic(kMagic.size(), '\0');

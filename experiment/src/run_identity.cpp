@@ -11,6 +11,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/protocol.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/experiment/stable_hash.hpp"
 #include "mindgraph/plugin.hpp"
 
@@ -205,8 +206,8 @@ std::string identity_differences(const nlohmann::ordered_json& there,
 
 FolderVerdict check_folder(const std::string& dir, const RunIdentity& identity, bool force) {
   const fs::path file = fs::path(dir) / "run.json";
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return FolderVerdict::Start;
+  const RunFileKind kind = run_file_kind(file);
+  if (kind == RunFileKind::Missing) return FolderVerdict::Start;
   const auto refuse = [&](const std::string& what, const std::string& expected) {
     if (force) return FolderVerdict::Replace;
     Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form here)
@@ -218,8 +219,10 @@ FolderVerdict check_folder(const std::string& dir, const RunIdentity& identity, 
   const std::string expected =
       "the settings of that run (it is then skipped, or continued from its checkpoint), "
       "another --out, or --force to replace it";
-  std::ifstream in(file);
-  const auto json = nlohmann::ordered_json::parse(in, nullptr, false);
+  const auto text = kind == RunFileKind::Regular ? read_run_file(file) : std::nullopt;
+  if (!text)
+    return refuse("'" + dir + "' holds a run.json that is " + not_readable_reason(kind), expected);
+  const auto json = nlohmann::ordered_json::parse(*text, nullptr, false);
   if (json.is_discarded() || !json.is_object())
     return refuse("'" + dir + "' holds a run.json that is not mindgraph's (not a JSON object)",
                   expected);

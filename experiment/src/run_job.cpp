@@ -19,6 +19,7 @@
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
@@ -88,10 +89,8 @@ RunPreview preview_request(const RunRequest& req) {
 }
 
 bool run_completed(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "run.json");
-  if (!in) return false;
-  const auto json = nlohmann::json::parse(in, nullptr, false);
-  return !json.is_discarded() && json.is_object() && json.value("completed", false);
+  const auto json = read_run_json(dir);
+  return json && !json->is_discarded() && json->is_object() && json->value("completed", false);
 }
 
 namespace {
@@ -125,8 +124,7 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
     if (run_completed(req.out_dir)) {
       std::error_code ec;
       fs::remove(checkpoint_file, ec);  // left by a kill between run.json and its removal
-      std::ifstream in(fs::path(req.out_dir) / "run.json");
-      const auto info = nlohmann::json::parse(in, nullptr, false);
+      const nlohmann::ordered_json info = *read_run_json(req.out_dir);
       RunSummary done;
       done.out_dir = req.out_dir;
       done.name = info.value("experiment", std::string{});

@@ -13,6 +13,7 @@
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/experiment/run_flags.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/run_preview.hpp"
@@ -524,8 +525,9 @@ RunRequest execution_request(const PlannedRun& run) {
   RunRequest r = run.request;
   std::error_code ec;
   if (!fs::exists(checkpoint_path(r.out_dir), ec)) return r;
-  std::ifstream in(fs::path(r.out_dir) / "run.json");
-  const auto info = nlohmann::json::parse(in, nullptr, false);
+  const auto text = read_run_file(fs::path(r.out_dir) / "run.json");
+  if (!text) return r;  // (a run.json that is a link or a FIFO: the run refuses the folder)
+  const auto info = nlohmann::json::parse(*text, nullptr, false);
   // A checkpoint of this run continues; one of another configuration is refused by the
   // run (or replaced, with --force), never resumed.
   if (!info.is_discarded() && info.is_object() &&

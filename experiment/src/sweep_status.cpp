@@ -7,6 +7,7 @@
 #include <set>
 
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
 #include "mindgraph/experiment/sweep_plan.hpp"
@@ -42,9 +43,16 @@ RunStatusLine folder_state(const PlannedRun& run) {
     line.detail = owner->describe();
     return line;
   }
-  std::ifstream in(fs::path(dir) / "run.json");
-  if (!in) return line;  // pending
-  const auto info = nlohmann::json::parse(in, nullptr, false);
+  const fs::path file = fs::path(dir) / "run.json";
+  const RunFileKind kind = run_file_kind(file);
+  if (kind == RunFileKind::Missing) return line;  // pending
+  const auto text = kind == RunFileKind::Regular ? read_run_file(file) : std::nullopt;
+  if (!text) {
+    line.state = RunState::Failed;
+    line.detail = "run.json is " + not_readable_reason(kind);
+    return line;
+  }
+  const auto info = nlohmann::json::parse(*text, nullptr, false);
   if (info.is_discarded() || !info.is_object()) {
     line.state = RunState::Failed;
     line.detail = "run.json is not JSON";

@@ -9,12 +9,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/live/describe.hpp"
 
 namespace mindgraph::live {
@@ -27,28 +29,10 @@ constexpr std::array<std::string_view, 8> kFiles = {
 
 /// The bytes of a run file, only when it is a regular file of the folder itself: not
 /// through a symbolic link (a link to /etc/passwd planted in a shared run folder would be
-/// served to the page), never blocking on a FIFO or reading a device. Nothing otherwise.
+/// served to the page), never blocking on a FIFO or reading a device (of any size: a long
+/// run's test_trace.csv is large). Nothing otherwise.
 std::optional<std::string> read_run_file(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
-  struct stat st {};
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    return std::nullopt;
-  }
-  std::string bytes;
-  bytes.reserve(static_cast<std::size_t>(st.st_size));
-  char buffer[1 << 16];
-  for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) != 0;) {
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      return std::nullopt;
-    }
-    bytes.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return bytes;
+  return experiment::read_run_file(path, std::numeric_limits<std::uintmax_t>::max());
 }
 
 bool is_run_file(const fs::path& path) {

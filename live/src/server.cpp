@@ -282,7 +282,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  private:
   void read() {
     req_ = {};
-    stream_.expires_after(std::chrono::seconds(60));
+    stream_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(server_.options.request_timeout_seconds)));
     http::async_read(stream_, buffer_, req_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
                        if (ec) return self->close();
@@ -381,6 +382,8 @@ Server::Server(Source& source, ServerOptions options)
   if (s.options.token.empty()) s.options.token = random_token();
   if (!(s.options.stream_fps > 0)) s.options.stream_fps = 30;
   if (s.options.max_connections == 0) s.options.max_connections = kDefaultMaxConnections;
+  if (!(s.options.request_timeout_seconds > 0))
+    s.options.request_timeout_seconds = kDefaultRequestTimeoutSeconds;
   beast::error_code ec;
   const auto address = net::ip::make_address(s.options.host, ec);
   if (ec)

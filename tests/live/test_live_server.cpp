@@ -15,14 +15,13 @@
 #include <fstream>
 #include <thread>
 
+#include "../agent/agent_helpers.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/live/run_folder.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
-
-#include "../agent/agent_helpers.hpp"
 
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
@@ -111,10 +110,12 @@ unsigned upgrade_status(std::uint16_t port, const std::string& target, const std
 
 }  // namespace
 
-TEST_CASE("the live server needs the token, serves the page and the API", "[live][threaded]") {
+TEST_CASE("the live server needs the token, serves the page and the API",
+          "[live][threaded][fault]") {
   ex::ExperimentOptions o;
   o.run_values = {{"episodes", "100000"}, {"max_steps", "400"}};
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/extensions/two_drives.yaml"), o);
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/extensions/two_drives.yaml"),
+                     o);
   live::LiveSession session;
   session.attach(&exp);
   live::Server server(session, {"127.0.0.1", 0, "secret42", 30});

@@ -7,11 +7,10 @@
 #include <chrono>
 #include <thread>
 
+#include "../agent/agent_helpers.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/live/session.hpp"
-
-#include "../agent/agent_helpers.hpp"
 
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;

@@ -43,7 +43,7 @@ auto within_seconds(F f) {
 }
 }  // namespace
 
-TEST_CASE("view: a run file that is a symbolic link is not served", "[live]") {
+TEST_CASE("view: a run file that is a symbolic link is not served", "[live][fault]") {
   const fs::path dir = view_run("view_symlink");
   fs::remove(dir / "test.csv");
   fs::create_symlink("/etc/passwd", dir / "test.csv");
@@ -66,7 +66,7 @@ TEST_CASE("view: a run file that is a symbolic link is not served", "[live]") {
   }
 }
 
-TEST_CASE("view: a FIFO in a run folder is neither waited on nor listed", "[live]") {
+TEST_CASE("view: a FIFO in a run folder is neither waited on nor listed", "[live][fault]") {
   const fs::path dir = view_run("view_fifo");
   fs::remove(dir / "test_trace.csv");
   REQUIRE(mkfifo((dir / "test_trace.csv").c_str(), 0644) == 0);

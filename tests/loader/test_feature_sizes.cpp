@@ -39,7 +39,7 @@ std::string m1() { return rb::source_path("architectures/m1.yaml").string(); }
 }  // namespace
 
 TEST_CASE("feature sizes: a 3-entry vector fed to linear_q beside the grid features' support",
-          "[loader][wiring]") {
+          "[loader][wiring][fault]") {
   const auto dir = rb::scratch_dir("feature_sizes_support");
   const auto file = dir / "fixed.yaml";
   rb::write_text(file, "extends: " + m1() +
@@ -55,7 +55,7 @@ TEST_CASE("feature sizes: a 3-entry vector fed to linear_q beside the grid featu
 }
 
 TEST_CASE("feature sizes: a 3-entry vector fed to linear_q whose weights the selection reads",
-          "[loader][wiring]") {
+          "[loader][wiring][fault]") {
   const auto dir = rb::scratch_dir("feature_sizes_weights");
   const auto file = dir / "fixed.yaml";
   rb::write_text(file, "extends: " + m1() +
@@ -72,7 +72,7 @@ TEST_CASE("feature sizes: a 3-entry vector fed to linear_q whose weights the sel
 }
 
 TEST_CASE("feature sizes: the selection declared after a learner of 3 features",
-          "[loader][wiring]") {
+          "[loader][wiring][fault]") {
   const auto dir = rb::scratch_dir("feature_sizes_selection");
   const auto file = dir / "late.yaml";
   // The learner alone (no selection before it), then the selection reading its weights.

@@ -37,7 +37,7 @@ const char* const kAgentFiles[] = {"train.csv", "train_visits.csv", "train_stati
 }  // namespace
 
 TEST_CASE("multi-agent divergence: a too large learning rate is exit 4 naming the agent",
-          "[multi_agent][divergence]") {
+          "[multi_agent][divergence][fault]") {
   const auto dir = mt::ma_scratch("ma_diverge_alpha");
   const auto file = write_diverging(dir, "codelets.learner.params.alpha=0.05");
   const auto out = dir / "run";
@@ -85,7 +85,7 @@ TEST_CASE("multi-agent divergence: a too large learning rate is exit 4 naming th
 }
 
 TEST_CASE("multi-agent divergence: a world whose numbers overflow blames the world",
-          "[multi_agent][divergence]") {
+          "[multi_agent][divergence][fault]") {
   const auto dir = mt::ma_scratch("ma_diverge_world");
   const auto file = write_diverging(dir, "world.metabolism=1e308");
   const auto out = dir / "run";

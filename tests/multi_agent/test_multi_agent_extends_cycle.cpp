@@ -39,7 +39,7 @@ void check_commands(const fs::path& dir, const fs::path& file, const std::string
 }
 }  // namespace
 
-TEST_CASE("multi-agent extends cycle: an agent that extends its own file", "[multi_agent]") {
+TEST_CASE("multi-agent extends cycle: an agent that extends its own file", "[multi_agent][fault]") {
   const auto dir = testing::ma_scratch("ma_cycle_self");
   const auto file = dir / "self.yaml";
   testing::write_file(
@@ -58,7 +58,7 @@ TEST_CASE("multi-agent extends cycle: an agent that extends its own file", "[mul
 }
 
 TEST_CASE("multi-agent extends cycle: two experiment files whose agents extend each other",
-          "[multi_agent]") {
+          "[multi_agent][fault]") {
   const auto dir = testing::ma_scratch("ma_cycle_pair");
   testing::write_stand_agent(dir);
   testing::write_file(dir / "a.yaml", std::string("name: A\nagents:\n  - {name: x, extends: "
@@ -74,7 +74,7 @@ TEST_CASE("multi-agent extends cycle: two experiment files whose agents extend e
 }
 
 TEST_CASE("multi-agent extends cycle: an agent file whose extends: is the experiment",
-          "[multi_agent]") {
+          "[multi_agent][fault]") {
   // m.yaml extends the experiment (a plain extends, no cycle for the loader), so it inherits
   // agents: [{extends: m.yaml}] and names itself as its own agent.
   const auto dir = testing::ma_scratch("ma_cycle_parent");

@@ -33,7 +33,7 @@ std::string m1_with(const std::string& extra) {
 }  // namespace
 
 TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
-          "[robustness][limits][process]") {
+          "[robustness][limits][process][fault]") {
   REQUIRE(fs::exists(mindgraph_binary()));
   const auto root = scratch_dir("absurd_arch");
   const auto file = [&](const std::string& name, const std::string& text) {
@@ -100,7 +100,7 @@ TEST_CASE("absurd architecture files are rejected with exit 2 naming the file",
 }
 
 TEST_CASE("10^9 episodes: an estimate, then a refusal (exit 2) unless --force",
-          "[robustness][limits][process]") {
+          "[robustness][limits][process][fault]") {
   const auto root = scratch_dir("absurd_episodes");
   const std::string arch = source_path("architectures/experiments/exp01.yaml").string();
   const auto r = run_mindgraph({"run", arch, "--episodes", "1000000000", "--out",
@@ -125,7 +125,7 @@ TEST_CASE("10^9 episodes: an estimate, then a refusal (exit 2) unless --force",
 }
 
 TEST_CASE("absurd weight files are rejected with exit 2 naming the file",
-          "[robustness][limits][process]") {
+          "[robustness][limits][process][fault]") {
   const auto root = scratch_dir("absurd_weights");
   const std::string arch = source_path("architectures/experiments/exp10.yaml").string();
   const auto weights = [&](const std::string& name, const std::string& text) {

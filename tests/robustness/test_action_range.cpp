@@ -11,7 +11,7 @@
 using namespace mindgraph::robustness;
 
 TEST_CASE("action range: a learner's action outside the weights' rows is exit 2, not a crash",
-          "[robustness][action_range]") {
+          "[robustness][action_range][fault]") {
   for (const char* value : {"99", "-1", "5"}) {
     INFO("initial: " << value);
     const auto dir = scratch_dir(std::string("action_range_") + (value[0] == '-' ? "m1" : value));

@@ -37,7 +37,7 @@ TEST_CASE("AtomicFile: commit replaces, abandon leaves the old file", "[robustne
 }
 
 TEST_CASE("a run folder never holds a temporary after a run, and stale ones are removed",
-          "[robustness][atomic]") {
+          "[robustness][atomic][fault]") {
   const auto dir = scratch_dir("atomic_run");
   // What a kill during writes leaves behind.
   write_text(dir / "train.csv.tmp", "episode,steps\n0,1");

@@ -138,7 +138,7 @@ TEST_CASE("a run continued from any checkpoint ends bit for bit as the uninterru
   }
 }
 
-TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][checkpoint]") {
+TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][checkpoint][fault]") {
   const auto dir = scratch_dir("resume_refuses");
   experiment::RunRequest r;
   r.architecture = source_path("architectures/experiments/exp02.yaml").string();
@@ -218,7 +218,7 @@ TEST_CASE("resume refuses another run and damaged checkpoints", "[robustness][ch
 TEST_CASE(
     "kill -9 at random moments, then --resume: files byte-identical to an "
     "uninterrupted run",
-    "[robustness][checkpoint][process]") {
+    "[robustness][checkpoint][process][fault]") {
   REQUIRE(fs::exists(mindgraph_binary()));
   const auto root = scratch_dir("kill_resume");
   const std::string arch = source_path("architectures/experiments/exp10.yaml").string();

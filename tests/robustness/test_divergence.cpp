@@ -14,7 +14,7 @@ using namespace mindgraph::robustness;
 namespace ex = mindgraph::experiment;
 
 TEST_CASE("divergence: a too large learning rate stops the run with exit 4 and says why",
-          "[robustness][divergence]") {
+          "[robustness][divergence][fault]") {
   const auto dir = scratch_dir("diverge_alpha");
   const auto out = dir / "run";
   const auto r = run_mindgraph(
@@ -57,7 +57,7 @@ TEST_CASE("divergence: the library throws RunDiverged naming the episode and the
 }
 
 TEST_CASE("divergence: a world whose numbers overflow is stopped too",
-          "[robustness][divergence]") {
+          "[robustness][divergence][fault]") {
   const auto dir = scratch_dir("diverge_world");
   const auto r = run_mindgraph({"run", source_path("architectures/experiments/exp04.yaml").string(),
                                 "--episodes", "3", "--max-steps", "50", "--set",
@@ -77,7 +77,7 @@ TEST_CASE("divergence: a world whose numbers overflow is stopped too",
 }
 
 TEST_CASE("divergence: a diverged folder keeps its identity and no checkpoint",
-          "[robustness][divergence]") {
+          "[robustness][divergence][fault]") {
   const auto dir = scratch_dir("diverge_identity");
   const auto out = dir / "run";
   const std::vector<std::string> args = {

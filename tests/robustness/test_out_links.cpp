@@ -34,7 +34,7 @@ bool empty_folder(const fs::path& dir) { return fs::is_directory(dir) && fs::is_
 }  // namespace
 
 TEST_CASE("out links: a run folder that is a symbolic link is refused, its target untouched",
-          "[robustness][links]") {
+          "[robustness][links][fault]") {
   const auto dir = rb::scratch_dir("out_links");
   fs::create_directories(dir / "target");
   fs::create_directory_symlink("target", dir / "link");
@@ -68,7 +68,7 @@ TEST_CASE("out links: a run folder that is a symbolic link is refused, its targe
 }
 
 TEST_CASE("out links: a sweep's run folder planted as a link is refused, the others run",
-          "[robustness][links]") {
+          "[robustness][links][fault]") {
   const auto dir = rb::scratch_dir("out_links_sweep");
   fs::create_directories(dir / "elsewhere");
   fs::create_directories(dir / "sw" / "EXP04");
@@ -87,7 +87,7 @@ TEST_CASE("out links: a sweep's run folder planted as a link is refused, the oth
 }
 
 TEST_CASE("numbers in messages: echoed as written, in run: and world: keys",
-          "[robustness][numbers]") {
+          "[robustness][numbers][fault]") {
   const auto dir = rb::scratch_dir("numbers_as_written");
   const std::string exp04 = rb::source_path("architectures/experiments/exp04.yaml").string();
   const std::vector<std::pair<std::string, std::string>> cases = {

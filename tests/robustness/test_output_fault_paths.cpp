@@ -43,7 +43,7 @@ const char* const kRunAgain =
 }  // namespace
 
 TEST_CASE("output fault paths: run and evaluate --out under a file, /proc or /sys are exit 5",
-          "[robustness][io]") {
+          "[robustness][io][fault]") {
   const auto dir = rb::scratch_dir("out_fault_paths");
   rb::write_text(dir / "afile", "a file\n");
   const std::string under_file = (dir / "afile" / "run").string();
@@ -88,7 +88,7 @@ TEST_CASE("output fault paths: run and evaluate --out under a file, /proc or /sy
 }
 
 TEST_CASE("output fault paths: sweep --out onto a file or under one is exit 5, no run started",
-          "[robustness][io]") {
+          "[robustness][io][fault]") {
   const auto dir = rb::scratch_dir("sweep_fault_paths");
   rb::write_text(dir / "afile", "a file\n");
   const auto sweep = [&](const std::string& out) {
@@ -116,7 +116,7 @@ TEST_CASE("output fault paths: sweep --out onto a file or under one is exit 5, n
 }
 
 TEST_CASE("output fault paths: report --out that cannot be written is exit 5, no traceback",
-          "[robustness][io][report]") {
+          "[robustness][io][report][fault]") {
   const auto dir = rb::scratch_dir("report_fault_paths");
   const auto good = dir / "good";
   REQUIRE(

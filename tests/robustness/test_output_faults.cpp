@@ -27,7 +27,7 @@ Shell shell(const std::string& command, const fs::path& log) {
 }
 }  // namespace
 
-TEST_CASE("output faults: --out naming a file", "[robustness][io]") {
+TEST_CASE("output faults: --out naming a file", "[robustness][io][fault]") {
   const auto dir = scratch_dir("out_is_file");
   write_text(dir / "taken", "not a folder\n");
   const auto r = run_mindgraph({"run", source_path("architectures/experiments/exp04.yaml").string(),
@@ -42,7 +42,7 @@ TEST_CASE("output faults: --out naming a file", "[robustness][io]") {
 
 TEST_CASE("output faults: a write refused mid-run (file size limit, as a full disk) says how "
           "to resume, and leaves no half-written file",
-          "[robustness][io]") {
+          "[robustness][io][fault]") {
   const auto dir = scratch_dir("write_refused");
   const auto out = dir / "run";
   // SIGXFSZ ignored: a write past the limit fails with EFBIG, the way ENOSPC fails on a full

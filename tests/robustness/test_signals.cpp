@@ -36,7 +36,7 @@ std::size_t lines(const std::string& text) {
 
 TEST_CASE("SIGINT: checkpoint, outputs so far, completed false, exit 130, --resume finishes "
           "with the uninterrupted files",
-          "[robustness][signals][process]") {
+          "[robustness][signals][process][fault]") {
   REQUIRE(fs::exists(mindgraph_binary()));
   const auto root = scratch_dir("signals_int");
   const std::string arch = source_path("architectures/experiments/exp04.yaml").string();
@@ -87,7 +87,7 @@ TEST_CASE("SIGINT: checkpoint, outputs so far, completed false, exit 130, --resu
   }
 }
 
-TEST_CASE("SIGTERM: the same clean stop, exit 143", "[robustness][signals][process]") {
+TEST_CASE("SIGTERM: the same clean stop, exit 143", "[robustness][signals][process][fault]") {
   const auto root = scratch_dir("signals_term");
   const std::string arch = source_path("architectures/experiments/exp01.yaml").string();
   const auto dir = root / "run";
@@ -106,7 +106,7 @@ TEST_CASE("SIGTERM: the same clean stop, exit 143", "[robustness][signals][proce
 }
 
 TEST_CASE("SIGINT stops a sweep, running it again continues from the checkpoints",
-          "[robustness][signals][process]") {
+          "[robustness][signals][process][fault]") {
   const auto root = scratch_dir("signals_sweep");
   const std::string a = source_path("architectures/experiments/exp02.yaml").string();
   const std::string b = source_path("architectures/experiments/exp03.yaml").string();

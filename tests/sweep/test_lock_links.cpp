@@ -32,7 +32,7 @@ std::string lock_refusal(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("lock links: run.lock as a symbolic link is refused, its target untouched",
-          "[sweep][lock]") {
+          "[sweep][lock][fault]") {
   const auto root = scratch_dir("lock_symlink");
   const auto victim = root / "victim.txt";
   write_text(victim, kVictim);
@@ -68,7 +68,7 @@ TEST_CASE("lock links: run.lock as a symbolic link is refused, its target untouc
   CHECK_FALSE(ex::lock_owner(dir.string()));
 }
 
-TEST_CASE("lock links: a hard-linked or FIFO run.lock is refused", "[sweep][lock]") {
+TEST_CASE("lock links: a hard-linked or FIFO run.lock is refused", "[sweep][lock][fault]") {
   const auto root = scratch_dir("lock_hardlink");
   const auto victim = root / "victim.txt";
   write_text(victim, kVictim);
@@ -85,7 +85,7 @@ TEST_CASE("lock links: a hard-linked or FIFO run.lock is refused", "[sweep][lock
 }
 
 TEST_CASE("lock links: a planted <file>.tmp link is replaced, not written through",
-          "[sweep][lock]") {
+          "[sweep][lock][fault]") {
   const auto root = scratch_dir("tmp_symlink");
   const auto victim = root / "victim.txt";
   write_text(victim, kVictim);

@@ -48,7 +48,7 @@ nlohmann::json run_json(const fs::path& folder) {
 }  // namespace
 
 TEST_CASE("plugin identity: the library's digest is in config_hash and run.json",
-          "[sweep][identity][plugins]") {
+          "[sweep][identity][plugins][fault]") {
   const auto dir = plugin_folder("plugin_identity_hash");
   const auto arch = (dir / "corridor.yaml").string();
   const std::vector<std::string> args = {"--episodes",      "5", "--max-steps",     "20",
@@ -94,7 +94,7 @@ TEST_CASE("plugin identity: the library's digest is in config_hash and run.json"
 }
 
 TEST_CASE("plugin identity: --resume across a rebuilt plugin is refused",
-          "[sweep][identity][plugins]") {
+          "[sweep][identity][plugins][fault]") {
   const auto dir = plugin_folder("plugin_identity_resume");
   const auto out = dir / "cut";
   // A run long enough to be stopped after its first checkpoints.
@@ -129,7 +129,7 @@ TEST_CASE("plugin identity: --resume across a rebuilt plugin is refused",
 }
 
 TEST_CASE("plugin identity: a sweep after a rebuild refuses its folders and --status says why",
-          "[sweep][identity][plugins]") {
+          "[sweep][identity][plugins][fault]") {
   const auto dir = plugin_folder("plugin_identity_sweep");
   const auto out = dir / "sw";
   const std::vector<std::string> sweep = {"sweep",           (dir / "corridor.yaml").string(),

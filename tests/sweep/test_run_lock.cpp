@@ -135,7 +135,7 @@ TEST_CASE("lock: processes racing for one folder, one at a time", "[sweep][lock]
 }
 
 TEST_CASE("lock: two programs into one --out, a killed writer's folder is taken over",
-          "[sweep][lock]") {
+          "[sweep][lock][fault]") {
   const auto root = scratch_dir("lock_programs");
   const auto out = root / "run";
   const pid_t first = spawn({"run", arch("exp01"), "--quiet", "--episodes", "50000",

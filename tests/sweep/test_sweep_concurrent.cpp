@@ -13,7 +13,7 @@ using namespace mindgraph;
 using namespace mindgraph::sweep_test;
 namespace ex = mindgraph::experiment;
 
-TEST_CASE("concurrent sweeps: a sweep folder in use by another sweep is exit 2", "[sweep][lock]") {
+TEST_CASE("concurrent sweeps: a sweep folder in use by another sweep is exit 2", "[sweep][lock][fault]") {
   const auto root = scratch_dir("sweep_in_use");
   const auto out = root / "out";
   {
@@ -34,7 +34,7 @@ TEST_CASE("concurrent sweeps: a sweep folder in use by another sweep is exit 2",
 }
 
 TEST_CASE("concurrent sweeps: two identical sweeps started together, eight times",
-          "[sweep][lock]") {
+          "[sweep][lock][fault]") {
   const auto root = scratch_dir("sweep_race");
   for (int attempt = 0; attempt < 8; ++attempt) {
     const auto out = root / ("out" + std::to_string(attempt));

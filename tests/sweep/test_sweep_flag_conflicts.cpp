@@ -13,7 +13,7 @@ using namespace mindgraph;
 using namespace mindgraph::sweep_test;
 namespace ex = mindgraph::experiment;
 
-TEST_CASE("flag conflicts: a sweep's --grid or --set on a key a flag sets", "[sweep][grid]") {
+TEST_CASE("flag conflicts: a sweep's --grid or --set on a key a flag sets", "[sweep][grid][fault]") {
   const auto root = scratch_dir("flag_conflicts");
   const auto out = (root / "out").string();
   const std::vector<std::string> dry = {"sweep", arch("exp01"), "--out", out, "--dry-run"};
@@ -51,7 +51,7 @@ TEST_CASE("flag conflicts: a sweep's --grid or --set on a key a flag sets", "[sw
   CHECK(contains(r.output, "EXP01/episodes=20/seed42"));
 }
 
-TEST_CASE("flag conflicts: run's --set on a key a flag sets", "[sweep][grid]") {
+TEST_CASE("flag conflicts: run's --set on a key a flag sets", "[sweep][grid][fault]") {
   const auto root = scratch_dir("flag_conflicts_run");
   const auto r = mg({"run", arch("exp01"), "--out", (root / "out").string(), "--seed", "7", "--set",
                      "run.seed=5", "--quiet"},
@@ -63,7 +63,7 @@ TEST_CASE("flag conflicts: run's --set on a key a flag sets", "[sweep][grid]") {
   CHECK_FALSE(fs::exists(root / "out"));
 }
 
-TEST_CASE("seeds as written: out of range or negative is exit 2, never wrapped", "[sweep][grid]") {
+TEST_CASE("seeds as written: out of range or negative is exit 2, never wrapped", "[sweep][grid][fault]") {
   const auto root = scratch_dir("seed_range");
   for (const std::string seed : {"-1", "18446744073709551616", "1e3", "0x10", "", "4.5"}) {
     INFO("--seed '" << seed << "'");

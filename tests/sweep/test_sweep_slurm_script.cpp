@@ -54,7 +54,7 @@ TEST_CASE("slurm: the script and --dry-run", "[sweep][slurm]") {
   CHECK(contains(orphan.output, "--partition requires --slurm"));
 }
 
-TEST_CASE("slurm: an --out with spaces, quotes and % is quoted for sbatch", "[sweep][slurm]") {
+TEST_CASE("slurm: an --out with spaces, quotes and % is quoted for sbatch", "[sweep][slurm][fault]") {
   // sbatch splits #SBATCH lines at blanks outside double quotes: an unquoted path with a
   // space was cut there, and sbatch's refusal was blamed on --partition/--time.
   const auto root = scratch_dir("slurm_space");
@@ -83,7 +83,7 @@ TEST_CASE("slurm: an --out with spaces, quotes and % is quoted for sbatch", "[sw
 }
 
 TEST_CASE("slurm: without sbatch on PATH, --slurm is exit 2 and submits nothing",
-          "[sweep][slurm]") {
+          "[sweep][slurm][fault]") {
   const auto root = scratch_dir("slurm_no_sbatch");
   fs::create_directories(root / "empty-bin");
   const std::string saved = getenv("PATH") ? getenv("PATH") : "";

@@ -17,6 +17,10 @@ namespace mindgraph::live {
 
 /// Connections the server holds open at once, by default (docs/live.md, "Security").
 inline constexpr std::size_t kDefaultMaxConnections = 64;
+/// Seconds an HTTP connection may take to send a whole request, counted from its opening or
+/// from the server's last reply on it; then it is closed. With the connection limit, this
+/// bounds what idle or slowly written (slowloris) connections can hold, in number and time.
+inline constexpr double kDefaultRequestTimeoutSeconds = 10;
 
 struct ServerOptions {
   std::string host = "127.0.0.1";
@@ -27,6 +31,8 @@ struct ServerOptions {
   /// answered 503 and closed at once, so that no number of connections can use up the
   /// process's file descriptors (the run's outputs need them). 0: the default.
   std::size_t max_connections = kDefaultMaxConnections;
+  /// kDefaultRequestTimeoutSeconds unless set (tests shorten it); <= 0: the default.
+  double request_timeout_seconds = kDefaultRequestTimeoutSeconds;
 };
 
 /// 32 hex digits from std::random_device.

@@ -88,11 +88,6 @@ RunPreview preview_request(const RunRequest& req) {
   return p;
 }
 
-bool run_completed(const std::string& dir) {
-  const auto json = read_run_json(dir);
-  return json && !json->is_discarded() && json->is_object() && json->value("completed", false);
-}
-
 namespace {
 RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* stop,
                          RunGuard& guard) {
@@ -121,15 +116,15 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
           {}});
     req.out_dir = req.resume_dir;
     checkpoint_file = checkpoint_path(req.out_dir);
-    if (run_completed(req.out_dir)) {
+    if (const auto info = read_run_json(req.out_dir);
+        info && info->is_object() && info->value("completed", false)) {
       std::error_code ec;
       fs::remove(checkpoint_file, ec);  // left by a kill between run.json and its removal
-      const nlohmann::ordered_json info = *read_run_json(req.out_dir);
       RunSummary done;
       done.out_dir = req.out_dir;
-      done.name = info.value("experiment", std::string{});
-      done.seed = info.value("seed", std::uint64_t{0});
-      done.train_steps = info.value("train_steps", std::int64_t{0});
+      done.name = info->value("experiment", std::string{});
+      done.seed = info->value("seed", std::uint64_t{0});
+      done.train_steps = info->value("train_steps", std::int64_t{0});
       done.completed = true;
       done.already_complete = true;
       return done;

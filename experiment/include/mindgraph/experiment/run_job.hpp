@@ -85,9 +85,6 @@ struct RunEstimate;
 /// the architecture and builds its mind (milliseconds). For `sweep`, before any run starts.
 RunEstimate estimate_request(const RunRequest& request);
 
-/// True when `dir`/run.json exists, is JSON and says "completed": true.
-bool run_completed(const std::string& dir);
-
 /// "EXP01 seed 42: 12,345,678 train steps in 3.2 s (3.9 M steps/s), 50/50 tests survived,
 /// mean test drive -0.12 -> results/EXP01/seed42"
 std::string summary_line(const RunSummary& s);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds mindgraph and runs its whole test suite (on a fresh Debian 12 machine too: it
 # installs the packages it needs). Usage: ./test.sh [--quick]   (--quick: no sanitizer builds
-# and no fuzzing; FUZZ_SECONDS sets the fuzzing time per target, default 60)
+# and no fuzzing; FUZZ_SECONDS sets the fuzzing time per target, default 60; the two
+# newest targets get half of it, .ci/fuzz.sh)
 # The stages and what each covers: docs/testing.md. Each prints its time, for the CI budget.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -36,13 +37,14 @@ if [ "${1:-}" != "--quick" ]; then
     -DMINDGRAPH_SANITIZE=address,undefined -DMINDGRAPH_BUILD_FUZZERS=ON \
     -DMINDGRAPH_BUILD_BENCHMARKS=OFF -DMINDGRAPH_WERROR=ON >/dev/null
   cmake --build build-asan -j "$jobs" --target mindgraph_tests mindgraph fuzz_architecture \
-    fuzz_weights fuzz_checkpoint fuzz_corpus
+    fuzz_weights fuzz_checkpoint fuzz_multi_agent fuzz_live_request fuzz_corpus
   stage "asan+ubsan tests"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
-  # A short libFuzzer run of the architecture loader and the weight-file parser, seeded with
-  # the project's architectures and the malformed corpus; any crash, hang, leak or sanitizer
-  # report fails (docs/robustness.md).
+  # A short libFuzzer run of the architecture loader, the weight-file parser and the
+  # checkpoint reader (FUZZ_SECONDS each), and of the multi-agent loader and the live
+  # server's request handling (half of it each), seeded from the project's files; any
+  # crash, hang, leak or sanitizer report fails (docs/robustness.md).
   stage "fuzzing"
   FUZZ_BUILD_DIR=build-asan FUZZ_NO_BUILD=1 .ci/fuzz.sh "${FUZZ_SECONDS:-60}"
   # The threaded test cases under ThreadSanitizer (only their files and the libraries they

@@ -194,7 +194,15 @@ std::vector<ArchitectureSection> multi_agent_sections() {
                  "The agents of a multi-agent experiment (protocol multi_agent; "
                  "docs/multi-agent.md)",
                  [](const Architecture& arch, const Mind* /*mind*/, Diagnostics& d) {
-                   if (!section_of(arch, "agents")) return;  // a single-agent file
+                   if (!section_of(arch, "agents")) {
+                     // A single-agent file, unless its run: asks for this protocol: then
+                     // the missing list is its problem (as the run would find).
+                     Diagnostics run;
+                     const RunConfig config = check_run_section(arch, nullptr, run);
+                     if (run.items().empty() && config.protocol == "multi_agent")
+                       read_multi_agent_spec(arch, d);
+                     return;
+                   }
                    Diagnostics own;
                    read_multi_agent_spec(arch, own);
                    const bool entries_ok = own.items().empty();
@@ -204,7 +212,9 @@ std::vector<ArchitectureSection> multi_agent_sections() {
                      Diagnostics run;
                      RunConfig config = check_run_section(arch, nullptr, run);
                      if (!run.items().empty() || config.protocol != "multi_agent") {
-                       if (config.protocol != "multi_agent" && run.items().empty())
+                       // Another protocol is the problem even when run: has others (which
+                       // its section reports; a file without run: is not checked there).
+                       if (config.protocol != "multi_agent")
                          d.error(arch.locate("run.protocol"),
                                  "a file with agents: runs protocol '" + config.protocol + "'",
                                  "run: {protocol: multi_agent}");

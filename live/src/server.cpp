@@ -13,7 +13,9 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <chrono>
+#include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -81,20 +83,14 @@ std::string random_token() {
   return t;
 }
 
-struct Server::Impl {
+/// The request handling of the server, apart from its sockets: authorisation, the API,
+/// the page, the refusals of a WebSocket upgrade. Server::Impl is one; answer_raw_request()
+/// makes one of its own for a request given as bytes.
+struct RequestHandler {
   Source& source;
   ServerOptions options;
-  // Open connections (sessions alive). Declared before ioc, so that it outlives the
-  // sessions that ioc's pending handlers still own when it is destroyed.
-  std::size_t open_connections = 0;
-  std::size_t refused_connections = 0;  // closed at once, beyond the limit
-  net::io_context ioc{1};
-  tcp::acceptor acceptor{ioc};
-  net::steady_timer accept_pause{ioc};
-  std::uint16_t port = 0;
-  std::thread thread;
 
-  Impl(Source& s, ServerOptions o) : source(s), options(std::move(o)) {}
+  RequestHandler(Source& s, ServerOptions o) : source(s), options(std::move(o)) {}
 
   /// Which way the request carries the token; empty when it does not.
   bool authorised(const Request& req, bool& by_query) const {
@@ -142,8 +138,28 @@ struct Server::Impl {
     return res;
   }
 
+  /// Messages quote the request (its path, a file name), whose bytes need not be UTF-8:
+  /// those are replaced (U+FFFD), where dump() would throw and the exception end the
+  /// server's thread and the process with it.
   static std::string error_body(const std::string& message) {
-    return nlohmann::json{{"error", message}}.dump();
+    return nlohmann::json{{"error", message}}.dump(-1, ' ', false,
+                                                   nlohmann::json::error_handler_t::replace);
+  }
+
+  /// A WebSocket upgrade the server refuses (no token, a foreign Origin, not the stream's
+  /// path): the refusal; nullopt when the stream may open.
+  std::optional<Response> refuse_upgrade(const Request& req) const {
+    bool by_query = false;
+    std::string_view path = sv(req.target());
+    path = path.substr(0, path.find('?'));
+    if (!authorised(req, by_query))
+      return reply(req, http::status::unauthorized, error_body("missing or wrong token"));
+    if (!origin_allowed(req))
+      return reply(req, http::status::forbidden,
+                   error_body("WebSocket from a foreign Origin refused"));
+    if (path != "/api/stream")
+      return reply(req, http::status::not_found, error_body("the stream is at /api/stream"));
+    return std::nullopt;
   }
 
   Response handle(const Request& req) {
@@ -193,6 +209,38 @@ struct Server::Impl {
       return reply(req, http::status::bad_request, error_body(e.what()));
     }
   }
+};
+
+namespace {
+/// Every request is read with these limits (Beast's defaults for a request, named): a
+/// larger header or body is not answered, the connection is closed.
+void limit_request(http::request_parser<http::string_body>& parser) {
+  parser.header_limit(static_cast<std::uint32_t>(kMaxRequestHeaderBytes));
+  parser.body_limit(kMaxRequestBodyBytes);
+}
+
+/// The options as the server uses them: a random token when none is given, the defaults
+/// for a rate or limit of 0.
+ServerOptions with_defaults(ServerOptions o) {
+  if (o.token.empty()) o.token = random_token();
+  if (!(o.stream_fps > 0)) o.stream_fps = 30;
+  if (o.max_connections == 0) o.max_connections = kDefaultMaxConnections;
+  return o;
+}
+}  // namespace
+
+struct Server::Impl : RequestHandler {
+  // Open connections (sessions alive). Declared before ioc, so that it outlives the
+  // sessions that ioc's pending handlers still own when it is destroyed.
+  std::size_t open_connections = 0;
+  std::size_t refused_connections = 0;  // closed at once, beyond the limit
+  net::io_context ioc{1};
+  tcp::acceptor acceptor{ioc};
+  net::steady_timer accept_pause{ioc};
+  std::uint16_t port = 0;
+  std::thread thread;
+
+  Impl(Source& s, ServerOptions o) : RequestHandler(s, with_defaults(std::move(o))) {}
 };
 
 namespace {
@@ -281,29 +329,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
  private:
   void read() {
-    req_ = {};
+    parser_.emplace();
+    limit_request(*parser_);
     stream_.expires_after(std::chrono::seconds(60));
-    http::async_read(stream_, buffer_, req_,
+    http::async_read(stream_, buffer_, *parser_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
                        if (ec) return self->close();
+                       self->req_ = self->parser_->release();
                        self->on_request();
                      });
   }
   void on_request() {
     if (websocket::is_upgrade(req_)) {
-      bool by_query = false;
-      std::string_view path = sv(req_.target());
-      path = path.substr(0, path.find('?'));
-      if (!server_.authorised(req_, by_query))
-        return send(server_.reply(req_, http::status::unauthorized,
-                                  Server::Impl::error_body("missing or wrong token")));
-      if (!Server::Impl::origin_allowed(req_))
-        return send(
-            server_.reply(req_, http::status::forbidden,
-                          Server::Impl::error_body("WebSocket from a foreign Origin refused")));
-      if (path != "/api/stream")
-        return send(server_.reply(req_, http::status::not_found,
-                                  Server::Impl::error_body("the stream is at /api/stream")));
+      if (auto refusal = server_.refuse_upgrade(req_)) return send(std::move(*refusal));
       stream_.expires_never();
       std::make_shared<WsSession>(stream_.release_socket(), server_, std::move(slot_))
           ->run(std::move(req_));
@@ -328,6 +366,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   Server::Impl& server_;
   ConnectionSlot slot_;
   beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
   Request req_;
 };
 
@@ -378,9 +417,6 @@ void accept(Server::Impl& impl) {
 Server::Server(Source& source, ServerOptions options)
     : impl_(std::make_unique<Impl>(source, std::move(options))) {
   Impl& s = *impl_;
-  if (s.options.token.empty()) s.options.token = random_token();
-  if (!(s.options.stream_fps > 0)) s.options.stream_fps = 30;
-  if (s.options.max_connections == 0) s.options.max_connections = kDefaultMaxConnections;
   beast::error_code ec;
   const auto address = net::ip::make_address(s.options.host, ec);
   if (ec)
@@ -416,6 +452,44 @@ const std::string& Server::token() const { return impl_->options.token; }
 std::string Server::url() const {
   return fmt::format("http://{}:{}/?token={}", impl_->options.host, impl_->port,
                      impl_->options.token);
+}
+
+RawRequestOutcome answer_raw_request(Source& source, const ServerOptions& options,
+                                     std::string_view bytes) {
+  RawRequestOutcome out;
+  http::request_parser<http::string_body> parser;
+  limit_request(parser);
+  parser.eager(true);
+  net::const_buffer rest(bytes.data(), bytes.size());
+  beast::error_code ec;
+  while (!parser.is_done()) {
+    const std::size_t used = parser.put(rest, ec);
+    rest += used;
+    if (ec == http::error::need_more) ec = {};
+    if (ec) {
+      out.kind = RawRequestOutcome::Kind::malformed;
+      out.error = ec.message();
+      return out;
+    }
+    if (used == 0) return out;  // incomplete: the server would wait for more
+  }
+  const Request req = parser.release();
+  RequestHandler handler(source, with_defaults(options));
+  std::optional<Response> res;
+  if (websocket::is_upgrade(req)) {
+    res = handler.refuse_upgrade(req);
+    if (!res) {
+      out.kind = RawRequestOutcome::Kind::upgraded;
+      return out;
+    }
+  } else {
+    res = handler.handle(req);
+  }
+  std::ostringstream text;
+  text << *res;
+  out.kind = RawRequestOutcome::Kind::answered;
+  out.response = text.str();
+  return out;
 }
 
 }  // namespace mindgraph::live

@@ -11,18 +11,19 @@ if(NOT MINDGRAPH_SANITIZE MATCHES "address")
   message(STATUS "fuzzers: consider -DMINDGRAPH_SANITIZE=address,undefined")
 endif()
 
-foreach(lib mindgraph_framework mindgraph_grid mindgraph_codelets mindgraph_experiment)
+foreach(lib mindgraph_framework mindgraph_grid mindgraph_codelets mindgraph_experiment
+            mindgraph_live)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endforeach()
 
-foreach(name fuzz_architecture fuzz_weights fuzz_checkpoint)
+foreach(name fuzz_architecture fuzz_weights fuzz_checkpoint fuzz_multi_agent fuzz_live_request)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${name} PRIVATE mindgraph::framework mindgraph_experiment)
+  target_link_libraries(${name} PRIVATE mindgraph::framework mindgraph_experiment mindgraph::live)
   foreach(lib mindgraph_grid mindgraph_codelets)
     if(TARGET ${lib})
       target_link_libraries(${name} PRIVATE ${lib})
@@ -32,11 +33,13 @@ foreach(name fuzz_architecture fuzz_weights fuzz_checkpoint)
 endforeach()
 
 # Seed corpora, copied at build time from the project's own files (not kept twice in git):
-# every architecture, the malformed-architecture corpus, the weight-file seeds, and the
-# regression inputs of both targets.
+# every architecture, the malformed-architecture corpus, the weight-file seeds, the
+# multi-agent experiments and the raw HTTP requests of tests/fuzz/seeds/live_request/.
 add_custom_target(fuzz_corpus ALL
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/seeds
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.cmake
   COMMENT "fuzz seed corpora")
-add_dependencies(fuzz_architecture fuzz_corpus)
+foreach(name fuzz_architecture fuzz_multi_agent fuzz_live_request)
+  add_dependencies(${name} fuzz_corpus)
+endforeach()

@@ -15,14 +15,13 @@
 #include <fstream>
 #include <thread>
 
+#include "../agent/agent_helpers.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/live/run_folder.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
-
-#include "../agent/agent_helpers.hpp"
 
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
@@ -114,7 +113,8 @@ unsigned upgrade_status(std::uint16_t port, const std::string& target, const std
 TEST_CASE("the live server needs the token, serves the page and the API", "[live][threaded]") {
   ex::ExperimentOptions o;
   o.run_values = {{"episodes", "100000"}, {"max_steps", "400"}};
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/extensions/two_drives.yaml"), o);
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/extensions/two_drives.yaml"),
+                     o);
   live::LiveSession session;
   session.attach(&exp);
   live::Server server(session, {"127.0.0.1", 0, "secret42", 30});
@@ -265,4 +265,77 @@ TEST_CASE("a run folder is served for mindgraph view", "[live]") {
   CHECK_FALSE(folder.file("checkpoint.bin"));
   CHECK_THROWS_AS(folder.control({{"command", "pause"}}), live::ControlError);
   fs::remove_all(dir);
+}
+
+namespace {
+/// Everything the server sends back on a connection given `bytes`, until it closes.
+std::string raw_exchange(std::uint16_t port, const std::string& bytes) {
+  net::io_context ioc;
+  tcp::socket socket(ioc);
+  socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  beast::error_code written;
+  net::write(socket, net::buffer(bytes), written);  // the server may close before reading all
+  std::string got;
+  beast::error_code ec;
+  char chunk[4096];
+  while (!ec) {
+    const std::size_t n = socket.read_some(net::buffer(chunk), ec);
+    got.append(chunk, n);
+  }
+  return got;
+}
+}  // namespace
+
+TEST_CASE("a request given as bytes is answered as the server answers it", "[live][threaded]") {
+  ex::ExperimentOptions o;
+  o.run_values = {{"episodes", "2"}, {"max_steps", "50"}};
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m1.yaml"), o);
+  live::LiveSession session;
+  session.attach(&exp);
+  const live::ServerOptions options{"127.0.0.1", 0, "secret42", 30};
+  live::Server server(session, options);
+  const std::string host = "Host: 127.0.0.1:" + std::to_string(server.port()) + "\r\n";
+  const std::string close = "Connection: close\r\n";
+  const std::string pause = R"({"command":"pause"})";
+  const std::string fly = R"({"command":"fly"})";
+  const std::vector<std::string> requests = {
+      "GET /?token=secret42 HTTP/1.1\r\n" + host + close + "\r\n",
+      "GET /api/info HTTP/1.1\r\n" + host + "Authorization: Bearer secret42\r\n" + close + "\r\n",
+      "GET /api/state HTTP/1.1\r\n" + host + close + "\r\n",
+      "POST /api/control?token=secret42 HTTP/1.1\r\n" + host + close +
+          "Content-Length: " + std::to_string(pause.size()) + "\r\n\r\n" + pause,
+      "POST /api/control HTTP/1.1\r\n" + host + "Cookie: mindgraph_token=secret42\r\n" + close +
+          "Content-Length: " + std::to_string(fly.size()) + "\r\n\r\n" + fly,
+      "GET /api/stream?token=secret42 HTTP/1.1\r\n" + host + close +
+          "Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: "
+          "dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\nOrigin: "
+          "http://evil.example\r\n\r\n",
+  };
+  for (const std::string& bytes : requests) {
+    INFO(bytes);
+    const std::string served = raw_exchange(server.port(), bytes);
+    const live::RawRequestOutcome answer = live::answer_raw_request(session, options, bytes);
+    REQUIRE(answer.kind == live::RawRequestOutcome::Kind::answered);
+    CHECK(served == answer.response);
+    CHECK(served.rfind("HTTP/1.1 ", 0) == 0);
+  }
+  // A path that is not UTF-8, quoted by the 404's message: replaced there, the server
+  // goes on (found by fuzz_live_request: the JSON of the message threw on the server's
+  // thread, which ended the process).
+  const std::string bad_path =
+      "GET /nothing\xb4\xb4?token=secret42 HTTP/1.1\r\n" + host + close + "\r\n";
+  const std::string served = raw_exchange(server.port(), bad_path);
+  CHECK(served.rfind("HTTP/1.1 404 Not Found\r\n", 0) == 0);
+  CHECK_THAT(served, Catch::Contains("no page at /nothing\xef\xbf\xbd\xef\xbf\xbd"));
+  CHECK(served == live::answer_raw_request(session, options, bad_path).response);
+  CHECK(raw_exchange(server.port(), requests[1]).rfind("HTTP/1.1 200 OK\r\n", 0) == 0);
+  // Not HTTP, or a header beyond the server's limit: the server closes without an answer.
+  const std::string padded = "GET /api/state HTTP/1.1\r\n" + host +
+                             "X-Pad: " + std::string(live::kMaxRequestHeaderBytes, 'a') +
+                             "\r\n\r\n";
+  for (const std::string& bytes : {std::string("NOT HTTP\r\n\r\n"), padded}) {
+    CHECK(raw_exchange(server.port(), bytes).empty());
+    CHECK(live::answer_raw_request(session, options, bytes).kind ==
+          live::RawRequestOutcome::Kind::malformed);
+  }
 }

@@ -125,6 +125,36 @@ TEST_CASE("multi-agent: bad agents: entries are errors naming the file and line"
         "no error");
 }
 
+TEST_CASE("multi-agent: validate reports what the run refuses: no agents, another protocol",
+          "[multi_agent]") {
+  // Found by fuzz_multi_agent (tests/fuzz/regression/multi_agent/no_agents_key.yaml: a
+  // comment had swallowed the agents: list; agents_with_empty_run.yaml: one had emptied
+  // run:): validate said ok, run refused the file.
+  const auto dir = ma_scratch("ma_no_agents");
+  const std::string file = (dir / "experiment.yaml").string();
+  write_file(file, "name: NO_AGENTS\ninteraction: {capacity: 1}\nrun: {protocol: multi_agent}\n");
+  const auto problems = validate_architecture(file);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems.front().where.file == file);
+  CHECK_THAT(problems.front().message, Catch::Contains("the file has no agents: key"));
+  CHECK_THAT(problems.front().expected, Catch::Contains("protocol multi_agent runs the agents"));
+  CHECK_THROWS_WITH(experiment::Experiment(file), Catch::Contains("the file has no agents: key"));
+  // agents: with an empty run: (so the protocol is grid_episodic, whose other problems
+  // validate leaves to a file's run: section, and there is none): the protocol is named.
+  write_file(file,
+             "name: NULL_RUN\nagents:\n  - {name: a, extends: stand.yaml}\nrun:\n  # all gone\n");
+  write_stand_agent(dir);
+  const auto null_run = validate_architecture(file);
+  REQUIRE(null_run.size() == 1);
+  CHECK_THAT(null_run.front().message,
+             Catch::Contains("a file with agents: runs protocol 'grid_episodic'"));
+  CHECK(null_run.front().expected == "run: {protocol: multi_agent}");
+  CHECK_THROWS_AS(experiment::Experiment(file), InputError);
+  // A single-agent file has no agents: and is not asked for them.
+  CHECK(
+      validate_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/m1.yaml").empty());
+}
+
 TEST_CASE("multi-agent: sweeps and evaluate are refused with an input error saying so",
           "[multi_agent]") {
   const auto out = ma_scratch("ma_refused");

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "mindgraph/live/source.hpp"
 
@@ -28,6 +29,32 @@ struct ServerOptions {
   /// process's file descriptors (the run's outputs need them). 0: the default.
   std::size_t max_connections = kDefaultMaxConnections;
 };
+
+/// The largest request header and body the server reads (Beast's defaults for a request);
+/// a request beyond either is not answered: the connection is closed.
+inline constexpr std::size_t kMaxRequestHeaderBytes = 8 * 1024;
+inline constexpr std::uint64_t kMaxRequestBodyBytes = 1024 * 1024;
+
+/// What the server does with the bytes of one request (answer_raw_request()).
+struct RawRequestOutcome {
+  enum class Kind {
+    incomplete,  // not a whole request yet: the server waits for more (then times out)
+    malformed,   // the parser refused it (or a limit): the server closes, answering nothing
+    answered,    // `response` is what the server writes back
+    upgraded,    // a WebSocket upgrade it accepts: the stream's handshake takes over
+  };
+  Kind kind = Kind::incomplete;
+  std::string response;  // answered: the serialized HTTP response (status line, headers, body)
+  std::string error;     // malformed: the parser's message
+};
+
+/// One request given as bytes (what a client sends on a connection), parsed with the
+/// server's parser and limits and answered by the server's own code (the same
+/// authorisation, API, page and refusals as Server; the first request only). The sockets
+/// aside, this is the server: the request fuzzer's and the tests' way in. `options` as for
+/// Server (an empty token becomes a random one).
+RawRequestOutcome answer_raw_request(Source& source, const ServerOptions& options,
+                                     std::string_view bytes);
 
 /// 32 hex digits from std::random_device.
 std::string random_token();

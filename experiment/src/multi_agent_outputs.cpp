@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "mindgraph/experiment/atomic_file.hpp"
+#include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/folder_run.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
@@ -44,6 +45,27 @@ void write_interactions(const std::string& path, const MultiAgentProtocol& p) {
   write_file_atomically(path, std::string_view(b.data(), b.size()));
 }
 }  // namespace
+
+RunEstimate estimate_multi_agent_run(const MultiAgentProtocol& p) {
+  RunEstimate e;
+  const ProtocolSettings& s = p.settings();
+  for (const Agent& a : p.agents()) {
+    const RunEstimate one =
+        estimate_run(s, *a.world, static_cast<double>(a.b.weights->value.size()), true, 0);
+    e.steps += one.steps;
+    e.disk_bytes += one.disk_bytes;
+    e.memory_bytes += one.memory_bytes;
+  }
+  // interactions.csv and its rows in memory: per episode of both phases, per station, the
+  // contested, held and denied counts (a number up to 20 characters, or 8 bytes, each).
+  const double rows = static_cast<double>(s.episodes) + static_cast<double>(s.test_episodes);
+  const double stations = static_cast<double>(p.world().stations.size());
+  const double numbers = stations * (1 + 2 * static_cast<double>(p.agents().size()));
+  e.disk_bytes += rows * (stations * 40 + numbers * 21);
+  e.memory_bytes += rows * (160 + numbers * 8);
+  e.seconds = e.steps / kEstimatedStepsPerSecond;
+  return e;
+}
 
 /// The files of each agent's folder, agents/<name>/ (docs/outputs.md).
 const std::vector<std::string> kAgentFiles = {
@@ -85,6 +107,8 @@ RunSummary MultiAgentProtocol::run_folder(FolderRun& run) {
   summary.name = arch.name;
   summary.seed = s.seed;
   summary.out_dir = req.out_dir.empty() ? default_out_dir(arch.name, s.seed) : req.out_dir;
+  // Limits, as for a single agent: an absurd run is refused before anything is written.
+  check_limits(estimate_multi_agent_run(p), req.architecture, summary.out_dir, req.force);
   const fs::path out(summary.out_dir);
   make_dir(out);
 

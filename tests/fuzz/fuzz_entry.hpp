@@ -51,6 +51,7 @@
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/grid/weights_io.hpp"
@@ -306,15 +307,19 @@ inline void multi_agent_one(std::string_view text, const std::filesystem::path& 
     throw FuzzViolation("validate found problems but the experiment built: " +
                         problems.front().str());
   // `mindgraph run` refuses a run whose estimate is beyond the limits before it starts
-  // (docs/robustness.md, "Limits"); a protocol without an estimate runs.
+  // (docs/robustness.md, "Limits"), and so does this.
+  experiment::RunEstimate e;
   try {
-    const experiment::RunEstimate e = exp->protocol().estimate(true, 0);
-    if (e.seconds > experiment::kMaxEstimatedSeconds ||
-        e.memory_bytes > experiment::kMaxEstimatedMemoryBytes ||
-        e.disk_bytes > experiment::kMaxEstimatedDiskBytes)
-      return;
+    const auto* multi = dynamic_cast<const experiment::MultiAgentProtocol*>(&exp->protocol());
+    e = multi != nullptr ? experiment::estimate_multi_agent_run(*multi)
+                         : exp->protocol().estimate(true, 0);
   } catch (const InputError&) {
+    return;  // a protocol without an estimate: `run` refuses it
   }
+  if (e.seconds > experiment::kMaxEstimatedSeconds ||
+      e.memory_bytes > experiment::kMaxEstimatedMemoryBytes ||
+      e.disk_bytes > experiment::kMaxEstimatedDiskBytes)
+    return;
   // A few hundred steps of its run, whatever the file's episodes and steps.
   try {
     for (int i = 0; i < 300 && exp->step(); ++i) {

@@ -155,6 +155,34 @@ TEST_CASE("multi-agent: validate reports what the run refuses: no agents, anothe
       validate_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/m1.yaml").empty());
 }
 
+TEST_CASE("multi-agent: a run beyond the limits is refused before anything is written",
+          "[multi_agent]") {
+  // Before, `mindgraph run` of a multi-agent experiment had no limit: --episodes 1000000000
+  // allocated every agent's record for them (std::bad_alloc, exit 1, or the machine's memory).
+  const auto out = ma_scratch("ma_too_large");
+  auto req = short_run("architectures/multi_agent/two_m1_different.yaml", out / "run");
+  req.episodes = 1000000000;
+  try {
+    experiment::execute_run(req);
+    FAIL("the run was not refused");
+  } catch (const InputError& e) {
+    REQUIRE(e.diagnostics().size() == 1);
+    const Diagnostic& d = e.diagnostics().front();
+    CHECK(d.where.file == req.architecture);
+    CHECK_THAT(d.message, Catch::Contains("this run is too large: it needs ~") &&
+                              Catch::Contains("of memory (limit 8 GiB)"));
+    CHECK_THAT(d.expected, Catch::Contains("--force"));
+  }
+  CHECK_FALSE(fs::exists(out / "run"));
+  // The estimate counts every agent: two agents, twice one agent's steps.
+  experiment::Experiment exp(req.architecture);
+  const auto& p = dynamic_cast<const experiment::MultiAgentProtocol&>(exp.protocol());
+  const experiment::RunEstimate e = experiment::estimate_multi_agent_run(p);
+  CHECK(e.steps == 2.0 * (25000.0 * 5000 + 50.0 * 8000));
+  CHECK(e.memory_bytes < experiment::kMaxEstimatedMemoryBytes);
+  CHECK(e.memory_bytes > 2 * 25000.0 * 56);
+}
+
 TEST_CASE("multi-agent: sweeps and evaluate are refused with an input error saying so",
           "[multi_agent]") {
   const auto out = ma_scratch("ma_refused");

@@ -123,7 +123,8 @@ class MultiAgentProtocol final : public Protocol {
   /// numbers diverge stops the run with RunDiverged (exit 4) naming the agent, recorded in
   /// run.json. No checkpoints, resume or evaluate in this version: InputError.
   RunSummary run_folder(FolderRun& run) override;  // multi_agent_outputs.cpp
-  /// Refused: a multi-agent run has no estimate (and so no sweep) in this version.
+  /// Refused: a multi-agent run has no sweep in this version (its run's own estimate:
+  /// estimate_multi_agent_run()).
   RunEstimate estimate(bool training, std::int64_t checkpoint_every) const override;
 
   const std::vector<Agent>& agents() const { return agents_; }
@@ -163,6 +164,12 @@ class MultiAgentProtocol final : public Protocol {
   const Observers* observers_ = nullptr;
   EpisodeStats last_;
 };
+
+struct RunEstimate;
+/// What `mindgraph run` of the experiment will cost at most (estimate.hpp): every agent's
+/// record and files, summed, and the interaction rows. The run refuses it beyond the limits
+/// unless --force (docs/robustness.md, "Limits").
+RunEstimate estimate_multi_agent_run(const MultiAgentProtocol& protocol);
 
 /// Writes the run folder of a multi-agent run (docs/outputs.md, "Several agents"): run.json,
 /// interactions.csv and agents/<name>/ with the single-agent files of each agent.

@@ -125,6 +125,64 @@ TEST_CASE("multi-agent: bad agents: entries are errors naming the file and line"
         "no error");
 }
 
+TEST_CASE("multi-agent: validate reports what the run refuses: no agents, another protocol",
+          "[multi_agent]") {
+  // Found by fuzz_multi_agent (tests/fuzz/regression/multi_agent/no_agents_key.yaml: a
+  // comment had swallowed the agents: list; agents_with_empty_run.yaml: one had emptied
+  // run:): validate said ok, run refused the file.
+  const auto dir = ma_scratch("ma_no_agents");
+  const std::string file = (dir / "experiment.yaml").string();
+  write_file(file, "name: NO_AGENTS\ninteraction: {capacity: 1}\nrun: {protocol: multi_agent}\n");
+  const auto problems = validate_architecture(file);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems.front().where.file == file);
+  CHECK_THAT(problems.front().message, Catch::Contains("the file has no agents: key"));
+  CHECK_THAT(problems.front().expected, Catch::Contains("protocol multi_agent runs the agents"));
+  CHECK_THROWS_WITH(experiment::Experiment(file), Catch::Contains("the file has no agents: key"));
+  // agents: with an empty run: (so the protocol is grid_episodic, whose other problems
+  // validate leaves to a file's run: section, and there is none): the protocol is named.
+  write_file(file,
+             "name: NULL_RUN\nagents:\n  - {name: a, extends: stand.yaml}\nrun:\n  # all gone\n");
+  write_stand_agent(dir);
+  const auto null_run = validate_architecture(file);
+  REQUIRE(null_run.size() == 1);
+  CHECK_THAT(null_run.front().message,
+             Catch::Contains("a file with agents: runs protocol 'grid_episodic'"));
+  CHECK(null_run.front().expected == "run: {protocol: multi_agent}");
+  CHECK_THROWS_AS(experiment::Experiment(file), InputError);
+  // A single-agent file has no agents: and is not asked for them.
+  CHECK(
+      validate_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/m1.yaml").empty());
+}
+
+TEST_CASE("multi-agent: a run beyond the limits is refused before anything is written",
+          "[multi_agent]") {
+  // Before, `mindgraph run` of a multi-agent experiment had no limit: --episodes 1000000000
+  // allocated every agent's record for them (std::bad_alloc, exit 1, or the machine's memory).
+  const auto out = ma_scratch("ma_too_large");
+  auto req = short_run("architectures/multi_agent/two_m1_different.yaml", out / "run");
+  req.episodes = 1000000000;
+  try {
+    experiment::execute_run(req);
+    FAIL("the run was not refused");
+  } catch (const InputError& e) {
+    REQUIRE(e.diagnostics().size() == 1);
+    const Diagnostic& d = e.diagnostics().front();
+    CHECK(d.where.file == req.architecture);
+    CHECK_THAT(d.message, Catch::Contains("this run is too large: it needs ~") &&
+                              Catch::Contains("of memory (limit 8 GiB)"));
+    CHECK_THAT(d.expected, Catch::Contains("--force"));
+  }
+  CHECK_FALSE(fs::exists(out / "run"));
+  // The estimate counts every agent: two agents, twice one agent's steps.
+  experiment::Experiment exp(req.architecture);
+  const auto& p = dynamic_cast<const experiment::MultiAgentProtocol&>(exp.protocol());
+  const experiment::RunEstimate e = experiment::estimate_multi_agent_run(p);
+  CHECK(e.steps == 2.0 * (25000.0 * 5000 + 50.0 * 8000));
+  CHECK(e.memory_bytes < experiment::kMaxEstimatedMemoryBytes);
+  CHECK(e.memory_bytes > 2 * 25000.0 * 56);
+}
+
 TEST_CASE("multi-agent: sweeps and evaluate are refused with an input error saying so",
           "[multi_agent]") {
   const auto out = ma_scratch("ma_refused");

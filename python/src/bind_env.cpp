@@ -1,6 +1,7 @@
-// The cores of mg.GridEnv and mg.GridVectorEnv (python/mindgraph/env.py adds the spaces
-// and the Gymnasium-shaped signatures). Observations are float64: the feature vector's own
-// bits, equal to what the architecture's features memory holds for the same state.
+// The cores of mg.GridEnv and mg.GridVectorEnv (python/mindgraph/env.py adds the spaces,
+// the checks and the Gymnasium API). Observations are float32 (each feature rounded to
+// nearest) or float64 (the feature vector's own bits, equal to what the architecture's
+// features memory holds for the same state), as the core is built.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -13,8 +14,6 @@
 
 namespace mindgraph::python {
 namespace {
-
-using Obs = py::array_t<double, py::array::c_style>;
 
 std::shared_ptr<const EnvStepper> stepper_of(const PyArchitecture& a) {
   const auto settings = experiment::settings_from(*a.arch);
@@ -32,45 +31,77 @@ py::dict model_info(const EnvStepper& st) {
   py::dict d;
   d["features"] = m.features;
   d["feature_names"] = m.layout.names(m.world);
+  d["low"] = m.low;
+  d["high"] = m.high;
   d["width"] = m.world.width;
   d["height"] = m.world.height;
   d["max_steps"] = m.max_steps;
   d["reward"] = m.liking ? "R2" : "R1";
-  std::vector<std::string> stations;
-  for (const auto& s : m.world.stations) stations.push_back(s.name);
+  py::list stations;
+  for (const auto& s : m.world.stations) {
+    py::dict sd;
+    sd["name"] = s.name;
+    sd["x0"] = s.x0;
+    sd["y0"] = s.y0;
+    sd["width"] = s.width;
+    sd["height"] = s.height;
+    stations.append(sd);
+  }
   d["stations"] = stations;
+  const grid::Need& need = m.world.needs.front();
+  d["need"] = py::make_tuple(need.name, need.min, need.max);
   return d;
+}
+
+// An observation array of rows x features, float32 or float64.
+py::array new_obs(bool f32, std::vector<py::ssize_t> shape) {
+  if (f32) return py::array_t<float>(shape);
+  return py::array_t<double>(shape);
+}
+
+// Writes a row of doubles into row `i` of `obs` (float32 or float64).
+void put_row(py::array& obs, bool f32, py::ssize_t i, const double* v, int f) {
+  if (f32) {
+    float* o = static_cast<float*>(obs.mutable_data()) + i * f;
+    for (int k = 0; k < f; ++k) o[k] = static_cast<float>(v[k]);
+  } else {
+    double* o = static_cast<double*>(obs.mutable_data()) + i * f;
+    std::copy(v, v + f, o);
+  }
+}
+
+void place_or_reset(const EnvStepper& st, EnvSlot& slot,
+                    const std::optional<std::pair<int, int>>& cell,
+                    const std::optional<std::vector<double>>& levels, double* row) {
+  if (cell) {
+    const std::vector<double> l = levels.value_or(std::vector<double>{});
+    st.place(slot, cell->first, cell->second, l.data(), static_cast<int>(l.size()), row);
+  } else {
+    st.reset(slot, row);
+  }
 }
 
 class SingleCore {
  public:
-  SingleCore(const PyArchitecture& a, std::uint64_t seed) : st_(stepper_of(a)) {
+  SingleCore(const PyArchitecture& a, std::uint64_t seed, bool f32)
+      : st_(stepper_of(a)), f32_(f32), row_(static_cast<std::size_t>(st_->model().features)) {
     slot_.rng.reseed(seed);
   }
-  Obs reset(std::optional<std::uint64_t> seed, std::optional<std::pair<int, int>> cell,
-            std::optional<std::vector<double>> levels) {
+  py::array reset(std::optional<std::uint64_t> seed, std::optional<std::pair<int, int>> cell,
+                  std::optional<std::vector<double>> levels) {
     if (seed) slot_.rng.reseed(*seed);
-    Obs obs(st_->model().features);
-    if (cell) {
-      const std::vector<double> l = levels.value_or(std::vector<double>{});
-      st_->place(slot_, cell->first, cell->second, l.data(), static_cast<int>(l.size()),
-                 obs.mutable_data());
-    } else {
-      st_->reset(slot_, obs.mutable_data());
-    }
+    place_or_reset(*st_, slot_, cell, levels, row_.data());
     started_ = true;
-    return obs;
+    return out();
   }
   py::tuple step(std::int64_t action) {
     if (!started_) throw py::value_error("call reset() before step()");
     if (slot_.done) throw py::value_error("the episode is over: call reset()");
     if (action < 0 || action >= grid::kActionCount)
-      throw py::value_error("action " + std::to_string(action) + " is outside 0..4");
-    Obs obs(st_->model().features);
+      throw py::value_error("action " + std::to_string(action) + " is outside 0..4 (Discrete(5))");
     bool terminated = false, truncated = false;
-    const double r =
-        st_->step(slot_, static_cast<int>(action), obs.mutable_data(), terminated, truncated);
-    return py::make_tuple(obs, r, terminated, truncated);
+    const double r = st_->step(slot_, static_cast<int>(action), row_.data(), terminated, truncated);
+    return py::make_tuple(out(), r, terminated, truncated);
   }
   py::dict info() const {
     py::dict d;
@@ -83,27 +114,54 @@ class SingleCore {
   const EnvStepper& stepper() const { return *st_; }
 
  private:
+  py::array out() const {
+    const int f = st_->model().features;
+    py::array obs = new_obs(f32_, {f});
+    put_row(obs, f32_, 0, row_.data(), f);
+    return obs;
+  }
   std::shared_ptr<const EnvStepper> st_;
+  bool f32_;
+  std::vector<double> row_;
   EnvSlot slot_;
   bool started_ = false;
 };
 
 class VectorCore {
  public:
-  VectorCore(const PyArchitecture& a, int n, std::uint64_t seed)
-      : st_(stepper_of(a)), slots_(static_cast<std::size_t>(n)), seed_(seed) {
-    if (n <= 0) throw py::value_error("num_envs must be >= 1");
+  VectorCore(const PyArchitecture& a, int n, std::uint64_t seed, bool f32)
+      : st_(stepper_of(a)),
+        f32_(f32),
+        slots_(static_cast<std::size_t>(std::max(n, 0))),
+        scratch_(static_cast<std::size_t>(st_->model().features)) {
+    if (n <= 0) throw py::value_error("num_envs must be >= 1, got " + std::to_string(n));
+    for (int i = 0; i < n; ++i)  // row i = GridEnv seeded seed + i
+      slots_[static_cast<std::size_t>(i)].rng.reseed(seed + static_cast<std::uint64_t>(i));
   }
   int size() const { return static_cast<int>(slots_.size()); }
-  Obs reset(std::optional<std::uint64_t> seed) {
-    if (seed) seed_ = *seed;
+  // seeds: one per row (None: the row's stream goes on), or empty (no row reseeded); mask:
+  // the rows to reset (empty: all); the others keep their state (and episode).
+  py::array reset(const std::vector<std::optional<std::uint64_t>>& seeds,
+                  const std::vector<bool>& mask, std::optional<std::pair<int, int>> cell,
+                  std::optional<std::vector<double>> levels) {
     const int f = st_->model().features;
-    Obs obs({size(), f});
-    double* o = obs.mutable_data();
+    if (!seeds.empty() && static_cast<int>(seeds.size()) != size())
+      throw py::value_error("expected " + std::to_string(size()) + " seeds, got " +
+                            std::to_string(seeds.size()));
+    if (!mask.empty() && static_cast<int>(mask.size()) != size())
+      throw py::value_error("expected a reset mask of " + std::to_string(size()) + " rows");
+    py::array obs = new_obs(f32_, {size(), f});
     for (int i = 0; i < size(); ++i) {
       EnvSlot& s = slots_[static_cast<std::size_t>(i)];
-      s.rng.reseed(seed_ + static_cast<std::uint64_t>(i));  // row i = GridEnv seeded seed+i
-      st_->reset(s, o + static_cast<std::ptrdiff_t>(i) * f);
+      const auto k = static_cast<std::size_t>(i);
+      if (mask.empty() || mask[k]) {
+        if (!seeds.empty() && seeds[k]) s.rng.reseed(*seeds[k]);
+        place_or_reset(*st_, s, cell, levels, scratch_.data());
+      } else {
+        if (!started_) throw py::value_error("the first reset() resets every row: no reset_mask");
+        st_->features(s.state, scratch_.data());
+      }
+      put_row(obs, f32_, i, scratch_.data(), f);
     }
     started_ = true;
     return obs;
@@ -114,13 +172,19 @@ class VectorCore {
       throw py::value_error("expected " + std::to_string(size()) + " actions (shape (" +
                             std::to_string(size()) + ",))");
     const int f = st_->model().features;
-    Obs obs({size(), f});
+    py::array obs = new_obs(f32_, {size(), f});
     py::array_t<double> reward(size());
     py::array_t<bool> terminated(size()), truncated(size());
     {
       py::gil_scoped_release release;
-      st_->step_all(slots_.data(), size(), a.data(), obs.mutable_data(), reward.mutable_data(),
-                    terminated.mutable_data(), truncated.mutable_data());
+      if (f32_)
+        st_->step_all(slots_.data(), size(), a.data(), static_cast<float*>(obs.mutable_data()),
+                      reward.mutable_data(), terminated.mutable_data(), truncated.mutable_data(),
+                      scratch_.data());
+      else
+        st_->step_all(slots_.data(), size(), a.data(), static_cast<double*>(obs.mutable_data()),
+                      reward.mutable_data(), terminated.mutable_data(), truncated.mutable_data(),
+                      scratch_.data());
     }
     return py::make_tuple(obs, reward, terminated, truncated);
   }
@@ -147,8 +211,9 @@ class VectorCore {
 
  private:
   std::shared_ptr<const EnvStepper> st_;
+  bool f32_;
   std::vector<EnvSlot> slots_;
-  std::uint64_t seed_;
+  std::vector<double> scratch_;
   bool started_ = false;
 };
 
@@ -156,15 +221,16 @@ class VectorCore {
 
 void bind_env(py::module_& m) {
   py::class_<SingleCore>(m, "_GridEnvCore")
-      .def(py::init<const PyArchitecture&, std::uint64_t>())
+      .def(py::init<const PyArchitecture&, std::uint64_t, bool>())
       .def("reset", &SingleCore::reset, py::arg("seed") = py::none(), py::arg("cell") = py::none(),
            py::arg("levels") = py::none())
       .def("step", &SingleCore::step)
       .def("info", &SingleCore::info)
       .def("model", [](const SingleCore& c) { return model_info(c.stepper()); });
   py::class_<VectorCore>(m, "_GridVectorCore")
-      .def(py::init<const PyArchitecture&, int, std::uint64_t>())
-      .def("reset", &VectorCore::reset, py::arg("seed") = py::none())
+      .def(py::init<const PyArchitecture&, int, std::uint64_t, bool>())
+      .def("reset", &VectorCore::reset, py::arg("seeds"), py::arg("mask"),
+           py::arg("cell") = py::none(), py::arg("levels") = py::none())
       .def("step", &VectorCore::step)
       .def("info", &VectorCore::info)
       .def("model", [](const VectorCore& c) { return model_info(c.stepper()); });

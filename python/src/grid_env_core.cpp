@@ -1,12 +1,17 @@
 #include "grid_env_core.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
-#include "mindgraph/experiment/fused_loop.hpp"
 #include "mindgraph/codelets/drive/drive.hpp"
 #include "mindgraph/codelets/liking/liking.hpp"
 #include "mindgraph/codelets/reward/reward.hpp"
+#include "mindgraph/experiment/fused_loop.hpp"
 
 namespace mindgraph::python {
 
@@ -42,7 +47,77 @@ EnvModel env_model_from(const Mind& mind, std::int64_t max_steps) {
   m.homeostasis = f.world.needs.front().homeostasis;
   m.max_steps = max_steps;
   m.features = f.layout.size(f.world);
+  feature_bounds(m);
   return m;
+}
+
+void feature_bounds(EnvModel& m) {
+  const grid::GridWorldConfig& w = m.world;
+  const learning::FeatureLayout& l = m.layout;
+  const auto n = static_cast<std::size_t>(m.features);
+  m.low.assign(n, std::numeric_limits<double>::infinity());
+  m.high.assign(n, -std::numeric_limits<double>::infinity());
+  std::size_t i = 0;
+  const int drives = l.drive ? static_cast<int>(w.needs.size()) : 0;
+  for (int j = 0; j < drives; ++j, ++i) {
+    const grid::Need& need = w.needs[static_cast<std::size_t>(j)];
+    double least_recharge = 0;  // a station could drain its need
+    for (const grid::Station& s : w.stations)
+      if (s.need == j) least_recharge = std::min(least_recharge, s.recharge);
+    const double floor = std::min(need.min, static_cast<double>(need.initial_min));
+    const double ceil =
+        std::max({need.max, static_cast<double>(need.initial_max), need.homeostasis});
+    const double lo = motivation::drive((floor - need.decay) + least_recharge, need.homeostasis);
+    const double hi = motivation::drive(ceil, need.homeostasis);
+    if (!l.absolute_drive) {
+      m.low[i] = lo;
+      m.high[i] = hi;
+    } else if (lo >= 0) {
+      m.low[i] = lo;
+      m.high[i] = hi;
+    } else if (hi <= 0) {
+      m.low[i] = -hi;
+      m.high[i] = -lo;
+    } else {
+      m.low[i] = 0;
+      m.high[i] = std::max(-lo, hi);
+    }
+  }
+  // MinDist, direction and See bits: the features of every cell (they do not depend on the
+  // levels), folded over the entries before the one-hot blocks.
+  const std::size_t cell_end = static_cast<std::size_t>(
+      l.size(static_cast<int>(w.needs.size()), static_cast<int>(w.stations.size()), 0, 0));
+  if (cell_end > i) {
+    const grid::DistanceTable table(w);
+    const grid::StationMap stations(w);
+    std::vector<double> f(n);
+    std::vector<int> nonzero(n);
+    learning::HotCells hot;
+    grid::GridState s;
+    s.need_count = static_cast<int>(w.needs.size());
+    for (std::size_t k = 0; k < w.needs.size(); ++k) s.level[k] = w.needs[k].homeostasis;
+    for (int x = 0; x < w.width; ++x)
+      for (int y = 0; y < w.height; ++y) {
+        s.x = x;
+        s.y = y;
+        learning::fill(l, w, stations, table, s, f.data(), nonzero.data(), hot);
+        for (std::size_t k = i; k < cell_end; ++k) {
+          m.low[k] = std::min(m.low[k], f[k]);
+          m.high[k] = std::max(m.high[k], f[k]);
+        }
+      }
+  }
+  i = cell_end;
+  // One-hot Y then X: each column is 1 in its row (column) of cells and 0 elsewhere.
+  const auto onehot = [&](bool on, int cells) {
+    if (!on) return;
+    for (int k = 0; k < cells; ++k, ++i) {
+      m.low[i] = cells == 1 ? 1.0 : 0.0;
+      m.high[i] = 1.0;
+    }
+  };
+  onehot(l.onehot_y, w.height);
+  onehot(l.onehot_x, w.width);
 }
 
 EnvStepper::EnvStepper(EnvModel model)
@@ -51,7 +126,7 @@ EnvStepper::EnvStepper(EnvModel model)
       stations_(model_.world),
       nonzero_(static_cast<std::size_t>(model_.features)) {}
 
-inline void EnvStepper::features(const grid::GridState& s, double* obs) const {
+void EnvStepper::features(const grid::GridState& s, double* obs) const {
   // fill() writes every feature; the one-hot blocks are cleared each time (HotCells
   // unknown), since obs is the caller's buffer, not one the stepper owns. nonzero_ is scratch.
   learning::HotCells hot;
@@ -80,7 +155,15 @@ void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_
       throw std::invalid_argument("expected " + std::to_string(w.needs.size()) +
                                   " need level(s), got " + std::to_string(n_levels));
     std::array<double, grid::kMaxNeeds> l{};
-    for (int i = 0; i < n_levels; ++i) l[static_cast<std::size_t>(i)] = levels[i];
+    for (int i = 0; i < n_levels; ++i) {
+      const grid::Need& need = w.needs[static_cast<std::size_t>(i)];
+      if (!(levels[i] >= need.min && levels[i] <= need.max))
+        throw std::invalid_argument("level " + fmt::format("{}", levels[i]) + " of need '" +
+                                    need.name + "' is outside its range [" +
+                                    fmt::format("{}", need.min) + ", " +
+                                    fmt::format("{}", need.max) + "]");
+      l[static_cast<std::size_t>(i)] = levels[i];
+    }
     grid::place(w, slot.state, x, y, l);
   }
   slot.t = 0;
@@ -95,11 +178,11 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
   ++slot.t;
   // What reward.drive / reward.drive_plus_liking compute from the drive codelet's D1.
   const double d = motivation::drive(slot.state.level[0], model_.homeostasis);
-  const double r = model_.liking
-                       ? motivation::r2(d, motivation::liking(w, slot.state.station,
-                                                              model_.liking_scale),
-                                        model_.want_weight, model_.like_weight)
-                       : motivation::r1(d);
+  const double r =
+      model_.liking
+          ? motivation::r2(d, motivation::liking(w, slot.state.station, model_.liking_scale),
+                           model_.want_weight, model_.like_weight)
+          : motivation::r1(d);
   features(slot.state, obs);
   terminated = slot.state.dead;
   truncated = !terminated && slot.t >= model_.max_steps;
@@ -107,15 +190,22 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
   return r;
 }
 
-void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, double* obs,
-                          double* reward, bool* terminated, bool* truncated) const {
+template <class T>
+void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs,
+                          double* reward, bool* terminated, bool* truncated,
+                          double* scratch) const {
   for (int i = 0; i < n; ++i)
     if (actions[i] < 0 || actions[i] >= grid::kActionCount)
       throw std::invalid_argument("action " + std::to_string(actions[i]) + " of env " +
-                                  std::to_string(i) + " is outside 0..4");
+                                  std::to_string(i) + " is outside 0..4 (Discrete(5))");
   const int f = model_.features;
   for (int i = 0; i < n; ++i) {
-    double* o = obs + static_cast<std::ptrdiff_t>(i) * f;
+    T* row = obs + static_cast<std::ptrdiff_t>(i) * f;
+    double* o;
+    if constexpr (std::is_same_v<T, double>)
+      o = row;
+    else
+      o = scratch;
     EnvSlot& s = slots[i];
     if (s.done) {
       reset(s, o);
@@ -125,7 +215,14 @@ void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, do
     } else {
       reward[i] = step(s, static_cast<int>(actions[i]), o, terminated[i], truncated[i]);
     }
+    if constexpr (!std::is_same_v<T, double>)
+      for (int k = 0; k < f; ++k) row[k] = static_cast<T>(o[k]);
   }
 }
+
+template void EnvStepper::step_all<double>(EnvSlot*, int, const std::int64_t*, double*, double*,
+                                           bool*, bool*, double*) const;
+template void EnvStepper::step_all<float>(EnvSlot*, int, const std::int64_t*, float*, double*,
+                                          bool*, bool*, double*) const;
 
 }  // namespace mindgraph::python

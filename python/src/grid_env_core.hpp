@@ -23,10 +23,25 @@ struct EnvModel {
   double liking_scale = 1.0;
   double want_weight = 1.0;  // M2's reward weights (reward.drive_plus_liking)
   double like_weight = 1.0;
-  double homeostasis = 30;  // the world's need's (the drive reads it: one source)
+  double homeostasis = 30;        // the world's need's (the drive reads it: one source)
   std::int64_t max_steps = 5000;  // the protocol's training step limit: truncation
   int features = 0;
+  // The bounds of every feature over every state an episode can reach (feature_bounds):
+  // the env's observation space.
+  std::vector<double> low;
+  std::vector<double> high;
 };
+
+/// The least and greatest value of each feature over the states an episode can reach:
+/// every cell (reset draws the start anywhere), and need levels from the lowest a step can
+/// end at (the lower of the need's min and initial_min, minus one decay, plus the most
+/// negative recharge of the stations serving it, if any) to the highest a state can hold
+/// (the greatest of max, initial_max and homeostasis). The drive bounds are computed with
+/// the operations a step uses (level - decay, + recharge, drive()), which round
+/// monotonically, so every observation lies within them bit for bit. MinDist, the direction
+/// and See bits are taken over every cell by the features function itself; a one-hot
+/// column is [0, 1] ([1, 1] in a world one cell wide or high).
+void feature_bounds(EnvModel& m);
 
 /// The model of an M1/M2 mind (world, features, reward) with the protocol's step limit.
 /// std::invalid_argument when the mind is not M1/M2-shaped (its reward is not R1 or R2).
@@ -46,7 +61,9 @@ class EnvStepper {
 
   /// A new episode from the slot's stream (grid::reset: needs, then x, then y).
   void reset(EnvSlot& slot, double* obs) const;
-  /// A new episode at a given cell and need levels (no randomness).
+  /// A new episode at a given cell and need levels (no randomness). The levels must lie in
+  /// [min, max] of their need (std::invalid_argument), so that the observation lies within
+  /// the bounds.
   void place(EnvSlot& slot, int x, int y, const double* levels, int n_levels, double* obs) const;
   /// One step: the world moves, the features and the reward of the new state. Returns the
   /// reward; sets terminated (a need at its min) and truncated (the step limit).
@@ -55,11 +72,16 @@ class EnvStepper {
   /// N slots per call, next-step auto-reset (Gymnasium's default, AutoresetMode.NEXT_STEP):
   /// a slot that finished on the previous call is reset and its action ignored (reward 0,
   /// not terminated, not truncated). Actions are checked first (std::invalid_argument).
-  void step_all(EnvSlot* slots, int n, const std::int64_t* actions, double* obs, double* reward,
-                bool* terminated, bool* truncated) const;
+  /// T is double (the features' own bits) or float (each rounded to nearest; `scratch` holds
+  /// one row of doubles, unused for double).
+  template <class T>
+  void step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs, double* reward,
+                bool* terminated, bool* truncated, double* scratch) const;
+
+  /// The observation of the slot's current state (the features of the state).
+  void features(const grid::GridState& s, double* obs) const;
 
  private:
-  void features(const grid::GridState& s, double* obs) const;
   EnvModel model_;
   grid::DistanceTable table_;
   grid::StationMap stations_;

@@ -20,7 +20,9 @@ def _rollout(env, actions, seed=None):
 def test_spaces_and_reset(exp06):
     env = mg.GridEnv(exp06, seed=0)
     obs, info = env.reset()
-    assert obs.dtype == np.float64 and obs.shape == env.observation_space.shape == (50,)
+    # float32 by default (issue 31: Gymnasium's usual dtype); float64 on request.
+    assert obs.dtype == np.float32 and obs.shape == env.observation_space.shape == (50,)
+    assert env.observation_space.dtype == np.float32
     assert env.action_space.n == 5
     assert env.action_space.contains(4) and not env.action_space.contains(5)
     assert env.observation_space.contains(obs)
@@ -32,6 +34,10 @@ def test_spaces_and_reset(exp06):
         assert isinstance(env.action_space, mg.spaces.Discrete)
         assert isinstance(env.observation_space, mg.spaces.Box)
         assert env.action_space.sample() in range(5)
+    env64 = mg.GridEnv(exp06, seed=0, dtype=np.float64)
+    obs64, _ = env64.reset()
+    assert obs64.dtype == np.float64 and env64.observation_space.dtype == np.float64
+    assert np.array_equal(obs64.astype(np.float32), obs)
 
 
 def test_same_seed_and_actions_same_trajectory(exp06):
@@ -55,8 +61,11 @@ def test_errors(exp06, repo):
     with pytest.raises(ValueError, match="reset"):
         env.step(0)
     env.reset()
-    with pytest.raises(ValueError, match="outside 0..4"):
+    with pytest.raises(ValueError, match="action 7 is outside 0..4"):
         env.step(7)
+    # Issue 31: 2.7 was taken as action 2; a non-integer is now a TypeError.
+    with pytest.raises(TypeError, match=r"action 2.7 \(float\) is not an integer"):
+        env.step(2.7)
     with pytest.raises(ValueError, match="R1"):
         mg.GridEnv(str(repo / "architectures/extensions/m2_mood.yaml"))
 
@@ -69,7 +78,7 @@ def test_equal_to_the_composed_mind(fixture, kind, request):
     path = request.getfixturevalue(fixture)
     arch = mg.load(path)
     mind = arch.build(seed=5)
-    env = mg.GridEnv(arch, seed=0)
+    env = mg.GridEnv(arch, seed=0, dtype=np.float64)  # float64: the features' own bits
     assert env.reward_kind == kind
     liked = 0
     for start in [(4, 2, 20.0), (3, 4, 20.0), (15, 15, 45.0), (0, 19, 8.0)]:
@@ -103,14 +112,16 @@ def test_truncation_at_the_protocol_step_limit(exp06):
         env.step(0)
 
 
-def test_vector_rows_equal_single_envs(exp06):
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_vector_rows_equal_single_envs(exp06, dtype):
     n, seed, steps = 6, 40, 700
-    venv = mg.GridVectorEnv(exp06, num_envs=n, seed=seed)
+    venv = mg.GridVectorEnv(exp06, num_envs=n, seed=seed, dtype=dtype)
     rng = np.random.default_rng(1)
     actions = rng.integers(0, 5, (steps, n))
     obs, info = venv.reset()
     assert obs.shape == (n, 50) and venv.single_action_space.n == 5
-    singles = [mg.GridEnv(exp06, seed=seed + i) for i in range(n)]
+    assert obs.dtype == dtype
+    singles = [mg.GridEnv(exp06, seed=seed + i, dtype=dtype) for i in range(n)]
     first = [e.reset() for e in singles]
     for i in range(n):
         assert np.array_equal(obs[i], first[i][0])
@@ -142,7 +153,9 @@ def test_vector_errors(exp06):
     venv.reset()
     with pytest.raises(ValueError, match="3 actions"):
         venv.step([0, 0])
-    with pytest.raises(ValueError, match="outside 0..4"):
+    with pytest.raises(ValueError, match=r"action 5 of env 1 is outside 0..4 \(Discrete\(5\)\)"):
         venv.step([0, 5, 0])
-    with pytest.raises(ValueError):
+    with pytest.raises(TypeError, match="actions must be integers in 0..4.*dtype float64"):
+        venv.step([0, 2.7, 0])
+    with pytest.raises(ValueError, match="num_envs must be >= 1, got 0"):
         mg.GridVectorEnv(exp06, num_envs=0)

@@ -74,7 +74,9 @@ def _check_action(action, space):
 
 
 def _reset_options(options, allowed):
-    options = dict(options or {})
+    if not options:
+        return {}, None, None
+    options = dict(options)
     unknown = sorted(set(options) - set(allowed))
     if unknown:
         raise ValueError(f"unknown reset option(s) {unknown}: the options are {sorted(allowed)}")
@@ -190,8 +192,9 @@ class GridEnv(Env):
         return obs, self._core.info()
 
     def step(self, action):
-        obs, reward, terminated, truncated = self._core.step(
-            _check_action(action, self.action_space))
+        if type(action) is not int or not 0 <= action < 5:  # the check, off the common path
+            action = _check_action(action, self.action_space)
+        obs, reward, terminated, truncated = self._core.step(action)
         return obs, reward, terminated, truncated, self._core.info()
 
     def render(self):

@@ -9,6 +9,7 @@ import numpy as np
 
 try:  # pragma: no cover - gymnasium is not a Debian 12 package
     import gymnasium as _gym
+    import gymnasium.utils.seeding  # noqa: F401  (np_random)
     import gymnasium.vector  # noqa: F401  (gymnasium.vector.VectorEnv, AutoresetMode)
     HAVE_GYMNASIUM = True
 except ImportError:
@@ -28,7 +29,8 @@ def check_seed(seed, what="seed"):
     try:
         value = operator.index(seed)
     except TypeError:
-        raise TypeError(f"{what} must be an integer, got {seed!r} ({type(seed).__name__})") from None
+        raise TypeError(
+            f"{what} must be an integer, got {seed!r} ({type(seed).__name__})") from None
     if not 0 <= value < SEED_LIMIT:
         raise ValueError(f"{what} must be in 0 <= seed < 2**64, got {value}")
     return value

@@ -31,7 +31,8 @@ __all__ = ["ACTIONS", "AutoresetMode", "GridEnv", "GridVectorEnv", "HAVE_GYMNASI
 def _architecture(architecture_or_path, overrides=None):
     if isinstance(architecture_or_path, _mindgraph.Architecture):
         if overrides:
-            raise ValueError("overrides apply when loading: pass a path, or mg.load(path, overrides)")
+            raise ValueError(
+                "overrides apply when loading: pass a path, or mg.load(path, overrides)")
         return architecture_or_path
     return _mindgraph._load(str(architecture_or_path), overrides)
 
@@ -63,7 +64,8 @@ def _check_action(action, space):
     the value and the valid range."""
     if space.contains(action):
         return int(action)
-    valid = f"an integer in 0..{len(ACTIONS) - 1} (Discrete({len(ACTIONS)}): {', '.join(f'{i} {a}' for i, a in enumerate(ACTIONS))})"
+    names = ", ".join(f"{i} {a}" for i, a in enumerate(ACTIONS))
+    valid = f"an integer in 0..{len(ACTIONS) - 1} (Discrete({len(ACTIONS)}): {names})"
     integral = isinstance(action, int) or (
         isinstance(action, (np.generic, np.ndarray)) and np.issubdtype(action.dtype, np.integer)
         and action.shape == ())
@@ -299,7 +301,8 @@ class GridVectorEnv(VectorEnv):
                 raise ValueError(f"`options['reset_mask']` must have shape `({self.num_envs},)`, "
                                  f"got {mask.shape}")
             if mask.dtype != np.bool_:
-                raise TypeError(f"`options['reset_mask']` must have `dtype=np.bool_`, got {mask.dtype}")
+                raise TypeError(
+                    f"`options['reset_mask']` must have `dtype=np.bool_`, got {mask.dtype}")
             if not np.any(mask):
                 raise ValueError("`options['reset_mask']` must contain a boolean array with at "
                                  f"least one True value, got reset_mask={mask}")

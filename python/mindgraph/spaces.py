@@ -1,7 +1,9 @@
 """Observation and action spaces: Gymnasium's Box, Discrete and MultiDiscrete when gymnasium
 can be imported, else these equivalents with the same attributes and semantics (Gymnasium 1.x's
 gymnasium/spaces: shape, dtype, low, high, n, start, nvec, np_random, seed(), sample(),
-contains(), ==). box(), discrete(), multi_discrete() and batch_space() give whichever is in use."""
+contains(), ==). box(), discrete(), multi_discrete() and batch_space() give whichever is in use,
+and the names Space, Box, Discrete and MultiDiscrete are Gymnasium's classes when it is
+importable (the plain ones stay as PlainSpace, PlainBox, PlainDiscrete, PlainMultiDiscrete)."""
 from collections.abc import Sequence
 
 import numpy as np
@@ -98,7 +100,7 @@ class Box(Space):
                     and np.all(x >= self.low) and np.all(x <= self.high))
 
     def __eq__(self, other):
-        return (isinstance(other, Box) and self.shape == other.shape
+        return (isinstance(other, PlainBox) and self.shape == other.shape
                 and self.dtype == other.dtype and np.allclose(self.low, other.low)
                 and np.allclose(self.high, other.high))
 
@@ -136,7 +138,8 @@ class Discrete(Space):
                 raise ValueError(f"the sample mask must be an int8 array of shape ({int(self.n)},)")
             valid = mask == 1
             if not np.all(np.logical_or(mask == 0, valid)):
-                raise ValueError(f"All values of the sample mask should be 0 or 1, actual values: {mask}")
+                raise ValueError(
+                    f"All values of the sample mask should be 0 or 1, actual values: {mask}")
             if np.any(valid):
                 return self.start + self.dtype.type(self.np_random.choice(np.where(valid)[0]))
             return self.start
@@ -147,7 +150,8 @@ class Discrete(Space):
                     f"the sample probability must be a float64 array of shape ({int(self.n)},)")
             if not (np.all((probability >= 0) & (probability <= 1))
                     and np.isclose(np.sum(probability), 1)):
-                raise ValueError(f"the sample probability must be in [0, 1] and sum to 1: {probability}")
+                raise ValueError(
+                    f"the sample probability must be in [0, 1] and sum to 1: {probability}")
             return self.start + self.np_random.choice(np.arange(self.n, dtype=self.dtype),
                                                       p=probability)
         return self.start + self.np_random.integers(self.n, dtype=self.dtype.type)
@@ -169,7 +173,7 @@ class Discrete(Space):
         return bool(inside and np.can_cast(as_np.dtype, self.dtype))
 
     def __eq__(self, other):
-        return (isinstance(other, Discrete) and self.n == other.n and self.start == other.start
+        return (isinstance(other, PlainDiscrete) and self.n == other.n and self.start == other.start
                 and self.dtype == other.dtype)
 
     def __repr__(self):
@@ -210,7 +214,7 @@ class MultiDiscrete(Space):
                     and np.all(x <= self.start + (self.nvec - 1)))
 
     def __eq__(self, other):
-        return (isinstance(other, MultiDiscrete) and self.dtype == other.dtype
+        return (isinstance(other, PlainMultiDiscrete) and self.dtype == other.dtype
                 and self.shape == other.shape and np.all(self.nvec == other.nvec)
                 and np.all(self.start == other.start))
 
@@ -220,22 +224,28 @@ class MultiDiscrete(Space):
         return f"MultiDiscrete({self.nvec})"
 
 
+PlainSpace, PlainBox, PlainDiscrete, PlainMultiDiscrete = Space, Box, Discrete, MultiDiscrete
+if HAVE_GYMNASIUM:  # pragma: no cover
+    Space, Box, Discrete, MultiDiscrete = (_gym.spaces.Space, _gym.spaces.Box,
+                                           _gym.spaces.Discrete, _gym.spaces.MultiDiscrete)
+
+
 def box(low, high, shape=None, dtype=np.float32, seed=None):
     if HAVE_GYMNASIUM:  # pragma: no cover
         return _gym.spaces.Box(low=low, high=high, shape=shape, dtype=dtype, seed=seed)
-    return Box(low, high, shape, dtype, seed)
+    return PlainBox(low, high, shape, dtype, seed)
 
 
 def discrete(n, seed=None):
     if HAVE_GYMNASIUM:  # pragma: no cover
         return _gym.spaces.Discrete(n, seed=seed)
-    return Discrete(n, seed=seed)
+    return PlainDiscrete(n, seed=seed)
 
 
 def multi_discrete(nvec, seed=None):
     if HAVE_GYMNASIUM:  # pragma: no cover
         return _gym.spaces.MultiDiscrete(nvec, seed=seed)
-    return MultiDiscrete(nvec, seed=seed)
+    return PlainMultiDiscrete(nvec, seed=seed)
 
 
 def batch_space(space, n):
@@ -246,12 +256,12 @@ def batch_space(space, n):
         import gymnasium.vector.utils
         return gymnasium.vector.utils.batch_space(space, n)
     import copy
-    if isinstance(space, Box):
+    if isinstance(space, PlainBox):
         repeats = tuple([n] + [1] * space.low.ndim)
-        return Box(np.tile(space.low, repeats), np.tile(space.high, repeats), dtype=space.dtype,
-                   seed=copy.deepcopy(space.np_random))
-    if isinstance(space, Discrete):
-        return MultiDiscrete(np.full((n,), space.n, dtype=space.dtype), dtype=space.dtype,
+        return PlainBox(np.tile(space.low, repeats), np.tile(space.high, repeats),
+                        dtype=space.dtype, seed=copy.deepcopy(space.np_random))
+    if isinstance(space, PlainDiscrete):
+        return PlainMultiDiscrete(np.full((n,), space.n, dtype=space.dtype), dtype=space.dtype,
                              seed=copy.deepcopy(space.np_random),
                              start=np.full((n,), space.start, dtype=space.dtype))
     raise TypeError(f"batch_space: {type(space).__name__} is not a space of the grid envs")

@@ -3,7 +3,8 @@ gymnasium installed: the checks of gymnasium.utils.env_checker.check_env (passiv
 spaces, reset return type and seeding determinism, options, step return types, step
 determinism, render) and of Gymnasium's vector env tests (batched spaces, seeding by int and
 list, info masks, the declared next-step autoreset), written out here against the same
-attributes. With gymnasium importable they also run gymnasium's own check_env."""
+attributes. With gymnasium importable the same tests run on Gymnasium's own classes, and
+gymnasium's check_env too (tried with Gymnasium 1.4.0's source on PYTHONPATH: all pass)."""
 import copy
 import inspect
 
@@ -156,9 +157,15 @@ def test_check_env_m2(exp07):
 def test_gymnasium_own_check_env(exp06):  # pragma: no cover - no gymnasium on Debian 12
     import gymnasium
     from gymnasium.utils.env_checker import check_env as gym_check_env
-    env = mg.GridEnv(exp06, seed=0, render_mode="ansi")
-    assert isinstance(env, gymnasium.Env)
-    gym_check_env(env)
+    import warnings
+    for mode in (None, "ansi", "rgb_array"):
+        env = mg.GridEnv(exp06, seed=0, render_mode=mode)
+        assert isinstance(env, gymnasium.Env)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            gym_check_env(env)
+        # The one warning expected: the env is not made by gymnasium.make (spec None).
+        assert [str(w.message) for w in caught if "spec" not in str(w.message)] == []
     venv = mg.GridVectorEnv(exp06, num_envs=3, seed=0)
     assert isinstance(venv, gymnasium.vector.VectorEnv)
     assert venv.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.NEXT_STEP
@@ -203,7 +210,8 @@ def test_options(exp06):
     assert obs[0] == 12 - 30  # D1, the drive: energy - homeostasis
     with pytest.raises(ValueError, match=r"unknown reset option\(s\) \['colour'\]"):
         env.reset(options={"colour": 1})
-    with pytest.raises(ValueError, match=r"level 60 of need 'energy' is outside its range \[0, 50\]"):
+    with pytest.raises(ValueError,
+                       match=r"level 60 of need 'energy' is outside its range \[0, 50\]"):
         env.reset(options={"start": (0, 0), "levels": [60]})
     with pytest.raises(ValueError, match=r"start cell \(20, 0\) is outside the 20 x 20 grid"):
         env.reset(options={"start": (20, 0)})
@@ -302,8 +310,8 @@ def test_observations_lie_in_the_bounds_and_reach_them(fixture, overrides, reque
                     obs, *_ = env.step(0)
                     assert obs in space
                     lo, hi = np.minimum(lo, obs), np.maximum(hi, obs)
-    assert np.array_equal(lo, space.low), [(n, a, b) for n, a, b in zip(names, lo, space.low) if a != b]
-    assert np.array_equal(hi, space.high), [(n, a, b) for n, a, b in zip(names, hi, space.high) if a != b]
+    assert np.array_equal(lo, space.low), [t for t in zip(names, lo, space.low) if t[1] != t[2]]
+    assert np.array_equal(hi, space.high), [t for t in zip(names, hi, space.high) if t[1] != t[2]]
 
 
 def test_bounds_of_exp06_follow_its_world(exp06):

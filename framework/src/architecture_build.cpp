@@ -50,7 +50,8 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
     if (plan.has_world && plan.world_type != nullptr && plan.world_type->name != "external") {
       problems.error(arch.locate("world.type"),
                      "a world was provided by the program (mg.GymWorld), and the file's world "
-                     "is of type '" + plan.world_type->name + "'",
+                     "is of type '" +
+                         plan.world_type->name + "'",
                      "no world: section, or world: {type: external}");
       return mind;
     }
@@ -58,7 +59,8 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
   if (plan.has_world && plan.world_type != nullptr) {
     const std::size_t before = problems.size();
     const SourceLocation where = arch.locate("world");
-    const std::string file = where.file.empty() || where.file == "--set" ? arch.file : where.file;
+    const std::string file =
+        where.file.empty() || where.file == overrides_label(arch) ? arch.file : where.file;
     const std::string who = "world (type " + plan.world_type->name + "): ";
     // The manifest's check first (every problem of the section), then the type's own
     // install() on the checked values, which adds what only it can see: one pass, one
@@ -143,15 +145,16 @@ Architecture load_architecture(const std::string& file, const std::vector<std::s
                                const LoadOptions& options) {
   HintBudget hints;  // bounded did-you-mean work per pass, however many names are wrong
   Diagnostics problems;
-  auto arch = detail::read_architecture(file, overrides, problems);
-  if (!arch) throw InputError(detail::ordered(problems.items(), {file}));
+  auto arch = detail::read_architecture(file, overrides, options.overrides_label, problems);
+  if (!arch) throw InputError(detail::ordered(problems.items(), {file}, options.overrides_label));
   // Consent first: nothing is loaded when one plugin is not allowed.
   if (!detail::resolve_listed_plugins(*arch, options.plugins, problems))
-    throw InputError(detail::ordered(problems.items(), arch->files));
+    throw InputError(detail::ordered(problems.items(), arch->files, options.overrides_label));
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   detail::make_plan(*arch, problems, !plugins_ok);
   check_architecture_sections(*arch, nullptr, problems);
-  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch->files));
+  if (!problems.empty())
+    throw InputError(detail::ordered(problems.items(), arch->files, options.overrides_label));
   return std::move(*arch);
 }
 
@@ -165,10 +168,12 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
   Diagnostics problems;
   const bool plugins_ok = detail::load_listed_plugins(arch, problems);
   const detail::Plan plan = detail::make_plan(arch, problems, !plugins_ok);
-  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
+  if (!problems.empty())
+    throw InputError(detail::ordered(problems.items(), arch.files, detail::overrides_label(arch)));
   auto mind = detail::build_from_plan(plan, arch, seed, problems, std::move(world));
   if (problems.empty()) check_architecture_sections(arch, mind.get(), problems);
-  if (!problems.empty()) throw InputError(detail::ordered(problems.items(), arch.files));
+  if (!problems.empty())
+    throw InputError(detail::ordered(problems.items(), arch.files, detail::overrides_label(arch)));
   return mind;
 }
 
@@ -177,17 +182,17 @@ std::vector<Diagnostic> validate_architecture(const std::string& file,
                                               const LoadOptions& options) {
   HintBudget hints;  // bounded did-you-mean work per pass, however many names are wrong
   Diagnostics problems;
-  auto arch = detail::read_architecture(file, overrides, problems);
-  if (!arch) return detail::ordered(problems.items(), {file});
+  auto arch = detail::read_architecture(file, overrides, options.overrides_label, problems);
+  if (!arch) return detail::ordered(problems.items(), {file}, options.overrides_label);
   if (!detail::resolve_listed_plugins(*arch, options.plugins, problems))
-    return detail::ordered(problems.items(), arch->files);
+    return detail::ordered(problems.items(), arch->files, options.overrides_label);
   const bool plugins_ok = detail::load_listed_plugins(*arch, problems);
   const detail::Plan plan = detail::make_plan(*arch, problems, !plugins_ok);
   const auto mind = detail::build_from_plan(plan, *arch, 42, problems);
   // The sections of the layers above (run:, record:) see the mind as far as it was built:
   // a memory that failed is missing from it (and reported already), not a second error.
   check_architecture_sections(*arch, mind.get(), problems);
-  return detail::ordered(problems.items(), arch->files);
+  return detail::ordered(problems.items(), arch->files, options.overrides_label);
 }
 
 }  // namespace mindgraph

@@ -300,13 +300,14 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
 
 std::optional<Architecture> read_architecture(const std::string& file,
                                               const std::vector<std::string>& overrides,
+                                              const std::string& overrides_label,
                                               Diagnostics& problems) {
   std::vector<std::string> chain;
   std::vector<std::string> files_read;
   file_reads = 0;
   FileDoc resolved = resolve_file(file, {}, chain, files_read, problems);
   if (!resolved.ok || !resolved.doc.IsDefined() || !resolved.doc.IsMap()) return std::nullopt;
-  apply_overrides(resolved.doc, resolved.locations, overrides, problems);
+  apply_overrides(resolved.doc, resolved.locations, overrides, overrides_label, problems);
 
   Architecture arch;
   arch.file = file;
@@ -314,6 +315,7 @@ std::optional<Architecture> read_architecture(const std::string& file,
   arch.files = files_read;
   auto state = std::make_shared<ArchitectureState>();
   state->locations = std::move(resolved.locations);
+  state->overrides_label = overrides_label;
   arch.state = state;
   const YAML::Node name = find_key(arch.document, "name");
   arch.name = name.IsDefined() && name.IsScalar() ? name.Scalar() : fs::path(file).stem().string();

@@ -23,7 +23,7 @@
 namespace mindgraph {
 struct WorldType;
 class World;
-}
+}  // namespace mindgraph
 
 namespace mindgraph::detail {
 
@@ -108,15 +108,20 @@ class LocationMap {
 
 struct ArchitectureState {
   LocationMap locations;
+  std::string overrides_label = "--set";  // LoadOptions::overrides_label
 };
+
+/// The name overrides' locations carry (LoadOptions::overrides_label; "--set" when the
+/// architecture has no state).
+const std::string& overrides_label(const Architecture& arch);
 
 /// Records the location of `node` and everything below it (file "--set" and line 0 when
 /// `use_marks` is false). Reports duplicate keys, non-scalar keys, nesting that is too deep
 /// (recursive aliases) and alias expansions that are too large; false when the tree cannot
 /// be used.
 bool record_locations(const YAML::Node& node, const std::string& path,
-                      const SourceLocation* key_location, const std::string& file,
-                      bool use_marks, LocationMap& out, Diagnostics& problems);
+                      const SourceLocation* key_location, const std::string& file, bool use_marks,
+                      LocationMap& out, Diagnostics& problems);
 
 // --- limits of one architecture file (robustness; docs/robustness.md, "Limits") -----------
 // Chosen so that any file within them is read, checked and built in a few seconds and a
@@ -128,11 +133,11 @@ inline constexpr int kMaxDepth = 64;              // levels of nesting (architec
 /// What one pass over a file's bytes found (yaml_scan.cpp): enough to skip the event pass
 /// when it cannot find anything.
 struct TextSummary {
-  std::size_t node_bound = 0;       // at least the number of nodes yaml-cpp will build
-  bool has_alias_mark = false;      // a '*' somewhere (an alias, maybe)
-  bool more_documents = false;      // a '---' or '...' line after the first content
-  int flow_depth = 0;               // deepest '[' / '{' nesting outside quotes and comments
-  YAML::Mark deepest;  // where the nesting passed kMaxFlowDepthScanned (when it did)
+  std::size_t node_bound = 0;   // at least the number of nodes yaml-cpp will build
+  bool has_alias_mark = false;  // a '*' somewhere (an alias, maybe)
+  bool more_documents = false;  // a '---' or '...' line after the first content
+  int flow_depth = 0;           // deepest '[' / '{' nesting outside quotes and comments
+  YAML::Mark deepest;           // where the nesting passed kMaxFlowDepthScanned (when it did)
 };
 /// Flow nesting beyond this is refused from the bytes alone: yaml-cpp's scanner reads a
 /// deep flow to its end before the parser sees its first level (8 million '[' take 2 GB).
@@ -169,13 +174,16 @@ FileDoc resolve_file(const std::string& path, const SourceLocation& included_fro
                      Diagnostics& problems);
 
 /// Applies `--set path=value` overrides in order (architecture_overrides.cpp).
+/// `label` names them in the report (LoadOptions::overrides_label).
 void apply_overrides(YAML::Node& doc, LocationMap& locations,
-                     const std::vector<std::string>& overrides, Diagnostics& problems);
+                     const std::vector<std::string>& overrides, const std::string& label,
+                     Diagnostics& problems);
 
 /// Phase 1 + 2: an Architecture whose document could be read (possibly with problems in
 /// `problems`), or nothing when no document came out.
 std::optional<Architecture> read_architecture(const std::string& file,
                                               const std::vector<std::string>& overrides,
+                                              const std::string& overrides_label,
                                               Diagnostics& problems);
 
 // --- the schema ----------------------------------------------------------------------------
@@ -222,8 +230,7 @@ struct Plan {
 /// the file that lists each one) into arch.plugin_files, refusing (reported at the entry)
 /// each one `policy` does not allow; false when one was refused or not found.
 /// (architecture_plugins.cpp)
-bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy,
-                            Diagnostics& problems);
+bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy, Diagnostics& problems);
 /// Loads arch.plugin_files; false when one did not load (reported at its entry).
 bool load_listed_plugins(const Architecture& arch, Diagnostics& problems);
 /// Phase 3: checks the document against the schema and the manifests.
@@ -234,9 +241,10 @@ Plan make_plan(const Architecture& arch, Diagnostics& problems, bool plugins_fai
 std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch,
                                       std::uint64_t seed, Diagnostics& problems,
                                       std::shared_ptr<World> world = nullptr);
-/// Every diagnostic, ordered: command line first, then by file (in reading order), line,
-/// column; exact duplicates dropped.
+/// Every diagnostic, ordered: the overrides' (file `overrides_label`) first, then by file
+/// (in reading order), line, column; exact duplicates dropped.
 std::vector<Diagnostic> ordered(const std::vector<Diagnostic>& items,
-                                const std::vector<std::string>& files);
+                                const std::vector<std::string>& files,
+                                const std::string& overrides_label);
 
 }  // namespace mindgraph::detail

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cctype>
 
-#include "mindgraph/architecture_sections.hpp"
 #include "architecture_internal.hpp"
+#include "mindgraph/architecture_sections.hpp"
 
 namespace mindgraph::detail {
 namespace {
@@ -21,12 +21,10 @@ struct Segment {
   std::size_t index = 0;
 };
 
-const SourceLocation kCommandLine{"--set", 0, 0, ""};
-
-SourceLocation cmd(const std::string& path) {
-  SourceLocation l = kCommandLine;
-  l.yaml_path = path;
-  return l;
+/// Where an override's problem is: no file line, the overrides' label (`--set` on the
+/// command line, LoadOptions::overrides_label) and the YAML path it sets.
+SourceLocation cmd(const std::string& label, const std::string& path = {}) {
+  return SourceLocation{label, 0, 0, path};
 }
 
 std::string trim(const std::string& s) {
@@ -104,8 +102,13 @@ std::string path_string(const std::vector<Segment>& segs, std::size_t count) {
 class Setter {
  public:
   Setter(const std::vector<Segment>& segs, const YAML::Node& value, Diagnostics& problems,
-         const std::string& text, NodeArena& arena)
-      : segs_(segs), value_(value), problems_(problems), text_(text), arena_(arena) {}
+         const std::string& text, const std::string& label, NodeArena& arena)
+      : segs_(segs),
+        value_(value),
+        problems_(problems),
+        text_(text),
+        label_(label),
+        arena_(arena) {}
 
   /// A copy of `node` with the value set at segs_[i..]; nothing on error (reported).
   std::optional<YAML::Node> set(const YAML::Node& node, std::size_t i) {
@@ -119,8 +122,9 @@ class Setter {
         return std::nullopt;
       }
       if (seg.index > node.size() || (!last && seg.index == node.size())) {
-        fail(full, "index " + std::to_string(seg.index) + " is out of range: '" + here +
-                       "' has " + std::to_string(node.size()) + " items",
+        fail(full,
+             "index " + std::to_string(seg.index) + " is out of range: '" + here + "' has " +
+                 std::to_string(node.size()) + " items",
              "an index below " + std::to_string(node.size()) +
                  (last ? " (or " + std::to_string(node.size()) + " to append)" : std::string{}));
         return std::nullopt;
@@ -158,9 +162,9 @@ class Setter {
       if (value_.IsNull()) {
         remove = true;
         if (!current.IsDefined() && (here == "codelets" || here == "memories")) {
-          fail(full, "nothing to remove: there is no " +
-                         std::string(here == "codelets" ? "codelet" : "memory") + " '" +
-                         seg.key + "'",
+          fail(full,
+               "nothing to remove: there is no " +
+                   std::string(here == "codelets" ? "codelet" : "memory") + " '" + seg.key + "'",
                "an existing name", did_you_mean(seg.key, keys_of(map)));
           return std::nullopt;
         }
@@ -187,10 +191,9 @@ class Setter {
           std::vector<std::string> candidates = keys_of(map);
           candidates.insert(candidates.end(), known.begin(), known.end());
           fail(full,
-               "'" + (here.empty() ? std::string("(top level)") : here) + "' has no '" +
-                   seg.key + "'",
-               candidates.empty() ? std::string("an existing key")
-                                  : "one of " + join(keys_of(map)),
+               "'" + (here.empty() ? std::string("(top level)") : here) + "' has no '" + seg.key +
+                   "'",
+               candidates.empty() ? std::string("an existing key") : "one of " + join(keys_of(map)),
                did_you_mean(seg.key, candidates));
           return std::nullopt;
         }
@@ -222,7 +225,7 @@ class Setter {
  private:
   void fail(const std::string& path, std::string message, std::string expected,
             std::string hint = {}) {
-    problems_.error(cmd(path), "--set '" + text_ + "': " + std::move(message),
+    problems_.error(cmd(label_, path), label_ + " '" + text_ + "': " + std::move(message),
                     std::move(expected), std::move(hint));
   }
 
@@ -230,6 +233,7 @@ class Setter {
   const YAML::Node& value_;
   Diagnostics& problems_;
   const std::string& text_;
+  const std::string& label_;
   NodeArena& arena_;
   std::vector<std::string> created_;
 };
@@ -237,11 +241,13 @@ class Setter {
 }  // namespace
 
 void apply_overrides(YAML::Node& doc, LocationMap& locations,
-                     const std::vector<std::string>& overrides, Diagnostics& problems) {
+                     const std::vector<std::string>& overrides, const std::string& label,
+                     Diagnostics& problems) {
   for (const std::string& text : overrides) {
     const auto eq = text.find('=');
     if (eq == std::string::npos) {
-      problems.error(kCommandLine, "--set '" + text + "': no '='", "path=value, e.g. world.metabolism=fast");
+      problems.error(cmd(label), label + " '" + text + "': no '='",
+                     "path=value, e.g. world.metabolism=fast");
       continue;
     }
     const std::string path_text = trim(text.substr(0, eq));
@@ -249,43 +255,46 @@ void apply_overrides(YAML::Node& doc, LocationMap& locations,
     std::string syntax_error;
     const std::vector<Segment> segs = parse_path(path_text, syntax_error);
     if (segs.empty()) {
-      problems.error(kCommandLine, "--set '" + text + "': bad path: " + syntax_error,
-                     "keys separated by '.', list items as [index], e.g. world.stations[0].recharge");
+      problems.error(
+          cmd(label), label + " '" + text + "': bad path: " + syntax_error,
+          "keys separated by '.', list items as [index], e.g. world.stations[0].recharge");
       continue;
     }
     const std::string canonical = path_string(segs, segs.size());
     if (!segs[0].is_index && segs[0].key == "extends") {
-      problems.error(cmd(canonical), "--set '" + text + "': extends cannot be overridden",
-                     "a key of the resolved document (extends is resolved before --set)");
+      problems.error(cmd(label, canonical), label + " '" + text + "': extends cannot be overridden",
+                     "a key of the resolved document (extends is resolved before " + label + ")");
       continue;
     }
     YAML::Node value;
     try {
       value = YAML::Load(value_text);
     } catch (const YAML::Exception& e) {
-      problems.error(cmd(canonical), "--set '" + text + "': the value is not valid YAML: " + e.msg,
+      problems.error(cmd(label, canonical),
+                     label + " '" + text + "': the value is not valid YAML: " + e.msg,
                      "a YAML value, e.g. 0.001, fast, [1, 2, 3] or {x: 1}");
       continue;
     }
     if (!value.IsDefined()) value = YAML::Node(YAML::NodeType::Null);
     Diagnostics local;
     LocationMap value_locations;
-    const SourceLocation key_loc = cmd(canonical);
-    if (!record_locations(value, canonical, &key_loc, "--set", false, value_locations, local)) {
+    const SourceLocation key_loc = cmd(label, canonical);
+    if (!record_locations(value, canonical, &key_loc, label, false, value_locations, local)) {
       for (const auto& d : local.items()) problems.add(d);
       continue;
     }
     NodeArena arena;
     arena.join(doc);
     arena.join(value);
-    Setter setter(segs, value, problems, text, arena);
+    Setter setter(segs, value, problems, text, label, arena);
     auto updated = setter.set(doc, 0);
     if (!updated) continue;
     doc.reset(*updated);  // rebinds (operator= would write into the old root)
     locations.erase_subtree(canonical);
     if (!value.IsNull()) locations.copy_subtree(value_locations, canonical, canonical);
     for (const auto& p : setter.created())
-      if (!locations.find(p)) locations.set(p, Located{cmd(p), cmd(p), cmd(p)});
+      if (!locations.find(p))
+        locations.set(p, Located{cmd(label, p), cmd(label, p), cmd(label, p)});
   }
 }
 

@@ -35,8 +35,7 @@ bool already_loaded(const fs::path& file) {
 
 }  // namespace
 
-bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy,
-                            Diagnostics& problems) {
+bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy, Diagnostics& problems) {
   arch.plugin_files.clear();
   const std::size_t before = problems.size();
   const YAML::Node plugins = find_key(arch.document, "plugins");
@@ -56,7 +55,7 @@ bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy,
     const std::string entry = plugins[i].Scalar();
     if (is_plugin_path(entry)) {
       fs::path p(entry);
-      if (p.is_relative() && !where.file.empty() && where.file != "--set")
+      if (p.is_relative() && !where.file.empty() && where.file != overrides_label(arch))
         p = (fs::path(where.file).parent_path() / p).lexically_normal();
       // Already in this process (the user's --plugin, an earlier consent): nothing new runs.
       if (!policy.allow_any && !already_loaded(p)) {
@@ -76,12 +75,13 @@ bool resolve_listed_plugins(Architecture& arch, const PluginPolicy& policy,
     }
     const std::string found = find_plugin(entry, policy.search_path);
     if (found.empty()) {
-      problems.error(where,
-                     "plugin '" + entry + "' is not in the plugin search path: no lib" + entry +
-                         ".so or " + entry + ".so in " + search_path_text(policy.search_path),
-                     "the plugin installed in a folder of MINDGRAPH_PLUGIN_PATH or in the "
-                     "installed plugin folder" +
-                         std::string(policy.allow_any ? "" : "; or its path, with --allow-plugins"));
+      problems.error(
+          where,
+          "plugin '" + entry + "' is not in the plugin search path: no lib" + entry + ".so or " +
+              entry + ".so in " + search_path_text(policy.search_path),
+          "the plugin installed in a folder of MINDGRAPH_PLUGIN_PATH or in the "
+          "installed plugin folder" +
+              std::string(policy.allow_any ? "" : "; or its path, with --allow-plugins"));
       continue;
     }
     arch.plugin_files.push_back(found);

@@ -69,8 +69,7 @@ class Walk {
   Walk(const std::string& file, bool use_marks, LocationMap& out, Diagnostics& problems)
       : file_(file), use_marks_(use_marks), out_(out), problems_(problems) {}
 
-  bool visit(const YAML::Node& n, const std::string& path, const SourceLocation* key,
-             int depth) {
+  bool visit(const YAML::Node& n, const std::string& path, const SourceLocation* key, int depth) {
     // (A file's nodes and depth are bounded by scan_yaml() before it is built; these
     // checks bound what --set values and merged documents add.)
     if (++nodes_ > kMaxNodes) {
@@ -240,8 +239,10 @@ void LocationMap::erase_subtree(const std::string& path) {
   }
   for (auto it = items_.lower_bound(path); it != items_.end();) {
     if (it->first.compare(0, path.size(), path) != 0) break;
-    if (is_below(it->first, path)) it = items_.erase(it);
-    else ++it;
+    if (is_below(it->first, path))
+      it = items_.erase(it);
+    else
+      ++it;
   }
 }
 
@@ -266,8 +267,8 @@ void LocationMap::copy_subtree(const LocationMap& from, const std::string& src,
 }
 
 bool record_locations(const YAML::Node& node, const std::string& path,
-                      const SourceLocation* key_location, const std::string& file,
-                      bool use_marks, LocationMap& out, Diagnostics& problems) {
+                      const SourceLocation* key_location, const std::string& file, bool use_marks,
+                      LocationMap& out, Diagnostics& problems) {
   Walk walk(file, use_marks, out, problems);
   return walk.visit(node, path, key_location, 0);
 }
@@ -347,9 +348,9 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
   const TextSummary summary = summarize_text(text);
   if (summary.flow_depth > kMaxFlowDepthScanned) {
     problems.error({path, summary.deepest.line + 1, summary.deepest.column + 1, ""},
-                   "nesting deeper than " + std::to_string(kMaxDepth) + " levels ('[' or '{' open " +
-                       "more than " + std::to_string(kMaxFlowDepthScanned) +
-                       " levels deep here; limit of depth)",
+                   "nesting deeper than " + std::to_string(kMaxDepth) +
+                       " levels ('[' or '{' open " + "more than " +
+                       std::to_string(kMaxFlowDepthScanned) + " levels deep here; limit of depth)",
                    "a shallower document (architecture files nest a few levels)");
     return r;
   }
@@ -383,12 +384,12 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
     else if (!scan())
       return r;
   }
-  const bool has_content = std::any_of(text.begin(), text.end(), [](unsigned char c) {
-    return !std::isspace(c);
-  }) && !only_comments(text);
+  const bool has_content =
+      std::any_of(text.begin(), text.end(), [](unsigned char c) { return !std::isspace(c); }) &&
+      !only_comments(text);
   if (counter.stuck || (first.IsNull() && has_content && counter.document_starts.size() != 1)) {
-    const YAML::Mark m = counter.document_starts.empty() ? YAML::Mark::null_mark()
-                                                         : counter.document_starts.back();
+    const YAML::Mark m =
+        counter.document_starts.empty() ? YAML::Mark::null_mark() : counter.document_starts.back();
     problems.error({path, m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 0, ""},
                    "YAML syntax error: the parser cannot read this document", "valid YAML");
     return r;
@@ -422,9 +423,10 @@ FileDoc read_yaml_file(const std::string& path, const SourceLocation& included_f
 }
 
 std::vector<Diagnostic> ordered(const std::vector<Diagnostic>& items,
-                                const std::vector<std::string>& files) {
+                                const std::vector<std::string>& files,
+                                const std::string& overrides_label) {
   const auto rank = [&](const Diagnostic& d) -> std::size_t {
-    if (d.where.file.empty() || d.where.file == "--set") return 0;
+    if (d.where.file.empty() || d.where.file == overrides_label) return 0;
     const auto it = std::find(files.begin(), files.end(), d.where.file);
     return it == files.end() ? files.size() + 1 : static_cast<std::size_t>(it - files.begin()) + 1;
   };
@@ -441,6 +443,11 @@ std::vector<Diagnostic> ordered(const std::vector<Diagnostic>& items,
   for (auto& d : out)
     if (seen.insert(d.str()).second) unique.push_back(std::move(d));
   return unique;
+}
+
+const std::string& overrides_label(const Architecture& arch) {
+  static const std::string command_line = "--set";
+  return arch.state ? arch.state->overrides_label : command_line;
 }
 
 }  // namespace detail

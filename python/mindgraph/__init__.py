@@ -10,14 +10,15 @@
     mg.Experiment(mg.load("architectures/generic/m1_vector.yaml"), seed=1, world=world).run(out="results/gym")
 """
 from . import _mindgraph
-from ._mindgraph import Architecture, Experiment, GymWorld, InputError, Mind, __version__
+from ._mindgraph import (Architecture, Experiment, GymWorld, InputError, Mind, __version__,
+                         find_data_file)
 from .codelet import Codelet, Manifest, register_codelet, codelet_types
 from .env import GridEnv, GridVectorEnv
 from . import spaces
 
 __all__ = [
     "Architecture", "Codelet", "Experiment", "GridEnv", "GymWorld", "GridVectorEnv", "InputError",
-    "Manifest", "Mind", "codelet_types", "load", "register_codelet", "spaces", "__version__",
+    "Manifest", "Mind", "codelet_types", "find_data_file", "load", "register_codelet", "spaces", "__version__",
 ]
 
 

@@ -14,10 +14,13 @@
 namespace mindgraph::python {
 
 PyArchitecture load(const std::string& file, const std::vector<std::string>& overrides) {
+  // The report names the overrides as the caller wrote them (`overrides=`), not `--set`.
+  LoadOptions options;
+  options.overrides_label = "overrides";
   // validate_architecture is load + build in one pass that reports every problem (the
   // world's keys are only checked when it is built): the report `mindgraph validate` and
   // `run` print.
-  std::vector<Diagnostic> problems = validate_architecture(file, overrides);
+  std::vector<Diagnostic> problems = validate_architecture(file, overrides, options);
   PyArchitecture a;
   if (!problems.empty()) {
     // A file for a world the program provides (no `world:` section, or `world: {type:
@@ -25,7 +28,7 @@ PyArchitecture load(const std::string& file, const std::vector<std::string>& ove
     // build when mg.Experiment(..., world=...) builds it with the world (same report).
     std::optional<Architecture> arch;
     try {
-      arch.emplace(load_architecture(file, overrides));
+      arch.emplace(load_architecture(file, overrides, options));
     } catch (const InputError&) {
       throw InputError(std::move(problems));
     }
@@ -36,7 +39,7 @@ PyArchitecture load(const std::string& file, const std::vector<std::string>& ove
     if (!external) throw InputError(std::move(problems));
     a.arch = std::make_shared<const Architecture>(std::move(*arch));
   } else {
-    a.arch = std::make_shared<const Architecture>(load_architecture(file, overrides));
+    a.arch = std::make_shared<const Architecture>(load_architecture(file, overrides, options));
   }
   a.file = file;
   a.overrides = overrides;

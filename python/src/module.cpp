@@ -4,6 +4,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/data_files.hpp"
 
 namespace py = pybind11;
 
@@ -25,6 +26,14 @@ PYBIND11_MODULE(_mindgraph, m) {
   // The same file:line:col report the CLI prints (InputError::what()).
   py::register_exception<mindgraph::InputError>(m, "InputError", PyExc_ValueError);
   m.attr("__version__") = MINDGRAPH_VERSION;
+  // The CLI's lookup of the repository's files (architectures/...), so that a script or a
+  // notebook copied anywhere finds them: the working directory, then the source tree the
+  // module was built from, then the installed data directory; InputError naming each.
+  m.def("find_data_file", &mindgraph::experiment::find_data_file, py::arg("relative"),
+        "The path of `relative` (e.g. 'architectures/experiments/exp06.yaml') under the "
+        "working directory, the source tree this module was built from, or the installed "
+        "data directory (<prefix>/share/mindgraph), the first that has it; InputError "
+        "naming the places tried when none has.");
   mindgraph::python::bind_world(m);  // before Experiment, whose world= takes it
   mindgraph::python::bind_mind(m);
   mindgraph::python::bind_experiment(m);

@@ -21,8 +21,54 @@ def test_bad_override_is_the_cli_report(exp06, cli):
     cli_run = subprocess.run([cli, "run", exp06, "--set", "world.distanc=manhattan"],
                              capture_output=True, text=True)
     assert cli_run.returncode == 2
-    assert str(e.value).strip() == cli_run.stderr.strip()
+    # The same report, the overrides named as each front end takes them.
+    assert str(e.value).strip() == cli_run.stderr.strip().replace("--set", "overrides")
+    assert str(e.value).startswith("overrides: error: at 'world.distanc': ")
     assert "did you mean 'distance'" in str(e.value)
+
+
+def test_override_errors_name_overrides_not_set(exp06):
+    with pytest.raises(mg.InputError) as e:
+        mg.load(exp06, overrides={"run.episodes": -1})
+    assert str(e.value) == ("overrides: error: at 'run.episodes': run.episodes: expected an "
+                            "int >= 0, found -1")
+    with pytest.raises(mg.InputError) as e:
+        mg.load(exp06, overrides=["nosuch"])
+    assert str(e.value) == ("overrides: error: overrides 'nosuch': no '='; expected "
+                            "path=value, e.g. world.metabolism=fast")
+    with pytest.raises(mg.InputError) as e:
+        mg.load(exp06, overrides={"extends": "x.yaml"})
+    assert str(e.value).startswith("overrides: error: at 'extends': overrides "
+                                   "'extends=x.yaml': extends cannot be overridden")
+    assert "--set" not in str(e.value)
+
+
+def test_a_file_without_run_is_a_part_checked_when_run(tmp_path):
+    # As `mindgraph validate`: a file without run: is a part; its run settings are checked
+    # when asked for (docs/python.md, mg.load).
+    f = tmp_path / "part.yaml"
+    f.write_text("name: part\nmemories:\n  x: double\n")
+    a = mg.load(str(f))
+    with pytest.raises(mg.InputError) as e:
+        a.run
+    assert str(e.value).startswith(f"{f}:1:1: error: at 'run.protocol': protocol "
+                                   "'grid_episodic' drives a grid world, and the file "
+                                   "declares none")
+    bad = tmp_path / "bad_run.yaml"
+    bad.write_text("name: part\nmemories:\n  x: double\nrun: {protocol: grid_episodic, "
+                   "episodes: -3}\n")
+    with pytest.raises(mg.InputError, match=r"bad_run\.yaml:4:.*run\.episodes: expected an "
+                                            r"int >= 0, found -3"):
+        mg.load(str(bad))
+
+
+def test_find_data_file(repo, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # outside the repository: the source tree is found
+    path = mg.find_data_file("architectures/experiments/exp06.yaml")
+    assert path == str(repo / "architectures" / "experiments" / "exp06.yaml")
+    with pytest.raises(mg.InputError, match=r"cannot find 'architectures/nope\.yaml'; "
+                                            r"expected one of: .*nope\.yaml"):
+        mg.find_data_file("architectures/nope.yaml")
 
 
 def test_bad_file_names_file_and_line(tmp_path):

@@ -25,18 +25,18 @@ struct ArchitectureState;  // where each YAML path was defined (architecture_yam
 }
 
 struct Architecture {
-  std::string file;              // the top-level file, as given
-  YAML::Node document;           // fully resolved: extends merged, --set applied
-  std::string name;              // `name:` (default: file stem), e.g. "EXP10"
-  std::string model;             // `model:` free text, e.g. "M2"
-  YAML::Node run;                // the `run:` mapping (may be null)
+  std::string file;                // the top-level file, as given
+  YAML::Node document;             // fully resolved: extends merged, --set applied
+  std::string name;                // `name:` (default: file stem), e.g. "EXP10"
+  std::string model;               // `model:` free text, e.g. "M2"
+  YAML::Node run;                  // the `run:` mapping (may be null)
   std::vector<std::string> files;  // every file read: the top-level file first, then parents
   /// The plugin libraries `plugins:` resolved to, in order, loaded with the consent of
   /// the LoadOptions the architecture was loaded with (build_mind() uses these).
   std::vector<std::string> plugin_files;
 
   /// File, line, column where the value at `yaml_path` was defined (a parent file, the
-  /// child file, or "--set"). Paths: "codelets.learner.params.alpha",
+  /// child file, or "--set": LoadOptions::overrides_label). Paths: "codelets.learner.params.alpha",
   /// "world.stations[0].recharge". An unknown path gives the location of its nearest known
   /// ancestor (at worst the top-level file, line 0), with yaml_path as asked.
   SourceLocation locate(const std::string& yaml_path) const;
@@ -50,6 +50,10 @@ struct LoadOptions {
   /// file that lists a plugin is then an error at its `plugins:` entry, before anything
   /// is loaded. The command line uses PluginPolicy::from_environment(--allow-plugins).
   PluginPolicy plugins;
+  /// What the overrides are called in the report: the location of a problem an override
+  /// causes (`--set: error: ...`) and the text naming it (`--set 'path=value': ...`). The
+  /// command line's are `--set`; the Python module's `overrides` (mg.load(..., overrides=)).
+  std::string overrides_label = "--set";
 };
 
 /// Reads `file`, resolves `extends` (paths relative to the including file; cycles and

@@ -58,6 +58,7 @@ add_subdirectory(framework)
 add_subdirectory(worlds)
 add_subdirectory(codelets)
 add_subdirectory(experiment)
+add_subdirectory(worlds/grid/protocols)  # needs experiment and codelets
 add_subdirectory(live)
 add_subdirectory(cli)
 

@@ -3,7 +3,7 @@
 file(GLOB MINDGRAPH_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(mindgraph main.cpp ${MINDGRAPH_COMMAND_SOURCES})
 target_include_directories(mindgraph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mindgraph PRIVATE mindgraph::experiment mindgraph::live CLI11::CLI11)
+target_link_libraries(mindgraph PRIVATE mindgraph::grid_protocols mindgraph::live CLI11::CLI11)
 if(TARGET benchmark::benchmark)
   target_link_libraries(mindgraph PRIVATE benchmark::benchmark)
 endif()

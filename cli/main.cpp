@@ -9,8 +9,8 @@
 #include "command.hpp"
 #include "mindgraph/codelet.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace mindgraph::cli {
 

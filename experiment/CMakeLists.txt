@@ -1,6 +1,7 @@
-# mindgraph::experiment: everything around a Mind that makes it an experiment: the run
-# protocols (a registry, like codelets), recording, checkpoints and resume, the run folder
-# and its output contract, the fused benchmark loop. Installed and exported, so that a
+# mindgraph::experiment: everything around a Mind that makes it an experiment, for any
+# world: the run protocols (a registry, like codelets; `episodic` here, the grid's in
+# worlds/grid/protocols), recording, checkpoints and resume, the run folder and its output
+# contract, sweeps. It links neither the grid nor the codelet library. Installed and exported, so that a
 # program built against find_package(mindgraph) can train and test an architecture the way
 # `mindgraph run` does; the CLI, the Python module and the live page are thin front ends
 # over it.
@@ -13,7 +14,7 @@ target_include_directories(mindgraph_experiment PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mindgraph_experiment
-  PUBLIC mindgraph::framework mindgraph::grid mindgraph::codelets nlohmann_json::nlohmann_json)
+  PUBLIC mindgraph::framework nlohmann_json::nlohmann_json)
 target_compile_definitions(mindgraph_experiment PRIVATE
   MINDGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MINDGRAPH_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/mindgraph")

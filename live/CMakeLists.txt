@@ -23,5 +23,5 @@ target_link_libraries(mindgraph_live PUBLIC mindgraph::experiment nlohmann_json:
 # The cost benchmark (docs/live.md's figure): steps/s with and without a streaming client.
 if(MINDGRAPH_BUILD_BENCHMARKS)
   add_executable(mindgraph_live_cost bench/live_cost.cpp)
-  target_link_libraries(mindgraph_live_cost PRIVATE mindgraph::live)
+  target_link_libraries(mindgraph_live_cost PRIVATE mindgraph::live mindgraph::grid_protocols)
 endif()

@@ -5,7 +5,8 @@ file(GLOB MINDGRAPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 function(mindgraph_test_executable target)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE mindgraph::framework Catch2::Catch2)
-  foreach(lib mindgraph_grid mindgraph_codelets mindgraph_experiment mindgraph_live)
+  foreach(lib mindgraph_grid mindgraph_codelets mindgraph_experiment mindgraph_grid_protocols
+              mindgraph_live)
     if(TARGET ${lib})
       target_link_libraries(${target} PRIVATE ${lib})
     endif()
@@ -49,7 +50,7 @@ set_source_files_properties(
   multi_agent/test_multi_agent_divergence.cpp robustness/test_output_fault_paths.cpp
   loader/test_feature_sizes.cpp sweep/test_plugin_identity.cpp live/test_live_connection_limit.cpp
   robustness/test_out_links.cpp robustness/test_checkpoint_damage.cpp live/test_live_wait.cpp
-  robustness/test_run_folder_fifos.cpp
+  robustness/test_run_folder_fifos.cpp experiment/test_layering.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

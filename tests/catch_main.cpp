@@ -1,7 +1,7 @@
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 #include "plugins/test_protocol.inc"
 #include "plugins/test_types.inc"
 

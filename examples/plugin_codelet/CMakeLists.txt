@@ -25,8 +25,9 @@ set_target_properties(curiosity_codelet PROPERTIES
 # Its test: a program that loads the architecture (and so the plugin) and checks the codelet.
 enable_testing()
 add_executable(test_count_bonus test/test_count_bonus.cpp)
-# mindgraph::experiment: curiosity.yaml's run: section is the experiment layer's to check.
-target_link_libraries(test_count_bonus PRIVATE mindgraph::experiment mindgraph::codelets
+# mindgraph::grid_protocols: curiosity.yaml's run: section is the grid protocol's to check
+# (the standard library, standard_library.hpp).
+target_link_libraries(test_count_bonus PRIVATE mindgraph::grid_protocols mindgraph::codelets
                                                mindgraph::grid mindgraph::framework)
 add_dependencies(test_count_bonus curiosity_codelet)
 add_test(NAME count_bonus COMMAND test_count_bonus ${CMAKE_CURRENT_SOURCE_DIR}/curiosity.yaml)

@@ -1,5 +1,6 @@
 # A program outside the mindgraph tree that trains an architecture through the installed
-# experiment library (mindgraph::experiment) and counts what an observer sees:
+# experiment library and the grid's protocols (mindgraph::grid_protocols, which brings
+# mindgraph::experiment) and counts what an observer sees:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/mindgraph/is/installed
 #   cmake --build build
 #   ./build/train_with_observer /where/mindgraph/is/installed/share/mindgraph/architectures/experiments/exp06.yaml
@@ -11,4 +12,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(mindgraph 0.1 REQUIRED)
 
 add_executable(train_with_observer main.cpp)
-target_link_libraries(train_with_observer PRIVATE mindgraph::experiment)
+target_link_libraries(train_with_observer PRIVATE mindgraph::grid_protocols)

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 int main(int argc, char** argv) {
   using namespace mindgraph::experiment;

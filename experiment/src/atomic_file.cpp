@@ -103,4 +103,8 @@ bool make_output_folder(const std::string& dir) {
   throw OutputError("cannot create the output folder '" + dir + "': " + cause, dir, error_number);
 }
 
+void write_json(const std::string& path, const nlohmann::ordered_json& json) {
+  write_file_atomically(path, json.dump(2) + "\n");
+}
+
 }  // namespace mindgraph::experiment

@@ -38,14 +38,6 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
 }
 constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ULL;
 
-[[noreturn]] void bad_file(const std::string& path, const std::string& what) {
-  throw InputError(Diagnostic{{path, 0, 0, {}},
-                              what,
-                              "a checkpoint written by this version of mindgraph for this run "
-                              "(delete it to start the run again)",
-                              {}});
-}
-
 // A memory's or a codelet's saved state: name, type and its bytes (MemoryState, CodeletState).
 template <class State>
 void put_states(std::ostream& out, const std::vector<State>& states) {
@@ -71,23 +63,6 @@ std::vector<State> get_states(std::istream& in) {
   return states;
 }
 
-template <class T>
-void put_vector(std::ostream& out, const std::vector<T>& v, std::size_t count) {
-  put<std::uint64_t>(out, count);
-  out.write(reinterpret_cast<const char*>(v.data()),
-            static_cast<std::streamsize>(count * sizeof(T)));
-}
-
-template <class T>
-std::vector<T> get_vector(std::istream& in) {
-  const auto n = state_io::checked_count(in, get<std::uint64_t>(in), sizeof(T), "an array");
-  std::vector<T> v(n);
-  if (n > 0 &&
-      !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
-    throw std::runtime_error("the file ends inside an array");
-  return v;
-}
-
 /// Every plain memory and container member, in creation order.
 std::vector<Memory*> all_objects(const Mind& mind) {
   std::vector<Memory*> out;
@@ -100,61 +75,6 @@ std::vector<Memory*> all_objects(const Mind& mind) {
     }
   }
   return out;
-}
-
-// --- the record --------------------------------------------------------------------------
-void put_record(std::ostream& out, const TrainRecord& r,
-                const std::vector<std::int64_t>& recorded_episodes,
-                const std::vector<double>& recorded_values) {
-  put<std::uint64_t>(out, r.episodes.size());
-  for (const EpisodeRow& e : r.episodes) {
-    put(out, e.steps);
-    put(out, e.reward);
-    put(out, e.discounted_reward);
-    put(out, e.reward_want);
-    put(out, e.reward_like);
-    put(out, e.epsilon);
-    put<std::uint8_t>(out, e.died ? 1 : 0);
-  }
-  put<std::uint64_t>(out, r.stations);
-  put_vector(out, r.station_visits, r.episodes.size() * r.stations);
-  put_vector(out, r.cell_visits, r.cell_visits.size());
-  put(out, r.total_steps);
-  put(out, r.wall_seconds);
-  put(out, r.best_reward_per_step);
-  state_io::put_dense(out, r.best_weights);
-  put_vector(out, recorded_episodes, recorded_episodes.size());
-  put_vector(out, recorded_values, recorded_values.size());
-}
-
-TrainRecord get_record(std::istream& in) {
-  TrainRecord r;
-  // An episode row is 49 bytes on disk (six 8-byte numbers and the died flag).
-  const auto n = state_io::checked_count(in, get<std::uint64_t>(in), 49, "a table of episodes");
-  r.episodes.resize(n);
-  for (EpisodeRow& e : r.episodes) {
-    get(in, e.steps);
-    get(in, e.reward);
-    get(in, e.discounted_reward);
-    get(in, e.reward_want);
-    get(in, e.reward_like);
-    get(in, e.epsilon);
-    e.died = get<std::uint8_t>(in) != 0;
-  }
-  const auto n_stations = get<std::uint64_t>(in);
-  if (n_stations > 1u << 20) throw std::runtime_error("too many stations");
-  r.stations = static_cast<std::size_t>(n_stations);
-  r.station_visits = get_vector<std::int64_t>(in);
-  if (r.station_visits.size() != n * n_stations)
-    throw std::runtime_error("the station visits do not match the episodes");
-  r.cell_visits = get_vector<std::int64_t>(in);
-  get(in, r.total_steps);
-  get(in, r.wall_seconds);
-  get(in, r.best_reward_per_step);
-  state_io::get_dense_resized(in, r.best_weights);
-  r.recorded_episodes = get_vector<std::int64_t>(in);
-  r.recorded_values = get_vector<double>(in);
-  return r;
 }
 
 nlohmann::ordered_json header_json(const CheckpointHeader& h) {
@@ -213,32 +133,12 @@ std::string payload_of(const Checkpoint& c) {
 
 }  // namespace
 
-void write_train_record(std::ostream& out, const TrainRecord& record) {
-  put_record(out, record, record.recorded_episodes, record.recorded_values);
-}
-
-void write_train_record(std::ostream& out, const TrainRecord& record,
-                        const std::vector<std::int64_t>& recorded_episodes,
-                        const std::vector<double>& recorded_values) {
-  if (record.station_visits.size() < record.episodes.size() * record.stations)
-    throw std::logic_error("the training record's station visits are shorter than its episodes");
-  put_record(out, record, recorded_episodes, recorded_values);
-}
-
-TrainRecord read_train_record(std::istream& in) { return get_record(in); }
-
-TrainRecord decode_train_record(const Checkpoint& checkpoint, const std::string& path) {
-  try {
-    std::istringstream in(checkpoint.protocol_state, std::ios::binary);
-    TrainRecord record = get_record(in);
-    if (in.peek() != std::char_traits<char>::eof())
-      throw std::runtime_error("bytes left over after the record");
-    if (static_cast<std::int64_t>(record.episodes.size()) != checkpoint.header.episodes_done)
-      throw std::runtime_error("the record does not hold episodes_done episodes");
-    return record;
-  } catch (const std::exception& e) {
-    bad_file(path, std::string("the checkpoint is damaged or truncated (") + e.what() + ")");
-  }
+void checkpoint_damaged(const std::string& path, const std::string& what) {
+  throw InputError(Diagnostic{{path, 0, 0, {}},
+                              what,
+                              "a checkpoint written by this version of mindgraph for this run "
+                              "(delete it to start the run again)",
+                              {}});
 }
 
 std::string checkpoint_path(const std::string& out_dir) {
@@ -314,21 +214,22 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path) {
   const RunFileKind kind = run_file_kind(path);
   if (kind == RunFileKind::Missing) return std::nullopt;
   if (kind != RunFileKind::Regular)
-    bad_file(path, "the checkpoint is " + not_readable_reason(kind));
+    checkpoint_damaged(path, "the checkpoint is " + not_readable_reason(kind));
   std::ifstream in(path, std::ios::binary);
-  if (!in) bad_file(path, "cannot read the checkpoint");
+  if (!in) checkpoint_damaged(path, "cannot read the checkpoint");
   std::string magic(kMagic.size(), '\0');
   if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic)
-    bad_file(path, "not a mindgraph checkpoint (or one of another format version)");
+    checkpoint_damaged(path, "not a mindgraph checkpoint (or one of another format version)");
   Checkpoint c;
   try {
     const std::string header = get_string(in);
     const std::string payload = get_string(in);
     const auto sum = get<std::uint64_t>(in);
     if (sum != fnv1a(fnv1a(kFnvBasis, header), payload))
-      bad_file(path, "the checkpoint is damaged (its checksum does not match)");
+      checkpoint_damaged(path, "the checkpoint is damaged (its checksum does not match)");
     const auto j = nlohmann::json::parse(header, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) bad_file(path, "the checkpoint's header is not JSON");
+    if (j.is_discarded() || !j.is_object())
+      checkpoint_damaged(path, "the checkpoint's header is not JSON");
     c.header = header_from(j);
     std::istringstream p(payload, std::ios::binary);
     for (auto& w : c.rng) get(p, w);
@@ -347,7 +248,8 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    bad_file(path, std::string("the checkpoint is damaged or truncated (") + e.what() + ")");
+    checkpoint_damaged(path,
+                       std::string("the checkpoint is damaged or truncated (") + e.what() + ")");
   }
   return c;
 }
@@ -360,49 +262,52 @@ void restore_mind(const Checkpoint& c, const std::string& path, Mind& mind) {
     for (Memory* m : all_objects(mind)) {
       const TypeInfo& type = m->type();
       if (!type.checkpointable())
-        bad_file(path, "memory '" + m->name() + "' is of type '" + type.name +
-                           "', which has no checkpoint codec");
+        checkpoint_damaged(path, "memory '" + m->name() + "' is of type '" + type.name +
+                                     "', which has no checkpoint codec");
       auto it = saved.find(m->name());
       if (it == saved.end() || it->second->type != m->type().name)
-        bad_file(path, "the checkpoint has no value of type " + m->type().name + " for memory '" +
-                           m->name() + "' (another architecture?)");
+        checkpoint_damaged(path, "the checkpoint has no value of type " + m->type().name +
+                                     " for memory '" + m->name() + "' (another architecture?)");
       std::istringstream in(it->second->bytes, std::ios::binary);
       type.load(in, *m);
       if (in.peek() != std::char_traits<char>::eof())
-        bad_file(path, "the value of memory '" + m->name() + "' does not match its type");
+        checkpoint_damaged(path, "the value of memory '" + m->name() + "' does not match its type");
       ++restored;
     }
     if (restored != c.memories.size())
-      bad_file(path, "the checkpoint holds memories this architecture does not have");
+      checkpoint_damaged(path, "the checkpoint holds memories this architecture does not have");
     const auto& nodes = mind.nodes();
     if (nodes.size() != c.codelets.size())
-      bad_file(path, fmt::format("the checkpoint holds {} codelets, the architecture {}",
-                                 c.codelets.size(), nodes.size()));
+      checkpoint_damaged(path, fmt::format("the checkpoint holds {} codelets, the architecture {}",
+                                           c.codelets.size(), nodes.size()));
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const Codelet& codelet = *nodes[i].codelet;
       const CodeletState& s = c.codelets[i];
       if (s.name != codelet.name() || s.type != codelet.type_name())
-        bad_file(path, "codelet " + std::to_string(i) + " is '" + codelet.name() + "' (" +
-                           codelet.type_name() + ") but the checkpoint has '" + s.name + "' (" +
-                           s.type + ")");
+        checkpoint_damaged(path, "codelet " + std::to_string(i) + " is '" + codelet.name() + "' (" +
+                                     codelet.type_name() + ") but the checkpoint has '" + s.name +
+                                     "' (" + s.type + ")");
       std::istringstream in(s.bytes, std::ios::binary);
       try {
         nodes[i].codelet->load_state(in);
       } catch (const std::exception& e) {
-        bad_file(path, "the state of codelet '" + s.name + "' does not load: " + e.what());
+        checkpoint_damaged(path,
+                           "the state of codelet '" + s.name + "' does not load: " + e.what());
       }
       if (in.peek() != std::char_traits<char>::eof())
-        bad_file(path, "the state of codelet '" + s.name + "' is longer than the codelet reads");
+        checkpoint_damaged(
+            path, "the state of codelet '" + s.name + "' is longer than the codelet reads");
     }
     // Last: loading values and codelet states counted as writes; this restores versions.
     std::istringstream in(c.runtime, std::ios::binary);
     mind.load_runtime_state(in);
     if (in.peek() != std::char_traits<char>::eof())
-      bad_file(path, "the scheduler state is longer than this architecture's");
+      checkpoint_damaged(path, "the scheduler state is longer than this architecture's");
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    bad_file(path, std::string("the checkpoint does not fit this architecture: ") + e.what());
+    checkpoint_damaged(path,
+                       std::string("the checkpoint does not fit this architecture: ") + e.what());
   }
   mind.rng().set_state(c.rng);
   CycleContext& ctx = mind.context();

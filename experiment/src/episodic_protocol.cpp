@@ -12,11 +12,11 @@
 #include <stdexcept>
 
 #include "builtin_parts.hpp"
-#include "count_key.hpp"
-#include "episodic_driver.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/count_key.hpp"
+#include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"

@@ -20,9 +20,8 @@
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
-#include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
-#include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/weights_io.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph::experiment {
@@ -113,8 +112,7 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
                                   "weights",
                                   {}});
     Matrix& w = weights_->value;
-    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()),
-                           {});
+    w = read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()), {});
     weights_->touch();
   }
 
@@ -198,8 +196,8 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
       write_table((out / "train.csv").string(), train_.episodes);
       if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
       if (weights_ != nullptr) {
-        grid::write_weights((out / "weights_last.csv").string(), weights_->value);
-        grid::write_weights((out / "weights_best.csv").string(), train_.best_weights);
+        write_weights((out / "weights_last.csv").string(), weights_->value);
+        write_weights((out / "weights_best.csv").string(), train_.best_weights);
       }
     } else {
       skip_training();

@@ -15,7 +15,6 @@
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
-#include "mindgraph/experiment/run_outputs.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;

@@ -22,7 +22,6 @@
 #include "mindgraph/experiment/run_files.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_lock.hpp"
-#include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/run_preview.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
 

@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
 

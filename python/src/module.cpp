@@ -3,8 +3,8 @@
 #include <pybind11/pybind11.h>
 
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/data_files.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace py = pybind11;
 

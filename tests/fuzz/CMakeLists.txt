@@ -12,6 +12,7 @@ if(NOT MINDGRAPH_SANITIZE MATCHES "address")
 endif()
 
 foreach(lib mindgraph_framework mindgraph_grid mindgraph_codelets mindgraph_experiment
+            mindgraph_grid_protocols
             mindgraph_live)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
@@ -23,7 +24,7 @@ foreach(name fuzz_architecture fuzz_weights fuzz_checkpoint fuzz_multi_agent fuz
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${name} PRIVATE mindgraph::framework mindgraph_experiment mindgraph::live)
+  target_link_libraries(${name} PRIVATE mindgraph::framework mindgraph_grid_protocols mindgraph::live)
   foreach(lib mindgraph_grid mindgraph_codelets)
     if(TARGET ${lib})
       target_link_libraries(${name} PRIVATE ${lib})

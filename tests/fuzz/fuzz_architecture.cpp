@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace {
 std::filesystem::path g_dir;

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace {
 namespace fs = std::filesystem;

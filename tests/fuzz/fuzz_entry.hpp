@@ -10,7 +10,7 @@
 //    problem; a file that loads is then run for a few short episodes through the run
 //    protocol (bindings, training, test), where only InputError and CodeletError (a clear
 //    message naming the codelet) may come out.
-//  - weight file bytes: grid::read_weights() returns weights of the asked shape or throws
+//  - weight file bytes: read_weights() returns weights of the asked shape or throws
 //    InputError, for several expected shapes.
 //  - checkpoint file bytes (as written, and resealed so that the checksum holds):
 //    read_checkpoint() returns a checkpoint or throws InputError naming the file; one that
@@ -47,18 +47,18 @@
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/checkpoint.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/experiment/grid_checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_job.hpp"
-#include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/live/run_folder.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
+#include "mindgraph/weights_io.hpp"
 
 namespace mindgraph::fuzz {
 
@@ -167,7 +167,7 @@ inline void weights_one(std::string_view bytes, const std::filesystem::path& fil
   const int shapes[][2] = {{5, 50}, {5, 46}, {1, 1}, {3, 2}};
   for (const auto& shape : shapes) {
     try {
-      const Matrix w = grid::read_weights(file.string(), shape[0], shape[1], "fuzz layout");
+      const Matrix w = read_weights(file.string(), shape[0], shape[1], "fuzz layout");
       if (w.rows() != shape[0] || w.cols() != shape[1])
         throw FuzzViolation("read_weights returned the wrong shape");
       for (Eigen::Index i = 0; i < w.size(); ++i)

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace {
 std::unique_ptr<mindgraph::fuzz::LiveFixture> g_fixture;

@@ -1,4 +1,4 @@
-// libFuzzer target: bytes -> grid::read_weights (the authors' weight-file format).
+// libFuzzer target: bytes -> read_weights (the authors' weight-file format).
 // Build and run: .ci/fuzz.sh, or docs/robustness.md ("Fuzzing").
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_entry.hpp"
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 namespace {
 std::filesystem::path g_file;

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/grid/weights_io.hpp"
 #include "mindgraph/random.hpp"
+#include "mindgraph/weights_io.hpp"
 
 using namespace mindgraph;
 using namespace mindgraph::grid;

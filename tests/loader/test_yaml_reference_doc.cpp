@@ -7,7 +7,7 @@
 #include "loader_helpers.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/architecture_sections.hpp"
-#include "mindgraph/experiment/builtins.hpp"
+#include "mindgraph/experiment/standard_library.hpp"
 
 using namespace loader_test;
 

@@ -10,7 +10,7 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/grid_checkpoint.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"

@@ -1,13 +1,12 @@
 # mindgraph::grid: the motivational model's grid world alone: cells, stations, needs,
 # motion, what can be perceived of it (distances, directions, visibility), its `world:`
-# YAML, and the authors' weight-file format (text I/O of a matrix, no learning in it). Pure
-# functions on plain data. The model's agent (drives, rewards, liking, features, the
+# YAML. Pure functions on plain data (the authors' weight-file format, text I/O of a matrix,
+# is the framework's: mindgraph/weights_io.hpp). The model's agent (drives, rewards, liking, features, the
 # learner's mathematics) lives with its codelets in codelets/ (mindgraph::codelets).
 add_library(mindgraph_grid SHARED
   src/world.cpp
   src/world_yaml.cpp
   src/world_doc.cpp
-  src/weights_io.cpp
   src/world_type.cpp)
 add_library(mindgraph::grid ALIAS mindgraph_grid)
 set_target_properties(mindgraph_grid PROPERTIES EXPORT_NAME grid OUTPUT_NAME mindgraph_grid)

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <exception>
 #include <mindgraph/architecture.hpp>
-#include <mindgraph/experiment/builtins.hpp>
 #include <mindgraph/experiment/protocol.hpp>
+#include <mindgraph/experiment/standard_library.hpp>
 #include <mindgraph/grid/world.hpp>
 #include <mindgraph/plugin.hpp>
 #include <mindgraph/registry.hpp>

@@ -3,6 +3,7 @@
 // renamed onto the final name by commit(). A file abandoned without commit() (an error, an
 // exception unwinding) is removed, so a final name always holds a complete file.
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -16,8 +17,8 @@ class AtomicFile {
   ~AtomicFile();
 
   void write(std::string_view text);
-  /// Flushes, closes and renames onto the final path. Throws OutputError (run_errors.hpp) naming the
-  /// file on any I/O error.
+  /// Flushes, closes and renames onto the final path. Throws OutputError (run_errors.hpp) naming
+  /// the file on any I/O error.
   void commit();
   const std::string& path() const { return path_; }
 
@@ -36,5 +37,9 @@ void write_file_atomically(const std::string& path, std::string_view text);
 /// OutputError (exit 5) naming `dir`, the cause and the part of the path at fault. Another
 /// writer making it at the same moment is no error.
 bool make_output_folder(const std::string& dir);
+
+/// Writes `json` to `path` atomically, indented by two spaces, with a final newline (run.json,
+/// sweep.json).
+void write_json(const std::string& path, const nlohmann::ordered_json& json);
 
 }  // namespace mindgraph::experiment

@@ -5,8 +5,8 @@
 //    of a serialisable type (built-ins and the grid types: the weights among them), each
 //    codelet's own state (Codelet::save_state: epsilon_greedy's epsilon, ...) and the
 //    scheduler's bookkeeping (Mind::save_runtime_state: versions, container picks, ...);
-//  - the protocol: its own records so far, as its bytes (the grid's TrainRecord: episode
-//    rows, visits, best weights, steps);
+//  - the protocol: its own records so far, as its bytes (Protocol::save_state; the grid's
+//    TrainRecord in grid_checkpoint.hpp: episode rows, visits, best weights, steps);
 //  - the run's identity: the architecture file, the --set values, the fully resolved
 //    architecture and the protocol settings (seed, episodes, ...), so that resuming with
 //    another architecture or other settings is an error rather than a silently mixed run.
@@ -25,8 +25,8 @@
 #include <string_view>
 #include <vector>
 
+#include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/mind.hpp"
-#include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::experiment {
 
@@ -36,15 +36,15 @@ inline constexpr std::int64_t kDefaultCheckpointEvery = 1000;
 /// Who the run is: everything a resume must agree with.
 struct CheckpointHeader {
   std::string mindgraph_version;
-  std::string architecture_file;           // as given on the command line
-  std::string architecture_path;           // absolute, for a resume from another directory
-  std::vector<std::string> overrides;      // --set values, in order
-  std::string record;                      // --record values
-  std::string architecture_json;           // the resolved architecture (JSON text)
+  std::string architecture_file;       // as given on the command line
+  std::string architecture_path;       // absolute, for a resume from another directory
+  std::vector<std::string> overrides;  // --set values, in order
+  std::string record;                  // --record values
+  std::string architecture_json;       // the resolved architecture (JSON text)
   ProtocolSettings settings;
   std::int64_t checkpoint_every = kDefaultCheckpointEvery;
-  std::int64_t episodes_done = 0;          // training episodes in the record
-  double wall_seconds = 0;                 // the command's wall time so far, all sessions
+  std::int64_t episodes_done = 0;  // training episodes in the record
+  double wall_seconds = 0;         // the command's wall time so far, all sessions
 };
 
 struct MemoryState {
@@ -66,22 +66,13 @@ struct Checkpoint {
   std::vector<MemoryState> memories;
   std::vector<CodeletState> codelets;
   std::string runtime;  // Mind::save_runtime_state: versions, stamps, pick state, ...
-  /// The protocol's records so far, in its own layout (the grid's: write_train_record).
+  /// The protocol's records so far, in its own layout (Protocol::save_state).
   std::string protocol_state;
 };
 
-/// The training record in the checkpoint's binary layout (GridProtocol::save_state).
-void write_train_record(std::ostream& out, const TrainRecord& record);
-/// The same with the recorder's training rows (train_record.csv) in place of the record's.
-void write_train_record(std::ostream& out, const TrainRecord& record,
-                        const std::vector<std::int64_t>& recorded_episodes,
-                        const std::vector<double>& recorded_values);
-/// Reads it back; a damaged record throws std::runtime_error.
-TrainRecord read_train_record(std::istream& in);
-struct Checkpoint;
-/// The grid's training record in a checkpoint's protocol state; a damaged one, or one that
-/// does not hold the header's episodes_done episodes, is an InputError naming `path`.
-TrainRecord decode_train_record(const Checkpoint& checkpoint, const std::string& path);
+/// Throws the InputError of a damaged checkpoint: `path`, `what` is wrong with it, and what
+/// was expected (a checkpoint of this version for this run; delete it to start again).
+[[noreturn]] void checkpoint_damaged(const std::string& path, const std::string& what);
 
 std::string checkpoint_path(const std::string& out_dir);
 

@@ -7,9 +7,6 @@
 #include <cstdint>
 #include <string>
 
-#include "mindgraph/grid/world.hpp"
-#include "mindgraph/experiment/grid_protocol.hpp"
-
 namespace mindgraph::experiment {
 
 /// The rate estimates assume: a conservative figure for the composed graph of the paper's
@@ -18,9 +15,9 @@ namespace mindgraph::experiment {
 inline constexpr double kEstimatedStepsPerSecond = 2.0e6;
 
 /// Refused without --force above any of these.
-inline constexpr double kMaxEstimatedSeconds = 7 * 24 * 3600.0;       // a week
-inline constexpr double kMaxEstimatedDiskBytes = 50.0 * (1ull << 30);  // 50 GiB
-inline constexpr double kMaxEstimatedMemoryBytes = 8.0 * (1ull << 30); // 8 GiB
+inline constexpr double kMaxEstimatedSeconds = 7 * 24 * 3600.0;         // a week
+inline constexpr double kMaxEstimatedDiskBytes = 50.0 * (1ull << 30);   // 50 GiB
+inline constexpr double kMaxEstimatedMemoryBytes = 8.0 * (1ull << 30);  // 8 GiB
 
 struct RunEstimate {
   double steps = 0;         // at most: every episode lasts max_steps
@@ -28,10 +25,6 @@ struct RunEstimate {
   double disk_bytes = 0;    // the run folder at its largest (a checkpoint being replaced)
   double memory_bytes = 0;  // the training record and a checkpoint's buffer
 };
-
-/// `weights`: the number of learned weights (actions x features).
-RunEstimate estimate_run(const ProtocolSettings& s, const grid::GridWorldConfig& world,
-                         double weights, bool training, std::int64_t checkpoint_every);
 
 /// "at most 1.25e+08 steps (~1 min at 2 M steps/s), ~18 MiB on disk, ~3 MiB of memory"
 std::string describe(const RunEstimate& e);

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "builtin_parts.hpp"
-#include "count_key.hpp"
-#include "episodic_driver.hpp"
+#include "grid_builtin_parts.hpp"
 #include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/experiment/count_key.hpp"
+#include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"

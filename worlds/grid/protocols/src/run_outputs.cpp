@@ -56,8 +56,7 @@ void write_train_station_visits_csv(const std::string& path, const TrainRecord& 
 void write_test_csv(const std::string& path, const TestRecord& rec,
                     const grid::GridWorldConfig& world) {
   fmt::memory_buffer b;
-  fmt::format_to(std::back_inserter(b),
-                 "test,start_x,start_y,steps,mean_drive,final_energy{}\n",
+  fmt::format_to(std::back_inserter(b), "test,start_x,start_y,steps,mean_drive,final_energy{}\n",
                  station_header(world, "visits_"));
   for (const TestRow& r : rec.tests) {
     fmt::format_to(std::back_inserter(b), "{},{},{},{},{},{}", r.test, r.start_x, r.start_y,
@@ -66,10 +65,6 @@ void write_test_csv(const std::string& path, const TestRecord& rec,
     b.push_back('\n');
   }
   commit(path, b);
-}
-
-void write_json(const std::string& path, const nlohmann::ordered_json& json) {
-  write_file_atomically(path, json.dump(2) + "\n");
 }
 
 nlohmann::ordered_json world_json(const grid::GridWorldConfig& world) {
@@ -82,19 +77,27 @@ nlohmann::ordered_json world_json(const grid::GridWorldConfig& world) {
   w["world_name"] = world.world_name;
   w["homeostasis"] = energy.homeostasis;
   w["energy_max"] = energy.max;
-  w["distance"] = world.distance == grid::GridWorldConfig::Distance::Manhattan ? "manhattan"
-                                                                               : "euclidean";
+  w["distance"] =
+      world.distance == grid::GridWorldConfig::Distance::Manhattan ? "manhattan" : "euclidean";
   w["field_of_view"] = world.field_of_view;
   w["slip_probability"] = world.slip_probability;
   auto needs = nlohmann::ordered_json::array();
   for (const auto& n : world.needs)
-    needs.push_back({{"name", n.name}, {"decay", n.decay}, {"homeostasis", n.homeostasis},
-                     {"max", n.max}, {"min", n.min}});
+    needs.push_back({{"name", n.name},
+                     {"decay", n.decay},
+                     {"homeostasis", n.homeostasis},
+                     {"max", n.max},
+                     {"min", n.min}});
   w["needs"] = needs;
   auto stations = nlohmann::ordered_json::array();
   for (const auto& s : world.stations)
-    stations.push_back({{"name", s.name}, {"x0", s.x0}, {"y0", s.y0}, {"width", s.width},
-                        {"height", s.height}, {"recharge", s.recharge}, {"pleasure", s.pleasure},
+    stations.push_back({{"name", s.name},
+                        {"x0", s.x0},
+                        {"y0", s.y0},
+                        {"width", s.width},
+                        {"height", s.height},
+                        {"recharge", s.recharge},
+                        {"pleasure", s.pleasure},
                         {"need", world.needs[static_cast<std::size_t>(s.need)].name}});
   w["stations"] = stations;
   return w;

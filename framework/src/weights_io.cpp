@@ -1,4 +1,4 @@
-#include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/weights_io.hpp"
 
 #include <fmt/format.h>
 
@@ -15,7 +15,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 
-namespace mindgraph::grid {
+namespace mindgraph {
 
 namespace {
 
@@ -29,8 +29,10 @@ std::string read_all(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
     // A directory, a device or a FIFO (/dev/zero would be read forever).
-    throw InputError(Diagnostic{{path, 0, 0, {}}, "the weight file is not a regular file",
-                                "a text file of comma-separated numbers", {}});
+    throw InputError(Diagnostic{{path, 0, 0, {}},
+                                "the weight file is not a regular file",
+                                "a text file of comma-separated numbers",
+                                {}});
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -44,8 +46,10 @@ std::string read_all(const std::string& path) {
   while (text.size() <= kMaxWeightFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxWeightFileBytes) {
-    throw InputError(Diagnostic{{path, 0, 0, {}}, "the weight file is larger than 64 MiB",
-                                "one line per action of comma-separated numbers", {}});
+    throw InputError(Diagnostic{{path, 0, 0, {}},
+                                "the weight file is larger than 64 MiB",
+                                "one line per action of comma-separated numbers",
+                                {}});
   }
   return text;
 }
@@ -235,4 +239,4 @@ void write_weights(const std::string& path, const Matrix& w) {
   }
 }
 
-}  // namespace mindgraph::grid
+}  // namespace mindgraph

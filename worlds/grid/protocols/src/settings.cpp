@@ -2,10 +2,10 @@
 // the typed views of a resolved `run:` section (settings, bindings).
 #include <yaml-cpp/yaml.h>
 
-#include "builtin_parts.hpp"
-#include "count_key.hpp"
+#include "grid_builtin_parts.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/count_key.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 
 namespace mindgraph::experiment {

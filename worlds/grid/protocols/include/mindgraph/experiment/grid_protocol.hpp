@@ -25,7 +25,6 @@ namespace mindgraph::experiment {
 
 class AtomicFile;
 
-
 /// The protocol's manifest: its `run:` keys and roles.
 const ProtocolManifest& grid_episodic_manifest();
 
@@ -164,9 +163,9 @@ class GridProtocol final : public Protocol {
   /// The same, with checkpoints and resume.
   TrainRecord train(const ProtocolSettings& settings, const ProgressFn& progress,
                     const TrainHooks& hooks);
-  /// The test phase (docs/model.md section 9): the fixed starts (cycled if more than 50), energy at homeostasis,
-  /// greedy, no learning. Streams test_trace.csv rows to `trace` if given. Stops between
-  /// two test episodes when *stop becomes true (record.interrupted).
+  /// The test phase (docs/model.md section 9): the fixed starts (cycled if more than 50), energy at
+  /// homeostasis, greedy, no learning. Streams test_trace.csv rows to `trace` if given. Stops
+  /// between two test episodes when *stop becomes true (record.interrupted).
   TestRecord test(const ProtocolSettings& settings, AtomicFile* trace = nullptr,
                   const std::atomic<bool>* stop = nullptr);
 

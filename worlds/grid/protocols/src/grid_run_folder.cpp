@@ -12,10 +12,10 @@
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/codelets/learning/features.hpp"
 #include "mindgraph/experiment/atomic_file.hpp"
-#include "mindgraph/experiment/checkpoint.hpp"
-#include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/folder_run.hpp"
+#include "mindgraph/experiment/grid_checkpoint.hpp"
+#include "mindgraph/experiment/grid_estimate.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/progress.hpp"
 #include "mindgraph/experiment/recorder.hpp"
@@ -23,7 +23,7 @@
 #include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
-#include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/weights_io.hpp"
 
 namespace mindgraph::experiment {
 namespace {
@@ -103,8 +103,8 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
   Recorder& recorder = exp.recorder();
   if (evaluating) {
     Matrix& w = b.weights->value;
-    w = grid::read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()),
-                           feature_layout_text(*mind, world, b));
+    w = read_weights(req.weights_file, static_cast<int>(w.rows()), static_cast<int>(w.cols()),
+                     feature_layout_text(*mind, world, b));
     b.weights->touch();
   }
 
@@ -184,8 +184,8 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
       write_train_visits_csv((out / "train_visits.csv").string(), train, world);
       write_train_station_visits_csv((out / "train_station_visits.csv").string(), train, world);
       if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
-      grid::write_weights((out / "weights_last.csv").string(), b.weights->value);
-      grid::write_weights((out / "weights_best.csv").string(), train.best_weights);
+      write_weights((out / "weights_last.csv").string(), b.weights->value);
+      write_weights((out / "weights_best.csv").string(), train.best_weights);
     }
     TestRecord test;
     if (!train.interrupted) {

@@ -7,16 +7,16 @@
 #include <filesystem>
 
 #include "mindgraph/experiment/atomic_file.hpp"
-#include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/folder_run.hpp"
+#include "mindgraph/experiment/grid_estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
 #include "mindgraph/experiment/run_identity.hpp"
 #include "mindgraph/experiment/run_job.hpp"
 #include "mindgraph/experiment/run_outputs.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
-#include "mindgraph/grid/weights_io.hpp"
+#include "mindgraph/weights_io.hpp"
 
 namespace mindgraph::experiment {
 namespace fs = std::filesystem;
@@ -82,8 +82,8 @@ void write_multi_agent_outputs(const std::string& dir, const std::string& /*name
     write_train_visits_csv((d / "train_visits.csv").string(), a.train, *a.world);
     write_train_station_visits_csv((d / "train_station_visits.csv").string(), a.train, *a.world);
     write_test_csv((d / "test.csv").string(), a.test, *a.world);
-    grid::write_weights((d / "weights_last.csv").string(), a.b.weights->value);
-    grid::write_weights((d / "weights_best.csv").string(), a.train.best_weights);
+    write_weights((d / "weights_last.csv").string(), a.b.weights->value);
+    write_weights((d / "weights_best.csv").string(), a.train.best_weights);
   }
   write_interactions((out / "interactions.csv").string(), p);
 }

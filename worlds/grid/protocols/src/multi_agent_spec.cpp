@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "builtin_parts.hpp"
+#include "grid_builtin_parts.hpp"
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
 #include "mindgraph/grid/test_starts.hpp"

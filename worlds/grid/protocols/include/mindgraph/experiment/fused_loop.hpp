@@ -32,7 +32,7 @@ struct FusedConfig {
   double epsilon_start = 1.0;
   double epsilon_floor = 0.01;
   double epsilon_scale = 1.0;  // a step explores with min(1, epsilon_scale * epsilon)
-  long decay_episodes = 0;  // 0: the episodes the run plans
+  long decay_episodes = 0;     // 0: the episodes the run plans
 };
 
 /// Reads the configuration off a mind built from an M1/M2 architecture: the world, and

@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "mindgraph/experiment/atomic_file.hpp"
-#include "mindgraph/experiment/checkpoint.hpp"
+#include "mindgraph/experiment/episodic_driver.hpp"
+#include "mindgraph/experiment/grid_checkpoint.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
-#include "episodic_driver.hpp"
 #include "mindgraph/grid/test_starts.hpp"
 
 namespace mindgraph::experiment {
@@ -68,9 +68,12 @@ GridProtocol::GridProtocol(Mind& mind, const grid::GridWorldConfig& world, Bindi
 
 std::int64_t GridProtocol::episodes_done() const {
   switch (phase_) {
-    case Phase::Train: return static_cast<std::int64_t>(train_.episodes.size());
-    case Phase::Test: return static_cast<std::int64_t>(test_.tests.size());
-    case Phase::Done: return 0;
+    case Phase::Train:
+      return static_cast<std::int64_t>(train_.episodes.size());
+    case Phase::Test:
+      return static_cast<std::int64_t>(test_.tests.size());
+    case Phase::Done:
+      return 0;
   }
   return 0;
 }
@@ -208,9 +211,9 @@ inline bool GridProtocol::cycle() {
     drive_sum_ += b_.drive->value;
     row_.reward += b_.reward->value;
     if (trace_) {
-      fmt::format_to(std::back_inserter(trace_buffer_), "{},{},{},{},{},{},{},{}\n",
-                     test_row_.test, t_, state.x, state.y, b_.action->value, state.energy(),
-                     b_.drive->value, b_.reward->value);
+      fmt::format_to(std::back_inserter(trace_buffer_), "{},{},{},{},{},{},{},{}\n", test_row_.test,
+                     t_, state.x, state.y, b_.action->value, state.energy(), b_.drive->value,
+                     b_.reward->value);
       if (trace_buffer_.size() > (1 << 20)) flush_trace();
     }
     if (recorder_) recorder_->test_step(test_row_.test, t_);
@@ -330,7 +333,7 @@ TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& pro
     if (progress && (e % 64 == 63 || e + 1 == s.episodes))
       progress(e + 1, s.episodes, train_.total_steps);
   }
-  if (s.episodes == first && phase_ == Phase::Train) end_phase();  // nothing left to run
+  if (s.episodes == first && phase_ == Phase::Train) end_phase();            // nothing left to run
   if (!train_.interrupted && first < s.episodes && every > 0) checkpoint();  // complete
   train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
   return train_;

@@ -143,11 +143,10 @@ FusedResult run_fused(const FusedConfig& cfg, std::uint64_t seed, std::int64_t e
       grid::apply_action(world, s, a, slips ? &rng : nullptr);
       ++visits[static_cast<std::size_t>(s.x * world.height + s.y)];
       const double d = motivation::drive(s.level[0], homeostasis);
-      const double r = cfg.liking ? motivation::r2(d,
-                                                   motivation::liking(world, s.station,
-                                                                      cfg.liking_scale),
-                                                   cfg.want_weight, cfg.like_weight)
-                                  : motivation::r1(d);
+      const double r =
+          cfg.liking ? motivation::r2(d, motivation::liking(world, s.station, cfg.liking_scale),
+                                      cfg.want_weight, cfg.like_weight)
+                     : motivation::r1(d);
       if (s.station >= 0) ++station_row[s.station];
       episode_reward += r;
       episode_discounted += discount * r;

@@ -2,14 +2,14 @@
 // The authors' weight-file format (docs/worlds.md, docs/outputs.md): one line
 // per action in the order Stop, Up, Down, Left, Right; each line that action's weights,
 // comma-separated, in the feature order of the architecture's feature layout. Text I/O of
-// a matrix (actions x features): it knows neither the world nor the learner, so it stays
-// with the world's files that the published runs came with.
+// a matrix (actions x features): it knows neither the world nor the learner, so every
+// protocol that saves weights (the grid's, `episodic` over any world) writes this format.
 #include <string>
 #include <string_view>
 
 #include "mindgraph/value_type.hpp"
 
-namespace mindgraph::grid {
+namespace mindgraph {
 
 /// Reads a weight file and checks it against the architecture: expected_actions lines of
 /// expected_features finite numbers each. Spaces around numbers, "\r\n" line ends and
@@ -25,4 +25,4 @@ Matrix read_weights(const std::string& path, int expected_actions, int expected_
 /// name is always complete. Throws std::runtime_error naming the file when writing fails.
 void write_weights(const std::string& path, const Matrix& w);
 
-}  // namespace mindgraph::grid
+}  // namespace mindgraph

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -25,12 +24,8 @@
 namespace mindgraph::experiment {
 namespace {
 
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
+using detail::now_ns;
+using detail::seconds_since;
 
 // The fixed columns of each phase's table; the needs' and places' follow.
 constexpr const char* kTrainColumns[] = {"episode", "steps", "reward",   "discounted_reward",
@@ -149,21 +144,10 @@ void EpisodicProtocol::resume_training(EpisodicTrainRecord record) {
         "the training record to continue ({} episodes, {} columns) does not fit this run ({} "
         "episodes, {} columns)",
         done, record.episodes.columns.size(), s_.episodes, columns.size()));
-  train_ = std::move(record);
-  train_.interrupted = false;
-  wall_before_ = train_.wall_seconds;
-  phase_ = Phase::Train;
-  phase_started_ = false;
-  in_episode_ = false;
-  resumed_ = true;
+  EpisodicDriver::adopt_training(*this, std::move(record));
 }
 
-void EpisodicProtocol::skip_training() {
-  if (phase_ != Phase::Train) return;
-  if (in_episode_) throw std::logic_error("skip_training() in the middle of an episode");
-  phase_ = Phase::Test;
-  phase_started_ = false;
-}
+void EpisodicProtocol::skip_training() { EpisodicDriver::skip_training(*this); }
 
 void EpisodicProtocol::begin_phase() {
   CycleContext& ctx = mind_.context();
@@ -345,21 +329,6 @@ void EpisodicProtocol::end_episode() {
   if (episodes_done() >= episodes_planned()) end_phase();
 }
 
-void EpisodicProtocol::end_phase() {
-  const Phase ended = phase_;
-  if (ended == Phase::Train) {
-    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
-    phase_ = Phase::Test;
-  } else {
-    flush_trace();
-    test_wall_seconds_ = seconds_since(phase_t0_ns_);
-    phase_ = Phase::Done;
-  }
-  phase_started_ = false;
-  if (observers_ != nullptr)
-    for (const auto& f : observers_->phase) f(ended);
-}
-
 bool EpisodicProtocol::step() { return EpisodicDriver::step(*this); }
 
 bool EpisodicProtocol::run_episode() { return EpisodicDriver::run_episode(*this); }
@@ -382,7 +351,9 @@ void EpisodicProtocol::save_state(std::ostream& out) const {
   for (const double v : train_.recorded_values) put(out, v);
 }
 
-void EpisodicProtocol::load_state(std::istream& in) {
+void EpisodicProtocol::load_state(std::istream& in) { resume_training(read_record(in)); }
+
+EpisodicTrainRecord EpisodicProtocol::read_record(std::istream& in) {
   using namespace state_io;
   EpisodicTrainRecord r;
   const auto limit = [&in](std::uint64_t n, std::size_t size) {
@@ -402,7 +373,7 @@ void EpisodicProtocol::load_state(std::istream& in) {
   for (std::int64_t& e : r.recorded_episodes) get(in, e);
   r.recorded_values.resize(limit(get<std::uint64_t>(in), 8));
   for (double& v : r.recorded_values) get(in, v);
-  resume_training(std::move(r));
+  return r;
 }
 
 // --- what the layers above ask --------------------------------------------------------------

@@ -144,54 +144,47 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
     bool interrupted = false;
     if (!evaluating) {
       Progress bar("train", req.progress);
-      const auto checkpoint = [&] {
-        if (checkpoint_every <= 0) return;
-        header.wall_seconds = wall_before + run.elapsed();
-        header.episodes_done = static_cast<std::int64_t>(train_.episodes.rows());
-        train_.recorded_episodes = recorder.train_episodes();
-        train_.recorded_values = recorder.train_values();
-        std::ostringstream state(std::ios::binary);
-        save_state(state);
-        write_checkpoint(checkpoint_file,
-                         capture_checkpoint(header, exp.mind(), std::move(state).str()));
-      };
+      PhaseHooks<EpisodicTrainRecord> hooks;
+      hooks.stop = run.stop;
+      hooks.checkpoint_every = checkpoint_every;
+      if (checkpoint_every > 0)
+        hooks.checkpoint = [&](const EpisodicTrainRecord& record) {
+          header.wall_seconds = wall_before + run.elapsed();
+          header.episodes_done = static_cast<std::int64_t>(record.episodes.rows());
+          train_.recorded_episodes = recorder.train_episodes();
+          train_.recorded_values = recorder.train_values();
+          std::ostringstream state(std::ios::binary);
+          save_state(state);
+          write_checkpoint(checkpoint_file,
+                           capture_checkpoint(header, exp.mind(), std::move(state).str()));
+        };
+      EpisodicTrainRecord resumed;
       if (run.checkpoint) {
         try {
           std::istringstream state(run.checkpoint->protocol_state, std::ios::binary);
-          load_state(state);
+          resumed = read_record(state);
           if (state.peek() != std::char_traits<char>::eof())
             checkpoint_misfit(checkpoint_file, "bytes left over after the protocol's record");
-          recorder.restore_train(train_.recorded_episodes, train_.recorded_values);
+          recorder.restore_train(resumed.recorded_episodes, resumed.recorded_values);
         } catch (const InputError&) {
           throw;
         } catch (const std::exception& e) {
           checkpoint_misfit(checkpoint_file, e.what());
         }
-      } else {
-        phase_ = Phase::Train;
-        phase_started_ = false;
+        hooks.resume_from = &resumed;
       }
-      const auto first = static_cast<std::int64_t>(train_.episodes.rows());
-      if (!run.checkpoint) {
-        begin_phase();  // the record's columns, so that even the first checkpoint resumes
-        checkpoint();   // the run's identity is on disk from the start
+      try {
+        EpisodicDriver::train(
+            *this, s,
+            [&](std::int64_t done, std::int64_t total, std::int64_t steps) {
+              bar.update(done, total, steps);
+            },
+            hooks);
+      } catch (const std::invalid_argument& e) {
+        if (!run.checkpoint) throw;
+        checkpoint_misfit(checkpoint_file, e.what());
       }
-      for (std::int64_t e = first; e < s.episodes && phase_ == Phase::Train; ++e) {
-        if (run.stop != nullptr && run.stop->load(std::memory_order_relaxed)) {
-          interrupted = true;
-          train_.interrupted = true;
-          checkpoint();
-          break;
-        }
-        if (checkpoint_every > 0 && e > first && e % checkpoint_every == 0) checkpoint();
-        run_episode();
-        if (e % 64 == 63 || e + 1 == s.episodes) bar.update(e + 1, s.episodes, train_.total_steps);
-      }
-      if (phase_ == Phase::Train && !interrupted) {  // no episode left to run
-        if (!phase_started_) begin_phase();
-        end_phase();
-      }
-      if (!interrupted && first < s.episodes) checkpoint();  // complete
+      interrupted = train_.interrupted;
       bar.finish();
       write_table((out / "train.csv").string(), train_.episodes);
       if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
@@ -212,16 +205,7 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
         record_file.emplace((out / "test_record.csv").string());
         recorder.set_test_sink(&*record_file);
       }
-      set_trace(&trace);
-      while (phase_ == Phase::Test) {
-        if (run.stop != nullptr && run.stop->load(std::memory_order_relaxed) && !in_episode_) {
-          test_interrupted = true;
-          flush_trace();
-          break;
-        }
-        if (!run_episode()) break;
-      }
-      set_trace(nullptr);
+      test_interrupted = EpisodicDriver::test(*this, s, &trace, run.stop);
       recorder.flush_test();
       recorder.set_test_sink(nullptr);
       if (!test_interrupted) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/world.hpp"
@@ -93,11 +94,14 @@ class EpisodicProtocol final : public Protocol {
 
  private:
   friend struct EpisodicDriver;
+  /// A training record as save_state writes it; a damaged one throws std::runtime_error.
+  static EpisodicTrainRecord read_record(std::istream& in);
   void begin_phase();
   void begin_episode();
   bool cycle();  // one cycle and its bookkeeping; true when it ended the episode
   void end_episode();
-  void end_phase();
+  void end_phase() { EpisodicDriver::end_phase(*this); }
+  void set_test_wall_seconds(double seconds) { test_wall_seconds_ = seconds; }
   void check_finite(std::int64_t episode) const;
   void flush_trace();
 

@@ -2,12 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "mindgraph/experiment/atomic_file.hpp"
-#include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/grid_checkpoint.hpp"
 #include "mindgraph/experiment/recorder.hpp"
 #include "mindgraph/experiment/run_errors.hpp"
@@ -15,12 +13,8 @@
 
 namespace mindgraph::experiment {
 namespace {
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-double seconds_since(std::int64_t t0_ns) { return static_cast<double>(now_ns() - t0_ns) * 1e-9; }
+using detail::now_ns;
+using detail::seconds_since;
 
 [[noreturn]] void diverged(Phase phase, std::int64_t episode, const std::string& quantity,
                            double value, const char* cause) {
@@ -81,17 +75,7 @@ std::int64_t GridProtocol::episodes_done() const {
 std::int64_t GridProtocol::episodes_planned() const { return planned_episodes(s_, phase_); }
 
 void GridProtocol::restart(const ProtocolSettings& settings, Phase phase) {
-  s_ = settings;
-  phase_ = phase;
-  phase_started_ = false;
-  in_episode_ = false;
-  resumed_ = false;
-  t_ = 0;
-  if (phase == Phase::Train) {
-    train_ = TrainRecord{};
-    wall_before_ = 0;
-  }
-  if (phase != Phase::Done) test_ = TestRecord{};
+  EpisodicDriver::restart(*this, settings, phase);
 }
 
 void GridProtocol::resume_training(TrainRecord rec) {
@@ -106,21 +90,10 @@ void GridProtocol::resume_training(TrainRecord rec) {
         "the training record to continue ({} episodes, {} stations, {} cells) does not fit "
         "this run ({} episodes, {} stations, {} cells)",
         first, rec.stations, rec.cell_visits.size(), s_.episodes, n_stations, cells));
-  train_ = std::move(rec);
-  train_.interrupted = false;
-  wall_before_ = train_.wall_seconds;
-  phase_ = Phase::Train;
-  phase_started_ = false;
-  in_episode_ = false;
-  resumed_ = true;
+  EpisodicDriver::adopt_training(*this, std::move(rec));
 }
 
-void GridProtocol::skip_training() {
-  if (phase_ != Phase::Train) return;
-  if (in_episode_) throw std::logic_error("skip_training() in the middle of an episode");
-  phase_ = Phase::Test;
-  phase_started_ = false;
-}
+void GridProtocol::skip_training() { EpisodicDriver::skip_training(*this); }
 
 void GridProtocol::begin_phase() {
   CycleContext& ctx = mind_.context();
@@ -275,21 +248,6 @@ void GridProtocol::end_episode() {
   if (phase_over) end_phase();
 }
 
-void GridProtocol::end_phase() {
-  const Phase ended = phase_;
-  if (ended == Phase::Train) {
-    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
-    phase_ = Phase::Test;
-  } else {
-    flush_trace();
-    test_.wall_seconds = seconds_since(phase_t0_ns_);
-    phase_ = Phase::Done;
-  }
-  phase_started_ = false;
-  if (observers_ != nullptr)
-    for (const auto& f : observers_->phase) f(ended);
-}
-
 bool GridProtocol::step() { return EpisodicDriver::step(*this); }
 
 bool GridProtocol::run_episode() { return EpisodicDriver::run_episode(*this); }
@@ -309,56 +267,12 @@ TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& pro
 
 TrainRecord GridProtocol::train(const ProtocolSettings& s, const ProgressFn& progress,
                                 const TrainHooks& hooks) {
-  restart(s, Phase::Train);
-  if (hooks.resume_from != nullptr) resume_training(std::move(*hooks.resume_from));
-  const std::int64_t first = static_cast<std::int64_t>(train_.episodes.size());
-  const auto checkpoint = [&] {
-    if (!hooks.checkpoint) return;
-    train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
-    hooks.checkpoint(train_);
-  };
-  begin_phase();
-  const std::int64_t every = hooks.checkpoint_every;
-  // A fresh run checkpoints before its first episode too: the run's identity is on disk
-  // from the start, so `--resume DIR` alone works however early the run was killed.
-  if (every > 0 && hooks.resume_from == nullptr) checkpoint();
-  for (std::int64_t e = first; e < s.episodes; ++e) {
-    if (hooks.stop != nullptr && hooks.stop->load(std::memory_order_relaxed)) {
-      train_.interrupted = true;
-      checkpoint();
-      break;
-    }
-    if (every > 0 && e > first && e % every == 0) checkpoint();
-    run_episode();
-    if (progress && (e % 64 == 63 || e + 1 == s.episodes))
-      progress(e + 1, s.episodes, train_.total_steps);
-  }
-  if (s.episodes == first && phase_ == Phase::Train) end_phase();            // nothing left to run
-  if (!train_.interrupted && first < s.episodes && every > 0) checkpoint();  // complete
-  train_.wall_seconds = wall_before_ + seconds_since(phase_t0_ns_);
-  return train_;
+  return EpisodicDriver::train(*this, s, progress, hooks);
 }
 
 TestRecord GridProtocol::test(const ProtocolSettings& s, AtomicFile* trace,
                               const std::atomic<bool>* stop) {
-  s_ = s;
-  phase_ = Phase::Test;
-  phase_started_ = false;
-  in_episode_ = false;
-  AtomicFile* const saved_trace = trace_;
-  trace_ = trace;
-  begin_phase();
-  for (std::int64_t i = 0; i < s.test_episodes; ++i) {
-    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      test_.interrupted = true;
-      flush_trace();
-      break;
-    }
-    run_episode();
-  }
-  if (s.test_episodes == 0) end_phase();
-  test_.wall_seconds = seconds_since(phase_t0_ns_);
-  trace_ = saved_trace;
+  test_.interrupted = EpisodicDriver::test(*this, s, trace, stop);
   return test_;
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/mind.hpp"
@@ -95,25 +96,8 @@ struct TestRecord {
   bool interrupted = false;  // stopped between two test episodes (*stop became true)
 };
 
-/// Progress: (episodes done, episodes planned, steps so far).
-using ProgressFn = std::function<void(std::int64_t, std::int64_t, std::int64_t)>;
-
-/// What a checkpointed, interruptible training phase needs (docs/robustness.md). Every
-/// hook runs at an episode boundary only: the per-step loop is untouched.
-struct TrainHooks {
-  /// Stops at the next episode boundary when *stop becomes true (record.interrupted).
-  const std::atomic<bool>* stop = nullptr;
-  /// Called with the record so far, the mind at an episode boundary: every
-  /// `checkpoint_every` episodes (0: never), when stopped, and once training is complete
-  /// (if this session ran at least one episode).
-  std::int64_t checkpoint_every = 0;
-  std::function<void(const TrainRecord&)> checkpoint;
-  /// Continue this record (from a checkpoint, the mind restored to the same boundary)
-  /// instead of starting a new one; its episodes are not run again. Moved from.
-  TrainRecord* resume_from = nullptr;
-};
-
-struct EpisodicDriver;  // the phase state machine of step() and run_episode()
+/// What a checkpointed, interruptible training phase of the grid needs (episodic_driver.hpp).
+using TrainHooks = PhaseHooks<TrainRecord>;
 
 class GridProtocol final : public Protocol {
  public:
@@ -179,7 +163,8 @@ class GridProtocol final : public Protocol {
   /// Throws RunDiverged (run_errors.hpp) when a weight, the drive or the episode's reward
   /// is NaN or infinite.
   void check_finite(std::int64_t episode) const;
-  void end_phase();
+  void end_phase() { EpisodicDriver::end_phase(*this); }
+  void set_test_wall_seconds(double seconds) { test_.wall_seconds = seconds; }
   void notify_cycle() const;
   void flush_trace();
 

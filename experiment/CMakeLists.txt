@@ -21,3 +21,10 @@ target_compile_definitions(mindgraph_experiment PRIVATE
 install(TARGETS mindgraph_experiment EXPORT mindgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Every symbol the library uses is its own or the framework's: a function that moved to a
+# library above it (the grid protocols) fails the link here, not in a program that links only
+# this library. (Not under the sanitizers, whose runtime the shared libraries leave to the
+# program.)
+if(NOT MINDGRAPH_SANITIZE)
+  target_link_options(mindgraph_experiment PRIVATE LINKER:--no-undefined)
+endif()

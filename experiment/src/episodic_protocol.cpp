@@ -66,16 +66,18 @@ const ProtocolManifest& episodic_manifest() {
         "has them (greedy, no learning). An episode ends when the world terminates or "
         "truncates it, or at the phase's step limit. Writes train.csv, test.csv, "
         "test_trace.csv and, with `weights` bound, the weights (docs/outputs.md).";
-    p.add_key(count_key("episodes", 1000, "training episodes"))
-        .add_key(count_key("max_steps", 1000, "steps per training episode, at most"))
-        .add_key(count_key("test_episodes", 10,
-                           "test episodes (the world's test starts, cycled; drawn starts when "
-                           "it has none)"))
-        .add_key(count_key("test_max_steps", 1000, "steps per test episode, at most"))
-        .add_key(count_key("seed", 42, "seed of the run's random stream"))
-        .add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
-                           "training episodes between two checkpoints (0: none; "
-                           "docs/robustness.md)"));
+    ProtocolSettings defaults;
+    defaults.episodes = 1000;
+    defaults.max_steps = 1000;
+    defaults.test_episodes = 10;
+    defaults.test_max_steps = 1000;
+    add_settings_keys(p, defaults,
+                      {{"test_episodes",
+                        "test episodes (the world's test starts, cycled; drawn starts when it "
+                        "has none)"}});
+    p.add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
+                        "training episodes between two checkpoints (0: none; "
+                        "docs/robustness.md)"));
     p.add_role<std::int64_t>("world",
                              "the world's step counter (declare it external: true): written "
                              "by motor.world after each step and by the protocol at each "
@@ -103,11 +105,7 @@ const ProtocolManifest& episodic_manifest() {
 
 EpisodicProtocol::EpisodicProtocol(Mind& mind, World& world, const RunConfig& config)
     : mind_(mind), world_(world) {
-  s_.episodes = config.integer("episodes");
-  s_.max_steps = config.integer("max_steps");
-  s_.test_episodes = config.integer("test_episodes");
-  s_.test_max_steps = config.integer("test_max_steps");
-  s_.seed = static_cast<std::uint64_t>(config.integer("seed"));
+  s_ = settings_from(config);
   world_steps_ = config.bound<std::int64_t>("world");
   reward_ = config.bound<double>("reward");
   epsilon_ = config.bound<double>("epsilon");

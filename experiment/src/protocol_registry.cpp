@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "mindgraph/experiment/count_key.hpp"
 #include "mindgraph/experiment/protocol.hpp"
+#include "mindgraph/mind.hpp"
 
 namespace mindgraph::experiment {
 
@@ -22,11 +24,70 @@ const char* phase_name(Phase p) {
 
 std::int64_t planned_episodes(const ProtocolSettings& settings, Phase phase) {
   switch (phase) {
-    case Phase::Train: return settings.episodes;
-    case Phase::Test: return settings.test_episodes;
-    case Phase::Done: return 0;
+    case Phase::Train:
+      return settings.episodes;
+    case Phase::Test:
+      return settings.test_episodes;
+    case Phase::Done:
+      return 0;
   }
   return 0;
+}
+
+namespace {
+// The run: keys of ProtocolSettings, written once: add_settings_keys and settings_from read
+// this table, so a key and its field cannot drift apart.
+struct SettingsKey {
+  const char* name;
+  const char* doc;
+  std::int64_t (*get)(const ProtocolSettings&);
+  void (*set)(ProtocolSettings&, std::int64_t);
+};
+constexpr SettingsKey kSettingsKeys[] = {
+    {"episodes", "training episodes", [](const ProtocolSettings& s) { return s.episodes; },
+     [](ProtocolSettings& s, std::int64_t v) { s.episodes = v; }},
+    {"max_steps", "steps per training episode, at most",
+     [](const ProtocolSettings& s) { return s.max_steps; },
+     [](ProtocolSettings& s, std::int64_t v) { s.max_steps = v; }},
+    {"test_episodes", "test episodes", [](const ProtocolSettings& s) { return s.test_episodes; },
+     [](ProtocolSettings& s, std::int64_t v) { s.test_episodes = v; }},
+    {"test_max_steps", "steps per test episode, at most",
+     [](const ProtocolSettings& s) { return s.test_max_steps; },
+     [](ProtocolSettings& s, std::int64_t v) { s.test_max_steps = v; }},
+    // A count key (a whole number >= 0): a seed fits an int64 and is range-checked as one.
+    {"seed", "seed of the run's random stream",
+     [](const ProtocolSettings& s) { return static_cast<std::int64_t>(s.seed); },
+     [](ProtocolSettings& s, std::int64_t v) { s.seed = static_cast<std::uint64_t>(v); }},
+};
+}  // namespace
+
+void add_settings_keys(ProtocolManifest& manifest, const ProtocolSettings& defaults,
+                       std::initializer_list<std::pair<std::string_view, std::string_view>> docs) {
+  for (const SettingsKey& key : kSettingsKeys) {
+    std::string doc = key.doc;
+    for (const auto& [name, text] : docs)
+      if (name == key.name) doc = std::string(text);
+    manifest.add_key(count_key(key.name, key.get(defaults), std::move(doc)));
+  }
+}
+
+ProtocolSettings settings_from(const RunConfig& config) {
+  ProtocolSettings s;
+  for (const SettingsKey& key : kSettingsKeys) key.set(s, config.integer(key.name));
+  return s;
+}
+
+ProtocolSettings settings_from(const Architecture& arch) {
+  Diagnostics d;
+  const RunConfig c = check_run_section(arch, nullptr, d);
+  d.throw_if_any();
+  return settings_from(c);
+}
+
+double learner_gamma(const Mind& mind, const Memory* weights) {
+  const CodeletNode* learner = weights != nullptr ? mind.writer_of(*weights) : nullptr;
+  if (learner == nullptr || !learner->has_param("gamma")) return 1.0;
+  return learner->param<double>("gamma");
 }
 
 std::optional<double> EpisodeStats::measure(std::string_view name) const {

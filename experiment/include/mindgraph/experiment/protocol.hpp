@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <initializer_list>
 #include <iosfwd>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include <string>
 #include <string_view>
 #include <typeindex>
+#include <utility>
 #include <vector>
 
 #include "mindgraph/diagnostics.hpp"
@@ -131,6 +133,20 @@ struct RunConfig {
                                                          : static_cast<MemoryOf<T>*>(it->second);
   }
 };
+
+/// The `run:` keys that fill ProtocolSettings (episodes, max_steps, test_episodes,
+/// test_max_steps, seed), each declared once with the field it fills and what it counts
+/// (protocol_registry.cpp). A protocol's manifest takes them in that order with its own
+/// defaults and, where its wording differs, its own doc of a key; settings_from reads them
+/// all back from a resolved `run:` section.
+void add_settings_keys(
+    ProtocolManifest& manifest, const ProtocolSettings& defaults,
+    std::initializer_list<std::pair<std::string_view, std::string_view>> docs = {});
+/// The settings of a resolved `run:` section whose manifest has the keys above.
+ProtocolSettings settings_from(const RunConfig& config);
+/// The `run:` section of an architecture, checked against its protocol's manifest. Throws
+/// InputError naming the file and line of a bad value.
+ProtocolSettings settings_from(const Architecture& arch);
 
 /// What one finished episode measured.
 struct EpisodeStats {

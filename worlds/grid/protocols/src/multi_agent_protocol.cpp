@@ -8,7 +8,6 @@
 
 #include "grid_builtin_parts.hpp"
 #include "mindgraph/codelets/percepts.hpp"
-#include "mindgraph/experiment/count_key.hpp"
 #include "mindgraph/experiment/episodic_driver.hpp"
 #include "mindgraph/experiment/estimate.hpp"
 #include "mindgraph/experiment/multi_agent.hpp"
@@ -119,12 +118,10 @@ const ProtocolManifest& multi_agent_manifest() {
         "the single-agent files (docs/outputs.md). Roles are each agent's own `run: "
         "bindings:`.";
     p.runs_file_mind = false;
-    p.add_key(count_key("episodes", 25000, "training episodes"))
-        .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
-        .add_key(count_key("test_episodes", 50,
-                           "test episodes (the 50 fixed starts, cycled, offset per agent)"))
-        .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
-        .add_key(count_key("seed", 42, "the run's seed: agent i's stream is seeded from it and i"));
+    add_settings_keys(
+        p, ProtocolSettings{},
+        {{"test_episodes", "test episodes (the 50 fixed starts, cycled, offset per agent)"},
+         {"seed", "the run's seed: agent i's stream is seeded from it and i"}});
     return p;
   }();
   return m;

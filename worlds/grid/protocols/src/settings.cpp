@@ -10,12 +10,6 @@
 
 namespace mindgraph::experiment {
 
-double learner_gamma(const Mind& mind, const Memory* weights) {
-  const CodeletNode* learner = weights != nullptr ? mind.writer_of(*weights) : nullptr;
-  if (learner == nullptr || !learner->has_param("gamma")) return 1.0;
-  return learner->param<double>("gamma");
-}
-
 const ProtocolManifest& grid_episodic_manifest() {
   static const ProtocolManifest m = [] {
     ProtocolManifest p;
@@ -27,15 +21,11 @@ const ProtocolManifest& grid_episodic_manifest() {
         "train_station_visits.csv, test.csv, test_trace.csv and the weights "
         "(docs/outputs.md).";
     p.world = "grid";
-    p.add_key(count_key("episodes", 25000, "training episodes"))
-        .add_key(count_key("max_steps", 5000, "steps per training episode, at most"))
-        .add_key(
-            count_key("test_episodes", 50, "test episodes (the 50 fixed starts, cycled beyond 50)"))
-        .add_key(count_key("test_max_steps", 8000, "steps per test episode, at most"))
-        .add_key(count_key("seed", 42, "seed of the run's random stream"))
-        .add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
-                           "training episodes between two checkpoints (0: none; "
-                           "docs/robustness.md)"));
+    add_settings_keys(p, ProtocolSettings{},
+                      {{"test_episodes", "test episodes (the 50 fixed starts, cycled beyond 50)"}});
+    p.add_key(count_key("checkpoint_every", kDefaultCheckpointEvery,
+                        "training episodes between two checkpoints (0: none; "
+                        "docs/robustness.md)"));
     p.add_role<grid::GridState>("world",
                                 "the grid world's state: reset by the protocol at "
                                 "each episode's start (declare it external: true)")
@@ -59,23 +49,6 @@ const ProtocolManifest& grid_episodic_manifest() {
     return p;
   }();
   return m;
-}
-
-ProtocolSettings settings_from(const RunConfig& c) {
-  ProtocolSettings s;
-  s.episodes = c.integer("episodes");
-  s.max_steps = c.integer("max_steps");
-  s.test_episodes = c.integer("test_episodes");
-  s.test_max_steps = c.integer("test_max_steps");
-  s.seed = static_cast<std::uint64_t>(c.integer("seed"));
-  return s;
-}
-
-ProtocolSettings settings_from(const Architecture& arch) {
-  Diagnostics d;
-  const RunConfig c = check_run_section(arch, nullptr, d);
-  d.throw_if_any();
-  return settings_from(c);
 }
 
 Bindings bindings_from(const Mind& mind, const RunConfig& c) {

@@ -29,12 +29,6 @@ class AtomicFile;
 /// The protocol's manifest: its `run:` keys and roles.
 const ProtocolManifest& grid_episodic_manifest();
 
-/// The settings of a resolved `run:` section.
-ProtocolSettings settings_from(const RunConfig& config);
-/// The `run:` section of an architecture (defaults above). Throws InputError naming the
-/// file and line of a bad value.
-ProtocolSettings settings_from(const Architecture& arch);
-
 /// The memories the protocol reads and writes, named by the `run: bindings:` roles.
 struct Bindings {
   MemoryOf<grid::GridState>* world = nullptr;

@@ -90,8 +90,8 @@ class LinearQLearner final : public Codelet {
     }
     weights_.commit();
     previous_ = Vector::Zero(n_features);
-    support_ = learning::Support(n_features);
-    support_next_ = learning::Support(n_features);
+    supports_[0] = learning::Support(n_features);
+    supports_[1] = learning::Support(n_features);
   }
 
   void on_episode_begin() override { primed_ = false; }
@@ -163,20 +163,22 @@ class LinearQLearner final : public Codelet {
   void load_state(std::istream& in) override {
     state_io::get(in, primed_);
     state_io::get_dense(in, previous_);
-    support_.scan(previous_.data(), previous_.size());
+    kept().scan(previous_.data(), previous_.size());
   }
 
   void proc() override {
     const Vector& f = *features_;
+    learning::Support& support = kept();
+    learning::Support& support_next = next();
     if (f.size() != previous_.size())
       throw std::logic_error("feature vector has " + std::to_string(f.size()) +
                              " entries, the weights " + std::to_string(previous_.size()));
     // Each feature vector is scanned for its non-zero entries once: as f(s') now, and as
     // f(s) (the kept support) in the next cycle.
     if (support_in_.bound()) {
-      support_next_.assign(checked_support(*support_in_, f.size()));
+      support_next.assign(checked_support(*support_in_, f.size()));
     } else {
-      support_next_.scan(f.data(), f.size());
+      support_next.scan(f.data(), f.size());
     }
     if (primed_ && !context().settling && context().learning) {
       Matrix& w = weights_.ref();
@@ -195,10 +197,10 @@ class LinearQLearner final : public Codelet {
       const int a = static_cast<int>(action);
       const double q_sa = selection_q_fresh() && a < q_in_->size()
                               ? (*q_in_)[a]  // the same sums in the same order: the same bits
-                              : learning::q_value(w, a, previous_.data(), support_);
+                              : learning::q_value(w, a, previous_.data(), support);
       const bool terminal = world_.bound() && world_->dead;
       const double delta =
-          learning::td_update(w, previous_.data(), support_, a, *reward_, f.data(), support_next_,
+          learning::td_update(w, previous_.data(), support, a, *reward_, f.data(), support_next,
                               terminal, terminal_, alpha_.get(), gamma_, q_sa);
       weights_.commit();
       if (td_error_.bound()) td_error_.set(delta);
@@ -206,9 +208,9 @@ class LinearQLearner final : public Codelet {
     // previous_ becomes f: only the entries of the two supports can differ (the rest are
     // zeros in both), so they are the only ones written; -0.0 entries become +0.0, which no
     // kernel can tell apart (they skip zeros).
-    for (const int i : support_) previous_[i] = 0.0;
-    for (const int i : support_next_) previous_[i] = f[i];
-    swap(support_, support_next_);
+    for (const int i : support) previous_[i] = 0.0;
+    for (const int i : support_next) previous_[i] = f[i];
+    kept_ ^= 1;  // f(s') is next cycle's f(s): the two supports change roles, nothing moves
     primed_ = true;
     last_cycle_ = context().cycle;
   }
@@ -226,8 +228,13 @@ class LinearQLearner final : public Codelet {
   double gamma_;
   learning::Terminal terminal_;
   Vector previous_;
-  learning::Support support_;       // the non-zero entries of previous_
-  learning::Support support_next_;  // those of this cycle's f(s')
+  // The non-zero entries of previous_ (supports_[kept_]) and of this cycle's f(s') (the
+  // other). Their roles flip each cycle; swapping the two vectors instead stored their
+  // pointers back every cycle, a measurable share of the learner's time.
+  learning::Support supports_[2];
+  int kept_ = 0;
+  learning::Support& kept() { return supports_[kept_]; }
+  learning::Support& next() { return supports_[kept_ ^ 1]; }
   bool primed_ = false;
   std::uint64_t last_cycle_ = ~std::uint64_t{0};  // cycle of the last run (none: never)
 };

@@ -2,6 +2,7 @@
 // What the agent perceives of the grid world (docs/model.md section 4, as in the authors' code):
 // the station it is in, the distances to the stations, the nearest one and its direction,
 // and which stations it can see. Inline and allocation-free: called every cycle.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -76,7 +77,14 @@ class DistanceTable {
 
   /// Writes the distance from (x, y) to each station to out[j].
   void at(int x, int y, double* out) const {
-    for (int j = 0; j < stations_; ++j) out[j] = distance(x, y, j);
+    if (table_.empty()) {
+      for (int j = 0; j < stations_; ++j) out[j] = distance_to(*cfg_, cfg_->stations[j], x, y);
+      return;
+    }
+    // A cell's distances are contiguous: one copy, the offset computed once (the loop over
+    // distance() recomputed it, and tested the table, per station, every cycle).
+    const double* row = table_.data() + offset(x, y);
+    std::copy(row, row + stations_, out);
   }
 
  private:

@@ -67,21 +67,29 @@ std::optional<std::string> read_run_file(const fs::path& path, std::uintmax_t ma
   return bytes;
 }
 
+RunFileRead look_and_read_run_file(const fs::path& path, std::uintmax_t max_bytes) {
+  RunFileRead r;
+  r.kind = run_file_kind(path);
+  if (r.missing()) return r;
+  if (r.kind == RunFileKind::Regular) r.bytes = read_run_file(path, max_bytes);
+  if (!r.bytes) r.reason = not_readable_reason(r.kind);
+  return r;
+}
+
 std::optional<nlohmann::ordered_json> read_run_json(const std::string& dir) {
   const fs::path file = fs::path(dir) / "run.json";
-  const RunFileKind kind = run_file_kind(file);
-  if (kind == RunFileKind::Missing) return std::nullopt;
-  const auto text = kind == RunFileKind::Regular ? read_run_file(file) : std::nullopt;
-  if (!text) {
+  const RunFileRead run_json = look_and_read_run_file(file);
+  if (run_json.missing()) return std::nullopt;
+  if (!run_json.bytes) {
     Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
     d.where.file = file.string();
-    d.message = "run.json is " + not_readable_reason(kind);
+    d.message = "run.json is " + run_json.reason;
     d.expected =
         "the run.json a mindgraph run wrote (a regular file); remove this one, or give another "
         "folder";
     throw InputError(std::move(d));
   }
-  return nlohmann::ordered_json::parse(*text, nullptr, false);
+  return nlohmann::ordered_json::parse(*run_json.bytes, nullptr, false);
 }
 
 }  // namespace mindgraph::experiment

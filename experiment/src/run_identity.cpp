@@ -206,8 +206,8 @@ std::string identity_differences(const nlohmann::ordered_json& there,
 
 FolderVerdict check_folder(const std::string& dir, const RunIdentity& identity, bool force) {
   const fs::path file = fs::path(dir) / "run.json";
-  const RunFileKind kind = run_file_kind(file);
-  if (kind == RunFileKind::Missing) return FolderVerdict::Start;
+  const RunFileRead run_json = look_and_read_run_file(file);
+  if (run_json.missing()) return FolderVerdict::Start;
   const auto refuse = [&](const std::string& what, const std::string& expected) {
     if (force) return FolderVerdict::Replace;
     Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form here)
@@ -219,10 +219,9 @@ FolderVerdict check_folder(const std::string& dir, const RunIdentity& identity, 
   const std::string expected =
       "the settings of that run (it is then skipped, or continued from its checkpoint), "
       "another --out, or --force to replace it";
-  const auto text = kind == RunFileKind::Regular ? read_run_file(file) : std::nullopt;
-  if (!text)
-    return refuse("'" + dir + "' holds a run.json that is " + not_readable_reason(kind), expected);
-  const auto json = nlohmann::ordered_json::parse(*text, nullptr, false);
+  if (!run_json.bytes)
+    return refuse("'" + dir + "' holds a run.json that is " + run_json.reason, expected);
+  const auto json = nlohmann::ordered_json::parse(*run_json.bytes, nullptr, false);
   if (json.is_discarded() || !json.is_object())
     return refuse("'" + dir + "' holds a run.json that is not mindgraph's (not a JSON object)",
                   expected);

@@ -44,15 +44,14 @@ RunStatusLine folder_state(const PlannedRun& run) {
     return line;
   }
   const fs::path file = fs::path(dir) / "run.json";
-  const RunFileKind kind = run_file_kind(file);
-  if (kind == RunFileKind::Missing) return line;  // pending
-  const auto text = kind == RunFileKind::Regular ? read_run_file(file) : std::nullopt;
-  if (!text) {
+  const RunFileRead run_json = look_and_read_run_file(file);
+  if (run_json.missing()) return line;  // pending
+  if (!run_json.bytes) {
     line.state = RunState::Failed;
-    line.detail = "run.json is " + not_readable_reason(kind);
+    line.detail = "run.json is " + run_json.reason;
     return line;
   }
-  const auto info = nlohmann::json::parse(*text, nullptr, false);
+  const auto info = nlohmann::json::parse(*run_json.bytes, nullptr, false);
   if (info.is_discarded() || !info.is_object()) {
     line.state = RunState::Failed;
     line.detail = "run.json is not JSON";

@@ -30,6 +30,17 @@ inline constexpr std::uintmax_t kMaxRunJsonBytes = std::uintmax_t{64} << 20;
 std::optional<std::string> read_run_file(const std::filesystem::path& path,
                                          std::uintmax_t max_bytes = kMaxRunJsonBytes);
 
+/// A run file looked at and read in one call: what is there, its bytes when they could be
+/// read, and otherwise why not (not_readable_reason), for the callers' messages.
+struct RunFileRead {
+  RunFileKind kind = RunFileKind::Missing;
+  std::optional<std::string> bytes;  // set when a regular file of at most max_bytes was read
+  std::string reason;                // set when the file is there but not read
+  bool missing() const { return kind == RunFileKind::Missing; }
+};
+RunFileRead look_and_read_run_file(const std::filesystem::path& path,
+                                   std::uintmax_t max_bytes = kMaxRunJsonBytes);
+
 /// DIR/run.json parsed (a value that is_discarded() when it is not JSON); nullopt when there
 /// is none. A run.json that is a link, a FIFO, a device or too large is an InputError (exit
 /// 2) naming it.

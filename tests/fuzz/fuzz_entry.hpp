@@ -127,22 +127,34 @@ inline void run_briefly(const Architecture& arch, Mind& mind) {
   }
 }
 
+/// `mindgraph validate FILE` on the fuzz input: writes `text` to `file`, validates it with
+/// its leading --set overrides, and checks the contract every validation keeps (it never
+/// throws; every problem names its file). Returns the overrides and the problems.
+struct CheckedValidation {
+  std::vector<std::string> overrides;
+  std::vector<Diagnostic> problems;
+};
+inline CheckedValidation validate_checked(std::string_view text, const std::string& file) {
+  write_bytes(file, text);
+  CheckedValidation v;
+  v.overrides = leading_overrides(text);
+  try {
+    v.problems = validate_architecture(file, v.overrides);
+  } catch (const std::exception& e) {
+    throw FuzzViolation(std::string("validate_architecture threw: ") + e.what());
+  }
+  for (const auto& d : v.problems)
+    if (d.where.file.empty() && d.where.yaml_path.empty())
+      throw FuzzViolation("a diagnostic names no file: " + d.str());
+  return v;
+}
+
 /// `dir`: from scratch_architectures(). Throws FuzzViolation on a broken contract.
 inline void architecture_one(std::string_view text, const std::filesystem::path& dir) {
   // Plugins are shared libraries: loading one runs its code, which is not the loader's.
   if (text.find("plugin") != std::string_view::npos) return;
   const auto file = (dir / "experiments" / "fuzz_input.yaml").string();
-  write_bytes(file, text);
-  const std::vector<std::string> overrides = leading_overrides(text);
-  std::vector<Diagnostic> problems;
-  try {
-    problems = validate_architecture(file, overrides);
-  } catch (const std::exception& e) {
-    throw FuzzViolation(std::string("validate_architecture threw: ") + e.what());
-  }
-  for (const auto& d : problems)
-    if (d.where.file.empty() && d.where.yaml_path.empty())
-      throw FuzzViolation("a diagnostic names no file: " + d.str());
+  const auto [overrides, problems] = validate_checked(text, file);
   bool threw = false;
   try {
     const Architecture arch = load_architecture(file, overrides);
@@ -277,18 +289,7 @@ inline bool is_experiment(const std::string& file, const std::vector<std::string
 inline void multi_agent_one(std::string_view text, const std::filesystem::path& dir) {
   if (text.find("plugin") != std::string_view::npos) return;  // as architecture_one
   const auto file = (dir / "multi_agent" / "fuzz_input.yaml").string();
-  write_bytes(file, text);
-  const std::vector<std::string> overrides = leading_overrides(text);
-  // `mindgraph validate FILE`.
-  std::vector<Diagnostic> problems;
-  try {
-    problems = validate_architecture(file, overrides);
-  } catch (const std::exception& e) {
-    throw FuzzViolation(std::string("validate_architecture threw: ") + e.what());
-  }
-  for (const auto& d : problems)
-    if (d.where.file.empty() && d.where.yaml_path.empty())
-      throw FuzzViolation("a diagnostic names no file: " + d.str());
+  const auto [overrides, problems] = validate_checked(text, file);
   // `mindgraph run FILE`: the experiment, its agents' architectures and minds.
   std::unique_ptr<experiment::Experiment> exp;
   try {

@@ -51,7 +51,7 @@ set_source_files_properties(
   loader/test_feature_sizes.cpp sweep/test_plugin_identity.cpp live/test_live_connection_limit.cpp
   robustness/test_out_links.cpp robustness/test_checkpoint_damage.cpp live/test_live_wait.cpp
   robustness/test_run_folder_fifos.cpp experiment/test_layering.cpp
-  experiment/test_settings_keys.cpp
+  experiment/test_settings_keys.cpp learning/test_boltzmann.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -1,7 +1,7 @@
 #pragma once
-// Action selection over Q(s, .) (docs/model.md section 8): greedy, epsilon-greedy, and the linear
-// epsilon schedule. Written once: action.epsilon_greedy, the run protocol's test phase
-// (greedy) and the fused benchmark loop call these, so both sides of `mindgraph bench` draw
+// Action selection over Q(s, .) (docs/model.md section 8): greedy, epsilon-greedy, Boltzmann,
+// and the linear epsilon schedule. Written once: action.epsilon_greedy, the run protocol's test
+// phase (greedy) and the fused benchmark loop call these, so both sides of `mindgraph bench` draw
 // the same random numbers in the same order.
 #include <algorithm>
 
@@ -22,6 +22,13 @@ inline int greedy(const double* q, int n) {
 /// draw); else greedy(q, n). The first draw happens even when eps is 0, so the stream does not
 /// depend on eps; the test phase calls greedy() and draws nothing.
 int epsilon_greedy(const double* q, int n, double eps, Rng& rng);
+
+/// Boltzmann (softmax) selection, as CST's QLearning offers beside epsilon-greedy: action a
+/// with probability exp((q[a] - max q) / temperature) / sum over b of the same (the maximum
+/// subtracted so that no exponential overflows; the probabilities are unchanged). One
+/// rng.uniform() per call, whatever the temperature. A temperature that is not above 0 (or
+/// not finite) throws std::invalid_argument naming it. n is at most 64.
+int boltzmann(const double* q, int n, double temperature, Rng& rng);
 
 /// The exploration rate of one step: the schedule's epsilon times a factor (the
 /// selection's modulable epsilon_scale), at most 1. Scale 1 is the schedule's epsilon bit

@@ -52,6 +52,7 @@ set_source_files_properties(
   robustness/test_out_links.cpp robustness/test_checkpoint_damage.cpp live/test_live_wait.cpp
   robustness/test_run_folder_fifos.cpp experiment/test_layering.cpp
   experiment/test_settings_keys.cpp learning/test_boltzmann.cpp
+  learning/test_one_hot_tabular.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -62,15 +62,37 @@ else:
         SAME_STEP = "SameStep"
         DISABLED = "Disabled"
 
-    class Env:
+    class _NpRandom:
+        """np_random and np_random_seed as gymnasium.Env and gymnasium.vector.VectorEnv have
+        them: drawn from a random seed on first use when reset(seed=...) gave none; setting
+        np_random makes the seed -1 (unknown)."""
+        _np_random = None
+        _np_random_seed = None
+
+        @property
+        def np_random(self):
+            if self._np_random is None:
+                self._np_random, self._np_random_seed = np_random()
+            return self._np_random
+
+        @np_random.setter
+        def np_random(self, value):
+            self._np_random = value
+            self._np_random_seed = -1
+
+        @property
+        def np_random_seed(self):
+            if self._np_random_seed is None:
+                self._np_random, self._np_random_seed = np_random()
+            return self._np_random_seed
+
+    class Env(_NpRandom):
         """gymnasium.Env's attributes and methods (step and reset are the subclass's)."""
         metadata = {"render_modes": []}
         render_mode = None
         spec = None
         action_space = None
         observation_space = None
-        _np_random = None
-        _np_random_seed = None
 
         def step(self, action):
             raise NotImplementedError
@@ -88,23 +110,6 @@ else:
         @property
         def unwrapped(self):
             return self
-
-        @property
-        def np_random_seed(self):
-            if self._np_random_seed is None:
-                self._np_random, self._np_random_seed = np_random()
-            return self._np_random_seed
-
-        @property
-        def np_random(self):
-            if self._np_random is None:
-                self._np_random, self._np_random_seed = np_random()
-            return self._np_random
-
-        @np_random.setter
-        def np_random(self, value):
-            self._np_random = value
-            self._np_random_seed = -1
 
         def __str__(self):
             if self.spec is None:
@@ -130,7 +135,7 @@ else:
                 return True
             return False
 
-    class VectorEnv:
+    class VectorEnv(_NpRandom):
         """gymnasium.vector.VectorEnv's attributes and methods (step and reset are the
         subclass's)."""
         metadata = {}
@@ -142,8 +147,6 @@ else:
         single_observation_space = None
         single_action_space = None
         num_envs = None
-        _np_random = None
-        _np_random_seed = None
 
         def reset(self, *, seed=None, options=None):
             if seed is not None:
@@ -163,23 +166,6 @@ else:
 
         def close_extras(self, **kwargs):
             pass
-
-        @property
-        def np_random(self):
-            if self._np_random is None:
-                self._np_random, self._np_random_seed = np_random()
-            return self._np_random
-
-        @np_random.setter
-        def np_random(self, value):
-            self._np_random = value
-            self._np_random_seed = -1
-
-        @property
-        def np_random_seed(self):
-            if self._np_random_seed is None:
-                self._np_random, self._np_random_seed = np_random()
-            return self._np_random_seed
 
         @property
         def unwrapped(self):

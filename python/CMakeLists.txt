@@ -8,7 +8,7 @@ file(GLOB MINDGRAPH_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_mindgraph ${MINDGRAPH_PY_SOURCES})
 set_target_properties(_mindgraph PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-target_link_libraries(_mindgraph PRIVATE mindgraph::experiment)
+target_link_libraries(_mindgraph PRIVATE mindgraph::experiment Threads::Threads)
 set(MINDGRAPH_PY_DIR ${PROJECT_BINARY_DIR}/python/mindgraph)
 set(MINDGRAPH_PY_INSTALL_DIR lib/python3/dist-packages/mindgraph)
 set_target_properties(_mindgraph PROPERTIES

@@ -236,8 +236,11 @@ class GridVectorEnv(VectorEnv):
     """num_envs grid worlds stepped inside C++ per call: a gymnasium.vector.VectorEnv.
 
     GridVectorEnv(architecture_or_path, num_envs, seed=None, overrides=None, *,
-                  render_mode=None, dtype=np.float32)
-    Row i behaves as GridEnv(..., seed=seed + i). reset(*, seed=None, options=None) ->
+                  render_mode=None, dtype=np.float32, threads=None)
+    Row i behaves as GridEnv(..., seed=seed + i). threads: the rows are stepped in that many
+    contiguous blocks at once, on a pool of threads made with the env (None: the hardware's
+    threads, at most one per 256 rows; self.threads says how many); every thread count gives
+    the same bytes. reset(*, seed=None, options=None) ->
     (obs[N, F], info); step(actions[N]) -> (obs[N, F], reward[N], terminated[N],
     truncated[N], info). info: energy[N], position[N, 2], station[N], step[N], and for each
     key k a boolean mask info["_k"] (True for the rows that report it: every row after
@@ -259,7 +262,7 @@ class GridVectorEnv(VectorEnv):
                 "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, architecture_or_path, num_envs, seed=None, overrides=None, *,
-                 render_mode=None, dtype=np.float32):
+                 render_mode=None, dtype=np.float32, threads=None):
         self.architecture = _architecture(architecture_or_path, overrides)
         self.render_mode = _render_mode(type(self), render_mode)
         self.dtype = _obs_dtype(dtype)
@@ -268,8 +271,15 @@ class GridVectorEnv(VectorEnv):
             raise ValueError(f"num_envs must be >= 1, got {num_envs}")
         seed = check_seed(self.architecture.run["seed"] if seed is None else seed)
         _vector_seeds(seed, self.num_envs)  # the rows' seeds fit the stream's 64 bits
+        if threads is not None:
+            if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+                raise TypeError(f"threads must be an integer >= 1 or None, got {threads!r}")
+            if threads < 1:
+                raise ValueError(f"threads must be >= 1 (or None: the default), got {threads}")
+            threads = int(threads)
         self._core = _mindgraph._GridVectorCore(self.architecture, self.num_envs, seed,
-                                                self.dtype == np.float32)
+                                                self.dtype == np.float32, threads)
+        self.threads = self._core.threads
         self._np_random, self._np_random_seed = np_random(seed)
         self.model = self._core.model()
         self._cells = _cells(self.model)

@@ -7,10 +7,12 @@
 
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "grid_env_core.hpp"
 #include "handles.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
+#include "worker_pool.hpp"
 
 namespace mindgraph::python {
 namespace {
@@ -127,17 +129,33 @@ class SingleCore {
   bool started_ = false;
 };
 
+// The threads a vector env steps on: `threads` when given (>= 1), else the hardware's
+// threads, no more than one per 256 rows (a smaller block costs more to hand over than it
+// takes to step); never more than the rows.
+int vector_threads(int n, std::optional<int> threads) {
+  if (threads) {
+    if (*threads < 1)
+      throw py::value_error("threads must be >= 1, got " + std::to_string(*threads));
+    return std::max(1, std::min(*threads, n));
+  }
+  const int hw = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(hw, n / 256));
+}
+
 class VectorCore {
  public:
-  VectorCore(const PyArchitecture& a, int n, std::uint64_t seed, bool f32)
-      : st_(stepper_of(a)),
-        f32_(f32),
-        slots_(static_cast<std::size_t>(std::max(n, 0))),
-        scratch_(static_cast<std::size_t>(st_->model().features)) {
+  VectorCore(const PyArchitecture& a, int n, std::uint64_t seed, bool f32,
+             std::optional<int> threads)
+      : st_(stepper_of(a)), f32_(f32), slots_(static_cast<std::size_t>(std::max(n, 0))) {
     if (n <= 0) throw py::value_error("num_envs must be >= 1, got " + std::to_string(n));
+    pool_ = std::make_unique<WorkerPool>(vector_threads(n, threads));
+    scratch_.assign(static_cast<std::size_t>(st_->model().features) *
+                        static_cast<std::size_t>(pool_->threads()),
+                    0.0);
     for (int i = 0; i < n; ++i)  // row i = GridEnv seeded seed + i
       slots_[static_cast<std::size_t>(i)].rng.reseed(seed + static_cast<std::uint64_t>(i));
   }
+  int threads() const { return pool_->threads(); }
   int size() const { return static_cast<int>(slots_.size()); }
   // seeds: one per row (None: the row's stream goes on), or empty (no row reseeded); mask:
   // the rows to reset (empty: all); the others keep their state (and episode).
@@ -175,17 +193,13 @@ class VectorCore {
     py::array obs = new_obs(f32_, {size(), f});
     py::array_t<double> reward(size());
     py::array_t<bool> terminated(size()), truncated(size());
-    {
-      py::gil_scoped_release release;
-      if (f32_)
-        st_->step_all(slots_.data(), size(), a.data(), static_cast<float*>(obs.mutable_data()),
-                      reward.mutable_data(), terminated.mutable_data(), truncated.mutable_data(),
-                      scratch_.data());
-      else
-        st_->step_all(slots_.data(), size(), a.data(), static_cast<double*>(obs.mutable_data()),
-                      reward.mutable_data(), terminated.mutable_data(), truncated.mutable_data(),
-                      scratch_.data());
-    }
+    EnvStepper::check_actions(a.data(), size());  // before any row moves
+    if (f32_)
+      step_blocks(a.data(), static_cast<float*>(obs.mutable_data()), reward.mutable_data(),
+                  terminated.mutable_data(), truncated.mutable_data());
+    else
+      step_blocks(a.data(), static_cast<double*>(obs.mutable_data()), reward.mutable_data(),
+                  terminated.mutable_data(), truncated.mutable_data());
     return py::make_tuple(obs, reward, terminated, truncated);
   }
   py::dict info() const {
@@ -210,10 +224,32 @@ class VectorCore {
   const EnvStepper& stepper() const { return *st_; }
 
  private:
+  // Rows in chunks of kChunkRows, claimed by the pool's threads as they come free, the GIL
+  // released: each row is stepped by exactly the code of the one-thread loop, whichever
+  // thread takes it (the rows are independent: each has its own stream).
+  static constexpr int kChunkRows = 64;
+  template <class T>
+  void step_blocks(const std::int64_t* actions, T* obs, double* reward, bool* terminated,
+                   bool* truncated) {
+    const int n = size(), f = st_->model().features;
+    EnvSlot* slots = slots_.data();
+    double* scratch = scratch_.data();
+    const EnvStepper& st = *st_;
+    auto job = [&](int chunk, int thread) {
+      const int begin = chunk * kChunkRows;
+      const int end = std::min(n, begin + kChunkRows);
+      st.step_rows(slots, begin, end, actions, obs, reward, terminated, truncated,
+                   scratch + static_cast<std::ptrdiff_t>(thread) * f);
+    };
+    py::gil_scoped_release release;
+    pool_->run((n + kChunkRows - 1) / kChunkRows, job);
+  }
+
   std::shared_ptr<const EnvStepper> st_;
   bool f32_;
   std::vector<EnvSlot> slots_;
-  std::vector<double> scratch_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<double> scratch_;  // one row of doubles per part
   bool started_ = false;
 };
 
@@ -228,7 +264,8 @@ void bind_env(py::module_& m) {
       .def("info", &SingleCore::info)
       .def("model", [](const SingleCore& c) { return model_info(c.stepper()); });
   py::class_<VectorCore>(m, "_GridVectorCore")
-      .def(py::init<const PyArchitecture&, int, std::uint64_t, bool>())
+      .def(py::init<const PyArchitecture&, int, std::uint64_t, bool, std::optional<int>>())
+      .def_property_readonly("threads", &VectorCore::threads)
       .def("reset", &VectorCore::reset, py::arg("seeds"), py::arg("mask"),
            py::arg("cell") = py::none(), py::arg("levels") = py::none())
       .def("step", &VectorCore::step)

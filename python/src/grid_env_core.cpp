@@ -190,16 +190,19 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
   return r;
 }
 
-template <class T>
-void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs,
-                          double* reward, bool* terminated, bool* truncated,
-                          double* scratch) const {
+void EnvStepper::check_actions(const std::int64_t* actions, int n) {
   for (int i = 0; i < n; ++i)
     if (actions[i] < 0 || actions[i] >= grid::kActionCount)
       throw std::invalid_argument("action " + std::to_string(actions[i]) + " of env " +
                                   std::to_string(i) + " is outside 0..4 (Discrete(5))");
+}
+
+template <class T>
+void EnvStepper::step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
+                           double* reward, bool* terminated, bool* truncated,
+                           double* scratch) const {
   const int f = model_.features;
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     T* row = obs + static_cast<std::ptrdiff_t>(i) * f;
     double* o;
     if constexpr (std::is_same_v<T, double>)
@@ -220,9 +223,21 @@ void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T*
   }
 }
 
+template <class T>
+void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs,
+                          double* reward, bool* terminated, bool* truncated,
+                          double* scratch) const {
+  check_actions(actions, n);
+  step_rows(slots, 0, n, actions, obs, reward, terminated, truncated, scratch);
+}
+
 template void EnvStepper::step_all<double>(EnvSlot*, int, const std::int64_t*, double*, double*,
                                            bool*, bool*, double*) const;
 template void EnvStepper::step_all<float>(EnvSlot*, int, const std::int64_t*, float*, double*,
                                           bool*, bool*, double*) const;
+template void EnvStepper::step_rows<double>(EnvSlot*, int, int, const std::int64_t*, double*,
+                                            double*, bool*, bool*, double*) const;
+template void EnvStepper::step_rows<float>(EnvSlot*, int, int, const std::int64_t*, float*, double*,
+                                           bool*, bool*, double*) const;
 
 }  // namespace mindgraph::python

@@ -77,6 +77,15 @@ class EnvStepper {
   template <class T>
   void step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs, double* reward,
                 bool* terminated, bool* truncated, double* scratch) const;
+  /// step_all's check alone: every action in 0..4, else std::invalid_argument naming the
+  /// first bad one and its row.
+  static void check_actions(const std::int64_t* actions, int n);
+  /// step_all's stepping alone, rows [begin, end) of the arrays (unchecked actions): rows
+  /// are independent (each slot has its own stream), so blocks of rows stepped on several
+  /// threads give the bytes of one step_all.
+  template <class T>
+  void step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
+                 double* reward, bool* terminated, bool* truncated, double* scratch) const;
 
   /// The observation of the slot's current state (the features of the state).
   void features(const grid::GridState& s, double* obs) const;

@@ -59,20 +59,58 @@ def _render_mode(cls, render_mode):
     return render_mode
 
 
-def _check_action(action, space):
+def _check_action(action, space, names=ACTIONS):
     """The action as an int, or TypeError (not an integer) / ValueError (out of range), with
     the value and the valid range."""
     if space.contains(action):
         return int(action)
-    names = ", ".join(f"{i} {a}" for i, a in enumerate(ACTIONS))
-    valid = f"an integer in 0..{len(ACTIONS) - 1} (Discrete({len(ACTIONS)}): {names})"
+    n = int(space.n)
+    listed = ": " + ", ".join(f"{i} {a}" for i, a in enumerate(names)) if names else ""
+    valid = f"an integer in 0..{n - 1} (Discrete({n}){listed})"
     integral = isinstance(action, int) or (
         isinstance(action, (np.generic, np.ndarray)) and np.issubdtype(action.dtype, np.integer)
         and action.shape == ())
     if not integral:
         raise TypeError(f"action {action!r} ({type(action).__name__}) is not an integer: "
                         f"expected {valid}")
-    raise ValueError(f"action {int(action)} is outside 0..{len(ACTIONS) - 1}: expected {valid}")
+    raise ValueError(f"action {int(action)} is outside 0..{n - 1}: expected {valid}")
+
+
+def _memory_name(value, what):
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        raise TypeError(f"{what} must be a memory's name (str) or None, got {value!r}")
+    return value
+
+
+def _cores(arch, reward, observation, world):
+    """(use the grid core?, reward memory, observation memory): the grid core for M1/M2
+    files read with their own reward and features; any other architecture, or other
+    memories, run the architecture's mind (mind_env_core.hpp)."""
+    reward = _memory_name(reward, "reward")
+    observation = _memory_name(observation, "observation")
+    if world is not None:  # the names are checked by the mind's core, over that world
+        return False, reward, observation
+    return _mindgraph._grid_core_fits(arch, reward, observation)
+
+
+def _setup(env, model, render_mode, kind):
+    """What GridEnv and GridVectorEnv read off the core's model."""
+    env.model = model
+    if not env._fast:  # the names the mind's core resolved (defaults filled in)
+        env.reward_memory, env.observation_memory = model["reward_memory"], model["observation"]
+    env.world_kind = model["world"]
+    env.action_names = ACTIONS if env.world_kind == "grid" else None
+    env._cells = _cells(model) if env.world_kind == "grid" else None
+    if render_mode is not None and env._cells is None:
+        raise ValueError(f"render_mode {render_mode!r}: {kind} renders the grid only; this "
+                         "architecture's world is not the grid (render_mode=None)")
+    env.feature_names = model["feature_names"]
+    env.max_steps = model["max_steps"]
+    env.reward_kind = model["reward"] if env._fast else "memory:" + env.reward_memory
+    env.needs = list(model["needs"])
+    env.places = list(model["places"])
 
 
 def _reset_options(options, allowed):
@@ -168,21 +206,24 @@ class GridEnv(Env):
     metadata = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
 
     def __init__(self, architecture_or_path, seed=None, overrides=None, *, render_mode=None,
-                 dtype=np.float32):
+                 dtype=np.float32, reward=None, observation=None, world=None):
         self.architecture = _architecture(architecture_or_path, overrides)
         self.render_mode = _render_mode(type(self), render_mode)
         self.dtype = _obs_dtype(dtype)
         seed = check_seed(self.architecture.run["seed"] if seed is None else seed)
-        self._core = _mindgraph._GridEnvCore(self.architecture, seed,
-                                             self.dtype == np.float32)
+        self._fast, self.reward_memory, self.observation_memory = _cores(
+            self.architecture, reward, observation, world)
+        f32 = self.dtype == np.float32
+        if self._fast:
+            self._core = _mindgraph._GridEnvCore(self.architecture, seed, f32)
+        else:
+            self._core = _mindgraph._MindEnvCore(self.architecture, seed, f32, world, reward,
+                                                 observation)
         self._np_random, self._np_random_seed = np_random(seed)
-        self.model = self._core.model()
-        self._cells = _cells(self.model)
+        _setup(self, self._core.model(), render_mode, type(self).__name__)
         self.observation_space = _obs_space(self.model, self.dtype)
-        self.action_space = spaces.discrete(len(ACTIONS))
-        self.feature_names = self.model["feature_names"]
-        self.max_steps = self.model["max_steps"]
-        self.reward_kind = self.model["reward"]
+        self.action_space = spaces.discrete(self.model["actions"])
+        self._n_actions = self.model["actions"]
         self._started = False
 
     def reset(self, *, seed=None, options=None):
@@ -194,8 +235,8 @@ class GridEnv(Env):
         return obs, self._core.info()
 
     def step(self, action):
-        if type(action) is not int or not 0 <= action < 5:  # the check, off the common path
-            action = _check_action(action, self.action_space)
+        if type(action) is not int or not 0 <= action < self._n_actions:  # off the common path
+            action = _check_action(action, self.action_space, self.action_names)
         obs, reward, terminated, truncated = self._core.step(action)
         return obs, reward, terminated, truncated, self._core.info()
 
@@ -262,7 +303,8 @@ class GridVectorEnv(VectorEnv):
                 "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, architecture_or_path, num_envs, seed=None, overrides=None, *,
-                 render_mode=None, dtype=np.float32, threads=None):
+                 render_mode=None, dtype=np.float32, threads=None, reward=None,
+                 observation=None):
         self.architecture = _architecture(architecture_or_path, overrides)
         self.render_mode = _render_mode(type(self), render_mode)
         self.dtype = _obs_dtype(dtype)
@@ -277,19 +319,22 @@ class GridVectorEnv(VectorEnv):
             if threads < 1:
                 raise ValueError(f"threads must be >= 1 (or None: the default), got {threads}")
             threads = int(threads)
-        self._core = _mindgraph._GridVectorCore(self.architecture, self.num_envs, seed,
-                                                self.dtype == np.float32, threads)
+        self._fast, self.reward_memory, self.observation_memory = _cores(
+            self.architecture, reward, observation, None)
+        f32 = self.dtype == np.float32
+        if self._fast:
+            self._core = _mindgraph._GridVectorCore(self.architecture, self.num_envs, seed, f32,
+                                                    threads)
+        else:  # one mind per row, stepped on the calling thread (their codelets may be Python)
+            self._core = _mindgraph._MindVectorCore(self.architecture, self.num_envs, seed, f32,
+                                                    reward, observation)
         self.threads = self._core.threads
         self._np_random, self._np_random_seed = np_random(seed)
-        self.model = self._core.model()
-        self._cells = _cells(self.model)
+        _setup(self, self._core.model(), render_mode, type(self).__name__)
         self.single_observation_space = _obs_space(self.model, self.dtype)
-        self.single_action_space = spaces.discrete(len(ACTIONS))
+        self.single_action_space = spaces.discrete(self.model["actions"])
         self.observation_space = spaces.batch_space(self.single_observation_space, self.num_envs)
         self.action_space = spaces.batch_space(self.single_action_space, self.num_envs)
-        self.feature_names = self.model["feature_names"]
-        self.max_steps = self.model["max_steps"]
-        self.reward_kind = self.model["reward"]
         self._started = False
 
     def reset(self, *, seed=None, options=None):
@@ -325,8 +370,8 @@ class GridVectorEnv(VectorEnv):
     def step(self, actions):
         a = np.asarray(actions)
         if a.dtype.kind not in "iu":
-            raise TypeError(f"actions must be integers in 0..{len(ACTIONS) - 1}, one per env "
-                            f"(shape ({self.num_envs},)); got dtype {a.dtype}: {a!r}")
+            raise TypeError(f"actions must be integers in 0..{self.model['actions'] - 1}, one per "
+                            f"env (shape ({self.num_envs},)); got dtype {a.dtype}: {a!r}")
         obs, reward, terminated, truncated = self._core.step(a.astype(np.int64, copy=False))
         return obs, reward, terminated, truncated, self._info(None)
 

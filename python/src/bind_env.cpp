@@ -11,6 +11,7 @@
 
 #include "grid_env_core.hpp"
 #include "handles.hpp"
+#include "mind_env_core.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "worker_pool.hpp"
 
@@ -39,6 +40,14 @@ py::dict model_info(const EnvStepper& st) {
   d["height"] = m.world.height;
   d["max_steps"] = m.max_steps;
   d["reward"] = m.liking ? "R2" : "R1";
+  d["actions"] = grid::kActionCount;
+  d["world"] = "grid";
+  py::list names;
+  for (const auto& n : m.world.needs) names.append(n.name);
+  d["needs"] = names;
+  py::list places;
+  for (const auto& st : m.world.stations) places.append(st.name);
+  d["places"] = places;
   py::list stations;
   for (const auto& s : m.world.stations) {
     py::dict sd;
@@ -253,6 +262,242 @@ class VectorCore {
   bool started_ = false;
 };
 
+// --- any architecture with a world (mind_env_core.hpp) ---------------------------------
+
+EnvChoice choice_of(const std::optional<std::string>& reward,
+                    const std::optional<std::string>& observation) {
+  return EnvChoice{reward.value_or(""), observation.value_or("")};
+}
+
+// (fits, reward, observation): whether the grid core computes this env (an M1/M2
+// architecture, the reward and observation its defaults: the reward memory and the
+// features, which the core computes bit for bit), and the memories' names. Bad names raise
+// ValueError here, naming the memory and the ones there are.
+py::tuple grid_core_fits(const PyArchitecture& a, const std::optional<std::string>& reward,
+                         const std::optional<std::string>& observation) {
+  const auto settings = experiment::settings_from(*a.arch);
+  const auto mind = build_mind(*a.arch, settings.seed);
+  EnvChoice asked, defaults;
+  try {
+    asked = env_choice(*a.arch, *mind, choice_of(reward, observation));
+    defaults = env_choice(*a.arch, *mind, {});
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(a.file + ": " + e.what());
+  }
+  bool fits = asked.reward == defaults.reward && asked.observation == defaults.observation;
+  if (fits) try {
+      env_model_from(*mind, settings.max_steps);
+    } catch (const std::invalid_argument&) {
+      fits = false;
+    }
+  return py::make_tuple(fits, asked.reward, asked.observation);
+}
+
+std::unique_ptr<MindEnv> make_mind_env(const PyArchitecture& a, std::uint64_t seed,
+                                       const py::object& world, const EnvChoice& choice) {
+  try {
+    return std::make_unique<MindEnv>(a.arch, seed, world_of(world), choice,
+                                     experiment::settings_from(*a.arch).max_steps);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(a.file + ": " + e.what());
+  }
+}
+
+py::dict mind_model_info(const MindEnv& e) {
+  py::dict d;
+  d["features"] = e.observation_size();
+  d["feature_names"] = e.observation_names();
+  d["low"] = e.low();
+  d["high"] = e.high();
+  d["max_steps"] = e.max_steps();
+  d["reward"] = e.choice().reward;
+  d["reward_memory"] = e.choice().reward;
+  d["observation"] = e.choice().observation;
+  d["actions"] = e.action_count();
+  d["needs"] = e.need_names();
+  d["places"] = e.place_names();
+  d["world"] = e.grid() ? "grid" : "world";
+  if (const grid::GridWorldConfig* w = e.grid_config()) {
+    d["width"] = w->width;
+    d["height"] = w->height;
+    py::list stations;
+    for (const auto& s : w->stations) {
+      py::dict sd;
+      sd["name"] = s.name;
+      sd["x0"] = s.x0;
+      sd["y0"] = s.y0;
+      sd["width"] = s.width;
+      sd["height"] = s.height;
+      stations.append(sd);
+    }
+    d["stations"] = stations;
+    const grid::Need& need = w->needs.front();
+    d["need"] = py::make_tuple(need.name, need.min, need.max);
+  }
+  return d;
+}
+
+py::array mind_obs(bool f32, const std::vector<double>& row) {
+  py::array obs = new_obs(f32, {static_cast<py::ssize_t>(row.size())});
+  put_row(obs, f32, 0, row.data(), static_cast<int>(row.size()));
+  return obs;
+}
+
+// Rethrows the C++ core's argument errors as ValueError (the others, a codelet's failure
+// included, keep their type).
+template <class F>
+auto value_errors(F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+class MindCore {
+ public:
+  MindCore(const PyArchitecture& a, std::uint64_t seed, bool f32, const py::object& world,
+           std::optional<std::string> reward, std::optional<std::string> observation)
+      : env_(make_mind_env(a, seed, world, choice_of(reward, observation))),
+        f32_(f32),
+        row_(static_cast<std::size_t>(env_->observation_size())) {}
+  py::array reset(std::optional<std::uint64_t> seed, std::optional<std::pair<int, int>> cell,
+                  std::optional<std::vector<double>> levels) {
+    value_errors([&] {
+      env_->reset(seed, cell, levels.value_or(std::vector<double>{}), row_.data());
+      return 0;
+    });
+    return mind_obs(f32_, row_);
+  }
+  py::tuple step(std::int64_t action) {
+    if (!env_->started()) throw py::value_error("call reset() before step()");
+    if (env_->done()) throw py::value_error("the episode is over: call reset()");
+    bool terminated = false, truncated = false;
+    const double r =
+        value_errors([&] { return env_->step(action, row_.data(), terminated, truncated); });
+    return py::make_tuple(mind_obs(f32_, row_), r, terminated, truncated);
+  }
+  py::dict info() const { return mind_info(*env_); }
+  static py::dict mind_info(const MindEnv& e) {
+    py::dict d;
+    d["levels"] = e.levels();
+    d["step"] = e.t();
+    if (e.grid()) {
+      const auto l = e.levels();
+      d["energy"] = l.empty() ? 0.0 : l.front();
+      d["position"] = py::make_tuple(e.position().first, e.position().second);
+      d["station"] = e.place();
+    } else {
+      d["place"] = e.place();
+    }
+    return d;
+  }
+  const MindEnv& env() const { return *env_; }
+
+ private:
+  std::unique_ptr<MindEnv> env_;
+  bool f32_;
+  std::vector<double> row_;
+};
+
+// N minds, stepped one after the other with the GIL held (their codelets or world may be
+// Python's); next-step auto-reset as GridVectorEnv's.
+class MindVectorCore {
+ public:
+  MindVectorCore(const PyArchitecture& a, int n, std::uint64_t seed, bool f32,
+                 std::optional<std::string> reward, std::optional<std::string> observation)
+      : f32_(f32) {
+    if (n <= 0) throw py::value_error("num_envs must be >= 1, got " + std::to_string(n));
+    for (int i = 0; i < n; ++i)
+      envs_.push_back(make_mind_env(a, seed + static_cast<std::uint64_t>(i), py::none(),
+                                    choice_of(reward, observation)));
+    row_.resize(static_cast<std::size_t>(envs_.front()->observation_size()));
+  }
+  int size() const { return static_cast<int>(envs_.size()); }
+  py::array reset(const std::vector<std::optional<std::uint64_t>>& seeds,
+                  const std::vector<bool>& mask, std::optional<std::pair<int, int>> cell,
+                  std::optional<std::vector<double>> levels) {
+    const int f = static_cast<int>(row_.size());
+    if (!seeds.empty() && static_cast<int>(seeds.size()) != size())
+      throw py::value_error("expected " + std::to_string(size()) + " seeds, got " +
+                            std::to_string(seeds.size()));
+    if (!mask.empty() && static_cast<int>(mask.size()) != size())
+      throw py::value_error("expected a reset mask of " + std::to_string(size()) + " rows");
+    const std::vector<double> l = levels.value_or(std::vector<double>{});
+    py::array obs = new_obs(f32_, {size(), f});
+    for (int i = 0; i < size(); ++i) {
+      MindEnv& e = *envs_[static_cast<std::size_t>(i)];
+      const auto k = static_cast<std::size_t>(i);
+      if (mask.empty() || mask[k]) {
+        std::optional<std::uint64_t> s;
+        if (!seeds.empty()) s = seeds[k];
+        value_errors([&] {
+          e.reset(s, cell, l, row_.data());
+          return 0;
+        });
+      } else {
+        if (!e.started())
+          throw py::value_error("the first reset() resets every row: no reset_mask");
+        e.observe(row_.data());
+      }
+      put_row(obs, f32_, i, row_.data(), f);
+    }
+    return obs;
+  }
+  py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
+    if (!envs_.front()->started()) throw py::value_error("call reset() before step()");
+    if (a.ndim() != 1 || a.shape(0) != size())
+      throw py::value_error("expected " + std::to_string(size()) + " actions (shape (" +
+                            std::to_string(size()) + ",))");
+    const std::int64_t actions = envs_.front()->action_count();
+    for (int i = 0; i < size(); ++i)
+      if (a.at(i) < 0 || a.at(i) >= actions)
+        throw py::value_error("action " + std::to_string(a.at(i)) + " of env " + std::to_string(i) +
+                              " is outside 0.." + std::to_string(actions - 1) + " (Discrete(" +
+                              std::to_string(actions) + "))");
+    const int f = static_cast<int>(row_.size());
+    py::array obs = new_obs(f32_, {size(), f});
+    py::array_t<double> reward(size());
+    py::array_t<bool> terminated(size()), truncated(size());
+    for (int i = 0; i < size(); ++i) {
+      MindEnv& e = *envs_[static_cast<std::size_t>(i)];
+      bool te = false, tr = false;
+      double r = 0.0;
+      if (e.done())
+        e.reset(std::nullopt, std::nullopt, {}, row_.data());
+      else
+        r = e.step(a.at(i), row_.data(), te, tr);
+      reward.mutable_at(i) = r;
+      terminated.mutable_at(i) = te;
+      truncated.mutable_at(i) = tr;
+      put_row(obs, f32_, i, row_.data(), f);
+    }
+    return py::make_tuple(obs, reward, terminated, truncated);
+  }
+  py::dict info() const {
+    py::list rows;
+    for (const auto& e : envs_) rows.append(MindCore::mind_info(*e));
+    return stack(rows);
+  }
+  const MindEnv& env() const { return *envs_.front(); }
+
+ private:
+  // One dict of arrays from N dicts of scalars (tuples become rows of a 2-d array).
+  static py::dict stack(const py::list& rows) {
+    py::module_ np = py::module_::import("numpy");
+    py::dict out;
+    for (auto kv : rows[0].cast<py::dict>()) {
+      py::list column;
+      for (auto r : rows) column.append(r.cast<py::dict>()[kv.first]);
+      out[kv.first] = np.attr("asarray")(column);
+    }
+    return out;
+  }
+  bool f32_;
+  std::vector<std::unique_ptr<MindEnv>> envs_;
+  std::vector<double> row_;
+};
+
 }  // namespace
 
 void bind_env(py::module_& m) {
@@ -271,6 +516,25 @@ void bind_env(py::module_& m) {
       .def("step", &VectorCore::step)
       .def("info", &VectorCore::info)
       .def("model", [](const VectorCore& c) { return model_info(c.stepper()); });
+  m.def("_grid_core_fits", &grid_core_fits, py::arg("architecture"), py::arg("reward"),
+        py::arg("observation"));
+  py::class_<MindCore>(m, "_MindEnvCore")
+      .def(py::init<const PyArchitecture&, std::uint64_t, bool, const py::object&,
+                    std::optional<std::string>, std::optional<std::string>>())
+      .def("reset", &MindCore::reset, py::arg("seed") = py::none(), py::arg("cell") = py::none(),
+           py::arg("levels") = py::none())
+      .def("step", &MindCore::step)
+      .def("info", &MindCore::info)
+      .def("model", [](const MindCore& c) { return mind_model_info(c.env()); });
+  py::class_<MindVectorCore>(m, "_MindVectorCore")
+      .def(py::init<const PyArchitecture&, int, std::uint64_t, bool, std::optional<std::string>,
+                    std::optional<std::string>>())
+      .def_property_readonly("threads", [](const MindVectorCore&) { return 1; })
+      .def("reset", &MindVectorCore::reset, py::arg("seeds"), py::arg("mask"),
+           py::arg("cell") = py::none(), py::arg("levels") = py::none())
+      .def("step", &MindVectorCore::step)
+      .def("info", &MindVectorCore::info)
+      .def("model", [](const MindVectorCore& c) { return mind_model_info(c.env()); });
 }
 
 }  // namespace mindgraph::python

@@ -141,31 +141,35 @@ void EnvStepper::reset(EnvSlot& slot, double* obs) const {
   features(slot.state, obs);
 }
 
-void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_levels,
-                       double* obs) const {
-  const grid::GridWorldConfig& w = model_.world;
+void place_checked(const grid::GridWorldConfig& w, grid::GridState& s, int x, int y,
+                   const double* levels, int n_levels) {
   if (x < 0 || x >= w.width || y < 0 || y >= w.height)
     throw std::invalid_argument("start cell (" + std::to_string(x) + ", " + std::to_string(y) +
                                 ") is outside the " + std::to_string(w.width) + " x " +
                                 std::to_string(w.height) + " grid");
   if (n_levels == 0) {
-    grid::place_at_homeostasis(w, slot.state, x, y);
-  } else {
-    if (n_levels != static_cast<int>(w.needs.size()))
-      throw std::invalid_argument("expected " + std::to_string(w.needs.size()) +
-                                  " need level(s), got " + std::to_string(n_levels));
-    std::array<double, grid::kMaxNeeds> l{};
-    for (int i = 0; i < n_levels; ++i) {
-      const grid::Need& need = w.needs[static_cast<std::size_t>(i)];
-      if (!(levels[i] >= need.min && levels[i] <= need.max))
-        throw std::invalid_argument("level " + fmt::format("{}", levels[i]) + " of need '" +
-                                    need.name + "' is outside its range [" +
-                                    fmt::format("{}", need.min) + ", " +
-                                    fmt::format("{}", need.max) + "]");
-      l[static_cast<std::size_t>(i)] = levels[i];
-    }
-    grid::place(w, slot.state, x, y, l);
+    grid::place_at_homeostasis(w, s, x, y);
+    return;
   }
+  if (n_levels != static_cast<int>(w.needs.size()))
+    throw std::invalid_argument("expected " + std::to_string(w.needs.size()) +
+                                " need level(s), got " + std::to_string(n_levels));
+  std::array<double, grid::kMaxNeeds> l{};
+  for (int i = 0; i < n_levels; ++i) {
+    const grid::Need& need = w.needs[static_cast<std::size_t>(i)];
+    if (!(levels[i] >= need.min && levels[i] <= need.max))
+      throw std::invalid_argument("level " + fmt::format("{}", levels[i]) + " of need '" +
+                                  need.name + "' is outside its range [" +
+                                  fmt::format("{}", need.min) + ", " + fmt::format("{}", need.max) +
+                                  "]");
+    l[static_cast<std::size_t>(i)] = levels[i];
+  }
+  grid::place(w, s, x, y, l);
+}
+
+void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_levels,
+                       double* obs) const {
+  place_checked(model_.world, slot.state, x, y, levels, n_levels);
   slot.t = 0;
   slot.done = false;
   features(slot.state, obs);

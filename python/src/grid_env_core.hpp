@@ -47,6 +47,11 @@ void feature_bounds(EnvModel& m);
 /// std::invalid_argument when the mind is not M1/M2-shaped (its reward is not R1 or R2).
 EnvModel env_model_from(const Mind& mind, std::int64_t max_steps);
 
+/// Places the agent at (x, y) with need `levels` (n of them, each within its need's [min,
+/// max]), or at homeostasis when n is 0; std::invalid_argument naming a bad cell or level.
+void place_checked(const grid::GridWorldConfig& w, grid::GridState& s, int x, int y,
+                   const double* levels, int n);
+
 struct EnvSlot {
   grid::GridState state;
   Rng rng;

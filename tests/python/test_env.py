@@ -66,8 +66,10 @@ def test_errors(exp06, repo):
     # Issue 31: 2.7 was taken as action 2; a non-integer is now a TypeError.
     with pytest.raises(TypeError, match=r"action 2.7 \(float\) is not an integer"):
         env.step(2.7)
-    with pytest.raises(ValueError, match="R1"):
-        mg.GridEnv(str(repo / "architectures/extensions/m2_mood.yaml"))
+    # Issue 31, item 2: an architecture with another reward (mood) is no longer refused; its
+    # own mind computes it (tests/python/test_any_env.py).
+    mood = mg.GridEnv(str(repo / "architectures/extensions/m2_mood.yaml"))
+    assert not mood._fast and mood.reward_kind == "memory:reward"
 
 
 @pytest.mark.parametrize("fixture, kind", [("exp06", "R1"), ("exp07", "R2")])

@@ -43,6 +43,14 @@ include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The build that `pip install .` runs (setup.py): the Python module and the libraries it
+# needs are put side by side in the installed package, so each finds the others in its own
+# folder (RPATH $ORIGIN, set at build time: the build tree's files are the package's).
+option(MINDGRAPH_PYTHON_WHEEL "Build for setup.py: RPATH \$ORIGIN, the module beside its libraries" OFF)
+if(MINDGRAPH_PYTHON_WHEEL)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+  set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+endif()
 
 # Header-only parts only (Graph's topological sort, Signals2): no compiled Boost library is
 # linked.
@@ -74,6 +82,9 @@ if(MINDGRAPH_BUILD_PYTHON)
   find_package(pybind11 CONFIG QUIET)
   if(pybind11_FOUND)
     add_subdirectory(python)
+  elseif(MINDGRAPH_PYTHON_WHEEL)
+    message(FATAL_ERROR "pybind11 not found: pip install needs pybind11-dev and python3-dev "
+                        "(apt-get install pybind11-dev python3-dev, or .ci/install-deps.sh)")
   else()
     message(STATUS "pybind11 not found: the Python module is NOT built "
                    "(apt-get install pybind11-dev python3-dev, or .ci/install-deps.sh)")

@@ -9,6 +9,7 @@ packages=(
   python3 python3-matplotlib python3-numpy python3-yaml python3-pytest graphviz
   slurm-wlm
   pybind11-dev python3-dev python3-nbclient python3-ipykernel python3-nbformat
+  python3-venv python3-pip python3-setuptools python3-wheel
   chromium nodejs
 )
 # The live page's browser test (tests/live) needs npm too; a nodejs that brings its own

@@ -15,6 +15,9 @@ set_target_properties(_mindgraph PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${MINDGRAPH_PY_DIR}
   # From <prefix>/lib/python3/dist-packages/mindgraph to <prefix>/<libdir>.
   INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
+if(MINDGRAPH_PYTHON_WHEEL)  # setup.py: the libraries sit beside the module
+  set_target_properties(_mindgraph PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 # The pure-Python files are copied next to the extension at build time (not configure
 # time), so editing one and rebuilding is enough.
 file(GLOB MINDGRAPH_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mindgraph/*.py)

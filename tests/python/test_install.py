@@ -24,3 +24,17 @@ def test_installed_package_imports(tmp_path, build_dir, exp06):
     assert r.returncode == 0, r.stderr
     where, cycle = r.stdout.split()
     assert where.startswith(str(site)) and cycle == "3"
+
+
+def test_version_is_the_cmake_projects(repo):
+    """mindgraph.__version__ (the C++ MINDGRAPH_VERSION) is project(VERSION) of
+    CMakeLists.txt, which setup.py gives pip too (pip_install.sh checks the installed one)."""
+    import re
+
+    import mindgraph as mg
+    text = (repo / "CMakeLists.txt").read_text()
+    assert mg.__version__ == re.search(r"project\(mindgraph VERSION ([0-9.]+)", text).group(1)
+    r = subprocess.run([sys.executable, "setup.py", "--version"], cwd=str(repo),
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split()[-1] == mg.__version__

@@ -3,9 +3,11 @@
 
   PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_vector_env.py [--envs 1024]
 
-Prints: GridVectorEnv environment steps per second with random actions (drawn by numpy
-each call, and pre-drawn: the C++ loop alone), GridEnv steps per second, and the cost per
-call of a Python codelet (a mind with and without one, stepped the same number of cycles).
+Prints the load average, then: GridVectorEnv environment steps per second with random
+actions (drawn by numpy each call, and pre-drawn: the C++ loop alone), on one thread and on
+the default thread pool (--threads N for another count), in float32 and float64; GridEnv
+steps per second, and the cost per call of a Python codelet (a mind with and without one,
+stepped the same number of cycles).
 """
 import argparse
 import os
@@ -31,8 +33,8 @@ def best_of(fn, repeats):
     return min(times)
 
 
-def bench_vector(arch, n, calls, repeats):
-    venv = mg.GridVectorEnv(arch, num_envs=n, seed=0)
+def bench_vector(arch, n, calls, repeats, threads=None, dtype=np.float32):
+    venv = mg.GridVectorEnv(arch, num_envs=n, seed=0, threads=threads, dtype=dtype)
     venv.reset()
     rng = np.random.default_rng(0)
     pre = rng.integers(0, 5, (calls, n))
@@ -45,7 +47,8 @@ def bench_vector(arch, n, calls, repeats):
         for t in range(calls):
             venv.step(pre[t])
 
-    return n * calls / best_of(drawn, repeats), n * calls / best_of(predrawn, repeats)
+    return (n * calls / best_of(drawn, repeats), n * calls / best_of(predrawn, repeats),
+            venv.threads)
 
 
 def bench_single(arch, steps):
@@ -92,16 +95,23 @@ def main():
     p.add_argument("--envs", type=int, default=1024)
     p.add_argument("--calls", type=int, default=2000)
     p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--threads", type=int, default=None,
+                   help="the pool's threads (default: GridVectorEnv's default)")
     p.add_argument("--architecture", default=str(REPO / "architectures/experiments/exp06.yaml"))
     a = p.parse_args()
     arch = mg.load(a.architecture)
-    drawn, predrawn = bench_vector(arch, a.envs, a.calls, a.repeats)
-    print(f"GridVectorEnv N={a.envs} ({arch.name}): {drawn / 1e6:.2f} M env steps/s with "
-          f"numpy-drawn random actions, {predrawn / 1e6:.2f} M env steps/s with pre-drawn actions")
+    print("load average: {:.2f} {:.2f} {:.2f}".format(*os.getloadavg()))
+    for dtype in (np.float32, np.float64):
+        for threads in (1, a.threads):
+            drawn, predrawn, used = bench_vector(arch, a.envs, a.calls, a.repeats, threads, dtype)
+            print(f"GridVectorEnv N={a.envs} ({arch.name}, {np.dtype(dtype).name}, {used} "
+                  f"thread(s)): {drawn / 1e6:.2f} M env steps/s with numpy-drawn random "
+                  f"actions, {predrawn / 1e6:.2f} M with pre-drawn actions")
     print(f"GridEnv (one env, Python loop): {bench_single(arch, 100000) / 1e3:.0f} k steps/s")
     per_call, per_cycle = bench_codelet(100000, a.repeats)
     print(f"Python codelet: {per_call * 1e9:.0f} ns per call (a mind's cycle without it: "
           f"{per_cycle * 1e9:.0f} ns)")
+    print("load average: {:.2f} {:.2f} {:.2f}".format(*os.getloadavg()))
 
 
 if __name__ == "__main__":

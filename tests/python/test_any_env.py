@@ -176,3 +176,20 @@ def test_an_architecture_without_a_world_is_refused():
     with pytest.raises(mg.InputError, match=r"m1_vector.yaml:\d+:\d+: error: at 'codelets.motor'"
                        r".*needs a world \(the World interface\)"):
         mg.GridEnv(M1_VECTOR)
+
+
+@pytest.mark.parametrize("render_mode", [None, "ansi", "rgb_array"])
+@pytest.mark.parametrize("path", [TWO_DRIVES, MOOD])
+def test_check_env_on_the_mind_path(path, render_mode):
+    """The Gymnasium check_env equivalents of test_gym_conformance.py, on envs that run the
+    architecture's mind."""
+    from test_gym_conformance import check_env
+    env = mg.GridEnv(path, seed=0, render_mode=render_mode)
+    assert not env._fast
+    check_env(env)
+
+
+def test_check_env_over_a_world_interface_world():
+    from test_gym_conformance import check_env
+    world = mg.GymWorld(CorridorEnv(), needs=CorridorEnv.NEEDS, places=CorridorEnv.PLACES)
+    check_env(mg.GridEnv(M1_VECTOR, seed=0, world=world))

@@ -372,6 +372,8 @@ class GridVectorEnv(VectorEnv):
         if a.dtype.kind not in "iu":
             raise TypeError(f"actions must be integers in 0..{self.model['actions'] - 1}, one per "
                             f"env (shape ({self.num_envs},)); got dtype {a.dtype}: {a!r}")
+        if self._fast:  # the grid core fills info and its masks while it steps
+            return self._core.step(a.astype(np.int64, copy=False))
         obs, reward, terminated, truncated = self._core.step(a.astype(np.int64, copy=False))
         return obs, reward, terminated, truncated, self._info(None)
 

@@ -202,14 +202,31 @@ class VectorCore {
     py::array obs = new_obs(f32_, {size(), f});
     py::array_t<double> reward(size());
     py::array_t<bool> terminated(size()), truncated(size());
+    // info, filled by the same threads row by row (GridVectorEnv.step returns it as is),
+    // and its `_k` masks: every row reports every key after a step.
+    py::array_t<double> energy(size());
+    py::array_t<std::int64_t> position({size(), 2});
+    py::array_t<std::int64_t> station(size()), steps(size());
+    const Info info{energy.mutable_data(), position.mutable_data(), station.mutable_data(),
+                    steps.mutable_data()};
     EnvStepper::check_actions(a.data(), size());  // before any row moves
     if (f32_)
       step_blocks(a.data(), static_cast<float*>(obs.mutable_data()), reward.mutable_data(),
-                  terminated.mutable_data(), truncated.mutable_data());
+                  terminated.mutable_data(), truncated.mutable_data(), info);
     else
       step_blocks(a.data(), static_cast<double*>(obs.mutable_data()), reward.mutable_data(),
-                  terminated.mutable_data(), truncated.mutable_data());
-    return py::make_tuple(obs, reward, terminated, truncated);
+                  terminated.mutable_data(), truncated.mutable_data(), info);
+    py::dict d;
+    d["energy"] = energy;
+    d["position"] = position;
+    d["station"] = station;
+    d["step"] = steps;
+    for (const char* k : {"_energy", "_position", "_station", "_step"}) {
+      py::array_t<bool> mask(size());
+      std::fill(mask.mutable_data(), mask.mutable_data() + size(), true);
+      d[k] = mask;
+    }
+    return py::make_tuple(obs, reward, terminated, truncated, d);
   }
   py::dict info() const {
     py::array_t<double> energy(size());
@@ -237,9 +254,15 @@ class VectorCore {
   // released: each row is stepped by exactly the code of the one-thread loop, whichever
   // thread takes it (the rows are independent: each has its own stream).
   static constexpr int kChunkRows = 64;
+  struct Info {
+    double* energy;
+    std::int64_t* position;  // x, y per row
+    std::int64_t* station;
+    std::int64_t* step;
+  };
   template <class T>
   void step_blocks(const std::int64_t* actions, T* obs, double* reward, bool* terminated,
-                   bool* truncated) {
+                   bool* truncated, const Info& info) {
     const int n = size(), f = st_->model().features;
     EnvSlot* slots = slots_.data();
     double* scratch = scratch_.data();
@@ -249,6 +272,14 @@ class VectorCore {
       const int end = std::min(n, begin + kChunkRows);
       st.step_rows(slots, begin, end, actions, obs, reward, terminated, truncated,
                    scratch + static_cast<std::ptrdiff_t>(thread) * f);
+      for (int i = begin; i < end; ++i) {
+        const grid::GridState& g = slots[i].state;
+        info.energy[i] = g.energy();
+        info.position[2 * i] = g.x;
+        info.position[2 * i + 1] = g.y;
+        info.station[i] = g.station;
+        info.step[i] = slots[i].t;
+      }
     };
     py::gil_scoped_release release;
     pool_->run((n + kChunkRows - 1) / kChunkRows, job);

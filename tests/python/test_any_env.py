@@ -193,3 +193,29 @@ def test_check_env_over_a_world_interface_world():
     from test_gym_conformance import check_env
     world = mg.GymWorld(CorridorEnv(), needs=CorridorEnv.NEEDS, places=CorridorEnv.PLACES)
     check_env(mg.GridEnv(M1_VECTOR, seed=0, world=world))
+
+
+@pytest.mark.parametrize("name", [
+    "experiments/exp06.yaml", "experiments/exp07.yaml", "experiments/exp02.yaml",
+    "extensions/closed_stations.yaml", "extensions/slippery.yaml", "extensions/grid30.yaml"])
+def test_the_mind_path_gives_the_grid_cores_bytes(name):
+    """On the architectures the grid core computes, the architecture's own mind (the path
+    every other architecture takes) gives the same episodes: same starts from the same seed,
+    and with the same actions the same observations (float64, bit for bit), rewards and
+    ends, through several episodes."""
+    arch = mg.load(str(REPO / "architectures" / name))
+    core = mg._mindgraph._GridEnvCore(arch, 9, False)
+    mind = mg._mindgraph._MindEnvCore(arch, 9, False, None, None, None)
+    assert mind.model()["low"] == core.model()["low"]
+    assert mind.model()["high"] == core.model()["high"]
+    actions = np.random.default_rng(2).integers(0, 5, 3000)
+    episodes = 0
+    a, b = core.reset(), mind.reset()
+    assert a.tobytes() == b.tobytes()
+    for t in range(3000):
+        x, y = core.step(int(actions[t])), mind.step(int(actions[t]))
+        assert x[0].tobytes() == y[0].tobytes() and x[1:] == y[1:], (name, t)
+        if x[2] or x[3]:
+            episodes += 1
+            assert core.reset().tobytes() == mind.reset().tobytes()
+    assert episodes >= 2

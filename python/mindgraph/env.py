@@ -1,5 +1,6 @@
-"""The grid world as a Gymnasium environment (GridEnv) and a vector of them stepped in C++
-(GridVectorEnv). docs/python.md, "The grid world as an environment".
+"""An architecture's world as a Gymnasium environment (GridEnv) and a vector of them stepped
+in C++ (GridVectorEnv). docs/python.md, "The grid world as an environment" and "Any
+architecture as an environment".
 
 They subclass gymnasium.Env / gymnasium.vector.VectorEnv when gymnasium can be imported, else
 mindgraph._compat's equivalents (same attributes and semantics): np_random, np_random_seed,
@@ -186,10 +187,18 @@ def render_rgb(model, cells, info):
 
 
 class GridEnv(Env):
-    """One grid world: a gymnasium.Env.
+    """One world of an architecture: a gymnasium.Env.
 
     GridEnv(architecture_or_path, seed=None, overrides=None, *, render_mode=None,
-            dtype=np.float32)
+            dtype=np.float32, reward=None, observation=None, world=None)
+
+    M1/M2 files (with their own reward and features) are computed by the grid core; any
+    other architecture with a world (two drives, mood, a World-interface world, world= an
+    mg.GymWorld), or reward=/observation= naming other memories, runs the architecture's
+    own mind, its selection and learning off (docs/python.md, "Any architecture as an
+    environment"). reward: a double/int memory (default: run.bindings.reward);
+    observation: a vector/double/int memory (default: the learner's features); an unknown
+    name is a ValueError listing the memories there are.
     reset(*, seed=None, options=None) -> (obs, info);
     step(action) -> (obs, reward, terminated, truncated, info); render(); close().
 
@@ -277,11 +286,13 @@ class GridVectorEnv(VectorEnv):
     """num_envs grid worlds stepped inside C++ per call: a gymnasium.vector.VectorEnv.
 
     GridVectorEnv(architecture_or_path, num_envs, seed=None, overrides=None, *,
-                  render_mode=None, dtype=np.float32, threads=None)
+                  render_mode=None, dtype=np.float32, threads=None, reward=None,
+                  observation=None)
     Row i behaves as GridEnv(..., seed=seed + i). threads: the rows are stepped in that many
     contiguous blocks at once, on a pool of threads made with the env (None: the hardware's
     threads, at most one per 256 rows; self.threads says how many); every thread count gives
-    the same bytes. reset(*, seed=None, options=None) ->
+    the same bytes. Architectures the grid core does not compute run one mind per row, on the
+    calling thread (threads is then 1). reset(*, seed=None, options=None) ->
     (obs[N, F], info); step(actions[N]) -> (obs[N, F], reward[N], terminated[N],
     truncated[N], info). info: energy[N], position[N, 2], station[N], step[N], and for each
     key k a boolean mask info["_k"] (True for the rows that report it: every row after

@@ -5,7 +5,9 @@
     mind = arch.build(seed=42); mind.step(10); mind["drive"]
     mg.Experiment(arch, seed=42).run(episodes=200, out="results/py", on_episode=print)
     env = mg.GridEnv(arch, seed=0); obs, info = env.reset()
-    venv = mg.GridVectorEnv(arch, num_envs=1024, seed=0)
+    venv = mg.GridVectorEnv(arch, num_envs=1024, seed=0)          # rows on a thread pool
+    env = mg.GridEnv("architectures/extensions/two_drives.yaml", reward="reward",
+                     observation="features")                      # any architecture
     world = mg.GymWorld(env, needs=[{"name": "energy", "min": 0, "max": 20, "homeostasis": 12}])
     mg.Experiment(mg.load("architectures/generic/m1_vector.yaml"), seed=1, world=world).run(out="results/gym")
 """

@@ -165,6 +165,7 @@ class VectorCore {
       slots_[static_cast<std::size_t>(i)].rng.reseed(seed + static_cast<std::uint64_t>(i));
   }
   int threads() const { return pool_->threads(); }
+  const std::vector<std::int64_t>& chunks_run() const { return pool_->chunks_run(); }
   int size() const { return static_cast<int>(slots_.size()); }
   // seeds: one per row (None: the row's stream goes on), or empty (no row reseeded); mask:
   // the rows to reset (empty: all); the others keep their state (and episode).
@@ -542,6 +543,7 @@ void bind_env(py::module_& m) {
   py::class_<VectorCore>(m, "_GridVectorCore")
       .def(py::init<const PyArchitecture&, int, std::uint64_t, bool, std::optional<int>>())
       .def_property_readonly("threads", &VectorCore::threads)
+      .def_property_readonly("_chunks_run", &VectorCore::chunks_run)
       .def("reset", &VectorCore::reset, py::arg("seeds"), py::arg("mask"),
            py::arg("cell") = py::none(), py::arg("levels") = py::none())
       .def("step", &VectorCore::step)

@@ -21,6 +21,7 @@ inline void relax(int i) {
 
 WorkerPool::WorkerPool(int threads) {
   const int extra = threads > 1 ? threads - 1 : 0;
+  chunks_run_.assign(static_cast<std::size_t>(extra + 1), 0);
   workers_.reserve(static_cast<std::size_t>(extra));
   for (int k = 1; k <= extra; ++k) workers_.emplace_back([this, k] { loop(k); });
 }
@@ -47,6 +48,7 @@ void WorkerPool::work(std::uint32_t generation, Job job, void* context, int chun
     } while (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel,
                                            std::memory_order_acquire));
     bool failed = false;
+    ++chunks_run_[static_cast<std::size_t>(thread)];
     try {
       job(context, chunk, thread);
     } catch (...) {

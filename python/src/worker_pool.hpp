@@ -28,6 +28,9 @@ class WorkerPool {
   ~WorkerPool();
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  /// Chunks each thread ran since the pool was made (thread 0: the callers'), for tests
+  /// that check the workers take part. Read between two run() calls.
+  const std::vector<std::int64_t>& chunks_run() const { return chunks_run_; }
 
   /// job(chunk, thread) for every chunk; F is called from several threads at once, never
   /// twice at a time with the same `thread`.
@@ -35,6 +38,7 @@ class WorkerPool {
   void run(int chunks, F& job) {
     if (workers_.empty() || chunks <= 1) {
       for (int c = 0; c < chunks; ++c) job(c, 0);
+      chunks_run_[0] += chunks;
       return;
     }
     dispatch(
@@ -49,6 +53,7 @@ class WorkerPool {
   void work(std::uint32_t generation, Job job, void* context, int chunks, int thread);
 
   std::vector<std::thread> workers_;
+  std::vector<std::int64_t> chunks_run_;  // entry k written by thread k only
   std::mutex mutex_;
   std::condition_variable start_;
   std::condition_variable done_;

@@ -37,6 +37,22 @@ def test_threads_give_the_one_thread_bytes(exp06, dtype):
             assert a.dtype == b.dtype and a.tobytes() == b.tobytes(), (threads, k)
 
 
+def test_the_workers_take_part_with_the_same_bytes(exp06):
+    """Large calls (20,000 rows: 313 chunks, milliseconds each), so that the pool's worker
+    takes chunks even on a busy machine; the bytes are still the one-thread loop's."""
+    arch = mg.load(exp06, overrides={"run.max_steps": 25})
+    one = _trajectory(arch, 20000, 1, np.float32, 30)
+    two = mg.GridVectorEnv(arch, num_envs=20000, seed=3, threads=2)
+    actions = np.random.default_rng(7).integers(0, 5, (30, 20000))
+    out = [two.reset()[0]]
+    for t in range(30):
+        obs, reward, terminated, truncated, info = two.step(actions[t])
+        out += [obs, reward, terminated, truncated, info["energy"], info["position"]]
+    chunks = two._core._chunks_run
+    assert sum(chunks) == 30 * 313 and chunks[1] > 0, chunks
+    assert all(a.tobytes() == b.tobytes() for a, b in zip(one, out))
+
+
 def test_thread_count(exp06):
     v = mg.GridVectorEnv(exp06, num_envs=4, seed=0, threads=8)
     assert v.threads == 4  # never more threads than rows

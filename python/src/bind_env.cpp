@@ -158,9 +158,13 @@ class VectorCore {
       : st_(stepper_of(a)), f32_(f32), slots_(static_cast<std::size_t>(std::max(n, 0))) {
     if (n <= 0) throw py::value_error("num_envs must be >= 1, got " + std::to_string(n));
     pool_ = std::make_unique<WorkerPool>(vector_threads(n, threads));
-    scratch_.assign(static_cast<std::size_t>(st_->model().features) *
-                        static_cast<std::size_t>(pool_->threads()),
-                    0.0);
+    // One block of scratch per thread, each a whole number of cache lines apart (8 doubles
+    // or 16 ints a line, plus one line): no two threads write the same line.
+    const std::size_t f = static_cast<std::size_t>(st_->model().features);
+    stride_ = (f + 7) / 8 * 8 + 8;
+    nonzero_stride_ = (f + 15) / 16 * 16 + 16;
+    scratch_.assign(stride_ * static_cast<std::size_t>(pool_->threads()), 0.0);
+    nonzero_.assign(nonzero_stride_ * static_cast<std::size_t>(pool_->threads()), 0);
     for (int i = 0; i < n; ++i)  // row i = GridEnv seeded seed + i
       slots_[static_cast<std::size_t>(i)].rng.reseed(seed + static_cast<std::uint64_t>(i));
   }
@@ -264,15 +268,17 @@ class VectorCore {
   template <class T>
   void step_blocks(const std::int64_t* actions, T* obs, double* reward, bool* terminated,
                    bool* truncated, const Info& info) {
-    const int n = size(), f = st_->model().features;
+    const int n = size();
     EnvSlot* slots = slots_.data();
     double* scratch = scratch_.data();
+    int* nonzero = nonzero_.data();
     const EnvStepper& st = *st_;
     auto job = [&](int chunk, int thread) {
       const int begin = chunk * kChunkRows;
       const int end = std::min(n, begin + kChunkRows);
+      const auto k = static_cast<std::size_t>(thread);
       st.step_rows(slots, begin, end, actions, obs, reward, terminated, truncated,
-                   scratch + static_cast<std::ptrdiff_t>(thread) * f);
+                   scratch + k * stride_, nonzero + k * nonzero_stride_);
       for (int i = begin; i < end; ++i) {
         const grid::GridState& g = slots[i].state;
         info.energy[i] = g.energy();
@@ -290,7 +296,9 @@ class VectorCore {
   bool f32_;
   std::vector<EnvSlot> slots_;
   std::unique_ptr<WorkerPool> pool_;
-  std::vector<double> scratch_;  // one row of doubles per part
+  std::vector<double> scratch_;  // one row of doubles per thread, stride_ apart
+  std::vector<int> nonzero_;     // fill()'s index scratch per thread, nonzero_stride_ apart
+  std::size_t stride_ = 0, nonzero_stride_ = 0;
   bool started_ = false;
 };
 

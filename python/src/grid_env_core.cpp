@@ -126,19 +126,21 @@ EnvStepper::EnvStepper(EnvModel model)
       stations_(model_.world),
       nonzero_(static_cast<std::size_t>(model_.features)) {}
 
-void EnvStepper::features(const grid::GridState& s, double* obs) const {
+void EnvStepper::features(const grid::GridState& s, double* obs, int* nonzero) const {
   // fill() writes every feature; the one-hot blocks are cleared each time (HotCells
-  // unknown), since obs is the caller's buffer, not one the stepper owns. nonzero_ is scratch.
+  // unknown), since obs is the caller's buffer, not one the stepper owns. The index output
+  // is scratch: the caller's per thread, else nonzero_ (threads writing one buffer would
+  // fight over its cache lines, and race).
   learning::HotCells hot;
   learning::fill(model_.layout, model_.world, stations_, table_, s, obs,
-                 const_cast<int*>(nonzero_.data()), hot);
+                 nonzero != nullptr ? nonzero : const_cast<int*>(nonzero_.data()), hot);
 }
 
-void EnvStepper::reset(EnvSlot& slot, double* obs) const {
+void EnvStepper::reset(EnvSlot& slot, double* obs, int* nonzero) const {
   grid::reset(model_.world, slot.state, slot.rng);
   slot.t = 0;
   slot.done = false;
-  features(slot.state, obs);
+  features(slot.state, obs, nonzero);
 }
 
 void place_checked(const grid::GridWorldConfig& w, grid::GridState& s, int x, int y,
@@ -176,7 +178,7 @@ void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_
 }
 
 inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& terminated,
-                               bool& truncated) const {
+                               bool& truncated, int* nonzero) const {
   const grid::GridWorldConfig& w = model_.world;
   grid::apply_action(w, slot.state, action, w.slip_probability > 0 ? &slot.rng : nullptr);
   ++slot.t;
@@ -187,7 +189,7 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
           ? motivation::r2(d, motivation::liking(w, slot.state.station, model_.liking_scale),
                            model_.want_weight, model_.like_weight)
           : motivation::r1(d);
-  features(slot.state, obs);
+  features(slot.state, obs, nonzero);
   terminated = slot.state.dead;
   truncated = !terminated && slot.t >= model_.max_steps;
   slot.done = terminated || truncated;
@@ -203,8 +205,8 @@ void EnvStepper::check_actions(const std::int64_t* actions, int n) {
 
 template <class T>
 void EnvStepper::step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
-                           double* reward, bool* terminated, bool* truncated,
-                           double* scratch) const {
+                           double* reward, bool* terminated, bool* truncated, double* scratch,
+                           int* nonzero) const {
   const int f = model_.features;
   for (int i = begin; i < end; ++i) {
     T* row = obs + static_cast<std::ptrdiff_t>(i) * f;
@@ -215,12 +217,12 @@ void EnvStepper::step_rows(EnvSlot* slots, int begin, int end, const std::int64_
       o = scratch;
     EnvSlot& s = slots[i];
     if (s.done) {
-      reset(s, o);
+      reset(s, o, nonzero);
       reward[i] = 0.0;
       terminated[i] = false;
       truncated[i] = false;
     } else {
-      reward[i] = step(s, static_cast<int>(actions[i]), o, terminated[i], truncated[i]);
+      reward[i] = step(s, static_cast<int>(actions[i]), o, terminated[i], truncated[i], nonzero);
     }
     if constexpr (!std::is_same_v<T, double>)
       for (int k = 0; k < f; ++k) row[k] = static_cast<T>(o[k]);
@@ -232,7 +234,7 @@ void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T*
                           double* reward, bool* terminated, bool* truncated,
                           double* scratch) const {
   check_actions(actions, n);
-  step_rows(slots, 0, n, actions, obs, reward, terminated, truncated, scratch);
+  step_rows(slots, 0, n, actions, obs, reward, terminated, truncated, scratch, nullptr);
 }
 
 template void EnvStepper::step_all<double>(EnvSlot*, int, const std::int64_t*, double*, double*,
@@ -240,8 +242,8 @@ template void EnvStepper::step_all<double>(EnvSlot*, int, const std::int64_t*, d
 template void EnvStepper::step_all<float>(EnvSlot*, int, const std::int64_t*, float*, double*,
                                           bool*, bool*, double*) const;
 template void EnvStepper::step_rows<double>(EnvSlot*, int, int, const std::int64_t*, double*,
-                                            double*, bool*, bool*, double*) const;
+                                            double*, bool*, bool*, double*, int*) const;
 template void EnvStepper::step_rows<float>(EnvSlot*, int, int, const std::int64_t*, float*, double*,
-                                           bool*, bool*, double*) const;
+                                           bool*, bool*, double*, int*) const;
 
 }  // namespace mindgraph::python

@@ -65,14 +65,17 @@ class EnvStepper {
   const EnvModel& model() const { return model_; }
 
   /// A new episode from the slot's stream (grid::reset: needs, then x, then y).
-  void reset(EnvSlot& slot, double* obs) const;
+  /// `nonzero` (here and below): fill()'s index scratch of `features` ints, one per thread
+  /// that steps at the same time (null: the stepper's own, for one thread).
+  void reset(EnvSlot& slot, double* obs, int* nonzero = nullptr) const;
   /// A new episode at a given cell and need levels (no randomness). The levels must lie in
   /// [min, max] of their need (std::invalid_argument), so that the observation lies within
   /// the bounds.
   void place(EnvSlot& slot, int x, int y, const double* levels, int n_levels, double* obs) const;
   /// One step: the world moves, the features and the reward of the new state. Returns the
   /// reward; sets terminated (a need at its min) and truncated (the step limit).
-  double step(EnvSlot& slot, int action, double* obs, bool& terminated, bool& truncated) const;
+  double step(EnvSlot& slot, int action, double* obs, bool& terminated, bool& truncated,
+              int* nonzero = nullptr) const;
 
   /// N slots per call, next-step auto-reset (Gymnasium's default, AutoresetMode.NEXT_STEP):
   /// a slot that finished on the previous call is reset and its action ignored (reward 0,
@@ -90,10 +93,11 @@ class EnvStepper {
   /// threads give the bytes of one step_all.
   template <class T>
   void step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
-                 double* reward, bool* terminated, bool* truncated, double* scratch) const;
+                 double* reward, bool* terminated, bool* truncated, double* scratch,
+                 int* nonzero) const;
 
   /// The observation of the slot's current state (the features of the state).
-  void features(const grid::GridState& s, double* obs) const;
+  void features(const grid::GridState& s, double* obs, int* nonzero = nullptr) const;
 
  private:
   EnvModel model_;

@@ -8,13 +8,16 @@ file(GLOB MINDGRAPH_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_mindgraph ${MINDGRAPH_PY_SOURCES})
 set_target_properties(_mindgraph PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-target_link_libraries(_mindgraph PRIVATE mindgraph::grid_protocols)
+target_link_libraries(_mindgraph PRIVATE mindgraph::grid_protocols Threads::Threads)
 set(MINDGRAPH_PY_DIR ${PROJECT_BINARY_DIR}/python/mindgraph)
 set(MINDGRAPH_PY_INSTALL_DIR lib/python3/dist-packages/mindgraph)
 set_target_properties(_mindgraph PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${MINDGRAPH_PY_DIR}
   # From <prefix>/lib/python3/dist-packages/mindgraph to <prefix>/<libdir>.
   INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
+if(MINDGRAPH_PYTHON_WHEEL)  # setup.py: the libraries sit beside the module
+  set_target_properties(_mindgraph PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 # The pure-Python files are copied next to the extension at build time (not configure
 # time), so editing one and rebuilding is enough.
 file(GLOB MINDGRAPH_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mindgraph/*.py)

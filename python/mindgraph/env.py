@@ -1,5 +1,6 @@
-"""The grid world as a Gymnasium environment (GridEnv) and a vector of them stepped in C++
-(GridVectorEnv). docs/python.md, "The grid world as an environment".
+"""An architecture's world as a Gymnasium environment (GridEnv) and a vector of them stepped
+in C++ (GridVectorEnv). docs/python.md, "The grid world as an environment" and "Any
+architecture as an environment".
 
 They subclass gymnasium.Env / gymnasium.vector.VectorEnv when gymnasium can be imported, else
 mindgraph._compat's equivalents (same attributes and semantics): np_random, np_random_seed,
@@ -59,20 +60,58 @@ def _render_mode(cls, render_mode):
     return render_mode
 
 
-def _check_action(action, space):
+def _check_action(action, space, names=ACTIONS):
     """The action as an int, or TypeError (not an integer) / ValueError (out of range), with
     the value and the valid range."""
     if space.contains(action):
         return int(action)
-    names = ", ".join(f"{i} {a}" for i, a in enumerate(ACTIONS))
-    valid = f"an integer in 0..{len(ACTIONS) - 1} (Discrete({len(ACTIONS)}): {names})"
+    n = int(space.n)
+    listed = ": " + ", ".join(f"{i} {a}" for i, a in enumerate(names)) if names else ""
+    valid = f"an integer in 0..{n - 1} (Discrete({n}){listed})"
     integral = isinstance(action, int) or (
         isinstance(action, (np.generic, np.ndarray)) and np.issubdtype(action.dtype, np.integer)
         and action.shape == ())
     if not integral:
         raise TypeError(f"action {action!r} ({type(action).__name__}) is not an integer: "
                         f"expected {valid}")
-    raise ValueError(f"action {int(action)} is outside 0..{len(ACTIONS) - 1}: expected {valid}")
+    raise ValueError(f"action {int(action)} is outside 0..{n - 1}: expected {valid}")
+
+
+def _memory_name(value, what):
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        raise TypeError(f"{what} must be a memory's name (str) or None, got {value!r}")
+    return value
+
+
+def _cores(arch, reward, observation, world):
+    """(use the grid core?, reward memory, observation memory): the grid core for M1/M2
+    files read with their own reward and features; any other architecture, or other
+    memories, run the architecture's mind (mind_env_core.hpp)."""
+    reward = _memory_name(reward, "reward")
+    observation = _memory_name(observation, "observation")
+    if world is not None:  # the names are checked by the mind's core, over that world
+        return False, reward, observation
+    return _mindgraph._grid_core_fits(arch, reward, observation)
+
+
+def _setup(env, model, render_mode, kind):
+    """What GridEnv and GridVectorEnv read off the core's model."""
+    env.model = model
+    if not env._fast:  # the names the mind's core resolved (defaults filled in)
+        env.reward_memory, env.observation_memory = model["reward_memory"], model["observation"]
+    env.world_kind = model["world"]
+    env.action_names = ACTIONS if env.world_kind == "grid" else None
+    env._cells = _cells(model) if env.world_kind == "grid" else None
+    if render_mode is not None and env._cells is None:
+        raise ValueError(f"render_mode {render_mode!r}: {kind} renders the grid only; this "
+                         "architecture's world is not the grid (render_mode=None)")
+    env.feature_names = model["feature_names"]
+    env.max_steps = model["max_steps"]
+    env.reward_kind = model["reward"] if env._fast else "memory:" + env.reward_memory
+    env.needs = list(model["needs"])
+    env.places = list(model["places"])
 
 
 def _reset_options(options, allowed):
@@ -148,10 +187,18 @@ def render_rgb(model, cells, info):
 
 
 class GridEnv(Env):
-    """One grid world: a gymnasium.Env.
+    """One world of an architecture: a gymnasium.Env.
 
     GridEnv(architecture_or_path, seed=None, overrides=None, *, render_mode=None,
-            dtype=np.float32)
+            dtype=np.float32, reward=None, observation=None, world=None)
+
+    M1/M2 files (with their own reward and features) are computed by the grid core; any
+    other architecture with a world (two drives, mood, a World-interface world, world= an
+    mg.GymWorld), or reward=/observation= naming other memories, runs the architecture's
+    own mind, its selection and learning off (docs/python.md, "Any architecture as an
+    environment"). reward: a double/int memory (default: run.bindings.reward);
+    observation: a vector/double/int memory (default: the learner's features); an unknown
+    name is a ValueError listing the memories there are.
     reset(*, seed=None, options=None) -> (obs, info);
     step(action) -> (obs, reward, terminated, truncated, info); render(); close().
 
@@ -168,21 +215,24 @@ class GridEnv(Env):
     metadata = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
 
     def __init__(self, architecture_or_path, seed=None, overrides=None, *, render_mode=None,
-                 dtype=np.float32):
+                 dtype=np.float32, reward=None, observation=None, world=None):
         self.architecture = _architecture(architecture_or_path, overrides)
         self.render_mode = _render_mode(type(self), render_mode)
         self.dtype = _obs_dtype(dtype)
         seed = check_seed(self.architecture.run["seed"] if seed is None else seed)
-        self._core = _mindgraph._GridEnvCore(self.architecture, seed,
-                                             self.dtype == np.float32)
+        self._fast, self.reward_memory, self.observation_memory = _cores(
+            self.architecture, reward, observation, world)
+        f32 = self.dtype == np.float32
+        if self._fast:
+            self._core = _mindgraph._GridEnvCore(self.architecture, seed, f32)
+        else:
+            self._core = _mindgraph._MindEnvCore(self.architecture, seed, f32, world, reward,
+                                                 observation)
         self._np_random, self._np_random_seed = np_random(seed)
-        self.model = self._core.model()
-        self._cells = _cells(self.model)
+        _setup(self, self._core.model(), render_mode, type(self).__name__)
         self.observation_space = _obs_space(self.model, self.dtype)
-        self.action_space = spaces.discrete(len(ACTIONS))
-        self.feature_names = self.model["feature_names"]
-        self.max_steps = self.model["max_steps"]
-        self.reward_kind = self.model["reward"]
+        self.action_space = spaces.discrete(self.model["actions"])
+        self._n_actions = self.model["actions"]
         self._started = False
 
     def reset(self, *, seed=None, options=None):
@@ -194,8 +244,8 @@ class GridEnv(Env):
         return obs, self._core.info()
 
     def step(self, action):
-        if type(action) is not int or not 0 <= action < 5:  # the check, off the common path
-            action = _check_action(action, self.action_space)
+        if type(action) is not int or not 0 <= action < self._n_actions:  # off the common path
+            action = _check_action(action, self.action_space, self.action_names)
         obs, reward, terminated, truncated = self._core.step(action)
         return obs, reward, terminated, truncated, self._core.info()
 
@@ -236,8 +286,13 @@ class GridVectorEnv(VectorEnv):
     """num_envs grid worlds stepped inside C++ per call: a gymnasium.vector.VectorEnv.
 
     GridVectorEnv(architecture_or_path, num_envs, seed=None, overrides=None, *,
-                  render_mode=None, dtype=np.float32)
-    Row i behaves as GridEnv(..., seed=seed + i). reset(*, seed=None, options=None) ->
+                  render_mode=None, dtype=np.float32, threads=None, reward=None,
+                  observation=None)
+    Row i behaves as GridEnv(..., seed=seed + i). threads: the rows are stepped in that many
+    contiguous blocks at once, on a pool of threads made with the env (None: the hardware's
+    threads, at most one per 256 rows; self.threads says how many); every thread count gives
+    the same bytes. Architectures the grid core does not compute run one mind per row, on the
+    calling thread (threads is then 1). reset(*, seed=None, options=None) ->
     (obs[N, F], info); step(actions[N]) -> (obs[N, F], reward[N], terminated[N],
     truncated[N], info). info: energy[N], position[N, 2], station[N], step[N], and for each
     key k a boolean mask info["_k"] (True for the rows that report it: every row after
@@ -259,7 +314,8 @@ class GridVectorEnv(VectorEnv):
                 "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, architecture_or_path, num_envs, seed=None, overrides=None, *,
-                 render_mode=None, dtype=np.float32):
+                 render_mode=None, dtype=np.float32, threads=None, reward=None,
+                 observation=None):
         self.architecture = _architecture(architecture_or_path, overrides)
         self.render_mode = _render_mode(type(self), render_mode)
         self.dtype = _obs_dtype(dtype)
@@ -268,18 +324,28 @@ class GridVectorEnv(VectorEnv):
             raise ValueError(f"num_envs must be >= 1, got {num_envs}")
         seed = check_seed(self.architecture.run["seed"] if seed is None else seed)
         _vector_seeds(seed, self.num_envs)  # the rows' seeds fit the stream's 64 bits
-        self._core = _mindgraph._GridVectorCore(self.architecture, self.num_envs, seed,
-                                                self.dtype == np.float32)
+        if threads is not None:
+            if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+                raise TypeError(f"threads must be an integer >= 1 or None, got {threads!r}")
+            if threads < 1:
+                raise ValueError(f"threads must be >= 1 (or None: the default), got {threads}")
+            threads = int(threads)
+        self._fast, self.reward_memory, self.observation_memory = _cores(
+            self.architecture, reward, observation, None)
+        f32 = self.dtype == np.float32
+        if self._fast:
+            self._core = _mindgraph._GridVectorCore(self.architecture, self.num_envs, seed, f32,
+                                                    threads)
+        else:  # one mind per row, stepped on the calling thread (their codelets may be Python)
+            self._core = _mindgraph._MindVectorCore(self.architecture, self.num_envs, seed, f32,
+                                                    reward, observation)
+        self.threads = self._core.threads
         self._np_random, self._np_random_seed = np_random(seed)
-        self.model = self._core.model()
-        self._cells = _cells(self.model)
+        _setup(self, self._core.model(), render_mode, type(self).__name__)
         self.single_observation_space = _obs_space(self.model, self.dtype)
-        self.single_action_space = spaces.discrete(len(ACTIONS))
+        self.single_action_space = spaces.discrete(self.model["actions"])
         self.observation_space = spaces.batch_space(self.single_observation_space, self.num_envs)
         self.action_space = spaces.batch_space(self.single_action_space, self.num_envs)
-        self.feature_names = self.model["feature_names"]
-        self.max_steps = self.model["max_steps"]
-        self.reward_kind = self.model["reward"]
         self._started = False
 
     def reset(self, *, seed=None, options=None):
@@ -315,8 +381,10 @@ class GridVectorEnv(VectorEnv):
     def step(self, actions):
         a = np.asarray(actions)
         if a.dtype.kind not in "iu":
-            raise TypeError(f"actions must be integers in 0..{len(ACTIONS) - 1}, one per env "
-                            f"(shape ({self.num_envs},)); got dtype {a.dtype}: {a!r}")
+            raise TypeError(f"actions must be integers in 0..{self.model['actions'] - 1}, one per "
+                            f"env (shape ({self.num_envs},)); got dtype {a.dtype}: {a!r}")
+        if self._fast:  # the grid core fills info and its masks while it steps
+            return self._core.step(a.astype(np.int64, copy=False))
         obs, reward, terminated, truncated = self._core.step(a.astype(np.int64, copy=False))
         return obs, reward, terminated, truncated, self._info(None)
 

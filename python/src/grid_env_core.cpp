@@ -126,53 +126,59 @@ EnvStepper::EnvStepper(EnvModel model)
       stations_(model_.world),
       nonzero_(static_cast<std::size_t>(model_.features)) {}
 
-void EnvStepper::features(const grid::GridState& s, double* obs) const {
+void EnvStepper::features(const grid::GridState& s, double* obs, int* nonzero) const {
   // fill() writes every feature; the one-hot blocks are cleared each time (HotCells
-  // unknown), since obs is the caller's buffer, not one the stepper owns. nonzero_ is scratch.
+  // unknown), since obs is the caller's buffer, not one the stepper owns. The index output
+  // is scratch: the caller's per thread, else nonzero_ (threads writing one buffer would
+  // fight over its cache lines, and race).
   learning::HotCells hot;
   learning::fill(model_.layout, model_.world, stations_, table_, s, obs,
-                 const_cast<int*>(nonzero_.data()), hot);
+                 nonzero != nullptr ? nonzero : const_cast<int*>(nonzero_.data()), hot);
 }
 
-void EnvStepper::reset(EnvSlot& slot, double* obs) const {
+void EnvStepper::reset(EnvSlot& slot, double* obs, int* nonzero) const {
   grid::reset(model_.world, slot.state, slot.rng);
   slot.t = 0;
   slot.done = false;
-  features(slot.state, obs);
+  features(slot.state, obs, nonzero);
 }
 
-void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_levels,
-                       double* obs) const {
-  const grid::GridWorldConfig& w = model_.world;
+void place_checked(const grid::GridWorldConfig& w, grid::GridState& s, int x, int y,
+                   const double* levels, int n_levels) {
   if (x < 0 || x >= w.width || y < 0 || y >= w.height)
     throw std::invalid_argument("start cell (" + std::to_string(x) + ", " + std::to_string(y) +
                                 ") is outside the " + std::to_string(w.width) + " x " +
                                 std::to_string(w.height) + " grid");
   if (n_levels == 0) {
-    grid::place_at_homeostasis(w, slot.state, x, y);
-  } else {
-    if (n_levels != static_cast<int>(w.needs.size()))
-      throw std::invalid_argument("expected " + std::to_string(w.needs.size()) +
-                                  " need level(s), got " + std::to_string(n_levels));
-    std::array<double, grid::kMaxNeeds> l{};
-    for (int i = 0; i < n_levels; ++i) {
-      const grid::Need& need = w.needs[static_cast<std::size_t>(i)];
-      if (!(levels[i] >= need.min && levels[i] <= need.max))
-        throw std::invalid_argument("level " + fmt::format("{}", levels[i]) + " of need '" +
-                                    need.name + "' is outside its range [" +
-                                    fmt::format("{}", need.min) + ", " +
-                                    fmt::format("{}", need.max) + "]");
-      l[static_cast<std::size_t>(i)] = levels[i];
-    }
-    grid::place(w, slot.state, x, y, l);
+    grid::place_at_homeostasis(w, s, x, y);
+    return;
   }
+  if (n_levels != static_cast<int>(w.needs.size()))
+    throw std::invalid_argument("expected " + std::to_string(w.needs.size()) +
+                                " need level(s), got " + std::to_string(n_levels));
+  std::array<double, grid::kMaxNeeds> l{};
+  for (int i = 0; i < n_levels; ++i) {
+    const grid::Need& need = w.needs[static_cast<std::size_t>(i)];
+    if (!(levels[i] >= need.min && levels[i] <= need.max))
+      throw std::invalid_argument("level " + fmt::format("{}", levels[i]) + " of need '" +
+                                  need.name + "' is outside its range [" +
+                                  fmt::format("{}", need.min) + ", " + fmt::format("{}", need.max) +
+                                  "]");
+    l[static_cast<std::size_t>(i)] = levels[i];
+  }
+  grid::place(w, s, x, y, l);
+}
+
+void EnvStepper::place(EnvSlot& slot, int x, int y, const double* levels, int n_levels,
+                       double* obs) const {
+  place_checked(model_.world, slot.state, x, y, levels, n_levels);
   slot.t = 0;
   slot.done = false;
   features(slot.state, obs);
 }
 
 inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& terminated,
-                               bool& truncated) const {
+                               bool& truncated, int* nonzero) const {
   const grid::GridWorldConfig& w = model_.world;
   grid::apply_action(w, slot.state, action, w.slip_probability > 0 ? &slot.rng : nullptr);
   ++slot.t;
@@ -183,23 +189,26 @@ inline double EnvStepper::step(EnvSlot& slot, int action, double* obs, bool& ter
           ? motivation::r2(d, motivation::liking(w, slot.state.station, model_.liking_scale),
                            model_.want_weight, model_.like_weight)
           : motivation::r1(d);
-  features(slot.state, obs);
+  features(slot.state, obs, nonzero);
   terminated = slot.state.dead;
   truncated = !terminated && slot.t >= model_.max_steps;
   slot.done = terminated || truncated;
   return r;
 }
 
-template <class T>
-void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs,
-                          double* reward, bool* terminated, bool* truncated,
-                          double* scratch) const {
+void EnvStepper::check_actions(const std::int64_t* actions, int n) {
   for (int i = 0; i < n; ++i)
     if (actions[i] < 0 || actions[i] >= grid::kActionCount)
       throw std::invalid_argument("action " + std::to_string(actions[i]) + " of env " +
                                   std::to_string(i) + " is outside 0..4 (Discrete(5))");
+}
+
+template <class T>
+void EnvStepper::step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
+                           double* reward, bool* terminated, bool* truncated, double* scratch,
+                           int* nonzero) const {
   const int f = model_.features;
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     T* row = obs + static_cast<std::ptrdiff_t>(i) * f;
     double* o;
     if constexpr (std::is_same_v<T, double>)
@@ -208,21 +217,33 @@ void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T*
       o = scratch;
     EnvSlot& s = slots[i];
     if (s.done) {
-      reset(s, o);
+      reset(s, o, nonzero);
       reward[i] = 0.0;
       terminated[i] = false;
       truncated[i] = false;
     } else {
-      reward[i] = step(s, static_cast<int>(actions[i]), o, terminated[i], truncated[i]);
+      reward[i] = step(s, static_cast<int>(actions[i]), o, terminated[i], truncated[i], nonzero);
     }
     if constexpr (!std::is_same_v<T, double>)
       for (int k = 0; k < f; ++k) row[k] = static_cast<T>(o[k]);
   }
 }
 
+template <class T>
+void EnvStepper::step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs,
+                          double* reward, bool* terminated, bool* truncated,
+                          double* scratch) const {
+  check_actions(actions, n);
+  step_rows(slots, 0, n, actions, obs, reward, terminated, truncated, scratch, nullptr);
+}
+
 template void EnvStepper::step_all<double>(EnvSlot*, int, const std::int64_t*, double*, double*,
                                            bool*, bool*, double*) const;
 template void EnvStepper::step_all<float>(EnvSlot*, int, const std::int64_t*, float*, double*,
                                           bool*, bool*, double*) const;
+template void EnvStepper::step_rows<double>(EnvSlot*, int, int, const std::int64_t*, double*,
+                                            double*, bool*, bool*, double*, int*) const;
+template void EnvStepper::step_rows<float>(EnvSlot*, int, int, const std::int64_t*, float*, double*,
+                                           bool*, bool*, double*, int*) const;
 
 }  // namespace mindgraph::python

@@ -47,6 +47,11 @@ void feature_bounds(EnvModel& m);
 /// std::invalid_argument when the mind is not M1/M2-shaped (its reward is not R1 or R2).
 EnvModel env_model_from(const Mind& mind, std::int64_t max_steps);
 
+/// Places the agent at (x, y) with need `levels` (n of them, each within its need's [min,
+/// max]), or at homeostasis when n is 0; std::invalid_argument naming a bad cell or level.
+void place_checked(const grid::GridWorldConfig& w, grid::GridState& s, int x, int y,
+                   const double* levels, int n);
+
 struct EnvSlot {
   grid::GridState state;
   Rng rng;
@@ -60,14 +65,17 @@ class EnvStepper {
   const EnvModel& model() const { return model_; }
 
   /// A new episode from the slot's stream (grid::reset: needs, then x, then y).
-  void reset(EnvSlot& slot, double* obs) const;
+  /// `nonzero` (here and below): fill()'s index scratch of `features` ints, one per thread
+  /// that steps at the same time (null: the stepper's own, for one thread).
+  void reset(EnvSlot& slot, double* obs, int* nonzero = nullptr) const;
   /// A new episode at a given cell and need levels (no randomness). The levels must lie in
   /// [min, max] of their need (std::invalid_argument), so that the observation lies within
   /// the bounds.
   void place(EnvSlot& slot, int x, int y, const double* levels, int n_levels, double* obs) const;
   /// One step: the world moves, the features and the reward of the new state. Returns the
   /// reward; sets terminated (a need at its min) and truncated (the step limit).
-  double step(EnvSlot& slot, int action, double* obs, bool& terminated, bool& truncated) const;
+  double step(EnvSlot& slot, int action, double* obs, bool& terminated, bool& truncated,
+              int* nonzero = nullptr) const;
 
   /// N slots per call, next-step auto-reset (Gymnasium's default, AutoresetMode.NEXT_STEP):
   /// a slot that finished on the previous call is reset and its action ignored (reward 0,
@@ -77,9 +85,19 @@ class EnvStepper {
   template <class T>
   void step_all(EnvSlot* slots, int n, const std::int64_t* actions, T* obs, double* reward,
                 bool* terminated, bool* truncated, double* scratch) const;
+  /// step_all's check alone: every action in 0..4, else std::invalid_argument naming the
+  /// first bad one and its row.
+  static void check_actions(const std::int64_t* actions, int n);
+  /// step_all's stepping alone, rows [begin, end) of the arrays (unchecked actions): rows
+  /// are independent (each slot has its own stream), so blocks of rows stepped on several
+  /// threads give the bytes of one step_all.
+  template <class T>
+  void step_rows(EnvSlot* slots, int begin, int end, const std::int64_t* actions, T* obs,
+                 double* reward, bool* terminated, bool* truncated, double* scratch,
+                 int* nonzero) const;
 
   /// The observation of the slot's current state (the features of the state).
-  void features(const grid::GridState& s, double* obs) const;
+  void features(const grid::GridState& s, double* obs, int* nonzero = nullptr) const;
 
  private:
   EnvModel model_;

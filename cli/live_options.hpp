@@ -3,17 +3,22 @@
 // --live-host, --live-token, --live-paused, --live-wait; and what they start: a
 // LiveSession attached to the run's experiment and a Server over it.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "mindgraph/diagnostics.hpp"
+#include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/live/breakpoint.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
 
@@ -26,7 +31,8 @@ struct LiveRequest {
   std::string token;
   bool paused = false;
   bool wait = false;
-  bool given = false;  // --live or --live-port was given
+  std::vector<std::string> breaks;  // --live-break EXPR (repeatable)
+  bool given = false;               // --live or --live-port was given
 };
 
 inline void add_server_options(CLI::App& sub, LiveRequest& r, const std::string& prefix) {
@@ -48,6 +54,24 @@ inline void add_live_options(CLI::App& sub, LiveRequest& r) {
   sub.add_flag("--live-paused", r.paused, "with --live: start paused (the page resumes it)");
   sub.add_flag("--live-wait", r.wait,
                "with --live: after the run, keep serving its last state until Ctrl-C");
+  sub.add_option("--live-break", r.breaks,
+                 "with --live: pause the mind when EXPR holds (repeatable): death, episode_end, "
+                 "station [NAME], or MEMORY OP NUMBER such as 'drive < -5' (docs/live.md)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+/// --live-break's texts parsed (InputError naming the flag and what was expected); the
+/// names they use are checked against the mind when it is built.
+inline void check_breaks(const LiveRequest& r) {
+  for (const std::string& text : r.breaks) {
+    try {
+      live::parse_breakpoint(text);
+    } catch (const live::BreakpointError& e) {
+      throw InputError(diagnostic_at("--live-break", std::string("--live-break: ") + e.what(),
+                                     "--live-break EXPR, EXPR one of death, episode_end, "
+                                     "station [NAME], MEMORY OP NUMBER"));
+    }
+  }
 }
 
 /// The port of --live PORT / --live-port (InputError for a bad one).
@@ -85,26 +109,52 @@ inline std::unique_ptr<live::Server> serve(live::Source& source, const LiveReque
 /// A run with the live page: the session attaches when the experiment is built, and the
 /// server starts then (so its first answer already describes the architecture).
 struct LiveRun {
+  live::SessionOptions options;
   std::unique_ptr<live::LiveSession> session;
   std::unique_ptr<live::Server> server;
 
   /// Sets request.observe when the live page was asked for; nullptr otherwise.
   static std::unique_ptr<LiveRun> start(CLI::App& sub, const LiveRequest& r,
                                         experiment::RunRequest& request) {
-    if (sub.count("--live") == 0 && sub.count("--live-port") == 0) return nullptr;
+    if (sub.count("--live") == 0 && sub.count("--live-port") == 0) {
+      if (!r.breaks.empty())
+        throw InputError(diagnostic_at("--live-break", "--live-break needs the live page",
+                                       "--live (or --live-port PORT) with --live-break"));
+      return nullptr;
+    }
     const std::uint16_t port = live_port(r);
+    check_breaks(r);
     auto run = std::make_unique<LiveRun>();
-    live::SessionOptions so;
-    so.start_paused = r.paused;
-    run->session = std::make_unique<live::LiveSession>(so);
+    run->options.start_paused = r.paused;
+    run->options.breakpoints = r.breaks;
     LiveRun* self = run.get();
     const LiveRequest options = r;
-    request.observe = [self, options, port](experiment::Experiment* exp) {
+    const std::string out_dir = request.resume_dir.empty() ? request.out_dir : request.resume_dir;
+    request.observe = [self, options, port, out_dir](experiment::Experiment* exp) {
+      if (exp != nullptr && !self->session) {
+        // Edits are logged in the run folder (the default one when --out was not given).
+        const std::string dir =
+            out_dir.empty() ? experiment::default_out_dir(exp->architecture().name, exp->seed())
+                            : out_dir;
+        self->options.edits_log = (std::filesystem::path(dir) / "live_edits.jsonl").string();
+        self->session = std::make_unique<live::LiveSession>(self->options);
+      }
+      if (!self->session) return;
       self->session->attach(exp);
       if (exp != nullptr && !self->server)
         self->server = serve(*self->session, options, port, "--live");
     };
     return run;
+  }
+
+  /// The summary without the time the page held the mind (paused, or slowed down) in
+  /// training: the speed line is the mind's speed.
+  void exclude_held_time(experiment::RunSummary& s) const {
+    if (!session) return;
+    const double held = session->held_seconds(experiment::Phase::Train);
+    if (!(held > 0) || s.train_seconds <= 0) return;
+    s.train_seconds = std::max(s.train_seconds - held, 1e-9);
+    s.steps_per_second = static_cast<double>(s.train_steps) / s.train_seconds;
   }
 
   /// --live-wait: serve the last state until *stop (Ctrl-C).

@@ -49,7 +49,8 @@ set_source_files_properties(
   multi_agent/test_multi_agent_divergence.cpp robustness/test_output_fault_paths.cpp
   loader/test_feature_sizes.cpp sweep/test_plugin_identity.cpp live/test_live_connection_limit.cpp
   robustness/test_out_links.cpp robustness/test_checkpoint_damage.cpp live/test_live_wait.cpp
-  robustness/test_run_folder_fifos.cpp
+  robustness/test_run_folder_fifos.cpp live/test_live_breakpoints.cpp live/test_live_inspect.cpp
+  live/test_live_edit.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

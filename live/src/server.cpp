@@ -12,6 +12,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <cctype>
 #include <chrono>
 #include <optional>
 #include <random>
@@ -49,6 +50,24 @@ std::string query_value(std::string_view target, std::string_view key) {
     rest = rest.substr(amp + 1);
   }
   return {};
+}
+
+/// %XX and '+' decoded (names in a query: memories, codelets).
+std::string url_decoded(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') {
+      out += ' ';
+    } else if (s[i] == '%' && i + 2 < s.size() &&
+               std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+               std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+      out += static_cast<char>(std::stoi(std::string(s.substr(i + 1, 2)), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
 }
 
 std::string cookie_value(std::string_view cookies, std::string_view key) {
@@ -179,6 +198,14 @@ struct RequestHandler {
           return reply(
               req, http::status::ok,
               nlohmann::json{{"mode", source.mode()}, {"stream_fps", options.stream_fps}}.dump());
+        if (path == "/api/memory")
+          return reply(req, http::status::ok,
+                       source.memory(url_decoded(query_value(sv(req.target()), "name"))).dump());
+        if (path == "/api/codelet")
+          return reply(req, http::status::ok,
+                       source.codelet(url_decoded(query_value(sv(req.target()), "name"))).dump());
+        if (path == "/api/breakpoints")
+          return reply(req, http::status::ok, source.breakpoints(nullptr).dump());
         if (path.substr(0, 11) == "/api/files/") {
           if (auto text = source.file(path.substr(11)))
             return reply(req, http::status::ok, std::move(*text), "text/plain; charset=utf-8");
@@ -195,18 +222,30 @@ struct RequestHandler {
         }
         return reply(req, http::status::not_found, error_body("no page at " + std::string(path)));
       }
-      if (req.method() == http::verb::post && path == "/api/control") {
+      if (req.method() == http::verb::post &&
+          (path == "/api/control" || path == "/api/memory" || path == "/api/breakpoints")) {
+        // What changes the run is refused to another site's page (a browser sends the
+        // Origin of a POST; scripts send none and need only the token).
+        if (!origin_allowed(req))
+          return reply(req, http::status::forbidden,
+                       error_body("POST " + std::string(path) + " from a foreign Origin refused"));
         const auto body = nlohmann::json::parse(req.body(), nullptr, false);
         if (body.is_discarded())
           return reply(req, http::status::bad_request,
-                       error_body("the body is not JSON: expected {\"command\": ...}"));
+                       error_body("the body is not JSON: expected a JSON object (docs/live.md)"));
+        if (path == "/api/memory") return reply(req, http::status::ok, source.edit(body).dump());
+        if (path == "/api/breakpoints")
+          return reply(req, http::status::ok, source.breakpoints(&body).dump());
         return reply(req, http::status::ok, source.control(body).dump());
       }
-      return reply(req, http::status::method_not_allowed,
-                   error_body(std::string(sv(req.method_string())) + " " + std::string(path) +
-                              ": expected GET (or POST /api/control)"));
+      return reply(
+          req, http::status::method_not_allowed,
+          error_body(std::string(sv(req.method_string())) + " " + std::string(path) +
+                     ": expected GET (or POST /api/control, /api/memory, /api/breakpoints)"));
     } catch (const ControlError& e) {
       return reply(req, http::status::bad_request, error_body(e.what()));
+    } catch (const SourceIOError& e) {
+      return reply(req, http::status::internal_server_error, error_body(e.what()));
     }
   }
 };

@@ -345,8 +345,15 @@ struct LiveFixture {
   static constexpr const char* kSecret = "NEVER-SERVED-4f1d";
 
   std::unique_ptr<experiment::Experiment> exp;
-  live::LiveSession running;
+  // Left still, its mind never reaches a cycle's end: the inspectors' and edits' wait for
+  // it is kept short (their 400 after the wait is what the fuzzer sees).
+  live::LiveSession running{quick_answers()};
   live::LiveSession ended;
+  static live::SessionOptions quick_answers() {
+    live::SessionOptions o;
+    o.answer_timeout_seconds = 0.005;
+    return o;
+  }
   std::unique_ptr<live::RunFolder> folder;
   live::ServerOptions options;
 

@@ -142,6 +142,20 @@ TEST_CASE("the live request fuzzer's seeds and regression inputs are handled cle
   const std::string fly = seed_answer(fixture, running, "post_unknown_command.http");
   CHECK(status_line(fly) == "HTTP/1.1 400 Bad Request");
   CHECK_THAT(fly, Catch::Contains("unknown command 'fly'"));
+  // Breakpoints, inspectors and edits (issue 30): the still mind answers no inspector (400
+  // after the wait), a breakpoint is added, a foreign Origin may not edit.
+  CHECK_THAT(seed_answer(fixture, running, "post_breakpoint.http"),
+             Catch::StartsWith("HTTP/1.1 200 OK") && Catch::Contains(R"("expr":"drive < -5")"));
+  CHECK_THAT(
+      seed_answer(fixture, running, "get_memory.http"),
+      Catch::StartsWith("HTTP/1.1 400") && Catch::Contains("did not reach the end of a cycle"));
+  CHECK_THAT(seed_answer(fixture, folder, "get_codelet.http"),
+             Catch::Contains("codelet inspectors need a running mind"));
+  CHECK_THAT(seed_answer(fixture, fixture.ended, "get_memory.http"),
+             Catch::Contains("the run has ended"));
+  CHECK_THAT(seed_answer(fixture, running, "post_memory_foreign_origin.http"),
+             Catch::StartsWith("HTTP/1.1 403") &&
+                 Catch::Contains("POST /api/memory from a foreign Origin refused"));
   CHECK_THAT(seed_answer(fixture, running, "post_not_json.http"),
              Catch::Contains("the body is not JSON"));
   CHECK_THAT(seed_answer(fixture, running, "post_step_bad_cycles.http"),

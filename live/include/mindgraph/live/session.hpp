@@ -15,11 +15,13 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "mindgraph/experiment/protocol.hpp"
+#include "mindgraph/live/breakpoint.hpp"
 #include "mindgraph/live/describe.hpp"
 #include "mindgraph/live/source.hpp"
 
@@ -38,7 +40,22 @@ struct SessionOptions {
   double max_fps = 30;             // frames published per second, at most
   std::int64_t check_every = 256;  // cycles between two clock reads when running free
   bool start_paused = false;
+  /// Breakpoints added at attach() (--live-break); a memory or station they name that the
+  /// mind does not have is an InputError naming the flag.
+  std::vector<std::string> breakpoints = {};
+  /// Where edits (POST /api/memory) are logged, one JSON object a line; empty: not logged.
+  std::string edits_log = {};
+  /// How long an inspector or an edit waits for the mind's thread to reach the end of a
+  /// cycle (a mind left still, as in the request fuzzer, never does): then 400.
+  double answer_timeout_seconds = 5;
 };
+
+/// Memories whose history the session keeps at once (the least recently asked goes), and
+/// the frames of history kept for each.
+inline constexpr std::size_t kMaxWatches = 4;
+inline constexpr std::size_t kHistoryFrames = 120;
+/// Elements of a memory beyond which its history is not kept (its value is still shown).
+inline constexpr std::size_t kMaxHistoryElements = 4096;
 
 /// A frame's copy of the protocol's world (experiment::WorldSnapshot), copied with the
 /// frame: assigning to a frame that has one copies in place (no allocation).
@@ -82,7 +99,12 @@ struct Frame {
   double cycles_per_second = 0;     // measured
   std::vector<double> values;       // the memories' values, in the layout of describe()
   std::vector<std::uint64_t> runs;  // per codelet (nodes() order)
+  std::vector<std::uint64_t> procs;
   std::vector<double> activation;
+  std::vector<double> threshold;
+  std::int64_t breakpoint = -1;  // the id of the last breakpoint that fired, -1: none yet
+  std::uint64_t breakpoint_cycle = 0;
+  std::int64_t breakpoint_hits = 0;  // breakpoints fired since the session started
   WorldCopy world;                   // the protocol's world, when it shows one
   std::int64_t episodes_ended = 0;   // episodes ended since the session started
   experiment::EpisodeStats last_episode{};
@@ -120,6 +142,27 @@ class LiveSession final : public Source {
   /// Cycles per second; 0: full speed.
   void set_speed(double cycles_per_second);
 
+  // --- inspectors, edits, breakpoints (server thread; docs/live.md) ---------------------
+  /// GET /api/memory?name=: the memory's whole value, its shape and its history over the
+  /// last frames (kept from the first request on). Read on the mind's thread between two
+  /// cycles; ControlError for an unknown memory or after the run.
+  nlohmann::json memory(std::string_view name) override;
+  /// GET /api/codelet?name=: parameters (bound ones with their memory's value), run and
+  /// proc counts, time per run (timing is switched on by the first request), activation.
+  nlohmann::json codelet(std::string_view name) override;
+  /// POST /api/memory: {"name", "value"[, "index"]} or {"codelet", "param", "value"}; checked
+  /// against the memory's type and shape, applied between two cycles, logged.
+  nlohmann::json edit(const nlohmann::json& body) override;
+  /// GET (body null) / POST /api/breakpoints: {"add": EXPR} or {"remove": ID}.
+  nlohmann::json breakpoints(const nlohmann::json* body) override;
+  /// Adds a breakpoint (BreakpointError for bad text, ControlError for a name the mind does
+  /// not have); its id.
+  std::int64_t add_breakpoint(const std::string& text);
+
+  /// Seconds the page held the mind's thread (paused, or slowed down) in `phase`: not the
+  /// mind's time, taken off the run's training speed.
+  double held_seconds(experiment::Phase phase) const;
+
  private:
   void on_cycle();
   void on_episode_end(const experiment::EpisodeStats& e);
@@ -130,11 +173,23 @@ class LiveSession final : public Source {
   void publish(bool wait);
   void update_active();
   nlohmann::json frame_json(const Frame& f) const;
+  /// Runs `fn` on the mind's thread between two cycles (the server waits, 5 s at most).
+  nlohmann::json on_mind(std::function<nlohmann::json()> fn);
+  void run_tasks();  // the mind's thread
+  void check_cycle_breaks();
+  bool check_episode_breaks(const experiment::EpisodeStats& e);
+  void break_hit(std::int64_t id);
+  void relayout();
+  void record_watches();
+  void add_held(std::chrono::steady_clock::duration d);
+  nlohmann::json memory_now(const std::string& name);
+  nlohmann::json codelet_now(const std::string& name);
+  nlohmann::json edit_now(const nlohmann::json& body);
 
   SessionOptions options_;
   experiment::Experiment* exp_ = nullptr;
   const Mind* mind_ = nullptr;
-  std::string architecture_;  // built once by attach()
+  std::string architecture_;  // built by attach() (again when a vector's size changes)
 
   // What a frame reads, resolved once.
   std::vector<ValueSlot> slots_;
@@ -142,6 +197,10 @@ class LiveSession final : public Source {
   // the run's mind is gone too (--live-wait).
   std::vector<std::string> slot_names_;
   std::vector<std::string> codelet_names_;
+  Mind* mutable_mind_ = nullptr;
+  // slots_, slot_names_ and architecture_ as relayout() changes them (the mind's thread)
+  // against frame_json() and architecture_json() (the server's).
+  mutable std::mutex layout_mutex_;
   std::array<std::vector<std::string>, 2> measure_names_;  // per phase (Train, Test)
 
   // Mind's thread only.
@@ -167,6 +226,53 @@ class LiveSession final : public Source {
   std::atomic<double> speed_{0};
   std::mutex control_mutex_;
   std::condition_variable control_cv_;
+
+  // Work for the mind's thread (inspectors, edits): queued by the server, run between two
+  // cycles (or while held).
+  struct Task {
+    std::function<nlohmann::json()> fn;
+    nlohmann::json result;
+    std::string error;
+    bool done = false;
+  };
+  std::mutex task_mutex_;
+  std::condition_variable task_cv_;
+  std::vector<Task*> tasks_;
+  bool tasks_closed_ = true;  // under task_mutex_: no mind to run them (before/after the run)
+  std::atomic<bool> tasks_pending_{false};
+
+  // Histories of inspected memories (the mind's thread only: made by a task, filled at
+  // each frame's capture into their preallocated rings).
+  struct Watch {
+    const Memory* memory = nullptr;
+    std::size_t size = 0, rows = 0, cols = 0;
+    std::vector<double> ring;  // kHistoryFrames * size
+    std::vector<std::uint64_t> cycles;
+    std::size_t next = 0, count = 0;
+    std::uint64_t asked = 0;
+  };
+  std::vector<Watch> watches_;
+  std::uint64_t watch_clock_ = 0;
+  bool profiling_ = false;
+
+  // Breakpoints: the server adds and removes them, the mind's thread evaluates them.
+  struct ActiveBreak {
+    std::int64_t id = 0;
+    Breakpoint bp;
+    const Memory* memory = nullptr;
+    int station = -1;
+    bool was = false;  // the condition held at the last check (they fire when it becomes true)
+    std::int64_t hits = 0;
+  };
+  mutable std::mutex break_mutex_;
+  std::vector<ActiveBreak> breaks_;
+  std::int64_t next_break_id_ = 1;
+  std::atomic<bool> cycle_breaks_{false};  // some breakpoint is checked after every cycle
+  const Memory* grid_world_ = nullptr;     // the grid_state the station breakpoints read
+  std::vector<std::string> station_names_;
+  std::int64_t break_hits_ = 0;
+
+  std::array<std::atomic<double>, 3> held_seconds_{};  // per phase: Train, Test, Done
 };
 
 }  // namespace mindgraph::live

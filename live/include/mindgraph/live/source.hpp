@@ -17,6 +17,13 @@ class ControlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A request the source took but could not complete on the output side (an edit applied
+/// whose log could not be written): HTTP 500 with the message.
+class SourceIOError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Source {
  public:
   virtual ~Source() = default;
@@ -33,6 +40,20 @@ class Source {
   virtual nlohmann::json control(const nlohmann::json& request) = 0;
   /// GET /api/files/NAME: one file of the run folder (view), nullopt when there is none.
   virtual std::optional<std::string> file(std::string_view name) const = 0;
+  /// GET /api/memory?name=, GET /api/codelet?name=, POST /api/memory, GET/POST
+  /// /api/breakpoints (body null for GET): a running mind's (LiveSession); elsewhere 400.
+  virtual nlohmann::json memory(std::string_view /*name*/) {
+    throw ControlError("memory inspectors need a running mind (mindgraph run --live)");
+  }
+  virtual nlohmann::json codelet(std::string_view /*name*/) {
+    throw ControlError("codelet inspectors need a running mind (mindgraph run --live)");
+  }
+  virtual nlohmann::json edit(const nlohmann::json& /*body*/) {
+    throw ControlError("edits need a running mind (mindgraph run --live)");
+  }
+  virtual nlohmann::json breakpoints(const nlohmann::json* /*body*/) {
+    throw ControlError("breakpoints need a running mind (mindgraph run --live)");
+  }
 };
 
 }  // namespace mindgraph::live

@@ -23,9 +23,9 @@
   };
   const message = (text) => { $("message").textContent = text || ""; };
 
-  let arch = null, world = null, graph = null, mode = "live";
+  let arch = null, world = null, graph = null, mode = "live", inspector = null, breakpoints = null;
   const charts = {};
-  const chartOf = (name) => charts[name] || (charts[name] = new MG.Chart($("charts"), name));
+  const chartOf = (name, xLabel) => charts[name] || (charts[name] = new MG.Chart($("charts"), name, 600, xLabel || "cycle"));
   let lastEpisodes = -1;
 
   // --- drawing a frame (both modes) ---------------------------------------------------------
@@ -58,12 +58,22 @@
     $("status").className = "status " + status;
     if (world) world.update(frame);
     if (graph) graph.update(frame);
-    const s = series(frame);
-    for (const k in s) chartOf(k).push(frame.cycle, s[k]);
+    if (inspector) inspector.refresh(frame);
+    if (breakpoints) breakpoints.update(frame);
+    // The speed menu follows the mind's speed, however it was set (the page, the API).
+    if (mode === "live" && document.activeElement !== $("speed") && typeof frame.speed === "number") {
+      const v = String(frame.speed);
+      if (![...$("speed").options].some((o) => o.value === v)) $("speed").append(new Option(v + " /s", v));
+      $("speed").value = v;
+    }
+    if (mode === "live") {
+      const s = series(frame);
+      for (const k in s) chartOf(k).push(frame.cycle, s[k]);
+    }
     if (frame.last_episode && frame.episodes_ended !== lastEpisodes) {
       lastEpisodes = frame.episodes_ended;
-      chartOf("episode reward").push(frame.episodes_ended, frame.last_episode.reward);
-      chartOf("episode steps").push(frame.episodes_ended, frame.last_episode.steps);
+      chartOf("episode reward", "episode").push(frame.episodes_ended, frame.last_episode.reward);
+      chartOf("episode steps", "episode").push(frame.episodes_ended, frame.last_episode.steps);
     }
   }
   function draw() {
@@ -122,7 +132,7 @@
           if (c < 0) continue;
           const xs = [], ys = [];
           for (let i = 0; i < t.rows.length; i += every) { xs.push(t.rows[i][0]); ys.push(t.rows[i][c]); }
-          chartOf("training " + col + " per episode").set(xs, ys);
+          chartOf("training " + col + " per episode", "episode").set(xs, ys);
         }
       }
       if (visits && world) {
@@ -149,6 +159,9 @@
       $("step-episode").onclick = () => { view.paused = false; view.toEpisodeEnd = true; };
       $("speed").onchange = () => { view.speed = Number($("speed").value) || 1000; };
       $("speed").value = "50";
+      $("timeline-box").hidden = false;
+      $("step-back").onclick = () => { view.paused = true; view.seek(view.index - 1); };
+      $("timeline").oninput = () => { view.paused = true; view.seek(Number($("timeline").value)); };
       if (!view.tests.length) { message("this run folder has no test_trace.csv to replay"); show(Object.assign({}, state, { episode: 0, episodes_planned: 0, step: 0, cycle: 0 })); return; }
       view.load(view.tests.findIndex((r) => r));
       view.paused = false;
@@ -157,6 +170,29 @@
     load(test) {
       view.test = test; view.index = 0;
       if (world) { world.localVisits.fill(0); world.trail = []; }
+      const rows = view.tests[test];
+      $("timeline").max = String(rows.length - 1);
+      // The episode's series, step by step: the charts show them up to the replayed step.
+      const b = arch.bindings || {};
+      view.series = { energy: [], drive: [], reward: [], epsilon: [] };
+      view.steps = rows.map((r) => r[1]);
+      for (const r of rows) {
+        view.series.energy.push(r[5]); view.series.drive.push(r[6]); view.series.reward.push(r[7]);
+        view.series.epsilon.push(0);  // the test phase is greedy (docs/model.md): epsilon 0
+      }
+      if (view.recordHead)
+        view.recordHead.slice(2).forEach((col, i) => {
+          view.series[col] = rows.map((r) => { const rec = view.record.get(r[0] + ":" + r[1]); return rec ? rec[i + 2] : NaN; });
+        });
+      delete view.series[b.world];
+      view.render();
+    },
+    /// To step `index` of the episode (the timeline, Step back): trail and values follow.
+    seek(index) {
+      const rows = view.tests[view.test];
+      index = Math.max(0, Math.min(rows.length - 1, index));
+      view.cycle += index - view.index;
+      view.index = index;
       view.render();
     },
     advance() {
@@ -184,12 +220,25 @@
       view.render();
     },
     render() {
-      const row = view.tests[view.test][view.index];  // test,step,x,y,action,energy,drive,reward
+      const rows = view.tests[view.test];
+      const row = rows[view.index];  // test,step,x,y,action,energy,drive,reward
+      $("timeline").value = String(view.index);
+      $("timeline-pos").textContent = `step ${row[1]} (${view.index + 1}/${rows.length})`;
+      for (const k in view.series) {
+        const ys = view.series[k].slice(0, view.index + 1);
+        if (ys.every((y) => !Number.isFinite(y))) continue;
+        const chart = chartOf(k, "step");
+        chart.xLabel = "step of the test episode";
+        chart.set(view.steps.slice(0, view.index + 1), ys);
+      }
+      // The trail of the episode up to this step (the world's own drawing of it).
+      if (world) world.setTrail(rows.slice(0, view.index + 1).map((r) => [r[2], r[3]]));
       const b = arch.bindings || {};
       const memories = {};
       memories[b.drive || "drive"] = row[6];
       memories[b.reward || "reward"] = row[7];
       memories[b.action || "action"] = row[4];
+      memories[b.epsilon || "epsilon"] = 0;
       const rec = view.record && view.record.get(row[0] + ":" + row[1]);
       if (rec) view.recordHead.slice(2).forEach((col, i) => { memories[col] = rec[i + 2]; });
       show({
@@ -224,12 +273,17 @@
         if (arch.world.stations) world = new MG.World($("world"), arch.world);
         $("needs").textContent = (arch.world.needs || []).map((n) => n.name).join(", ");
       }
-      if (arch.codelets && arch.codelets.length) graph = new MG.Graph($("graph"), arch);
+      inspector = new MG.Inspector($("inspector"), api, mode);
+      if (arch.codelets && arch.codelets.length) graph = new MG.Graph($("graph"), arch, (id) => inspector.open(id));
       else if (arch.error) $("graph").textContent = arch.error;
       for (const k of ["energy", "drive", "reward", "epsilon"]) chartOf(k);
       for (const col of arch.recorded || []) chartOf(col);
       requestAnimationFrame(draw);
-      if (mode === "live") live.start();
+      if (mode === "live") {
+        $("breakpoints").hidden = false;
+        breakpoints = new MG.Breakpoints($("breakpoints"), api);
+        live.start();
+      }
       else await view.start(JSON.parse(await api("/api/state")));
     } catch (e) {
       message(e.message);

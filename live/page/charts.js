@@ -1,9 +1,11 @@
-// Small line charts on canvas: a ring of the last `capacity` points, y range fitted to them.
+// Small line charts on canvas: a ring of the last `capacity` points, y range fitted to them,
+// with both axes ticked and labelled (x: the cycle, or the episode for per-episode series).
 "use strict";
 window.MG = window.MG || {};
 MG.Chart = class {
-  constructor(parent, title, capacity = 600) {
+  constructor(parent, title, capacity = 600, xLabel = "cycle") {
     this.capacity = capacity;
+    this.xLabel = xLabel;
     this.xs = [];
     this.ys = [];
     this.box = document.createElement("div");
@@ -17,10 +19,11 @@ MG.Chart = class {
     this.head.append(this.name, this.last);
     this.canvas = document.createElement("canvas");
     this.canvas.width = 600;
-    this.canvas.height = 220;
+    this.canvas.height = 260;
     this.box.append(this.head, this.canvas);
     parent.append(this.box);
     this.dirty = true;
+    this.marker = null;  // an x drawn as a vertical line (view: the replayed step)
   }
   push(x, y) {
     if (y === null || y === undefined || Number.isNaN(y)) return;
@@ -35,6 +38,7 @@ MG.Chart = class {
   }
   set(xs, ys) { this.xs = xs; this.ys = ys; this.dirty = true; }
   clear() { this.xs = []; this.ys = []; this.dirty = true; }
+  setMarker(x) { if (x !== this.marker) { this.marker = x; this.dirty = true; } }
   draw() {
     if (!this.dirty) return;
     this.dirty = false;
@@ -48,18 +52,47 @@ MG.Chart = class {
     if (!Number.isFinite(lo)) return;
     if (hi - lo < 1e-12) { hi += 0.5; lo -= 0.5; }
     const x0 = this.xs[0], x1 = this.xs[n - 1] === x0 ? x0 + 1 : this.xs[n - 1];
-    const pad = 28;
-    c.strokeStyle = "#ccc"; c.beginPath(); c.moveTo(pad, 4); c.lineTo(pad, h - 14); c.lineTo(w, h - 14); c.stroke();
-    c.fillStyle = "#666"; c.font = "18px sans-serif";
-    c.fillText(MG.fmt(hi), 2, 18); c.fillText(MG.fmt(lo), 2, h - 18);
+    // Plot area: left margin for the y labels, bottom margin for the x labels and the name.
+    const L = 70, R = 10, T = 8, B = 46;
+    const px = (x) => L + (x - x0) / (x1 - x0) * (w - L - R);
+    const py = (y) => T + (hi - y) / (hi - lo) * (h - T - B);
+    c.font = "18px sans-serif";
+    c.strokeStyle = "#e3e3e3"; c.fillStyle = "#555"; c.lineWidth = 1;
+    c.textAlign = "right"; c.textBaseline = "middle";
+    for (const t of MG.ticks(lo, hi, 4)) {
+      const y = py(t);
+      c.beginPath(); c.moveTo(L, y); c.lineTo(w - R, y); c.stroke();
+      c.fillText(MG.fmt(t), L - 6, y);
+    }
+    c.textAlign = "center"; c.textBaseline = "top";
+    for (const t of MG.ticks(x0, x1, 5)) {
+      const x = px(t);
+      c.beginPath(); c.moveTo(x, h - B); c.lineTo(x, h - B + 5); c.stroke();
+      c.fillText(MG.fmt(t), x, h - B + 7);
+    }
+    c.fillStyle = "#888"; c.fillText(this.xLabel, L + (w - L - R) / 2, h - 20);
+    c.strokeStyle = "#999";
+    c.beginPath(); c.moveTo(L, T); c.lineTo(L, h - B); c.lineTo(w - R, h - B); c.stroke();
+    if (this.marker !== null && this.marker >= x0 && this.marker <= x1) {
+      c.strokeStyle = "#d55e00"; c.beginPath(); c.moveTo(px(this.marker), T); c.lineTo(px(this.marker), h - B); c.stroke();
+    }
     c.strokeStyle = "#1565c0"; c.lineWidth = 2; c.beginPath();
     for (let i = 0; i < n; i++) {
-      const px = pad + (this.xs[i] - x0) / (x1 - x0) * (w - pad - 2);
-      const py = 4 + (hi - this.ys[i]) / (hi - lo) * (h - 22);
-      if (i === 0) c.moveTo(px, py); else c.lineTo(px, py);
+      const X = px(this.xs[i]), Y = py(this.ys[i]);
+      if (i === 0) c.moveTo(X, Y); else c.lineTo(X, Y);
     }
     c.stroke();
   }
+};
+/// About `count` round values between lo and hi.
+MG.ticks = (lo, hi, count) => {
+  const span = hi - lo;
+  if (!(span > 0) || !Number.isFinite(span)) return [lo];
+  const raw = span / count, mag = Math.pow(10, Math.floor(Math.log10(raw)));
+  const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= raw) || 10 * mag;
+  const out = [];
+  for (let t = Math.ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) out.push(Math.abs(t) < step * 1e-9 ? 0 : t);
+  return out;
 };
 MG.fmt = (v) => {
   if (v === null || v === undefined) return "-";

@@ -6,8 +6,9 @@
 "use strict";
 window.MG = window.MG || {};
 MG.Graph = class {
-  constructor(parent, arch) {
+  constructor(parent, arch, onSelect) {
     this.arch = arch;
+    this.onSelect = onSelect;
     this.nodes = {};   // "c:name" / "m:name" -> {x, y, w, h, value: <text>}
     const NS = "http://www.w3.org/2000/svg";
     const el = (tag, attrs, text) => {
@@ -44,7 +45,9 @@ MG.Graph = class {
         if (this.nodes[id]) continue;
         const isCodelet = id.startsWith("c:");
         const name = id.slice(2);
-        const g = el("g", { "data-node": id });
+        const g = el("g", { "data-node": id, class: "node" });
+        g.addEventListener("click", () => { if (this.onSelect) this.onSelect(id); });
+        g.append(el("title", {}, isCodelet ? "click: inspect the codelet" : "click: inspect the memory"));
         if (isCodelet) {
           const c = byName[name];
           g.append(el("rect", { x, y, width: boxW, height: boxH, rx: 5, fill: "#e8f1fa", stroke: "#5b8fc7" }));
@@ -98,7 +101,9 @@ MG.Graph = class {
     if (frame.codelets)
       for (const c of frame.codelets) {
         const n = this.nodes["c:" + c.name];
-        if (n) n.value.textContent = `runs ${c.runs} · act ${MG.fmt(c.activation)}`;
+        // Activation against threshold: proc() runs when activation >= threshold (the grid's
+        // codelets keep CST's default 0 >= 0, so they run every cycle).
+        if (n) n.value.textContent = `runs ${c.runs} · act ${MG.fmt(c.activation)}/${MG.fmt(c.threshold === undefined ? 0 : c.threshold)}`;
       }
     if (frame.world) {
       const n = this.nodes["m:" + (this.arch.bindings && this.arch.bindings.world || "world")];

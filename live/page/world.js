@@ -21,20 +21,30 @@ MG.World = class {
     // A new episode starts a new trail when the frames follow every cycle (paused or slowed
     // down); at full speed the frames are samples and the trail spans episodes.
     const following = frame.paused || frame.speed > 0 || frame.mode === "view";
-    if (key !== this.episodeKey && following) this.trail = [];
+    if (key !== this.episodeKey && following && !this.fixedTrail) this.trail = [];
     this.episodeKey = key;
     if (!this.agent || this.agent.x !== w.x || this.agent.y !== w.y || this.agent.step !== w.step) {
-      this.trail.push([w.x, w.y]);
-      if (this.trail.length > 300) this.trail.shift();
+      // Frames that do not follow each other (sampled at full speed, another episode, a
+      // jump of the replay) break the trail: no line across the steps that were not seen.
+      // (A replay sets its trail itself: setTrail.)
+      const consecutive = this.agent && key === this.agentKey && w.step === this.agent.step + 1;
+      if (!this.fixedTrail) {
+        if (!consecutive && this.trail.length) this.trail.push(null);
+        this.trail.push([w.x, w.y]);
+        while (this.trail.length > 300 || this.trail[0] === null) this.trail.shift();
+      }
       if (!frame.visits) this.localVisits[w.x * this.world.height + w.y]++;
     }
     this.agent = { x: w.x, y: w.y, step: w.step, energy: w.energy, dead: w.dead };
+    this.agentKey = key;
     this.open = w.open || [];
     this.visits = frame.visits || this.localVisits;
     this.canvas.dataset.agent = w.x + "," + w.y;
     this.dirty = true;
   }
   setVisits(v) { this.visits = v; this.dirty = true; }
+  /// The trail as given (view: the replayed episode up to its step).
+  setTrail(points) { this.fixedTrail = true; this.trail = points.slice(-300); this.dirty = true; }
   draw(showHeat, showTrail) {
     const g = this.world, c = this.canvas.getContext("2d");
     c.clearRect(0, 0, this.canvas.width, this.canvas.height);
@@ -68,11 +78,14 @@ MG.World = class {
       c.fillText(st.name + (open ? "" : " closed"), x + 2, y + 13);
     });
     if (showTrail && this.trail.length > 1) {
-      c.strokeStyle = "rgba(213, 94, 0, 0.7)"; c.lineWidth = 2; c.beginPath();
-      this.trail.forEach(([x, y], i) => {
-        const px = X(x) + s / 2, py = Y(y) + s / 2;
-        if (i === 0) c.moveTo(px, py); else c.lineTo(px, py);
-      });
+      c.strokeStyle = "rgba(213, 94, 0, 0.7)"; c.fillStyle = "rgba(213, 94, 0, 0.7)"; c.lineWidth = 2; c.beginPath();
+      let pen = false;
+      for (const p of this.trail) {
+        if (p === null) { pen = false; continue; }
+        const px = X(p[0]) + s / 2, py = Y(p[1]) + s / 2;
+        if (!pen) { c.moveTo(px, py); c.fillRect(px - 1.5, py - 1.5, 3, 3); } else c.lineTo(px, py);
+        pen = true;
+      }
       c.stroke(); c.lineWidth = 1;
     }
     if (this.agent) {

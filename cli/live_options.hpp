@@ -130,13 +130,20 @@ struct LiveRun {
     LiveRun* self = run.get();
     const LiveRequest options = r;
     const std::string out_dir = request.resume_dir.empty() ? request.out_dir : request.resume_dir;
-    request.observe = [self, options, port, out_dir](experiment::Experiment* exp) {
+    const bool resuming = !request.resume_dir.empty();
+    request.observe = [self, options, port, out_dir, resuming](experiment::Experiment* exp) {
       if (exp != nullptr && !self->session) {
         // Edits are logged in the run folder (the default one when --out was not given).
         const std::string dir =
             out_dir.empty() ? experiment::default_out_dir(exp->architecture().name, exp->seed())
                             : out_dir;
         self->options.edits_log = (std::filesystem::path(dir) / "live_edits.jsonl").string();
+        // A new run's log starts empty (a resumed run's goes on).
+        std::error_code ec;
+        if (!resuming) std::filesystem::remove(self->options.edits_log, ec);
+        if (ec)
+          throw std::runtime_error("live: cannot remove the previous run's " +
+                                   self->options.edits_log + ": " + ec.message());
         self->session = std::make_unique<live::LiveSession>(self->options);
       }
       if (!self->session) return;

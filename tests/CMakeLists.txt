@@ -50,7 +50,7 @@ set_source_files_properties(
   loader/test_feature_sizes.cpp sweep/test_plugin_identity.cpp live/test_live_connection_limit.cpp
   robustness/test_out_links.cpp robustness/test_checkpoint_damage.cpp live/test_live_wait.cpp
   robustness/test_run_folder_fifos.cpp live/test_live_breakpoints.cpp live/test_live_inspect.cpp
-  live/test_live_edit.cpp
+  live/test_live_edit.cpp live/test_graph_layout.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -17,6 +17,7 @@ MG.Graph = class {
       if (text !== undefined) e.textContent = text;
       return e;
     };
+    if (arch.layout && arch.layout.nodes) { this.drawLayout(parent, arch, el); return; }
     const colW = 190, boxW = 160, boxH = 34, gap = 14;
     const writerCount = {};
     for (const m of arch.memories) writerCount[m.name] = m.writers.length;
@@ -87,6 +88,73 @@ MG.Graph = class {
     parent.innerHTML = "";
     if (arch.error) parent.append(Object.assign(document.createElement("p"), { className: "error", textContent: arch.error }));
     parent.append(svg);
+  }
+  // `mindgraph graph`'s picture as Graphviz's dot laid it out (arch.layout, from the
+  // server): clusters per group, codelets numbered in run order, memories with their only
+  // writer, no label over another.
+  drawLayout(parent, arch, el) {
+    const L = arch.layout, pad = 6;
+    const svg = el("svg", { viewBox: `${-pad} ${-pad} ${L.width + 2 * pad} ${L.height + 2 * pad}`, width: L.width + 2 * pad, height: L.height + 2 * pad, class: "laid-out" });
+    const defs = el("defs", {});
+    for (const [id, colour] of [["arrow", "#555"], ["arrow-prev", "#d55e00"], ["arrow-param", "#8e24aa"]]) {
+      const m = el("marker", { id, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: "auto-start-reverse" });
+      m.append(el("path", { d: "M0,0 L10,5 L0,10 z", fill: colour }));
+      defs.append(m);
+    }
+    svg.append(defs);
+    const clusterLayer = el("g", {}), edgeLayer = el("g", {}), nodeLayer = el("g", {}), labelLayer = el("g", {});
+    svg.append(clusterLayer, edgeLayer, nodeLayer, labelLayer);
+    for (const c of L.clusters || []) {
+      clusterLayer.append(el("rect", { x: c.x, y: c.y, width: c.w, height: c.h, rx: 8, fill: "#f4f8fc", stroke: "#9db7d5" }));
+      clusterLayer.append(el("text", { x: c.x + 6, y: c.y + 12, "font-weight": "bold", fill: "#46627f" }, c.label));
+    }
+    const kindOf = {};
+    for (const e of arch.edges) {
+      const from = (e.kind === "write" ? "c:" : "m:") + e.from, to = (e.kind === "write" ? "m:" : "c:") + e.to;
+      kindOf[from + ">" + to] = e.kind;
+    }
+    for (const e of L.edges) {
+      const kind = kindOf[e.from + ">" + e.to] || "read";
+      const style = kind === "previous" ? { "stroke-dasharray": "5,3", stroke: "#d55e00", "marker-end": "url(#arrow-prev)" }
+        : kind === "broadcast" ? { "stroke-dasharray": "1,3", stroke: "#888", "marker-end": "url(#arrow)" }
+        : kind === "param" ? { stroke: "#8e24aa", "stroke-width": 1.6, "marker-end": "url(#arrow-param)" }
+        : { stroke: "#777", "marker-end": "url(#arrow)" };
+      edgeLayer.append(el("path", Object.assign({ d: e.path, fill: "none", "stroke-width": 1, "data-edge": e.from + ">" + e.to, "data-kind": kind }, style)));
+      if (e.label && e.lx !== undefined)
+        labelLayer.append(el("text", { x: e.lx, y: e.ly + 3, "text-anchor": "middle", fill: kind === "previous" ? "#d55e00" : kind === "param" ? "#8e24aa" : "#666", "font-size": 8, class: "edge-label" }, e.label));
+    }
+    const byName = {};
+    for (const c of arch.codelets) byName[c.name] = c;
+    const memByName = {};
+    for (const m of arch.memories) memByName[m.name] = m;
+    for (const id in L.nodes) {
+      const n = L.nodes[id], isCodelet = id.startsWith("c:"), name = id.slice(2);
+      const g = el("g", { "data-node": id, class: "node" });
+      g.addEventListener("click", () => { if (this.onSelect) this.onSelect(id); });
+      const m = memByName[name];
+      g.append(el("title", {}, isCodelet ? `${byName[name] ? byName[name].type : ""} (click: inspect)` : `${m ? m.type : ""} (click: inspect)`));
+      if (isCodelet) g.append(el("rect", { x: n.x, y: n.y, width: n.w, height: n.h, rx: 5, fill: "#e8f1fa", stroke: "#5b8fc7" }));
+      else g.append(el("ellipse", { cx: n.x + n.w / 2, cy: n.y + n.h / 2, rx: n.w / 2, ry: n.h / 2, fill: m && m.container ? "#fff4e0" : "#fff", stroke: "#777" }));
+      // Three lines, as dot sized the node: the name, the type, the live value.
+      const head = isCodelet && byName[name] ? `${byName[name].order + 1}. ${name}` : name;
+      const cx = n.x + n.w / 2, cy = n.y + n.h / 2;
+      g.append(el("text", { x: cx, y: cy - 8, "text-anchor": "middle" }, head));
+      g.append(el("text", { x: cx, y: cy + 3, "text-anchor": "middle", fill: "#777", "font-size": 9 }, isCodelet ? (byName[name] ? byName[name].type : "") : (m ? m.type : "?")));
+      const value = el("text", { x: cx, y: cy + 15, "text-anchor": "middle", fill: "#1565c0" }, "");
+      g.append(value);
+      nodeLayer.append(g);
+      this.nodes[id] = { x: n.x, y: n.y, w: n.w, h: n.h, value };
+    }
+    parent.innerHTML = "";
+    parent.append(svg);
+    // Fit the panel's width, down to 80% (below that the panel scrolls inside itself).
+    const fit = () => {
+      const k = Math.max(0.8, Math.min(1, (parent.clientWidth - 4) / (L.width + 2 * pad)));
+      svg.setAttribute("width", (L.width + 2 * pad) * k);
+      svg.setAttribute("height", (L.height + 2 * pad) * k);
+    };
+    fit();
+    window.addEventListener("resize", fit);
   }
   update(frame) {
     if (frame.memories)

@@ -4,6 +4,7 @@
 
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/experiment.hpp"
+#include "mindgraph/live/graph_dot.hpp"
 #include "mindgraph/memory.hpp"
 #include "mindgraph/mind.hpp"
 #include "mindgraph/schedule.hpp"
@@ -81,8 +82,10 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
     json c;
     c["name"] = n.codelet->name();
     c["type"] = n.codelet->type_name();
-    c["role"] = n.wiring.groups.empty() ? std::string() : n.wiring.groups.front();
-    c["groups"] = n.wiring.groups;
+    // As `mindgraph graph` shows them (a type swap in `extends` keeps its parent's group).
+    const std::vector<std::string> groups = display_groups(arch, n);
+    c["role"] = groups.empty() ? std::string() : groups.front();
+    c["groups"] = groups;
     c["order"] = rank[i];
     c["inputs"] = ports(n.wiring.inputs);
     c["outputs"] = ports(n.wiring.outputs);
@@ -101,7 +104,7 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
   json roles = json::array();
   std::map<std::string, std::size_t> role_index;
   for (std::size_t i : order) {
-    const auto& g = nodes[i].wiring.groups;
+    const std::vector<std::string> g = display_groups(arch, nodes[i]);
     const std::string role = g.empty() ? std::string() : g.front();
     if (!role_index.count(role)) {
       role_index[role] = roles.size();
@@ -160,12 +163,20 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
   return j;
 }
 
-nlohmann::ordered_json describe(const experiment::Experiment& exp) {
+nlohmann::ordered_json describe(const experiment::Experiment& exp, bool with_layout) {
   std::map<std::string, std::string> bound;  // role -> memory
   for (const auto& [role, memory] : exp.run_config().bindings)
     if (memory != nullptr) bound[role] = memory->name();
-  return describe(exp.architecture(), exp.mind(), exp.protocol().describe_world(),
-                  exp.recorder().test_columns(), bound);
+  nlohmann::ordered_json j =
+      describe(exp.architecture(), exp.mind(), exp.protocol().describe_world(),
+               exp.recorder().test_columns(), bound);
+  if (with_layout) {
+    // `mindgraph graph`'s picture laid out by Graphviz: the page draws it where dot put it.
+    std::string why;
+    j["layout"] = dot_layout(readable_dot(exp.mind(), exp.architecture(), "", true), why);
+    if (j["layout"].is_null()) j["layout_error"] = why;
+  }
+  return j;
 }
 
 }  // namespace mindgraph::live

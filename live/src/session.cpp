@@ -494,7 +494,14 @@ void LiveSession::relayout() {
   slots_ = value_layout(*mind_);
   slot_names_.clear();
   for (const ValueSlot& s : slots_) slot_names_.push_back(s.memory->name());
-  architecture_ = describe(*exp_).dump();
+  // The layout of the graph does not change with a vector's size: kept (dot runs once).
+  nlohmann::ordered_json j = describe(*exp_, false);
+  const nlohmann::ordered_json before =
+      nlohmann::ordered_json::parse(architecture_, nullptr, false);
+  if (before.is_object() && before.contains("layout")) j["layout"] = before["layout"];
+  if (before.is_object() && before.contains("layout_error"))
+    j["layout_error"] = before["layout_error"];
+  architecture_ = j.dump();
   back_.values.assign(slots_.empty() ? 0 : slots_.back().offset + slots_.back().size, 0.0);
 }
 

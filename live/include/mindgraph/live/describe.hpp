@@ -35,7 +35,9 @@ nlohmann::ordered_json describe(const Architecture& arch, const Mind& mind,
                                 const nlohmann::ordered_json& world,
                                 const std::vector<std::string>& recorded,
                                 const std::map<std::string, std::string>& bindings);
-/// The same for an experiment (its protocol's world, bindings and recorder).
-nlohmann::ordered_json describe(const experiment::Experiment& exp);
+/// The same for an experiment (its protocol's world, bindings and recorder), with
+/// `layout`: `mindgraph graph`'s picture laid out by Graphviz's dot (graph_dot.hpp; null
+/// and `layout_error` when dot cannot be run).
+nlohmann::ordered_json describe(const experiment::Experiment& exp, bool with_layout = true);
 
 }  // namespace mindgraph::live

@@ -94,8 +94,10 @@ int main(int argc, char** argv) {
       while (frames.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       watched.push_back(steps_per_second(e));
       stop = true;
-      client.join();
+      // The run's last frame (done) wakes the client's blocking read, which then sees stop
+      // (a synchronous read has no timeout: without a frame after stop it waited forever).
       session.attach(nullptr);
+      client.join();
       total_frames += frames.load();
     }
     std::printf("pair %d: %.3f M steps/s without the page, %.3f M steps/s with it\n", i + 1,

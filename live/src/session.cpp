@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 #include <variant>
 
@@ -56,7 +57,8 @@ void LiveSession::attach(experiment::Experiment* exp) {
   mutable_mind_ = &exp->mind();
   {
     std::lock_guard<std::mutex> lock(layout_mutex_);
-    architecture_ = describe(*exp).dump();
+    architecture_obj_ = describe(*exp);
+    architecture_ = architecture_obj_.dump();
     slots_ = value_layout(*mind_);
     slot_names_.clear();
     for (const ValueSlot& s : slots_) slot_names_.push_back(s.memory->name());
@@ -494,14 +496,20 @@ void LiveSession::relayout() {
   slots_ = value_layout(*mind_);
   slot_names_.clear();
   for (const ValueSlot& s : slots_) slot_names_.push_back(s.memory->name());
-  // The layout of the graph does not change with a vector's size: kept (dot runs once).
-  nlohmann::ordered_json j = describe(*exp_, false);
-  const nlohmann::ordered_json before =
-      nlohmann::ordered_json::parse(architecture_, nullptr, false);
-  if (before.is_object() && before.contains("layout")) j["layout"] = before["layout"];
-  if (before.is_object() && before.contains("layout_error"))
-    j["layout_error"] = before["layout_error"];
-  architecture_ = j.dump();
+  // Only the memories' slots change: patched into the description made by attach() (no
+  // describe() again, nor dot: this runs inside the run, once).
+  std::map<std::string, const ValueSlot*> by_name;
+  for (const ValueSlot& s : slots_) by_name[s.memory->name()] = &s;
+  static constexpr const char* kKinds[] = {"double", "int", "bool", "vector"};
+  for (auto& m : architecture_obj_["memories"]) {
+    const auto it = by_name.find(m["name"].get<std::string>());
+    if (it == by_name.end()) continue;
+    m["value"] = {{"kind", kKinds[static_cast<int>(it->second->kind)]},
+                  {"offset", it->second->offset},
+                  {"size", it->second->size}};
+  }
+  architecture_obj_["values_size"] = slots_.empty() ? 0 : slots_.back().offset + slots_.back().size;
+  architecture_ = architecture_obj_.dump();
   back_.values.assign(slots_.empty() ? 0 : slots_.back().offset + slots_.back().size, 0.0);
 }
 

@@ -190,6 +190,7 @@ class LiveSession final : public Source {
   experiment::Experiment* exp_ = nullptr;
   const Mind* mind_ = nullptr;
   std::string architecture_;  // built by attach() (again when a vector's size changes)
+  nlohmann::ordered_json architecture_obj_;  // the same as JSON (the mind's thread)
 
   // What a frame reads, resolved once.
   std::vector<ValueSlot> slots_;

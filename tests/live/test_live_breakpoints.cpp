@@ -187,7 +187,7 @@ TEST_CASE("breakpoints naming what the mind lacks are refused", "[live]") {
   exp.run();
 }
 
-TEST_CASE("--live-break errors are exit 2 naming the flag", "[live][robustness]") {
+TEST_CASE("a bad --live-break is exit 2 naming the flag", "[live][robustness]") {
   namespace rb = mindgraph::robustness;
   const auto dir = rb::scratch_dir("live_break");
   const std::string arch = rb::source_path("architectures/m2.yaml").string();

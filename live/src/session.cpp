@@ -8,6 +8,7 @@
 #include <thread>
 #include <variant>
 
+#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
@@ -670,6 +671,42 @@ nlohmann::json value_json(const Memory& m) {
   if (m.type().index == typeid(std::string))
     return static_cast<const MemoryOf<std::string>&>(m).value;
   if (m.type().to_yaml) return json(experiment::yaml_to_json(m.type().to_yaml(m)));
+  // The grid's structs, field by field (the page shows them as tables).
+  const std::type_index t = m.type().index;
+  const auto first = [](const auto& array, int count) {
+    const auto n = static_cast<std::size_t>(std::clamp(count, 0, static_cast<int>(array.size())));
+    return std::vector<std::decay_t<decltype(array[0])>>(
+        array.begin(), array.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  if (t == typeid(grid::GridState)) {
+    const auto& g = static_cast<const MemoryOf<grid::GridState>&>(m).value;
+    return {{"x", g.x},
+            {"y", g.y},
+            {"levels", first(g.level, g.need_count)},
+            {"station", g.station},
+            {"step", g.step},
+            {"dead", g.dead},
+            {"last_action", g.last_action}};
+  }
+  if (t == typeid(codelets::GridPosition)) {
+    const auto& g = static_cast<const MemoryOf<codelets::GridPosition>&>(m).value;
+    return {{"x", g.x}, {"y", g.y}};
+  }
+  if (t == typeid(codelets::StationDistances)) {
+    const auto& d = static_cast<const MemoryOf<codelets::StationDistances>&>(m).value;
+    return {{"distance", first(d.distance, d.count)}};
+  }
+  if (t == typeid(codelets::StationPercept)) {
+    const auto& p = static_cast<const MemoryOf<codelets::StationPercept>&>(m).value;
+    return {{"inside", p.inside},     {"nearest", p.nearest},
+            {"min_dist", p.min_dist}, {"up", p.up},
+            {"down", p.down},         {"left", p.left},
+            {"right", p.right},       {"sees", first(p.sees, p.count)}};
+  }
+  if (t == typeid(codelets::FeatureSupport)) {
+    const auto& f = static_cast<const MemoryOf<codelets::FeatureSupport>&>(m).value;
+    return {{"count", f.count}, {"index", first(f.index, f.count)}};
+  }
   return nullptr;
 }
 

@@ -97,10 +97,16 @@ TEST_CASE("memory and codelet inspectors show whole values, shapes, history and 
   CHECK(d3["history"]["values"].size() >= before + 3);
   CHECK(d3["history"]["cycles"].back() == held.cycle + 3);
   CHECK(d3["history"]["values"].back() == d3["value"]);
-  // A struct without a YAML form: its type, no value.
+  // The grid's structs, field by field.
   const nlohmann::json p = session.memory("percept");
   CHECK(p["kind"] == "struct");
   CHECK(p["type"] == "station_percept");
+  CHECK(p["value"]["inside"].is_number_integer());
+  CHECK(p["value"]["sees"].size() == 4);
+  const nlohmann::json world = session.memory("world");
+  CHECK(world["value"]["levels"].size() == 1);
+  CHECK(world["value"]["dead"] == false);
+  CHECK(session.memory("position")["value"].contains("x"));
 
   const nlohmann::json c = session.codelet("learner");
   CHECK(c["type"] == "learning.linear_q");

@@ -182,6 +182,9 @@ async function main() {
       "inspector: q_values as bars");
     const q = await getJson(run.port, run.token, "/api/state");
     check(Array.isArray(q.memories.q_values) && q.memories.q_values.length === 5, `q_values has its 5 values in a frame (${JSON.stringify(q.memories.q_values)})`);
+    await page.click('[data-node="m:percept"]');
+    check(await waitFor(page, () => /inside/.test(document.getElementById("inspector-body").textContent) && !!document.querySelector("#inspector-body table.kv"),
+      "the percept's inspector shows a table"), "inspector: a struct as a table");
     await page.click('[data-node="c:learner"]');
     await waitFor(page, () => /alpha/.test(document.getElementById("inspector-body").textContent), "the learner's inspector lists alpha");
     check(/time per run/.test(await page.$eval("#inspector-body", (e) => e.textContent)), "inspector: a codelet's time per run");

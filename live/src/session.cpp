@@ -50,7 +50,10 @@ void LiveSession::attach(experiment::Experiment* exp) {
       detached_ = true;
     }
     exp_ = nullptr;
-    mind_ = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(break_mutex_);
+      mind_ = nullptr;
+    }
     return;
   }
   exp_ = exp;
@@ -1054,6 +1057,9 @@ nlohmann::json LiveSession::edit(const nlohmann::json& body) {
 std::int64_t LiveSession::add_breakpoint(const std::string& text) {
   ActiveBreak b;
   b.bp = parse_breakpoint(text);
+  // Under break_mutex_ throughout: the mind (read here on the server's thread) is not let
+  // go by attach(nullptr) meanwhile.
+  std::lock_guard<std::mutex> lock(break_mutex_);
   if (mind_ == nullptr) throw ControlError("breakpoint '" + b.bp.text + "': no mind to watch");
   if (b.bp.kind == Breakpoint::Kind::Compare) {
     const Memory* m = mind_->find_memory(b.bp.memory);
@@ -1087,7 +1093,6 @@ std::int64_t LiveSession::add_breakpoint(const std::string& text) {
       b.station = static_cast<int>(it - station_names_.begin());
     }
   }
-  std::lock_guard<std::mutex> lock(break_mutex_);
   b.id = next_break_id_++;
   breaks_.push_back(std::move(b));
   bool per_cycle = false;

@@ -8,11 +8,9 @@
 #include <thread>
 #include <variant>
 
-#include "mindgraph/codelets/percepts.hpp"
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/yaml_json.hpp"
-#include "mindgraph/grid/world.hpp"
 #include "mindgraph/memory.hpp"
 #include "mindgraph/mind.hpp"
 
@@ -67,17 +65,18 @@ void LiveSession::attach(experiment::Experiment* exp) {
     slot_names_.clear();
     for (const ValueSlot& s : slots_) slot_names_.push_back(s.memory->name());
   }
-  // What station breakpoints read: the grid's state bound to the protocol's `world` role.
-  grid_world_ = nullptr;
+  // What station breakpoints read: the protocol's current place, named by its world's
+  // stations (the grid) or places (any world).
+  places_ = nullptr;
   station_names_.clear();
-  if (auto it = exp->run_config().bindings.find("world");
-      it != exp->run_config().bindings.end() && it->second != nullptr &&
-      it->second->type().index == typeid(grid::GridState))
-    grid_world_ = it->second;
   {
     const nlohmann::ordered_json world = exp->protocol().describe_world();
     if (world.is_object() && world.contains("stations"))
       for (const auto& st : world["stations"]) station_names_.push_back(st.value("name", ""));
+    else if (world.is_object() && world.contains("places"))
+      for (const auto& p : world["places"])
+        station_names_.push_back(p.is_string() ? p.get<std::string>() : std::string{});
+    if (!station_names_.empty()) places_ = &exp->protocol();
   }
   watches_.clear();
   watches_.reserve(kMaxWatches);
@@ -674,42 +673,8 @@ nlohmann::json value_json(const Memory& m) {
   if (m.type().index == typeid(std::string))
     return static_cast<const MemoryOf<std::string>&>(m).value;
   if (m.type().to_yaml) return json(experiment::yaml_to_json(m.type().to_yaml(m)));
-  // The grid's structs, field by field (the page shows them as tables).
-  const std::type_index t = m.type().index;
-  const auto first = [](const auto& array, int count) {
-    const auto n = static_cast<std::size_t>(std::clamp(count, 0, static_cast<int>(array.size())));
-    return std::vector<std::decay_t<decltype(array[0])>>(
-        array.begin(), array.begin() + static_cast<std::ptrdiff_t>(n));
-  };
-  if (t == typeid(grid::GridState)) {
-    const auto& g = static_cast<const MemoryOf<grid::GridState>&>(m).value;
-    return {{"x", g.x},
-            {"y", g.y},
-            {"levels", first(g.level, g.need_count)},
-            {"station", g.station},
-            {"step", g.step},
-            {"dead", g.dead},
-            {"last_action", g.last_action}};
-  }
-  if (t == typeid(codelets::GridPosition)) {
-    const auto& g = static_cast<const MemoryOf<codelets::GridPosition>&>(m).value;
-    return {{"x", g.x}, {"y", g.y}};
-  }
-  if (t == typeid(codelets::StationDistances)) {
-    const auto& d = static_cast<const MemoryOf<codelets::StationDistances>&>(m).value;
-    return {{"distance", first(d.distance, d.count)}};
-  }
-  if (t == typeid(codelets::StationPercept)) {
-    const auto& p = static_cast<const MemoryOf<codelets::StationPercept>&>(m).value;
-    return {{"inside", p.inside},     {"nearest", p.nearest},
-            {"min_dist", p.min_dist}, {"up", p.up},
-            {"down", p.down},         {"left", p.left},
-            {"right", p.right},       {"sees", first(p.sees, p.count)}};
-  }
-  if (t == typeid(codelets::FeatureSupport)) {
-    const auto& f = static_cast<const MemoryOf<codelets::FeatureSupport>&>(m).value;
-    return {{"count", f.count}, {"index", first(f.index, f.count)}};
-  }
+  // Other structs show through their type's YAML form above (the grid's and the codelet
+  // library's register one: the page's tables), or not at all.
   return nullptr;
 }
 
@@ -1079,9 +1044,9 @@ std::int64_t LiveSession::add_breakpoint(const std::string& text) {
                : "'" + b.bp.memory + "' is not a vector: no [K]"));
     b.memory = m;
   } else if (b.bp.kind == Breakpoint::Kind::Station) {
-    if (grid_world_ == nullptr)
+    if (places_ == nullptr)
       throw ControlError("breakpoint '" + b.bp.text +
-                         "': this run has no grid world (no station to enter)");
+                         "': this run's world has no stations or places to enter");
     if (!b.bp.station.empty()) {
       const auto it = std::find(station_names_.begin(), station_names_.end(), b.bp.station);
       if (it == station_names_.end()) {
@@ -1187,7 +1152,7 @@ void LiveSession::check_cycle_breaks() {
         }
         now = compare(b.bp.op, x, b.bp.value);
       } else if (b.bp.kind == Breakpoint::Kind::Station) {
-        const int st = static_cast<const MemoryOf<grid::GridState>*>(grid_world_)->value.station;
+        const int st = places_->current_place();
         now = b.station < 0 ? st >= 0 : st == b.station;
       } else {
         continue;

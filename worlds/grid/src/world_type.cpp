@@ -15,8 +15,34 @@
 
 namespace mindgraph::grid {
 
+namespace {
+// The first `count` entries of a fixed array, as a YAML sequence.
+template <class Array>
+YAML::Node first_of(const Array& values, int count) {
+  YAML::Node seq(YAML::NodeType::Sequence);
+  const int n = count < 0 ? 0 : count;
+  for (int i = 0; i < n && i < static_cast<int>(values.size()); ++i)
+    seq.push_back(values[static_cast<std::size_t>(i)]);
+  return seq;
+}
+}  // namespace
+
 void register_builtins(Registry& registry) {
-  registry.add_memory_type<GridState>("grid_state");
+  // grid_state's YAML form, field by field: what the live inspector and Python show.
+  TypeInfo state = type_info_of<GridState>("grid_state");
+  state.to_yaml = [](const Memory& m) {
+    const GridState& g = m.get<GridState>();
+    YAML::Node n(YAML::NodeType::Map);
+    n["x"] = g.x;
+    n["y"] = g.y;
+    n["levels"] = first_of(g.level, g.need_count);
+    n["station"] = g.station;
+    n["step"] = g.step;
+    n["dead"] = g.dead;
+    n["last_action"] = g.last_action;
+    return n;
+  };
+  registry.add_memory_type_info(std::move(state));
   registry.add_world_type(WorldType{
       "grid", "The motivational model's grid world: stations, needs, metabolism (docs/worlds.md)",
       [](Mind& mind, const WorldSection& section) {

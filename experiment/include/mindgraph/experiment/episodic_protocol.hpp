@@ -79,6 +79,7 @@ class EpisodicProtocol final : public Protocol {
   nlohmann::ordered_json describe_world() const override;
   /// Need levels, place, step and death for the live page.
   std::unique_ptr<WorldSnapshot> make_world_snapshot() const override;
+  int current_place() const override { return world_.place(); }
 
   // --- this protocol's own ----------------------------------------------------------------
   World& world() const { return world_; }

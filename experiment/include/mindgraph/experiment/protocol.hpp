@@ -251,6 +251,10 @@ class Protocol {
   virtual nlohmann::ordered_json describe_world() const;
   /// A snapshot of the world for the live page's frames (nullptr: none).
   virtual std::unique_ptr<WorldSnapshot> make_world_snapshot() const { return nullptr; }
+  /// The place the agent is in now, as an index into describe_world()'s "stations" (the
+  /// grid) or "places" (any world), -1 none: what the live page's station breakpoints read
+  /// between two cycles.
+  virtual int current_place() const { return -1; }
 };
 
 struct ProtocolType {

@@ -269,7 +269,7 @@ class LiveSession final : public Source {
   std::vector<ActiveBreak> breaks_;
   std::int64_t next_break_id_ = 1;
   std::atomic<bool> cycle_breaks_{false};  // some breakpoint is checked after every cycle
-  const Memory* grid_world_ = nullptr;     // the grid_state the station breakpoints read
+  const experiment::Protocol* places_ = nullptr;  // what station breakpoints read
   std::vector<std::string> station_names_;
   std::int64_t break_hits_ = 0;
 

@@ -118,6 +118,7 @@ class GridProtocol final : public Protocol {
   RunEstimate estimate(bool training, std::int64_t checkpoint_every) const override;
   nlohmann::ordered_json describe_world() const override;  // grid_live.cpp
   std::unique_ptr<WorldSnapshot> make_world_snapshot() const override;
+  int current_place() const override { return b_.world->value.station; }
 
   // --- this protocol's own ----------------------------------------------------------------
   const Bindings& bindings() const { return b_; }

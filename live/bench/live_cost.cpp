@@ -14,10 +14,12 @@
 #include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "mindgraph/diagnostics.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/experiment/standard_library.hpp"
@@ -69,7 +71,25 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
+int run_live_cost(int argc, char** argv);
+
+// Bad arguments (a file that is not there, a count that is not a number) are exit 2 with
+// the reason, as for the CLI; never an uncaught exception.
 int main(int argc, char** argv) {
+  try {
+    return run_live_cost(argc, argv);
+  } catch (const mindgraph::InputError& e) {
+    std::fprintf(stderr, "%s\nusage: mindgraph_live_cost [ARCH [EPISODES [PAIRS]]]\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr,
+                 "not a number (%s)\nusage: mindgraph_live_cost [ARCH [EPISODES [PAIRS]]]\n",
+                 e.what());
+    return 2;
+  }
+}
+
+int run_live_cost(int argc, char** argv) {
   mindgraph::experiment::StandardRegistry registry;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each pair's line as it is measured
   const std::string arch = argc > 1 ? argv[1] : "architectures/m2.yaml";

@@ -9,6 +9,7 @@
 
 #include "../agent/agent_helpers.hpp"
 #include "../robustness/robustness_helpers.hpp"
+#include "live_session_helpers.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/live/breakpoint.hpp"
 #include "mindgraph/live/session.hpp"
@@ -16,39 +17,6 @@
 namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
 using namespace std::chrono_literals;
-
-namespace {
-ex::ExperimentOptions breakpoint_run(int episodes) {
-  ex::ExperimentOptions o;
-  o.run_values = {{"episodes", std::to_string(episodes)},
-                  {"max_steps", "400"},
-                  {"test_episodes", "2"},
-                  {"test_max_steps", "400"}};
-  return o;
-}
-
-template <class F>
-live::Frame wait_break_frame(live::LiveSession& s, F ok) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    live::Frame f = s.latest();
-    if (ok(f)) return f;
-    std::this_thread::sleep_for(2ms);
-  }
-  FAIL("timed out waiting for a frame");
-  return {};
-}
-
-struct BreakRunner {
-  ex::Experiment& exp;
-  std::thread thread;
-  explicit BreakRunner(ex::Experiment& e) : exp(e), thread([this] { exp.run(); }) {}
-  ~BreakRunner() {
-    exp.request_stop();
-    if (thread.joinable()) thread.join();
-  }
-};
-}  // namespace
 
 TEST_CASE("breakpoint texts parse to their conditions", "[live]") {
   using B = live::Breakpoint;
@@ -96,13 +64,14 @@ TEST_CASE("a breakpoint that does not parse says what was expected", "[live]") {
 
 TEST_CASE("a breakpoint on death pauses the mind at the dying step", "[live][threaded]") {
   ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
-                     breakpoint_run(1000));
+                     live_test::live_run(1000));
   live::SessionOptions o;
   o.breakpoints = {"death"};
   live::LiveSession session(o);
   session.attach(&exp);
-  BreakRunner runner(exp);
-  const live::Frame f = wait_break_frame(session, [](const live::Frame& x) { return x.paused; });
+  live_test::RunThread runner(exp);
+  const live::Frame f =
+      live_test::wait_for_frame(session, [](const live::Frame& x) { return x.paused; });
   REQUIRE(f.breakpoint == 1);
   CHECK(f.breakpoint_cycle == f.cycle);
   CHECK(f.episodes_ended == 1);
@@ -117,7 +86,7 @@ TEST_CASE("a breakpoint on death pauses the mind at the dying step", "[live][thr
   CHECK(state["breakpoint"]["id"] == 1);
   // Resume: the next death pauses again, one episode later at least.
   session.resume();
-  const live::Frame g = wait_break_frame(
+  const live::Frame g = live_test::wait_for_frame(
       session, [&](const live::Frame& x) { return x.paused && x.breakpoint_hits == 2; });
   CHECK(g.episodes_ended >= 2);
   CHECK(g.last_episode.died);
@@ -128,33 +97,35 @@ TEST_CASE("a breakpoint on death pauses the mind at the dying step", "[live][thr
   const nlohmann::json body = {{"remove", 1}};
   CHECK(session.breakpoints(&body)["breakpoints"].empty());
   session.resume();
-  wait_break_frame(session,
-                   [&](const live::Frame& x) { return x.episodes_ended > g.episodes_ended + 3; });
+  live_test::wait_for_frame(
+      session, [&](const live::Frame& x) { return x.episodes_ended > g.episodes_ended + 3; });
 }
 
 TEST_CASE("a breakpoint on a memory fires when its comparison becomes true", "[live][threaded]") {
   ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
-                     breakpoint_run(1000));
+                     live_test::live_run(1000));
   live::LiveSession session;
   session.attach(&exp);
   const nlohmann::json add = {{"add", "drive < -20"}};
   const nlohmann::json reply = session.breakpoints(&add);
   CHECK(reply["id"] == 1);
   CHECK(reply["breakpoints"][0]["expr"] == "drive < -20");
-  BreakRunner runner(exp);
-  const live::Frame f = wait_break_frame(session, [](const live::Frame& x) { return x.paused; });
+  live_test::RunThread runner(exp);
+  const live::Frame f =
+      live_test::wait_for_frame(session, [](const live::Frame& x) { return x.paused; });
   CHECK(f.breakpoint == 1);
   const nlohmann::json state = nlohmann::json::parse(session.state_json());
   CHECK(state["memories"]["drive"].get<double>() < -20);
   // The drive stays below -20 for a while: Resume does not stop at once (edge, not level).
   session.step(1);
-  const live::Frame g = wait_break_frame(
+  const live::Frame g = live_test::wait_for_frame(
       session, [&](const live::Frame& x) { return x.cycle == f.cycle + 1 && x.paused; });
   CHECK(g.breakpoint_hits == f.breakpoint_hits);
 }
 
 TEST_CASE("breakpoints naming what the mind lacks are refused", "[live]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), breakpoint_run(2));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(2));
   live::LiveSession session;
   session.attach(&exp);
   const auto refused = [&](const std::string& text) {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "../agent/agent_helpers.hpp"
+#include "live_session_helpers.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/live/server.hpp"
 #include "mindgraph/live/session.hpp"
@@ -19,36 +20,6 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 namespace {
-ex::ExperimentOptions edit_run(int episodes) {
-  ex::ExperimentOptions o;
-  o.run_values = {{"episodes", std::to_string(episodes)},
-                  {"max_steps", "400"},
-                  {"test_episodes", "2"},
-                  {"test_max_steps", "400"}};
-  return o;
-}
-
-template <class F>
-live::Frame wait_edit_frame(live::LiveSession& s, F ok) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    live::Frame f = s.latest();
-    if (ok(f)) return f;
-    std::this_thread::sleep_for(2ms);
-  }
-  FAIL("timed out waiting for a frame");
-  return {};
-}
-
-struct EditRunner {
-  ex::Experiment& exp;
-  std::thread thread;
-  explicit EditRunner(ex::Experiment& e) : exp(e), thread([this] { exp.run(); }) {}
-  ~EditRunner() {
-    exp.request_stop();
-    if (thread.joinable()) thread.join();
-  }
-};
 
 std::string edit_error(live::LiveSession& s, const nlohmann::json& body) {
   try {
@@ -63,13 +34,15 @@ std::string edit_error(live::LiveSession& s, const nlohmann::json& body) {
 TEST_CASE("an edit of a paused mind changes its next cycle and is logged", "[live][threaded]") {
   const fs::path dir = fs::path(MINDGRAPH_BINARY_DIR) / "tests" / "scratch" / "live_edit";
   fs::remove_all(dir);
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), edit_run(1000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(1000));
   live::SessionOptions o{1000, 1, true};
   o.edits_log = (dir / "live_edits.jsonl").string();
   live::LiveSession session(o);
   session.attach(&exp);
-  EditRunner runner(exp);
-  const live::Frame held = wait_edit_frame(session, [](const live::Frame& f) { return f.paused; });
+  live_test::RunThread runner(exp);
+  const live::Frame held =
+      live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
 
   // The selection reads the weights: all zero, its next Q-values are all zero.
   nlohmann::json zeros = nlohmann::json::array();
@@ -82,7 +55,7 @@ TEST_CASE("an edit of a paused mind changes its next cycle and is logged", "[liv
   CHECK(session.memory("weights")["value"] == zeros);
   CHECK(session.latest().cycle == held.cycle);  // applied between cycles: no cycle ran
   session.step(1);
-  const live::Frame next = wait_edit_frame(
+  const live::Frame next = live_test::wait_for_frame(
       session, [&](const live::Frame& f) { return f.cycle == held.cycle + 1 && f.paused; });
   const nlohmann::json state = nlohmann::json::parse(session.state_json());
   CHECK(state["memories"]["q_values"] == nlohmann::json::array({0.0, 0.0, 0.0, 0.0, 0.0}));
@@ -113,11 +86,12 @@ TEST_CASE("an edit of a paused mind changes its next cycle and is logged", "[liv
 }
 
 TEST_CASE("bad edits are refused with what was expected", "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), edit_run(1000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(1000));
   live::LiveSession session(live::SessionOptions{1000, 1, true});
   session.attach(&exp);
-  EditRunner runner(exp);
-  wait_edit_frame(session, [](const live::Frame& f) { return f.paused; });
+  live_test::RunThread runner(exp);
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
   CHECK(edit_error(session, {{"name", "epsilon"}, {"value", "x"}}) ==
         "'epsilon' (double): the value must be a number, got \"x\"");
   CHECK(edit_error(session, {{"name", "action"}, {"value", 1.5}}) ==
@@ -150,11 +124,11 @@ TEST_CASE("a bound parameter is edited through its memory", "[live][threaded]") 
   // m2_distress_learning.yaml binds the learner's alpha to a memory ({memory: learning_rate}).
   ex::Experiment exp(
       mindgraph::testing::source_path("architectures/extensions/m2_distress_learning.yaml"),
-      edit_run(1000));
+      live_test::live_run(1000));
   live::LiveSession session(live::SessionOptions{1000, 1, true});
   session.attach(&exp);
-  EditRunner runner(exp);
-  wait_edit_frame(session, [](const live::Frame& f) { return f.paused; });
+  live_test::RunThread runner(exp);
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
   const nlohmann::json arch = nlohmann::json::parse(session.architecture_json());
   std::string codelet, param, memory;
   for (const auto& c : arch["codelets"])
@@ -177,11 +151,12 @@ TEST_CASE("a bound parameter is edited through its memory", "[live][threaded]") 
 }
 
 TEST_CASE("POST /api/memory needs the token and the page's own Origin", "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), edit_run(1000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(1000));
   live::LiveSession session(live::SessionOptions{1000, 1, true});
   session.attach(&exp);
-  EditRunner runner(exp);
-  wait_edit_frame(session, [](const live::Frame& f) { return f.paused; });
+  live_test::RunThread runner(exp);
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
   const live::ServerOptions options{"127.0.0.1", 0, "tok", 30};
   const std::string body = R"({"name":"epsilon","value":0.5})";
   const auto post = [&](const std::string& headers) {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "../agent/agent_helpers.hpp"
+#include "live_session_helpers.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/live/server.hpp"
@@ -19,36 +20,6 @@ namespace live = mindgraph::live;
 using namespace std::chrono_literals;
 
 namespace {
-ex::ExperimentOptions inspect_run(int episodes) {
-  ex::ExperimentOptions o;
-  o.run_values = {{"episodes", std::to_string(episodes)},
-                  {"max_steps", "400"},
-                  {"test_episodes", "2"},
-                  {"test_max_steps", "400"}};
-  return o;
-}
-
-template <class F>
-live::Frame wait_inspect_frame(live::LiveSession& s, F ok) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    live::Frame f = s.latest();
-    if (ok(f)) return f;
-    std::this_thread::sleep_for(2ms);
-  }
-  FAIL("timed out waiting for a frame");
-  return {};
-}
-
-struct InspectRunner {
-  ex::Experiment& exp;
-  std::thread thread;
-  explicit InspectRunner(ex::Experiment& e) : exp(e), thread([this] { exp.run(); }) {}
-  ~InspectRunner() {
-    exp.request_stop();
-    if (thread.joinable()) thread.join();
-  }
-};
 
 nlohmann::json memory_entry(const nlohmann::json& arch, const std::string& name) {
   for (const auto& m : arch["memories"])
@@ -59,12 +30,13 @@ nlohmann::json memory_entry(const nlohmann::json& arch, const std::string& name)
 
 TEST_CASE("memory and codelet inspectors show whole values, shapes, history and counts",
           "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), inspect_run(1000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(1000));
   live::LiveSession session(live::SessionOptions{1000, 1, true});  // held after the first cycle
   session.attach(&exp);
-  InspectRunner runner(exp);
+  live_test::RunThread runner(exp);
   const live::Frame held =
-      wait_inspect_frame(session, [](const live::Frame& f) { return f.paused; });
+      live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
 
   // q_values is sized by its first write: the layout follows (it was size 0 before).
   const nlohmann::json arch = nlohmann::json::parse(session.architecture_json());
@@ -91,7 +63,8 @@ TEST_CASE("memory and codelet inspectors show whole values, shapes, history and 
   for (int i = 0; i < 3; ++i) {
     const auto seq = session.latest().seq;
     session.step(1);
-    wait_inspect_frame(session, [&](const live::Frame& f) { return f.seq > seq && f.paused; });
+    live_test::wait_for_frame(session,
+                              [&](const live::Frame& f) { return f.seq > seq && f.paused; });
   }
   const nlohmann::json d3 = session.memory("drive");
   CHECK(d3["history"]["values"].size() >= before + 3);
@@ -117,8 +90,8 @@ TEST_CASE("memory and codelet inspectors show whole values, shapes, history and 
   CHECK(c["threshold"] == 0.0);
   CHECK(c["timing"] == true);
   session.step(2);
-  wait_inspect_frame(session,
-                     [&](const live::Frame& f) { return f.cycle == held.cycle + 5 && f.paused; });
+  live_test::wait_for_frame(
+      session, [&](const live::Frame& f) { return f.cycle == held.cycle + 5 && f.paused; });
   CHECK(session.codelet("learner")["proc_time_ns"].get<std::int64_t>() > 0);  // timed since
 
   CHECK_THROWS_WITH(session.memory("nope"),
@@ -130,11 +103,12 @@ TEST_CASE("memory and codelet inspectors show whole values, shapes, history and 
 
 TEST_CASE("the inspector endpoints through the server, and refused without a mind",
           "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), inspect_run(1000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(1000));
   live::LiveSession session(live::SessionOptions{1000, 1, true});
   session.attach(&exp);
-  InspectRunner runner(exp);
-  wait_inspect_frame(session, [](const live::Frame& f) { return f.paused; });
+  live_test::RunThread runner(exp);
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
   const live::ServerOptions options{"127.0.0.1", 0, "tok", 30};
   const auto get = [&](const std::string& target) {
     return live::answer_raw_request(
@@ -159,7 +133,8 @@ TEST_CASE("the inspector endpoints through the server, and refused without a min
 TEST_CASE("after the run the inspectors say there is no mind to ask", "[live][threaded]") {
   live::LiveSession session;
   {
-    ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), inspect_run(3));
+    ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                       live_test::live_run(3));
     session.attach(&exp);
     exp.run();
     session.attach(nullptr);
@@ -170,17 +145,19 @@ TEST_CASE("after the run the inspectors say there is no mind to ask", "[live][th
 }
 
 TEST_CASE("inspecting and breaking into a run does not change it", "[live][threaded]") {
-  ex::Experiment plain(mindgraph::testing::source_path("architectures/m2.yaml"), inspect_run(40));
+  ex::Experiment plain(mindgraph::testing::source_path("architectures/m2.yaml"),
+                       live_test::live_run(40));
   plain.run();
-  ex::Experiment watched(mindgraph::testing::source_path("architectures/m2.yaml"), inspect_run(40));
+  ex::Experiment watched(mindgraph::testing::source_path("architectures/m2.yaml"),
+                         live_test::live_run(40));
   live::SessionOptions o{1000, 1, false};
   o.breakpoints = {"death", "drive < -25"};
   live::LiveSession session(o);
   session.attach(&watched);
   {
-    InspectRunner runner(watched);
+    live_test::RunThread runner(watched);
     for (int i = 0; i < 6; ++i) {
-      const live::Frame f = wait_inspect_frame(session, [&](const live::Frame& x) {
+      const live::Frame f = live_test::wait_for_frame(session, [&](const live::Frame& x) {
         return (x.paused && x.breakpoint_hits > i) || x.done || x.phase != ex::Phase::Train;
       });
       if (!f.paused) break;

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "../agent/agent_helpers.hpp"
+#include "live_session_helpers.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/grid_protocol.hpp"
 #include "mindgraph/live/session.hpp"
@@ -16,42 +17,9 @@ namespace ex = mindgraph::experiment;
 namespace live = mindgraph::live;
 using namespace std::chrono_literals;
 
-namespace {
-ex::ExperimentOptions run_of(int episodes) {
-  ex::ExperimentOptions o;
-  o.run_values = {{"episodes", std::to_string(episodes)},
-                  {"max_steps", "400"},
-                  {"test_episodes", "3"},
-                  {"test_max_steps", "400"}};
-  return o;
-}
-
-/// Waits (up to 10 s) until `ok(frame)` holds for the newest frame; returns that frame.
-template <class F>
-live::Frame wait_frame(live::LiveSession& s, F ok) {
-  const auto until = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < until) {
-    live::Frame f = s.latest();
-    if (ok(f)) return f;
-    std::this_thread::sleep_for(2ms);
-  }
-  FAIL("timed out waiting for a frame");
-  return {};
-}
-
-/// Runs `exp` on a thread of its own; joins on destruction.
-struct Runner {
-  ex::Experiment& exp;
-  std::thread thread;
-  explicit Runner(ex::Experiment& e) : exp(e), thread([this] { exp.run(); }) {}
-  ~Runner() {
-    if (thread.joinable()) thread.join();
-  }
-};
-}  // namespace
-
 TEST_CASE("a live session publishes frames of the running mind", "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(200));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(200, 3));
   live::LiveSession session;
   session.attach(&exp);
   const live::Frame first = session.latest();
@@ -63,7 +31,7 @@ TEST_CASE("a live session publishes frames of the running mind", "[live][threade
     CHECK(j["world"]["open"].size() == 4);
     CHECK(j["visits"].size() == 400);
   }
-  { Runner runner(exp); }
+  { live_test::RunThread runner(exp, false); }
   session.attach(nullptr);
   const live::Frame last = session.latest();
   CHECK(last.done);
@@ -88,9 +56,10 @@ TEST_CASE("a live session serves the last state after the run and its mind are g
   // it shows, so nothing reads freed memory (ASan checks this test).
   live::LiveSession session;
   {
-    ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(20));
+    ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                       live_test::live_run(20, 3));
     session.attach(&exp);
-    { Runner runner(exp); }
+    { live_test::RunThread runner(exp, false); }
     session.attach(nullptr);
   }
   const nlohmann::json state = nlohmann::json::parse(session.state_json());
@@ -109,20 +78,23 @@ TEST_CASE("a live session serves the last state after the run and its mind are g
 
 TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs on",
           "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(100000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(100000, 3));
   live::LiveSession session;
   session.attach(&exp);
-  Runner runner(exp);
-  wait_frame(session, [](const live::Frame& f) { return f.cycle > 1000; });
+  live_test::RunThread runner(exp, false);
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.cycle > 1000; });
 
   session.control({{"command", "pause"}});
-  const live::Frame held = wait_frame(session, [](const live::Frame& f) { return f.paused; });
+  const live::Frame held =
+      live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
   std::this_thread::sleep_for(200ms);
   CHECK(session.latest().cycle == held.cycle);
   CHECK(exp.mind().context().cycle == held.cycle);  // the mind itself waits
 
   session.control({{"command", "step"}});
-  live::Frame one = wait_frame(session, [&](const live::Frame& f) { return f.seq > held.seq; });
+  live::Frame one =
+      live_test::wait_for_frame(session, [&](const live::Frame& f) { return f.seq > held.seq; });
   CHECK(one.paused);
   CHECK(one.cycle == held.cycle + 1);
   std::this_thread::sleep_for(100ms);
@@ -130,29 +102,30 @@ TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs
 
   session.control({{"command", "step"}, {"cycles", 5}});
   const live::Frame five =
-      wait_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
+      live_test::wait_for_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
   CHECK(five.cycle == held.cycle + 6);
 
   session.control({{"command", "step_episode"}});
-  const live::Frame ended =
-      wait_frame(session, [&](const live::Frame& f) { return f.seq > five.seq && f.paused; });
+  const live::Frame ended = live_test::wait_for_frame(
+      session, [&](const live::Frame& f) { return f.seq > five.seq && f.paused; });
   CHECK(ended.episodes_ended == five.episodes_ended + 1);
   CHECK_FALSE(exp.protocol().in_episode());
 
   session.control({{"command", "resume"}});
-  const live::Frame running =
-      wait_frame(session, [&](const live::Frame& f) { return f.cycle > ended.cycle + 10000; });
+  const live::Frame running = live_test::wait_for_frame(
+      session, [&](const live::Frame& f) { return f.cycle > ended.cycle + 10000; });
   CHECK_FALSE(running.paused);
   exp.request_stop();
 }
 
 TEST_CASE("speed slows the mind down to the cycles per second asked", "[live][threaded]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(100000));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(100000, 3));
   live::LiveSession session;
   session.set_speed(200);
   session.attach(&exp);
   const auto t0 = std::chrono::steady_clock::now();
-  Runner runner(exp);
+  live_test::RunThread runner(exp, false);
   std::this_thread::sleep_for(500ms);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -160,12 +133,13 @@ TEST_CASE("speed slows the mind down to the cycles per second asked", "[live][th
   CHECK(cycles < 200 * seconds + 60);  // paced (the first frame may lag a little)
   CHECK(cycles > 20);
   session.control({{"command", "speed"}, {"cycles_per_second", 0}});
-  wait_frame(session, [](const live::Frame& f) { return f.cycle > 20000; });
+  live_test::wait_for_frame(session, [](const live::Frame& f) { return f.cycle > 20000; });
   exp.request_stop();
 }
 
 TEST_CASE("bad controls are refused with what was expected", "[live]") {
-  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(3));
+  ex::Experiment exp(mindgraph::testing::source_path("architectures/m2.yaml"),
+                     live_test::live_run(3, 3));
   live::LiveSession session;
   session.attach(&exp);
   CHECK_THROWS_WITH(session.control({{"command", "jump"}}),
@@ -183,21 +157,25 @@ TEST_CASE("bad controls are refused with what was expected", "[live]") {
 }
 
 TEST_CASE("watching a run does not change it", "[live][threaded]") {
-  ex::Experiment plain(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(60));
+  ex::Experiment plain(mindgraph::testing::source_path("architectures/m2.yaml"),
+                       live_test::live_run(60, 3));
   plain.run();
-  ex::Experiment watched(mindgraph::testing::source_path("architectures/m2.yaml"), run_of(60));
+  ex::Experiment watched(mindgraph::testing::source_path("architectures/m2.yaml"),
+                         live_test::live_run(60, 3));
   live::LiveSession session(live::SessionOptions{1000, 1, true});  // starts paused
   session.attach(&watched);
   {
-    Runner runner(watched);
-    const live::Frame held = wait_frame(session, [](const live::Frame& f) { return f.paused; });
+    live_test::RunThread runner(watched, false);
+    const live::Frame held =
+        live_test::wait_for_frame(session, [](const live::Frame& f) { return f.paused; });
     CHECK(held.cycle == 1);  // held after its first cycle
     session.step(3);
-    const live::Frame three =
-        wait_frame(session, [&](const live::Frame& f) { return f.seq > held.seq && f.paused; });
+    const live::Frame three = live_test::wait_for_frame(
+        session, [&](const live::Frame& f) { return f.seq > held.seq && f.paused; });
     CHECK(three.cycle == 4);
     session.step_episode();
-    wait_frame(session, [&](const live::Frame& f) { return f.seq > three.seq && f.paused; });
+    live_test::wait_for_frame(session,
+                              [&](const live::Frame& f) { return f.seq > three.seq && f.paused; });
     session.set_speed(5000);
     session.resume();
     std::this_thread::sleep_for(20ms);

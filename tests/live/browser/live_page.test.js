@@ -132,8 +132,13 @@ async function main() {
     await waitFor(page, () => Number(document.getElementById("cycle").textContent) > 0, "the cycle counter starts");
     const agent0 = await page.$eval("#world", (e) => e.dataset.agent);
     const cycle0 = await counter(page, "cycle");
-    await sleep(800);
-    const agent1 = await page.$eval("#world", (e) => e.dataset.agent);
+    // The agent may rest in a cell between two looks (at a station, or a frame a loaded
+    // machine drew late): look again, up to 5 s, until it has moved.
+    let agent1 = agent0;
+    for (let i = 0; i < 25 && agent1 === agent0; ++i) {
+      await sleep(200);
+      agent1 = await page.$eval("#world", (e) => e.dataset.agent);
+    }
     const cycle1 = await counter(page, "cycle");
     check(cycle1 > cycle0, `the cycle counter advances (${cycle0} -> ${cycle1})`);
     check(agent0 !== undefined && agent0 !== agent1, `the agent moves (${agent0} -> ${agent1})`);

@@ -100,9 +100,12 @@ TEST_CASE("pause holds the mind, step advances by exactly one cycle, resume runs
   std::this_thread::sleep_for(100ms);
   CHECK(session.latest().cycle == held.cycle + 1);
 
+  // The steps end held: the frame to look at is the paused one. (The first cycle after a
+  // hold publishes at once, unpaused: on a slow machine, such as under ASan, the test saw
+  // that frame of the second cycle before the fifth had run.)
   session.control({{"command", "step"}, {"cycles", 5}});
-  const live::Frame five =
-      live_test::wait_for_frame(session, [&](const live::Frame& f) { return f.seq > one.seq; });
+  const live::Frame five = live_test::wait_for_frame(
+      session, [&](const live::Frame& f) { return f.seq > one.seq && f.paused; });
   CHECK(five.cycle == held.cycle + 6);
 
   session.control({{"command", "step_episode"}});

@@ -6,6 +6,7 @@
 
 #include "builtin_codelets.inc"  // MINDGRAPH_BUILTIN_CODELETS (codelets/CMakeLists.txt)
 #include "mindgraph/codelets/percepts.hpp"
+#include "mindgraph/grid/world_yaml.hpp"
 
 namespace mindgraph::codelets {
 
@@ -15,16 +16,6 @@ MINDGRAPH_BUILTIN_CODELETS(MINDGRAPH_DECLARE_ADD)
 #undef MINDGRAPH_DECLARE_ADD
 
 namespace {
-// The first `count` entries of a fixed array, as a YAML sequence.
-template <class Array>
-YAML::Node first_of(const Array& values, int count) {
-  YAML::Node seq(YAML::NodeType::Sequence);
-  const int n = count < 0 ? 0 : count;
-  for (int i = 0; i < n && i < static_cast<int>(values.size()); ++i)
-    seq.push_back(values[static_cast<std::size_t>(i)]);
-  return seq;
-}
-
 // A memory type whose value shows as the YAML mapping `form` makes (the live inspector's
 // tables, Python's dicts).
 template <class T, class Form>
@@ -45,7 +36,7 @@ void register_builtins(Registry& registry) {
   });
   add_shown_type<StationDistances>(registry, "station_distances", [](const StationDistances& d) {
     YAML::Node n(YAML::NodeType::Map);
-    n["distance"] = first_of(d.distance, d.count);
+    n["distance"] = grid::yaml_first(d.distance, d.count);
     return n;
   });
   add_shown_type<StationPercept>(registry, "station_percept", [](const StationPercept& p) {
@@ -57,13 +48,13 @@ void register_builtins(Registry& registry) {
     n["down"] = p.down;
     n["left"] = p.left;
     n["right"] = p.right;
-    n["sees"] = first_of(p.sees, p.count);
+    n["sees"] = grid::yaml_first(p.sees, p.count);
     return n;
   });
   add_shown_type<FeatureSupport>(registry, "feature_support", [](const FeatureSupport& f) {
     YAML::Node n(YAML::NodeType::Map);
     n["count"] = f.count;
-    n["index"] = first_of(f.index, f.count);
+    n["index"] = grid::yaml_first(f.index, f.count);
     return n;
   });
 #define MINDGRAPH_CALL_ADD(fn) fn(registry);

@@ -29,6 +29,21 @@ std::shared_ptr<const EnvStepper> stepper_of(const PyArchitecture& a) {
   }
 }
 
+/// The world's stations as dicts (name, x0, y0, width, height): model_info of both env cores.
+py::list stations_of(const grid::GridWorldConfig& world) {
+  py::list stations;
+  for (const auto& s : world.stations) {
+    py::dict sd;
+    sd["name"] = s.name;
+    sd["x0"] = s.x0;
+    sd["y0"] = s.y0;
+    sd["width"] = s.width;
+    sd["height"] = s.height;
+    stations.append(sd);
+  }
+  return stations;
+}
+
 py::dict model_info(const EnvStepper& st) {
   const EnvModel& m = st.model();
   py::dict d;
@@ -48,17 +63,7 @@ py::dict model_info(const EnvStepper& st) {
   py::list places;
   for (const auto& st : m.world.stations) places.append(st.name);
   d["places"] = places;
-  py::list stations;
-  for (const auto& s : m.world.stations) {
-    py::dict sd;
-    sd["name"] = s.name;
-    sd["x0"] = s.x0;
-    sd["y0"] = s.y0;
-    sd["width"] = s.width;
-    sd["height"] = s.height;
-    stations.append(sd);
-  }
-  d["stations"] = stations;
+  d["stations"] = stations_of(m.world);
   const grid::Need& need = m.world.needs.front();
   d["need"] = py::make_tuple(need.name, need.min, need.max);
   return d;
@@ -360,17 +365,7 @@ py::dict mind_model_info(const MindEnv& e) {
   if (const grid::GridWorldConfig* w = e.grid_config()) {
     d["width"] = w->width;
     d["height"] = w->height;
-    py::list stations;
-    for (const auto& s : w->stations) {
-      py::dict sd;
-      sd["name"] = s.name;
-      sd["x0"] = s.x0;
-      sd["y0"] = s.y0;
-      sd["width"] = s.width;
-      sd["height"] = s.height;
-      stations.append(sd);
-    }
-    d["stations"] = stations;
+    d["stations"] = stations_of(*w);
     const grid::Need& need = w->needs.front();
     d["need"] = py::make_tuple(need.name, need.min, need.max);
   }

@@ -15,17 +15,7 @@
 
 namespace mindgraph::grid {
 
-namespace {
-// The first `count` entries of a fixed array, as a YAML sequence.
-template <class Array>
-YAML::Node first_of(const Array& values, int count) {
-  YAML::Node seq(YAML::NodeType::Sequence);
-  const int n = count < 0 ? 0 : count;
-  for (int i = 0; i < n && i < static_cast<int>(values.size()); ++i)
-    seq.push_back(values[static_cast<std::size_t>(i)]);
-  return seq;
-}
-}  // namespace
+namespace {}  // namespace
 
 void register_builtins(Registry& registry) {
   // grid_state's YAML form, field by field: what the live inspector and Python show.
@@ -35,7 +25,7 @@ void register_builtins(Registry& registry) {
     YAML::Node n(YAML::NodeType::Map);
     n["x"] = g.x;
     n["y"] = g.y;
-    n["levels"] = first_of(g.level, g.need_count);
+    n["levels"] = yaml_first(g.level, g.need_count);
     n["station"] = g.station;
     n["step"] = g.step;
     n["dead"] = g.dead;

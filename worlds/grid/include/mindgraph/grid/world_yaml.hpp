@@ -36,6 +36,17 @@ GridWorldConfig parse_grid_world(const YAML::Node& world, const std::string& fil
 /// it back with parse_grid_world gives an equal config.
 YAML::Node to_yaml(const GridWorldConfig& cfg);
 
+/// The first `count` entries of a fixed-size array (a need level per need, a distance per
+/// station) as a YAML sequence: the memory types' YAML forms (grid_state here, the
+/// codelet library's percepts) show only the entries in use.
+template <class Array>
+YAML::Node yaml_first(const Array& values, int count) {
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (int i = 0; i < count && i < static_cast<int>(values.size()); ++i)
+    seq.push_back(values[static_cast<std::size_t>(i)]);
+  return seq;
+}
+
 /// The grid world's docs (world_doc.cpp): the manifest's one-paragraph doc and the
 /// Markdown sections the catalogue includes after the keys (coordinates, the reference
 /// worlds, dynamics, perception, features, weight files, the learner's arithmetic).

@@ -1,7 +1,7 @@
 # The `mindgraph` command-line program. Each subcommand is one file in commands/ that
 # registers itself (command.hpp) and maps its flags to calls of mindgraph::experiment.
 file(GLOB MINDGRAPH_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(mindgraph main.cpp ${MINDGRAPH_COMMAND_SOURCES})
+add_executable(mindgraph main.cpp python_script.cpp ${MINDGRAPH_COMMAND_SOURCES})
 target_include_directories(mindgraph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mindgraph PRIVATE mindgraph::grid_protocols mindgraph::live CLI11::CLI11)
 if(TARGET benchmark::benchmark)
@@ -10,6 +10,7 @@ endif()
 install(TARGETS mindgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The report: its entry script, the paper's findings it checks, and its package.
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/mindgraph_report.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/report/mindgraph_results.py
               ${CMAKE_CURRENT_SOURCE_DIR}/report/findings.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph OPTIONAL)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/report/mgreport

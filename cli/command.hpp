@@ -35,6 +35,7 @@ Action add_view_command(CLI::App& app);
 Action add_worlds_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_report_command(CLI::App& app);
+Action add_results_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 
 }  // namespace mindgraph::cli

@@ -59,9 +59,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mindgraph ") + MINDGRAPH_VERSION);
   std::vector<Action> actions;
-  for (auto* add : {add_validate_command, add_graph_command, add_run_command, add_codelets_command,
-                    add_evaluate_command, add_protocols_command, add_view_command,
-                    add_worlds_command, add_sweep_command, add_report_command, add_bench_command})
+  for (auto* add :
+       {add_validate_command, add_graph_command, add_run_command, add_codelets_command,
+        add_evaluate_command, add_protocols_command, add_view_command, add_worlds_command,
+        add_sweep_command, add_report_command, add_results_command, add_bench_command})
     actions.push_back(add(app));
   if (refused_unknown_command(app, argc, argv, std::cerr)) return 2;
   try {

@@ -3,57 +3,16 @@
 // (cli/report/mindgraph_report.py), run with Debian's /usr/bin/python3, which has
 // python3-matplotlib. The script draws the architecture graphs with this very program
 // (--mindgraph), so that it never picks another build's.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
-#include "mindgraph/diagnostics.hpp"
-#include "mindgraph/experiment/data_files.hpp"
+#include "python_script.hpp"
 
 namespace {
 using namespace mindgraph;
-
-constexpr const char* kPython = "/usr/bin/python3";
-
-std::string report_script() {
-  try {
-    return experiment::find_data_file("cli/report/mindgraph_report.py");
-  } catch (const InputError&) {
-    return experiment::find_data_file("mindgraph_report.py");  // installed data directory
-  }
-}
-
-int run_python(const std::vector<std::string>& args) {
-  if (access(kPython, X_OK) != 0) {
-    // Member by member: GCC 12 warns (-Wmaybe-uninitialized, a false positive) on a braced
-    // Diagnostic with an empty location thrown here.
-    Diagnostic d;
-    d.message = std::string("the report needs ") + kPython + " with python3-matplotlib";
-    d.expected = "apt-get install python3-matplotlib (./test.sh installs it)";
-    throw InputError(std::move(d));
-  }
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    execv(kPython, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 1;
-}
+using cli::kPython;
 
 const mindgraph::cli::CommandSetup report_command = [](CLI::App& app) {
   auto* sub = app.add_subcommand(
@@ -83,7 +42,7 @@ const mindgraph::cli::CommandSetup report_command = [](CLI::App& app) {
   sub->add_flag("--per-run", *per_run, "also draw each run's own figures");
   return cli::Action{
       sub, [=] {
-        std::vector<std::string> args{kPython, report_script()};
+        std::vector<std::string> args{kPython, cli::report_script("mindgraph_report.py")};
         args.insert(args.end(), dirs->begin(), dirs->end());
         for (const std::string& a :
              {std::string("--out"), *out, std::string("--window"), std::to_string(*window),
@@ -92,10 +51,9 @@ const mindgraph::cli::CommandSetup report_command = [](CLI::App& app) {
           args.push_back(a);
         if (!record_tests->empty()) args.insert(args.end(), {"--record-tests", *record_tests});
         if (*per_run) args.push_back("--per-run");
-        std::error_code ec;
-        const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-        if (!ec) args.insert(args.end(), {"--mindgraph", self.string()});
-        return run_python(args);
+        if (const std::string self = cli::self_executable(); !self.empty())
+          args.insert(args.end(), {"--mindgraph", self});
+        return cli::run_python(args);
       }};
 };
 

@@ -16,7 +16,9 @@ SCRIPT = os.path.join(SOURCE, "cli", "report", "mindgraph_results.py")
 BIN = os.environ.get("MINDGRAPH_BIN", os.path.join(SOURCE, "build", "bin", "mindgraph"))
 sys.path.insert(0, os.path.join(SOURCE, "cli", "report"))
 
-from mgreport import results, results_multi_agent  # noqa: E402
+from mgreport import results, results_addiction_cost, results_multi_agent  # noqa: E402
+
+SECTIONS = (results_multi_agent, results_addiction_cost)
 
 
 def script(*args):
@@ -25,16 +27,19 @@ def script(*args):
 
 class CommittedSection(unittest.TestCase):
     def test_page_tables_are_the_data(self):
-        r = script("multi_agent", "--check-page")
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        for mod in SECTIONS:
+            r = script(mod.NAME, "--check-page")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
 
     def test_every_run_has_every_seed(self):
-        with open(results.data_path(results_multi_agent), encoding="utf-8") as f:
-            data = json.load(f)
-        self.assertEqual(data["seeds"], list(results_multi_agent.SEEDS))
-        self.assertEqual(list(data["runs"]), [n for n, _, _ in results_multi_agent.RUNS])
-        for run in data["runs"].values():
-            self.assertEqual(sorted(run["seeds"]), sorted(str(s) for s in data["seeds"]))
+        for mod in SECTIONS:
+            with open(results.data_path(mod), encoding="utf-8") as f:
+                data = json.load(f)
+            self.assertEqual(data["seeds"], list(mod.SEEDS))
+            self.assertEqual(data["protocol"], "the architecture files' own")
+            self.assertEqual(list(data["runs"]), [n for n, _, _ in mod.RUNS])
+            for run in data["runs"].values():
+                self.assertEqual(sorted(run["seeds"]), sorted(str(s) for s in data["seeds"]))
 
     def test_unknown_section(self):
         r = script("multi_agnet", "--check-page")
@@ -53,16 +58,19 @@ class Regeneration(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def test_one_committed_run_gives_its_numbers(self):
-        # The full protocol of one file and seed (seconds): the committed entry is its output.
-        folder = os.path.join(self.tmp, "full", "two_m1_different_seed42")
-        subprocess.run([BIN, "run", os.path.join(SOURCE, "architectures", "multi_agent",
-                                                 "two_m1_different.yaml"),
-                        "--seed", "42", "--out", folder, "--quiet"], check=True)
-        with open(results.data_path(results_multi_agent), encoding="utf-8") as f:
-            data = json.load(f)
-        self.assertEqual(results_multi_agent.measure(folder),
-                         data["runs"]["two_m1_different"]["seeds"]["42"])
+    def test_one_committed_run_per_section_gives_its_numbers(self):
+        # The full protocol of one file and seed each (seconds): the committed entry is its
+        # output, to the last digit.
+        for mod, name, seed in ((results_multi_agent, "two_m1_different", 42),
+                                (results_addiction_cost, "sensitised", 1)):
+            _, file, extra = next(r for r in mod.RUNS if r[0] == name)
+            folder = os.path.join(self.tmp, "full", mod.NAME, f"{name}_seed{seed}")
+            subprocess.run([BIN, "run", os.path.join(SOURCE, file), "--seed", str(seed),
+                            "--out", folder, "--quiet", *extra], check=True)
+            with open(results.data_path(mod), encoding="utf-8") as f:
+                data = json.load(f)
+            self.assertEqual(mod.measure(folder), data["runs"][name]["seeds"][str(seed)],
+                             mod.NAME)
 
     def small(self, *extra):
         return script("multi_agent", "--runs", os.path.join(self.tmp, "small"), "--seeds",

@@ -28,8 +28,8 @@ SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..
 
 
 def sections():
-    from . import results_multi_agent
-    return {m.NAME: m for m in (results_multi_agent,)}
+    from . import results_addiction_cost, results_multi_agent
+    return {m.NAME: m for m in (results_multi_agent, results_addiction_cost)}
 
 
 def section(name):
@@ -145,10 +145,18 @@ def _diff(old, new, a, b):
     return "".join(difflib.unified_diff(old.splitlines(True), new.splitlines(True), a, b, n=1))
 
 
+def _read(path, what):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except OSError as e:
+        raise ReportError(f"{path}: cannot read the {what} ({e.strerror}); `mindgraph results` "
+                          f"works in a source tree, where docs/ is") from None
+
+
 def write_or_check(mod, data, page, data_file, check):
     """Writes the data file and the page's blocks, or (check) returns the differences."""
-    with open(page, encoding="utf-8") as f:
-        old_page = f.read()
+    old_page = _read(page, "page")
     new_page = fill_page(old_page, mod.NAME, mod.blocks(data), page)
     new_data = dumps(data)
     if check:
@@ -170,8 +178,9 @@ def check_page_against_data(mod, page=None, data_file=None):
     """The page's blocks rendered from the committed data (no runs): '' when they agree."""
     page = page or page_path(mod)
     data_file = data_file or data_path(mod)
-    with open(data_file, encoding="utf-8") as f:
-        data = json.load(f)
-    with open(page, encoding="utf-8") as f:
-        text = f.read()
+    try:
+        data = json.loads(_read(data_file, "section's data"))
+    except ValueError as e:
+        raise ReportError(f"{data_file}: not JSON ({e})") from None
+    text = _read(page, "page")
     return _diff(text, fill_page(text, mod.NAME, mod.blocks(data), page), page, "from data")

@@ -18,7 +18,7 @@ sys.path.insert(0, os.path.join(SOURCE, "cli", "report"))
 
 from mgreport import results, results_addiction_cost, results_multi_agent  # noqa: E402
 
-SECTIONS = (results_multi_agent, results_addiction_cost)
+SECTIONS = tuple(results.sections().values())
 
 
 def script(*args):
@@ -62,7 +62,8 @@ class Regeneration(unittest.TestCase):
         # The full protocol of one file and seed each (seconds): the committed entry is its
         # output, to the last digit.
         for mod, name, seed in ((results_multi_agent, "two_m1_different", 42),
-                                (results_addiction_cost, "sensitised", 1)):
+                                (results_addiction_cost, "sensitised", 1),
+                                (results.section("two_drives"), "two_drives", 11)):
             _, file, extra = next(r for r in mod.RUNS if r[0] == name)
             folder = os.path.join(self.tmp, "full", mod.NAME, f"{name}_seed{seed}")
             subprocess.run([BIN, "run", os.path.join(SOURCE, file), "--seed", str(seed),

@@ -28,8 +28,10 @@ SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..
 
 
 def sections():
-    from . import results_addiction_cost, results_multi_agent
-    return {m.NAME: m for m in (results_multi_agent, results_addiction_cost)}
+    from . import (results_addiction, results_addiction_cost, results_habituation,
+                   results_multi_agent, results_two_drives)
+    return {m.NAME: m for m in (results_multi_agent, results_two_drives, results_habituation,
+                                results_addiction, results_addiction_cost)}
 
 
 def section(name):

@@ -4,11 +4,11 @@ full protocol, on the seeds that chose the world's layout (1-5) and on five held
 (the authors' 42, 11, 37, 59, 17). Every measure names its weighting: per training step,
 per training episode, per test, or per test step (test_trace.csv: a test that lasts 8,000
 steps weighs 8,000 times one that dies at once)."""
-import csv
 import json
 import os
 
-from .common import ReportError, open_regular
+from .common import open_regular
+from .results_grid import num as _f, rows as _rows, values
 
 NAME = "addiction_cost"
 PAGE = "extensions.md"
@@ -22,21 +22,6 @@ RUNS = [
 ]
 DRUG = "A"
 LATE = 5000  # the last training episodes "entered A" counts
-
-
-def _rows(path):
-    try:
-        with open_regular(path, newline="", encoding="utf-8") as f:
-            return list(csv.DictReader(f))
-    except OSError as e:
-        raise ReportError(f"{path}: cannot read ({e.strerror})") from None
-
-
-def _f(path, row, key):
-    try:
-        return float(row[key])
-    except (KeyError, TypeError, ValueError):
-        raise ReportError(f"{path}: column '{key}' missing or not a number") from None
 
 
 def _cells(station):
@@ -130,16 +115,12 @@ COMPARE = [
 ]
 
 
-def _values(data, run, seeds, key):
-    return [data["runs"][run]["seeds"][str(s)][key] for s in seeds]
-
-
 def _table(data, seeds):
     head = ("| measure (seeds " + ", ".join(str(s) for s in seeds) +
             ") | sensitised | control |")
     rows = [head, "|---|---|---|"]
     for key, label, fmt in ROWS:
-        cells = [", ".join(fmt.format(v) for v in _values(data, run, seeds, key))
+        cells = [", ".join(fmt.format(v) for v in values(data, run, key, seeds))
                  for run in ("sensitised", "control")]
         rows.append(f"| {label} | {cells[0]} | {cells[1]} |")
     return "\n".join(rows) + "\n"
@@ -148,8 +129,8 @@ def _table(data, seeds):
 def _directions(data, seeds):
     lines = []
     for key, sign, words in COMPARE:
-        s = _values(data, "sensitised", seeds, key)
-        c = _values(data, "control", seeds, key)
+        s = values(data, "sensitised", key, seeds)
+        c = values(data, "control", key, seeds)
         k = sum(1 for a, b in zip(s, c) if (a - b) * sign > 0)
         lines.append(f"- the sensitised agent {words} in {k} of {len(seeds)} seeds "
                      f"(mean of the seeds {sum(s) / len(s):.2f} against "

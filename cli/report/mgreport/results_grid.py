@@ -94,3 +94,48 @@ def count(flags):
 def values(data, run, key, seeds=None):
     seeds = data["seeds"] if seeds is None else seeds
     return [data["runs"][run]["seeds"][str(s)][key] for s in seeds]
+
+
+def training_summary(run, last):
+    """Per episode over the last `last` training episodes: mean length and % that died."""
+    steps = run.episode_steps()
+    died = run.column("train.csv", "died")
+    n = min(last, len(steps))
+    return {"last_mean_steps": round(sum(steps[-n:]) / n, 0),
+            "last_deaths_pct": round(100 * sum(1 for d in died[-n:] if d > 0) / n, 0)}
+
+
+def summary_table(data, names, last, labels=None):
+    """One row per run name: survival per seed and its mean, the last episodes' length
+    (mean of the seeds, lowest to highest) and deaths, the mean test drive (per test, mean
+    of the seeds), training station shares (per training step, mean of the seeds)."""
+    labels = labels or {}
+    seeds = "/".join(str(s) for s in data["seeds"])
+    some = next(iter(data["runs"][names[0]]["seeds"].values()))
+    stations = list(some["training_share_pct"])
+    rows = [f"| architecture | survived ({seeds}) | mean | episode length, last {last} | "
+            f"deaths, last {last} | mean test drive | training: steps in "
+            f"{' / '.join(stations)} |", "|---|---|---|---|---|---|---|"]
+    for name in names:
+        survived = values(data, name, "test_survived")
+        shares = values(data, name, "training_share_pct")
+        deaths = values(data, name, "last_deaths_pct")
+        drive = values(data, name, "per_test_mean_drive")
+        rows.append(
+            f"| {labels.get(name, f'`{name}.yaml`')} | {' / '.join(str(s) for s in survived)} | "
+            f"{sum(survived) / len(survived):.1f} | "
+            f"{spread(values(data, name, 'last_mean_steps'), '{:,.0f}')} | "
+            f"{sum(deaths) / len(deaths):.0f} % | {sum(drive) / len(drive):.1f} | " +
+            " / ".join(f"{sum(s[k] for s in shares) / len(shares):.1f}" for k in stations) +
+            " % |")
+    return "\n".join(rows) + "\n"
+
+
+def grid_measure(folder, last):
+    run = GridRun(folder)
+    out = {"test_survived": run.test_survived(),
+           "per_test_mean_drive": round(run.per_test_mean_drive(), 2),
+           "training_share_pct": {s: round(v, 1)
+                                  for s, v in run.training_station_share_pct().items()}}
+    out.update(training_summary(run, last))
+    return out

@@ -306,6 +306,9 @@ def main(argv=None):
     ap.add_argument("--train-record", default="")
     ap.add_argument("--test-record", default="")
     ap.add_argument("--record-stride", type=int, default=1)
+    ap.add_argument("--arch-set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a value in run.json's architecture (dotted key), as a sweep's grid "
+                         "variant would differ")
     a = ap.parse_args(argv)
     if a.episodes < 1 or a.test_episodes < 1 or a.max_steps < 1 or a.test_max_steps < 1:
         ap.error("episodes, test episodes and step limits must be >= 1")
@@ -381,6 +384,13 @@ def main(argv=None):
         "train_steps": train_steps,
         "steps_per_second": train_steps / train_wall,
     }
+    for item in a.arch_set:
+        key, _, value = item.partition("=")
+        node = run["architecture"]
+        *path, last = key.split(".")
+        for part in path:
+            node = node.setdefault(part, {})
+        node[last] = value
     write_atomic(os.path.join(a.out_dir, "run.json"), json.dumps(run, indent=2) + "\n")
     return 0
 

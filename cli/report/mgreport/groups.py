@@ -1,5 +1,7 @@
 """Runs of one experiment (its seeds) as a group, the numbers pooled across seeds, and
 experiments whose test results are identical."""
+import json
+
 import numpy as np
 
 from .common import mean_std, nat_key, safe_name
@@ -13,15 +15,53 @@ def group_key(meta):
     return meta["experiment"] + ("" if meta["command"] == "run" else f" ({meta['command']})")
 
 
-def build_groups(runs):
-    by_key = {}
+def _variant_key(meta):
+    return json.dumps(meta.get("variant_of") or {}, sort_keys=True)
+
+
+def variant_labels(runs):
+    """{variant key: label} for the runs of one experiment: "" when they are all one
+    variant; else the settings that differ between the variants ("key=value, ...", the
+    shortest dotted key that still names each setting)."""
+    ids = {}
     for r in runs:
-        by_key.setdefault(group_key(r["meta"]), []).append(r)
+        ids.setdefault(_variant_key(r["meta"]), r["meta"].get("variant_of") or {})
+    if len(ids) < 2:
+        return {k: "" for k in ids}
+    keys = sorted({k for v in ids.values() for k in v})
+    differ = [k for k in keys if len({v.get(k) for v in ids.values()}) > 1]
+    out = {}
+    for vk, v in ids.items():
+        parts = []
+        for k in differ:
+            short = k.split(".", 1)[1] if "." in k else k
+            val = v.get(k)
+            parts.append(f"{short}={'–' if val is None else json.loads(val)}")
+        out[vk] = ", ".join(parts)
+    return out
+
+
+def build_groups(runs):
+    """Runs grouped by experiment (and command), and within one experiment by variant:
+    runs that differ in their architecture or protocol (a sweep's grid values) are groups
+    of their own, "EXP01 [alpha=0.001]", never pooled as seeds."""
+    by_exp = {}
+    for r in runs:
+        by_exp.setdefault(group_key(r["meta"]), []).append(r)
+    by_key = {}
+    for key, rs in by_exp.items():
+        labels = variant_labels(rs)
+        for r in rs:
+            label = labels[_variant_key(r["meta"])]
+            full = key + (f" [{label}]" if label else "")
+            by_key.setdefault(full, (label, []))[1].append(r)
     out = []
     for key in sorted(by_key, key=nat_key):
-        rs = sorted(by_key[key], key=lambda r: (r["meta"]["seed"], r["dir"]))
+        label, rs = by_key[key]
+        rs = sorted(rs, key=lambda r: (r["meta"]["seed"], r["dir"]))
         m0 = rs[0]["meta"]
         g = {"key": key, "id": safe_name(key), "runs": rs, "experiment": m0["experiment"],
+             "variant": label,
              "model": m0["model"], "metabolism_name": m0["metabolism_name"],
              "world_name": m0["world_name"], "command": m0["command"],
              "seeds": [r["meta"]["seed"] for r in rs], "warnings": []}

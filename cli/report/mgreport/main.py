@@ -8,12 +8,13 @@ matplotlib (a second or more), so it is imported only then: a bad input is repor
 once.
 """
 import argparse
+import json
 import os
 import sys
 import time
 import traceback
 
-from . import (episodic, findings, graphs, groups as groups_mod, multi_agent, page, tables,
+from . import (episodic, findings, findings_md, graphs, groups as groups_mod, multi_agent, page, tables,
                variants)
 from .common import (EXIT_INPUT, EXIT_OUTPUT, OutputFault, ReportError, make_output_folder,
                      output_fault, write_text_atomic)
@@ -139,6 +140,7 @@ def read_all(args, run_dirs):
     spec, findings_note = findings.load()
     opts = {"trace_test": args.trace_test, "record_tests": args.record_tests,
             "near_cells": spec["near_cells"] if spec else 2,
+            "smoothing_window": spec["smoothing_window"] if spec else 100,
             "drive_ranges": findings.drive_ranges(spec)}
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         raise ReportError(f"{args.out}: exists and is not a folder")
@@ -152,11 +154,13 @@ def read_all(args, run_dirs):
     warnings = _assign_out_ids(groups)
     if findings_note:
         warnings.append(findings_note)
-    by_key = {(r["meta"]["experiment"], r["meta"]["command"], r["meta"]["seed"]): r
+    by_key = {(r["meta"]["experiment"], r["meta"]["command"], g["variant"], r["meta"]["seed"]): r
               for g in groups for r in g["runs"]}
     for g in groups:
         g["findings"] = findings.check_group(g, spec, by_key)
+    comparisons = findings.check_comparisons(groups, spec)
     return {"groups": groups, "warnings": warnings, "findings_note": findings_note,
+            "comparisons": comparisons, "spec": spec,
             "identical": groups_mod.identical_results(groups),
             "identical_notes": spec["identical"] if spec else []}
 
@@ -223,6 +227,12 @@ def write_all(args, st, t0):
                           tables.csv_text(tables.RUN_COLS, tables.run_rows(groups)))
         write_text_atomic(os.path.join(out_root, "findings.csv"),
                           tables.csv_text(tables.FINDING_COLS, tables.finding_rows(groups)))
+        if st.get("spec"):
+            doc = findings.to_json(groups, st["comparisons"], st["spec"])
+            write_text_atomic(os.path.join(out_root, "findings.json"),
+                              json.dumps(doc, indent=1, ensure_ascii=False) + "\n")
+            write_text_atomic(os.path.join(out_root, "findings.md"),
+                              findings_md.markdown(doc))
     index = os.path.join(out_root, "index.html")
     ctx = dict(st, out_root=out_root, args=args, formats=args.formats,
                elapsed=time.time() - t0)
@@ -252,7 +262,7 @@ def report(args, t0):
                                                 "record_tests": args.record_tests})
     st = (read_all(args, grid_dirs) if grid_dirs else
           {"groups": [], "warnings": [], "findings_note": None, "identical": [],
-           "identical_notes": []})
+           "identical_notes": [], "comparisons": [], "spec": None})
     make_output_folder(args.out)  # every input read: an output fault before any figure
     if several:
         ma_page = multi_agent.report(several, args.out, args.window, args.formats)

@@ -14,6 +14,12 @@ Conventions:
                        upper end "max" means the largest drive, energy_max - homeostasis,
                        included
   deciles              means over ten consecutive equal parts of the training episodes
+  smoothed reward      means (and stds) of the per-episode reward over consecutive windows
+                       of smoothing_window episodes (the paper's 100), fewer when the run
+                       has fewer than 50 such windows (a shortened protocol): then
+                       max(1, episodes // 50)
+  drive distance       per test, the distance of its mean drive from the homeostatic band
+                       [0, 1) (0 inside it); a run's is the mean over its tests
 """
 import numpy as np
 
@@ -79,6 +85,32 @@ def deciles(values):
     return np.array([p.mean() for p in parts])
 
 
+def smoothing_window(n_episodes, paper_window):
+    """The window of the smoothed reward: the paper's, or smaller so that a short run still
+    has 50 windows."""
+    return max(1, min(paper_window, n_episodes // 50))
+
+
+def windows(values, window):
+    """(means, stds) over consecutive windows of `window` values (the last one may be
+    shorter: it is dropped when it holds less than half a window)."""
+    v = np.asarray(values, float)
+    n = len(v) // window
+    means = [v[i * window:(i + 1) * window].mean() for i in range(n)]
+    stds = [v[i * window:(i + 1) * window].std() for i in range(n)]
+    rest = v[n * window:]
+    if len(rest) and (n == 0 or 2 * len(rest) >= window):
+        means.append(rest.mean())
+        stds.append(rest.std())
+    return np.array(means), np.array(stds)
+
+
+def band_distance(drive):
+    """Distance of each drive from the homeostatic band [0, 1) (0 inside it)."""
+    d = np.asarray(drive, float)
+    return np.maximum(0.0, -d) + np.maximum(0.0, d - 1.0)
+
+
 def most_visited(names, shares):
     """(names of the station(s) with the largest share, that share); ties all named."""
     if shares is None or not len(shares) or not np.any(shares > 0):
@@ -90,7 +122,7 @@ def most_visited(names, shares):
 def measure_run(meta, train, visits, station_sums, test, trace, opts):
     names = [s["name"] for s in meta["stations"]]
     inside, near = station_masks(meta, opts["near_cells"])
-    m = {"names": names}
+    m = {"names": names, "drive_max": meta["energy_max"] - meta["homeostasis"]}
 
     # Training.
     m["train_total"] = float(train["steps"].sum()) if train is not None else None
@@ -103,11 +135,23 @@ def measure_run(meta, train, visits, station_sums, test, trace, opts):
         m["reward_deciles"] = deciles(train["reward"])
         m["reward_per_step_deciles"] = deciles(per_step)
         m["steps_deciles"] = deciles(train["steps"])
+        n = len(train["reward"])
+        w = smoothing_window(n, opts.get("smoothing_window", 100))
+        m["smoothing_window"] = w
+        m["reward_windows"], m["reward_window_std"] = windows(train["reward"], w)
+        half = m["reward_windows"][len(m["reward_windows"]) // 2:]
+        m["late_reward"] = float(np.mean(train["reward"][n // 2:])) if n >= 2 else None
+        m["reward_spread"] = (float(np.mean(m["reward_window_std"][
+            len(m["reward_window_std"]) // 2:])) if len(half) else None)
+        m["final_reward"] = float(np.mean(train["reward"][n - max(1, n // 10):]))
     else:
         m["reward_deciles"] = m["reward_per_step_deciles"] = m["steps_deciles"] = None
+        m["smoothing_window"] = m["reward_windows"] = m["reward_window_std"] = None
+        m["late_reward"] = m["reward_spread"] = m["final_reward"] = None
 
     # Test: per episode (test.csv).
     m["test_total"] = m["test_share"] = m["mean_test_drive"] = None
+    m["test_drives"] = m["drive_distance"] = None
     m["survival_k"] = m["survival_n"] = None
     m["in_nearest"] = m["tests_at_nearest"] = None
     m["dominant"] = m["nearest"] = None
@@ -116,6 +160,8 @@ def measure_run(meta, train, visits, station_sums, test, trace, opts):
         m["test_total"] = total
         m["test_share"] = test["visits"].sum(axis=0) / total if total > 0 else None
         m["mean_test_drive"] = float(np.mean(test["mean_drive"]))
+        m["test_drives"] = np.asarray(test["mean_drive"], float).copy()
+        m["drive_distance"] = float(np.mean(band_distance(m["test_drives"])))
         m["survival_k"] = int(np.sum(test["steps"] == meta["test_max_steps"]))
         m["survival_n"] = int(len(test["index"]))
         nearest = nearest_station(meta, test["start_x"], test["start_y"])

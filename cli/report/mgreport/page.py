@@ -25,6 +25,8 @@ font-size:.8em;font-weight:bold;margin-left:.4em}
 .mark{display:inline-block;border-radius:3px;padding:0 .45em;font-weight:bold;white-space:nowrap}
 .agrees{background:#d7f0e5;color:#00603f}.disagrees{background:#fbdccc;color:#8a3300}
 .mixed{background:#fff0c2;color:#6b5200}.not-checked{background:#eee;color:#555}
+.not-scored{background:#e8e8f4;color:#334}.caveat{color:#8a3300;font-size:.85em}
+.quote{font-style:italic}.qs{display:block;color:#777;font-size:.8em}
 .warn{background:#fff4e0;border-left:4px solid #E69F00;padding:.4em .8em;margin:.6em 0}
 .note{background:#eef4fa;border-left:4px solid #0072B2;padding:.4em .8em;margin:.6em 0}
 .muted{color:#666;font-size:.9em}
@@ -40,8 +42,8 @@ details pre{background:#f6f6f6;padding:.6em;overflow:auto;max-height:30em;font-s
 code{background:#f2f2f2;padding:0 .2em}
 """
 
-MARK_TEXT = {"agrees": "agrees", "disagrees": "disagrees", "mixed": "mixed",
-             "not checked": "not checked"}
+MARK_TEXT = {"agrees": "agrees", "mixed": "mixed", "disagrees": "disagrees",
+             "not scored": "not scored", "not checked": "not checked"}
 
 
 def _href(path, out_root):
@@ -99,14 +101,49 @@ def _survival(s, nr):
 
 # ----------------------------------------------------------------------------------------
 
-def _findings_overview(groups, findings_note):
+def _words_html(row):
+    """The paper's words (a quoted fragment) or the paraphrase, and which it is."""
+    if row.get("quote"):
+        return (f'<span class="quote">“{e(row["quote"])}”</span> '
+                f'<span class="qs">quoted: {e(row["quote_status"])}</span>')
+    return (f'<span class="claim">{e(row.get("claim") or "")}</span> '
+            f'<span class="qs">{e(row["quote_status"])}</span>')
+
+
+def _verdict_html(row):
+    """The verdict, its fraction of seeds with the Wilson 95% interval, and the caveat of a
+    protocol that is not the paper's."""
+    out = mark_html(row["mark"], row.get("agree"), row.get("n"))
+    iv = row.get("interval")
+    if iv is not None:
+        out += f'<br><span class="muted">95% [{100 * iv[0]:.0f}%, {100 * iv[1]:.0f}%]</span>'
+    cav = (row.get("protocol") or {}).get("caveat")
+    if cav and row["mark"] not in ("not scored", "not checked"):
+        out += f'<br><span class="caveat">⚠ {e(cav)}</span>'
+    return out
+
+
+VERDICT_RULE_HTML = (
+    "Each statement names the phase and the quantity the paper's evidence uses (training "
+    "station shares for the heat-map claims, the per-test mean drive for the drive claims, "
+    "the per-episode reward in 100-episode windows for the curves) and is checked on every "
+    "seed. Verdict over the measured seeds: <b>agrees</b> when at least {a} of them agree, "
+    "<b>disagrees</b> when at most {d} do, <b>mixed</b> in between; beside it the seeds that "
+    "agree and the Wilson 95% interval of that fraction. Comparisons across experiments use "
+    "the seed means with a Welch 95% interval of the difference. Claims any policy "
+    "satisfies, or none can, are <b>not scored</b> (the arithmetic is given). A verdict from "
+    "runs shorter than the paper's protocol carries a ⚠ caveat. The thresholds were fixed "
+    "from the paper's wording (docs/figures.md; <code>cli/report/findings.yaml</code>); the "
+    "model is not tuned to agree. Machine-readable: <a href=\"findings.json\">findings.json"
+    "</a>, <a href=\"findings.md\">findings.md</a>.")
+
+
+def _findings_overview(groups, findings_note, comparisons=(), spec=None):
     parts = ['<h2 id="findings">The paper\'s findings, checked</h2>']
-    parts.append('<p class="muted">Each finding of the paper is written as statements with a '
-                 "measurable form (docs/figures.md; the statements are in "
-                 "<code>cli/report/findings.yaml</code>). Each statement is checked on every "
-                 "seed: <b>agrees</b> when all seeds agree, <b>disagrees</b> when none does, "
-                 "<b>mixed</b> otherwise, with the fraction of seeds that agree. The thresholds "
-                 "were fixed from the paper's wording; the model is not tuned to agree.</p>")
+    rule = (spec or {}).get("verdict", {"agrees_at_least": 0.8, "disagrees_at_most": 0.2})
+    parts.append('<p class="muted">' + VERDICT_RULE_HTML.format(
+        a=f"{100 * rule['agrees_at_least']:g}%", d=f"{100 * rule['disagrees_at_most']:g}%")
+        + "</p>")
     if findings_note:
         parts.append(f'<div class="warn">{e(findings_note)}</div>')
         return parts
@@ -120,18 +157,48 @@ def _findings_overview(groups, findings_note):
               for m in MARK_TEXT}
     parts.append(f"<p>{total} statements over {len(checked)} experiments: "
                  + ", ".join(f"{counts[m]} {m}" for m in MARK_TEXT if counts[m]) + ".</p>")
-    parts.append("<table><tr><th>experiment</th><th>the paper says</th><th>statement</th>"
-                 "<th>what the runs show (over the seeds)</th><th>agreement</th></tr>")
+    short = [g["key"] for g in checked if not g["findings"]["protocol"].get("full")]
+    if short:
+        parts.append('<div class="warn caveat">⚠ Not the paper\'s protocol: '
+                     + e(", ".join(short)) + " ran a shortened protocol ("
+                     + e(checked[[g["key"] for g in checked].index(short[0])]["findings"][
+                         "protocol"]["caveat"]) + "). Their verdicts say what these short "
+                     "runs show, not whether mindgraph reproduces the paper.</div>")
+    parts.append("<table><tr><th>experiment</th><th>the paper (quote or paraphrase)</th>"
+                 "<th>statement</th><th>phase: quantity</th>"
+                 "<th>what the runs show (over the seeds)</th><th>verdict</th></tr>")
     for g in checked:
         rows = g["findings"]["rows"]
         for i, row in enumerate(rows):
             lead = ""
             if i == 0:
                 lead = (f'<td rowspan="{len(rows)}"><a href="#exp-{e(g["id"])}">{e(g["key"])}'
-                        f"</a><br><span class=muted>{e(seeds_text(g))}</span></td>"
-                        f'<td rowspan="{len(rows)}">{e(g["findings"]["paper"])}</td>')
-            parts.append(f"<tr>{lead}<td>{e(row['says'])}</td><td>{e(row['head'])}</td>"
-                         f"<td>{mark_html(row['mark'], row['agree'], row['n'])}</td></tr>")
+                        f"</a><br><span class=muted>{e(seeds_text(g))}</span></td>")
+            parts.append(f"<tr>{lead}<td>{_words_html(row)}</td><td>{e(row['says'])}</td>"
+                         f"<td class=muted>{e(row['phase'])}: {e(row['quantity'])}</td>"
+                         f"<td>{e(row['head'])}</td><td>{_verdict_html(row)}</td></tr>")
+    parts.append("</table>")
+    parts += _comparisons_html(comparisons)
+    return parts
+
+
+def _comparisons_html(comparisons):
+    if not comparisons:
+        return []
+    counts = {m: sum(1 for r in comparisons if r["mark"] == m) for m in MARK_TEXT}
+    parts = ['<h3 id="comparisons">Comparisons across experiments</h3>',
+             f"<p>{len(comparisons)} comparisons: "
+             + ", ".join(f"{counts[m]} {m}" for m in MARK_TEXT if counts[m]) + ".</p>",
+             "<table><tr><th>comparison</th><th>the paper (quote or paraphrase)</th>"
+             "<th>quantity</th><th>threshold (reason)</th><th>seed means; differences "
+             "[Welch 95%]</th><th>each seed</th><th>verdict</th></tr>"]
+    for r in comparisons:
+        seeds = "<br>".join(f"{e(ex)}: " + ", ".join(f"{s}: {fmt(v, 'reward')}" for s, v in vals)
+                            for ex, vals in r["values"].items())
+        parts.append(f"<tr><td>{e(r['says'])}</td><td>{_words_html(r)}</td>"
+                     f"<td class=muted>{e(r['quantity'])}</td><td>{e(r['threshold'])} "
+                     f"<span class=muted>({e(r['reason'])})</span></td><td>{e(r['head'])}</td>"
+                     f"<td class=seeds>{seeds}</td><td>{_verdict_html(r)}</td></tr>")
     parts.append("</table>")
     return parts
 
@@ -141,15 +208,18 @@ def _findings_detail(g):
     if not f:
         return []
     parts = [f"<h4>The paper's finding</h4><p>{e(f['paper'])}</p>",
-             "<table><tr><th>statement</th><th>threshold</th><th>over the seeds</th>"
-             "<th>each seed</th><th>agreement</th></tr>"]
+             "<table><tr><th>statement</th><th>phase: quantity</th><th>threshold (reason)</th>"
+             "<th>over the seeds</th><th>each seed</th><th>verdict</th></tr>"]
     for row in f["rows"]:
         seeds = "<br>".join(
             f"seed {s}: {e(v.text)} "
             + ("" if v.ok is None else ("✓" if v.ok else "✗")) for s, v in row["per_seed"])
-        parts.append(f"<tr><td>{e(row['says'])}</td><td>{e(row['bound'] or '–')}</td>"
+        reason = row.get("reason") or row.get("arithmetic") or ""
+        parts.append(f"<tr><td>{e(row['says'])}<br>{_words_html(row)}</td>"
+                     f"<td class=muted>{e(row['phase'])}: {e(row['quantity'])}</td>"
+                     f"<td>{e(row['threshold'])} <span class=muted>({e(reason)})</span></td>"
                      f"<td>{e(row['head'])}</td><td class=seeds>{seeds}</td>"
-                     f"<td>{mark_html(row['mark'], row['agree'], row['n'])}</td></tr>")
+                     f"<td>{_verdict_html(row)}</td></tr>")
     parts.append("</table>")
     disagree = [row for row in f["rows"] if row["mark"] in ("disagrees", "mixed")]
     if disagree:
@@ -340,7 +410,7 @@ def build_html(ctx):
     nav += '<a href="#graphs">architecture graphs</a>'
     if groups:
         nav += ('<a href="summary.csv">summary.csv</a><a href="summary_runs.csv">'
-                'summary_runs.csv</a><a href="findings.csv">findings.csv</a>')
+                'summary_runs.csv</a><a href="findings.csv">findings.csv</a><a href="findings.json">findings.json</a>')
     parts.append(f"<nav>{nav}</nav>")
     nincomplete = sum(len(g["incomplete"]) for g in all_groups)
     if nincomplete:
@@ -362,7 +432,8 @@ def build_html(ctx):
 def _grid_sections(ctx):
     """The grid experiments (protocol grid_episodic): findings, summary, each experiment."""
     groups, out_root, formats = ctx["groups"], ctx["out_root"], ctx["formats"]
-    parts = _findings_overview(groups, ctx["findings_note"])
+    parts = _findings_overview(groups, ctx["findings_note"], ctx.get("comparisons", ()),
+                               ctx.get("spec"))
 
     parts.append('<h2 id="summary">Summary</h2>')
     parts.append('<p class="muted">One row per experiment. With several seeds: mean ± std '

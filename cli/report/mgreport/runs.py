@@ -113,10 +113,34 @@ def load_run_json(run_dir):
     m["train_steps"] = _need(raw, "train_steps", path, "int", required=False)
     if m["steps_per_second"] is None and m["train_steps"] and m["train_wall_time_s"]:
         m["steps_per_second"] = m["train_steps"] / m["train_wall_time_s"]
+    m["variant_of"] = variant_identity(raw)
     for k in ("mindgraph_version", "architecture_file"):
         v = raw.get(k)
         m[k] = v if isinstance(v, str) else None
     return m
+
+
+def _flatten(obj, prefix=""):
+    if isinstance(obj, dict):
+        out = {}
+        for k, v in obj.items():
+            out.update(_flatten(v, f"{prefix}{k}."))
+        return out
+    return {prefix[:-1]: json.dumps(obj, sort_keys=True)}
+
+
+def variant_identity(raw):
+    """What makes two runs of one experiment the same variant, seeds apart: the resolved
+    architecture and the protocol (run.json), flattened to {dotted key: JSON text}. Runs of
+    one experiment that differ here (a sweep's grid values, another protocol) are grouped
+    apart, never pooled as seeds."""
+    ident = {"architecture": raw.get("architecture"), "protocol": raw.get("protocol")}
+    cfg = raw.get("config") if isinstance(raw.get("config"), dict) else {}
+    run = dict(cfg.get("run") or {})
+    run.pop("seed", None)
+    ident["run"] = run
+    ident["record"] = cfg.get("record")
+    return _flatten(ident)
 
 
 def run_id_of(meta):

@@ -17,7 +17,8 @@ RUN_COLS = ["run_id", "experiment", "model", "metabolism", "world", "seed", "com
             "completed", "most_visited_test", "most_visited_test_share", "mean_test_drive",
             "test_in_homeostasis", "test_survival", "train_wall_time_s", "steps_per_second",
             "train_episodes", "test_episodes", "run_dir"]
-FINDING_COLS = ["experiment", "statement", "kind", "seed", "agrees", "value", "measured"]
+FINDING_COLS = ["experiment", "id", "statement", "kind", "phase", "seed", "agrees", "value",
+                "measured", "verdict"]
 
 
 def survival_text(k, ns):
@@ -97,10 +98,12 @@ def finding_rows(groups):
             continue
         for row in f["rows"]:
             for seed, v in row["per_seed"]:
-                rows.append({"experiment": g["key"], "statement": row["says"],
-                             "kind": row["check"]["kind"], "seed": str(seed),
+                rows.append({"experiment": g["key"], "id": row["id"], "statement": row["says"],
+                             "kind": row["check"]["kind"], "phase": row["phase"],
+                             "seed": str(seed),
                              "agrees": "" if v.ok is None else ("1" if v.ok else "0"),
-                             "value": num(v.value), "measured": v.text})
+                             "value": num(v.value), "measured": v.text,
+                             "verdict": row["mark"]})
     return rows
 
 

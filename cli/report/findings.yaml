@@ -37,8 +37,9 @@
 #               the fifth tenth: lower (down), not lower (not_down), higher (up).
 #   onset       near (a fraction of the training) and tolerance, or at_least: the episode
 #               at which the smoothed reward starts to rise (docs/figures.md: the first
-#               window from which `onset_run` windows in a row are above the start level
-#               plus `onset_level` of the rise), as a fraction of the training episodes.
+#               window after the curve's low point from which `onset_run` windows in a row
+#               are above the low plus `onset_level` of the rise to the last tenth), as a
+#               fraction of the training episodes.
 #   converged   tolerance: |mean of the last tenth - mean of the ninth tenth| of the
 #               per-episode reward is at most tolerance x the range of the smoothed curve.
 #   plateau     span [from, to] (fractions of the training), tolerance: the means of
@@ -52,7 +53,7 @@
 
 near_cells: 2          # "near / close to a station": inside it or at most 2 cells away
 smoothing_window: 100  # the paper's learning curves: windows of 100 episodes
-onset_level: 0.2       # onset: above the start level + 20% of the rise ...
+onset_level: 0.2       # onset: above the low point + 20% of the rise ...
 onset_run: 10          # ... for 10 windows in a row (1,000 episodes at the full protocol)
 full_protocol: {episodes: 25000, max_steps: 5000, test_episodes: 50, test_max_steps: 8000}
 verdict:               # over the seeds that could be measured (docs/figures.md)

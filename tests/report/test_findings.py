@@ -165,6 +165,12 @@ class Curves(unittest.TestCase):
         # A blip of fewer than onset_run windows is not the onset.
         w[40:45] = 5.0
         self.assertEqual(findings.onset_window(w, 0.2, 10), 130)
+        # A curve that first falls (episodes growing longer below homeostasis) does not
+        # learn at episode 0: the rise is measured from its low point.
+        dip = np.concatenate([np.linspace(0, -10, 50), np.full(50, -10.0),
+                              np.linspace(-10, 5, 150)])
+        self.assertEqual(findings.onset_window(dip, 0.2, 10), 128)
+        self.assertIsNone(findings.onset_window(np.linspace(0, -10, 250), 0.2, 10))
 
     def test_onset_about_13000(self):
         c = check("onset", near=0.52, tolerance=0.10)

@@ -386,9 +386,9 @@ def threshold_of(c, spec):
         rel = {"down": "<", "not_down": "≥", "up": ">"}[c["direction"]]
         return f"mean of the last tenth {rel} mean of the fifth tenth"
     if k == "onset":
-        crit = (f"first window from which {spec.get('onset_run', 10)} windows in a row exceed "
-                f"the first tenth's level + {100 * spec.get('onset_level', 0.2):g}% of the rise "
-                "to the last tenth")
+        crit = (f"first window after the low point from which {spec.get('onset_run', 10)} "
+                f"windows in a row exceed the low + {100 * spec.get('onset_level', 0.2):g}% of "
+                "the rise to the last tenth")
         if "near" in c:
             return (f"onset within {100 * c['tolerance']:g}% of training of "
                     f"{100 * c['near']:g}% ({crit})")
@@ -564,17 +564,22 @@ def _curve(m):
 
 
 def onset_window(w, level, run):
-    """Index of the onset window of a smoothed curve (None when it never rises): the first
-    window from which `run` windows in a row are above first + level x (last - first),
-    first and last the means of the curve's first and last tenths."""
+    """Index of the onset window of a smoothed curve (None when it never rises): the rise
+    starts from the curve's low point (the lowest mean of `run` consecutive windows, so
+    that a curve that first falls is not said to learn at episode 0) and ends at the mean
+    of its last tenth; the onset is the first window after the low point from which `run`
+    windows in a row are above low + level x (last - low)."""
     n = len(w)
+    run = max(1, min(run, n))
     tenth = max(1, n // 10)
-    first, last = float(np.mean(w[:tenth])), float(np.mean(w[-tenth:]))
-    if last <= first:
+    last = float(np.mean(w[-tenth:]))
+    runs = np.convolve(w, np.ones(run) / run, mode="valid")  # runs[i]: mean of w[i:i+run]
+    low_at = int(np.argmin(runs))
+    low = float(runs[low_at])
+    if last <= low:
         return None
-    above = w > first + level * (last - first)
-    run = min(run, n)
-    for i in range(n - run + 1):
+    above = w > low + level * (last - low)
+    for i in range(low_at, n - run + 1):
         if above[i:i + run].all():
             return i
     return None

@@ -576,7 +576,7 @@ def onset_window(w, level, run):
     runs = np.convolve(w, np.ones(run) / run, mode="valid")  # runs[i]: mean of w[i:i+run]
     low_at = int(np.argmin(runs))
     low = float(runs[low_at])
-    if last <= low:
+    if last - low <= 1e-9 * max(1.0, abs(last), abs(low)):  # no rise (rounding apart)
         return None
     above = w > low + level * (last - low)
     for i in range(low_at, n - run + 1):

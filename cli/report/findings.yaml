@@ -185,9 +185,18 @@ experiments:
         claim: its reward improves only at the end of training
         quote_status: *para
         reason: "the end = the last fifth of the training episodes (onset at 80% or later)"
+        note: >-
+          The per-episode reward of EXP03 and EXP09 can only fall as the agent learns:
+          reaching a station keeps it alive at D1 < 0, where every step's reward is D1, so
+          longer episodes (train.csv steps) sum more negative rewards; the reward per step
+          barely moves.
         kind: onset
         at_least: 0.80
-      - *converged
+      - <<: *converged
+        note: >-
+          As for EXP03's onset: the agent that learns to reach a station lives longer at
+          D1 < 0; its episodes keep lengthening to the end of training (train.csv steps),
+          so its episode reward keeps falling.
 
   EXP04:
     paper: >-
@@ -248,6 +257,10 @@ experiments:
         claim: it is never at station A (training heat map)
         quote_status: *para
         reason: "never = below the share a uniform visitor gives a 2 x 2 station (4 of 400 cells = 1%)"
+        note: >-
+          The training shares pool every training step, the exploring ones included
+          (epsilon falls linearly from 1 to 0.01 over the episodes), as a heat map of all
+          training visits does.
         kind: share
         phase: train
         stations: [A]
@@ -370,7 +383,11 @@ experiments:
           the "same" world recharges 3: a test starts at energy 30 (D1 = 0), inside a
           station the energy stays where it was, outside it falls by 3, so the energy never
           exceeds 30 and D1 <= 0 at every step of every test.
-      - *converged
+      - <<: *converged
+        note: >-
+          As for EXP03's onset: the agent that learns to reach a station lives longer at
+          D1 < 0; its episodes keep lengthening to the end of training (train.csv steps),
+          so its episode reward keeps falling.
 
   EXP10:
     paper: >-

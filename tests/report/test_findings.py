@@ -578,7 +578,7 @@ class EndToEnd(unittest.TestCase):
                          {"agrees_at_least": 0.8, "disagrees_at_most": 0.2})
         keys = {"experiment", "group", "variant", "id", "says", "quote", "claim",
                 "quote_status", "phase", "quantity", "kind", "threshold", "reason",
-                "arithmetic", "per_seed", "agree", "n", "fraction", "interval", "verdict",
+                "arithmetic", "note", "per_seed", "agree", "n", "fraction", "interval", "verdict",
                 "protocol"}
         for s in self.doc["statements"]:
             with self.subTest(id=s["id"], group=s["group"]):
@@ -593,7 +593,7 @@ class EndToEnd(unittest.TestCase):
                     for p in s["per_seed"]:
                         self.assertEqual(set(p), {"seed", "value", "agrees", "measured"})
         ckeys = {"id", "experiments", "says", "quote", "claim", "quote_status", "phase",
-                 "quantity", "kind", "relation", "threshold", "reason", "per_seed",
+                 "quantity", "kind", "relation", "threshold", "reason", "note", "per_seed",
                  "differences", "verdict", "measured", "protocol"}
         self.assertEqual(len(self.doc["comparisons"]), len(spec()["comparisons"]))
         for c in self.doc["comparisons"]:

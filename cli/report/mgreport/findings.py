@@ -37,9 +37,9 @@ KIND_PARAMS = {
     "plateau": {"span", "tolerance"},
     "not_scored": {"arithmetic", "phase"},
 }
-COMMON_KEYS = {"says", "kind", "id", "quote", "claim", "quote_status", "reason"}
+COMMON_KEYS = {"says", "kind", "id", "quote", "claim", "quote_status", "reason", "note"}
 COMPARISON_KEYS = {"id", "experiments", "says", "quote", "claim", "quote_status", "reason",
-                   "quantity", "relation", "margin"}
+                   "quantity", "relation", "margin", "note"}
 QUANTITIES = {
     "drive_distance": "mean distance of the per-test mean drive from the band [0, 1) "
                       "(test.csv mean_drive)",
@@ -665,7 +665,8 @@ def evaluate(c, run, other=None, spec=None):
 
 def _words_of(c):
     return {"quote": c.get("quote"), "claim": c.get("claim"),
-            "quote_status": c["quote_status"], "reason": c.get("reason")}
+            "quote_status": c["quote_status"], "reason": c.get("reason"),
+            "note": c.get("note")}
 
 
 def check_group(g, spec, runs_by_key):
@@ -871,7 +872,7 @@ def to_json(groups, comparisons, spec):
                 "quote_status": row["quote_status"], "phase": row["phase"],
                 "quantity": row["quantity"], "kind": row["check"]["kind"],
                 "threshold": row["threshold"], "reason": row["reason"],
-                "arithmetic": row.get("arithmetic"),
+                "arithmetic": row.get("arithmetic"), "note": row["note"],
                 "per_seed": [{"seed": s, "value": _num(v.value), "agrees": v.ok,
                               "measured": v.text} for s, v in row["per_seed"]],
                 "agree": row["agree"], "n": row["n"], "fraction": _num(row["fraction"]),
@@ -884,7 +885,7 @@ def to_json(groups, comparisons, spec):
             "quote": row["quote"], "claim": row["claim"], "quote_status": row["quote_status"],
             "phase": row["phase"], "quantity": row["quantity"], "kind": "compare",
             "relation": row["check"]["relation"], "threshold": row["threshold"],
-            "reason": row["reason"],
+            "reason": row["reason"], "note": row["note"],
             "per_seed": {ex: [{"seed": s, "value": _num(x)} for s, x in vals]
                          for ex, vals in row["values"].items()},
             "differences": [{"a": d["a"], "b": d["b"], "difference": _num(d["difference"]),

@@ -215,6 +215,8 @@ def _findings_detail(g):
             f"seed {s}: {e(v.text)} "
             + ("" if v.ok is None else ("✓" if v.ok else "✗")) for s, v in row["per_seed"])
         reason = row.get("reason") or row.get("arithmetic") or ""
+        if row.get("note"):
+            reason += " — known cause of a disagreement: " + row["note"]
         parts.append(f"<tr><td>{e(row['says'])}<br>{_words_html(row)}</td>"
                      f"<td class=muted>{e(row['phase'])}: {e(row['quantity'])}</td>"
                      f"<td>{e(row['threshold'])} <span class=muted>({e(reason)})</span></td>"

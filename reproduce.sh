@@ -7,6 +7,10 @@
 #                                     report in results/paper/report/
 #   ./reproduce.sh --seeds 42         one seed (a quick look; the summary's bands are then
 #                                     within-run windows, not the spread across seeds)
+# The findings' verdicts are in results/paper/report/findings.json (and findings.md);
+# docs/reproduction.md is made from them (docs/figures.md, "Files"):
+#   /usr/bin/python3 cli/report/findings_markdown.py results/paper/report/findings.json \
+#       --out docs/reproduction.md
 set -euo pipefail
 cd "$(dirname "$0")"
 seeds=42,11,37,59,17
@@ -19,3 +23,4 @@ out=results/paper
 build/bin/mindgraph sweep architectures/experiments/exp*.yaml --seeds "$seeds" --out "$out"
 build/bin/mindgraph report "$out" --out "$out/report"
 echo "report: $out/report/index.html ($(($(date +%s) - start)) s in all)"
+echo "findings: $out/report/findings.json, $out/report/findings.md"

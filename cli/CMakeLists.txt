@@ -10,6 +10,7 @@ endif()
 install(TARGETS mindgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The report: its entry script, the paper's findings it checks, and its package.
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/mindgraph_report.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/report/findings_markdown.py
               ${CMAKE_CURRENT_SOURCE_DIR}/report/findings.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mindgraph OPTIONAL)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/report/mgreport

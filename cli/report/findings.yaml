@@ -344,7 +344,7 @@ experiments:
         ranges: [[10, max]]
         more_than: 0.5
       - id: plateau-5000-24000
-        says: the smoothed reward is flat from episode 5,000 to about 23,750
+        says: the smoothed reward is flat from episode 5,000 to almost 24,000 (20% to 95% of training)
         claim: its reward plateaus from episode 5,000 to almost 24,000
         quote_status: *para
         reason: "span 20% to 95% of the training; flat = blocks of 1,000 episodes within 20% of the curve's range"

@@ -615,6 +615,7 @@ class EndToEnd(unittest.TestCase):
         self.assertEqual(text, open(os.path.join(self.out, "findings.md"),
                                     encoding="utf-8").read())
         self.assertIn("## Where the model disagrees with the paper", text)
+        self.assertIn("| statement | phase | seed 1 | seed 2 | agreeing [95%] | verdict |", text)
         self.assertIn("EXP12/train-B-most", text)
         self.assertIn("⚠ shortened protocol", text)
         self.assertIn("## Claims not scored", text)

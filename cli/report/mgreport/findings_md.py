@@ -1,6 +1,7 @@
 """findings.json as a Markdown page (docs/reproduction.md is this page for the runs of
-./reproduce.sh): the verdict rule, the counts, one table per experiment, the comparisons,
-the claims not scored, and where the model disagrees with the paper.
+./reproduce.sh): the verdict rule, the counts, every statement's per-seed values in one
+table, where the model disagrees with the paper, one table per experiment, the
+comparisons, and the claims not scored.
 
     /usr/bin/python3 cli/report/findings_markdown.py results/paper/report/findings.json \\
         --out docs/reproduction.md
@@ -84,7 +85,36 @@ def markdown(doc, source="findings.json"):
               f"- {len(st)} statements on single experiments: "
               + ", ".join(f"{counts[v]} {v}" for v in ORDER if counts[v]),
               f"- {len(cmp_)} comparisons across experiments: "
-              + ", ".join(f"{ccounts[v]} {v}" for v in ORDER if ccounts[v]), ""]
+              + ", ".join(f"{ccounts[v]} {v}" for v in ORDER if ccounts[v])]
+    for phase in ("training", "test"):
+        ph = [s for s in st if s["phase"] == phase and s["verdict"] != "not scored"]
+        pc = {v: sum(1 for s in ph if s["verdict"] == v) for v in ORDER}
+        lines.append(f"- of which measured on the {phase} phase: {len(ph)}: "
+                     + ", ".join(f"{pc[v]} {v}" for v in ORDER if pc[v]))
+    lines.append("")
+    seed_cols = seeds
+    lines += ["## All statements over the seeds", "",
+              "The value each seed measured (✓ agrees, ✗ not), the seeds agreeing with the "
+              "Wilson 95% interval, the verdict; the details (words, thresholds, reasons) "
+              "follow per experiment.", "",
+              "| statement | phase | " + " | ".join(f"seed {x}" for x in seed_cols)
+              + " | agreeing [95%] | verdict |",
+              "|---|---|" + "---|" * len(seed_cols) + "---|---|"]
+    for s in st:
+        if s["verdict"] == "not scored":
+            continue
+        by = {p["seed"]: p for p in s["per_seed"]}
+        cells = []
+        for x in seed_cols:
+            p = by.get(x)
+            cells.append("" if p is None else _num(p["value"]) + (
+                "" if p["agrees"] is None else (" ✓" if p["agrees"] else " ✗")))
+        iv = s["interval"]
+        frac = f"{s['agree']}/{s['n']} [{_pct(iv[0])}, {_pct(iv[1])}]" if iv else "–"
+        lines.append(f"| {_esc(s['group'])} {_esc(s['id'].split('/', 1)[1])}: "
+                     f"{_esc(s['says'])} | {s['phase']} | " + " | ".join(cells)
+                     + f" | {frac} | {_verdict(s)} |")
+    lines.append("")
     bad = [s for s in st if s["verdict"] in ("disagrees", "mixed")]
     badc = [s for s in cmp_ if s["verdict"] in ("disagrees", "mixed")]
     lines += ["## Where the model disagrees with the paper", ""]

@@ -23,7 +23,7 @@ import unittest
 from helpers import PYTHON, REPORT_DIR, TempRoot, make_run, read_rows, run_report
 
 import numpy as np  # noqa: E402 (after helpers: it exits 77 without numpy)
-from mgreport import findings, findings_md, groups as groups_mod, measures  # noqa: E402
+from mgreport import findings, groups as groups_mod, measures  # noqa: E402
 from mgreport.common import ReportError  # noqa: E402
 
 NAMES = ["A", "B", "C", "D"]

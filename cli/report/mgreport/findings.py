@@ -17,7 +17,6 @@ import os
 import numpy as np
 
 from .common import ReportError, fmt, mean_std
-from .measures import range_key
 
 FINDINGS_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                              "findings.yaml")
@@ -524,8 +523,9 @@ def _test_drive(c, m):
         return _missing("no test.csv")
     inside = in_ranges(d, c["ranges"], m.get("drive_max", 20.0))
     v = float(inside.mean())
+    mean = fmt(float(np.mean(d)), "drive")
     return Verdict(_bounds(c, v), v, f"{int(inside.sum())} of {len(d)} tests "
-                                     f"({fmt(v, 'pct')}); mean drive {fmt(float(np.mean(d)), 'drive')}")
+                                     f"({fmt(v, 'pct')}); mean drive {mean}")
 
 
 def _in_nearest(c, m):

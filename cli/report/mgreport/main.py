@@ -14,8 +14,8 @@ import sys
 import time
 import traceback
 
-from . import (episodic, findings, findings_md, graphs, groups as groups_mod, multi_agent, page, tables,
-               variants)
+from . import (episodic, findings, findings_md, graphs, groups as groups_mod, multi_agent, page,
+               tables, variants)
 from .common import (EXIT_INPUT, EXIT_OUTPUT, OutputFault, ReportError, make_output_folder,
                      output_fault, write_text_atomic)
 from .runs import CONTRACT_FILES, load_run

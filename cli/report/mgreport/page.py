@@ -278,7 +278,7 @@ def _summary_table(groups):
                 "</span>" if g["incomplete"] else "")
         f = g.get("findings")
         agree = "–" if not f else (f"{sum(1 for r in f['rows'] if r['mark'] == 'agrees')} of "
-                                   f"{len(f['rows'])}")
+                                   f"{sum(1 for r in f['rows'] if r['mark'] != 'not scored')}")
         cls = ' class="incomplete"' if g["incomplete"] else ""
         parts.append(
             f"<tr{cls}><td><a href=\"#exp-{e(g['id'])}\">{e(g['key'])}</a>{flag}</td>"
@@ -412,7 +412,8 @@ def build_html(ctx):
     nav += '<a href="#graphs">architecture graphs</a>'
     if groups:
         nav += ('<a href="summary.csv">summary.csv</a><a href="summary_runs.csv">'
-                'summary_runs.csv</a><a href="findings.csv">findings.csv</a><a href="findings.json">findings.json</a>')
+                'summary_runs.csv</a><a href="findings.csv">findings.csv</a>'
+                '<a href="findings.json">findings.json</a>')
     parts.append(f"<nav>{nav}</nav>")
     nincomplete = sum(len(g["incomplete"]) for g in all_groups)
     if nincomplete:

@@ -59,7 +59,8 @@ def summary_rows(groups):
             "steps_per_second_std": num(s["steps_per_second"][1]),
             "findings_agree": ("" if not checked else
                                str(sum(1 for row in checked["rows"] if row["mark"] == "agrees"))),
-            "findings_checked": "" if not checked else str(len(checked["rows"])),
+            "findings_checked": "" if not checked else str(
+                sum(1 for row in checked["rows"] if row["mark"] != "not scored")),
         })
     return rows
 

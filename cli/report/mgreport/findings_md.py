@@ -89,7 +89,7 @@ def markdown(doc, source="findings.json"):
     for phase in ("training", "test"):
         ph = [s for s in st if s["phase"] == phase and s["verdict"] != "not scored"]
         pc = {v: sum(1 for s in ph if s["verdict"] == v) for v in ORDER}
-        lines.append(f"- of which measured on the {phase} phase: {len(ph)}: "
+        lines.append(f"- statements measured on the {phase} phase: {len(ph)}: "
                      + ", ".join(f"{pc[v]} {v}" for v in ORDER if pc[v]))
     lines.append("")
     seed_cols = seeds

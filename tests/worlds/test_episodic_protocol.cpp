@@ -128,9 +128,11 @@ TEST_CASE("episodic: same seed, same bytes, and a resumed run ends as the uninte
 
 TEST_CASE("episodic: a world without the World interface is an input error", "[worlds][episodic]") {
   const auto dir = mindgraph::testing::scratch_dir("episodic_no_world");
-  const fs::path file = dir / "grid_episodic.yaml";
+  // test_world (the loader tests' world type) offers a service of its own, not World (the
+  // grid offers both since it has the World interface, tests/worlds/test_grid_as_world.cpp).
+  const fs::path file = dir / "no_world.yaml";
   std::ofstream(file) << "name: no_world_interface\n"
-                         "world: {type: grid, preset: same}\n"
+                         "world: {type: test_world, size: 3}\n"
                          "memories:\n"
                          "  world: {type: int, external: true}\n"
                          "  drive: {type: double, initial: -1}\n"
@@ -141,9 +143,9 @@ TEST_CASE("episodic: a world without the World interface is an input error", "[w
                          "run: {protocol: episodic}\n";
   try {
     ex::Experiment exp(file.string());
-    FAIL("a grid architecture ran under the episodic protocol");
+    FAIL("a world without the World interface ran under the episodic protocol");
   } catch (const mindgraph::InputError& e) {
-    CHECK_THAT(std::string(e.what()), Contains("grid_episodic.yaml:2:"));  // at world:
+    CHECK_THAT(std::string(e.what()), Contains("no_world.yaml:2:"));  // at world:
     CHECK_THAT(std::string(e.what()), Contains("implements the World interface"));
   }
 }

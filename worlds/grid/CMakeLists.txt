@@ -7,7 +7,8 @@ add_library(mindgraph_grid SHARED
   src/world.cpp
   src/world_yaml.cpp
   src/world_doc.cpp
-  src/world_type.cpp)
+  src/world_type.cpp
+  src/grid_as_world.cpp)
 add_library(mindgraph::grid ALIAS mindgraph_grid)
 set_target_properties(mindgraph_grid PROPERTIES EXPORT_NAME grid OUTPUT_NAME mindgraph_grid)
 target_include_directories(mindgraph_grid PUBLIC

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "mindgraph/grid/builtins.hpp"
+#include "mindgraph/grid/grid_as_world.hpp"
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/grid/world_yaml.hpp"
 #include "mindgraph/memory.hpp"
@@ -14,8 +15,6 @@
 #include "mindgraph/program_registry.hpp"
 
 namespace mindgraph::grid {
-
-namespace {}  // namespace
 
 void register_builtins(Registry& registry) {
   // grid_state's YAML form, field by field: what the live inspector and Python show.
@@ -38,8 +37,13 @@ void register_builtins(Registry& registry) {
       [](Mind& mind, const WorldSection& section) {
         GridWorldConfig cfg = build_grid_world(section.values, section.problems);
         // A world with problems is not provided: its codelets would fail on it too.
-        if (section.problems.empty())
-          mind.provide(std::make_shared<GridWorldConfig>(std::move(cfg)));
+        if (section.problems.empty()) {
+          auto world = std::make_shared<GridWorldConfig>(std::move(cfg));
+          // The same grid through the World interface, for the generic protocol and codelets
+          // (architectures/generic/m1_grid.yaml); the grid's own codelets never touch it.
+          mind.provide<World>(std::make_shared<GridAsWorld>(*world));
+          mind.provide(std::move(world));
+        }
       },
       [](const Mind& mind) {
         const auto* cfg = mind.find_service<GridWorldConfig>();

@@ -6,6 +6,8 @@
 // with distinct names, serving a need the world has).
 #include "mindgraph/grid/world_yaml.hpp"
 
+#include "mindgraph/world.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -193,7 +195,12 @@ WorldManifest make_manifest() {
   m.services = {WorldService{typeid(GridWorldConfig), "grid world",
                              "mindgraph::grid::GridWorldConfig",
                              "the resolved world (size, needs, stations, perception settings), "
-                             "which the sensing and motor codelets read"}};
+                             "which the sensing and motor codelets read"},
+                WorldService{typeid(World), "world (the World interface)", "mindgraph::World",
+                             "the same grid for the generic `episodic` protocol and codelets: "
+                             "observation (x, y) scaled to [0, 1], the five actions, the "
+                             "stations as places, the 50 test starts (docs/worlds.md, \"Any "
+                             "world\")"}};
   return m;
 }
 

@@ -12,7 +12,7 @@ target_include_directories(mindgraph_grid_protocols PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mindgraph_grid_protocols
-  PUBLIC mindgraph::experiment mindgraph::grid mindgraph::codelets)
+  PUBLIC mindgraph::experiment mindgraph::grid mindgraph::codelets mindgraph::arena)
 install(TARGETS mindgraph_grid_protocols EXPORT mindgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,6 +1,7 @@
 #include "mindgraph/experiment/standard_library.hpp"
 
 #include "grid_builtin_parts.hpp"
+#include "mindgraph/arena/builtins.hpp"
 #include "mindgraph/codelets/builtins.hpp"
 #include "mindgraph/experiment/builtins.hpp"
 #include "mindgraph/experiment/protocol.hpp"
@@ -19,6 +20,7 @@ void register_standard_library(Registry& registry) {
   mindgraph::register_builtins(registry);
   grid::register_builtins(registry);
   codelets::register_builtins(registry);
+  arena::register_builtins(registry);
   experiment::register_builtins(registry);
   register_grid_protocols(registry);
 }

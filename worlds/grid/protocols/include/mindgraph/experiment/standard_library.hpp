@@ -10,7 +10,7 @@ namespace mindgraph::experiment {
 void register_grid_protocols(Registry& registry);
 
 /// Everything the tree's programs register: the framework's, the grid's, the codelet
-/// library's, the experiment library's and the grid protocols' built-ins, in that order (the
+/// library's, the arena's, the experiment library's and the grid protocols' built-ins, in that order (the
 /// CLI, the Python module and the test programs call this).
 void register_standard_library(Registry& registry);
 

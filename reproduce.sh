@@ -7,6 +7,10 @@
 #                                     report in results/paper/report/
 #   ./reproduce.sh --seeds 42         one seed (a quick look; the summary's bands are then
 #                                     within-run windows, not the spread across seeds)
+#   ./reproduce.sh --arena            the arena study (docs/arena.md): architectures/arena's
+#                                     M1 and M2 over one need and scenarios I, II, III, five
+#                                     seeds each, into results/arena/ with its tables
+#                                     (results/arena/results.md); a few minutes on 2 cores
 set -euo pipefail
 cd "$(dirname "$0")"
 seeds=42,11,37,59,17
@@ -15,6 +19,14 @@ start=$(date +%s)
 .ci/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target mindgraph
+if [ "${1:-}" = "--arena" ]; then
+  out=results/arena
+  build/bin/mindgraph sweep architectures/arena/m1_*.yaml architectures/arena/m2_*.yaml \
+    --seeds "$seeds" --out "$out" --checkpoint-every 0
+  python3 scripts/arena_tables.py "$out" >"$out/results.md"
+  echo "tables: $out/results.md ($(($(date +%s) - start)) s in all)"
+  exit 0
+fi
 out=results/paper
 build/bin/mindgraph sweep architectures/experiments/exp*.yaml --seeds "$seeds" --out "$out"
 build/bin/mindgraph report "$out" --out "$out/report"

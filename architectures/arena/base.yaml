@@ -95,14 +95,14 @@ codelets:
   learner:
     type: learning.linear_q
     group: learning
-    params: {alpha: 0.02, gamma: 0.95, actions: 4, init: zero}
+    params: {alpha: 0.02, gamma: 0.99, actions: 4, init: zero}
     inputs: {features: features, support: support, reward: reward, action: action,
              q_values: q_values}
     outputs: {weights: weights}
 
 run:
   protocol: episodic
-  episodes: 1000
+  episodes: 3000
   max_steps: 1000
   test_episodes: 20
   test_max_steps: 1000

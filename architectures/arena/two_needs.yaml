@@ -58,7 +58,7 @@ codelets:
   learn:
     type: learning.linear_q
     group: learning
-    params: {alpha: 0.02, gamma: 0.95, actions: 4, init: zero}
+    params: {alpha: 0.02, gamma: 0.99, actions: 4, init: zero}
     inputs: {features: features, support: support, reward: reward, action: action,
              q_values: q_values}
     outputs: {weights: weights}

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench_arena.hpp"
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/data_files.hpp"
@@ -26,6 +27,8 @@ struct BenchOptions {
   std::string m1 = "architectures/experiments/exp04.yaml";
   std::string m2 = "architectures/experiments/exp10.yaml";
   std::string agents = "architectures/multi_agent/two_m1_different.yaml";
+  std::string arena = "architectures/arena/m1_one_need.yaml";  // bench_arena.hpp
+  bool arena_only = false;
   std::int64_t episodes = 2000;
   std::int64_t max_steps = 5000;
   int repetitions = 5;
@@ -233,6 +236,9 @@ const mindgraph::cli::CommandSetup bench_command = [](CLI::App& app) {
   sub->add_option(
       "--agents", o->agents,
       "two-agent experiment (default: architectures/multi_agent/two_m1_different.yaml)");
+  sub->add_option("--arena", o->arena,
+                  "arena M1 architecture (default: architectures/arena/m1_one_need.yaml)");
+  sub->add_flag("--arena-only", o->arena_only, "only the arena figures (docs/arena.md)");
   sub->add_option("--episodes", o->episodes, "training episodes per repetition")
       ->check(CLI::PositiveNumber);
   sub->add_option("--repetitions", o->repetitions, "repetitions (median reported)")
@@ -243,15 +249,32 @@ const mindgraph::cli::CommandSetup bench_command = [](CLI::App& app) {
   cli::add_allow_plugins(*sub, o->allow_plugins);
   return cli::Action{sub, [o] {
                        nlohmann::ordered_json out;
+                       // The arena's episodes are up to 1000 steps: a quarter of the grid's
+                       // episodes give it a comparable number of cycles.
+                       const auto arena = [&] {
+                         return cli::bench_arena(o->arena,
+                                                 std::max<std::int64_t>(1, o->episodes / 4), 1000,
+                                                 o->repetitions, o->seed);
+                       };
+                       if (o->arena_only) {
+                         out["arena"] = arena();
+                         if (o->json)
+                           std::cout << out.dump(2) << '\n';
+                         else
+                           cli::print_arena(out["arena"]);
+                         return 0;
+                       }
                        out["m1"] = bench_one(o->m1, *o);
                        out["m2"] = bench_one(o->m2, *o);
                        out["two_agents"] = bench_agents(o->agents, *o);
+                       out["arena"] = arena();
                        if (o->json) {
                          std::cout << out.dump(2) << '\n';
                        } else {
                          print_text("M1", out["m1"]);
                          print_text("M2", out["m2"]);
                          print_agents(out["two_agents"]);
+                         cli::print_arena(out["arena"]);
                        }
                        return 0;
                      }};

@@ -81,7 +81,7 @@ def main(root):
             seeds = sorted((root / name).glob("seed*"), key=lambda p: int(p.name[4:]))
             figures[name] = {int(s.name[4:]): run_figures(s) for s in seeds
                              if (s / "test_trace.csv").exists()}
-    out.append("| scenario | model | seeds | test survival | test steps | training steps, first tenth -> last tenth | learning visible (seeds) |")
+    out.append("| scenario | model | seeds | test survival | test steps | training steps, first tenth -> last tenth | learning visible (seeds: last tenth >= 1.1 x first) |")
     out.append("|---|---|---|---|---|---|---|")
     for label, m1, m2 in ORDER:
         for name, model in ((m1, "M1"), (m2, "M2")):
@@ -89,7 +89,7 @@ def main(root):
             if not f:
                 continue
             v = list(f.values())
-            learned = sum(1 for x in v if x["last"] > x["first"])
+            learned = sum(1 for x in v if x["last"] >= 1.1 * x["first"])
             out.append(
                 f"| {label} | {model} | {len(v)} | {spread([x['survived'] for x in v])} | "
                 f"{spread([x['test_steps'] for x in v], '{:.0f}')} | "

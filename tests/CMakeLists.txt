@@ -54,6 +54,8 @@ set_source_files_properties(
   experiment/test_settings_keys.cpp learning/test_boltzmann.cpp
   learning/test_one_hot_tabular.cpp live/test_live_breakpoints.cpp live/test_live_inspect.cpp
   live/test_live_edit.cpp live/test_graph_layout.cpp
+  arena/test_arena_geometry.cpp arena/test_arena_resources.cpp arena/test_arena_bad_input.cpp
+  arena/test_arena_architectures.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -71,6 +71,10 @@ void sums(const Weights& w, const double* f, const int* idx, int k, double* out)
     sparse_sums<kFixedActions>(data, n, f, idx, k, out);
     return;
   }
+  if (actions == 4) {  // the arena's four actions: the same sums, in registers
+    sparse_sums<4>(data, n, f, idx, k, out);
+    return;
+  }
   std::fill(out, out + actions, 0.0);
   for (int j = 0; j < k; ++j) {
     const Eigen::Index i = idx[j];

@@ -92,6 +92,7 @@ class TileFeatures final : public Codelet {
       if (tiles[i] < 1 || tiles[i] > 64)
         c.reject_param("tiles", fmt::format("tiles[{}] = {}", i, tiles[i]), "1 to 64 tiles");
       tiles_.push_back(static_cast<int>(tiles[i]));
+      scale_.push_back(static_cast<double>(tiles[i]) / (high_[i] - low_[i]));
       cells_.push_back(static_cast<int>(tiles[i]) + (tilings_ > 1 ? 1 : 0));
       per_tiling *= cells_.back();
     }
@@ -177,7 +178,8 @@ class TileFeatures final : public Codelet {
   Output<FeatureSupport> support_;
   std::vector<double> low_, high_;
   std::vector<int> tiles_, cells_;
-  std::vector<int> index_;  // the active features, ascending
+  std::vector<double> scale_;  // tiles per unit of each dimension
+  std::vector<int> index_;     // the active features, ascending
   Eigen::Index per_tiling_ = 1, sep_count_ = 0;
   int tilings_ = 1, sep_tiles_ = 4, active_ = 0;
   double sep_low_ = 0, sep_high_ = 1;

@@ -19,6 +19,7 @@
 #include "mindgraph/grid/world.hpp"
 #include "mindgraph/live/session.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/world.hpp"
 #include "runtime_helpers.hpp"
 
 namespace {
@@ -288,6 +289,49 @@ TEST_CASE("two agents in one world make no heap allocation per step, training an
       CountAllocations counter;
       for (int i = 0; i < 300 && e.protocol().in_episode(); ++i) e.step();
       CHECK(counter.count() == 0);
+    }
+  }
+}
+
+TEST_CASE("arena M1 and M2 cycles make no heap allocation, noise and episode starts included",
+          "[alloc][arena]") {
+  for (const char* file :
+       {"architectures/arena/m1_one_need.yaml", "architectures/arena/m2_one_need.yaml",
+        "architectures/arena/m2_scenario_ii.yaml", "architectures/arena/m2_scenario_iii.yaml"}) {
+    for (const bool training : {true, false}) {
+      INFO(file << (training ? " training" : " testing"));
+      const Architecture arch =
+          load_architecture(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file,
+                            {"world.actuator_noise=0.1", "world.sensor_noise=0.05"});
+      auto mind = build_mind(arch, 42);
+      World& world = *mind->find_service<World>();
+      auto& steps = dynamic_cast<MemoryOf<std::int64_t>&>(mind->memory("world"));
+      CycleContext& ctx = mind->context();
+      ctx.learning = training;
+      ctx.exploring = training;
+      ctx.episodes_planned = 100;
+      const auto new_episode = [&] {
+        mind->begin_episode();
+        world.reset(mind->rng());
+        steps.value = 0;
+        steps.touch();
+        mind->settle(steps);
+      };
+      new_episode();
+      for (int i = 0; i < 300; ++i) mind->step();  // warm-up: every lazy first use
+      new_episode();
+      int episodes = 0;
+      CountAllocations counter;
+      for (int i = 0; i < 3000; ++i) {
+        mind->step();
+        if (world.terminated() || world.steps() >= 250) {
+          mind->end_episode();
+          new_episode();
+          ++episodes;
+        }
+      }
+      CHECK(counter.count() == 0);
+      CHECK(episodes >= 10);
     }
   }
 }

@@ -2,13 +2,13 @@
 # geometry and collision, the World implementation, its `world:` manifest, and the codelets
 # that read its sensors. Registered by the standard library (standard_library.cpp).
 add_library(mindgraph_arena SHARED
-  src/geometry.cpp
   src/world.cpp
   src/manifest.cpp
   src/world_type.cpp
   src/codelets/rays_sensor.cpp
   src/codelets/resource_sensor.cpp
-  src/codelets/arena_liking.cpp)
+  src/codelets/arena_liking.cpp
+  src/codelets/pose_sensor.cpp)
 add_library(mindgraph::arena ALIAS mindgraph_arena)
 set_target_properties(mindgraph_arena PROPERTIES EXPORT_NAME arena OUTPUT_NAME mindgraph_arena)
 target_include_directories(mindgraph_arena PUBLIC

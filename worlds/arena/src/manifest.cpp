@@ -134,11 +134,41 @@ WorldManifest arena_manifest() {
           .range(0, 10)
           .def(0.0)};
   m.notes =
+      "### Dynamics\n\n"
+      "Each step: the action sets the wheel speeds (forward: both `robot.speed`; left / right: "
+      "the wheels opposite at `robot.turn_speed`; stay: none), each multiplied by "
+      "(1 + actuator_noise N(0, 1)); v = (l + r) / 2, w = (r - l) / wheel_base; the robot moves "
+      "v dt along its heading at mid-step and turns w dt. The move is swept against the walls "
+      "and every obstacle (the disc of the robot's radius against the rectangle or circle grown "
+      "by it) and stops just short of the first contact: no speed carries it through (no "
+      "tunnelling). Then each need loses its `metabolism`; on a patch (its center within the "
+      "patch's radius; the first listed when several) the need its kind feeds gains min(rate, "
+      "what the patch holds, max - level), which the patch loses; every patch regrows by "
+      "`regrowth` up to its `capacity`, and is full again at each reset. A need at 0 is death: "
+      "the episode ends. Reset draws, in this order, the start (uniform in free space, unless "
+      "`robot.start`), the heading (unless `robot.heading`), each need's level (uniform in "
+      "`initial`) and, with noise on, the seed of the world's noise stream: the same seed gives "
+      "the same bytes.\n\n"
       "### Observation\n\n"
       "`sensing.observation` reads, each in [0, 1]: per ray its proximity 1 - d / range (0: "
-      "clear); per kind (in order of first appearance among the resources) seen (0/1), bearing "
-      "(0.5 ahead, 1 at the left edge of the sensor's field of view, 0 at the right) and "
-      "closeness 1 - d / range (0 when unseen); per need its level / max.\n";
+      "clear; rays spread evenly over `rays.fov`, from the right edge to the left); per kind (in "
+      "order of first appearance among the resources) seen (0/1), bearing (0.5 ahead, 1 at the "
+      "left edge of the sensor's field of view, 0 at the right) and closeness 1 - d / range to "
+      "the nearest patch's edge (0 when none is seen: out of range or view, empty, or hidden by "
+      "an obstacle with `sensor.occlusion`); per need its level / max. `sensing.arena_rays` and "
+      "`sensing.arena_resources` give the same readings as separate vectors; "
+      "`liking.arena_pleasure` the `pleasure` of the patch the robot is on (M2). The places "
+      "(visit columns `in_<name>`) are the patches.\n\n"
+      "### Errors\n\n"
+      "Beyond the keys' types and ranges (a negative or NaN speed, rate or metabolism, rays of "
+      "range 0: at the value's line and column), the arena reports, each at its value: a "
+      "resource center outside the walls or inside an obstacle; a start where the robot does "
+      "not fit (outside the walls, or overlapping an obstacle); obstacles that leave no room "
+      "for the robot anywhere; a rectangle whose `max` is not above its `min`; a circle or a "
+      "rectangle without its keys; a need whose `fed_by` names no resource kind (it could "
+      "only die of it: an error, not a warning, so that no run is made of it); two resources "
+      "or two needs of one name; homeostasis above max; `initial` outside (0, max]. All are "
+      "input errors: exit 2, nothing written.\n";
   m.services.push_back(
       {typeid(World), "world (the World interface)", "mindgraph::World", "the arena as any world"});
   m.services.push_back({typeid(ArenaWorld), "arena world", "mindgraph::arena::ArenaWorld",

@@ -26,19 +26,25 @@ ArenaWorld::ArenaWorld(ArenaConfig config) : config_(std::move(config)) {
   for (const Need& n : config_.needs) needs_.push_back({n.name, 0.0, n.max, n.homeostasis});
   for (const Patch& p : config_.patches) places_.push_back(p.name);
   levels_.assign(config_.needs.size(), 0.0);
-  amount_.assign(config_.patches.size(), 0.0);
+  amount_.resize(config_.patches.size());
+  for (std::size_t i = 0; i < amount_.size(); ++i) amount_[i] = config_.patches[i].capacity;
   const auto n = static_cast<std::size_t>(config_.rays.count);
   ray_distance_.assign(n, config_.rays.range);
-  ray_angle_.resize(n);
+  ray_cos_.resize(n);
+  ray_sin_.resize(n);
   const double fov = config_.rays.fov * kDegrees;
-  for (std::size_t i = 0; i < n; ++i)
-    ray_angle_[i] = n == 1 ? 0.0
-                    // A full circle does not repeat its first ray at its end.
-                    : fov >= 2.0 * kPi - 1e-12
-                        ? -kPi + 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)
-                        : -fov / 2.0 + fov * static_cast<double>(i) / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = n == 1 ? 0.0
+                     // A full circle does not repeat its first ray at its end.
+                     : fov >= 2.0 * kPi - 1e-12
+                         ? -kPi + 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)
+                         : -fov / 2.0 + fov * static_cast<double>(i) / static_cast<double>(n - 1);
+    ray_cos_[i] = std::cos(a);
+    ray_sin_[i] = std::sin(a);
+  }
   kinds_.assign(config_.kinds.size(), KindPercept{});
   observation_ = Vector::Zero(static_cast<Eigen::Index>(config_.observation_size()));
+  cos_half_fov_ = std::cos(0.5 * config_.sensor.fov * kDegrees);
   noisy_ = config_.actuator_noise > 0.0 || config_.sensor_noise > 0.0;
   position_ = config_.free_point;
 }
@@ -61,7 +67,7 @@ void ArenaWorld::reset(Rng& rng) {
       }
     }
   }
-  heading_ = r.start_heading ? *r.start_heading : rng.uniform(-kPi, kPi);
+  set_heading(r.start_heading ? *r.start_heading : rng.uniform(-kPi, kPi));
   for (std::size_t i = 0; i < levels_.size(); ++i) {
     const Need& n = config_.needs[i];
     levels_[i] = rng.uniform(n.initial_lo, n.initial_hi);
@@ -72,7 +78,7 @@ void ArenaWorld::reset(Rng& rng) {
 
 void ArenaWorld::place_robot(Vec2 p, double heading) {
   position_ = p;
-  heading_ = wrap_angle(heading);
+  set_heading(wrap_angle(heading));
   sense();
   observe();
 }
@@ -97,6 +103,12 @@ void ArenaWorld::start() {
   observe();
 }
 
+void ArenaWorld::set_heading(double h) {
+  heading_ = h;
+  cos_heading_ = std::cos(h);
+  sin_heading_ = std::sin(h);
+}
+
 double ArenaWorld::gaussian() {
   // Box-Muller, one of the pair (the stream's order stays simple to state).
   const double u1 = 1.0 - noise_.uniform();  // (0, 1]
@@ -119,10 +131,16 @@ void ArenaWorld::step(std::int64_t action) {
   }
   const double v = 0.5 * (left + right);
   const double w = (right - left) / r.wheel_base;
-  const double mid = heading_ + 0.5 * w * r.dt;
   bumped_ = false;
   if (v != 0.0) {
-    const Vec2 move{v * r.dt * std::cos(mid), v * r.dt * std::sin(mid)};
+    // Along the heading at mid-step (the heading itself when the wheels turn alike).
+    double cm = cos_heading_, sm = sin_heading_;
+    if (w != 0.0) {
+      const double mid = heading_ + 0.5 * w * r.dt;
+      cm = std::cos(mid);
+      sm = std::sin(mid);
+    }
+    const Vec2 move{v * r.dt * cm, v * r.dt * sm};
     double t = sweep_walls(position_, move, config_.width, config_.height, r.radius);
     for (const Shape& s : config_.obstacles) t = std::min(t, sweep(position_, move, s, r.radius));
     if (t < 1.0) {
@@ -131,7 +149,7 @@ void ArenaWorld::step(std::int64_t action) {
     }
     position_ = position_ + t * move;
   }
-  heading_ = wrap_angle(heading_ + w * r.dt);
+  if (w != 0.0) set_heading(wrap_angle(heading_ + w * r.dt));
 
   // Needs and patches.
   for (std::size_t i = 0; i < levels_.size(); ++i) levels_[i] -= config_.needs[i].metabolism;
@@ -170,10 +188,12 @@ void ArenaWorld::step(std::int64_t action) {
 }
 
 void ArenaWorld::sense() {
+  // The rays' directions: the heading's rotation of their fixed offsets (one sincos a step).
+  const double ch = cos_heading_, sh = sin_heading_;
   const double range = config_.rays.range;
   for (std::size_t i = 0; i < ray_distance_.size(); ++i) {
-    const double a = heading_ + ray_angle_[i];
-    const Vec2 d{range * std::cos(a), range * std::sin(a)};
+    const Vec2 d{range * (ch * ray_cos_[i] - sh * ray_sin_[i]),
+                 range * (sh * ray_cos_[i] + ch * ray_sin_[i])};
     double t = sweep_walls(position_, d, config_.width, config_.height, 0.0);
     for (const Shape& s : config_.obstacles) t = std::min(t, sweep(position_, d, s, 0.0));
     double dist = t * range;
@@ -182,7 +202,8 @@ void ArenaWorld::sense() {
     ray_distance_[i] = dist;
   }
   const ResourceSensor& s = config_.sensor;
-  const double half_fov = 0.5 * s.fov * kDegrees;
+  const double cos_half_fov = cos_half_fov_;
+  const bool all_round = s.fov >= 360.0;
   for (KindPercept& k : kinds_) k = KindPercept{};
   for (std::size_t i = 0; i < config_.patches.size(); ++i) {
     if (!(amount_[i] > 0.0)) continue;  // an empty patch shows nothing
@@ -193,21 +214,26 @@ void ArenaWorld::sense() {
     if (dist > s.range) continue;
     KindPercept& k = kinds_[static_cast<std::size_t>(p.kind_index)];
     if (k.seen && k.distance <= dist) continue;
-    const double bearing = centre > 0.0 ? wrap_angle(std::atan2(to.y, to.x) - heading_) : 0.0;
-    if (std::abs(bearing) > half_fov && dist > 0.0) continue;
+    // Within the field of view: the angle between the heading and the patch's center.
+    if (!all_round && dist > 0.0 && ch * to.x + sh * to.y < centre * cos_half_fov) continue;
     if (s.occlusion && dist > 0.0) {
       bool hidden = false;
       for (const Shape& o : config_.obstacles)
         hidden = hidden || sweep(position_, to, o, 0.0) < 1.0;
       if (hidden) continue;
     }
-    k = KindPercept{true, bearing, dist, static_cast<int>(i)};
+    k = KindPercept{true, 0.0, dist, static_cast<int>(i)};
   }
-  if (config_.sensor_noise > 0.0)
-    for (KindPercept& k : kinds_)
-      if (k.seen)
-        k.distance =
-            std::clamp(k.distance + config_.sensor_noise * s.range * gaussian(), 0.0, s.range);
+  for (KindPercept& k : kinds_) {
+    if (!k.seen) continue;
+    const Vec2 to = config_.patches[static_cast<std::size_t>(k.patch)].at - position_;
+    // The bearing in the robot's frame (positive to the left).
+    k.bearing =
+        to.x == 0.0 && to.y == 0.0 ? 0.0 : std::atan2(ch * to.y - sh * to.x, ch * to.x + sh * to.y);
+    if (config_.sensor_noise > 0.0)
+      k.distance =
+          std::clamp(k.distance + config_.sensor_noise * s.range * gaussian(), 0.0, s.range);
+  }
 }
 
 void ArenaWorld::observe() {

@@ -12,6 +12,7 @@ namespace mindgraph::arena {
 void add_rays_sensor(Registry& registry);
 void add_resource_sensor(Registry& registry);
 void add_arena_liking(Registry& registry);
+void add_pose_sensor(Registry& registry);
 
 void register_builtins(Registry& registry) {
   registry.add_world_type(
@@ -33,6 +34,7 @@ void register_builtins(Registry& registry) {
   add_rays_sensor(registry);
   add_resource_sensor(registry);
   add_arena_liking(registry);
+  add_pose_sensor(registry);
 }
 
 }  // namespace mindgraph::arena

@@ -80,16 +80,18 @@ class ArenaWorld final : public World {
   void sense();
   void observe();
   double gaussian();
+  void set_heading(double h);  // and its cosine and sine
 
   ArenaConfig config_;
   std::vector<WorldNeed> needs_;
   std::vector<std::string> places_;
   Vec2 position_;
-  double heading_ = 0;
+  double heading_ = 0, cos_heading_ = 1, sin_heading_ = 0;
+  double cos_half_fov_ = -1;  // the resource sensor's
   std::vector<double> levels_;
   std::vector<double> amount_;
   std::vector<double> ray_distance_;
-  std::vector<double> ray_angle_;  // relative to the heading
+  std::vector<double> ray_cos_, ray_sin_;  // the rays' directions relative to the heading
   std::vector<KindPercept> kinds_;
   Vector observation_;
   Rng noise_;

@@ -3,7 +3,10 @@
 // world's keys; the same seed gives the same bytes (with actuator and sensor noise on),
 // another seed other bytes.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -106,4 +109,29 @@ TEST_CASE("arena: the same seed gives the same bytes, noise included; another se
   CHECK(a.size() > 1000);
   CHECK(a == b);
   CHECK(a != c);
+}
+
+TEST_CASE("arena: sensing.arena_pose records the trajectory, inside the walls", "[arena]") {
+  const auto dir = mindgraph::testing::scratch_dir("arena_pose");
+  auto req = arena_request(arena_file("m1_scenario_ii.yaml"), dir / "out", 2);
+  req.overrides = {"memories.pose=vector",
+                   "codelets.pose={type: sensing.arena_pose, inputs: {world: world}, "
+                   "outputs: {pose: pose}}"};
+  req.record = "pose";
+  REQUIRE(ex::execute_run(req).completed);
+  std::ifstream in(dir / "out" / "test_record.csv");
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "test,step,pose_0,pose_1,pose_2");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double x = 0, y = 0, heading = 0;
+    int test = 0, step = 0;
+    REQUIRE(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf", &test, &step, &x, &y, &heading) == 5);
+    CHECK((x >= 0.02 && x <= 0.98 && y >= 0.02 && y <= 0.98));
+    CHECK(std::abs(heading) <= 3.14159265358979323846);
+    CHECK_FALSE((x > 0.45 - 0.02 && x < 0.55 + 0.02 && y > 0.2 && y < 0.8));  // the wall
+    ++rows;
+  }
+  CHECK(rows > 100);
 }

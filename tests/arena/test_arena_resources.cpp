@@ -137,4 +137,27 @@ TEST_CASE("arena: the needs and places the protocol sees", "[arena]") {
   CHECK(w.places() == std::vector<std::string>{"food1"});
   CHECK(w.action_count() == 4);
   CHECK(w.observation_size() == 8 + 3 + 1);
+  // 20 fixed test starts, the same for every world of this config (whatever the run's
+  // seed), in free space, with levels drawn in `initial`.
+  c.obstacles.push_back(Shape{Shape::Kind::Circle, {0.5, 0.5}, {}, 0.3});
+  c.needs[0].initial_lo = 0.3;
+  c.needs[0].initial_hi = 0.9;
+  ArenaWorld a(c), b(c);
+  REQUIRE(a.test_start_count() == 20);
+  bool differ = false;
+  for (std::size_t i = 0; i < 20; ++i) {
+    a.reset_to_test_start(i);
+    b.reset_to_test_start(i);
+    CHECK(a.position().x == b.position().x);
+    CHECK(a.heading() == b.heading());
+    CHECK(a.need_levels()[0] == b.need_levels()[0]);
+    CHECK((a.need_levels()[0] >= 0.3 && a.need_levels()[0] <= 0.9));
+    CHECK_FALSE(overlaps(a.position(), c.obstacles[0], c.robot.radius));
+    CHECK(a.steps() == 0);
+    a.reset_to_test_start(0);
+    differ = differ || a.position().x != b.position().x;
+  }
+  CHECK(differ);
+  c.test_starts = 0;
+  CHECK(ArenaWorld(c).test_start_count() == 0);
 }

@@ -127,6 +127,12 @@ WorldManifest arena_manifest() {
            WorldKey::number("fov", "field of view, degrees").above(0).range(0, 360).def(360.0),
            WorldKey::boolean("occlusion", "obstacles hide the patches behind them").def(true)})
           .def_doc("the defaults"),
+      WorldKey::integer("test_starts",
+                        "fixed test starts, drawn once in free space from a stream of a fixed "
+                        "seed (every model and seed is tested from the same); 0: tests draw "
+                        "their starts as training does")
+          .range(0, 10000)
+          .def(std::int64_t{20}),
       WorldKey::number("actuator_noise", "relative standard deviation of each wheel's speed")
           .range(0, 10)
           .def(0.0),
@@ -148,7 +154,9 @@ WorldManifest arena_manifest() {
       "the episode ends. Reset draws, in this order, the start (uniform in free space, unless "
       "`robot.start`), the heading (unless `robot.heading`), each need's level (uniform in "
       "`initial`) and, with noise on, the seed of the world's noise stream: the same seed gives "
-      "the same bytes.\n\n"
+      "the same bytes. Tests start from `test_starts` fixed starts (position, heading, levels), "
+      "drawn the same way once, from a stream of a fixed seed: every model and every seed is "
+      "tested from the same starts.\n\n"
       "### Observation\n\n"
       "`sensing.observation` reads, each in [0, 1]: per ray its proximity 1 - d / range (0: "
       "clear; rays spread evenly over `rays.fov`, from the right edge to the left); per kind (in "
@@ -198,6 +206,7 @@ class Builder {
       c_.sensor.fov = s->number("fov").value_or(c_.sensor.fov);
       c_.sensor.occlusion = s->flag("occlusion").value_or(c_.sensor.occlusion);
     }
+    c_.test_starts = static_cast<int>(v_.integer("test_starts").value_or(20));
     c_.actuator_noise = v_.number("actuator_noise").value_or(0.0);
     c_.sensor_noise = v_.number("sensor_noise").value_or(0.0);
     find_free_point();
@@ -470,6 +479,7 @@ YAML::Node to_yaml(const ArenaConfig& c) {
   n["sensor"]["range"] = c.sensor.range;
   n["sensor"]["fov"] = c.sensor.fov;
   n["sensor"]["occlusion"] = c.sensor.occlusion;
+  n["test_starts"] = c.test_starts;
   n["actuator_noise"] = c.actuator_noise;
   n["sensor_noise"] = c.sensor_noise;
   return n;

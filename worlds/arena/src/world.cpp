@@ -47,32 +47,59 @@ ArenaWorld::ArenaWorld(ArenaConfig config) : config_(std::move(config)) {
   cos_half_fov_ = std::cos(0.5 * config_.sensor.fov * kDegrees);
   noisy_ = config_.actuator_noise > 0.0 || config_.sensor_noise > 0.0;
   position_ = config_.free_point;
+  // The fixed test starts: drawn as training draws them, from a stream of their own with a
+  // fixed seed, so that every model and seed is tested from the same starts.
+  const auto tests = static_cast<std::size_t>(config_.test_starts);
+  test_position_.resize(tests);
+  test_heading_.resize(tests);
+  test_levels_.resize(tests * config_.needs.size());
+  Rng starts(0xa4e7a);
+  for (std::size_t i = 0; i < tests; ++i)
+    draw_start(starts, test_position_[i], test_heading_[i],
+               test_levels_.data() + i * config_.needs.size());
 }
 
-void ArenaWorld::reset(Rng& rng) {
-  // The order of the draws fixes what a seed means: position, heading, levels, noise seed.
+void ArenaWorld::draw_start(Rng& rng, Vec2& position, double& heading, double* levels) const {
+  // The order of the draws fixes what a seed means: position, heading, levels.
   const Robot& r = config_.robot;
   if (r.start) {
-    position_ = *r.start;
+    position = *r.start;
   } else {
-    position_ = config_.free_point;
+    position = config_.free_point;
     for (int tries = 0; tries < 1000; ++tries) {
       const Vec2 p{rng.uniform(r.radius, config_.width - r.radius),
                    rng.uniform(r.radius, config_.height - r.radius)};
       bool free = true;
       for (const Shape& s : config_.obstacles) free = free && !overlaps(p, s, r.radius);
       if (free) {
-        position_ = p;
+        position = p;
         break;
       }
     }
   }
-  set_heading(r.start_heading ? *r.start_heading : rng.uniform(-kPi, kPi));
-  for (std::size_t i = 0; i < levels_.size(); ++i) {
+  heading = r.start_heading ? *r.start_heading : rng.uniform(-kPi, kPi);
+  for (std::size_t i = 0; i < config_.needs.size(); ++i) {
     const Need& n = config_.needs[i];
-    levels_[i] = rng.uniform(n.initial_lo, n.initial_hi);
+    levels[i] = rng.uniform(n.initial_lo, n.initial_hi);
   }
-  if (noisy_) noise_.reseed(rng());
+}
+
+void ArenaWorld::reset(Rng& rng) {
+  double heading = 0;
+  draw_start(rng, position_, heading, levels_.data());
+  set_heading(heading);
+  if (noisy_) noise_.reseed(rng());  // the noise stream's seed: drawn last
+  start();
+}
+
+void ArenaWorld::reset_to_test_start(std::size_t index) {
+  const std::size_t i = index % test_position_.size();
+  position_ = test_position_[i];
+  set_heading(test_heading_[i]);
+  const std::size_t n = levels_.size();
+  for (std::size_t k = 0; k < n; ++k) levels_[k] = test_levels_[i * n + k];
+  // The noise of a test episode: its own stream, fixed by the start's index.
+  if (noisy_) noise_.reseed(0x7e57 + i);
   start();
 }
 

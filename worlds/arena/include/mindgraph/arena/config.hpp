@@ -69,6 +69,7 @@ struct ArenaConfig {
   ResourceSensor sensor;
   double actuator_noise = 0;  // relative standard deviation of each wheel's speed
   double sensor_noise = 0;    // standard deviation of each distance reading, in ranges
+  int test_starts = 20;       // fixed test starts (0: tests draw their starts as training)
   Vec2 free_point;            // a point where the robot fits (found at load)
 
   /// The observation's layout: rays, then per kind (seen, bearing, closeness), then needs.

@@ -50,6 +50,9 @@ class ArenaWorld final : public World {
   const std::vector<WorldNeed>& needs() const override { return needs_; }
   const std::vector<std::string>& places() const override { return places_; }
   void reset(Rng& rng) override;
+  /// The fixed test starts (`test_starts`, drawn once from a stream of fixed seed).
+  std::size_t test_start_count() const override { return test_position_.size(); }
+  void reset_to_test_start(std::size_t index) override;
   void step(std::int64_t action) override;
   const Vector& observation() const override { return observation_; }
   std::span<const double> need_levels() const override { return levels_; }
@@ -81,6 +84,7 @@ class ArenaWorld final : public World {
   void observe();
   double gaussian();
   void set_heading(double h);  // and its cosine and sine
+  void draw_start(Rng& rng, Vec2& position, double& heading, double* levels) const;
 
   ArenaConfig config_;
   std::vector<WorldNeed> needs_;
@@ -94,6 +98,8 @@ class ArenaWorld final : public World {
   std::vector<double> ray_cos_, ray_sin_;  // the rays' directions relative to the heading
   std::vector<KindPercept> kinds_;
   Vector observation_;
+  std::vector<Vec2> test_position_;
+  std::vector<double> test_heading_, test_levels_;  // levels: test_starts x needs
   Rng noise_;
   bool noisy_ = false;
   bool dead_ = false;

@@ -37,11 +37,12 @@ def bench_vector(arch, n, calls, repeats, threads=None, dtype=np.float32):
     venv = mg.GridVectorEnv(arch, num_envs=n, seed=0, threads=threads, dtype=dtype)
     venv.reset()
     rng = np.random.default_rng(0)
-    pre = rng.integers(0, 5, (calls, n))
+    actions = int(venv.single_action_space.n)  # 5 on the grid, 4 in the arena
+    pre = rng.integers(0, actions, (calls, n))
 
     def drawn():
         for _ in range(calls):
-            venv.step(rng.integers(0, 5, n))
+            venv.step(rng.integers(0, actions, n))
 
     def predrawn():
         for t in range(calls):
@@ -54,7 +55,7 @@ def bench_vector(arch, n, calls, repeats, threads=None, dtype=np.float32):
 def bench_single(arch, steps):
     env = mg.GridEnv(arch, seed=0)
     env.reset()
-    acts = np.random.default_rng(0).integers(0, 5, steps).tolist()
+    acts = np.random.default_rng(0).integers(0, int(env.action_space.n), steps).tolist()
     t0 = time.perf_counter()
     for a in acts:
         _, _, term, trunc, _ = env.step(a)

@@ -140,7 +140,8 @@ void MindEnv::bounds() {
   features_ = mind_->writer_of(*obs_);
   if (features_ == nullptr || dynamic_cast<const MemoryOf<Vector>*>(obs_) == nullptr) return;
   const std::string& type = features_->codelet->type_name();
-  if (type == "learning.rbf_features") {  // products of exp(-z^2 / 2), and the bias 1
+  // products of exp(-z^2 / 2), and the bias 1; tiles: binary
+  if (type == "learning.rbf_features" || type == "learning.tile_features") {
     std::fill(low_.begin(), low_.end(), 0.0);
     std::fill(high_.begin(), high_.end(), 1.0);
     return;

@@ -91,7 +91,6 @@ class TileFeatures final : public Codelet {
             "high above low in every dimension");
       if (tiles[i] < 1 || tiles[i] > 64)
         c.reject_param("tiles", fmt::format("tiles[{}] = {}", i, tiles[i]), "1 to 64 tiles");
-      tiles_.push_back(static_cast<int>(tiles[i]));
       scale_.push_back(static_cast<double>(tiles[i]) / (high_[i] - low_[i]));
       cells_.push_back(static_cast<int>(tiles[i]) + (tilings_ > 1 ? 1 : 0));
       per_tiling *= cells_.back();
@@ -129,25 +128,30 @@ class TileFeatures final : public Codelet {
   }
   void proc() override {
     Vector& f = out_.ref();
-    for (const int i : index_) f[i] = 0.0;  // only the last active features were set
+    // The active indices go straight into the support when it is bound (else index_); the
+    // last cycle's are still there, to clear first.
+    int* idx = support_.bound() ? support_.ref().index.data() : index_.data();
+    for (int i = 0; i < active_; ++i) f[idx[i]] = 0.0;
     int k = 0;
+    const std::size_t dims = low_.size();
     for (int g = 0; g < groups_; ++g) {
       const Vector& x = *in_[g];
-      if (static_cast<std::size_t>(x.size()) != low_.size())
+      if (static_cast<std::size_t>(x.size()) != dims)
         throw std::logic_error("learning.tile_features: an input changed size since the start");
       const Eigen::Index block = per_tiling_ * tilings_ * g;
       for (int t = 0; t < tilings_; ++t) {
         const double shift = static_cast<double>(t) / static_cast<double>(tilings_);
         Eigen::Index cell = 0, stride = 1;
-        for (std::size_t i = 0; i < low_.size(); ++i) {
+        for (std::size_t i = 0; i < dims; ++i) {
+          // u in tiles: (x - low) * tiles / (high - low), x clamped into the box.
           const double u =
-              (std::clamp(x[static_cast<Eigen::Index>(i)], low_[i], high_[i]) - low_[i]) /
-              (high_[i] - low_[i]);
-          const int j = std::min(cells_[i] - 1, static_cast<int>(u * tiles_[i] + shift));
+              (std::clamp(x[static_cast<Eigen::Index>(i)], low_[i], high_[i]) - low_[i]) *
+              scale_[i];
+          const int j = std::min(cells_[i] - 1, static_cast<int>(u + shift));
           cell += stride * j;
           stride *= cells_[i];
         }
-        index_[static_cast<std::size_t>(k++)] = static_cast<int>(block + per_tiling_ * t + cell);
+        idx[k++] = static_cast<int>(block + per_tiling_ * t + cell);
       }
     }
     if (separate_.bound() && separate_->size() != sep_count_)
@@ -157,15 +161,13 @@ class TileFeatures final : public Codelet {
       const double u =
           (std::clamp((*separate_)[e], sep_low_, sep_high_) - sep_low_) / (sep_high_ - sep_low_);
       const int j = std::min(sep_tiles_ - 1, static_cast<int>(u * sep_tiles_));
-      index_[static_cast<std::size_t>(k++)] = static_cast<int>(base + e * sep_tiles_ + j);
+      idx[k++] = static_cast<int>(base + e * sep_tiles_ + j);
     }
-    if (bias_) index_[static_cast<std::size_t>(k++)] = static_cast<int>(f.size() - 1);
-    for (const int i : index_) f[i] = 1.0;
+    if (bias_) idx[k++] = static_cast<int>(f.size() - 1);
+    for (int i = 0; i < active_; ++i) f[idx[i]] = 1.0;
     out_.commit();
     if (support_.bound()) {
-      FeatureSupport& s = support_.ref();
-      std::copy(index_.begin(), index_.end(), s.index.begin());
-      s.count = active_;
+      support_.ref().count = active_;
       support_.commit();
     }
   }
@@ -177,7 +179,7 @@ class TileFeatures final : public Codelet {
   Output<Vector> out_;
   Output<FeatureSupport> support_;
   std::vector<double> low_, high_;
-  std::vector<int> tiles_, cells_;
+  std::vector<int> cells_;
   std::vector<double> scale_;  // tiles per unit of each dimension
   std::vector<int> index_;     // the active features, ascending
   Eigen::Index per_tiling_ = 1, sep_count_ = 0;

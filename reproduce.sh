@@ -9,8 +9,9 @@
 #                                     within-run windows, not the spread across seeds)
 #   ./reproduce.sh --arena            the arena study (docs/arena.md): architectures/arena's
 #                                     M1 and M2 over one need and scenarios I, II, III, five
-#                                     seeds each, into results/arena/ with its tables
-#                                     (results/arena/results.md); a few minutes on 2 cores
+#                                     seeds each, into results/arena/; its tables are written
+#                                     into docs/arena.md (mindgraph results arena); about a
+#                                     minute on 2 cores
 # The findings' verdicts are in results/paper/report/findings.json (and findings.md);
 # docs/reproduction.md is made from them (docs/figures.md, "Files"):
 #   /usr/bin/python3 cli/report/findings_markdown.py results/paper/report/findings.json \
@@ -24,11 +25,8 @@ start=$(date +%s)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target mindgraph
 if [ "${1:-}" = "--arena" ]; then
-  out=results/arena
-  build/bin/mindgraph sweep architectures/arena/m1_*.yaml architectures/arena/m2_*.yaml \
-    --seeds "$seeds" --out "$out" --checkpoint-every 0
-  python3 scripts/arena_tables.py "$out" >"$out/results.md"
-  echo "tables: $out/results.md ($(($(date +%s) - start)) s in all)"
+  build/bin/mindgraph results arena --runs results/arena
+  echo "tables: docs/arena.md, data: docs/results/arena.json ($(($(date +%s) - start)) s in all)"
   exit 0
 fi
 out=results/paper

@@ -63,7 +63,8 @@ class Regeneration(unittest.TestCase):
         # output, to the last digit.
         for mod, name, seed in ((results_multi_agent, "two_m1_different", 42),
                                 (results_addiction_cost, "sensitised", 1),
-                                (results.section("two_drives"), "two_drives", 11)):
+                                (results.section("two_drives"), "two_drives", 11),
+                                (results.section("arena"), "m1_one_need", 42)):
             _, file, extra = next(r for r in mod.RUNS if r[0] == name)
             folder = os.path.join(self.tmp, "full", mod.NAME, f"{name}_seed{seed}")
             subprocess.run([BIN, "run", os.path.join(SOURCE, file), "--seed", str(seed),

@@ -6,7 +6,7 @@ kind) with the robot's test trajectories, from run folders trained with the pose
         --set memories.pose=vector \\
         --set 'codelets.pose={type: sensing.arena_pose, inputs: {world: world}, outputs: {pose: pose}}' \\
         --record pose
-    /usr/bin/python3 scripts/arena_figures.py OUT [OUT ...] --out docs/arena/trajectories.png
+    /usr/bin/python3 cli/report/arena_figures.py OUT [OUT ...] --out docs/arena/trajectories.png
 
 Reads run.json (the world) and test_record.csv (pose_0, pose_1: x, y per test step); draws
 the first three test episodes of each run, one panel per run.

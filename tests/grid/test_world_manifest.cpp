@@ -9,6 +9,7 @@
 
 #include "mindgraph/diagnostics.hpp"
 #include "mindgraph/grid/world_yaml.hpp"
+#include "mindgraph/world.hpp"
 #include "mindgraph/world_manifest.hpp"
 #include "mindgraph/world_registry.hpp"
 
@@ -264,7 +265,9 @@ TEST_CASE("world manifest: the grid world type carries its manifest", "[grid][wo
   CHECK(m.key("size")->default_text() == "[20, 20]");
   CHECK(m.key("slip_probability")->expectation() == "a probability in [0, 1]");
   CHECK(m.key("field_of_view")->expectation() == "a finite number >= 0");
-  REQUIRE(m.services.size() == 1);
+  REQUIRE(m.services.size() == 2);
   CHECK(m.services[0].type == std::type_index(typeid(grid::GridWorldConfig)));
   CHECK(m.services[0].name == "grid world");
+  // The same grid through the World interface (grid_as_world.hpp), for the generic protocol.
+  CHECK(m.services[1].type == std::type_index(typeid(World)));
 }

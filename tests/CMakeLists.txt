@@ -53,7 +53,8 @@ set_source_files_properties(
   robustness/test_run_folder_fifos.cpp experiment/test_layering.cpp
   experiment/test_settings_keys.cpp learning/test_boltzmann.cpp
   learning/test_one_hot_tabular.cpp live/test_live_breakpoints.cpp live/test_live_inspect.cpp
-  live/test_live_edit.cpp live/test_graph_layout.cpp
+  live/test_live_edit.cpp live/test_graph_layout.cpp cst/test_workspace.cpp
+  cst/test_threaded_cycles.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

@@ -109,6 +109,7 @@ std::string as_json() {
         {"type", m.type_name()}, {"role", m.role()}, {"doc", m.doc()}, {"origin", t->origin}};
     j["needs"] = nlohmann::json::array();
     for (const auto& n : m.services()) j["needs"].push_back(n.name);
+    j["thread_safe"] = m.thread_safe();
     j["ports"] = nlohmann::json::array();
     for (const PortSpec& p : m.ports())
       j["ports"].push_back({{"name", p.name},
@@ -154,6 +155,9 @@ std::string as_markdown() {
     os << "\n### `" << m.type_name() << "`\n\n" << (m.doc().empty() ? "(no doc)" : m.doc()) << "\n";
     if (t->origin != "builtin") os << "\nFrom plugin `" << t->origin << "`.\n";
     if (!m.services().empty()) os << "\nNeeds: " << needs_text(m) << ".\n";
+    if (!m.thread_safe())
+      os << "\nNot thread-safe (refused by `run: {mind: threaded}`): " << m.thread_unsafe_why()
+         << ".\n";
     if (!m.ports().empty()) {
       os << "\n| port | direction | memory type | required | doc |\n|---|---|---|---|---|\n";
       for (const PortSpec& p : m.ports())
@@ -182,6 +186,7 @@ std::string as_text() {
        << (t->origin != "builtin" ? "  (from " + t->origin + ")" : "") << "\n";
     if (!m.doc().empty()) os << "    " << m.doc() << "\n";
     if (!m.services().empty()) os << "    needs " << needs_text(m) << "\n";
+    if (!m.thread_safe()) os << "    not thread-safe: " << m.thread_unsafe_why() << "\n";
     for (const PortSpec& p : m.ports())
       os << "    " << direction_name(p.direction) << " " << p.name << ": " << p.type_name()
          << (p.required ? "" : " (optional)") << (p.doc.empty() ? "" : "  -- " + p.doc) << "\n";

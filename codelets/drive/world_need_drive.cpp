@@ -21,6 +21,7 @@ class WorldNeedDrive final : public Codelet {
                     "Drive D = level - homeostasis of a named need of the world (any world)",
                     "drive")
         .needs<World>("world (the World interface)")
+        .not_thread_safe("it reaches the World object, which no memory lock guards")
         .ports(ports())
         .param_string("need", std::string("energy"), "the need's name among the world's");
   }

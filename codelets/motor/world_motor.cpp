@@ -20,6 +20,7 @@ class WorldMotor final : public Codelet {
     return Manifest("motor.world", "Executes the action: one step of the world (any world)",
                     "motor")
         .needs<World>("world (the World interface)")
+        .not_thread_safe("it reaches the World object, which no memory lock guards")
         .ports(ports());
   }
   explicit WorldMotor(const CodeletConfig& c) : world_(&c.service<World>()) {

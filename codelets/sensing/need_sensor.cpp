@@ -16,6 +16,7 @@ class NeedSensor final : public Codelet {
   static Manifest manifest() {
     return Manifest("sensing.need", "The level of a named need of the world (any world)", "sensing")
         .needs<World>("world (the World interface)")
+        .not_thread_safe("it reaches the World object, which no memory lock guards")
         .ports(ports())
         .param_string("need", std::string("energy"), "the need's name among the world's");
   }

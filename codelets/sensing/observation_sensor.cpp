@@ -19,6 +19,7 @@ class ObservationSensor final : public Codelet {
                     "The world's observation vector (any world with the World interface)",
                     "sensing")
         .needs<World>("world (the World interface)")
+        .not_thread_safe("it reaches the World object, which no memory lock guards")
         .ports(ports());
   }
   explicit ObservationSensor(const CodeletConfig& c) : world_(&c.service<World>()) {

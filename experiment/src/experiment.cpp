@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/mind.hpp"
@@ -79,6 +81,9 @@ void Experiment::build(ExperimentOptions options) {
   problems.throw_if_any();
   recorder_ = Recorder(*mind_, std::move(spec), problems);
   problems.throw_if_any();
+  if (config_.threaded)  // run.mind: threaded (docs/concepts.md: what is deterministic)
+    mind_->set_threaded_cycles(
+        true, std::chrono::microseconds(std::llround(config_.cycle_period_ms * 1000.0)));
   protocol_ = ProtocolRegistry::current().find(config_.protocol)->make(*mind_, config_);
   protocol_->set_observers(&observers_);
   if (!recorder_.empty()) protocol_->set_recorder(&recorder_);

@@ -4,6 +4,7 @@
 // `run` would reject, `validate` has rejected.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <set>
 
 #include "builtin_parts.hpp"
@@ -49,6 +50,60 @@ std::vector<std::string> document_memories(const Architecture& arch) {
 // Keys the experiment layer reads itself, whatever the protocol.
 constexpr const char* kProtocolKey = "protocol";
 constexpr const char* kBindingsKey = "bindings";
+constexpr const char* kMindKey = "mind";
+constexpr const char* kPeriodKey = "cycle_period_ms";
+
+// run.mind and run.cycle_period_ms (the experiment layer's, whatever the protocol) and, for
+// a threaded mind, the thread safety of every codelet type.
+void check_mind_mode(const Architecture& arch, const YAML::Node& run, const Mind* mind,
+                     RunConfig& config, Diagnostics& d) {
+  const YAML::Node mode = run && run.IsMap() ? run[kMindKey] : YAML::Node();
+  if (mode && !mode.IsNull()) {
+    const std::vector<std::string> modes{"synchronous", "threaded"};
+    if (!mode.IsScalar() || std::find(modes.begin(), modes.end(), mode.Scalar()) == modes.end()) {
+      const std::string given = mode.IsScalar() ? mode.Scalar() : shape_of(mode);
+      d.error(arch.locate("run.mind"), "unknown mind mode '" + given + "' in run.mind",
+              "synchronous (the default: one deterministic cycle at a time) or threaded (every "
+              "codelet on its own thread, docs/concepts.md)",
+              mode.IsScalar() ? did_you_mean(given, modes) : std::string());
+      return;
+    }
+    config.threaded = mode.Scalar() == "threaded";
+  }
+  const YAML::Node period = run && run.IsMap() ? run[kPeriodKey] : YAML::Node();
+  if (period && !period.IsNull()) {
+    double ms = -1;
+    try {
+      ms = period.as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    if (!period.IsScalar() || !(ms >= 0.0 && ms <= 3.6e6)) {
+      d.error(arch.locate("run." + std::string(kPeriodKey)),
+              "run.cycle_period_ms is " + shape_of(period),
+              "a number of milliseconds from 0 to 3600000 (the shortest time between the starts "
+              "of two threaded cycles)");
+      return;
+    }
+    config.cycle_period_ms = ms;
+    if (!config.threaded && !(mode && mode.IsScalar()))
+      d.error(arch.locate("run." + std::string(kPeriodKey)),
+              "run.cycle_period_ms is given, and the mind is synchronous",
+              "run: {mind: threaded, cycle_period_ms: ...}, or no cycle_period_ms");
+  }
+  if (!config.threaded || mind == nullptr) return;
+  for (const CodeletNode& node : mind->nodes()) {
+    if (node.manifest == nullptr || node.manifest->thread_safe()) continue;
+    const std::string name = node.codelet->name();
+    SourceLocation where = arch.locate("codelets." + name + ".type");
+    if (where.line == 0) where = arch.locate("codelets." + name);
+    d.error(where,
+            "codelet '" + name + "' (type " + node.manifest->type_name() +
+                ") is not thread-safe (" + node.manifest->thread_unsafe_why() +
+                "), and run.mind is threaded",
+            "run: {mind: synchronous}, or a codelet type whose manifest is thread-safe "
+            "(mindgraph codelets)");
+  }
+}
 
 void check_bindings(const Architecture& arch, const YAML::Node& run, const ProtocolManifest& m,
                     const Mind* mind, RunConfig& config, Diagnostics& d) {
@@ -179,10 +234,14 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
   if (run && run.IsMap()) {
     for (auto it = run.begin(); it != run.end(); ++it) {
       const std::string key = it->first.Scalar();
-      if (key == kProtocolKey || key == kBindingsKey || m.key(key) != nullptr) continue;
+      if (key == kProtocolKey || key == kBindingsKey || key == kMindKey || key == kPeriodKey ||
+          m.key(key) != nullptr)
+        continue;
       std::vector<std::string> known = m.key_names();
       known.push_back(kProtocolKey);
       known.push_back(kBindingsKey);
+      known.push_back(kMindKey);
+      known.push_back(kPeriodKey);
       d.error(arch.locate("run." + key), "unknown key '" + key + "' in run",
               "one of " + join(known) + " (the keys of protocol '" + m.name + "')",
               did_you_mean(key, known));
@@ -204,6 +263,7 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
   }
   check_world(arch, m, d);
   check_bindings(arch, run, m, mind, config, d);
+  check_mind_mode(arch, run, mind, config, d);
   // A mind without codelets runs, and computes nothing: the protocol would write a run
   // folder of zeros (an emptied codelets:, or every codelet removed with ~). Read from the
   // file, not the mind: a mind whose build stopped at an earlier error has no codelets

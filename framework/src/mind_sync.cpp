@@ -192,6 +192,10 @@ void Mind::start_clock() {
 void Mind::step() {
   if (running_) [[unlikely]]
     check_not_running("step()");
+  if (threaded_cycles_) [[unlikely]] {
+    step_threaded();
+    return;
+  }
   if (!prepared_) [[unlikely]]
     prepare();
   start_clock();

@@ -75,6 +75,7 @@ Mind::~Mind() {
                    e.what());
     }
   }
+  end_cycle_pool();  // its threads first: they run the codelets
   // Codelets go first, while the memories, clock and observers they may use still exist.
   nodes_.clear();
   writer_of_.clear();
@@ -83,6 +84,9 @@ Mind::~Mind() {
 
 void Mind::start() {
   check_not_running("start()");
+  if (threaded_cycles_)
+    throw std::logic_error(
+        "start() while threaded cycles are on (set_threaded_cycles(false) first)");
   if (!prepared_) prepare();
   detach_dispatch();  // the workers count each run themselves
   stop_requested_ = false;
@@ -211,6 +215,125 @@ void Mind::stop() {
     first_error_ = nullptr;
     std::rethrow_exception(error);
   }
+}
+
+// --- threaded cycles --------------------------------------------------------------------
+
+void Mind::set_threaded_cycles(bool on, std::chrono::microseconds period) {
+  check_not_running("set_threaded_cycles()");
+  if (period.count() < 0)
+    throw std::invalid_argument("the period of threaded cycles is negative (" +
+                                std::to_string(period.count()) + " us)");
+  if (!on) end_cycle_pool();
+  threaded_cycles_ = on;
+  cycle_period_ = period;
+}
+
+void Mind::end_cycle_pool() {
+  if (!cycle_pool_) return;
+  CyclePool& pool = *cycle_pool_;
+  {
+    std::lock_guard lock(pool.mutex);
+    pool.quit = true;
+  }
+  pool.go.notify_all();
+  for (auto& slot : pool.slots)
+    if (slot->thread.joinable()) slot->thread.join();
+  for (auto& slot : pool.slots) slot->codelet->rng_ = &rng_;
+  cycle_pool_.reset();
+  dispatch_epoch_.fetch_add(1, std::memory_order_relaxed);  // the synchronous list again
+}
+
+void Mind::cycle_worker(std::size_t index) {
+  CyclePool& pool = *cycle_pool_;
+  CyclePool::Slot& slot = *pool.slots[index];
+  Codelet& c = *slot.codelet;
+  detail::worker_rng = &slot.rng;
+  std::uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock lock(pool.mutex);
+      pool.go.wait(lock, [&] { return pool.quit || pool.generation != seen; });
+      if (pool.quit) break;
+      seen = pool.generation;
+    }
+    std::exception_ptr error;
+    if (c.enabled()) {
+      LockAll locked(slot.locks);
+      const bool on_change = c.run_mode() == RunMode::OnChange;
+      if (!on_change || inputs_changed(c)) {
+        try {
+          try {
+            run_steps(c);
+          } catch (...) {
+            rethrow_wrapped(c, context_.cycle, true);
+          }
+          if (on_change) snapshot_inputs(c);
+          if (observers_.codelets_) observers_.codelet_ran_(c);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      }
+    }
+    std::lock_guard lock(pool.mutex);
+    if (error && !pool.error) pool.error = error;
+    if (--pool.pending == 0) pool.done.notify_one();
+  }
+  detail::worker_rng = nullptr;
+}
+
+void Mind::step_threaded() {
+  if (!prepared_ || !cycle_pool_) {
+    end_cycle_pool();  // the mind changed since the threads were made
+    if (!prepared_) prepare();
+    detach_dispatch();  // the threads count each run themselves
+    auto pool = std::make_unique<CyclePool>();
+    for (const auto& node : nodes_) {
+      auto slot = std::make_unique<CyclePool::Slot>();
+      slot->codelet = node.codelet.get();
+      slot->rng.reseed(rng_());  // in declaration order: the seeds are reproducible
+      std::vector<const Memory*> used;
+      for (const auto* list : {&node.reads, &node.previous_reads, &node.writes, &node.broadcast})
+        for (const Memory* m : *list) add_memory_locks(m, used);
+      for (const Memory* m : node.targets) add_memory_locks(m, used);
+      std::sort(used.begin(), used.end(),
+                [](const Memory* a, const Memory* b) { return a->id() < b->id(); });
+      used.erase(std::unique(used.begin(), used.end()), used.end());
+      for (const Memory* m : used) slot->locks.push_back(&m->mutex());
+      pool->slots.push_back(std::move(slot));
+    }
+    cycle_pool_ = std::move(pool);
+    for (auto& slot : cycle_pool_->slots) slot->codelet->rng_ = &slot->rng;
+    try {
+      for (std::size_t i = 0; i < cycle_pool_->slots.size(); ++i)
+        cycle_pool_->slots[i]->thread = std::thread([this, i] { cycle_worker(i); });
+    } catch (...) {
+      end_cycle_pool();
+      throw;
+    }
+  }
+  CyclePool& pool = *cycle_pool_;
+  if (cycle_period_.count() > 0 && pool.generation > 0)
+    std::this_thread::sleep_until(pool.last_start + cycle_period_);
+  pool.last_start = std::chrono::steady_clock::now();
+  start_clock();
+  if (observers_.cycles_) [[unlikely]]
+    observers_.cycle_begin_(*this, context_.cycle);
+  std::exception_ptr error;
+  {
+    std::unique_lock lock(pool.mutex);
+    pool.pending = pool.slots.size();
+    ++pool.generation;
+    pool.go.notify_all();
+    pool.done.wait(lock, [&] { return pool.pending == 0; });
+    error = std::move(pool.error);
+    pool.error = nullptr;
+  }
+  if (error) std::rethrow_exception(error);  // the cycle does not complete
+  if (observers_.cycles_) [[unlikely]]
+    observers_.cycle_end_(*this, context_.cycle);
+  ++context_.cycle;
+  ++context_.episode_step;
 }
 
 }  // namespace mindgraph

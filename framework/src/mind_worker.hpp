@@ -2,7 +2,10 @@
 // Private to the framework: one thread of the threaded mode (defined here so that Mind's
 // members are complete wherever Mind is constructed or destroyed), and the per-thread
 // random stream that container picks draw from on a worker's thread.
+#include <chrono>
 #include <condition_variable>
+#include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -21,13 +24,33 @@ struct Mind::Worker final : MemoryListener {
   std::vector<Memory*> watched;    // OnChange: the inputs whose writes wake it
   std::mutex mutex;                // guards `dirty` and the sleep
   std::condition_variable wake;
-  bool dirty = true;               // OnChange: an input changed (true: run once first)
-  Rng rng;                         // this thread's stream, seeded from the Mind's
+  bool dirty = true;  // OnChange: an input changed (true: run once first)
+  Rng rng;            // this thread's stream, seeded from the Mind's
   std::thread thread;
 
   // Called on the writer's thread, inside the write (the writer holds memory locks; this
   // takes only `mutex`, which is never held while taking memory locks: no deadlock).
   void memory_changed(const Memory&) override;
+};
+
+/// The threads of threaded cycles (Mind::set_threaded_cycles): one per codelet, parked
+/// between two step()s on `go`, each running its codelet once per generation.
+struct Mind::CyclePool {
+  struct Slot {
+    Codelet* codelet = nullptr;
+    std::vector<std::mutex*> locks;  // every memory it touches, in id order (no deadlock)
+    Rng rng;
+    std::thread thread;
+  };
+  std::vector<std::unique_ptr<Slot>> slots;
+  std::mutex mutex;  // guards the four below; never held while taking memory locks
+  std::condition_variable go;
+  std::condition_variable done;
+  std::uint64_t generation = 0;
+  std::size_t pending = 0;
+  bool quit = false;
+  std::exception_ptr error;  // the first of this cycle, already a CodeletError
+  std::chrono::steady_clock::time_point last_start{};
 };
 
 }  // namespace mindgraph

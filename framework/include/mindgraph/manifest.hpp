@@ -139,6 +139,19 @@ class Manifest {
   Manifest& needs(std::string name) {
     return add_service({typeid(S), std::move(name)});
   }
+  /// Marks the type as not safe in the threaded modes (run: {mind: threaded}, Mind::start()):
+  /// it reaches state that no memory lock guards (a world object shared with other
+  /// codelets, a global). `why` says what, for the load error. By default a codelet is
+  /// thread-safe: in the threaded modes each run holds the locks of every memory it uses,
+  /// so a codelet that reaches shared state only through its ports (and its own members)
+  /// is safe.
+  Manifest& not_thread_safe(std::string why) {
+    thread_safe_ = false;
+    thread_unsafe_why_ = std::move(why);
+    return *this;
+  }
+  bool thread_safe() const { return thread_safe_; }
+  const std::string& thread_unsafe_why() const { return thread_unsafe_why_; }
   /// The ports a codelet declares once, in its `static constexpr auto ports()`
   /// (port_decl.hpp): one PortSpec per declaration, in their order.
   template <class Declared>
@@ -158,6 +171,8 @@ class Manifest {
   std::vector<PortSpec> ports_;
   std::vector<ParamSpec> params_;
   std::vector<ServiceSpec> services_;
+  bool thread_safe_ = true;
+  std::string thread_unsafe_why_;
 };
 
 }  // namespace mindgraph

@@ -18,6 +18,7 @@
 // threaded mode) as a CodeletError naming the codelet, its type and the cycle, with the
 // original exception nested. Nothing is swallowed.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <memory>
@@ -194,6 +195,23 @@ class Mind {
   /// True once a codelet failed in the threaded mode (until stop() reports it).
   bool failed() const { return failed_.load(std::memory_order_acquire); }
 
+  // --- threaded cycles (YAML run: {mind: threaded}) -----------------------------------
+  /// With threaded cycles on, step() runs every enabled codelet once, each on its own
+  /// thread, all at the same time (CST's threads, paced by cycles): a run holds the locks
+  /// of every memory the codelet uses (in id order, as start() does), an OnChange codelet
+  /// runs only when one of its inputs changed since its last run, and step() returns once
+  /// every thread is done, so that between two steps nothing runs and the caller (a
+  /// protocol, settle(), begin_episode(), a checkpoint) reads and writes memories freely.
+  /// Within a cycle the order is the operating system's: a reader may see this cycle's or
+  /// the previous cycle's value. `period` > 0 paces the cycles: a cycle starts no sooner
+  /// than `period` after the previous one. The threads are made at the first step() (each
+  /// with its own random stream, seeded from the Mind's stream in declaration order) and
+  /// ended when threaded cycles are switched off, the mind changes, or it is destroyed.
+  /// Off by default; not while start() runs.
+  void set_threaded_cycles(bool on,
+                           std::chrono::microseconds period = std::chrono::microseconds(0));
+  bool threaded_cycles() const { return threaded_cycles_; }
+
  private:
   friend class Observers;
   Codelet& install(const std::string& name, const std::string& type_name, const Manifest& manifest,
@@ -274,6 +292,15 @@ class Mind {
   bool running_ = false;
   std::mutex error_mutex_;
   std::exception_ptr first_error_;  // already wrapped in a CodeletError
+
+  // threaded cycles (mind_threaded_cycle.cpp)
+  struct CyclePool;
+  void step_threaded();
+  void cycle_worker(std::size_t index);
+  void end_cycle_pool();
+  bool threaded_cycles_ = false;
+  std::chrono::microseconds cycle_period_{0};
+  std::unique_ptr<CyclePool> cycle_pool_;
 };
 
 template <class C>

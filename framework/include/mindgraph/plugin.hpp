@@ -36,7 +36,7 @@
 
 /// The version of the plugin interface (the Registry and the entry symbols). A plugin
 /// built for another version is refused: rebuild it against this mindgraph.
-#define MINDGRAPH_PLUGIN_ABI 4
+#define MINDGRAPH_PLUGIN_ABI 5
 
 /// Defines the plugin's entry points; the block that follows is the registration function:
 /// MINDGRAPH_PLUGIN(registry) { registry.add_codelet<MyCodelet>(); }

@@ -122,6 +122,10 @@ struct RunConfig {
   /// The architecture the section was read from (protocols that read more of the file than
   /// `run:`, such as multi_agent's `agents:`); it outlives the protocol (the Experiment's).
   const Architecture* architecture = nullptr;
+  /// `run.mind`: threaded cycles (Mind::set_threaded_cycles) instead of the synchronous
+  /// cycle, paced by `run.cycle_period_ms` (0: as fast as the threads go).
+  bool threaded = false;
+  double cycle_period_ms = 0.0;
 
   std::int64_t integer(std::string_view key) const;
   double number(std::string_view key) const;

@@ -4,6 +4,7 @@
 // stream (same seed, same picks); the winner's content and index are broadcast, only on a
 // change with `broadcast: on_change`; salience follows its formula; an unknown policy and a
 // workspace with no candidates are load errors with file:line:col (exit 2 from the CLI).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -258,4 +259,24 @@ codelets:
       loader_test::run_command(cli + " validate " + loader_test::quote(no_candidates), dir);
   CHECK(r2.exit_code == 2);
   CHECK_THAT(r2.err + r2.out, Catch::Contains("a workspace with no candidates"));
+}
+
+TEST_CASE("workspace: in threaded cycles a random policy draws from its thread's own stream",
+          "[cst][workspace][threaded]") {
+  // The candidates' activations do not change, so the picks depend on the stream alone:
+  // the workspace thread's stream is seeded from the Mind's, so the same seed replays them.
+  std::vector<std::int64_t> first;
+  for (int run = 0; run < 2; ++run) {
+    Workspace ws("random_proportional", 3, 19);
+    ws.activations({0.2, 0.5, 0.3});
+    ws.mind.set_threaded_cycles(true);
+    std::vector<std::int64_t> picks;
+    for (int i = 0; i < 200; ++i) picks.push_back(ws.step());
+    if (run == 0) {
+      first = picks;
+      CHECK(std::count(picks.begin(), picks.end(), 1) > 60);  // 0.5 of 200, loosely
+    } else {
+      CHECK(picks == first);
+    }
+  }
 }

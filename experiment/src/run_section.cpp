@@ -12,6 +12,7 @@
 #include "mindgraph/architecture_sections.hpp"
 #include "mindgraph/experiment/protocol.hpp"
 #include "mindgraph/mind.hpp"
+#include "mindgraph/registry.hpp"
 #include "mindgraph/world_registry.hpp"
 
 namespace mindgraph::experiment {
@@ -90,19 +91,33 @@ void check_mind_mode(const Architecture& arch, const YAML::Node& run, const Mind
               "run.cycle_period_ms is given, and the mind is synchronous",
               "run: {mind: threaded, cycle_period_ms: ...}, or no cycle_period_ms");
   }
-  if (!config.threaded || mind == nullptr) return;
-  for (const CodeletNode& node : mind->nodes()) {
-    if (node.manifest == nullptr || node.manifest->thread_safe()) continue;
-    const std::string name = node.codelet->name();
+  if (!config.threaded) return;
+  // From the file (so that a codelet that could not be built, a world missing, is checked
+  // too), then any codelet of the mind the file does not declare.
+  std::set<std::string> reported;
+  const auto refuse = [&](const std::string& name, const Manifest& manifest) {
+    if (manifest.thread_safe() || !reported.insert(name).second) return;
     SourceLocation where = arch.locate("codelets." + name + ".type");
     if (where.line == 0) where = arch.locate("codelets." + name);
     d.error(where,
-            "codelet '" + name + "' (type " + node.manifest->type_name() +
-                ") is not thread-safe (" + node.manifest->thread_unsafe_why() +
-                "), and run.mind is threaded",
+            "codelet '" + name + "' (type " + manifest.type_name() + ") is not thread-safe (" +
+                manifest.thread_unsafe_why() + "), and run.mind is threaded",
             "run: {mind: synchronous}, or a codelet type whose manifest is thread-safe "
             "(mindgraph codelets)");
+  };
+  const YAML::Node codelets = section_of(arch, "codelets");
+  if (codelets && codelets.IsMap()) {
+    for (auto it = codelets.begin(); it != codelets.end(); ++it) {
+      if (!it->first.IsScalar() || !it->second.IsMap()) continue;
+      const YAML::Node type = it->second["type"];
+      if (!type || !type.IsScalar()) continue;
+      if (const CodeletType* t = CodeletRegistry::current().find(type.Scalar()))
+        refuse(it->first.Scalar(), t->manifest);
+    }
   }
+  if (mind != nullptr)
+    for (const CodeletNode& node : mind->nodes())
+      if (node.manifest != nullptr) refuse(node.codelet->name(), *node.manifest);
 }
 
 void check_bindings(const Architecture& arch, const YAML::Node& run, const ProtocolManifest& m,

@@ -310,13 +310,16 @@ Converted convert_param(const YAML::Node& n, const ParamSpec& spec) {
   return r;
 }
 
-/// `why` (a ParamSpec::check() text, "expected ..., found X") with X the value as written
-/// in the file: the scalar's text (1e30, 99999999999999999999), not its conversion.
+/// `why` (a ParamSpec::check() text, "expected ..., found X[; did you mean 'Y'?]") with X
+/// the value as written in the file: the scalar's text (1e30, 99999999999999999999), not its
+/// conversion; a "did you mean" after it is kept.
 std::string found_as_written(const std::string& why, const ParamValue& value, const YAML::Node& n) {
   const auto at = why.rfind(", found ");
   if (at == std::string::npos || !n.IsScalar()) return why;
   const bool text = std::holds_alternative<std::string>(value);
-  return why.substr(0, at) + ", found " + (text ? "'" + n.Scalar() + "'" : n.Scalar());
+  const auto hint = why.find("; did you mean ", at);
+  return why.substr(0, at) + ", found " + (text ? "'" + n.Scalar() + "'" : n.Scalar()) +
+         (hint == std::string::npos ? std::string() : why.substr(hint));
 }
 
 /// spec.check(value), naming the value as written; a list's items are checked one by one,

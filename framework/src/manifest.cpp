@@ -5,17 +5,26 @@
 
 #include <cmath>
 
+#include "mindgraph/diagnostics.hpp"
+
 namespace mindgraph {
 
 std::string_view param_type_name(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "number";
-    case ParamType::String: return "string";
-    case ParamType::DoubleList: return "list of numbers";
-    case ParamType::IntList: return "list of ints";
-    case ParamType::StringList: return "list of strings";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "number";
+    case ParamType::String:
+      return "string";
+    case ParamType::DoubleList:
+      return "list of numbers";
+    case ParamType::IntList:
+      return "list of ints";
+    case ParamType::StringList:
+      return "list of strings";
   }
   return "?";
 }
@@ -24,11 +33,14 @@ std::string param_value_str(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return "'" + x + "'";
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "'" + x + "'";
         else if constexpr (std::is_same_v<T, std::vector<std::string>>)
           return fmt::format("[{}]", fmt::join(x, ", "));
-        else return fmt::format("{}", x);
+        else
+          return fmt::format("{}", x);
       },
       v);
 }
@@ -51,9 +63,12 @@ bool bad_number(double d, const ParamSpec& spec, std::string& why) {
 std::string ParamSpec::expectation() const {
   std::string out(param_type_name(type));
   if (!choices.empty()) return fmt::format("one of {}", fmt::join(choices, "|"));
-  if (std::isfinite(min) && std::isfinite(max)) out += fmt::format(" in [{}, {}]", min, max);
-  else if (std::isfinite(min)) out += fmt::format(" >= {}", min);
-  else if (std::isfinite(max)) out += fmt::format(" <= {}", max);
+  if (std::isfinite(min) && std::isfinite(max))
+    out += fmt::format(" in [{}, {}]", min, max);
+  else if (std::isfinite(min))
+    out += fmt::format(" >= {}", min);
+  else if (std::isfinite(max))
+    out += fmt::format(" <= {}", max);
   return out;
 }
 
@@ -67,9 +82,9 @@ std::string ParamSpec::check(ParamValue& value) const {
     case ParamType::Int: {
       // A whole double (2.0, 1e3) becomes an int only when int64 holds it: the cast of one
       // out of range (1e30) is undefined behaviour, which showed another number.
-      if (auto* d = std::get_if<double>(&value);
-          d && std::isfinite(*d) && std::floor(*d) == *d && *d >= -9223372036854775808.0 &&
-          *d < 9223372036854775808.0)
+      if (auto* d = std::get_if<double>(&value); d && std::isfinite(*d) && std::floor(*d) == *d &&
+                                                 *d >= -9223372036854775808.0 &&
+                                                 *d < 9223372036854775808.0)
         value = static_cast<std::int64_t>(*d);
       auto* i = std::get_if<std::int64_t>(&value);
       if (!i) return "expected an " + expectation() + ", found " + found();
@@ -86,8 +101,11 @@ std::string ParamSpec::check(ParamValue& value) const {
     case ParamType::String: {
       auto* s = std::get_if<std::string>(&value);
       if (!s) return "expected a " + expectation() + ", found " + found();
-      if (!choices.empty() && std::find(choices.begin(), choices.end(), *s) == choices.end())
-        return "expected " + expectation() + ", found '" + *s + "'";
+      if (!choices.empty() && std::find(choices.begin(), choices.end(), *s) == choices.end()) {
+        const std::string hint = did_you_mean(*s, choices);  // "did you mean 'x'?" or ""
+        return "expected " + expectation() + ", found '" + *s + "'" +
+               (hint.empty() ? std::string() : "; " + hint);
+      }
       return {};
     }
     case ParamType::DoubleList: {
@@ -198,11 +216,11 @@ std::optional<ParamValue> opt(const std::optional<T>& v) {
 }  // namespace
 
 Manifest& Manifest::param_bool(std::string name, std::optional<bool> def, std::string doc) {
-  return add_param({std::move(name), ParamType::Bool, opt(def), -INFINITY, INFINITY, {},
-                    std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::Bool, opt(def), -INFINITY, INFINITY, {}, std::move(doc)});
 }
-Manifest& Manifest::param_int(std::string name, std::optional<std::int64_t> def,
-                              std::string doc, double min, double max) {
+Manifest& Manifest::param_int(std::string name, std::optional<std::int64_t> def, std::string doc,
+                              double min, double max) {
   return add_param({std::move(name), ParamType::Int, opt(def), min, max, {}, std::move(doc)});
 }
 Manifest& Manifest::param_double(std::string name, std::optional<double> def, std::string doc,
@@ -217,8 +235,8 @@ Manifest& Manifest::param_double_optional(std::string name, std::string doc, dou
 }
 Manifest& Manifest::param_string(std::string name, std::optional<std::string> def,
                                  std::string doc) {
-  return add_param({std::move(name), ParamType::String, opt(def), -INFINITY, INFINITY, {},
-                    std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::String, opt(def), -INFINITY, INFINITY, {}, std::move(doc)});
 }
 Manifest& Manifest::param_choice(std::string name, std::string def,
                                  std::vector<std::string> choices, std::string doc) {
@@ -232,13 +250,13 @@ Manifest& Manifest::param_doubles(std::string name, std::optional<std::vector<do
 }
 Manifest& Manifest::param_ints(std::string name, std::optional<std::vector<std::int64_t>> def,
                                std::string doc) {
-  return add_param({std::move(name), ParamType::IntList, opt(def), -INFINITY, INFINITY, {},
-                    std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::IntList, opt(def), -INFINITY, INFINITY, {}, std::move(doc)});
 }
 Manifest& Manifest::param_strings(std::string name, std::optional<std::vector<std::string>> def,
                                   std::string doc) {
-  return add_param({std::move(name), ParamType::StringList, opt(def), -INFINITY, INFINITY, {},
-                    std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::StringList, opt(def), -INFINITY, INFINITY, {}, std::move(doc)});
 }
 
 }  // namespace mindgraph

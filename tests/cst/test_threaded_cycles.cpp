@@ -137,7 +137,10 @@ TEST_CASE("threaded mind: a codelet that is not thread-safe, or an unknown mode,
   REQUIRE(p != nullptr);
   CHECK(p->where.line > 0);
   CHECK(p->where.column > 0);
-  CHECK(mindgraph::validate_architecture(generic).empty());  // synchronous: fine
+  // Synchronous, the same codelets are no problem (the world is the program's to provide).
+  const auto sync = mindgraph::validate_architecture(generic);
+  CHECK(loader_test::all_text(sync).find("thread-safe") == std::string::npos);
+  CHECK_FALSE(sync.empty());  // "needs a world": the file is Python's (docs/python.md)
 
   const std::string typo =
       loader_test::write_file(dir, "typo.yaml",

@@ -217,7 +217,7 @@ TEST_CASE("workspace: an unknown policy and a workspace with no candidates are l
   const std::string dir = loader_test::scratch_dir("cst_workspace");
   const std::string base = R"(name: ws
 memories:
-  a: double
+  a: {type: double, external: true}
   content: double
   winner: int
 codelets:
@@ -240,7 +240,7 @@ codelets:
   CHECK(p->where.column > 0);
   CHECK_THAT(p->str(), Catch::Contains("did you mean 'all_max'"));
 
-  const std::string none = loader_test::replace_first(base, "inputs: {candidate: a}\n", "");
+  const std::string none = loader_test::replace_first(base, "    inputs: {candidate: a}\n", "");
   const std::string no_candidates = loader_test::write_file(dir, "no_candidates.yaml", none);
   const auto problems2 = mindgraph::validate_architecture(no_candidates);
   INFO(loader_test::all_text(problems2));

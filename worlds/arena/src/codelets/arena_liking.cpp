@@ -22,6 +22,7 @@ class ArenaLiking final : public Codelet {
                     "consumed from), 0 elsewhere",
                     "liking")
         .needs<ArenaWorld>("arena world")
+        .not_thread_safe("it reads the arena world, which no memory lock guards")
         .ports(ports())
         .param_double("scale", 1.0, "multiplies every pleasure value", 0.0)
         .param_choice("when", "on", {"on", "consuming"},

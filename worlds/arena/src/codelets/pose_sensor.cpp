@@ -20,6 +20,7 @@ class PoseSensor final : public Codelet {
     return Manifest("sensing.arena_pose",
                     "The arena robot's pose [x, y, heading], for recording trajectories", "sensing")
         .needs<ArenaWorld>("arena world")
+        .not_thread_safe("it reads the arena world, which no memory lock guards")
         .ports(ports());
   }
   explicit PoseSensor(const CodeletConfig& c) : world_(&c.service<ArenaWorld>()) {

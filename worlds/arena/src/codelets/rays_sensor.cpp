@@ -19,6 +19,7 @@ class RaysSensor final : public Codelet {
                     "The arena robot's proximity rays: 1 - distance / range per ray (0 clear)",
                     "sensing")
         .needs<ArenaWorld>("arena world")
+        .not_thread_safe("it reads the arena world, which no memory lock guards")
         .ports(ports());
   }
   explicit RaysSensor(const CodeletConfig& c) : world_(&c.service<ArenaWorld>()) {

@@ -27,6 +27,7 @@ class ResourcesSensor final : public Codelet {
                     "of the needs they feed, each in [0, 1]",
                     "sensing")
         .needs<ArenaWorld>("arena world")
+        .not_thread_safe("it reads the arena world, which no memory lock guards")
         .ports(ports())
         .param_strings("kinds", std::vector<std::string>{},
                        "the kinds to report, in this order; [] = every kind of the world")

@@ -276,7 +276,11 @@ void Mind::cycle_worker(std::size_t index) {
       }
     }
     std::lock_guard lock(pool.mutex);
-    if (error && !pool.error) pool.error = error;
+    // This thread's reference goes before the cycle is reported done: the stepping thread
+    // then holds the only one, and the exception dies where it is caught (else this thread
+    // could run its destructor while the catcher still reads it).
+    if (error && !pool.error) pool.error = std::move(error);
+    error = nullptr;
     if (--pool.pending == 0) pool.done.notify_one();
   }
   detail::worker_rng = nullptr;

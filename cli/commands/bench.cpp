@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_arena.hpp"
+#include "bench_print.hpp"
 #include "command.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/experiment/data_files.hpp"
@@ -210,14 +211,7 @@ void print_text(const std::string& label, const nlohmann::ordered_json& j) {
   fmt::print("  fused     {:>8.2f} M cycles/s  (min {:.2f}, max {:.2f})\n",
              j["fused_cycles_per_s"].get<double>() / 1e6, j["fused_min_max"][0].get<double>() / 1e6,
              j["fused_min_max"][1].get<double>() / 1e6);
-  fmt::print(
-      "  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
-      "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
-      j["ratio"].get<double>(), j["repetitions"].get<int>(), j["ratio_min_max"][0].get<double>(),
-      j["ratio_min_max"][1].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
-  fmt::print("  targets   >= {:.0f} M cycles/s and ratio <= {:.1f}: {}\n",
-             kTargetCyclesPerSecond / 1e6, kTargetRatio,
-             j["targets"]["met"].get<bool>() ? "met" : "NOT met");
+  cli::print_ratio_and_targets(j);
   fmt::print(
       "  per codelet (profiled run, ns per cycle; each includes ~{:.1f} ns, one clock "
       "call):\n",

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bench_print.hpp"
 #include "mindgraph/architecture.hpp"
 #include "mindgraph/arena/world.hpp"
 #include "mindgraph/codelets/drive/drive.hpp"
@@ -266,14 +267,7 @@ void print_arena(const nlohmann::ordered_json& j) {
              j["cycles"].get<std::int64_t>());
   fmt::print("  composed  {:>8.2f} M cycles/s\n", j["composed_cycles_per_s"].get<double>() / 1e6);
   fmt::print("  fused     {:>8.2f} M cycles/s\n", j["fused_cycles_per_s"].get<double>() / 1e6);
-  fmt::print(
-      "  ratio     {:>8.3f} (composed / fused time per cycle, median of {} paired "
-      "repetitions; min {:.3f}, max {:.3f}); identical results: {}\n",
-      j["ratio"].get<double>(), j["repetitions"].get<int>(), j["ratio_min_max"][0].get<double>(),
-      j["ratio_min_max"][1].get<double>(), j["identical_results"].get<bool>() ? "yes" : "NO");
-  fmt::print("  targets   >= {:.0f} M cycles/s and ratio <= {:.1f}: {}\n",
-             kArenaTargetCyclesPerSecond / 1e6, kArenaTargetRatio,
-             j["targets"]["met"].get<bool>() ? "met" : "NOT met");
+  print_ratio_and_targets(j);
 }
 
 }  // namespace mindgraph::cli

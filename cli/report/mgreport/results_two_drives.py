@@ -2,7 +2,7 @@
 with a second need and attention) and its control without attention, 3,000 training
 episodes, the authors' five seeds. Training curves in windows of 100 episodes (per
 episode); test shares per test step."""
-from .results_grid import GridRun, count, per_seed, spread, values
+from .results_grid import GridRun, count, per_seed, spread, values, windows
 
 NAME = "two_drives"
 PAGE = "extensions.md"
@@ -20,7 +20,7 @@ REACHED = 2000  # the episode length whose first window the page reports
 def measure(folder):
     run = GridRun(folder)
     steps = run.episode_steps()
-    w = [sum(steps[i:i + WINDOW]) / WINDOW for i in range(0, len(steps) - WINDOW + 1, WINDOW)]
+    w = windows(steps, WINDOW)
     first = next((i * WINDOW for i, v in enumerate(w) if v >= REACHED), None)
     return {
         "test_survived": run.test_survived(),

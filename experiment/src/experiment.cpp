@@ -83,7 +83,8 @@ void Experiment::build(ExperimentOptions options) {
   problems.throw_if_any();
   if (config_.threaded)  // run.mind: threaded (docs/concepts.md: what is deterministic)
     mind_->set_threaded_cycles(
-        true, std::chrono::microseconds(std::llround(config_.cycle_period_ms * 1000.0)));
+        true, std::chrono::microseconds(std::llround(config_.cycle_period_ms * 1000.0)),
+        config_.dataflow ? ThreadedOrder::Dataflow : ThreadedOrder::Free);
   protocol_ = ProtocolRegistry::current().find(config_.protocol)->make(*mind_, config_);
   protocol_->set_observers(&observers_);
   if (!recorder_.empty()) protocol_->set_recorder(&recorder_);

@@ -53,6 +53,7 @@ constexpr const char* kProtocolKey = "protocol";
 constexpr const char* kBindingsKey = "bindings";
 constexpr const char* kMindKey = "mind";
 constexpr const char* kPeriodKey = "cycle_period_ms";
+constexpr const char* kOrderKey = "cycle_order";
 
 // run.mind and run.cycle_period_ms (the experiment layer's, whatever the protocol) and, for
 // a threaded mind, the thread safety of every codelet type.
@@ -90,6 +91,27 @@ void check_mind_mode(const Architecture& arch, const YAML::Node& run, const Mind
       d.error(arch.locate("run." + std::string(kPeriodKey)),
               "run.cycle_period_ms is given, and the mind is synchronous",
               "run: {mind: threaded, cycle_period_ms: ...}, or no cycle_period_ms");
+  }
+  const YAML::Node order = run && run.IsMap() ? run[kOrderKey] : YAML::Node();
+  if (order && !order.IsNull()) {
+    const std::vector<std::string> orders{"free", "dataflow"};
+    if (!order.IsScalar() ||
+        std::find(orders.begin(), orders.end(), order.Scalar()) == orders.end()) {
+      const std::string given = order.IsScalar() ? order.Scalar() : shape_of(order);
+      d.error(arch.locate("run." + std::string(kOrderKey)),
+              "unknown cycle order '" + given + "' in run.cycle_order",
+              "free (the default: the threads of a cycle run in the operating system's order) "
+              "or dataflow (a codelet waits for the earlier ones it shares memories with: "
+              "a run repeats to the bit, docs/concepts.md)",
+              order.IsScalar() ? did_you_mean(given, orders) : std::string());
+      return;
+    }
+    config.dataflow = order.Scalar() == "dataflow";
+    if (!config.threaded)
+      d.error(arch.locate("run." + std::string(kOrderKey)),
+              "run.cycle_order is given, and the mind is synchronous",
+              "run: {mind: threaded, cycle_order: ...}, or no cycle_order (the synchronous "
+              "cycle runs the codelets one by one in their order)");
   }
   if (!config.threaded) return;
   // From the file (so that a codelet that could not be built, a world missing, is checked
@@ -250,13 +272,14 @@ RunConfig check_run_section(const Architecture& arch, const Mind* mind, Diagnost
     for (auto it = run.begin(); it != run.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (key == kProtocolKey || key == kBindingsKey || key == kMindKey || key == kPeriodKey ||
-          m.key(key) != nullptr)
+          key == kOrderKey || m.key(key) != nullptr)
         continue;
       std::vector<std::string> known = m.key_names();
       known.push_back(kProtocolKey);
       known.push_back(kBindingsKey);
       known.push_back(kMindKey);
       known.push_back(kPeriodKey);
+      known.push_back(kOrderKey);
       d.error(arch.locate("run." + key), "unknown key '" + key + "' in run",
               "one of " + join(known) + " (the keys of protocol '" + m.name + "')",
               did_you_mean(key, known));

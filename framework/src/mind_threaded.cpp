@@ -219,13 +219,14 @@ void Mind::stop() {
 
 // --- threaded cycles --------------------------------------------------------------------
 
-void Mind::set_threaded_cycles(bool on, std::chrono::microseconds period) {
+void Mind::set_threaded_cycles(bool on, std::chrono::microseconds period, ThreadedOrder order) {
   check_not_running("set_threaded_cycles()");
   if (period.count() < 0)
     throw std::invalid_argument("the period of threaded cycles is negative (" +
                                 std::to_string(period.count()) + " us)");
-  if (!on) end_cycle_pool();
+  if (!on || order != threaded_order_) end_cycle_pool();  // the slots' `after` lists change
   threaded_cycles_ = on;
+  threaded_order_ = order;
   cycle_period_ = period;
 }
 
@@ -256,9 +257,26 @@ void Mind::cycle_worker(std::size_t index) {
       pool.go.wait(lock, [&] { return pool.quit || pool.generation != seen; });
       if (pool.quit) break;
       seen = pool.generation;
+      // Dataflow: the earlier codelets it shares memories with run first. A failed cycle
+      // runs nothing more (the ones already waiting give up), so no codelet reads what a
+      // failed one left half-written.
+      if (!slot.after.empty()) {
+        pool.progress.wait(lock, [&] {
+          if (pool.quit || pool.error) return true;
+          for (const std::size_t p : slot.after)
+            if (pool.slots[p]->finished != seen) return false;
+          return true;
+        });
+        if (pool.quit) break;
+      }
     }
     std::exception_ptr error;
-    if (c.enabled()) {
+    bool skip = false;
+    if (!slot.after.empty()) {
+      std::lock_guard lock(pool.mutex);
+      skip = static_cast<bool>(pool.error);
+    }
+    if (c.enabled() && !skip) {
       LockAll locked(slot.locks);
       const bool on_change = c.run_mode() == RunMode::OnChange;
       if (!on_change || inputs_changed(c)) {
@@ -281,9 +299,52 @@ void Mind::cycle_worker(std::size_t index) {
     // could run its destructor while the catcher still reads it).
     if (error && !pool.error) pool.error = std::move(error);
     error = nullptr;
+    slot.finished = seen;
     if (--pool.pending == 0) pool.done.notify_one();
+    if (threaded_order_ == ThreadedOrder::Dataflow) pool.progress.notify_all();
   }
   detail::worker_rng = nullptr;
+}
+
+void Mind::order_dataflow(CyclePool& pool) {
+  // What each codelet reads and writes (a container with its members, a member with its
+  // container, as its locks), sorted for the intersections below.
+  const std::size_t n = nodes_.size();
+  std::vector<std::vector<const Memory*>> reads(n), writes(n);
+  const auto sorted = [](std::vector<const Memory*>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  const auto meets = [](const std::vector<const Memory*>& a, const std::vector<const Memory*>& b) {
+    auto i = a.begin();
+    auto j = b.begin();
+    while (i != a.end() && j != b.end()) {
+      if (*i == *j) return true;
+      if (*i < *j)
+        ++i;
+      else
+        ++j;
+    }
+    return false;
+  };
+  std::vector<std::size_t> position(n, n);  // in order(); outside it: after everything
+  const std::vector<Codelet*>& schedule = order();
+  for (std::size_t k = 0; k < schedule.size(); ++k) position[schedule[k]->index_] = k;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CodeletNode& node = nodes_[i];
+    for (const auto* list : {&node.reads, &node.previous_reads, &node.broadcast})
+      for (const Memory* m : *list) add_memory_locks(m, reads[i]);
+    for (const auto* list : {&node.writes, &node.targets})
+      for (const Memory* m : *list) add_memory_locks(m, writes[i]);
+    sorted(reads[i]);
+    sorted(writes[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || position[j] > position[i] || (position[j] == position[i] && j > i)) continue;
+      if (meets(writes[j], reads[i]) || meets(writes[j], writes[i]) || meets(reads[j], writes[i]))
+        pool.slots[i]->after.push_back(j);
+    }
 }
 
 void Mind::step_threaded() {
@@ -306,6 +367,7 @@ void Mind::step_threaded() {
       for (const Memory* m : used) slot->locks.push_back(&m->mutex());
       pool->slots.push_back(std::move(slot));
     }
+    if (threaded_order_ == ThreadedOrder::Dataflow) order_dataflow(*pool);
     cycle_pool_ = std::move(pool);
     for (auto& slot : cycle_pool_->slots) slot->codelet->rng_ = &slot->rng;
     try {

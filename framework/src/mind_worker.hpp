@@ -41,11 +41,17 @@ struct Mind::CyclePool {
     std::vector<std::mutex*> locks;  // every memory it touches, in id order (no deadlock)
     Rng rng;
     std::thread thread;
+    // ThreadedOrder::Dataflow: the slots that come before this one in order() and share a
+    // memory with it that one of the two writes; this one runs after they are done.
+    std::vector<std::size_t> after;
+    std::uint64_t finished = 0;  // the last generation it completed (guarded by mutex)
   };
   std::vector<std::unique_ptr<Slot>> slots;
-  std::mutex mutex;  // guards the four below; never held while taking memory locks
+  std::mutex mutex;  // guards the fields below and the slots' `finished`; never held while
+                     // taking memory locks
   std::condition_variable go;
   std::condition_variable done;
+  std::condition_variable progress;  // a slot finished (Dataflow: its successors may start)
   std::uint64_t generation = 0;
   std::size_t pending = 0;
   bool quit = false;

@@ -43,6 +43,12 @@ class Schedule;
 
 /// One codelet of the mind, with its resolved connections and parameters (for the graph,
 /// checks, and the tools that read what a codelet was built with).
+/// How threaded cycles order the codelets within a cycle (Mind::set_threaded_cycles).
+enum class ThreadedOrder {
+  Free,      // all at once, the operating system's order (CST's threads)
+  Dataflow,  // all at once, but a codelet waits for the earlier ones it shares memories with
+};
+
 struct CodeletNode {
   std::unique_ptr<Codelet> codelet;
   const Manifest* manifest = nullptr;
@@ -208,9 +214,18 @@ class Mind {
   /// with its own random stream, seeded from the Mind's stream in declaration order) and
   /// ended when threaded cycles are switched off, the mind changes, or it is destroyed.
   /// Off by default; not while start() runs.
-  void set_threaded_cycles(bool on,
-                           std::chrono::microseconds period = std::chrono::microseconds(0));
+  ///
+  /// `order` Dataflow keeps the threads but orders every two codelets that share a memory
+  /// one of them writes (a write and a read, or two writes) as order() does: the later one
+  /// waits for the earlier one's run of this cycle. Each reader then sees what it would
+  /// see in step()'s synchronous cycle (a `previous: true` reader runs before the writer),
+  /// codelets that share nothing still run at the same time, and a run repeats to the bit
+  /// for a seed (it differs from the synchronous run only by the threads' own random
+  /// streams).
+  void set_threaded_cycles(bool on, std::chrono::microseconds period = std::chrono::microseconds(0),
+                           ThreadedOrder order = ThreadedOrder::Free);
   bool threaded_cycles() const { return threaded_cycles_; }
+  ThreadedOrder threaded_order() const { return threaded_order_; }
 
  private:
   friend class Observers;
@@ -296,9 +311,11 @@ class Mind {
   // threaded cycles (mind_threaded_cycle.cpp)
   struct CyclePool;
   void step_threaded();
+  void order_dataflow(CyclePool& pool);  // fills the slots' `after` lists
   void cycle_worker(std::size_t index);
   void end_cycle_pool();
   bool threaded_cycles_ = false;
+  ThreadedOrder threaded_order_ = ThreadedOrder::Free;
   std::chrono::microseconds cycle_period_{0};
   std::unique_ptr<CyclePool> cycle_pool_;
 };

@@ -126,6 +126,9 @@ struct RunConfig {
   /// cycle, paced by `run.cycle_period_ms` (0: as fast as the threads go).
   bool threaded = false;
   double cycle_period_ms = 0.0;
+  /// `run.cycle_order: dataflow` (ThreadedOrder::Dataflow): a threaded cycle keeps the
+  /// order of codelets that share memories, so a threaded run repeats to the bit.
+  bool dataflow = false;
 
   std::int64_t integer(std::string_view key) const;
   double number(std::string_view key) const;

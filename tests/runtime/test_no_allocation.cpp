@@ -198,7 +198,8 @@ TEST_CASE("M1 and M2 cycles make no heap allocation, training and testing", "[al
         "architectures/extensions/m2_habituation.yaml", "architectures/extensions/two_drives.yaml",
         "architectures/extensions/slippery.yaml", "architectures/extensions/closed_stations.yaml",
         "architectures/extensions/m2_distress_learning.yaml",  // alpha fed by a memory
-        "architectures/cst/two_drives_workspace.yaml"}) {      // a global workspace
+        "architectures/cst/two_drives_workspace.yaml",         // a global workspace
+        "architectures/cst/behaviour_network_grid.yaml"}) {    // a behaviour network
     INFO(file);
     CHECK(allocations_in_cycles(file, true, 5000) == 0);
     CHECK(allocations_in_cycles(file, false, 5000) == 0);

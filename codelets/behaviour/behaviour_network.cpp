@@ -368,12 +368,16 @@ class BehaviourNetwork final : public Codelet {
     if (auto it = by_memory_.find(name); it != by_memory_.end()) return it->second;
     std::string bound;
     for (const auto& [m, ignored] : by_memory_) bound += (bound.empty() ? "" : ", ") + m;
-    if (c.mind().find_memory(name) == nullptr)
-      c.reject_param(
-          param,
-          "item " + std::to_string(item + 1) + " ('" + text + "'): unknown memory '" + name + "'",
-          "a memory bound to one of the inputs input .. input8" +
-              (bound.empty() ? std::string(" (none is bound)") : " (" + bound + ")"));
+    if (c.mind().find_memory(name) == nullptr) {
+      std::vector<std::string> names;
+      for (const auto& m : c.mind().memories()) names.push_back(m->name());
+      const std::string hint = did_you_mean(name, names);
+      c.reject_param(param,
+                     "item " + std::to_string(item + 1) + " ('" + text + "'): unknown memory '" +
+                         name + "'" + (hint.empty() ? "" : " (" + hint + ")"),
+                     "a memory bound to one of the inputs input .. input8" +
+                         (bound.empty() ? std::string(" (none is bound)") : " (" + bound + ")"));
+    }
     c.reject_param(param,
                    "item " + std::to_string(item + 1) + " ('" + text + "'): memory '" + name +
                        "' is not bound to an input of this codelet",
@@ -386,10 +390,15 @@ class BehaviourNetwork final : public Codelet {
     for (std::size_t p = 0; p < propositions_.size(); ++p)
       if (propositions_[p].name == name) return static_cast<int>(p);
     std::string known;
-    for (const auto& p : propositions_) known += (known.empty() ? "" : ", ") + p.name;
+    std::vector<std::string> names;
+    for (const auto& p : propositions_) {
+      known += (known.empty() ? "" : ", ") + p.name;
+      names.push_back(p.name);
+    }
+    const std::string hint = did_you_mean(name, names);
     c.reject_param(param,
                    "item " + std::to_string(item + 1) + " ('" + text + "'): unknown proposition '" +
-                       name + "'",
+                       name + "'" + (hint.empty() ? "" : " (" + hint + ")"),
                    "one of the propositions (" + known + ")");
   }
 

@@ -4,7 +4,9 @@ hand-declared competences, no learning), at Maes' parameters and with the thresh
 lowered to 20; 3,000 episodes of at most 5,000 steps (the network does not learn in them),
 50 tests of at most 8,000 steps, the authors' five seeds."""
 import os
+import re
 
+from .common import ReportError
 from .results_grid import GridRun, count, grid_measure, num, spread, values
 
 NAME = "cst_behaviour"
@@ -31,7 +33,20 @@ GROUPS = [("none selected", lambda k: k < 0),
           ("wander", lambda k: k >= 0 and COMPETENCES[k].startswith("wander"))]
 
 
+def declared_competences(path):
+    """The competence names of the architecture file, in order (the `chosen` indices)."""
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    block = text.split("competences:", 1)[1].split("goals:", 1)[0]
+    return re.findall(r'^\s*- "(\w+):', block, re.M)
+
+
 def measure(folder):
+    from .results import SOURCE
+    declared = declared_competences(os.path.join(SOURCE, BN))
+    if declared != COMPETENCES:
+        raise ReportError(f"{BN} declares the competences {declared}, this section labels "
+                          f"{COMPETENCES}: update COMPETENCES in results_cst_behaviour.py")
     run = GridRun(folder)
     out = grid_measure(folder, LAST)
     del out["training_share_pct"]

@@ -45,20 +45,20 @@ class HomeostaticDrive final : public Codelet {
       c.reject_param("need", e.what(), "the name of one of the world's needs");
     }
     const grid::Need& n = world.needs[static_cast<std::size_t>(need)];
-    homeostasis_ = n.homeostasis;
-    if (c.has("homeostasis") && c.param<double>("homeostasis") != homeostasis_)
+    core_ = motivation::DriveCore(n.homeostasis);  // the paper's: priority 1, no urgency
+    if (c.has("homeostasis") && c.param<double>("homeostasis") != core_.homeostasis())
       c.reject_param("homeostasis",
                      fmt::format("{} disagrees with the homeostasis of the world's need '{}', {}",
-                                 c.param<double>("homeostasis"), n.name, homeostasis_),
+                                 c.param<double>("homeostasis"), n.name, core_.homeostasis()),
                      "no homeostasis here (the drive takes the need's; set it in the world, "
                      "e.g. world.energy.homeostasis), or the need's value");
   }
-  void proc() override { drive_.set(motivation::drive(*level_, homeostasis_)); }
+  void proc() override { drive_.set(core_.value(*level_)); }
 
  private:
   Input<double> level_;
   Output<double> drive_;
-  double homeostasis_ = 0;
+  motivation::DriveCore core_;  // the shared drive maths (motivation.hpp), the paper's drive
 };
 void add_homeostatic_drive(Registry& registry) { registry.add_codelet<HomeostaticDrive>(); }
 

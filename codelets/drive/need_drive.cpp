@@ -34,13 +34,13 @@ class NeedDrive final : public Codelet {
     const auto& world = c.service<grid::GridWorldConfig>();
     try {
       const int need = motivation::need_index(world, c.param<std::string>("need"));
-      homeostasis_ = world.needs[static_cast<std::size_t>(need)].homeostasis;
+      core_ = motivation::DriveCore(world.needs[static_cast<std::size_t>(need)].homeostasis);
     } catch (const std::invalid_argument& e) {
       c.reject_param("need", e.what(), "the name of one of the world's needs");
     }
   }
   void proc() override {
-    const double d = motivation::drive(*level_, homeostasis_);
+    const double d = core_.value(*level_);
     drive_.set(d);
     if (deficit_.bound()) deficit_.set(d < 0.0 ? -d : 0.0);
   }
@@ -49,7 +49,7 @@ class NeedDrive final : public Codelet {
   Input<double> level_;
   Output<double> drive_;
   Output<double> deficit_;
-  double homeostasis_ = 30.0;
+  motivation::DriveCore core_{30.0};  // the shared drive maths (motivation.hpp), the paper's
 };
 void add_need_drive(Registry& registry) { registry.add_codelet<NeedDrive>(); }
 

@@ -32,7 +32,7 @@ class WorldNeedDrive final : public Codelet {
     bool found = false;
     for (const WorldNeed& n : c.service<World>().needs()) {
       if (n.name == name) {
-        homeostasis_ = n.homeostasis;
+        core_ = motivation::DriveCore(n.homeostasis);
         found = true;
       }
       known += (known.empty() ? "" : ", ") + n.name;
@@ -43,7 +43,7 @@ class WorldNeedDrive final : public Codelet {
           known.empty() ? std::string("a world with needs") : "one of the world's needs: " + known);
   }
   void proc() override {
-    const double d = motivation::drive(*level_, homeostasis_);
+    const double d = core_.value(*level_);
     drive_.set(d);
     if (deficit_.bound()) deficit_.set(d < 0.0 ? -d : 0.0);
   }
@@ -52,7 +52,7 @@ class WorldNeedDrive final : public Codelet {
   Input<double> level_;
   Output<double> drive_;
   Output<double> deficit_;
-  double homeostasis_ = 0;
+  motivation::DriveCore core_;  // the shared drive maths (motivation.hpp), the paper's drive
 };
 void add_world_need_drive(Registry& registry) { registry.add_codelet<WorldNeedDrive>(); }
 

@@ -29,13 +29,14 @@ SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..
 
 def sections():
     from . import (results_addiction, results_addiction_cost, results_arena, results_cst,
-                   results_distress_learning,
+                   results_cst_appraisal, results_distress_learning,
                    results_emotions, results_habituation, results_homeostasis_levels,
                    results_multi_agent, results_two_drives, results_worlds)
     return {m.NAME: m for m in (results_multi_agent, results_two_drives, results_emotions,
                                 results_distress_learning, results_habituation,
                                 results_worlds, results_addiction, results_addiction_cost,
-                                results_homeostasis_levels, results_arena, results_cst)}
+                                results_homeostasis_levels, results_arena, results_cst,
+                                results_cst_appraisal)}
 
 
 def section(name):

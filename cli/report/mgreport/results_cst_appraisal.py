@@ -43,7 +43,7 @@ def blocks(data):
         f"{spread(lp, '{:,.0f}')})",
         f"- with fear, more tests survived in {count([a > b for a, b in zip(se, sp)])}, fewer in "
         f"{count([a < b for a, b in zip(se, sp)])} ({spread(se)} against {spread(sp)})",
-        f"- mean test drive higher (nearer homeostasis or above) in "
+        f"- mean test drive (D1 over the test steps) higher in "
         f"{count([a > b for a, b in zip(de, dp)])} ({spread(de)} against {spread(dp)})",
         f"- in the tests, fear {spread(values(data, em, 'test_mean_fear'), '{:.3f}')} on "
         f"average, the drive urgent in {spread(values(data, em, 'test_urgent_pct'))} % of "

@@ -5,6 +5,7 @@
 // (goal.select) with hysteresis; bad input as load errors with file:line:col (exit 2 from
 // the CLI).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -117,6 +118,32 @@ TEST_CASE("motivational: drive.motivational reads any need, writes drive, activa
   CHECK(get(mind, "drive") == -2.0);
   CHECK(get(mind, "deficit") == 2.0);
   CHECK(get_int(mind, "urgent") == 1);
+}
+
+TEST_CASE("motivational: a mood (emotion.mood) is a distortion source for a drive",
+          "[cst][motivational][emotion]") {
+  Mind mind(1);
+  mind.create_memory<double>("reward", -10.0);
+  mind.create_memory<double>("mood", 0.0);
+  mind.create_memory<double>("need", 6.0);
+  mind.create_memory<double>("drive", 0.0);
+  Wiring m;
+  m.in("reward", "reward").out("mood", "mood");
+  m.param("rate", 1.0).param("scale", 10.0);
+  mind.add_codelet("mood", "emotion.mood", m);
+  Wiring d;
+  d.in("level", "need").in("distortion", "mood").out("drive", "drive");
+  d.param("homeostasis", 10.0).param("scale", 8.0).param("distortion_gain", -1.0);
+  mind.add_codelet("d", "drive.motivational", d);
+  mind.begin_episode();
+  mind.step();  // an episode's first cycle is not integrated: mood 0, D = -4
+  CHECK(get(mind, "mood") == 0.0);
+  CHECK(get(mind, "drive") == -4.0);
+  mind.step();  // m = -10, mood tanh(-1); a bad mood with gain -1 amplifies the deficit
+  const double mood = std::tanh(-1.0);
+  CHECK(get(mind, "mood") == Approx(mood));
+  CHECK(get(mind, "drive") == Approx(-4.0 * (1.0 - mood)));
+  CHECK(mind.memory("drive").evaluation() == Approx(4.0 * (1.0 - mood) / 8.0));
 }
 
 TEST_CASE("motivational: drive.secondary combines drives' activations by weight",

@@ -2,7 +2,7 @@
 # serves a page compiled into the library (live/page/, embedded by embed.cmake), the JSON
 # API, and a WebSocket stream of frames that the mind's thread publishes at a bounded rate.
 file(GLOB MINDGRAPH_LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-set(MINDGRAPH_LIVE_PAGE index.html app.js graph.js world.js charts.js inspector.js style.css)
+set(MINDGRAPH_LIVE_PAGE index.html app.js graph.js world.js arena.js charts.js inspector.js style.css)
 set(page_files "")
 foreach(f IN LISTS MINDGRAPH_LIVE_PAGE)
   list(APPEND page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/${f})

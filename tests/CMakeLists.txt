@@ -55,7 +55,7 @@ set_source_files_properties(
   learning/test_one_hot_tabular.cpp live/test_live_breakpoints.cpp live/test_live_inspect.cpp
   live/test_live_edit.cpp live/test_graph_layout.cpp worlds/test_grid_as_world.cpp
   arena/test_arena_geometry.cpp arena/test_arena_resources.cpp arena/test_arena_bad_input.cpp
-  arena/test_arena_architectures.cpp learning/test_tile_features.cpp cst/test_workspace.cpp
+  arena/test_arena_architectures.cpp arena/test_arena_trace.cpp learning/test_tile_features.cpp cst/test_workspace.cpp
   cst/test_threaded_cycles.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})

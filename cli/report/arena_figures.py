@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Trajectory figures of arena runs (docs/arena.md): the arena (walls, obstacles, patches by
-kind) with the robot's test trajectories, from run folders trained with the pose recorded:
+kind) with the robot's test trajectories, one panel per run, from each run's test_world.csv
+(or, for a run folder written before it, the pose recorded as below). `mindgraph report`
+draws the same picture per experiment (mgreport/fig_arena.py, whose functions this uses).
+For an older run, the pose recorded:
 
     mindgraph run architectures/arena/m1_scenario_i.yaml --out OUT \\
         --set memories.pose=vector \\
@@ -8,53 +11,39 @@ kind) with the robot's test trajectories, from run folders trained with the pose
         --record pose
     /usr/bin/python3 cli/report/arena_figures.py OUT [OUT ...] --out docs/arena/trajectories.png
 
-Reads run.json (the world) and test_record.csv (pose_0, pose_1: x, y per test step); draws
-the first three test episodes of each run, one panel per run.
+Reads run.json (the world), test_world.csv (x, y per test step) or test_record.csv (pose_0,
+pose_1); draws the first three test episodes of each run.
 """
 import argparse
 import csv
 import json
+import sys
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.patches as mpatches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-COLOURS = {"food": "tab:orange", "water": "tab:blue"}
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from mgreport import fig_arena  # noqa: E402  (the report's arena picture: one drawing)
 
 
 def draw(ax, folder, episodes):
     info = json.loads((folder / "run.json").read_text())
-    world = info["world"]["config"]
-    w, h = world["size"]
-    ax.add_patch(mpatches.Rectangle((0, 0), w, h, fill=False, lw=2))
-    for o in world.get("obstacles", []):
-        if o["shape"] == "circle":
-            ax.add_patch(mpatches.Circle(o["center"], o["radius"], color="0.4"))
-        else:
-            (x0, y0), (x1, y1) = o["min"], o["max"]
-            ax.add_patch(mpatches.Rectangle((x0, y0), x1 - x0, y1 - y0, color="0.4"))
-    for r in world["resources"]:
-        ax.add_patch(mpatches.Circle(r["at"], r["radius"], alpha=0.5,
-                                     color=COLOURS.get(r["kind"], "tab:green")))
-    paths = {}
-    with open(folder / "test_record.csv", newline="") as f:
-        for row in csv.DictReader(f):
-            t = int(row["test"])
-            if t < episodes:
+    pic = fig_arena.picture_of(info["world"], str(folder / "run.json"))
+    fig_arena.draw_arena(ax, pic)
+    # test_world.csv (written by every arena run) or, for an older run, the recorded pose.
+    paths = fig_arena.load_trajectories(str(folder), info["world"], "test")
+    if paths is None:
+        paths = {}
+        with open(folder / "test_record.csv", newline="") as f:
+            for row in csv.DictReader(f):
+                t = int(row["test"])
                 paths.setdefault(t, ([], []))
                 paths[t][0].append(float(row["pose_0"]))
                 paths[t][1].append(float(row["pose_1"]))
-    for t, (xs, ys) in sorted(paths.items()):
-        ax.plot(xs, ys, lw=0.8)
-        ax.plot(xs[:1], ys[:1], "k^", ms=4)
-    ax.set_xlim(0, w)
-    ax.set_ylim(0, h)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
+    fig_arena.draw_paths(ax, [paths[t] for t in sorted(paths)[:episodes]])
     ax.set_title(f'{info["experiment"]} seed {info["seed"]}', fontsize=8)
 
 

@@ -103,6 +103,17 @@ const ProtocolManifest& episodic_manifest() {
   return m;
 }
 
+std::vector<std::string> world_trace_columns(const World& world) {
+  std::vector<std::string> out;
+  for (const WorldTraceField& f : world.trace_fields()) {
+    if (!f.vector)
+      out.push_back(f.name);
+    else
+      for (std::size_t i = 0; i < f.size; ++i) out.push_back(fmt::format("{}_{}", f.name, i));
+  }
+  return out;
+}
+
 EpisodicProtocol::EpisodicProtocol(Mind& mind, World& world, const RunConfig& config)
     : mind_(mind), world_(world) {
   s_ = settings_from(config);
@@ -116,6 +127,8 @@ EpisodicProtocol::EpisodicProtocol(Mind& mind, World& world, const RunConfig& co
   need_sums_.assign(world_.needs().size(), 0.0);
   place_steps_.assign(world_.places().size(), 0.0);
   last_.values.reserve(8);
+  for (const WorldTraceField& f : world_.trace_fields())
+    world_state_.resize(world_state_.size() + f.size, 0.0);
 }
 
 std::int64_t EpisodicProtocol::episodes_done() const {
@@ -161,6 +174,9 @@ void EpisodicProtocol::begin_phase() {
     train_.episodes.values.reserve(static_cast<std::size_t>(s_.episodes) *
                                    train_.episodes.columns.size());
     row_.assign(train_.episodes.columns.size(), 0.0);
+    if (sample_train_world_ && !world_state_.empty())
+      train_.world_rows.reserve(3 * static_cast<std::size_t>(s_.max_steps + 1) *
+                                (2 + world_state_.size()));
     ctx.learning = true;
     ctx.exploring = true;
     ctx.episodes_planned = s_.episodes;
@@ -179,6 +195,11 @@ void EpisodicProtocol::begin_phase() {
       header += ",place\n";
       trace_->write(header);
     }
+    if (world_trace_ != nullptr && !world_.trace_fields().empty()) {
+      std::string header = "test,step";
+      for (const std::string& c : world_trace_columns(world_)) header += "," + c;
+      world_trace_->write(header + "\n");
+    }
     if (recorder_) recorder_->begin_test();
   }
   last_.measures = &episode_measures(phase_);
@@ -192,6 +213,10 @@ void EpisodicProtocol::begin_episode() {
   if (phase_ == Phase::Train) {
     world_.reset(mind_.rng());
     epsilon0_ = epsilon_ != nullptr ? epsilon_->value : 0.0;
+    const auto e = static_cast<std::int64_t>(train_.episodes.rows());
+    sampling_ = sample_train_world_ && !world_state_.empty() &&
+                (e == 0 || e == (s_.episodes - 1) / 2 || e == s_.episodes - 1);
+    world_sample_row();  // step 0: the start
   } else {
     test_index_ = static_cast<std::int64_t>(test_.rows());
     const std::size_t starts = world_.test_start_count();
@@ -200,6 +225,7 @@ void EpisodicProtocol::begin_episode() {
     else
       world_.reset(mind_.rng());
     drive_sum_ = 0;
+    world_trace_row();  // step 0: the start
   }
   world_steps_->value = 0;
   world_steps_->touch();
@@ -227,6 +253,7 @@ inline bool EpisodicProtocol::cycle() {
     discounted_ += discount_ * reward;
     discount_ *= gamma_;
     if (recorder_) recorder_->train_step();
+    if (sampling_) world_sample_row();
   } else {
     if (drive_ != nullptr) drive_sum_ += drive_->value;
     if (trace_) {
@@ -237,6 +264,7 @@ inline bool EpisodicProtocol::cycle() {
       fmt::format_to(std::back_inserter(trace_buffer_), ",{}\n", place);
       if (trace_buffer_.size() > (1 << 20)) flush_trace();
     }
+    world_trace_row();
     if (recorder_) recorder_->test_step(test_index_, t_);
   }
   if (observers_ != nullptr)
@@ -248,6 +276,26 @@ inline bool EpisodicProtocol::cycle() {
 void EpisodicProtocol::flush_trace() {
   if (trace_ && !trace_buffer_.empty()) trace_->write(trace_buffer_);
   trace_buffer_.clear();
+  if (world_trace_ != nullptr && !world_buffer_.empty()) world_trace_->write(world_buffer_);
+  world_buffer_.clear();
+}
+
+void EpisodicProtocol::world_sample_row() {
+  if (!sampling_) return;
+  world_.trace_state(world_state_);
+  std::vector<double>& rows = train_.world_rows;
+  rows.push_back(static_cast<double>(train_.episodes.rows()));
+  rows.push_back(static_cast<double>(t_));
+  rows.insert(rows.end(), world_state_.begin(), world_state_.end());
+}
+
+void EpisodicProtocol::world_trace_row() {
+  if (world_trace_ == nullptr || world_state_.empty()) return;
+  world_.trace_state(world_state_);
+  fmt::format_to(std::back_inserter(world_buffer_), "{},{}", test_index_, t_);
+  for (const double v : world_state_) fmt::format_to(std::back_inserter(world_buffer_), ",{}", v);
+  world_buffer_.push_back('\n');
+  if (world_buffer_.size() > (1 << 20)) flush_trace();
 }
 
 void EpisodicProtocol::check_finite(std::int64_t episode) const {
@@ -347,6 +395,8 @@ void EpisodicProtocol::save_state(std::ostream& out) const {
   for (const std::int64_t e : train_.recorded_episodes) put(out, e);
   put<std::uint64_t>(out, train_.recorded_values.size());
   for (const double v : train_.recorded_values) put(out, v);
+  put<std::uint64_t>(out, train_.world_rows.size());
+  for (const double v : train_.world_rows) put(out, v);
 }
 
 void EpisodicProtocol::load_state(std::istream& in) { resume_training(read_record(in)); }
@@ -371,6 +421,11 @@ EpisodicTrainRecord EpisodicProtocol::read_record(std::istream& in) {
   for (std::int64_t& e : r.recorded_episodes) get(in, e);
   r.recorded_values.resize(limit(get<std::uint64_t>(in), 8));
   for (double& v : r.recorded_values) get(in, v);
+  // The sampled training episodes' world rows (checkpoints written before them end here).
+  if (in.peek() != std::char_traits<char>::eof()) {
+    r.world_rows.resize(limit(get<std::uint64_t>(in), 8));
+    for (double& v : r.world_rows) get(in, v);
+  }
   return r;
 }
 
@@ -407,6 +462,14 @@ nlohmann::ordered_json EpisodicProtocol::describe_world() const {
   w["needs"] = std::move(needs);
   w["places"] = world_.places();
   w["test_starts"] = world_.test_start_count();
+  // The world's own picture (the arena's geometry) and the fields its frames carry.
+  if (const std::string picture = world_.picture_json(); !picture.empty()) {
+    w["picture"] = nlohmann::ordered_json::parse(picture);
+    nlohmann::ordered_json fields = nlohmann::ordered_json::array();
+    for (const WorldTraceField& f : world_.trace_fields())
+      fields.push_back({{"name", f.name}, {"size", f.size}, {"vector", f.vector}});
+    w["trace_fields"] = std::move(fields);
+  }
   return w;
 }
 
@@ -415,10 +478,16 @@ namespace {
 // episode's step and death (copied: a frame outlives the run).
 class NeedsSnapshot final : public WorldSnapshot {
  public:
-  explicit NeedsSnapshot(const World& world) : world_(&world), levels_(world.needs().size(), 0.0) {}
+  explicit NeedsSnapshot(const World& world)
+      : world_(&world), levels_(world.needs().size(), 0.0), fields_(world.trace_fields()) {
+    std::size_t n = 0;
+    for (const WorldTraceField& f : fields_) n += f.size;
+    state_.assign(n, 0.0);
+  }
   void capture(Phase /*phase*/) override {
     const auto levels = world_->need_levels();
     for (std::size_t i = 0; i < levels_.size() && i < levels.size(); ++i) levels_[i] = levels[i];
+    if (!state_.empty()) world_->trace_state(state_);
     place_ = world_->place();
     step_ = world_->steps();
     dead_ = world_->died();
@@ -426,6 +495,7 @@ class NeedsSnapshot final : public WorldSnapshot {
   void copy_from(const WorldSnapshot& other) override {
     const auto& o = static_cast<const NeedsSnapshot&>(other);
     std::copy(o.levels_.begin(), o.levels_.end(), levels_.begin());
+    std::copy(o.state_.begin(), o.state_.end(), state_.begin());
     place_ = o.place_;
     step_ = o.step_;
     dead_ = o.dead_;
@@ -440,12 +510,25 @@ class NeedsSnapshot final : public WorldSnapshot {
         {"place", place_},
         {"step", step_},
         {"dead", dead_}};
+    // The world's own fields (the arena: x, y, heading, rays, fill), by name.
+    std::size_t j = 0;
+    for (const WorldTraceField& f : fields_) {
+      if (f.vector)
+        frame["world"][f.name] =
+            std::vector<double>(state_.begin() + static_cast<std::ptrdiff_t>(j),
+                                state_.begin() + static_cast<std::ptrdiff_t>(j + f.size));
+      else
+        frame["world"][f.name] = state_[j];
+      j += f.size;
+    }
     frame["visits"] = nullptr;
   }
 
  private:
   const World* world_;  // read by capture() only, while the run lives
   std::vector<double> levels_;
+  std::vector<WorldTraceField> fields_;  // a copy of the world's: a frame outlives the run
+  std::vector<double> state_;            // its trace_state(), sized once
   int place_ = -1;
   std::int64_t step_ = 0;
   bool dead_ = false;

@@ -30,9 +30,9 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string>& episodic_outputs() {
   static const std::vector<std::string> names = {
-      "run.json",         "train.csv",        "test.csv",
-      "test_trace.csv",   "train_record.csv", "test_record.csv",
-      "weights_last.csv", "weights_best.csv", kCheckpointFile};
+      "run.json",         "train.csv",       "test.csv",         "test_trace.csv",
+      "train_record.csv", "test_record.csv", "weights_last.csv", "weights_best.csv",
+      "test_world.csv",   kCheckpointFile};
   return names;
 }
 
@@ -173,6 +173,7 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
         }
         hooks.resume_from = &resumed;
       }
+      set_train_world_sample(true);
       try {
         EpisodicDriver::train(
             *this, s,
@@ -188,6 +189,14 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
       bar.finish();
       write_table((out / "train.csv").string(), train_.episodes);
       if (!recorder.empty()) recorder.write_train((out / "train_record.csv").string());
+      if (!train_.world_rows.empty()) {
+        // The sampled training episodes' world state (the arena's pose, rays, fill).
+        EpisodeTable rows;
+        rows.columns = {"episode", "step"};
+        for (std::string& c : world_trace_columns(world_)) rows.columns.push_back(std::move(c));
+        rows.values = train_.world_rows;
+        write_table((out / "train_world.csv").string(), rows);
+      }
       if (weights_ != nullptr) {
         write_weights((out / "weights_last.csv").string(), weights_->value);
         write_weights((out / "weights_best.csv").string(), train_.best_weights);
@@ -200,6 +209,12 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
     bool test_interrupted = false;
     if (!interrupted) {
       AtomicFile trace((out / "test_trace.csv").string());
+      // The world's own state per test step (the arena's pose, rays, patches' fill).
+      std::optional<AtomicFile> world_file;
+      if (!world_.trace_fields().empty()) {
+        world_file.emplace((out / "test_world.csv").string());
+        set_world_trace(&*world_file);
+      }
       std::optional<AtomicFile> record_file;
       if (!recorder.empty()) {
         record_file.emplace((out / "test_record.csv").string());
@@ -208,8 +223,10 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
       test_interrupted = EpisodicDriver::test(*this, s, &trace, run.stop);
       recorder.flush_test();
       recorder.set_test_sink(nullptr);
+      set_world_trace(nullptr);
       if (!test_interrupted) {
         trace.commit();
+        if (world_file) world_file->commit();
         if (record_file) record_file->commit();
         write_table((out / "test.csv").string(), test_);
       }

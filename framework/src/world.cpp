@@ -9,6 +9,11 @@ const std::vector<std::string>& World::places() const {
   return none;
 }
 
+const std::vector<WorldTraceField>& World::trace_fields() const {
+  static const std::vector<WorldTraceField> none;
+  return none;
+}
+
 void World::reset_to_test_start(std::size_t index) {
   throw std::logic_error("this world has no test starts (asked for start " + std::to_string(index) +
                          ")");
@@ -34,6 +39,7 @@ corridor):
 | one step | `step(action)`, `steps()` | `motor.world`, inside the cycle |
 | the end | `terminated()`, `died()`, `truncated()` | the protocol |
 | its reward, if it has one (Gymnasium's) | `reward()` | motivational architectures compute theirs from the needs |
+| its picture and state beyond the needs (optional: the arena's geometry, pose, rays) | `picture_json()`, `trace_fields()`, `trace_state(out)` | the live page (docs/live.md), `test_world.csv` (docs/outputs.md), the report |
 
 The protocol's `world` role is an int memory (declared `external: true`), the world's step
 counter: `motor.world` writes it after each step and the protocol at each reset, and the

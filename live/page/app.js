@@ -122,8 +122,9 @@
     async start(state) {
       const files = state.files || [];
       const get = (f) => files.includes(f) ? api("/api/files/" + f) : Promise.resolve(null);
-      const [train, visits, trace, record] = await Promise.all([
-        get("train.csv"), get("train_visits.csv"), get("test_trace.csv"), get("test_record.csv")]);
+      const [train, visits, trace, record, worldTrace] = await Promise.all([
+        get("train.csv"), get("train_visits.csv"), get("test_trace.csv"), get("test_record.csv"),
+        get("test_world.csv")]);
       if (train) {
         const t = parseCsv(train);
         const every = Math.max(1, Math.floor(t.rows.length / 1000));
@@ -135,7 +136,7 @@
           chartOf("training " + col + " per episode", "episode").set(xs, ys);
         }
       }
-      if (visits && world) {
+      if (visits && world && arch.world.stations) {
         const v = parseCsv(visits), arr = new Array(arch.world.width * arch.world.height).fill(0);
         for (const [x, y, n] of v.rows) arr[x * arch.world.height + y] = n;
         view.trainVisits = arr;
@@ -147,7 +148,21 @@
       }
       if (trace) {
         const t = parseCsv(trace);
+        // The columns by name: the grid's (x, y, action, energy, drive, reward) or any
+        // world's (action, reward, one per need, place).
+        const at = (name) => t.head.indexOf(name);
+        const needs = (arch.world && arch.world.needs) || [];
+        view.cols = { action: at("action"), reward: at("reward"), drive: at("drive"), x: at("x"), y: at("y"),
+                      energy: at("energy") >= 0 ? at("energy") : needs.length ? at(needs[0].name) : -1 };
         for (const row of t.rows) (view.tests[row[0]] = view.tests[row[0]] || []).push(row);
+      }
+      if (worldTrace) {
+        // The world's own state per test step (the arena: x, y, heading, rays_i, fill_i).
+        const t = parseCsv(worldTrace);
+        const pick = (prefix) => t.head.map((h, i) => (h.startsWith(prefix + "_") ? i : -1)).filter((i) => i >= 0);
+        view.worldCols = { x: t.head.indexOf("x"), y: t.head.indexOf("y"), heading: t.head.indexOf("heading"),
+                           rays: pick("rays"), fill: pick("fill") };
+        view.worldRows = new Map(t.rows.map((row) => [row[0] + ":" + row[1], row]));
       }
       const sel = $("replay-test");
       sel.hidden = false;
@@ -177,7 +192,8 @@
       view.series = { energy: [], drive: [], reward: [], epsilon: [] };
       view.steps = rows.map((r) => r[1]);
       for (const r of rows) {
-        view.series.energy.push(r[5]); view.series.drive.push(r[6]); view.series.reward.push(r[7]);
+        view.series.energy.push(view.v(r, "energy")); view.series.drive.push(view.v(r, "drive"));
+        view.series.reward.push(view.v(r, "reward"));
         view.series.epsilon.push(0);  // the test phase is greedy (docs/model.md): epsilon 0
       }
       if (view.recordHead)
@@ -219,9 +235,18 @@
       }
       view.render();
     },
+    /// A trace row's value by column name (NaN when the trace has no such column).
+    v(row, name) { const c = view.cols[name]; return c >= 0 ? row[c] : NaN; },
+    /// The world's own state at a trace row (test_world.csv; null without one).
+    worldAt(row) {
+      const w = view.worldRows && view.worldRows.get(row[0] + ":" + row[1]);
+      if (!w) return null;
+      const c = view.worldCols;
+      return { x: w[c.x], y: w[c.y], heading: w[c.heading], rays: c.rays.map((i) => w[i]), fill: c.fill.map((i) => w[i]) };
+    },
     render() {
       const rows = view.tests[view.test];
-      const row = rows[view.index];  // test,step,x,y,action,energy,drive,reward
+      const row = rows[view.index];  // the grid's test,step,x,y,action,energy,drive,reward; any world's test,step,action,reward,needs...,place
       $("timeline").value = String(view.index);
       $("timeline-pos").textContent = `step ${row[1]} (${view.index + 1}/${rows.length})`;
       for (const k in view.series) {
@@ -232,19 +257,27 @@
         chart.set(view.steps.slice(0, view.index + 1), ys);
       }
       // The trail of the episode up to this step (the world's own drawing of it).
-      if (world) world.setTrail(rows.slice(0, view.index + 1).map((r) => [r[2], r[3]]));
+      const arena = view.worldRows && world instanceof MG.Arena;
+      if (arena) {
+        // From the start (step 0) to this step.
+        const start = view.worldAt([row[0], 0]);
+        const pts = rows.slice(0, view.index + 1).map((r) => view.worldAt(r)).filter((p) => p).map((p) => [p.x, p.y]);
+        world.setTrail((start ? [[start.x, start.y]] : []).concat(pts));
+      } else if (world) world.setTrail(rows.slice(0, view.index + 1).map((r) => [view.v(r, "x"), view.v(r, "y")]));
       const b = arch.bindings || {};
       const memories = {};
-      memories[b.drive || "drive"] = row[6];
-      memories[b.reward || "reward"] = row[7];
-      memories[b.action || "action"] = row[4];
+      if (view.cols.drive >= 0) memories[b.drive || "drive"] = view.v(row, "drive");
+      memories[b.reward || "reward"] = view.v(row, "reward");
+      memories[b.action || "action"] = view.v(row, "action");
       memories[b.epsilon || "epsilon"] = 0;
       const rec = view.record && view.record.get(row[0] + ":" + row[1]);
       if (rec) view.recordHead.slice(2).forEach((col, i) => { memories[col] = rec[i + 2]; });
       show({
         mode: "view", phase: "test", episode: row[0], episodes_planned: view.tests.length, step: row[1],
         cycle: view.cycle, paused: view.paused, done: false, cycles_per_second: view.paused ? 0 : view.speed, memories,
-        world: { x: row[2], y: row[3], energy: row[5], step: row[1], dead: row[5] <= 0, open: arch.world ? view.openAt(row[1]) : [] },
+        world: arena ? Object.assign({ energy: view.v(row, "energy"), step: row[1], dead: view.v(row, "energy") <= 0 }, view.worldAt(row))
+          : { x: view.v(row, "x"), y: view.v(row, "y"), energy: view.v(row, "energy"), step: row[1], dead: view.v(row, "energy") <= 0,
+              open: arch.world && arch.world.stations ? view.openAt(row[1]) : [] },
         visits: view.trainVisits || null,  // the heat map: the run's training visits
       });
     },
@@ -271,6 +304,13 @@
       if (arch.world) {
         // The grid is drawn as a map; any other world (protocol episodic) shows its needs.
         if (arch.world.stations) world = new MG.World($("world"), arch.world);
+        else if (arch.world.picture && arch.world.picture.kind === "arena") {
+          // The arena is drawn as its geometry, robot and rays (arena.js).
+          world = new MG.Arena($("world"), arch.world);
+          MG.arena = world;  // for scripts and tests: the drawing's state (tests/live/browser)
+          $("show-heat-box").hidden = true;
+          $("station-keys").textContent = (arch.world.picture.kinds || []).join(", ") + " patches (paler as they deplete); rays red where they touch";
+        }
         $("needs").textContent = (arch.world.needs || []).map((n) => n.name).join(", ");
       }
       inspector = new MG.Inspector($("inspector"), api, mode);

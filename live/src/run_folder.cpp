@@ -23,9 +23,10 @@ namespace mindgraph::live {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr std::array<std::string_view, 8> kFiles = {
-    "run.json", "train.csv",      "train_visits.csv", "train_station_visits.csv",
-    "test.csv", "test_trace.csv", "train_record.csv", "test_record.csv"};
+constexpr std::array<std::string_view, 10> kFiles = {
+    "run.json",       "train.csv",      "train_visits.csv", "train_station_visits.csv",
+    "test.csv",       "test_trace.csv", "train_record.csv", "test_record.csv",
+    "test_world.csv", "train_world.csv"};
 
 /// The bytes of a run file, only when it is a regular file of the folder itself: not
 /// through a symbolic link (a link to /etc/passwd planted in a shared run folder would be

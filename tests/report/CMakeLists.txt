@@ -16,7 +16,7 @@ if(EXISTS /usr/bin/python3)
   if(TARGET mindgraph)  # the architecture graphs are drawn by the program
     list(APPEND report_env "MINDGRAPH_BIN=$<TARGET_FILE:mindgraph>")
   endif()
-  foreach(name files findings figures multi_agent episodic results)
+  foreach(name files findings figures multi_agent episodic results arena)
     set(script ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
     if(name STREQUAL "files")
       set(script ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py)

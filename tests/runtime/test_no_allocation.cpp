@@ -234,36 +234,42 @@ TEST_CASE("recording memories makes no heap allocation per cycle, training and t
 
 TEST_CASE("a run watched by the live page makes no heap allocation per cycle", "[alloc][live]") {
   // Frames as often as possible (every cycle is checked, up to 100000 frames/s), so that
-  // the copy into the double buffer runs many times inside the counted cycles.
-  mindgraph::experiment::ExperimentOptions o;
-  o.run_values = {
-      {"episodes", "40"}, {"max_steps", "400"}, {"test_episodes", "4"}, {"test_max_steps", "1500"}};
-  mindgraph::experiment::Experiment e(
-      std::string(MINDGRAPH_SOURCE_DIR) + "/architectures/extensions/two_drives.yaml", o);
-  mindgraph::live::LiveSession session(mindgraph::live::SessionOptions{100000, 1, false});
-  session.attach(&e);
-  e.step(300);
-  const std::uint64_t before = session.published();
-  std::size_t training = 0, testing = 0;
-  {
-    CountAllocations counter;
-    while (e.phase() == mindgraph::experiment::Phase::Train && e.protocol().episode_step() < 300)
-      e.step();
-    training = counter.count();
+  // the copy into the double buffer runs many times inside the counted cycles. The arena's
+  // frames copy its pose, rays and patches' fill too (World::trace_state).
+  for (const char* file :
+       {"architectures/extensions/two_drives.yaml", "architectures/arena/m2_scenario_iii.yaml"}) {
+    INFO(file);
+    mindgraph::experiment::ExperimentOptions o;
+    o.run_values = {{"episodes", "40"},
+                    {"max_steps", "400"},
+                    {"test_episodes", "4"},
+                    {"test_max_steps", "1500"}};
+    mindgraph::experiment::Experiment e(std::string(MINDGRAPH_SOURCE_DIR) + "/" + file, o);
+    mindgraph::live::LiveSession session(mindgraph::live::SessionOptions{100000, 1, false});
+    session.attach(&e);
+    e.step(300);
+    const std::uint64_t before = session.published();
+    std::size_t training = 0, testing = 0;
+    {
+      CountAllocations counter;
+      while (e.phase() == mindgraph::experiment::Phase::Train && e.protocol().episode_step() < 300)
+        e.step();
+      training = counter.count();
+    }
+    while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
+    e.step(50);
+    session.set_speed(1e9);  // every cycle on the slow path (paced, never late enough to sleep)
+    {
+      CountAllocations counter;
+      for (int i = 0; i < 1000 && e.protocol().in_episode(); ++i) e.step();
+      testing = counter.count();
+    }
+    CHECK(session.published() > before + 2);  // frames were copied during the counted cycles
+    session.set_speed(0);
+    CHECK(training == 0);
+    CHECK(testing == 0);
+    session.attach(nullptr);
   }
-  while (e.phase() == mindgraph::experiment::Phase::Train) e.run_episode();
-  e.step(50);
-  session.set_speed(1e9);  // every cycle on the slow path (paced, never late enough to sleep)
-  {
-    CountAllocations counter;
-    for (int i = 0; i < 1000 && e.protocol().in_episode(); ++i) e.step();
-    testing = counter.count();
-  }
-  CHECK(session.published() > before + 2);  // frames were copied during the counted cycles
-  session.set_speed(0);
-  CHECK(training == 0);
-  CHECK(testing == 0);
-  session.attach(nullptr);
 }
 
 TEST_CASE("two agents in one world make no heap allocation per step, training and testing",

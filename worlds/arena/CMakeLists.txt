@@ -14,7 +14,7 @@ set_target_properties(mindgraph_arena PROPERTIES EXPORT_NAME arena OUTPUT_NAME m
 target_include_directories(mindgraph_arena PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(mindgraph_arena PUBLIC mindgraph::framework)
+target_link_libraries(mindgraph_arena PUBLIC mindgraph::framework PRIVATE nlohmann_json::nlohmann_json)
 install(TARGETS mindgraph_arena EXPORT mindgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

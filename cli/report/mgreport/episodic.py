@@ -17,6 +17,8 @@ Figures, per experiment (its seeds pooled), under OUT/episodic/<experiment>/:
   test_trace   each need's level over one test episode (--trace-test), each seed
   train_record, test_record   the recorded memories, when the run recorded any
                (fig_records.py, as for the grid runs)
+  arena        an arena world's picture with the robot's training and test trajectories
+               (train_world.csv, test_world.csv; fig_arena.py)
 """
 import json
 import os
@@ -34,9 +36,12 @@ TRAIN_FIXED = ["episode", "steps", "reward", "discounted_reward", "epsilon", "di
                "truncated"]
 TEST_FIXED = ["test", "start", "steps", "reward", "died", "truncated", "mean_drive"]
 TRACE_FIXED = ["test", "step", "action", "reward"]
-FIGURES = ("training", "needs", "place_share", "test", "test_trace", "train_record",
+FIGURES = ("arena", "training", "needs", "place_share", "test", "test_trace", "train_record",
            "test_record")
 CAPTIONS = {
+    "arena": "The arena (walls, obstacles, patches by kind) with the robot's trajectories: "
+             "training episodes (the first, the middle and the last) and the first test "
+             "episodes, each seed",
     "training": "Training: reward and steps per episode",
     "needs": "Training: each need's mean level per episode, with its homeostasis level",
     "place_share": "Share of steps spent inside each place, over training and in the "
@@ -236,7 +241,23 @@ def load_run(run_dir, opts):
             trace = _chosen_trace(tt, opts.get("trace_test", 0), warn, len(meta["needs"]))
     r["train"], r["test"], r["trace"] = tr, te, trace
     r["records"] = _records(run_dir, opts, warn)
+    r["arena"] = _arena(run_dir, meta, warn)
     return r
+
+
+def _arena(run_dir, meta, warn):
+    """An arena run's picture and trajectories (fig_arena.py), None for another world."""
+    from . import fig_arena
+    world = meta["raw"].get("world")
+    pic = fig_arena.picture_of(world, meta["path"])
+    if pic is None:
+        return None
+    train = fig_arena.load_trajectories(run_dir, world, "episode")
+    test = fig_arena.load_trajectories(run_dir, world, "test")
+    if train is None and test is None:
+        warn("an arena run without train_world.csv or test_world.csv (written by mindgraph "
+             "since the arena's live page): the arena is drawn without trajectories")
+    return {"picture": pic, "train": train, "test": test}
 
 
 def _chosen_trace(tt, chosen, warn, k):
@@ -620,6 +641,9 @@ def group_figures(g, out_dir, args):
         save_fig(make(), out_dir, stem, args.formats)
         produced[stem] = None
 
+    from . import fig_arena
+    if fig_arena.has_arena(g):
+        put("arena", lambda: fig_arena.fig_arena(g), None)
     has_train = bool(_train_runs(g))
     no_train = "no training episodes (train.csv missing or empty)"
     put("training", lambda: fig_training(g, args.window), None if has_train else no_train)

@@ -31,6 +31,16 @@ struct WorldNeed {
   double homeostasis = 0.5;
 };
 
+/// A named part of what the world shows of its state beyond its needs (the arena's robot
+/// pose, its rays' readings, its patches' amounts): `size` numbers, one when not `vector`.
+/// The live page's frames carry them (docs/live.md) and the episodic protocol writes them
+/// per test step to test_world.csv (docs/outputs.md).
+struct WorldTraceField {
+  std::string name;
+  std::size_t size = 1;
+  bool vector = false;
+};
+
 class World {
  public:
   virtual ~World() = default;
@@ -73,6 +83,16 @@ class World {
   virtual int place() const { return -1; }
   /// Steps since the last reset().
   virtual std::int64_t steps() const = 0;
+
+  // --- what the live page and the run folder show of it (none by default) -------------
+  /// The fields of trace_state(), fixed once built.
+  virtual const std::vector<WorldTraceField>& trace_fields() const;
+  /// Writes the fields' numbers, in order, into `out` (their summed sizes): the state after
+  /// the last reset() or step(), without allocating.
+  virtual void trace_state(std::span<double> /*out*/) const {}
+  /// The world's fixed picture as a JSON object's text, e.g. the arena's walls, obstacles,
+  /// patches and rays (`"kind"` names the live page's drawing); "" when it has none.
+  virtual std::string picture_json() const { return {}; }
 
   // --- checkpoints, between episodes (state a reset does not remake: a world's own random
   // stream, a resource's regrowth) ------------------------------------------------------

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
 
@@ -25,6 +26,11 @@ double wrap_angle(double a) {
 ArenaWorld::ArenaWorld(ArenaConfig config) : config_(std::move(config)) {
   for (const Need& n : config_.needs) needs_.push_back({n.name, 0.0, n.max, n.homeostasis});
   for (const Patch& p : config_.patches) places_.push_back(p.name);
+  trace_fields_ = {{"x", 1, false},
+                   {"y", 1, false},
+                   {"heading", 1, false},
+                   {"rays", static_cast<std::size_t>(config_.rays.count), true},
+                   {"fill", config_.patches.size(), true}};
   levels_.assign(config_.needs.size(), 0.0);
   amount_.resize(config_.patches.size());
   for (std::size_t i = 0; i < amount_.size(); ++i) amount_[i] = config_.patches[i].capacity;
@@ -212,6 +218,57 @@ void ArenaWorld::step(std::int64_t action) {
   ++steps_;
   sense();
   observe();
+}
+
+void ArenaWorld::trace_state(std::span<double> out) const {
+  std::size_t j = 0;
+  const auto put = [&](double v) {
+    if (j < out.size()) out[j] = v;
+    ++j;
+  };
+  put(position_.x);
+  put(position_.y);
+  put(heading_);
+  for (const double d : ray_distance_) put(d);
+  for (std::size_t i = 0; i < amount_.size(); ++i) {
+    const double cap = config_.patches[i].capacity;
+    put(std::isfinite(cap) && cap > 0.0 ? amount_[i] / cap : 1.0);
+  }
+}
+
+std::string ArenaWorld::picture_json() const {
+  nlohmann::ordered_json p;
+  p["kind"] = "arena";
+  p["width"] = config_.width;
+  p["height"] = config_.height;
+  nlohmann::ordered_json obstacles = nlohmann::ordered_json::array();
+  for (const Shape& o : config_.obstacles) {
+    if (o.kind == Shape::Kind::Circle)
+      obstacles.push_back({{"shape", "circle"}, {"center", {o.lo.x, o.lo.y}}, {"radius", o.r}});
+    else
+      obstacles.push_back(
+          {{"shape", "rect"}, {"min", {o.lo.x, o.lo.y}}, {"max", {o.hi.x, o.hi.y}}});
+  }
+  p["obstacles"] = std::move(obstacles);
+  nlohmann::ordered_json patches = nlohmann::ordered_json::array();
+  for (const Patch& r : config_.patches)
+    patches.push_back({{"name", r.name},
+                       {"kind", r.kind},
+                       {"at", {r.at.x, r.at.y}},
+                       {"radius", r.radius},
+                       {"rate", r.rate},
+                       {"capacity", std::isfinite(r.capacity) ? nlohmann::ordered_json(r.capacity)
+                                                              : nlohmann::ordered_json(nullptr)},
+                       {"regrowth", r.regrowth},
+                       {"pleasure", r.pleasure}});
+  p["patches"] = std::move(patches);
+  p["kinds"] = config_.kinds;
+  p["robot"] = {{"radius", config_.robot.radius}};
+  nlohmann::ordered_json angles = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < ray_cos_.size(); ++i)
+    angles.push_back(std::atan2(ray_sin_[i], ray_cos_[i]));
+  p["rays"] = {{"count", config_.rays.count}, {"range", config_.rays.range}, {"angles", angles}};
+  return p.dump();
 }
 
 void ArenaWorld::sense() {

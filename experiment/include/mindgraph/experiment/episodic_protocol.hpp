@@ -51,7 +51,14 @@ struct EpisodicTrainRecord {
   bool interrupted = false;
   std::vector<std::int64_t> recorded_episodes;  // the recorder's rows (train_record.csv)
   std::vector<double> recorded_values;
+  /// train_world.csv's rows (episode, step, the world's trace_state()) of the sampled
+  /// training episodes (the first, the middle and the last), when the world has fields.
+  std::vector<double> world_rows;
 };
+
+/// The columns of the world's trace_state() in test_world.csv and train_world.csv: a
+/// field's name, or NAME_0 .. NAME_{size-1} for a vector.
+std::vector<std::string> world_trace_columns(const World& world);
 
 class EpisodicProtocol final : public Protocol {
  public:
@@ -89,6 +96,12 @@ class EpisodicProtocol final : public Protocol {
   MemoryOf<Matrix>* weights() const { return weights_; }
   /// Streams test_trace.csv rows to `trace` during the test phase (null: none).
   void set_trace(AtomicFile* trace) { trace_ = trace; }
+  /// Streams test_world.csv rows (the world's trace_fields(), at each test step and start)
+  /// to `file` during the test phase (null: none; a world without fields writes nothing).
+  void set_world_trace(AtomicFile* file) { world_trace_ = file; }
+  /// Keeps the world's trace_state() at every step of three training episodes (the first,
+  /// the middle, the last) in train_record().world_rows: train_world.csv.
+  void set_train_world_sample(bool on) { sample_train_world_ = on; }
   /// Continues this training record (the mind restored to the same episode boundary).
   /// Throws std::invalid_argument when it does not fit this run.
   void resume_training(EpisodicTrainRecord record);
@@ -119,6 +132,9 @@ class EpisodicProtocol final : public Protocol {
   const Observers* observers_ = nullptr;
   Recorder* recorder_ = nullptr;
   AtomicFile* trace_ = nullptr;
+  AtomicFile* world_trace_ = nullptr;  // test_world.csv
+  bool sample_train_world_ = false;    // train_world.csv
+  bool sampling_ = false;              // this training episode is one of them
 
   Phase phase_ = Phase::Train;
   bool phase_started_ = false;
@@ -138,6 +154,10 @@ class EpisodicProtocol final : public Protocol {
   std::vector<double> row_;  // the row being made (a phase's columns)
   EpisodeStats last_;
   std::string trace_buffer_;
+  std::string world_buffer_;         // test_world.csv rows not yet written
+  std::vector<double> world_state_;  // the world's trace_state(), sized once
+  void world_trace_row();
+  void world_sample_row();
 };
 
 }  // namespace mindgraph::experiment

@@ -60,6 +60,12 @@ class ArenaWorld final : public World {
   bool died() const override { return dead_; }
   int place() const override { return place_; }
   std::int64_t steps() const override { return steps_; }
+  /// x, y, heading, the rays' free distances, and each patch's fill (what it holds over its
+  /// capacity; 1 for an unlimited patch): the live page's frames and test_world.csv.
+  const std::vector<WorldTraceField>& trace_fields() const override { return trace_fields_; }
+  void trace_state(std::span<double> out) const override;
+  /// The walls' size, obstacles, patches, the robot's radius and the rays' angles and range.
+  std::string picture_json() const override;
 
   // --- the arena's own -------------------------------------------------------------------
   const ArenaConfig& config() const { return config_; }
@@ -89,6 +95,7 @@ class ArenaWorld final : public World {
   ArenaConfig config_;
   std::vector<WorldNeed> needs_;
   std::vector<std::string> places_;
+  std::vector<WorldTraceField> trace_fields_;
   Vec2 position_;
   double heading_ = 0, cos_heading_ = 1, sin_heading_ = 0;
   double cos_half_fov_ = -1;  // the resource sensor's

@@ -445,8 +445,14 @@ RunEstimate EpisodicProtocol::estimate(bool training, std::int64_t checkpoint_ev
   const double record = (training ? static_cast<double>(s_.episodes) : 0.0) * columns * 8;
   // A trace row: the step's numbers as text, ~16 bytes each.
   const double trace = test_steps * (5.0 + static_cast<double>(world_.needs().size())) * 16;
+  // test_world.csv and train_world.csv: the world's fields, when it shows its state.
+  const double fields = static_cast<double>(world_state_.size());
+  const double world_rows =
+      fields > 0 ? (test_steps + (training ? 3.0 * static_cast<double>(s_.max_steps) : 0.0)) *
+                       (2.0 + fields) * 16
+                 : 0.0;
   const double checkpoint = checkpoint_every > 0 ? 2 * (record + 2 * weights * 8) : 0.0;
-  e.disk_bytes = record * 3 + trace + weights * 8 * 2 * 25 + checkpoint;
+  e.disk_bytes = record * 3 + trace + world_rows + weights * 8 * 2 * 25 + checkpoint;
   e.memory_bytes = record + 2 * weights * 8 + checkpoint;
   return e;
 }

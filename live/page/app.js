@@ -177,6 +177,8 @@
       $("timeline-box").hidden = false;
       $("step-back").onclick = () => { view.paused = true; view.seek(view.index - 1); };
       $("timeline").oninput = () => { view.paused = true; view.seek(Number($("timeline").value)); };
+      if (world instanceof MG.Arena && !worldTrace)
+        message("this arena run folder has no test_world.csv (written since the arena's live page): the robot is not replayed");
       if (!view.tests.length) { message("this run folder has no test_trace.csv to replay"); show(Object.assign({}, state, { episode: 0, episodes_planned: 0, step: 0, cycle: 0 })); return; }
       view.load(view.tests.findIndex((r) => r));
       view.paused = false;
@@ -263,7 +265,7 @@
         const start = view.worldAt([row[0], 0]);
         const pts = rows.slice(0, view.index + 1).map((r) => view.worldAt(r)).filter((p) => p).map((p) => [p.x, p.y]);
         world.setTrail((start ? [[start.x, start.y]] : []).concat(pts));
-      } else if (world) world.setTrail(rows.slice(0, view.index + 1).map((r) => [view.v(r, "x"), view.v(r, "y")]));
+      } else if (world && !(world instanceof MG.Arena)) world.setTrail(rows.slice(0, view.index + 1).map((r) => [view.v(r, "x"), view.v(r, "y")]));
       const b = arch.bindings || {};
       const memories = {};
       if (view.cols.drive >= 0) memories[b.drive || "drive"] = view.v(row, "drive");

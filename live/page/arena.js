@@ -25,14 +25,16 @@ MG.Arena = class {
   colour(kind) { return this.colours[kind] || "#009e73"; }
   update(frame) {
     const w = frame.world;
-    if (!w || typeof w.x !== "number") return;
+    if (!w || !Number.isFinite(w.x)) return;  // a frame without the pose (an older run folder)
     const key = frame.phase + ":" + frame.episode;
     const following = frame.paused || frame.speed > 0 || frame.mode === "view";
     if (key !== this.episodeKey && following && !this.fixedTrail) this.trail = [];
     this.episodeKey = key;
     if (!this.fixedTrail && (!this.robot || this.robot.x !== w.x || this.robot.y !== w.y || this.robot.step !== w.step)) {
-      // Frames that do not follow each other break the trail (no line across unseen steps).
-      const consecutive = this.robot && key === this.robotKey && w.step === this.robot.step + 1;
+      // Frames far apart break the trail. A few steps apart (slowed down beyond the frame
+      // rate) stay joined: the robot moves at most a few wheel steps between them.
+      const gap = this.robot && key === this.robotKey ? w.step - this.robot.step : 0;
+      const consecutive = gap >= 1 && gap <= 5;
       if (!consecutive && this.trail.length) this.trail.push(null);
       this.trail.push([w.x, w.y]);
       while (this.trail.length > 600 || this.trail[0] === null) this.trail.shift();
@@ -75,11 +77,11 @@ MG.Arena = class {
     // Walls.
     c.strokeStyle = "#111"; c.lineWidth = 3; c.strokeRect(X(0), Y(p.height), p.width * s, p.height * s); c.lineWidth = 1;
     if (showTrail && this.trail.length > 1) {
-      c.strokeStyle = "rgba(213, 94, 0, 0.6)"; c.lineWidth = 1.5; c.beginPath();
+      c.strokeStyle = c.fillStyle = "rgba(213, 94, 0, 0.7)"; c.lineWidth = 2; c.beginPath();
       let pen = false;
       for (const q of this.trail) {
         if (q === null) { pen = false; continue; }
-        if (!pen) c.moveTo(X(q[0]), Y(q[1])); else c.lineTo(X(q[0]), Y(q[1]));
+        if (!pen) { c.moveTo(X(q[0]), Y(q[1])); c.fillRect(X(q[0]) - 1.5, Y(q[1]) - 1.5, 3, 3); } else c.lineTo(X(q[0]), Y(q[1]));
         pen = true;
       }
       c.stroke(); c.lineWidth = 1;

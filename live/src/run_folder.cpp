@@ -44,7 +44,7 @@ bool is_run_file(const fs::path& path) {
 /// The architecture of run.json ("architecture": the resolved document, extends and --set
 /// applied) built again: JSON is YAML, so it loads from a temporary file next to the
 /// original (plugins named relative to it still resolve), else in the temp folder.
-nlohmann::ordered_json rebuild(const nlohmann::json& info) {
+nlohmann::ordered_json rebuild(const nlohmann::ordered_json& info) {
   const std::string text = info.at("architecture").dump();
   const std::string original = info.value("architecture_file", std::string());
   std::vector<fs::path> folders;
@@ -93,7 +93,9 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
         "a run folder written by mindgraph run or evaluate (docs/outputs.md), whose files are "
         "regular files",
         {}});
-  const auto info = nlohmann::json::parse(*text, nullptr, false);
+  // In the file's order: the architecture's codelets are built in the order they are
+  // written (a sorted object would build a reader before its writer).
+  const auto info = nlohmann::ordered_json::parse(*text, nullptr, false);
   if (info.is_discarded() || !info.is_object())
     throw InputError(Diagnostic{{run_json.string(), 0, 0, {}},
                                 "run.json is not a JSON object",
@@ -113,8 +115,8 @@ RunFolder::RunFolder(const std::string& dir) : dir_(dir) {
             {"edges", nlohmann::json::array()},
             {"roles", nlohmann::json::array()},
             {"run_order", nlohmann::json::array()},
-            {"recorded", info.value("record", nlohmann::json::array())},
-            {"world", info.value("world", nlohmann::json())},
+            {"recorded", info.value("record", nlohmann::ordered_json::array())},
+            {"world", info.value("world", nlohmann::ordered_json())},
             {"error", std::string("the architecture could not be rebuilt: ") + e.what()}};
   }
   architecture_ = arch.dump();

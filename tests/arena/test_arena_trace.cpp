@@ -2,7 +2,9 @@
 // obstacles, patches, rays) and its state per step (x, y, heading, the rays' readings, the
 // patches' fill) through World::picture_json / trace_fields / trace_state: in run.json's
 // world, in test_world.csv and train_world.csv (the same pose sensing.arena_pose records), in
-// a resumed run exactly as in the uninterrupted one, and in the live page's frames.
+// a resumed run exactly as in the uninterrupted one, in the live page's frames, and in
+// `mindgraph view`'s replay of a run folder (its architecture rebuilt, its files served).
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "arena_test_world.hpp"
 #include "mindgraph/experiment/experiment.hpp"
 #include "mindgraph/experiment/run_job.hpp"
+#include "mindgraph/live/run_folder.hpp"
 #include "mindgraph/live/session.hpp"
 
 namespace fs = std::filesystem;
@@ -223,4 +226,26 @@ TEST_CASE("live: an arena run's frames carry the robot's pose, rays and the patc
   CHECK(w["fill"].size() == pic["patches"].size());
   for (const auto& f : w["fill"]) CHECK((f.get<double>() >= 0 && f.get<double>() <= 1));
   CHECK(w["needs"].size() == 2);
+}
+
+TEST_CASE("view: an arena run folder's architecture is rebuilt and its world traces served",
+          "[arena][live]") {
+  const auto dir = mindgraph::testing::scratch_dir("arena_view");
+  REQUIRE(ex::execute_run(trace_request("m2_scenario_ii.yaml", dir / "out", 3)).completed);
+  mindgraph::live::RunFolder folder((dir / "out").string());
+  const auto arch = nlohmann::json::parse(folder.architecture_json());
+  // Rebuilt from run.json in its order (a reader after its writer): the graph, no error.
+  CHECK_FALSE(arch.contains("error"));
+  CHECK(arch["codelets"].size() > 8);
+  CHECK(arch["world"]["picture"]["kind"] == "arena");
+  CHECK(arch["world"]["picture"]["obstacles"].size() == 1);
+  const auto state = nlohmann::json::parse(folder.state_json());
+  const auto& files = state["files"];
+  CHECK(std::find(files.begin(), files.end(), "test_world.csv") != files.end());
+  CHECK(std::find(files.begin(), files.end(), "train_world.csv") != files.end());
+  const auto served = folder.file("test_world.csv");
+  REQUIRE(served);
+  CHECK(*served == mindgraph::testing::read_text(dir / "out" / "test_world.csv"));
+  CHECK(served->rfind("test,step,x,y,heading,", 0) == 0);
+  CHECK_FALSE(folder.file("../run.json"));
 }

@@ -216,6 +216,9 @@ async function main() {
     await page.click("#pause");
     await sleep(200);
     check(await page.$eval("#world", (e) => e.dataset.world) === "arena", "view: the arena is drawn");
+    const graphText = await page.$eval("#graph", (e) => e.textContent);
+    check(!graphText.includes("could not be rebuilt") && await page.$$eval("#graph svg", (n) => n.length) > 0,
+      "view: the architecture is rebuilt and drawn" + (graphText.includes("could not") ? ": " + graphText.slice(0, 200) : ""));
     const parse = (f) => fs.readFileSync(path.join(folder, f), "utf8").trim().split("\n").slice(1).map((l) => l.split(",").map(Number));
     const trace = parse("test_trace.csv"), poses = parse("test_world.csv");
     const test0 = Number(await page.$eval("#replay-test", (e) => e.value));

@@ -19,7 +19,8 @@ import unittest
 
 import numpy
 
-from helpers import MINDGRAPH, PYTHON, REPORT_DIR, SOURCE_ROOT, TempRoot, assert_png_ok, run_report
+from helpers import (MINDGRAPH, PYTHON, REPORT_DIR, SOURCE_ROOT, TempRoot, assert_png_ok,
+                     run_report)
 
 import matplotlib.image as mpimg  # noqa: E402  (helpers chose the Agg backend)
 

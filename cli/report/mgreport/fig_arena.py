@@ -147,7 +147,7 @@ def fig_arena(g):
     from .style import wrap_title
     runs = [r for r in g["runs"] if r.get("arena") is not None][:5]
     n = len(runs)
-    fig, axes = plt.subplots(2, n, figsize=(max(4.6, 2.9 * n + 0.6), 6.8), squeeze=False,
+    fig, axes = plt.subplots(2, n, figsize=(max(4.6, 2.9 * n + 0.6), 7.4), squeeze=False,
                              layout="constrained")
     train_colours = ["tab:red", "tab:purple", "tab:green"]
     for j, r in enumerate(runs):

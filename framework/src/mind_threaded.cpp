@@ -238,6 +238,7 @@ void Mind::end_cycle_pool() {
     pool.quit = true;
   }
   pool.go.notify_all();
+  for (auto& slot : pool.slots) slot->ready.notify_all();
   for (auto& slot : pool.slots)
     if (slot->thread.joinable()) slot->thread.join();
   for (auto& slot : pool.slots) slot->codelet->rng_ = &rng_;
@@ -252,6 +253,7 @@ void Mind::cycle_worker(std::size_t index) {
   detail::worker_rng = &slot.rng;
   std::uint64_t seen = 0;
   for (;;) {
+    bool skip = false;  // Dataflow: an earlier codelet of this cycle failed
     {
       std::unique_lock lock(pool.mutex);
       pool.go.wait(lock, [&] { return pool.quit || pool.generation != seen; });
@@ -261,21 +263,12 @@ void Mind::cycle_worker(std::size_t index) {
       // runs nothing more (the ones already waiting give up), so no codelet reads what a
       // failed one left half-written.
       if (!slot.after.empty()) {
-        pool.progress.wait(lock, [&] {
-          if (pool.quit || pool.error) return true;
-          for (const std::size_t p : slot.after)
-            if (pool.slots[p]->finished != seen) return false;
-          return true;
-        });
+        slot.ready.wait(lock, [&] { return pool.quit || pool.error || slot.waiting == 0; });
         if (pool.quit) break;
+        skip = static_cast<bool>(pool.error);
       }
     }
     std::exception_ptr error;
-    bool skip = false;
-    if (!slot.after.empty()) {
-      std::lock_guard lock(pool.mutex);
-      skip = static_cast<bool>(pool.error);
-    }
     if (c.enabled() && !skip) {
       LockAll locked(slot.locks);
       const bool on_change = c.run_mode() == RunMode::OnChange;
@@ -297,11 +290,18 @@ void Mind::cycle_worker(std::size_t index) {
     // This thread's reference goes before the cycle is reported done: the stepping thread
     // then holds the only one, and the exception dies where it is caught (else this thread
     // could run its destructor while the catcher still reads it).
-    if (error && !pool.error) pool.error = std::move(error);
+    const bool failed = error && !pool.error;
+    if (failed) pool.error = std::move(error);
     error = nullptr;
-    slot.finished = seen;
     if (--pool.pending == 0) pool.done.notify_one();
-    if (threaded_order_ == ThreadedOrder::Dataflow) pool.progress.notify_all();
+    // Dataflow: wake the successors this one was the last to wait for, or, on a failure,
+    // every waiting slot (they give up).
+    if (failed) {
+      for (auto& other : pool.slots) other->ready.notify_one();
+    } else {
+      for (const std::size_t s : slot.successors)
+        if (--pool.slots[s]->waiting == 0) pool.slots[s]->ready.notify_one();
+    }
   }
   detail::worker_rng = nullptr;
 }
@@ -342,8 +342,10 @@ void Mind::order_dataflow(CyclePool& pool) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i || position[j] > position[i] || (position[j] == position[i] && j > i)) continue;
-      if (meets(writes[j], reads[i]) || meets(writes[j], writes[i]) || meets(reads[j], writes[i]))
+      if (meets(writes[j], reads[i]) || meets(writes[j], writes[i]) || meets(reads[j], writes[i])) {
         pool.slots[i]->after.push_back(j);
+        pool.slots[j]->successors.push_back(i);
+      }
     }
 }
 
@@ -389,6 +391,7 @@ void Mind::step_threaded() {
   {
     std::unique_lock lock(pool.mutex);
     pool.pending = pool.slots.size();
+    for (auto& slot : pool.slots) slot->waiting = slot->after.size();
     ++pool.generation;
     pool.go.notify_all();
     pool.done.wait(lock, [&] { return pool.pending == 0; });

@@ -42,16 +42,18 @@ struct Mind::CyclePool {
     Rng rng;
     std::thread thread;
     // ThreadedOrder::Dataflow: the slots that come before this one in order() and share a
-    // memory with it that one of the two writes; this one runs after they are done.
+    // memory with it that one of the two writes (this one runs after they are done), and
+    // the slots that so wait for this one.
     std::vector<std::size_t> after;
-    std::uint64_t finished = 0;  // the last generation it completed (guarded by mutex)
+    std::vector<std::size_t> successors;
+    std::size_t waiting = 0;        // of `after`, not yet done this cycle (guarded by mutex)
+    std::condition_variable ready;  // waiting reached 0, or the cycle failed
   };
   std::vector<std::unique_ptr<Slot>> slots;
-  std::mutex mutex;  // guards the fields below and the slots' `finished`; never held while
+  std::mutex mutex;  // guards the fields below and the slots' `waiting`; never held while
                      // taking memory locks
   std::condition_variable go;
   std::condition_variable done;
-  std::condition_variable progress;  // a slot finished (Dataflow: its successors may start)
   std::uint64_t generation = 0;
   std::size_t pending = 0;
   bool quit = false;

@@ -1,6 +1,6 @@
 // The global workspace (workspace.spotlight, CST's SpotlightBroadcastController) and the
-// attention codelets that feed it (attention.bottom_up, attention.top_down): each policy
-// picks as CST's does, by the candidates' evaluations, the random ones from the seeded
+// attention codelets that feed it (attention.bottom_up, attention.top_down, attention.combined):
+// each policy picks as CST's does, by the candidates' evaluations, the random ones from the seeded
 // stream (same seed, same picks); the winner's content and index are broadcast, only on a
 // change with `broadcast: on_change`; salience follows its formula; an unknown policy and a
 // workspace with no candidates are load errors with file:line:col (exit 2 from the CLI).
@@ -210,6 +210,32 @@ TEST_CASE("attention: bottom-up salience from change and intensity, top-down fro
     CHECK(mind.memory("candidate").evaluation() == 0.1);
     CHECK(mind.memory("candidate").get<double>() == 3.0);
   }
+}
+
+TEST_CASE("attention: a combined map weighs the saliences of several maps (CST's CFM)",
+          "[cst][attention]") {
+  Mind mind(1);
+  mind.create_memory<double>("bu", 7.0);
+  mind.create_memory<double>("td", 7.0);
+  mind.create_memory<double>("gain", 3.0);
+  mind.create_memory<double>("candidate", 0.0);
+  mind.memory("bu").set_evaluation(0.2);
+  mind.memory("td").set_evaluation(0.8);
+  Wiring w;
+  // map and map3 bound, map2 left out: map3's weight follows it.
+  w.in("map", "bu").in("map3", "td").out("content", "candidate");
+  w.param("weight", 1.0).param("weight2", 100.0).param_from("weight3", "gain");
+  auto& c = mind.add_codelet("cfm", "attention.combined", w);
+  mind.step();  // (1 * 0.2 + 3 * 0.8) / 4
+  CHECK(mind.memory("candidate").evaluation() == Approx(0.65).margin(1e-15));
+  CHECK(mind.memory("candidate").get<double>() == 7.0);  // the first map's value
+  CHECK(c.activation() == mind.memory("candidate").evaluation());
+  mind.memory("gain").set<double>(0.0);  // the modulated weight turns td off
+  mind.step();
+  CHECK(mind.memory("candidate").evaluation() == Approx(0.2).margin(1e-15));
+  mind.memory("bu").set_evaluation(1.5);  // clamped to 1
+  mind.step();
+  CHECK(mind.memory("candidate").evaluation() == 1.0);
 }
 
 TEST_CASE("workspace: an unknown policy and a workspace with no candidates are load errors",

@@ -1,6 +1,7 @@
 // `mindgraph validate FILE... [--set path=value]... [--plugin LIB]... [--allow-plugins]`: loads and
 // builds each architecture file and reports every problem (file:line:col, YAML path, what was found
-// and expected). Prints "FILE: ok" per good file; exit 2 when any file is bad.
+// and expected). Prints "FILE: ok" per good file ("FILE: ok (1 warning)" when it has warnings,
+// printed on stderr: input that runs, but probably not as meant); exit 2 when any file is bad.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -31,26 +32,32 @@ const mindgraph::cli::CommandSetup validate_command = [](CLI::App& app) {
   sub->add_option("--plugin", *plugins, "Load this plugin library before checking (repeatable)")
       ->allow_extra_args(false);
   mindgraph::cli::add_allow_plugins(*sub, *allow);
-  return mindgraph::cli::Action{sub, [files, sets, plugins, allow] {
-                                  for (const auto& p : *plugins)
-                                    mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
-                                  int bad = 0;
-                                  for (const auto& file : *files) {
-                                    const auto problems = mindgraph::validate_architecture(
-                                        file, *sets, mindgraph::cli::load_options(*allow));
-                                    if (problems.empty()) {
-                                      std::cout << file << ": ok\n";
-                                      continue;
-                                    }
-                                    ++bad;
-                                    for (const auto& d : problems) std::cerr << d.str() << '\n';
-                                    std::cerr
-                                        << file << ": " << problems.size()
-                                        << (problems.size() == 1 ? " problem\n" : " problems\n");
-                                  }
-                                  std::cout.flush();
-                                  return bad == 0 ? 0 : 2;
-                                }};
+  return mindgraph::cli::Action{
+      sub, [files, sets, plugins, allow] {
+        for (const auto& p : *plugins) mindgraph::load_plugin(p, {"--plugin", 0, 0, ""});
+        int bad = 0;
+        for (const auto& file : *files) {
+          std::vector<mindgraph::Diagnostic> warnings;
+          const auto problems = mindgraph::validate_architecture(
+              file, *sets, mindgraph::cli::load_options(*allow), &warnings);
+          // Warnings leave the file good (exit 0): printed first, then the errors, if any.
+          for (const auto& w : warnings) std::cerr << w.warning_str() << '\n';
+          if (problems.empty()) {
+            std::cout << file << ": ok";
+            if (!warnings.empty())
+              std::cout << " (" << warnings.size()
+                        << (warnings.size() == 1 ? " warning)" : " warnings)");
+            std::cout << '\n';
+            continue;
+          }
+          ++bad;
+          for (const auto& d : problems) std::cerr << d.str() << '\n';
+          std::cerr << file << ": " << problems.size()
+                    << (problems.size() == 1 ? " problem\n" : " problems\n");
+        }
+        std::cout.flush();
+        return bad == 0 ? 0 : 2;
+      }};
 };
 
 }  // namespace

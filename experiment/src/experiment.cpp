@@ -72,7 +72,7 @@ void Experiment::build(ExperimentOptions options) {
   } else if (auto it = early.values.find("seed"); it != early.values.end()) {
     seed_ = static_cast<std::uint64_t>(std::get<std::int64_t>(it->second));
   }
-  mind_ = build_mind(arch_, seed_, options.world);
+  mind_ = build_mind(arch_, seed_, options.world, warnings_);
   config_ = check_run_section(arch_, mind_.get(), problems);
   apply_run_values(options.run_values, config_, problems);
   config_.values["seed"] = static_cast<std::int64_t>(seed_);

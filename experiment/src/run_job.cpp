@@ -165,6 +165,8 @@ RunSummary run_in_folder(const RunRequest& request, const std::atomic<bool>* sto
   if (req.architecture.empty())
     throw InputError(Diagnostic{{}, "no architecture file given", "mindgraph run ARCH", {}});
   Experiment exp(req.architecture, options_of(req));
+  // Warnings are printed and the run goes on (--quiet silences the progress, not these).
+  for (const Diagnostic& w : exp.warnings()) fmt::print(stderr, "{}\n", w.warning_str());
   exp.stop_when(stop);
   // Told before `exp` goes (declared after it, destroyed before it), however the run ends.
   struct Detach {

@@ -84,6 +84,10 @@ std::unique_ptr<Mind> build_from_plan(const Plan& plan, const Architecture& arch
     } catch (const InputError& e) {
       add_all(problems, e, &arch);
     }
+    for (Diagnostic d : found.warnings()) {
+      relocate(d, arch);
+      problems.add_warning(std::move(d));
+    }
     world_failed = problems.size() != before;
   }
 
@@ -164,6 +168,12 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed) {
 
 std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
                                  std::shared_ptr<World> world) {
+  std::vector<Diagnostic> dropped;
+  return build_mind(arch, seed, std::move(world), dropped);
+}
+
+std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
+                                 std::shared_ptr<World> world, std::vector<Diagnostic>& warnings) {
   HintBudget hints;
   Diagnostics problems;
   const bool plugins_ok = detail::load_listed_plugins(arch, problems);
@@ -174,12 +184,16 @@ std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
   if (problems.empty()) check_architecture_sections(arch, mind.get(), problems);
   if (!problems.empty())
     throw InputError(detail::ordered(problems.items(), arch.files, detail::overrides_label(arch)));
+  for (Diagnostic& d :
+       detail::ordered(problems.warnings(), arch.files, detail::overrides_label(arch)))
+    warnings.push_back(std::move(d));
   return mind;
 }
 
 std::vector<Diagnostic> validate_architecture(const std::string& file,
                                               const std::vector<std::string>& overrides,
-                                              const LoadOptions& options) {
+                                              const LoadOptions& options,
+                                              std::vector<Diagnostic>* warnings) {
   HintBudget hints;  // bounded did-you-mean work per pass, however many names are wrong
   Diagnostics problems;
   auto arch = detail::read_architecture(file, overrides, options.overrides_label, problems);
@@ -192,6 +206,9 @@ std::vector<Diagnostic> validate_architecture(const std::string& file,
   // The sections of the layers above (run:, record:) see the mind as far as it was built:
   // a memory that failed is missing from it (and reported already), not a second error.
   check_architecture_sections(*arch, mind.get(), problems);
+  if (warnings != nullptr)
+    for (Diagnostic& d : detail::ordered(problems.warnings(), arch->files, options.overrides_label))
+      warnings->push_back(std::move(d));
   return detail::ordered(problems.items(), arch->files, options.overrides_label);
 }
 

@@ -6,7 +6,9 @@
 
 namespace mindgraph {
 
-std::string Diagnostic::str() const {
+namespace {
+std::string text_of(const Diagnostic& d, const char* severity) {
+  const SourceLocation& where = d.where;
   std::string out;
   if (!where.file.empty()) {
     out += where.file;
@@ -16,13 +18,18 @@ std::string Diagnostic::str() const {
     }
     out += ": ";
   }
-  out += "error: ";
+  out += severity;
   if (!where.yaml_path.empty()) out += "at '" + where.yaml_path + "': ";
-  out += message;
-  if (!expected.empty()) out += "; expected " + expected;
-  if (!hint.empty()) out += "; " + hint;
+  out += d.message;
+  if (!d.expected.empty()) out += "; expected " + d.expected;
+  if (!d.hint.empty()) out += "; " + d.hint;
   return out;
 }
+}  // namespace
+
+std::string Diagnostic::str() const { return text_of(*this, "error: "); }
+
+std::string Diagnostic::warning_str() const { return text_of(*this, "warning: "); }
 
 Diagnostic diagnostic_at(std::string where, std::string message, std::string expected) {
   Diagnostic d;
@@ -53,6 +60,14 @@ void Diagnostics::error(SourceLocation where, std::string message, std::string e
                         std::string hint) {
   items_.push_back(
       Diagnostic{std::move(where), std::move(message), std::move(expected), std::move(hint)});
+}
+
+void Diagnostics::warning(SourceLocation where, std::string message, std::string expected) {
+  Diagnostic d;  // (field by field: GCC 12 warns about the aggregate form)
+  d.where = std::move(where);
+  d.message = std::move(message);
+  d.expected = std::move(expected);
+  warnings_.push_back(std::move(d));
 }
 
 void Diagnostics::throw_if_any() const {

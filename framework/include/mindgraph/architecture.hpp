@@ -20,6 +20,8 @@
 
 namespace mindgraph {
 
+class World;
+
 namespace detail {
 struct ArchitectureState;  // where each YAML path was defined (architecture_yaml.cpp)
 }
@@ -73,14 +75,23 @@ Architecture load_architecture(const std::string& file,
 /// InputError.
 std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed);
 
+/// build_mind (with a world the program provides, or null: provided_world.hpp), and the
+/// warnings of the build appended to `warnings`, in file order: input that builds and
+/// runs, but probably not as meant (an arena need that no resource feeds). The other
+/// overloads drop them.
+std::unique_ptr<Mind> build_mind(const Architecture& arch, std::uint64_t seed,
+                                 std::shared_ptr<World> world, std::vector<Diagnostic>& warnings);
+
 /// load_architecture + build_mind in one pass that keeps going after errors (entries that
 /// failed are skipped, so that they cause no second error): every problem of the file, in
 /// file order. Empty: the file is good. A plugin `options` do not allow stops the pass
 /// before anything is loaded (only reading problems and the refusals are reported). Never
-/// throws InputError (other exceptions: bugs).
+/// throws InputError (other exceptions: bugs). The pass's warnings (build_mind's), which
+/// leave the file good, are appended to *warnings when it is given, in file order.
 std::vector<Diagnostic> validate_architecture(const std::string& file,
                                               const std::vector<std::string>& overrides = {},
-                                              const LoadOptions& options = {});
+                                              const LoadOptions& options = {},
+                                              std::vector<Diagnostic>* warnings = nullptr);
 
 /// One key the loader accepts. Placeholders in angle brackets: `codelets.<name>.type`.
 /// docs/yaml-reference.md documents each of these (a test checks it).

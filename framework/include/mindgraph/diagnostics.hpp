@@ -25,6 +25,9 @@ struct Diagnostic {
 
   /// "file:line:col: error: at path: message; expected ...; did you mean ...?"
   std::string str() const;
+  /// The same with "warning:" for "error:": a diagnostic about input that loads and runs,
+  /// but probably not as meant (Diagnostics::warning).
+  std::string warning_str() const;
 };
 
 /// A diagnostic about a whole file or a command-line flag (no line or column). Built out of
@@ -43,7 +46,8 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
-/// Collects diagnostics of one pass.
+/// Collects diagnostics of one pass: the errors (items), and apart from them the warnings,
+/// which fail nothing (empty(), size() and throw_if_any() count the errors alone).
 class Diagnostics {
  public:
   void add(Diagnostic d) { items_.push_back(std::move(d)); }
@@ -55,8 +59,15 @@ class Diagnostics {
   /// Throws InputError with every collected diagnostic, if there is any.
   void throw_if_any() const;
 
+  /// Input that loads and runs, but probably not as meant (an arena need that no resource
+  /// feeds): `mindgraph validate` and `run` print it (Diagnostic::warning_str) and go on.
+  void add_warning(Diagnostic d) { warnings_.push_back(std::move(d)); }
+  void warning(SourceLocation where, std::string message, std::string expected = {});
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+
  private:
   std::vector<Diagnostic> items_;
+  std::vector<Diagnostic> warnings_;
 };
 
 /// Edit distance with transpositions (optimal string alignment), for "did you mean" hints.

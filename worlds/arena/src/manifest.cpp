@@ -173,10 +173,12 @@ WorldManifest arena_manifest() {
       "resource center outside the walls or inside an obstacle; a start where the robot does "
       "not fit (outside the walls, or overlapping an obstacle); obstacles that leave no room "
       "for the robot anywhere; a rectangle whose `max` is not above its `min`; a circle or a "
-      "rectangle without its keys; a need whose `fed_by` names no resource kind (it could "
-      "only die of it: an error, not a warning, so that no run is made of it); two resources "
-      "or two needs of one name; homeostasis above max; `initial` outside (0, max]. All are "
-      "input errors: exit 2, nothing written.\n";
+      "rectangle without its keys; two resources or two needs of one name; homeostasis above "
+      "max; `initial` outside (0, max]. All are input errors: exit 2, nothing written. A "
+      "need whose `fed_by` names no resource kind is a warning at its `fed_by` (or at the "
+      "need, when `fed_by` is left to the need's name), naming the need and the kind: "
+      "`mindgraph validate` and `run` print it and go on (the need only falls, and the robot "
+      "dies of it).\n";
   m.services.push_back(
       {typeid(World), "world (the World interface)", "mindgraph::World", "the arena as any world"});
   m.services.push_back({typeid(ArenaWorld), "arena world", "mindgraph::arena::ArenaWorld",
@@ -343,13 +345,16 @@ class Builder {
             "[lo, hi] with 0 < lo <= hi <= max");
     auto k = std::find(c_.kinds.begin(), c_.kinds.end(), need.fed_by);
     if (k == c_.kinds.end()) {
+      // A warning, not an error: the world runs (the need only decays, to death), which may
+      // be what a scenario means to show; the file is most likely a typo of a kind.
       std::string kinds;
       for (const auto& s : c_.kinds) kinds += (kinds.empty() ? "" : ", ") + s;
-      error(n.at("fed_by").given ? n.at("fed_by").where : n.where,
-            fmt::format("need '{}' has no resource that feeds it: no resource is of kind '{}' "
-                        "(the robot could only die of it)",
-                        need.name, need.fed_by),
-            "`fed_by` naming a resource kind: " + kinds);
+      problems_.warning(n.at("fed_by").given ? n.at("fed_by").where : n.where,
+                        fmt::format("need '{}' has no resource that feeds it: no resource is of "
+                                    "kind '{}' (its level only falls: the robot can only die "
+                                    "of it)",
+                                    need.name, need.fed_by),
+                        "`fed_by` naming a resource kind: " + kinds);
     } else {
       need.kind_index = static_cast<int>(k - c_.kinds.begin());
     }

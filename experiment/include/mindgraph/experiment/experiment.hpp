@@ -67,6 +67,10 @@ class Experiment {
   Recorder& recorder() { return recorder_; }
   const Recorder& recorder() const { return recorder_; }
 
+  /// The build's warnings (build_mind's, in file order): input that runs, but probably not
+  /// as meant. RunJob prints them; the experiment runs as the file says.
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+
   Phase phase() const { return protocol_->phase(); }
   bool done() const { return phase() == Phase::Done; }
 
@@ -103,6 +107,7 @@ class Experiment {
 
   Architecture arch_;
   std::unique_ptr<Mind> mind_;
+  std::vector<Diagnostic> warnings_;
   RunConfig config_;
   std::uint64_t seed_ = 0;
   Recorder recorder_;

@@ -154,16 +154,6 @@ struct LiveRun {
     return run;
   }
 
-  /// The summary without the time the page held the mind (paused, or slowed down) in
-  /// training: the speed line is the mind's speed.
-  void exclude_held_time(experiment::RunSummary& s) const {
-    if (!session) return;
-    const double held = session->held_seconds(experiment::Phase::Train);
-    if (!(held > 0) || s.train_seconds <= 0) return;
-    s.train_seconds = std::max(s.train_seconds - held, 1e-9);
-    s.steps_per_second = static_cast<double>(s.train_steps) / s.train_seconds;
-  }
-
   /// --live-wait: serve the last state until *stop (Ctrl-C).
   void linger(const LiveRequest& r, const std::atomic<bool>& stop) {
     if (!r.wait || !server) return;

@@ -56,7 +56,7 @@ set_source_files_properties(
   live/test_live_edit.cpp live/test_graph_layout.cpp worlds/test_grid_as_world.cpp
   arena/test_arena_geometry.cpp arena/test_arena_resources.cpp arena/test_arena_bad_input.cpp
   arena/test_arena_architectures.cpp learning/test_tile_features.cpp cst/test_workspace.cpp
-  cst/test_threaded_cycles.cpp
+  cst/test_threaded_cycles.cpp live/test_live_held_time.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 mindgraph_test_executable(mindgraph_tests catch_main.cpp ${MINDGRAPH_TEST_SOURCES})
 

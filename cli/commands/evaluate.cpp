@@ -43,8 +43,7 @@ const mindgraph::cli::CommandSetup evaluate_command = [](CLI::App& app) {
   return cli::Action{sub, [sub, request, live] {
                        experiment::refuse_set_and_flag(*request);
                        const auto live_run = cli::LiveRun::start(*sub, *live, *request);
-                       auto summary = experiment::execute_run(*request);
-                       if (live_run) live_run->exclude_held_time(summary);
+                       const auto summary = experiment::execute_run(*request);
                        std::cout << experiment::summary_line(summary) << '\n';
                        if (live_run)
                          live_run->linger(*live, experiment::install_interrupt_handlers());

@@ -49,8 +49,7 @@ const mindgraph::cli::CommandSetup run_command = [](CLI::App& app) {
                        // is done.
                        const std::atomic<bool>& stop = experiment::install_interrupt_handlers();
                        const auto live_run = cli::LiveRun::start(*sub, *live, *request);
-                       auto summary = experiment::execute_run(*request, &stop);
-                       if (live_run) live_run->exclude_held_time(summary);
+                       const auto summary = experiment::execute_run(*request, &stop);
                        std::cout << experiment::summary_line(summary) << '\n';
                        if (live_run) live_run->linger(*live, stop);
                        if (summary.completed) return 0;

@@ -215,11 +215,6 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
       }
     }
 
-    summary.train_steps = train_.total_steps;
-    summary.train_seconds = train_.wall_seconds;
-    summary.steps_per_second = train_.wall_seconds > 0
-                                   ? static_cast<double>(train_.total_steps) / train_.wall_seconds
-                                   : 0.0;
     summary.tests = static_cast<int>(test_.rows());
     double drive_sum = 0;
     for (std::size_t r = 0; r < test_.rows(); ++r) {
@@ -228,23 +223,13 @@ RunSummary EpisodicProtocol::run_folder(FolderRun& run) {
     }
     summary.mean_test_drive =
         test_.rows() > 0 ? drive_sum / static_cast<double>(test_.rows()) : 0.0;
-    summary.interrupted = interrupted || test_interrupted;
-    summary.completed = !summary.interrupted;
-    summary.episodes_done = static_cast<std::int64_t>(train_.episodes.rows());
-    summary.wall_seconds = wall_before + run.elapsed();
-
-    info["completed"] = summary.completed;
-    info["wall_time_s"] = summary.wall_seconds;
-    info["train_wall_time_s"] = train_.wall_seconds;
-    info["test_wall_time_s"] = test_wall_seconds_;
-    info["train_steps"] = train_.total_steps;
-    info["steps_per_second"] = summary.steps_per_second;
-    if (evaluating) info["weights_file"] = req.weights_file;
-    write_json((out / "run.json").string(), info);
-    if (summary.completed && !evaluating) {
-      std::error_code ec;
-      fs::remove(checkpoint_file, ec);
-    }
+    RunEnd end;
+    end.train_steps = train_.total_steps;
+    end.train_wall_seconds = train_.wall_seconds;
+    end.test_wall_seconds = test_wall_seconds_;
+    end.episodes_done = static_cast<std::int64_t>(train_.episodes.rows());
+    end.interrupted = interrupted || test_interrupted;
+    finish_run_folder(run, end, wall_before, checkpoint_file, info, summary);
   } catch (const RunDiverged& e) {
     record_divergence(run, run_json(command, exp, *this, false), identity, e, summary.out_dir);
     throw;

@@ -94,6 +94,19 @@ bool Experiment::stop_requested() const {
          (external_stop_ != nullptr && external_stop_->load(std::memory_order_relaxed));
 }
 
+void Experiment::add_held_seconds(Phase phase, double seconds) {
+  const auto i = static_cast<std::size_t>(phase);
+  if (i >= held_.size() || !(seconds > 0)) return;
+  double was = held_[i].load(std::memory_order_relaxed);
+  while (!held_[i].compare_exchange_weak(was, was + seconds, std::memory_order_relaxed)) {
+  }
+}
+
+double Experiment::held_seconds(Phase phase) const {
+  const auto i = static_cast<std::size_t>(phase);
+  return i < held_.size() ? held_[i].load(std::memory_order_relaxed) : 0.0;
+}
+
 bool Experiment::step() { return protocol_->step(); }
 
 std::int64_t Experiment::step(std::int64_t n) {

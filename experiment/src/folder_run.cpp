@@ -1,10 +1,12 @@
 // The parts of a run folder that every protocol's writer shares (folder_run.hpp): its lock,
 // its identity (skip, continue or replace), the limits, the folder itself, the checkpoint
-// header, and the message of an output fault.
+// header, the tail (the summary's figures and run.json's last fields), and the message of
+// an output fault.
 #include "mindgraph/experiment/folder_run.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
@@ -156,6 +158,37 @@ void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIde
   // A checkpoint would only resume into the same divergence.
   std::error_code ec;
   fs::remove(checkpoint_path(out_dir), ec);
+}
+
+void finish_run_folder(FolderRun& run, const RunEnd& end, double wall_before,
+                       const std::string& checkpoint_file, nlohmann::ordered_json& info,
+                       RunSummary& summary) {
+  const bool evaluating = !run.request.weights_file.empty();
+  // The held time lies within the training's clock; at most all of it.
+  const double held = std::min(run.experiment.held_seconds(Phase::Train), end.train_wall_seconds);
+  const double ran = end.train_wall_seconds - held;
+  summary.train_steps = end.train_steps;
+  summary.train_seconds = ran;
+  summary.steps_per_second = ran > 0 ? static_cast<double>(end.train_steps) / ran : 0.0;
+  summary.interrupted = end.interrupted;
+  summary.completed = !summary.interrupted;
+  summary.episodes_done = end.episodes_done;
+  summary.wall_seconds = wall_before + run.elapsed();
+
+  info["completed"] = summary.completed;
+  info["wall_time_s"] = summary.wall_seconds;
+  info["train_wall_time_s"] = end.train_wall_seconds;
+  info["test_wall_time_s"] = end.test_wall_seconds;
+  info["train_steps"] = end.train_steps;
+  info["steps_per_second"] = summary.steps_per_second;
+  info["train_held_s"] = held;
+  if (evaluating) info["weights_file"] = run.request.weights_file;
+  write_json((fs::path(summary.out_dir) / "run.json").string(), info);
+  if (summary.completed && !evaluating) {
+    // The run's files hold everything now: the checkpoint would only be a stale copy.
+    std::error_code ec;
+    fs::remove(checkpoint_file, ec);
+  }
 }
 
 OutputError with_resume_hint(const OutputError& e, bool evaluating, const std::string& out_dir,

@@ -517,17 +517,9 @@ void LiveSession::relayout() {
 }
 
 void LiveSession::add_held(Clock::duration d) {
-  const auto phase = static_cast<std::size_t>(exp_ != nullptr ? exp_->protocol().phase()
-                                                              : experiment::Phase::Done);
-  if (phase >= held_seconds_.size()) return;
-  auto& slot = held_seconds_[phase];
-  slot.store(slot.load(std::memory_order_relaxed) + std::chrono::duration<double>(d).count(),
-             std::memory_order_relaxed);
-}
-
-double LiveSession::held_seconds(experiment::Phase phase) const {
-  const auto i = static_cast<std::size_t>(phase);
-  return i < held_seconds_.size() ? held_seconds_[i].load(std::memory_order_relaxed) : 0.0;
+  // The experiment keeps the account: its run folder leaves the held time out of the rate.
+  if (exp_ != nullptr)
+    exp_->add_held_seconds(exp_->protocol().phase(), std::chrono::duration<double>(d).count());
 }
 
 // --- work on the mind's thread -----------------------------------------------------------------

@@ -14,6 +14,7 @@
 // (from an observer, a signal handler's flag or another thread) stops run()/run_phase() at
 // the next episode boundary; calling them again continues. Everything runs on the caller's
 // thread. Files are written by RunJob (run_job.hpp), which runs an Experiment into a folder.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -87,6 +88,12 @@ class Experiment {
   /// Training then test, or until a stop. True when the experiment is done.
   bool run();
 
+  /// Time the run was held from outside while in `phase` (the live page paused it, or
+  /// slowed it down to watch), added by whoever held it; thread-safe. A run folder's
+  /// steps_per_second counts the training's wall time without it (run.json's train_held_s).
+  void add_held_seconds(Phase phase, double seconds);
+  double held_seconds(Phase phase) const;
+
   /// Stops run()/run_phase() at the next episode boundary. Thread-safe.
   void request_stop() { stop_.store(true, std::memory_order_relaxed); }
   /// Also stop when *flag becomes true (a signal handler's flag).
@@ -115,6 +122,7 @@ class Experiment {
   Observers observers_;
   std::atomic<bool> stop_{false};
   const std::atomic<bool>* external_stop_ = nullptr;
+  std::array<std::atomic<double>, 3> held_{};  // seconds, per phase: Train, Test, Done
 };
 
 }  // namespace mindgraph::experiment

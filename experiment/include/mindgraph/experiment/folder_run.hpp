@@ -80,6 +80,26 @@ class RunDiverged;
 /// numbers are meaningless past the divergence.
 void record_divergence(FolderRun& run, nlohmann::ordered_json info, const RunIdentity& identity,
                        const RunDiverged& e, const std::string& out_dir);
+/// How a protocol's run into its folder ended: what the tail every run folder shares
+/// (finish_run_folder) reads.
+struct RunEnd {
+  std::int64_t train_steps = 0;
+  double train_wall_seconds = 0;  // the training phase's wall clock (earlier sessions too)
+  double test_wall_seconds = 0;
+  std::int64_t episodes_done = 0;  // training episodes in the outputs
+  bool interrupted = false;        // training or test stopped by the stop flag
+};
+/// The tail of a run folder: the summary's training figures, run.json's last fields
+/// (completed, wall_time_s, train_wall_time_s, test_wall_time_s, train_steps,
+/// steps_per_second, train_held_s; weights_file when evaluating) added to `info` and
+/// written, and the checkpoint of a completed training run removed. steps_per_second
+/// (and summary.train_seconds) count the training's wall time without the time the run
+/// was held from outside in it (Experiment::held_seconds: the live page paused it, or
+/// slowed it down); `wall_before` is a resume's earlier sessions' wall time. The test
+/// figures (tests, tests_survived, mean_test_drive) are the protocol's own.
+void finish_run_folder(FolderRun& run, const RunEnd& end, double wall_before,
+                       const std::string& checkpoint_file, nlohmann::ordered_json& info,
+                       RunSummary& summary);
 /// An output fault's message with how to go on (--resume when a checkpoint exists).
 OutputError with_resume_hint(const OutputError& e, bool evaluating, const std::string& out_dir,
                              const std::string& checkpoint_file);

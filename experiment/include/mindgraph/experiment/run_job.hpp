@@ -56,9 +56,9 @@ struct RunSummary {
   std::string name;
   std::uint64_t seed = 0;
   std::int64_t train_steps = 0;
-  double train_seconds = 0;
+  double train_seconds = 0;  // training's wall time, less what the live page held
   double wall_seconds = 0;
-  double steps_per_second = 0;
+  double steps_per_second = 0;  // train_steps / train_seconds
   int tests = 0;
   int tests_survived = 0;  // reached test_max_steps
   double mean_test_drive = 0;

@@ -159,10 +159,6 @@ class LiveSession final : public Source {
   /// not have); its id.
   std::int64_t add_breakpoint(const std::string& text);
 
-  /// Seconds the page held the mind's thread (paused, or slowed down) in `phase`: not the
-  /// mind's time, taken off the run's training speed.
-  double held_seconds(experiment::Phase phase) const;
-
  private:
   void on_cycle();
   void on_episode_end(const experiment::EpisodeStats& e);
@@ -181,6 +177,8 @@ class LiveSession final : public Source {
   void break_hit(std::int64_t id);
   void relayout();
   void record_watches();
+  /// The page held the mind's thread (paused, or slowed down) for `d`: added to the
+  /// experiment's held time in its phase (Experiment::add_held_seconds), not the mind's.
   void add_held(std::chrono::steady_clock::duration d);
   nlohmann::json memory_now(const std::string& name);
   nlohmann::json codelet_now(const std::string& name);
@@ -268,12 +266,10 @@ class LiveSession final : public Source {
   mutable std::mutex break_mutex_;
   std::vector<ActiveBreak> breaks_;
   std::int64_t next_break_id_ = 1;
-  std::atomic<bool> cycle_breaks_{false};  // some breakpoint is checked after every cycle
+  std::atomic<bool> cycle_breaks_{false};         // some breakpoint is checked after every cycle
   const experiment::Protocol* places_ = nullptr;  // what station breakpoints read
   std::vector<std::string> station_names_;
   std::int64_t break_hits_ = 0;
-
-  std::array<std::atomic<double>, 3> held_seconds_{};  // per phase: Train, Test, Done
 };
 
 }  // namespace mindgraph::live

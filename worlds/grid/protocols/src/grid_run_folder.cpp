@@ -205,10 +205,6 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
       }  // else the temporaries are removed: no test file of a partial test phase
     }
 
-    summary.train_steps = train.total_steps;
-    summary.train_seconds = train.wall_seconds;
-    summary.steps_per_second =
-        train.wall_seconds > 0 ? static_cast<double>(train.total_steps) / train.wall_seconds : 0.0;
     summary.tests = static_cast<int>(test.tests.size());
     double drive_sum = 0;
     for (const auto& t : test.tests) {
@@ -217,24 +213,13 @@ RunSummary GridProtocol::run_folder(FolderRun& run) {
     }
     summary.mean_test_drive =
         test.tests.empty() ? 0.0 : drive_sum / static_cast<double>(test.tests.size());
-    summary.interrupted = train.interrupted || test.interrupted;
-    summary.completed = !summary.interrupted;
-    summary.episodes_done = static_cast<std::int64_t>(train.episodes.size());
-    summary.wall_seconds = wall_before + elapsed();
-
-    info["completed"] = summary.completed;
-    info["wall_time_s"] = summary.wall_seconds;
-    info["train_wall_time_s"] = train.wall_seconds;
-    info["test_wall_time_s"] = test.wall_seconds;
-    info["train_steps"] = train.total_steps;
-    info["steps_per_second"] = summary.steps_per_second;
-    if (evaluating) info["weights_file"] = req.weights_file;
-    write_json((out / "run.json").string(), info);
-    if (summary.completed && !evaluating) {
-      // The run's files hold everything now: the checkpoint would only be a stale copy.
-      std::error_code ec;
-      fs::remove(checkpoint_file, ec);
-    }
+    RunEnd end;
+    end.train_steps = train.total_steps;
+    end.train_wall_seconds = train.wall_seconds;
+    end.test_wall_seconds = test.wall_seconds;
+    end.episodes_done = static_cast<std::int64_t>(train.episodes.size());
+    end.interrupted = train.interrupted || test.interrupted;
+    finish_run_folder(run, end, wall_before, checkpoint_file, info, summary);
   } catch (const RunDiverged& e) {
     // run.json says what happened; the training files are not written: their numbers are
     // meaningless past the divergence.

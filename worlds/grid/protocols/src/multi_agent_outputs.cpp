@@ -180,8 +180,14 @@ RunSummary MultiAgentProtocol::run_folder(FolderRun& run) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const Agent& a : p.agents()) summary.train_steps += a.train.total_steps;
   summary.wall_seconds = wall;
-  summary.train_seconds = wall;  // training and test: one clock for the whole run
-  summary.steps_per_second = wall > 0 ? static_cast<double>(summary.train_steps) / wall : 0.0;
+  // Training and test: one clock for the whole run, without the time it was held from
+  // outside (the live page), in either phase.
+  const double held =
+      std::min(exp.held_seconds(Phase::Train) + exp.held_seconds(Phase::Test), wall);
+  summary.train_seconds = wall - held;
+  summary.steps_per_second = summary.train_seconds > 0
+                                 ? static_cast<double>(summary.train_steps) / summary.train_seconds
+                                 : 0.0;
   summary.interrupted = !done;
   summary.completed = done;
   if (done) {

@@ -19,6 +19,7 @@
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
 
 namespace {
 
@@ -135,7 +136,7 @@ TEST_CASE("arena bad input: no free space, a bad rectangle (and an unfed need is
   CHECK_THAT(arena_warnings(file, errors),
              Contains("room.yaml:9:33: warning: at 'world.needs[1].fed_by': need 'hydration' "
                       "has no resource that feeds it: no resource is of kind 'water'"));
-  CHECK(errors == 2);
+  CHECK(errors == 4);  // the two above, and the base's two food patches inside obstacles
 }
 
 TEST_CASE("arena: a need no resource feeds is a warning naming it, the kind and its place",
@@ -156,7 +157,9 @@ TEST_CASE("arena: a need no resource feeds is a warning naming it, the kind and 
   const auto mind = mindgraph::build_mind(arch, 7, nullptr, warnings);
   REQUIRE(mind);
   REQUIRE(warnings.size() == 2);
-  CHECK(warnings[0].warning_str() == kHydrationWarning);
+  CHECK(warnings[0].where.line == 5);
+  CHECK(warnings[0].where.column == 33);
+  CHECK_THAT(warnings[0].warning_str(), EndsWith(kHydrationWarning));
 }
 
 #ifdef MINDGRAPH_CLI

@@ -72,7 +72,7 @@ void Experiment::build(ExperimentOptions options) {
   } else if (auto it = early.values.find("seed"); it != early.values.end()) {
     seed_ = static_cast<std::uint64_t>(std::get<std::int64_t>(it->second));
   }
-  mind_ = build_mind(arch_, seed_, options.world);
+  mind_ = build_mind(arch_, seed_, options.world, warnings_);
   config_ = check_run_section(arch_, mind_.get(), problems);
   apply_run_values(options.run_values, config_, problems);
   config_.values["seed"] = static_cast<std::int64_t>(seed_);
@@ -93,6 +93,19 @@ void Experiment::build(ExperimentOptions options) {
 bool Experiment::stop_requested() const {
   return stop_.load(std::memory_order_relaxed) ||
          (external_stop_ != nullptr && external_stop_->load(std::memory_order_relaxed));
+}
+
+void Experiment::add_held_seconds(Phase phase, double seconds) {
+  const auto i = static_cast<std::size_t>(phase);
+  if (i >= held_.size() || !(seconds > 0)) return;
+  double was = held_[i].load(std::memory_order_relaxed);
+  while (!held_[i].compare_exchange_weak(was, was + seconds, std::memory_order_relaxed)) {
+  }
+}
+
+double Experiment::held_seconds(Phase phase) const {
+  const auto i = static_cast<std::size_t>(phase);
+  return i < held_.size() ? held_[i].load(std::memory_order_relaxed) : 0.0;
 }
 
 bool Experiment::step() { return protocol_->step(); }

@@ -8,55 +8,14 @@
 //
 //   node arena_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR
 "use strict";
-const { spawn, execFileSync } = require("child_process");
+const { execFileSync } = require("child_process");
 const fs = require("fs");
 const path = require("path");
 const http = require("http");
 
-const [binary, sourceDir, outDir] = process.argv.slice(2);
-if (!binary || !sourceDir || !outDir) {
-  console.error("usage: node arena_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR");
-  process.exit(2);
-}
-const chromium = process.env.CHROMIUM || "/usr/bin/chromium";
-if (!fs.existsSync(chromium)) {
-  console.error(`FAIL: no chromium at ${chromium} (apt-get install chromium)`);
-  process.exit(1);
-}
-const puppeteer = require("puppeteer-core");
-fs.mkdirSync(outDir, { recursive: true });
+const { binary, sourceDir, outDir, chromium, puppeteer, check, finish, sleep, start, stop, waitFor } =
+  require("./harness")("arena_page.test.js");
 
-let failures = 0;
-const check = (ok, what) => {
-  console.log(`${ok ? "ok" : "FAIL"}: ${what}`);
-  if (!ok) failures++;
-};
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-function start(args) {
-  return new Promise((resolve, reject) => {
-    const proc = spawn(binary, args, { cwd: sourceDir, stdio: ["ignore", "ignore", "pipe"] });
-    let err = "";
-    const timer = setTimeout(() => reject(new Error("no URL printed in 60 s: " + err)), 60000);
-    proc.stderr.on("data", (d) => {
-      err += d.toString();
-      const m = /live: (http:\/\/127\.0\.0\.1:(\d+)\/\?token=([0-9a-f]+))/.exec(err);
-      if (m) {
-        clearTimeout(timer);
-        resolve({ proc, url: m[1], port: Number(m[2]), token: m[3] });
-      }
-    });
-    proc.on("exit", (code) => reject(new Error(`mindgraph exited (${code}) before serving: ${err}`)));
-  });
-}
-function stop(run) {
-  return new Promise((resolve) => {
-    if (run.proc.exitCode !== null) return resolve();
-    run.proc.removeAllListeners("exit");
-    run.proc.on("exit", () => resolve());
-    run.proc.kill("SIGKILL");
-  });
-}
 function request(port, token, method, pathName, body) {
   return new Promise((resolve, reject) => {
     const data = body === undefined ? "" : JSON.stringify(body);
@@ -69,15 +28,6 @@ function request(port, token, method, pathName, body) {
 }
 const getJson = async (port, token, p) => JSON.parse((await request(port, token, "GET", p)).text);
 const control = (port, token, body) => request(port, token, "POST", "/api/control", body);
-async function waitFor(page, fn, what, timeout = 15000, ...args) {
-  try {
-    await page.waitForFunction(fn, { timeout, polling: 50 }, ...args);
-    return true;
-  } catch (e) {
-    check(false, what + " (timed out)");
-    return false;
-  }
-}
 const fixed = (w) => [w.x, w.y, w.heading].map((v) => Number(v).toFixed(4)).join(",");
 
 /// In the page: draws the arena as it is, then without the robot, then without robot and
@@ -243,8 +193,7 @@ async function main() {
     await stop(v);
   }
   await browser.close();
-  console.log(failures ? `${failures} check(s) failed` : "all checks passed");
-  process.exit(failures ? 1 : 0);
+  finish();
 }
 
 main().catch((e) => {

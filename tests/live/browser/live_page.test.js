@@ -11,58 +11,15 @@
 //
 //   node live_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR
 "use strict";
-const { spawn, execFileSync } = require("child_process");
+const { execFileSync } = require("child_process");
 const fs = require("fs");
 const net = require("net");
 const path = require("path");
 const http = require("http");
 
-const [binary, sourceDir, outDir] = process.argv.slice(2);
-if (!binary || !sourceDir || !outDir) {
-  console.error("usage: node live_page.test.js MINDGRAPH_BINARY SOURCE_DIR OUT_DIR");
-  process.exit(2);
-}
-const chromium = process.env.CHROMIUM || "/usr/bin/chromium";
-if (!fs.existsSync(chromium)) {
-  // In CI a missing browser is a failure, never a skip (.ci/install-deps.sh installs it).
-  console.error(`FAIL: no chromium at ${chromium} (apt-get install chromium)`);
-  process.exit(1);
-}
-const puppeteer = require("puppeteer-core");
-fs.mkdirSync(outDir, { recursive: true });
+const { binary, sourceDir, outDir, chromium, puppeteer, check, finish, sleep, start, stop, waitFor, getJson } =
+  require("./harness")("live_page.test.js");
 
-let failures = 0;
-const check = (ok, what) => {
-  console.log(`${ok ? "ok" : "FAIL"}: ${what}`);
-  if (!ok) failures++;
-};
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-/// Starts `mindgraph ARGS`, resolves with {proc, url, port, token} once it prints its URL.
-function start(args) {
-  return new Promise((resolve, reject) => {
-    const proc = spawn(binary, args, { cwd: sourceDir, stdio: ["ignore", "ignore", "pipe"] });
-    let err = "";
-    const timer = setTimeout(() => reject(new Error("no URL printed in 60 s: " + err)), 60000);
-    proc.stderr.on("data", (d) => {
-      err += d.toString();
-      const m = /live: (http:\/\/127\.0\.0\.1:(\d+)\/\?token=([0-9a-f]+))/.exec(err);
-      if (m) {
-        clearTimeout(timer);
-        resolve({ proc, url: m[1], port: Number(m[2]), token: m[3] });
-      }
-    });
-    proc.on("exit", (code) => reject(new Error(`mindgraph exited (${code}) before serving: ${err}`)));
-  });
-}
-function stop(run) {
-  return new Promise((resolve) => {
-    if (run.proc.exitCode !== null) return resolve();
-    run.proc.removeAllListeners("exit");
-    run.proc.on("exit", () => resolve());
-    run.proc.kill("SIGKILL");
-  });
-}
 /// Resolves with the raw status line of a request.
 function rawRequest(port, text) {
   return new Promise((resolve, reject) => {
@@ -88,13 +45,6 @@ function post(port, token, pathName, body) {
     r.end(data);
   });
 }
-function getJson(port, token, pathName) {
-  return new Promise((resolve, reject) => {
-    http.get({ host: "127.0.0.1", port, path: pathName, headers: { Authorization: "Bearer " + token } }, (res) => {
-      let t = ""; res.on("data", (d) => { t += d; }); res.on("end", () => resolve(JSON.parse(t)));
-    }).on("error", reject);
-  });
-}
 async function noSidewaysOverflow(page) {
   return page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1 && document.body.scrollWidth <= window.innerWidth + 1);
 }
@@ -104,15 +54,6 @@ function status(url) {
 
 async function counter(page, id) {
   return Number(await page.$eval("#" + id, (e) => e.textContent));
-}
-async function waitFor(page, fn, what, timeout = 15000, ...args) {
-  try {
-    await page.waitForFunction(fn, { timeout, polling: 50 }, ...args);
-    return true;
-  } catch (e) {
-    check(false, what + " (timed out)");
-    return false;
-  }
 }
 
 async function main() {
@@ -302,8 +243,7 @@ async function main() {
     await stop(v);
   }
   await browser.close();
-  console.log(failures ? `${failures} check(s) failed` : "all checks passed");
-  process.exit(failures ? 1 : 0);
+  finish();
 }
 
 main().catch((e) => {

@@ -216,6 +216,12 @@ void EpisodicProtocol::begin_episode() {
     const auto e = static_cast<std::int64_t>(train_.episodes.rows());
     sampling_ = sample_train_world_ && !world_state_.empty() &&
                 (e == 0 || e == (s_.episodes - 1) / 2 || e == s_.episodes - 1);
+    if (sampling_) {
+      // Room for the whole episode's rows now, so its steps do not grow the vector (capped:
+      // a huge step limit only grows it past the cap).
+      const auto steps = static_cast<std::size_t>(std::min<std::int64_t>(s_.max_steps, 1 << 16));
+      train_.world_rows.reserve(train_.world_rows.size() + (steps + 1) * (2 + world_state_.size()));
+    }
     world_sample_row();  // step 0: the start
   } else {
     test_index_ = static_cast<std::int64_t>(test_.rows());

@@ -55,23 +55,37 @@ constexpr const char* kMindKey = "mind";
 constexpr const char* kPeriodKey = "cycle_period_ms";
 constexpr const char* kOrderKey = "cycle_order";
 
+// run.KEY, a scalar among `choices` ("" when absent or null). Anything else is an error at
+// the key ("unknown WHAT 'X' in run.KEY", with "did you mean"); false then.
+bool read_run_choice(const Architecture& arch, const YAML::Node& run, const char* key,
+                     const std::string& what, const std::vector<std::string>& choices,
+                     const std::string& expected, Diagnostics& d, std::string& out) {
+  out.clear();
+  const YAML::Node node = run && run.IsMap() ? run[key] : YAML::Node();
+  if (!node || node.IsNull()) return true;
+  if (node.IsScalar() &&
+      std::find(choices.begin(), choices.end(), node.Scalar()) != choices.end()) {
+    out = node.Scalar();
+    return true;
+  }
+  const std::string given = node.IsScalar() ? node.Scalar() : shape_of(node);
+  d.error(arch.locate("run." + std::string(key)),
+          "unknown " + what + " '" + given + "' in run." + key, expected,
+          node.IsScalar() ? did_you_mean(given, choices) : std::string());
+  return false;
+}
+
 // run.mind and run.cycle_period_ms (the experiment layer's, whatever the protocol) and, for
 // a threaded mind, the thread safety of every codelet type.
 void check_mind_mode(const Architecture& arch, const YAML::Node& run, const Mind* mind,
                      RunConfig& config, Diagnostics& d) {
-  const YAML::Node mode = run && run.IsMap() ? run[kMindKey] : YAML::Node();
-  if (mode && !mode.IsNull()) {
-    const std::vector<std::string> modes{"synchronous", "threaded"};
-    if (!mode.IsScalar() || std::find(modes.begin(), modes.end(), mode.Scalar()) == modes.end()) {
-      const std::string given = mode.IsScalar() ? mode.Scalar() : shape_of(mode);
-      d.error(arch.locate("run.mind"), "unknown mind mode '" + given + "' in run.mind",
-              "synchronous (the default: one deterministic cycle at a time) or threaded (every "
-              "codelet on its own thread, docs/concepts.md)",
-              mode.IsScalar() ? did_you_mean(given, modes) : std::string());
-      return;
-    }
-    config.threaded = mode.Scalar() == "threaded";
-  }
+  std::string mode;
+  if (!read_run_choice(arch, run, kMindKey, "mind mode", {"synchronous", "threaded"},
+                       "synchronous (the default: one deterministic cycle at a time) or threaded "
+                       "(every codelet on its own thread, docs/concepts.md)",
+                       d, mode))
+    return;
+  if (!mode.empty()) config.threaded = mode == "threaded";
   const YAML::Node period = run && run.IsMap() ? run[kPeriodKey] : YAML::Node();
   if (period && !period.IsNull()) {
     double ms = -1;
@@ -87,26 +101,20 @@ void check_mind_mode(const Architecture& arch, const YAML::Node& run, const Mind
       return;
     }
     config.cycle_period_ms = ms;
-    if (!config.threaded && !(mode && mode.IsScalar()))
+    if (!config.threaded && mode.empty())
       d.error(arch.locate("run." + std::string(kPeriodKey)),
               "run.cycle_period_ms is given, and the mind is synchronous",
               "run: {mind: threaded, cycle_period_ms: ...}, or no cycle_period_ms");
   }
-  const YAML::Node order = run && run.IsMap() ? run[kOrderKey] : YAML::Node();
-  if (order && !order.IsNull()) {
-    const std::vector<std::string> orders{"free", "dataflow"};
-    if (!order.IsScalar() ||
-        std::find(orders.begin(), orders.end(), order.Scalar()) == orders.end()) {
-      const std::string given = order.IsScalar() ? order.Scalar() : shape_of(order);
-      d.error(arch.locate("run." + std::string(kOrderKey)),
-              "unknown cycle order '" + given + "' in run.cycle_order",
-              "free (the default: the threads of a cycle run in the operating system's order) "
-              "or dataflow (a codelet waits for the earlier ones it shares memories with: "
-              "a run repeats to the bit, docs/concepts.md)",
-              order.IsScalar() ? did_you_mean(given, orders) : std::string());
-      return;
-    }
-    config.dataflow = order.Scalar() == "dataflow";
+  std::string order;
+  if (!read_run_choice(arch, run, kOrderKey, "cycle order", {"free", "dataflow"},
+                       "free (the default: the threads of a cycle run in the operating "
+                       "system's order) or dataflow (a codelet waits for the earlier ones it "
+                       "shares memories with: a run repeats to the bit, docs/concepts.md)",
+                       d, order))
+    return;
+  if (!order.empty()) {
+    config.dataflow = order == "dataflow";
     if (!config.threaded)
       d.error(arch.locate("run." + std::string(kOrderKey)),
               "run.cycle_order is given, and the mind is synchronous",
